@@ -1,0 +1,114 @@
+//! Integrators: adaptive DOP853 in f64 ([`dop853`]), an arbitrary-order
+//! Taylor method generic over [`Real`] ([`taylor`]), and what they share: the
+//! [`OdeSystem`] they integrate, the [`Stepper`] interface with dense output,
+//! event location on the dense output ([`events`]) and statistics.
+
+pub mod dop853;
+pub mod dop853_tableau;
+pub mod events;
+pub mod taylor;
+
+use crate::error::IntegrationError;
+use crate::real::Real;
+
+/// A first-order system y' = f(t, y).
+pub trait OdeSystem<R: Real>: Sync {
+    /// Dimension of y.
+    fn dim(&self) -> usize;
+    /// Writes f(t, y) into `dy`.
+    fn rhs(&self, t: &R, y: &[R], dy: &mut [R]);
+}
+
+impl<R: Real, S: OdeSystem<R> + ?Sized> OdeSystem<R> for &S {
+    fn dim(&self) -> usize {
+        (**self).dim()
+    }
+    fn rhs(&self, t: &R, y: &[R], dy: &mut [R]) {
+        (**self).rhs(t, y, dy)
+    }
+}
+
+/// Counters every integrator keeps.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Stats {
+    /// Right-hand-side evaluations (for Taylor: evaluations of the
+    /// coefficient recurrence, one per step).
+    pub rhs_evaluations: u64,
+    /// Accepted steps.
+    pub accepted_steps: u64,
+    /// Rejected steps.
+    pub rejected_steps: u64,
+}
+
+/// Limits that keep every run bounded.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limits {
+    /// Most accepted + rejected steps per call of [`Stepper::step`]-driven
+    /// loops ([`integrate_to`], the period finder).
+    pub max_steps: usize,
+    /// Wall-clock budget in seconds (`None`: unlimited).
+    pub timeout_seconds: Option<f64>,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits { max_steps: crate::tolerances::DEFAULT_MAX_STEPS, timeout_seconds: None }
+    }
+}
+
+/// An integrator that advances one accepted step at a time and interpolates
+/// inside the last step.
+pub trait Stepper<R: Real> {
+    /// Current time (end of the last step).
+    fn t(&self) -> &R;
+    /// Current state.
+    fn y(&self) -> &[R];
+    /// Start of the last accepted step.
+    fn t_prev(&self) -> &R;
+    /// Takes one accepted step, never beyond `t_end` (the direction of
+    /// integration is that of `t_end − t`).
+    fn step(&mut self, t_end: &R) -> Result<(), IntegrationError>;
+    /// State at `t` within the last step, by the method's dense output.
+    fn dense(&self, t: &R, out: &mut [R]);
+    /// Time derivative of the dense output at `t`.
+    fn dense_derivative(&self, t: &R, out: &mut [R]);
+    /// Statistics so far.
+    fn stats(&self) -> Stats;
+    /// The local tolerance the stepper works to (for error messages).
+    fn tolerance(&self) -> f64;
+}
+
+/// Integrates to `t_end`, calling `observe(stepper)` after each accepted step.
+pub fn integrate_to<R: Real, S: Stepper<R> + ?Sized>(
+    stepper: &mut S,
+    t_end: &R,
+    limits: &Limits,
+    mut observe: impl FnMut(&S) -> std::ops::ControlFlow<()>,
+) -> Result<(), IntegrationError> {
+    let start = std::time::Instant::now();
+    let forward = *t_end >= *stepper.t();
+    let mut steps = 0usize;
+    loop {
+        let done = if forward { *stepper.t() >= *t_end } else { *stepper.t() <= *t_end };
+        if done {
+            return Ok(());
+        }
+        if steps >= limits.max_steps {
+            return Err(IntegrationError::MaxSteps {
+                max_steps: limits.max_steps,
+                t_reached: stepper.t().to_f64(),
+                t_end: t_end.to_f64(),
+            });
+        }
+        if let Some(s) = limits.timeout_seconds {
+            if steps % 64 == 0 && start.elapsed().as_secs_f64() > s {
+                return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
+            }
+        }
+        stepper.step(t_end)?;
+        steps += 1;
+        if observe(stepper).is_break() {
+            return Ok(());
+        }
+    }
+}

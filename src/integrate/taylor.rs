@@ -1,0 +1,332 @@
+//! An adaptive Taylor-series integrator of arbitrary order, generic over
+//! [`Real`] (f64 or MPFR at any precision).
+//!
+//! The normalised Taylor coefficients x⁽ᵏ⁾ = x^{(k)}(t₀)/k! of the solution
+//! are computed by the automatic-differentiation recurrences of the system
+//! ([`TaylorSystem`]), Cauchy products of already known coefficients, into
+//! storage allocated once: the step loop allocates nothing.
+//!
+//! * **Order** from the tolerance ε by Jorba's rule, as heyoka does:
+//!   p = ⌈−ln ε / 2⌉ + 1.
+//! * **Step** from the last two coefficients (Jorba & Zou 2005; the rule of
+//!   TaylorIntegration.jl): with ε̃ = ε·max(1, ‖x⁽⁰⁾‖∞),
+//!   h = safety · min_{k ∈ {p−1, p}} (ε̃ / ‖x⁽ᵏ⁾‖∞)^{1/k}, safety = 0.9.
+//! * **Dense output** is the step polynomial itself, evaluated by Horner's
+//!   rule; its derivative likewise. Events are located on it by
+//!   [`super::events`], at the working precision.
+//! * **Time** is kept at the working precision, so long runs at 256 bits do
+//!   not lose digits to an f64 clock.
+//!
+//! References: À. Jorba, M. Zou, "A software package for the numerical
+//! integration of ODEs by means of high-order Taylor methods", Exp. Math. 14
+//! (2005) 99–117; F. Biscani, D. Izzo, "Revisiting high-order Taylor methods
+//! for astrodynamics and celestial mechanics", MNRAS 504 (2021) 2614–2628.
+
+use super::{Stats, Stepper};
+use crate::error::IntegrationError;
+use crate::real::Real;
+
+/// A system whose Taylor coefficients can be computed by recurrences.
+pub trait TaylorSystem<R: Real>: Sync {
+    /// Dimension.
+    fn dim(&self) -> usize;
+    /// Scratch values the recurrence needs for a given order.
+    fn scratch_len(&self, order: usize) -> usize;
+    /// With x⁽⁰⁾ in `c[i·(order+1)]`, fills `c[i·(order+1) + k]` for
+    /// k = 1 … order. `scratch` has [`TaylorSystem::scratch_len`] values at the
+    /// working precision.
+    fn taylor_coefficients(&self, t0: &R, order: usize, c: &mut [R], scratch: &mut [R]);
+}
+
+/// Options of [`Taylor`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaylorOptions {
+    /// Tolerance ε (absolute for |x| ≤ 1, relative above).
+    pub tol: f64,
+    /// Order; `None` for Jorba's rule.
+    pub order: Option<usize>,
+    /// Safety factor on the step.
+    pub safety: f64,
+    /// Largest step.
+    pub h_max: f64,
+}
+
+impl TaylorOptions {
+    /// Tolerance `tol`, order by Jorba's rule.
+    pub fn with_tol(tol: f64) -> Self {
+        TaylorOptions { tol, order: None, safety: 0.9, h_max: f64::INFINITY }
+    }
+    /// The order Jorba's rule gives for `tol`.
+    pub fn jorba_order(tol: f64) -> usize {
+        ((-tol.ln() / 2.0).ceil() as usize + 1).max(2)
+    }
+}
+
+/// The tolerance that matches a precision: 2^(−bits) × 64, the round-off of
+/// a few dozen operations.
+pub fn tol_for_precision(bits: u32) -> f64 {
+    2f64.powi(-(bits as i32)) * 64.0
+}
+
+/// The Taylor stepper.
+pub struct Taylor<R: Real, S: TaylorSystem<R>> {
+    sys: S,
+    n: usize,
+    order: usize,
+    opts: TaylorOptions,
+    t: R,
+    t_prev: R,
+    y: Vec<R>,
+    /// Coefficients of the last step, `c[i·(order+1) + k]`.
+    coeffs: Vec<R>,
+    scratch: Vec<R>,
+    h_last: R,
+    eps_abs: R,
+    stats: Stats,
+    prec: u32,
+}
+
+impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
+    /// Starts at (t0, y0); precision is that of `y0`.
+    pub fn new(sys: S, t0: R, y0: &[R], opts: TaylorOptions) -> Result<Self, IntegrationError> {
+        let n = sys.dim();
+        if y0.len() != n {
+            return Err(IntegrationError::InitialState(format!(
+                "state has {} components, the system {}",
+                y0.len(),
+                n
+            )));
+        }
+        if !y0.iter().all(Real::is_finite) || !t0.is_finite() {
+            return Err(IntegrationError::InitialState("non-finite initial state".into()));
+        }
+        if !(opts.tol > 0.0 && opts.tol < 1.0) {
+            return Err(IntegrationError::InitialState(format!("tolerance {} must lie in (0, 1)", opts.tol)));
+        }
+        let prec = y0[0].prec();
+        let order = opts.order.unwrap_or_else(|| TaylorOptions::jorba_order(opts.tol)).max(2);
+        let zero = R::from_f64(0.0, prec);
+        let coeffs = vec![zero.clone(); n * (order + 1)];
+        let scratch = vec![zero.clone(); sys.scratch_len(order)];
+        let t0 = R::from_f64(0.0, prec) + &t0;
+        Ok(Taylor {
+            sys,
+            n,
+            order,
+            t_prev: t0.clone(),
+            t: t0,
+            y: y0.to_vec(),
+            coeffs,
+            scratch,
+            h_last: zero.clone(),
+            eps_abs: R::from_f64(opts.tol, prec),
+            opts,
+            stats: Stats::default(),
+            prec,
+        })
+    }
+
+    /// Order of the method.
+    pub fn order(&self) -> usize {
+        self.order
+    }
+
+    /// Jorba–Zou step from the last two coefficients.
+    fn step_size(&self) -> R {
+        let p = self.order;
+        let zero = R::from_f64(0.0, self.prec);
+        let mut x0 = zero.clone();
+        for i in 0..self.n {
+            x0 = x0.max_of(self.coeffs[i * (p + 1)].abs());
+        }
+        let eps = self.eps_abs.clone() * &x0.max_of(zero.like(1.0));
+        let mut h: Option<R> = None;
+        for k in [p - 1, p] {
+            let mut m = zero.clone();
+            for i in 0..self.n {
+                m = m.max_of(self.coeffs[i * (p + 1) + k].abs());
+            }
+            if m > zero {
+                // (eps/m)^(1/k) through logs (stays in range at any precision)
+                let hk = ((eps.clone() / &m).ln() / &zero.like(k as f64)).exp();
+                h = Some(match h {
+                    Some(h0) => h0.min_of(hk),
+                    None => hk,
+                });
+            }
+        }
+        // all coefficients zero: the solution is a constant polynomial
+        let h = h.unwrap_or_else(|| zero.like(self.opts.h_max.min(1e3)));
+        (h * &zero.like(self.opts.safety)).min_of(zero.like(self.opts.h_max))
+    }
+
+    fn horner(&self, tau: &R, out: &mut [R]) {
+        let p = self.order;
+        for (i, o) in out.iter_mut().enumerate().take(self.n) {
+            let c = &self.coeffs[i * (p + 1)..(i + 1) * (p + 1)];
+            o.set(&c[p]);
+            for k in (0..p).rev() {
+                *o *= tau;
+                *o += &c[k];
+            }
+        }
+    }
+}
+
+impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
+    fn t(&self) -> &R {
+        &self.t
+    }
+    fn y(&self) -> &[R] {
+        &self.y
+    }
+    fn t_prev(&self) -> &R {
+        &self.t_prev
+    }
+    fn tolerance(&self) -> f64 {
+        self.opts.tol
+    }
+    fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    fn step(&mut self, t_end: &R) -> Result<(), IntegrationError> {
+        let p = self.order;
+        let span = t_end.clone() - &self.t;
+        let zero = span.zero_like();
+        if span == zero {
+            return Ok(());
+        }
+        for i in 0..self.n {
+            self.coeffs[i * (p + 1)].set(&self.y[i]);
+        }
+        self.sys.taylor_coefficients(&self.t, p, &mut self.coeffs, &mut self.scratch);
+        self.stats.rhs_evaluations += 1;
+        let mut h = self.step_size();
+        if !h.is_finite() || h <= zero {
+            return Err(IntegrationError::NonFinite { t: self.t.to_f64() });
+        }
+        let eps_t = self.t.abs() * &R::epsilon(self.prec);
+        if h <= eps_t {
+            return Err(IntegrationError::StepSizeUnderflow {
+                t: self.t.to_f64(),
+                h: h.to_f64(),
+                tol: self.opts.tol,
+            });
+        }
+        let forward = span > zero;
+        let last = h >= span.abs();
+        if last {
+            h = span.abs();
+        }
+        let h_signed = if forward { h } else { -h };
+        let mut y_new = std::mem::take(&mut self.y);
+        self.horner(&h_signed, &mut y_new);
+        if !y_new.iter().all(Real::is_finite) {
+            self.y = y_new;
+            return Err(IntegrationError::NonFinite { t: self.t.to_f64() });
+        }
+        self.y = y_new;
+        self.t_prev.set(&self.t);
+        if last {
+            self.t.set(t_end);
+        } else {
+            self.t += &h_signed;
+        }
+        self.h_last = h_signed;
+        self.stats.accepted_steps += 1;
+        Ok(())
+    }
+
+    fn dense(&self, t: &R, out: &mut [R]) {
+        let tau = t.clone() - &self.t_prev;
+        self.horner(&tau, out);
+    }
+
+    fn dense_derivative(&self, t: &R, out: &mut [R]) {
+        let p = self.order;
+        let tau = t.clone() - &self.t_prev;
+        for (i, o) in out.iter_mut().enumerate().take(self.n) {
+            let c = &self.coeffs[i * (p + 1)..(i + 1) * (p + 1)];
+            o.set(&c[p]);
+            o.mul_i32(p as i32);
+            for k in (1..p).rev() {
+                *o *= &tau;
+                let mut term = c[k].clone();
+                term.mul_i32(k as i32);
+                *o += &term;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::{Limits, integrate_to};
+    use crate::real::Mpfr;
+
+    /// Logistic equation x' = x(1 − x), x(0) = ½: x = 1/(1 + e^{−t}).
+    /// Recurrence: x⁽ᵏ⁺¹⁾ = (x⁽ᵏ⁾ − Σⱼ x⁽ʲ⁾x⁽ᵏ⁻ʲ⁾)/(k+1).
+    struct Logistic;
+    impl<R: Real> TaylorSystem<R> for Logistic {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn scratch_len(&self, _order: usize) -> usize {
+            1
+        }
+        fn taylor_coefficients(&self, _t0: &R, order: usize, c: &mut [R], s: &mut [R]) {
+            for k in 0..order {
+                s[0].set(&c[k]);
+                for j in 0..=k {
+                    let (a, b) = (c[j].clone(), c[k - j].clone());
+                    s[0].sub_mul(&a, &b);
+                }
+                s[0].div_u32(k as u32 + 1);
+                c[k + 1].set(&s[0]);
+            }
+        }
+    }
+
+    #[test]
+    fn jorba_order_rule() {
+        assert_eq!(TaylorOptions::jorba_order(1e-12), 15);
+        assert_eq!(TaylorOptions::jorba_order(1e-16), 20);
+    }
+
+    #[test]
+    fn logistic_to_sixty_digits() {
+        let prec = 256;
+        let tol = 1e-66;
+        let y0 = [Mpfr::parse_decimal("0.5", prec).unwrap()];
+        let mut s = Taylor::new(Logistic, Mpfr::from_f64(0.0, prec), &y0, TaylorOptions::with_tol(tol)).unwrap();
+        let t_end = Mpfr::from_f64(10.0, prec);
+        integrate_to(&mut s, &t_end, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).unwrap();
+        let one = Mpfr::from_f64(1.0, prec);
+        let exact = one.clone() / &(one + &Real::exp(&(-t_end)));
+        let err = (s.y()[0].clone() - &exact).abs().to_f64();
+        assert!(err < 1e-60, "error {err:e}");
+    }
+
+    #[test]
+    fn f64_logistic_and_dense_output() {
+        let mut s = Taylor::new(Logistic, 0.0, &[0.5], TaylorOptions::with_tol(1e-15)).unwrap();
+        let mut worst: f64 = 0.0;
+        integrate_to(&mut s, &8.0, &Limits::default(), |st| {
+            let (t0, t1) = (*st.t_prev(), *st.t());
+            let mut y = [0.0];
+            let mut dy = [0.0];
+            for k in 0..=8 {
+                let t = t0 + (t1 - t0) * f64::from(k) / 8.0;
+                st.dense(&t, &mut y);
+                st.dense_derivative(&t, &mut dy);
+                let ex = 1.0 / (1.0 + (-t).exp());
+                worst = worst.max((y[0] - ex).abs()).max((dy[0] - ex * (1.0 - ex)).abs());
+            }
+            std::ops::ControlFlow::Continue(())
+        })
+        .unwrap();
+        assert!(worst < 1e-13, "worst {worst:e}");
+    }
+}

@@ -1,0 +1,26 @@
+//! # magswim
+//!
+//! Executable proof checks for *Asymptotic Dynamics of Magnetic
+//! Micro-Swimmers* (P. Rüegg-Reymond and T. Lessinnes).
+//!
+//! A rigid permanent magnet in Stokes flow, driven by a field rotating at
+//! Mason number a on a cone of angle ψ, turns with angular velocity
+//! ω = P B, P = M₂₂\[m×\]; its orientation Q ∈ SO(3) obeys
+//! Q̇ = \[(a Q e₃ − P Q b) ×\] Q (sysQ). The paper derives closed forms in
+//! three limits. magswim encodes every claim as a function, measures it
+//! against high-precision integration and gives a verdict with its numbers.
+//!
+//! Layout: the problem ([`swimmer`], [`dynamics`]), the methods
+//! ([`integrate`], [`period`]), and the results ([`claims`]).
+
+#![deny(clippy::float_cmp)]
+#![warn(missing_docs)]
+
+pub mod dynamics;
+pub mod error;
+pub mod integrate;
+pub mod linalg;
+pub mod period;
+pub mod real;
+pub mod swimmer;
+pub mod tolerances;

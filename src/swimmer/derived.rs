@@ -1,0 +1,213 @@
+//! The swimmer's derived data at any precision: M₂₂, P = M₂₂\[m×\], the
+//! singular values and frames of P, ι, ζ and the 2×2 matrix A.
+//!
+//! # Conventions (the claims depend on them)
+//!
+//! * Components are in the body frame D. \[v×\] is the paper's (defcross).
+//! * M = ½D⁻¹ + ½D⁻ᵀ when a drag matrix D is given (appendix B); a given
+//!   mobility (6×6 or the 3×3 block M₂₂) is symmetrised the same way,
+//!   M ↦ ½(M + Mᵀ). M₂₂ is the lower-right 3×3 block.
+//! * m is normalised: β₀ = m/‖m‖.
+//! * σ₁ ≥ σ₂ > 0 = σ₀ are the singular values of P; the paper's σ₂ is the
+//!   smaller one.
+//! * β₁ is the right singular vector of σ₁, with the sign that makes its
+//!   component of largest magnitude positive (ties: the first such
+//!   component); β₂ = β₀ × β₁, so (β₀, β₁, β₂) is right-handed.
+//! * ηᵢ = Pβᵢ/σᵢ (i = 1, 2) and η₀ = M₂₂⁻¹m/‖M₂₂⁻¹m‖. Then (η₀, η₁, η₂) is
+//!   right-handed automatically: Pβ₁ × Pβ₂ = det(M₂₂) M₂₂⁻¹ (β₁ × β₂)·… ∝ η₀
+//!   with a positive factor (checked by `swimmer/svd-frames`).
+//! * ι ∈ \[0, π/2) and ζ ∈ \[0, 2π) from η₀ = cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂)
+//!   (section 2.2): cos ι = β₀·η₀, sin ι sin ζ = β₁·η₀, −sin ι cos ζ = β₂·η₀.
+//!   Flipping the sign convention of β₁ (and so of β₂) would shift ζ by π.
+//! * A = \[\[−β₁·Pβ₂, β₁·Pβ₁\], \[−β₂·Pβ₂, β₂·Pβ₁\]\] exactly as printed in
+//!   section 5.1. (It equals the compression of M₂₂ to the plane ⊥ m in the
+//!   basis β₁, β₂, which is symmetric positive definite.)
+//!
+//! At MPFR precision the frames are computed exactly in the plane ⊥ m by one
+//! Jacobi rotation of the 2×2 block of PᵀP, seeded by the f64 SVD of
+//! nalgebra, which fixes the ordering and the signs.
+
+use crate::linalg::{DenseMat, Mat2, Mat3, Vec3};
+use crate::real::Real;
+
+use super::{Decimal, MatrixKind};
+
+/// Derived data of a swimmer at one precision.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Derived<R> {
+    /// The full symmetrised 6×6 mobility, when a 6×6 matrix was given.
+    pub mobility: Option<DenseMat<R>>,
+    /// Rotational mobility block M₂₂ (symmetrised).
+    pub m22: Mat3<R>,
+    /// Unit magnetic moment m = β₀.
+    pub moment: Vec3<R>,
+    /// P = M₂₂\[m×\].
+    pub p: Mat3<R>,
+    /// Larger non-zero singular value σ₁.
+    pub sigma1: R,
+    /// Smaller non-zero singular value σ₂.
+    pub sigma2: R,
+    /// Right singular vectors β₀ = m, β₁, β₂.
+    pub beta: [Vec3<R>; 3],
+    /// Left singular vectors η₀, η₁, η₂.
+    pub eta: [Vec3<R>; 3],
+    /// cos ι = β₀·η₀.
+    pub cos_iota: R,
+    /// sin ι ≥ 0.
+    pub sin_iota: R,
+    /// ι ∈ \[0, π/2).
+    pub iota: R,
+    /// ζ ∈ \[0, 2π).
+    pub zeta: R,
+    /// The 2×2 matrix A of section 5.1, as printed.
+    pub a_matrix: Mat2<R>,
+}
+
+/// Parses a decimal at precision `prec` (the text was validated on load).
+fn dec<R: Real>(d: &Decimal, prec: u32) -> R {
+    R::parse_decimal(&d.text, prec).unwrap_or_else(|| R::from_f64(d.value, prec))
+}
+
+impl<R: Real> Derived<R> {
+    /// Computes everything at `prec` bits from the decimals as written in the
+    /// swimmer file. `seed_beta1` (from the f64 SVD) fixes ordering and signs.
+    pub fn compute(
+        kind: MatrixKind,
+        matrix: &[Vec<Decimal>],
+        moment: &[Decimal; 3],
+        seed_beta1: [f64; 3],
+        prec: u32,
+    ) -> Option<Self> {
+        let half = R::from_f64(0.5, prec);
+        let n = matrix.len();
+        let raw = DenseMat::<R> {
+            n,
+            a: matrix.iter().flat_map(|row| row.iter().map(|d| dec::<R>(d, prec))).collect(),
+        };
+        let sym = |m: &DenseMat<R>| {
+            let mut s = m.clone();
+            for i in 0..m.n {
+                for j in 0..m.n {
+                    s.a[i * m.n + j] = (m.get(i, j).clone() + m.get(j, i)) * &half;
+                }
+            }
+            s
+        };
+        let mobility = match kind {
+            MatrixKind::Drag => Some(sym(&raw.inverse()?)),
+            MatrixKind::Mobility => Some(sym(&raw)),
+            MatrixKind::RotationalMobility => None,
+        };
+        let m22 = match &mobility {
+            Some(m) => {
+                let mut b = Mat3::<R>::zeros(prec);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        b.0[i][j] = m.get(3 + i, 3 + j).clone();
+                    }
+                }
+                b
+            }
+            None => {
+                let s = sym(&raw);
+                let mut b = Mat3::<R>::zeros(prec);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        b.0[i][j] = s.get(i, j).clone();
+                    }
+                }
+                b
+            }
+        };
+        let m_raw = Vec3([dec::<R>(&moment[0], prec), dec::<R>(&moment[1], prec), dec::<R>(&moment[2], prec)]);
+        let moment = robust_normalize(&m_raw)?;
+        Self::from_m22(mobility, m22, moment, seed_beta1)
+    }
+
+    /// Derived data from M₂₂ and a unit moment.
+    pub fn from_m22(mobility: Option<DenseMat<R>>, m22: Mat3<R>, moment: Vec3<R>, seed_beta1: [f64; 3]) -> Option<Self> {
+        let prec = moment.prec();
+        let zero = R::from_f64(0.0, prec);
+        let p = m22.mul_mat(&moment.cross_matrix());
+        let b0 = moment.clone();
+        // plane ⊥ m, seeded by the f64 β₁
+        let seed = Vec3::<R>::from_f64(seed_beta1, prec);
+        let s1 = seed.axpy(&(-seed.dot(&b0)), &b0).normalize();
+        let s2 = b0.cross(&s1);
+        let g = p.transpose().mul_mat(&p);
+        let g11 = s1.dot(&g.mul_vec(&s1));
+        let g12 = s1.dot(&g.mul_vec(&s2));
+        let g22 = s2.dot(&g.mul_vec(&s2));
+        // one Jacobi rotation diagonalises the 2×2 block exactly
+        let two = zero.like(2.0);
+        let theta = (two.clone() * &g12).atan2(&(g11.clone() - &g22)) / &two;
+        let (st, ct) = (theta.sin(), theta.cos());
+        let b1 = s1.scale(&ct).axpy(&st, &s2);
+        let b2 = b0.cross(&b1);
+        let pb1 = p.mul_vec(&b1);
+        let pb2 = p.mul_vec(&b2);
+        let sigma1 = pb1.norm();
+        let sigma2 = pb2.norm();
+        if !(sigma1 > zero && sigma2 > zero) {
+            return None;
+        }
+        let e1 = pb1.scale(&(zero.like(1.0) / &sigma1));
+        let e2 = pb2.scale(&(zero.like(1.0) / &sigma2));
+        let m22inv = m22.inverse()?;
+        let e0 = m22inv.mul_vec(&b0).normalize();
+        let cos_iota = b0.dot(&e0);
+        let sz = b1.dot(&e0); // sin ι sin ζ
+        let mcz = b2.dot(&e0); // −sin ι cos ζ
+        let sin_iota = (sz.sqr() + mcz.sqr()).sqrt();
+        let iota = sin_iota.atan2(&cos_iota);
+        let mut zeta = sz.atan2(&(-mcz));
+        if zeta < zero {
+            zeta += &(R::pi(prec) * &two);
+        }
+        let bp = |i: &Vec3<R>, j: &Vec3<R>| i.dot(&p.mul_vec(j));
+        let a_matrix = Mat2([[-bp(&b1, &b2), bp(&b1, &b1)], [-bp(&b2, &b2), bp(&b2, &b1)]]);
+        Some(Derived {
+            mobility,
+            m22,
+            moment,
+            p,
+            sigma1,
+            sigma2,
+            beta: [b0, b1, b2],
+            eta: [e0, e1, e2],
+            cos_iota,
+            sin_iota,
+            iota,
+            zeta,
+            a_matrix,
+        })
+    }
+
+    /// βᵢ·Pβⱼ.
+    pub fn beta_p_beta(&self, i: usize, j: usize) -> R {
+        self.beta[i].dot(&self.p.mul_vec(&self.beta[j]))
+    }
+
+    /// The matrix B = \[β₀ β₁ β₂\] whose columns are the right singular frame.
+    pub fn beta_matrix(&self) -> Mat3<R> {
+        Mat3::from_cols(&self.beta[0], &self.beta[1], &self.beta[2])
+    }
+}
+
+/// v/‖v‖, scaling by the largest component first so that 10⁻³⁰⁰ and 10³⁰⁰
+/// survive; `None` for a zero or non-finite vector.
+pub fn robust_normalize<R: Real>(v: &Vec3<R>) -> Option<Vec3<R>> {
+    if !v.is_finite() {
+        return None;
+    }
+    let m = v.max_abs();
+    if m == m.zero_like() {
+        return None;
+    }
+    let w = v.scale(&(m.like(1.0) / &m));
+    let n = w.norm();
+    if !n.is_finite() || n == n.zero_like() {
+        return None;
+    }
+    Some(w.scale(&(n.like(1.0) / &n)))
+}

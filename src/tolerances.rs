@@ -1,0 +1,51 @@
+//! Every tolerance and verdict threshold of the crate, each with the reason
+//! for its size. Nothing is tuned per claim: claims take their thresholds from
+//! here and from their own claimed order.
+
+/// Largest relative asymmetry ‖X − Xᵀ‖_F/‖X‖_F accepted in a drag or mobility
+/// matrix. The paper's own drag matrix (appendix B) is asymmetric at 4·10⁻⁴
+/// (0.1433 vs 0.1427), the discretisation error of the Nyström code that made
+/// it; 10⁻² leaves room for coarser solvers and still rejects a transposed or
+/// mistyped block.
+pub const MAX_RELATIVE_ASYMMETRY: f64 = 1e-2;
+
+/// Smallest relative gap (σ₁ − σ₂)/σ₁ for which β₁, β₂ and ζ are computed.
+/// The singular vectors move by δP/(σ₁ − σ₂): at a gap of 10⁻⁶ the f64
+/// frames are still good to about 10⁻¹⁰, below that they are noise.
+pub const MIN_SINGULAR_GAP: f64 = 1e-6;
+
+/// Smallest σ₂/σ₁: below it P is numerically of rank one.
+pub const MIN_SIGMA_RATIO: f64 = 1e-9;
+
+/// Default step budget of one integration call: far more than any claim
+/// needs (the longest, the drift rate at a = 100, takes about 10⁷ steps), so
+/// it only stops runaway runs.
+pub const DEFAULT_MAX_STEPS: usize = 50_000_000;
+
+/// Identity and algebraic claims hold "to the working precision": the
+/// residual may be this many ulps (2^(1−bits)) of the data's scale. The
+/// computations behind them are a few hundred operations deep, each with a
+/// relative error of one ulp, and the swimmer's data are O(1) conditioned.
+pub const IDENTITY_ULPS: f64 = 1e4;
+
+/// A measurement's integration error must be at least this many times
+/// smaller than the asymptotic error it is compared with (issue 4).
+pub const INTEGRATION_MARGIN: f64 = 1e3;
+
+/// A fitted order is accepted as the claimed order `p` when it is at least
+/// `p − ORDER_SLACK − 3·(standard error of the slope)`. The slack covers the
+/// pre-asymptotic curvature of a log–log line over a decade or two of the
+/// parameter, where the next term of the expansion still bends the fit by a
+/// few tenths.
+pub const ORDER_SLACK: f64 = 0.3;
+
+/// A study whose smallest relative error is above this is refuted whatever
+/// its slope: the prediction does not approach the measurement.
+pub const RELATIVE_ERROR_CEILING: f64 = 0.5;
+
+/// Relative accuracy with which the period finder closes an orbit on SO(3):
+/// two section crossings belong to the same point of the orbit when the
+/// rotation between them is below this angle (radians) — far above the
+/// integration error, far below the distance between distinct crossings of
+/// the section on a periodic orbit.
+pub const PERIOD_CLOSURE_ANGLE: f64 = 1e-4;
