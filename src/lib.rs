@@ -16,11 +16,17 @@
 #![deny(clippy::float_cmp)]
 #![warn(missing_docs)]
 
+pub mod claims;
+pub mod classify;
 pub mod dynamics;
+pub mod equilibria;
 pub mod error;
+pub mod fit;
 pub mod integrate;
 pub mod linalg;
 pub mod period;
 pub mod real;
+pub mod report;
+pub mod sim;
 pub mod swimmer;
 pub mod tolerances;

@@ -49,3 +49,21 @@ pub const RELATIVE_ERROR_CEILING: f64 = 0.5;
 /// integration error, far below the distance between distinct crossings of
 /// the section on a periodic orbit.
 pub const PERIOD_CLOSURE_ANGLE: f64 = 1e-4;
+
+/// An asymptotic parameter counts as small when it is at most this fraction
+/// of its natural scale (a ≤ 0.3·min(σ₁, σ₂) for small a, 1/a ≤ 0.3/σ₁ for
+/// large a, sin ψ ≤ 0.3): beyond it the first neglected term of an expansion
+/// is commonly as large as the last kept one. Points beyond it are
+/// `inconclusive` for a single-point `check`; studies stay well inside.
+pub const REGIME_FACTOR: f64 = 0.3;
+
+/// Distance in ψ (radians) kept from the regime boundary ψ = π/2 ± ι by the
+/// claims that hold on one side of it: at finite a the boundary itself moves
+/// by O(a/σ₂), and the period diverges at it.
+pub const BOUNDARY_MARGIN: f64 = 0.1;
+
+/// The long-time classifier calls a state a relative equilibrium when
+/// |dQ/dt| < this × a after its relaxation time (the residual rotation of a
+/// relative equilibrium is exactly 0; this leaves 10⁻⁶ for the tail of the
+/// exponential approach).
+pub const EQUILIBRIUM_SPEED: f64 = 1e-6;

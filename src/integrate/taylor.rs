@@ -41,8 +41,9 @@ pub trait TaylorSystem<R: Real>: Sync {
 /// Options of [`Taylor`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaylorOptions {
-    /// Tolerance ε (absolute for |x| ≤ 1, relative above).
-    pub tol: f64,
+    /// ln ε of the tolerance ε (absolute for |x| ≤ 1, relative above); kept as
+    /// a logarithm so that 2⁻⁴⁰⁹⁶ is representable.
+    pub ln_tol: f64,
     /// Order; `None` for Jorba's rule.
     pub order: Option<usize>,
     /// Safety factor on the step.
@@ -54,18 +55,30 @@ pub struct TaylorOptions {
 impl TaylorOptions {
     /// Tolerance `tol`, order by Jorba's rule.
     pub fn with_tol(tol: f64) -> Self {
-        TaylorOptions { tol, order: None, safety: 0.9, h_max: f64::INFINITY }
+        TaylorOptions { ln_tol: tol.ln(), order: None, safety: 0.9, h_max: f64::INFINITY }
+    }
+    /// The tolerance that matches a precision: ε = 64 · 2^(−bits), the
+    /// round-off of a few dozen operations.
+    pub fn for_precision(bits: u32) -> Self {
+        TaylorOptions {
+            ln_tol: (6.0 - f64::from(bits)) * std::f64::consts::LN_2,
+            order: None,
+            safety: 0.9,
+            h_max: f64::INFINITY,
+        }
+    }
+    /// The tolerance ε as f64 (0 when it underflows).
+    pub fn tol(&self) -> f64 {
+        self.ln_tol.exp()
     }
     /// The order Jorba's rule gives for `tol`.
     pub fn jorba_order(tol: f64) -> usize {
-        ((-tol.ln() / 2.0).ceil() as usize + 1).max(2)
+        Self::jorba_order_ln(tol.ln())
     }
-}
-
-/// The tolerance that matches a precision: 2^(−bits) × 64, the round-off of
-/// a few dozen operations.
-pub fn tol_for_precision(bits: u32) -> f64 {
-    2f64.powi(-(bits as i32)) * 64.0
+    /// Jorba's rule from ln ε.
+    pub fn jorba_order_ln(ln_tol: f64) -> usize {
+        ((-ln_tol / 2.0).ceil() as usize + 1).max(2)
+    }
 }
 
 /// The Taylor stepper.
@@ -100,11 +113,11 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
         if !y0.iter().all(Real::is_finite) || !t0.is_finite() {
             return Err(IntegrationError::InitialState("non-finite initial state".into()));
         }
-        if !(opts.tol > 0.0 && opts.tol < 1.0) {
-            return Err(IntegrationError::InitialState(format!("tolerance {} must lie in (0, 1)", opts.tol)));
+        if !(opts.ln_tol < 0.0 && opts.ln_tol.is_finite()) {
+            return Err(IntegrationError::InitialState(format!("tolerance e^{} must lie in (0, 1)", opts.ln_tol)));
         }
         let prec = y0[0].prec();
-        let order = opts.order.unwrap_or_else(|| TaylorOptions::jorba_order(opts.tol)).max(2);
+        let order = opts.order.unwrap_or_else(|| TaylorOptions::jorba_order_ln(opts.ln_tol)).max(2);
         let zero = R::from_f64(0.0, prec);
         let coeffs = vec![zero.clone(); n * (order + 1)];
         let scratch = vec![zero.clone(); sys.scratch_len(order)];
@@ -119,7 +132,7 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
             coeffs,
             scratch,
             h_last: zero.clone(),
-            eps_abs: R::from_f64(opts.tol, prec),
+            eps_abs: R::from_f64(opts.ln_tol, prec).exp(),
             opts,
             stats: Stats::default(),
             prec,
@@ -184,7 +197,7 @@ impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
         &self.t_prev
     }
     fn tolerance(&self) -> f64 {
-        self.opts.tol
+        self.opts.tol()
     }
     fn stats(&self) -> Stats {
         self.stats
@@ -211,7 +224,7 @@ impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
             return Err(IntegrationError::StepSizeUnderflow {
                 t: self.t.to_f64(),
                 h: h.to_f64(),
-                tol: self.opts.tol,
+                tol: self.opts.tol(),
             });
         }
         let forward = span > zero;

@@ -35,6 +35,10 @@ use super::{Decimal, MatrixKind};
 /// Derived data of a swimmer at one precision.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Derived<R> {
+    /// Which matrix was given.
+    pub kind: MatrixKind,
+    /// The matrix as given in the file (D, M or M₂₂), at this precision.
+    pub input: Option<DenseMat<R>>,
     /// The full symmetrised 6×6 mobility, when a 6×6 matrix was given.
     pub mobility: Option<DenseMat<R>>,
     /// Rotational mobility block M₂₂ (symmetrised).
@@ -121,7 +125,10 @@ impl<R: Real> Derived<R> {
         };
         let m_raw = Vec3([dec::<R>(&moment[0], prec), dec::<R>(&moment[1], prec), dec::<R>(&moment[2], prec)]);
         let moment = robust_normalize(&m_raw)?;
-        Self::from_m22(mobility, m22, moment, seed_beta1)
+        let mut d = Self::from_m22(mobility, m22, moment, seed_beta1)?;
+        d.input = Some(raw);
+        d.kind = kind;
+        Some(d)
     }
 
     /// Derived data from M₂₂ and a unit moment.
@@ -167,6 +174,8 @@ impl<R: Real> Derived<R> {
         let bp = |i: &Vec3<R>, j: &Vec3<R>| i.dot(&p.mul_vec(j));
         let a_matrix = Mat2([[-bp(&b1, &b2), bp(&b1, &b1)], [-bp(&b2, &b2), bp(&b2, &b1)]]);
         Some(Derived {
+            kind: MatrixKind::RotationalMobility,
+            input: None,
             mobility,
             m22,
             moment,
@@ -186,6 +195,16 @@ impl<R: Real> Derived<R> {
     /// βᵢ·Pβⱼ.
     pub fn beta_p_beta(&self, i: usize, j: usize) -> R {
         self.beta[i].dot(&self.p.mul_vec(&self.beta[j]))
+    }
+
+    /// Slowest rate of the fast relaxation of B towards β₀ (section 3, inner
+    /// layer): the linearisation of Ḃ = −(P B) × B at β₀ is −A on the plane
+    /// ⊥ β₀, so the rate is the smaller eigenvalue of A.
+    pub fn relaxation_rate(&self) -> R {
+        let tr = self.a_matrix.trace();
+        let det = self.a_matrix.det();
+        let disc = (tr.sqr() - &(det * &tr.like(4.0))).max_of(tr.zero_like());
+        (tr - &disc.sqrt()) / &self.sigma1.like(2.0)
     }
 
     /// The matrix B = \[β₀ β₁ β₂\] whose columns are the right singular frame.

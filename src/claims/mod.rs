@@ -1,0 +1,305 @@
+//! The claims of the paper as functions, and the engine that checks them.
+//!
+//! A claim ([`Claim`]) knows its id (as in `CLAIMS.md`), the paper's label
+//! and section, its statement, and its kind ([`ClaimKind`]): an asymptotic
+//! statement with its parameter and order, an identity that must hold to the
+//! working precision, a bound, a growth law, or a classification. It computes
+//! the paper's prediction exactly as printed and measures the same quantity
+//! from the dynamics ([`Measure`], generic over the precision).
+//!
+//! The engine ([`engine`]) turns measurements into verdicts: at one point
+//! ([`engine::check`]) and over a convergence study ([`engine::study`]). The
+//! thresholds are in [`crate::tolerances`] and derive from the claimed order
+//! and the error estimates only.
+//!
+//! Claims live one module per section of the paper: [`model`] (section 2 and
+//! appendix B), [`low_a`] (section 3), [`high_a`] (section 4), [`small_psi`]
+//! (section 5), [`so3`] (appendix A) and [`numerics`] (section 6). The
+//! registry ([`registry`]) lists them all.
+
+pub mod engine;
+pub mod high_a;
+pub mod low_a;
+pub mod model;
+pub mod numerics;
+pub mod registry;
+pub mod small_psi;
+pub mod so3;
+
+use crate::error::ClaimError;
+use crate::real::{Mpfr, Real};
+use crate::sim::{Accuracy, Sim, SimReal};
+use crate::swimmer::Swimmer;
+
+/// The small (or large) parameter of an asymptotic claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum AsymptoticParam {
+    /// The Mason number a → 0.
+    #[serde(rename = "a")]
+    A,
+    /// 1/a → 0 (large Mason number).
+    #[serde(rename = "1/a")]
+    InvA,
+    /// ε = sin ψ → 0.
+    #[serde(rename = "sin psi")]
+    SinPsi,
+    /// An expansion parameter ε of its own (appendix A).
+    #[serde(rename = "eps")]
+    Eps,
+    /// Distance δ of ψ to the regime boundary π/2 ± ι.
+    #[serde(rename = "delta psi")]
+    DeltaPsi,
+}
+
+impl AsymptoticParam {
+    /// Printable name.
+    pub fn name(self) -> &'static str {
+        match self {
+            AsymptoticParam::A => "a",
+            AsymptoticParam::InvA => "1/a",
+            AsymptoticParam::SinPsi => "sin ψ",
+            AsymptoticParam::Eps => "ε",
+            AsymptoticParam::DeltaPsi => "δψ",
+        }
+    }
+}
+
+/// How the error between prediction and measurement is normed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ErrorNorm {
+    /// ‖pred − meas‖ / ‖meas‖.
+    Relative,
+    /// ‖pred − meas‖.
+    Absolute,
+}
+
+/// What a claim asserts, and so how it is judged.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ClaimKind {
+    /// prediction − measurement = O(paramᵒʳᵈᵉʳ).
+    Asymptotic {
+        /// The small parameter.
+        param: AsymptoticParam,
+        /// Claimed order.
+        order: f64,
+        /// Error norm.
+        norm: ErrorNorm,
+    },
+    /// An algebraic identity: holds to the working precision or fails.
+    Identity,
+    /// The measurement stays below the predicted bound.
+    Bound,
+    /// The measured quantity grows like paramᵉˣᵖᵒⁿᵉⁿᵗ.
+    Exponent {
+        /// The parameter.
+        param: AsymptoticParam,
+        /// Claimed exponent.
+        exponent: f64,
+    },
+    /// The measured label (e.g. "equilibrium" / "periodic") equals the predicted one.
+    Classification,
+}
+
+impl ClaimKind {
+    /// The claimed order or exponent, if any.
+    pub fn claimed_order(&self) -> Option<f64> {
+        match self {
+            ClaimKind::Asymptotic { order, .. } => Some(*order),
+            ClaimKind::Exponent { exponent, .. } => Some(*exponent),
+            _ => None,
+        }
+    }
+}
+
+/// What the paper says, and where.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ClaimInfo {
+    /// Stable id, as in `CLAIMS.md` (`low-a/period`).
+    pub id: &'static str,
+    /// The paper's `\label{}`(s).
+    pub label: &'static str,
+    /// Section of the paper.
+    pub section: &'static str,
+    /// One-line statement.
+    pub statement: &'static str,
+    /// How it is judged.
+    pub kind: ClaimKind,
+    /// For a `…/corrected` claim, the id of the printed claim it corrects.
+    pub corrects: Option<&'static str>,
+}
+
+/// A point of parameter space.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Point {
+    /// Mason number a.
+    pub a: f64,
+    /// Cone angle ψ.
+    pub psi: f64,
+    /// An extra expansion parameter, for claims that have one (appendix A).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub eps: Option<f64>,
+}
+
+impl Point {
+    /// (a, ψ).
+    pub fn new(a: f64, psi: f64) -> Self {
+        Point { a, psi, eps: None }
+    }
+    /// (a, ψ, ε).
+    pub fn with_eps(a: f64, psi: f64, eps: f64) -> Self {
+        Point { a, psi, eps: Some(eps) }
+    }
+}
+
+/// A measurement at the working precision: the prediction as printed, the
+/// same quantity measured, and error estimates the claim computes itself
+/// (the spread of a period, the standard error of a fitted slope).
+#[derive(Clone, Debug)]
+pub struct Raw<R> {
+    /// Prediction.
+    pub predicted: Vec<R>,
+    /// Measurement.
+    pub measured: Vec<R>,
+    /// The measurement's own error estimate (absolute, in the units of the
+    /// measured quantity), beyond the integration error the engine estimates
+    /// by climbing the accuracy ladder.
+    pub own_error: f64,
+    /// For classifications: (predicted, measured) labels.
+    pub labels: Option<(String, String)>,
+    /// Free remark shown in the report.
+    pub note: Option<String>,
+}
+
+impl<R: Real> Raw<R> {
+    /// Scalar prediction and measurement.
+    pub fn scalar(predicted: R, measured: R) -> Self {
+        Raw { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None }
+    }
+    /// Vector prediction and measurement.
+    pub fn vector(predicted: Vec<R>, measured: Vec<R>) -> Self {
+        Raw { predicted, measured, own_error: 0.0, labels: None, note: None }
+    }
+    /// With the measurement's own error estimate.
+    pub fn with_own_error(mut self, e: f64) -> Self {
+        self.own_error = e;
+        self
+    }
+    /// With a note.
+    pub fn with_note(mut self, n: impl Into<String>) -> Self {
+        self.note = Some(n.into());
+        self
+    }
+}
+
+/// A measurement brought to f64 for the report, with the errors computed at
+/// the working precision (an error of 10⁻⁴⁰ survives).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct RawF {
+    /// Prediction.
+    pub predicted: Vec<f64>,
+    /// Measurement.
+    pub measured: Vec<f64>,
+    /// Measurement as decimals with every digit the precision carries.
+    pub measured_decimal: Vec<String>,
+    /// ‖pred − meas‖₂.
+    pub abs_error: f64,
+    /// abs_error / ‖meas‖₂ (abs_error when the measurement is 0).
+    pub rel_error: f64,
+    /// ‖meas‖₂.
+    pub measured_norm: f64,
+    /// Own error estimate.
+    pub own_error: f64,
+    /// Labels, for classifications.
+    pub labels: Option<(String, String)>,
+    /// Note.
+    pub note: Option<String>,
+    /// Working precision.
+    pub bits: u32,
+}
+
+impl<R: Real> From<Raw<R>> for RawF {
+    fn from(r: Raw<R>) -> Self {
+        let zero = r.measured.first().or(r.predicted.first()).map(|x| x.zero_like()).unwrap_or_else(|| R::from_f64(0.0, 53));
+        let mut d2 = zero.clone();
+        let mut m2 = zero.clone();
+        for (p, m) in r.predicted.iter().zip(&r.measured) {
+            let d = p.clone() - m;
+            d2.add_mul(&d, &d);
+            m2.add_mul(m, m);
+        }
+        let abs = d2.sqrt();
+        let mn = m2.sqrt();
+        let rel = if mn > zero { abs.clone() / &mn } else { abs.clone() };
+        let digits = zero.decimal_digits() + 2;
+        RawF {
+            predicted: r.predicted.iter().map(Real::to_f64).collect(),
+            measured: r.measured.iter().map(Real::to_f64).collect(),
+            measured_decimal: r.measured.iter().map(|x| x.to_decimal(digits)).collect(),
+            abs_error: abs.to_f64(),
+            rel_error: rel.to_f64(),
+            measured_norm: mn.to_f64(),
+            own_error: r.own_error,
+            labels: r.labels,
+            note: r.note,
+            bits: zero.prec(),
+        }
+    }
+}
+
+/// A claim's measurement, generic over the precision. Implement this; the
+/// blanket impl of [`Measured`] dispatches it to f64 or MPFR by accuracy.
+pub trait Measure: Sync + Send {
+    /// Prediction and measurement at `pt`, with `sim` at the accuracy chosen
+    /// by the engine.
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError>;
+}
+
+/// Object-safe measurement at an accuracy.
+pub trait Measured: Sync + Send {
+    /// Runs the measurement at `acc`.
+    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: Accuracy) -> Result<RawF, ClaimError>;
+}
+
+impl<M: Measure> Measured for M {
+    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: Accuracy) -> Result<RawF, ClaimError> {
+        match acc {
+            Accuracy::Mpfr { .. } => {
+                let sim = Sim::<Mpfr>::new(sw, acc)?;
+                Ok(self.measure(&sim, pt)?.into())
+            }
+            _ => {
+                let sim = Sim::<f64>::new(sw, acc)?;
+                Ok(self.measure(&sim, pt)?.into())
+            }
+        }
+    }
+}
+
+/// A claim of the paper.
+pub trait Claim: Measured {
+    /// What it says.
+    fn info(&self) -> &ClaimInfo;
+    /// `Ok` when `pt` lies in the claim's regime, else why not.
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String>;
+    /// The value of the asymptotic parameter at `pt` (the x of the study).
+    fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64;
+    /// The points of the convergence study (or of the sweep).
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point>;
+    /// The points of a local study around `pt` used by `check`: by default
+    /// the point itself and the asymptotic parameter doubled and quadrupled
+    /// (see [`engine::check`]).
+    fn local_points(&self, sw: &Swimmer, pt: &Point) -> Vec<Point> {
+        let _ = sw;
+        vec![*pt]
+    }
+    /// First rung of the accuracy ladder (0: DOP853 at 10⁻⁹).
+    fn first_rung(&self) -> usize {
+        0
+    }
+    /// Last rung the engine may climb to (long integrations cap it).
+    fn last_rung(&self) -> usize {
+        crate::sim::LADDER.len() - 1
+    }
+}

@@ -1,0 +1,453 @@
+//! Claims of section 2 (the model and its forms) and appendix B (the
+//! example swimmer).
+
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use crate::dynamics::{EbForm, Form, LabForm, QForm, QuatForm, time_reversal_partner};
+use crate::error::ClaimError;
+use crate::integrate::dop853::{Dop853, Dop853Options};
+use crate::integrate::{Stepper, integrate_to};
+use crate::linalg::{Mat3, Vec3};
+use crate::real::Real;
+use crate::sim::{Sim, SimReal};
+use crate::swimmer::{MatrixKind, Swimmer};
+
+/// All claims of this module.
+pub fn claims() -> Vec<Box<dyn Claim>> {
+    vec![
+        Box::new(SymmetrisedMobility),
+        Box::new(SvdFrames),
+        Box::new(IotaZeta),
+        Box::new(PaperHelix),
+        Box::new(FormsEquivalence),
+        Box::new(QuaternionCorrection),
+        Box::new(TimeReversal),
+    ]
+}
+
+/// A generic point for the algebraic claims (they do not depend on a, ψ).
+const ANY: Point = Point { a: 1.0, psi: 1.0, eps: None };
+
+macro_rules! identity_claim_boilerplate {
+    () => {
+        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+            Ok(())
+        }
+        fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
+            f64::NAN
+        }
+        fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
+            vec![ANY]
+        }
+        fn first_rung(&self) -> usize {
+            crate::sim::LADDER.len() - 1
+        }
+    };
+}
+
+/// `swimmer/symmetrised-mobility` (app-swimmer).
+///
+/// M = ½D⁻¹ + ½D⁻ᵀ; M₂₂ symmetric positive definite. Checked at 256 bits:
+/// the residual ‖D·D⁻¹ − I‖ of the working-precision inverse, the symmetry
+/// of M, and the smallest eigenvalue of M₂₂ (as the indicator
+/// 1 − \[λ_min > 0\], predicted 0). Bad drag matrices are rejected with typed
+/// errors (unit tests of [`crate::swimmer`]).
+pub struct SymmetrisedMobility;
+
+static SYMM_INFO: ClaimInfo = ClaimInfo {
+    id: "swimmer/symmetrised-mobility",
+    label: "app-swimmer",
+    section: "appendix B",
+    statement: "M = ½D⁻¹ + ½D⁻ᵀ; M₂₂ is symmetric positive definite",
+    kind: ClaimKind::Identity,
+    corrects: None,
+};
+
+impl Measure for SymmetrisedMobility {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let d = &sim.d;
+        let zero = d.sigma1.zero_like();
+        let mut residuals = Vec::new();
+        if let (MatrixKind::Drag, Some(dm), Some(mob)) = (d.kind, &d.input, &d.mobility) {
+            // 2M = D⁻¹ + D⁻ᵀ  ⇔  D M Dᵀ = (D + Dᵀ)/2: checks the inverse
+            // computed at the working precision
+            let n = dm.n;
+            let two = zero.like(2.0);
+            let mut worst = zero.clone();
+            for i in 0..n {
+                for j in 0..n {
+                    let mut lhs = zero.clone();
+                    for k in 0..n {
+                        for l in 0..n {
+                            let t = dm.get(i, k).clone() * mob.get(k, l);
+                            lhs.add_mul(&t, dm.get(j, l));
+                        }
+                    }
+                    let rhs = (dm.get(i, j).clone() + dm.get(j, i)) / &two;
+                    worst = worst.max_of((lhs - &rhs).abs());
+                }
+            }
+            residuals.push(worst);
+        }
+        if let Some(mob) = &d.mobility {
+            let mut asym = zero.clone();
+            for i in 0..mob.n {
+                for j in 0..mob.n {
+                    asym = asym.max_of((mob.get(i, j).clone() - mob.get(j, i)).abs());
+                }
+            }
+            residuals.push(asym);
+        }
+        let m = &d.m22;
+        residuals.push(m.sub(&m.transpose()).max_abs());
+        // Sylvester's criterion on M₂₂
+        let mut m2 = zero.clone();
+        m2.set_mul_sub_mul(&m.0[0][0], &m.0[1][1], &m.0[0][1], &m.0[1][0]);
+        let pd = m.0[0][0] > zero && m2 > zero && m.det() > zero;
+        residuals.push(if pd { zero.clone() } else { zero.like(1.0) });
+        let n = residuals.len();
+        Ok(Raw::vector(vec![zero; n], residuals).with_note(
+            "residuals: D M Dᵀ − (D + Dᵀ)/2 (drag input), asymmetry of M and of M₂₂, 1 − [M₂₂ positive definite]",
+        ))
+    }
+}
+
+impl Claim for SymmetrisedMobility {
+    fn info(&self) -> &ClaimInfo {
+        &SYMM_INFO
+    }
+    identity_claim_boilerplate!();
+}
+
+/// `swimmer/svd-frames` (sec-Pmat, singvecttheory).
+///
+/// P = M₂₂\[m×\]; σ₀ = 0, β₀ = m, η₀ = M₂₂⁻¹m/‖M₂₂⁻¹m‖, Pβᵢ = σᵢηᵢ,
+/// Pᵀηᵢ = σᵢβᵢ, both bases orthonormal and right-handed, β₀·η₀ > 0.
+/// ηᵢ = Pβᵢ/σᵢ (i = 1, 2) by construction, so the residuals that can fail
+/// are checked: Pβ₀, Pᵀηᵢ − σᵢβᵢ (i = 0, 1, 2), the orthonormality and the
+/// determinants of both frames, and the sign of β₀·η₀.
+pub struct SvdFrames;
+
+static SVD_INFO: ClaimInfo = ClaimInfo {
+    id: "swimmer/svd-frames",
+    label: "sec-Pmat, singvecttheory",
+    section: "2.2",
+    statement: "Pβᵢ = σᵢηᵢ, Pᵀηᵢ = σᵢβᵢ with β₀ = m, η₀ = M₂₂⁻¹m/‖M₂₂⁻¹m‖; both bases orthonormal, right-handed; β₀·η₀ > 0",
+    kind: ClaimKind::Identity,
+    corrects: None,
+};
+
+/// The residuals of `swimmer/svd-frames` (also used by the property tests).
+pub fn svd_residuals<R: Real>(d: &crate::swimmer::Derived<R>) -> Vec<R> {
+    let zero = d.sigma1.zero_like();
+    let pt = d.p.transpose();
+    let mut r = Vec::new();
+    r.push(d.p.mul_vec(&d.beta[0]).max_abs());
+    let sig = [zero.clone(), d.sigma1.clone(), d.sigma2.clone()];
+    for i in 0..3 {
+        r.push(pt.mul_vec(&d.eta[i]).sub(&d.beta[i].scale(&sig[i])).max_abs());
+    }
+    let b = d.beta_matrix();
+    let h = Mat3::from_cols(&d.eta[0], &d.eta[1], &d.eta[2]);
+    r.push(b.orthogonality_defect());
+    r.push(h.orthogonality_defect());
+    r.push((b.det() - &zero.like(1.0)).abs());
+    r.push((h.det() - &zero.like(1.0)).abs());
+    r.push(if d.beta[0].dot(&d.eta[0]) > zero { zero.clone() } else { zero.like(1.0) });
+    r
+}
+
+impl Measure for SvdFrames {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let r = svd_residuals(&sim.d);
+        let zero = sim.d.sigma1.zero_like();
+        Ok(Raw::vector(vec![zero; r.len()], r))
+    }
+}
+
+impl Claim for SvdFrames {
+    fn info(&self) -> &ClaimInfo {
+        &SVD_INFO
+    }
+    identity_claim_boilerplate!();
+}
+
+/// `swimmer/iota-zeta` (sec-Pmat): η₀ = cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂)
+/// with ι ∈ \[0, π/2), ζ ∈ \[0, 2π): reconstruction residual from the angles,
+/// and the ranges as 0/1 indicators.
+pub struct IotaZeta;
+
+static IZ_INFO: ClaimInfo = ClaimInfo {
+    id: "swimmer/iota-zeta",
+    label: "sec-Pmat",
+    section: "2.2",
+    statement: "η₀ = cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂) with ι ∈ [0, π/2), ζ ∈ [0, 2π)",
+    kind: ClaimKind::Identity,
+    corrects: None,
+};
+
+/// The reconstruction residual of `swimmer/iota-zeta`.
+pub fn iota_zeta_residuals<R: Real>(d: &crate::swimmer::Derived<R>) -> Vec<R> {
+    let (ci, si) = (d.iota.cos(), d.iota.sin());
+    let (cz, sz) = (d.zeta.cos(), d.zeta.sin());
+    let rec = d.beta[0].scale(&ci).add(&d.beta[1].scale(&(si.clone() * &sz)).sub(&d.beta[2].scale(&(si * &cz))));
+    let zero = d.iota.zero_like();
+    let pi = R::pi(zero.prec());
+    let half_pi = pi.clone() / &zero.like(2.0);
+    let two_pi = pi * &zero.like(2.0);
+    let in_iota = d.iota >= zero && d.iota < half_pi;
+    let in_zeta = d.zeta >= zero && d.zeta < two_pi;
+    vec![
+        rec.sub(&d.eta[0]).max_abs(),
+        if in_iota { zero.clone() } else { zero.like(1.0) },
+        if in_zeta { zero.clone() } else { zero.like(1.0) },
+    ]
+}
+
+impl Measure for IotaZeta {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let r = iota_zeta_residuals(&sim.d);
+        let zero = sim.d.iota.zero_like();
+        Ok(Raw::vector(vec![zero; r.len()], r))
+    }
+}
+
+impl Claim for IotaZeta {
+    fn info(&self) -> &ClaimInfo {
+        &IZ_INFO
+    }
+    identity_claim_boilerplate!();
+}
+
+/// `swimmer/paper-helix` (app-swimmer): for the example helix the minimal
+/// singular value is σ₂ = 0.0497 — to the 4 digits printed, so
+/// |σ₂ − 0.0497| ≤ 5·10⁻⁵. Applies to the paper helix only.
+pub struct PaperHelix;
+
+static PH_INFO: ClaimInfo = ClaimInfo {
+    id: "swimmer/paper-helix",
+    label: "app-swimmer",
+    section: "6.3, appendix B",
+    statement: "for the example helix the minimal singular value is σ₂ = 0.0497 (to 4 digits: |σ₂ − 0.0497| ≤ 5·10⁻⁵)",
+    kind: ClaimKind::Bound,
+    corrects: None,
+};
+
+impl Measure for PaperHelix {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let s2 = sim.d.sigma2.clone();
+        let dev = (s2.clone() - &sim.num(0.0497)).abs();
+        Ok(Raw::scalar(sim.num(5e-5), dev).with_note(format!("σ₂ = {}", s2.to_decimal(12))))
+    }
+}
+
+impl Claim for PaperHelix {
+    fn info(&self) -> &ClaimInfo {
+        &PH_INFO
+    }
+    fn applies(&self, sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+        if sw.name == "paper-helix" { Ok(()) } else { Err("the printed σ₂ is that of the paper's helix".into()) }
+    }
+    fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
+        f64::NAN
+    }
+    fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
+        vec![ANY]
+    }
+    fn first_rung(&self) -> usize {
+        crate::sim::LADDER.len() - 1
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The forms. Each integrates with DOP853 at tolerance ε (the point's eps) and
+// compares with a reference at the engine's accuracy: the disagreement must
+// vanish with the tolerance, at order 1 ("agree to the integration
+// tolerance"). A form that described another motion would disagree at O(1).
+
+/// (a, ψ) and the horizon of the form checks: a generic point of the
+/// parameter plane, an initial rotation far from any symmetry, and T = 40
+/// (several field turns and relaxation times).
+const FORMS_A: f64 = 0.5;
+const FORMS_PSI: f64 = 0.7;
+const FORMS_T: f64 = 40.0;
+
+fn forms_q0<R: Real>(prec: u32) -> Mat3<R> {
+    Mat3::exp_so3(&Vec3::from_f64([0.3, -0.5, 0.8], prec))
+}
+
+fn dop853_to<F: Form<f64>>(form: &F, q0: &Mat3<f64>, t_end: f64, tol: f64) -> Result<(Mat3<f64>, Vec<f64>), ClaimError> {
+    let y0 = form.state(&0.0, q0);
+    let mut s = Dop853::new(form, 0.0, &y0, Dop853Options::with_tol(tol))?;
+    integrate_to(&mut s, &t_end, &Default::default(), |_| std::ops::ControlFlow::Continue(()))?;
+    Ok((form.rotation(&t_end, s.y()), s.y().to_vec()))
+}
+
+fn forms_points(quick: bool) -> Vec<Point> {
+    let n = if quick { 4 } else { 6 };
+    (0..n).map(|k| Point::with_eps(FORMS_A, FORMS_PSI, 10f64.powi(-6 - k))).collect()
+}
+
+fn max_diff(a: &Mat3<f64>, b: &Mat3<f64>) -> f64 {
+    a.sub(b).max_abs()
+}
+
+macro_rules! forms_claim_boilerplate {
+    () => {
+        fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
+            match pt.eps {
+                Some(e) if e > 0.0 && e < 1.0 => Ok(()),
+                _ => Err("give the DOP853 tolerance as --eps in (0, 1)".into()),
+            }
+        }
+        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+            pt.eps.unwrap_or(f64::NAN)
+        }
+        fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
+            forms_points(quick)
+        }
+        fn first_rung(&self) -> usize {
+            2
+        }
+        fn last_rung(&self) -> usize {
+            3
+        }
+    };
+}
+
+/// `forms/equivalence` (syses, sysQ, syseB, jumptoQ): the lab-frame form, the
+/// Q form, the (e₃, B) form and the quaternion form describe one motion.
+/// Measured: the largest entry of Q_form(T) − Q_ref(T) over the forms, and
+/// the drift of the constraints e₃·B = cos ψ, ‖B‖ = 1, ‖e₃‖ = 1 of (syseB).
+pub struct FormsEquivalence;
+
+static EQ_INFO: ClaimInfo = ClaimInfo {
+    id: "forms/equivalence",
+    label: "syses, sysQ, syseB, jumptoQ",
+    section: "2.1",
+    statement: "the lab-frame, Q, (e₃, B) and quaternion forms describe one motion and keep their constraints, to the integration tolerance",
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::Eps, order: 1.0, norm: ErrorNorm::Absolute },
+    corrects: None,
+};
+
+impl Measure for FormsEquivalence {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let tol = pt.eps.unwrap_or(1e-8);
+        let mref = sim.model(pt.a, pt.psi)?;
+        let q_ref = sim.run(&mref, &forms_q0(sim.prec()), &sim.num(0.0), &sim.num(FORMS_T), |_, _| {})?;
+        let q_ref = Mat3(q_ref.to_f64());
+        let m = crate::dynamics::Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(pt.a, pt.psi)?);
+        let q0 = forms_q0::<f64>(53);
+        let mut worst: f64 = 0.0;
+        let mut names = Vec::new();
+        for (name, q) in [
+            ("syses", dop853_to(&LabForm(m.clone()), &q0, FORMS_T, tol)?.0),
+            ("sysQ", dop853_to(&QForm(m.clone()), &q0, FORMS_T, tol)?.0),
+            ("quaternion", dop853_to(&QuatForm { model: m.clone(), corrected: false }, &q0, FORMS_T, tol)?.0),
+        ] {
+            let d = max_diff(&q, &q_ref);
+            names.push(format!("{name} {d:.1e}"));
+            worst = worst.max(d);
+        }
+        let eb = EbForm(m.clone());
+        let (q, y) = dop853_to(&eb, &q0, FORMS_T, tol)?;
+        let d = max_diff(&q, &q_ref);
+        names.push(format!("syseB {d:.1e}"));
+        worst = worst.max(d);
+        let e3 = Vec3([y[0], y[1], y[2]]);
+        let b = Vec3([y[3], y[4], y[5]]);
+        let c = (e3.dot(&b) - pt.psi.cos()).abs().max((b.norm() - 1.0).abs()).max((e3.norm() - 1.0).abs());
+        names.push(format!("constraints {c:.1e}"));
+        worst = worst.max(c);
+        let zero = sim.num(0.0);
+        Ok(Raw::scalar(zero.clone(), zero.like(worst)).with_note(names.join(", ")))
+    }
+}
+
+impl Claim for FormsEquivalence {
+    fn info(&self) -> &ClaimInfo {
+        &EQ_INFO
+    }
+    forms_claim_boilerplate!();
+}
+
+/// `forms/quaternion-correction` (quaternion form corrected): with a unit
+/// initial quaternion the corrected form keeps ‖q‖ = 1 and has the same
+/// solutions as the uncorrected one. Measured: the largest of
+/// ‖Q_corr − Q_plain‖, ‖Q_corr − Q_ref‖ and |‖q_corr‖ − 1| at T.
+pub struct QuaternionCorrection;
+
+static QC_INFO: ClaimInfo = ClaimInfo {
+    id: "forms/quaternion-correction",
+    label: "quaternion form corrected",
+    section: "6.1",
+    statement: "the corrected quaternion ODE keeps ‖q‖ = 1 and has the same solutions as the uncorrected one, to the integration tolerance",
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::Eps, order: 1.0, norm: ErrorNorm::Absolute },
+    corrects: None,
+};
+
+impl Measure for QuaternionCorrection {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let tol = pt.eps.unwrap_or(1e-8);
+        let mref = sim.model(pt.a, pt.psi)?;
+        let q_ref = Mat3(sim.run(&mref, &forms_q0(sim.prec()), &sim.num(0.0), &sim.num(FORMS_T), |_, _| {})?.to_f64());
+        let m = crate::dynamics::Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(pt.a, pt.psi)?);
+        let q0 = forms_q0::<f64>(53);
+        let (qc, yc) = dop853_to(&QuatForm { model: m.clone(), corrected: true }, &q0, FORMS_T, tol)?;
+        let (qp, yp) = dop853_to(&QuatForm { model: m, corrected: false }, &q0, FORMS_T, tol)?;
+        let nc = (yc.iter().map(|x| x * x).sum::<f64>().sqrt() - 1.0).abs();
+        let np = (yp.iter().map(|x| x * x).sum::<f64>().sqrt() - 1.0).abs();
+        let e = max_diff(&qc, &qp).max(max_diff(&qc, &q_ref)).max(nc);
+        let zero = sim.num(0.0);
+        Ok(Raw::scalar(zero.clone(), zero.like(e)).with_note(format!(
+            "‖q‖−1: corrected {nc:.1e}, uncorrected {np:.1e}; ‖Q_corr − Q_ref‖ {:.1e}",
+            max_diff(&qc, &q_ref)
+        )))
+    }
+}
+
+impl Claim for QuaternionCorrection {
+    fn info(&self) -> &ClaimInfo {
+        &QC_INFO
+    }
+    forms_claim_boilerplate!();
+}
+
+/// `forms/time-reversal-symmetry` (subsec-numsol): (sysQ) is invariant under
+/// Q(t) ↦ Q(−t) R₂(π). With Q₁ = Φ_T(Q₀), the symmetry gives
+/// Φ_T(Q₁ R₂(π)) = Q₀ R₂(π); the residual of that identity is measured
+/// (DOP853 at ε on the Q form), and must vanish with ε.
+pub struct TimeReversal;
+
+static TR_INFO: ClaimInfo = ClaimInfo {
+    id: "forms/time-reversal-symmetry",
+    label: "subsec-numsol",
+    section: "6.2",
+    statement: "(sysQ) is invariant under Q(t) ↦ Q(−t) R₂(π)",
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::Eps, order: 1.0, norm: ErrorNorm::Absolute },
+    corrects: None,
+};
+
+impl Measure for TimeReversal {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let tol = pt.eps.unwrap_or(1e-8);
+        let m = crate::dynamics::Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(pt.a, pt.psi)?);
+        let form = QForm(m);
+        let q0 = forms_q0::<f64>(53);
+        let (q1, _) = dop853_to(&form, &q0, FORMS_T, tol)?;
+        let (q2, _) = dop853_to(&form, &time_reversal_partner(&q1), FORMS_T, tol)?;
+        let target = time_reversal_partner(&q0);
+        let e = max_diff(&q2, &target);
+        // the motion itself is not trivial: Q₁ is far from Q₀
+        let moved = max_diff(&q1, &q0);
+        let zero = sim.num(0.0);
+        Ok(Raw::scalar(zero.clone(), zero.like(e)).with_note(format!("‖Q(T) − Q(0)‖ = {moved:.2} (the motion is not trivial)")))
+    }
+}
+
+impl Claim for TimeReversal {
+    fn info(&self) -> &ClaimInfo {
+        &TR_INFO
+    }
+    forms_claim_boilerplate!();
+}
+

@@ -1,0 +1,488 @@
+//! The commands.
+
+use std::io::IsTerminal;
+
+use anyhow::{Context, bail};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::json;
+
+use magswim::claims::engine::{ClaimResult, Verdict, check, study};
+use magswim::claims::{Point, registry};
+use magswim::dynamics::{Model, Params, rotation_to_quat};
+use magswim::integrate::Limits;
+use magswim::linalg::Mat3;
+use magswim::period::PeriodOptions;
+use magswim::real::{Mpfr, Real};
+use magswim::report;
+use magswim::sim::{Accuracy, Sim, SimReal};
+use magswim::swimmer::{Swimmer, file};
+
+use super::{Command, Format, SwimmerCmd};
+
+pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
+    match cmd {
+        Command::Swimmer { action } => swimmer(action),
+        Command::Period { a, psi, swimmer, precision, transient, max_time, max_steps, timeout, format } => {
+            period(&a, &psi, &swimmer, precision, transient, max_time, limits(max_steps, timeout), format)
+        }
+        Command::Simulate { a, psi, t, q0, precision, swimmer, max_steps, timeout, format } => {
+            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, limits(max_steps, timeout), format)
+        }
+        Command::Verify { swimmer, format, quick, strict, quiet, only } => verify(&swimmer, format, quick, strict, quiet, only),
+        Command::Check { claim, a, psi, eps, swimmer, precision, format } => {
+            check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
+        }
+        Command::Claims { format } => claims(format),
+    }
+}
+
+fn limits(max_steps: Option<usize>, timeout: Option<f64>) -> Limits {
+    let mut l = Limits::default();
+    if let Some(m) = max_steps {
+        l.max_steps = m;
+    }
+    l.timeout_seconds = timeout;
+    l
+}
+
+fn load(name: &str) -> anyhow::Result<Swimmer> {
+    Ok(file::resolve(name)?)
+}
+
+fn check_precision(p: Option<u32>) -> anyhow::Result<Option<u32>> {
+    match p {
+        Some(b) if !(53..=65536).contains(&b) => Err(magswim::error::ParamError::Precision(b).into()),
+        Some(53) => Ok(None),
+        other => Ok(other),
+    }
+}
+
+fn parse_params<R: Real>(a: &str, psi: &str, bits: u32) -> anyhow::Result<Params<R>> {
+    let pa = R::parse_decimal(a, bits).with_context(|| format!("--a {a:?} is not a finite number"))?;
+    let pp = R::parse_decimal(psi, bits).with_context(|| format!("--psi {psi:?} is not a finite number"))?;
+    Ok(Params::new(pa, pp)?)
+}
+
+fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
+    json!(v.0)
+}
+
+fn swimmer(action: SwimmerCmd) -> anyhow::Result<i32> {
+    match action {
+        SwimmerCmd::List => {
+            for n in file::shipped_names() {
+                let s = file::shipped(n)?;
+                println!("{n:<24} {}", s.description.chars().take(90).collect::<String>());
+            }
+            Ok(0)
+        }
+        SwimmerCmd::Show { swimmer, format } => {
+            let s = load(&swimmer)?;
+            let d = &s.d;
+            let a = d.a_matrix.to_f64();
+            let det_a = d.a_matrix.det();
+            match format {
+                Format::Json => {
+                    let v = json!({
+                        "name": s.name,
+                        "sigma1": d.sigma1,
+                        "sigma2": d.sigma2,
+                        "iota": d.iota,
+                        "zeta": d.zeta,
+                        "beta": [vec3_json(&d.beta[0]), vec3_json(&d.beta[1]), vec3_json(&d.beta[2])],
+                        "eta": [vec3_json(&d.eta[0]), vec3_json(&d.eta[1]), vec3_json(&d.eta[2])],
+                        "A": a,
+                        "det_A": det_a,
+                        "M22": d.m22.to_f64(),
+                        "P": d.p.to_f64(),
+                        "moment": d.moment.0,
+                        "moment_norm_as_given": s.moment_norm,
+                        "asymmetry_of_given_matrix": s.asymmetry,
+                    });
+                    println!("{}", serde_json::to_string_pretty(&v)?);
+                }
+                _ => {
+                    println!("swimmer {}", s.name);
+                    if !s.description.is_empty() {
+                        println!("  {}", s.description);
+                    }
+                    println!("  σ₁ = {:.10}   σ₂ = {:.10}", d.sigma1, d.sigma2);
+                    println!("  ι  = {:.10}   ζ  = {:.10}   (π/2 − ι = {:.6}, π/2 + ι = {:.6})", d.iota, d.zeta, std::f64::consts::FRAC_PI_2 - d.iota, std::f64::consts::FRAC_PI_2 + d.iota);
+                    for (n, v) in [("β₀", &d.beta[0]), ("β₁", &d.beta[1]), ("β₂", &d.beta[2]), ("η₀", &d.eta[0]), ("η₁", &d.eta[1]), ("η₂", &d.eta[2])] {
+                        println!("  {n} = [{:+.10}, {:+.10}, {:+.10}]", v.0[0], v.0[1], v.0[2]);
+                    }
+                    println!("  A  = [[{:+.10}, {:+.10}], [{:+.10}, {:+.10}]]   det A = {:.10}", a[0][0], a[0][1], a[1][0], a[1][1], det_a);
+                    println!("  ‖m‖ as given = {:.8}, asymmetry of the given matrix = {:.2e}", s.moment_norm, s.asymmetry);
+                }
+            }
+            Ok(0)
+        }
+    }
+}
+
+struct PeriodOut {
+    period: f64,
+    decimal: String,
+    error: f64,
+    digits: Option<usize>,
+    stats: magswim::integrate::Stats,
+    method: String,
+}
+
+fn period_at<R: SimReal>(
+    sw: &Swimmer,
+    a: &str,
+    psi: &str,
+    acc: Accuracy,
+    transient: Option<f64>,
+    max_time: Option<f64>,
+    lim: &Limits,
+) -> anyhow::Result<(R, R, magswim::integrate::Stats)> {
+    let mut sim = Sim::<R>::new(sw, acc)?;
+    sim.limits = lim.clone();
+    let params = parse_params::<R>(a, psi, acc.bits())?;
+    let af = params.a.to_f64();
+    let model = Model::new(sim.d.p.clone(), params);
+    let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&sim.d, acc.bits()));
+    let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+    let r = sim.period(&model, &Mat3::identity(acc.bits()), &PeriodOptions { transient: tr, periods: 2, max_time: mt })?;
+    Ok((r.period, r.error_estimate, r.stats))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn period(
+    a: &str,
+    psi: &str,
+    sw: &str,
+    precision: Option<u32>,
+    transient: Option<f64>,
+    max_time: Option<f64>,
+    lim: Limits,
+    format: Format,
+) -> anyhow::Result<i32> {
+    let sw = load(sw)?;
+    let out = match check_precision(precision)? {
+        None => {
+            let acc = Accuracy::Dop853 { tol: 1e-12 };
+            let (t, e, stats) = period_at::<f64>(&sw, a, psi, acc, transient, max_time, &lim)?;
+            PeriodOut { period: t, decimal: format!("{t:?}"), error: e, digits: None, stats, method: acc.label() }
+        }
+        Some(bits) => {
+            let acc = Accuracy::Mpfr { bits };
+            let (t, e, stats) = period_at::<Mpfr>(&sw, a, psi, acc, transient, max_time, &lim)?;
+            // the rule: digits are those that survive recomputation at 64 more
+            // bits and a tolerance 2⁻⁶⁴ tighter
+            let hi = Accuracy::Mpfr { bits: bits + 64 };
+            let (t2, e2, _) = period_at::<Mpfr>(&sw, a, psi, hi, transient, max_time, &lim)?;
+            let diff = (Mpfr(t.0.clone()) - &Mpfr(rug::Float::with_val(bits, &t2.0))).abs().to_f64();
+            let err = diff.max(e.to_f64()).max(e2.to_f64());
+            let digits = correct_digits(err / t.to_f64().abs(), bits);
+            PeriodOut {
+                period: t.to_f64(),
+                decimal: t.to_decimal(digits.max(1)),
+                error: err,
+                digits: Some(digits),
+                stats,
+                method: acc.label(),
+            }
+        }
+    };
+    match format {
+        Format::Json => {
+            let mut v = json!({
+                "period": out.period,
+                "error_estimate": out.error,
+                "rhs_evaluations": out.stats.rhs_evaluations,
+                "accepted_steps": out.stats.accepted_steps,
+                "rejected_steps": out.stats.rejected_steps,
+                "method": out.method,
+                "swimmer": sw.name,
+            });
+            if let Some(d) = out.digits {
+                v["period_decimal"] = json!(out.decimal);
+                v["correct_digits"] = json!(d);
+            }
+            println!("{}", serde_json::to_string_pretty(&v)?);
+        }
+        _ => {
+            println!("SO(3) period T = {}  (± {:.2e}, {})", out.decimal, out.error, out.method);
+            if let Some(d) = out.digits {
+                println!("correct digits: {d} (confirmed at 64 more bits)");
+            }
+            println!(
+                "rhs evaluations {}, accepted steps {}, rejected steps {}",
+                out.stats.rhs_evaluations, out.stats.accepted_steps, out.stats.rejected_steps
+            );
+        }
+    }
+    Ok(0)
+}
+
+/// ⌊−log₁₀(relative error)⌋, capped by the precision's digits.
+pub fn correct_digits(rel: f64, bits: u32) -> usize {
+    let cap = (f64::from(bits) * std::f64::consts::LOG10_2).floor() as usize;
+    if !(rel > 0.0) {
+        return cap;
+    }
+    ((-rel.log10()).floor().max(0.0) as usize).min(cap)
+}
+
+fn parse_q0<R: Real>(text: &str, bits: u32) -> anyhow::Result<Mat3<R>> {
+    let vals: Vec<R> = text
+        .split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|s| !s.is_empty())
+        .map(|s| R::parse_decimal(s, bits).with_context(|| format!("--q0: {s:?} is not a finite number")))
+        .collect::<anyhow::Result<_>>()?;
+    let q = match vals.len() {
+        4 => {
+            let n2 = vals.iter().fold(R::from_f64(0.0, bits), |s, x| s + &x.sqr());
+            if !(n2 > R::from_f64(1e-200, bits)) {
+                bail!("--q0: the quaternion is zero");
+            }
+            magswim::dynamics::quat_to_rotation(&vals)
+        }
+        9 => {
+            let m = Mat3([
+                [vals[0].clone(), vals[1].clone(), vals[2].clone()],
+                [vals[3].clone(), vals[4].clone(), vals[5].clone()],
+                [vals[6].clone(), vals[7].clone(), vals[8].clone()],
+            ]);
+            let defect = m.orthogonality_defect().to_f64();
+            let det = m.det().to_f64();
+            if !(defect < 1e-6 && (det - 1.0).abs() < 1e-6) {
+                bail!("--q0 is not a rotation (‖QᵀQ − I‖ = {defect:.1e}, det = {det:.6})");
+            }
+            m
+        }
+        n => bail!("--q0 needs 4 (a quaternion) or 9 (a rotation, row-major) numbers, got {n}"),
+    };
+    Ok(q)
+}
+
+fn simulate_at<R: SimReal>(
+    sw: &Swimmer,
+    a: &str,
+    psi: &str,
+    t: &str,
+    q0: Option<&str>,
+    acc: Accuracy,
+    lim: &Limits,
+) -> anyhow::Result<(Mat3<R>, magswim::integrate::Stats)> {
+    let bits = acc.bits();
+    let mut sim = Sim::<R>::new(sw, acc)?;
+    sim.limits = lim.clone();
+    let params = parse_params::<R>(a, psi, bits)?;
+    let t_end = R::parse_decimal(t, bits).with_context(|| format!("--t {t:?} is not a finite number"))?;
+    if t_end < R::from_f64(0.0, bits) {
+        bail!("--t must be ≥ 0");
+    }
+    let q0 = match q0 {
+        Some(s) => parse_q0::<R>(s, bits)?,
+        None => Mat3::identity(bits),
+    };
+    let model = Model::new(sim.d.p.clone(), params);
+    let mut stats = magswim::integrate::Stats::default();
+    let q = sim.run(&model, &q0, &R::from_f64(0.0, bits), &t_end, |s, _| stats = s.stats())?;
+    Ok((q, stats))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn simulate(
+    a: &str,
+    psi: &str,
+    t: &str,
+    q0: Option<&str>,
+    precision: Option<u32>,
+    sw: &str,
+    lim: Limits,
+    format: Format,
+) -> anyhow::Result<i32> {
+    let sw = load(sw)?;
+    let (entries, err, stats, method, q_f64) = match check_precision(precision)? {
+        None => {
+            let acc = Accuracy::Dop853 { tol: 1e-13 };
+            let (q, stats) = simulate_at::<f64>(&sw, a, psi, t, q0, acc, &lim)?;
+            let (qr, _) = simulate_at::<f64>(&sw, a, psi, t, q0, Accuracy::TaylorF64 { tol: 1e-16 }, &lim)?;
+            let err = q.sub(&qr).max_abs();
+            let digits = correct_digits(err, 53);
+            (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
+        }
+        Some(bits) => {
+            let acc = Accuracy::Mpfr { bits };
+            let (q, stats) = simulate_at::<Mpfr>(&sw, a, psi, t, q0, acc, &lim)?;
+            let (qr, _) = simulate_at::<Mpfr>(&sw, a, psi, t, q0, Accuracy::Mpfr { bits: bits + 64 }, &lim)?;
+            let qr = Mat3(qr.0.map(|r| r.map(|x| Mpfr(rug::Float::with_val(bits + 64, &x.0)))));
+            let mut err = 0.0f64;
+            for i in 0..3 {
+                for j in 0..3 {
+                    let d = Mpfr(rug::Float::with_val(bits + 64, &q.0[i][j].0)) - &qr.0[i][j];
+                    err = err.max(d.abs().to_f64());
+                }
+            }
+            let digits = correct_digits(err, bits);
+            (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
+        }
+    };
+    match format {
+        Format::Json => {
+            let v = json!({
+                "Q": entries,
+                "error_estimate": err,
+                "quaternion": rotation_to_quat(&Mat3(q_f64)),
+                "rhs_evaluations": stats.rhs_evaluations,
+                "accepted_steps": stats.accepted_steps,
+                "rejected_steps": stats.rejected_steps,
+                "method": method,
+                "swimmer": sw.name,
+            });
+            println!("{}", serde_json::to_string_pretty(&v)?);
+        }
+        _ => {
+            println!("Q(t = {t}) ({method}; every digit shown survives recomputation, error ≤ {err:.1e}):");
+            for row in &entries {
+                println!("  [{}]", row.join(", "));
+            }
+            println!("rhs evaluations {}, accepted steps {}, rejected steps {}", stats.rhs_evaluations, stats.accepted_steps, stats.rejected_steps);
+        }
+    }
+    Ok(0)
+}
+
+/// Entries written with `places` decimal places (all believed correct).
+fn fixed<R: Real>(q: &Mat3<R>, places: usize) -> Vec<Vec<String>> {
+    q.0.iter()
+        .map(|row| {
+            row.iter()
+                .map(|x| {
+                    let v = x.to_f64();
+                    let lead = if v == 0.0 { 1 } else { (v.abs().log10().floor() as i64 + 1).max(-(places as i64)) };
+                    let sig = (places as i64 + lead).max(1) as usize;
+                    x.to_decimal(sig)
+                })
+                .collect()
+        })
+        .collect()
+}
+
+fn progress_bar(n: usize, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(n as u64);
+    if let Ok(style) = ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} {msg}") {
+        pb.set_style(style);
+    }
+    pb
+}
+
+fn verify(sw: &str, format: Format, quick: bool, strict: bool, quiet: bool, only: Option<String>) -> anyhow::Result<i32> {
+    let sw = load(sw)?;
+    let rep = if let Some(prefix) = only {
+        let claims: Vec<_> = registry::all().into_iter().filter(|c| c.info().id.starts_with(&prefix)).collect();
+        if claims.is_empty() {
+            bail!("no claim id starts with {prefix:?}; `magswim claims` lists them");
+        }
+        let pb = progress_bar(claims.len(), quiet);
+        let start = std::time::Instant::now();
+        use rayon::prelude::*;
+        let results: Result<Vec<ClaimResult>, _> = claims
+            .par_iter()
+            .map(|c| {
+                let r = study(c.as_ref(), &sw, quick);
+                pb.inc(1);
+                pb.set_message(c.info().id);
+                r
+            })
+            .collect();
+        pb.finish_and_clear();
+        report::VerifyReport { swimmer: report::SwimmerSummary::of(&sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() }
+    } else {
+        let pb = progress_bar(registry::all().len(), quiet);
+        let r = report::verify(&sw, quick, &|id: &str| {
+            pb.inc(1);
+            pb.set_message(id.to_string());
+        })?;
+        pb.finish_and_clear();
+        r
+    };
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds }))?),
+        Format::Markdown => print!("{}", report::render_markdown(&rep)),
+        Format::Table => print!("{}", report::render_table(&rep)),
+    }
+    Ok(if strict && rep.count(Verdict::Refuted) > 0 { 1 } else { 0 })
+}
+
+fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precision: Option<u32>, format: Format) -> anyhow::Result<i32> {
+    let sw = load(sw)?;
+    Params::<f64>::new(a, psi)?;
+    let c = registry::find(claim).ok_or_else(|| magswim::error::ClaimError::Unknown(claim.into()))?;
+    let _ = check_precision(precision)?;
+    let pt = Point { a, psi, eps };
+    let r = check(c.as_ref(), &sw, &pt)?;
+    let p0 = r.points.first();
+    match format {
+        Format::Json => {
+            let v = json!({
+                "claim": r.claim,
+                "label": r.label,
+                "swimmer": sw.name,
+                "a": a,
+                "psi": psi,
+                "eps": eps,
+                "predicted": p0.map(|p| p.predicted.clone()),
+                "measured": p0.map(|p| p.measured.clone()),
+                "abs_error": p0.map(|p| p.abs_error),
+                "rel_error": p0.map(|p| p.rel_error),
+                "integration_error": p0.map(|p| p.integration_error),
+                "accuracy": p0.map(|p| p.accuracy.clone()),
+                "verdict": r.verdict,
+                "reason": r.reason,
+                "claimed_order": r.claimed_order,
+                "measured_order": r.measured_order,
+                "local_study": r.points,
+                "seconds": r.seconds,
+            });
+            println!("{}", serde_json::to_string_pretty(&v)?);
+        }
+        _ => {
+            println!("{} ({}): {}", r.claim, r.label, r.statement);
+            println!("swimmer {}, a = {a}, ψ = {psi}{}", sw.name, eps.map(|e| format!(", ε = {e}")).unwrap_or_default());
+            for p in &r.points {
+                println!(
+                    "  param {:.4e}: predicted {:?}\n                 measured  {:?}\n                 abs error {:.3e}, rel error {:.3e}, integration error {:.2e} [{}] {}",
+                    p.param,
+                    p.predicted.iter().map(|x| format!("{x:.10e}")).collect::<Vec<_>>(),
+                    p.measured.iter().map(|x| format!("{x:.10e}")).collect::<Vec<_>>(),
+                    p.abs_error,
+                    p.rel_error,
+                    p.integration_error,
+                    p.accuracy,
+                    if p.reason.is_empty() { String::new() } else { format!("— {}", p.reason) }
+                );
+                if let Some(n) = &p.note {
+                    println!("                 note: {n}");
+                }
+            }
+            println!("verdict: {} — {}  ({:.2} s)", r.verdict.name(), r.reason, r.seconds);
+        }
+    }
+    Ok(0)
+}
+
+fn claims(format: Format) -> anyhow::Result<i32> {
+    let all = registry::all();
+    match format {
+        Format::Json => {
+            let v: Vec<_> = all.iter().map(|c| c.info()).collect();
+            println!("{}", serde_json::to_string_pretty(&v)?);
+        }
+        _ => {
+            for c in &all {
+                let i = c.info();
+                println!("{:<40} {:<30} {}", i.id, i.label, i.statement);
+            }
+        }
+    }
+    Ok(0)
+}

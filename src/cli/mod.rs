@@ -1,0 +1,165 @@
+//! Command-line parsing and the commands.
+
+mod commands;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Executable proof checks for "Asymptotic Dynamics of Magnetic Micro-Swimmers".
+#[derive(Parser, Debug)]
+#[command(name = "magswim", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Human-readable table.
+    Table,
+    /// JSON.
+    Json,
+    /// Markdown (verify only).
+    Markdown,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Show or create swimmers.
+    Swimmer {
+        #[command(subcommand)]
+        action: SwimmerCmd,
+    },
+    /// Measure the SO(3) period of the motion at (a, ψ).
+    Period {
+        /// Mason number a > 0.
+        #[arg(long)]
+        a: String,
+        /// Cone angle ψ ∈ (0, π), radians.
+        #[arg(long)]
+        psi: String,
+        /// Shipped swimmer name or path to a swimmer file.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Working precision in bits: above 53 the Taylor integrator runs in MPFR.
+        #[arg(long)]
+        precision: Option<u32>,
+        /// Transient skipped before measuring (default: the relaxation time
+        /// to the working precision).
+        #[arg(long)]
+        transient: Option<f64>,
+        /// Give up after this much time (after the transient).
+        #[arg(long)]
+        max_time: Option<f64>,
+        /// Step budget.
+        #[arg(long)]
+        max_steps: Option<usize>,
+        /// Wall-clock budget in seconds.
+        #[arg(long)]
+        timeout: Option<f64>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+    /// Integrate from Q(0) = I (or --q0) to t = T and print Q(T).
+    Simulate {
+        /// Mason number a > 0.
+        #[arg(long)]
+        a: String,
+        /// Cone angle ψ ∈ (0, π).
+        #[arg(long)]
+        psi: String,
+        /// Final time.
+        #[arg(long)]
+        t: String,
+        /// Initial rotation: 9 numbers (row-major) or a quaternion (q₁,q₂,q₃,q₄), comma-separated.
+        #[arg(long)]
+        q0: Option<String>,
+        /// Working precision in bits.
+        #[arg(long)]
+        precision: Option<u32>,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Step budget.
+        #[arg(long)]
+        max_steps: Option<usize>,
+        /// Wall-clock budget in seconds.
+        #[arg(long)]
+        timeout: Option<f64>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+    /// Run every claim's convergence study: the verification report.
+    Verify {
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+        /// Short studies (fewer points).
+        #[arg(long)]
+        quick: bool,
+        /// Exit with status 1 when a claim is refuted.
+        #[arg(long)]
+        strict: bool,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// Only the claims whose id starts with this.
+        #[arg(long)]
+        only: Option<String>,
+    },
+    /// Check one claim at one point.
+    Check {
+        /// Claim id (see `magswim claims`).
+        claim: String,
+        /// Mason number a.
+        #[arg(long)]
+        a: f64,
+        /// Cone angle ψ.
+        #[arg(long)]
+        psi: f64,
+        /// Expansion parameter ε (claims that have one).
+        #[arg(long)]
+        eps: Option<f64>,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Start the accuracy ladder at this precision (bits; > 53 means MPFR).
+        #[arg(long)]
+        precision: Option<u32>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+    /// List the claims.
+    Claims {
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+pub enum SwimmerCmd {
+    /// σ₁, σ₂, ι, ζ, the β and η frames, A and det A.
+    Show {
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+    /// The shipped swimmers.
+    List,
+}
+
+/// Parses the arguments and runs the command; returns the exit status.
+pub fn run() -> anyhow::Result<i32> {
+    let cli = Cli::parse();
+    commands::dispatch(cli.command)
+}

@@ -1,0 +1,210 @@
+//! The verification report: every claim's study on a swimmer, rendered as a
+//! table, Markdown, JSON, or the stable text kept in the snapshots.
+
+use std::fmt::Write as _;
+
+use rayon::prelude::*;
+
+use crate::claims::engine::{ClaimResult, Verdict, study};
+use crate::claims::registry;
+use crate::error::ClaimError;
+use crate::swimmer::Swimmer;
+
+/// The swimmer's headline numbers.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SwimmerSummary {
+    /// Name.
+    pub name: String,
+    /// σ₁.
+    pub sigma1: f64,
+    /// σ₂.
+    pub sigma2: f64,
+    /// ι.
+    pub iota: f64,
+    /// ζ.
+    pub zeta: f64,
+}
+
+impl SwimmerSummary {
+    /// From a swimmer.
+    pub fn of(sw: &Swimmer) -> Self {
+        SwimmerSummary { name: sw.name.clone(), sigma1: sw.d.sigma1, sigma2: sw.d.sigma2, iota: sw.d.iota, zeta: sw.d.zeta }
+    }
+}
+
+/// The whole report.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct VerifyReport {
+    /// Swimmer.
+    pub swimmer: SwimmerSummary,
+    /// Quick studies?
+    pub quick: bool,
+    /// One result per claim, in registry order.
+    pub claims: Vec<ClaimResult>,
+    /// Wall time.
+    pub seconds: f64,
+}
+
+impl VerifyReport {
+    /// Number of claims with this verdict.
+    pub fn count(&self, v: Verdict) -> usize {
+        self.claims.iter().filter(|c| c.verdict == v).count()
+    }
+}
+
+/// Runs every registered claim's study on `sw` (in parallel; the result does
+/// not depend on the thread count). `progress` is called once per finished
+/// claim with its id.
+pub fn verify(sw: &Swimmer, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Result<VerifyReport, ClaimError> {
+    let start = std::time::Instant::now();
+    let claims = registry::all();
+    let results: Result<Vec<ClaimResult>, ClaimError> = claims
+        .par_iter()
+        .map(|c| {
+            let r = study(c.as_ref(), sw, quick);
+            progress(c.info().id);
+            r
+        })
+        .collect();
+    Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() })
+}
+
+fn order(x: Option<f64>) -> String {
+    x.map(|v| format!("{v:.2}")).unwrap_or_else(|| "—".into())
+}
+
+fn sci(x: Option<f64>) -> String {
+    x.map(|v| format!("{v:.2e}")).unwrap_or_else(|| "—".into())
+}
+
+/// Plain-text table.
+pub fn render_table(r: &VerifyReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "magswim verification of `{}`  (σ₁ = {:.6}, σ₂ = {:.6}, ι = {:.6}, ζ = {:.6}){}",
+        r.swimmer.name,
+        r.swimmer.sigma1,
+        r.swimmer.sigma2,
+        r.swimmer.iota,
+        r.swimmer.zeta,
+        if r.quick { "  [quick]" } else { "" }
+    );
+    let _ = writeln!(
+        s,
+        "{:<38} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7}",
+        "claim", "label", "verdict", "claimed", "measured", "max error", "time/s"
+    );
+    let _ = writeln!(s, "{}", "-".repeat(125));
+    for c in &r.claims {
+        let label: String = c.label.chars().take(28).collect();
+        let _ = writeln!(
+            s,
+            "{:<38} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7.2}",
+            c.claim,
+            label,
+            c.verdict.name(),
+            order(c.claimed_order),
+            order(c.measured_order),
+            format!("{} {}", sci(c.max_error), c.max_error_kind),
+            c.seconds
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n{} confirmed, {} refuted, {} inconclusive, in {:.1} s",
+        r.count(Verdict::Confirmed),
+        r.count(Verdict::Refuted),
+        r.count(Verdict::Inconclusive),
+        r.seconds
+    );
+    for c in r.claims.iter().filter(|c| c.verdict != Verdict::Confirmed) {
+        let _ = writeln!(s, "  {} {}: {}", c.verdict.name(), c.claim, c.reason);
+    }
+    s
+}
+
+/// Markdown.
+pub fn render_markdown(r: &VerifyReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "## Verification of `{}`\n", r.swimmer.name);
+    let _ = writeln!(
+        s,
+        "σ₁ = {:.6}, σ₂ = {:.6}, ι = {:.6}, ζ = {:.6}{}\n",
+        r.swimmer.sigma1,
+        r.swimmer.sigma2,
+        r.swimmer.iota,
+        r.swimmer.zeta,
+        if r.quick { " (quick studies)" } else { "" }
+    );
+    let _ = writeln!(s, "| claim | label | verdict | claimed order | measured order | max error | reason |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    for c in &r.claims {
+        let _ = writeln!(
+            s,
+            "| `{}` | {} | **{}** | {} | {} | {} | {} |",
+            c.claim,
+            c.label,
+            c.verdict.name(),
+            order(c.claimed_order),
+            order(c.measured_order),
+            format!("{} {}", sci(c.max_error), c.max_error_kind),
+            c.reason.replace('|', "\\|")
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n{} confirmed, {} refuted, {} inconclusive.",
+        r.count(Verdict::Confirmed),
+        r.count(Verdict::Refuted),
+        r.count(Verdict::Inconclusive)
+    );
+    s
+}
+
+/// Rounds to `digits` significant digits, as text.
+pub fn sig(x: f64, digits: usize) -> String {
+    if !x.is_finite() {
+        return "—".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    format!("{:.*e}", digits.saturating_sub(1), x)
+}
+
+/// The text kept in `snapshots/`: verdicts, orders to one decimal, errors
+/// to one significant digit (as a decade: the exponent of the largest
+/// relative error), and point counts. Timings and full-precision numbers are
+/// left out, so the text is stable across machines, thread counts and
+/// debug/release builds while still changing when a formula, an integrator
+/// or a swimmer does.
+pub fn render_snapshot(r: &VerifyReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "swimmer {}: sigma1 {} sigma2 {} iota {} zeta {}",
+        r.swimmer.name,
+        sig(r.swimmer.sigma1, 6),
+        sig(r.swimmer.sigma2, 6),
+        sig(r.swimmer.iota, 6),
+        sig(r.swimmer.zeta, 6)
+    );
+    for c in &r.claims {
+        let resolved = c.points.iter().filter(|p| p.resolved).count();
+        let decade = c.max_error.filter(|x| *x > 0.0).map(|x| format!("1e{}", x.log10().floor() as i32)).unwrap_or("—".into());
+        let _ = writeln!(
+            s,
+            "{:<40} {:<12} claimed {:>5} measured {:>5} max-error-decade {:>6} {:<9} points {}/{}",
+            c.claim,
+            c.verdict.name(),
+            c.claimed_order.map(|v| format!("{v:.1}")).unwrap_or("—".into()),
+            c.measured_order.map(|v| format!("{v:.1}")).unwrap_or("—".into()),
+            decade,
+            c.max_error_kind,
+            resolved,
+            c.points.len()
+        );
+    }
+    s
+}

@@ -1,0 +1,232 @@
+//! Simulation at a chosen accuracy: one interface over DOP853 (f64), the
+//! Taylor method in f64, and the Taylor method in MPFR, so that claim code is
+//! written once, generic over [`Real`], and run at whatever accuracy its
+//! error budget needs.
+//!
+//! Every simulation integrates (sysQ) on the columns Q e₁, Q e₃
+//! ([`QColumns`]); the other forms are checked against it by
+//! `forms/equivalence`.
+//!
+//! The accuracy [`LADDER`] is climbed by the claims engine: a measurement at
+//! rung k is compared with the same measurement at rung k + 1, whose value is
+//! reported with |v_{k+1} − v_k| as its (conservative) integration error.
+
+use crate::dynamics::taylor_q::QColumnsTaylor;
+use crate::dynamics::{Form, Model, Params, QColumns};
+use crate::error::{IntegrationError, ParamError};
+use crate::integrate::dop853::{Dop853, Dop853Options};
+use crate::integrate::taylor::{Taylor, TaylorOptions};
+use crate::integrate::{Limits, Stepper, integrate_to};
+use crate::linalg::Mat3;
+use crate::period::{PeriodOptions, PeriodResult, find_period};
+use crate::real::{Mpfr, Real};
+use crate::swimmer::{Derived, Swimmer};
+
+/// An integrator and its accuracy.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "method", rename_all = "snake_case")]
+pub enum Accuracy {
+    /// DOP853 in f64 with rtol = atol = tol.
+    Dop853 {
+        /// Tolerance.
+        tol: f64,
+    },
+    /// Taylor in f64.
+    TaylorF64 {
+        /// Tolerance.
+        tol: f64,
+    },
+    /// Taylor in MPFR at `bits`, tolerance 64·2^(−bits).
+    Mpfr {
+        /// Precision in bits.
+        bits: u32,
+    },
+}
+
+impl Accuracy {
+    /// Short label, e.g. `dop853(1e-12)` or `taylor-mpfr(128)`.
+    pub fn label(&self) -> String {
+        match self {
+            Accuracy::Dop853 { tol } => format!("dop853({tol:.0e})"),
+            Accuracy::TaylorF64 { tol } => format!("taylor-f64({tol:.0e})"),
+            Accuracy::Mpfr { bits } => format!("taylor-mpfr({bits})"),
+        }
+    }
+    /// Working precision in bits.
+    pub fn bits(&self) -> u32 {
+        match self {
+            Accuracy::Mpfr { bits } => *bits,
+            _ => 53,
+        }
+    }
+}
+
+/// The rungs the claims engine climbs, cheapest first.
+pub const LADDER: [Accuracy; 6] = [
+    Accuracy::Dop853 { tol: 1e-9 },
+    Accuracy::Dop853 { tol: 1e-12 },
+    Accuracy::TaylorF64 { tol: 1e-15 },
+    Accuracy::Mpfr { bits: 128 },
+    Accuracy::Mpfr { bits: 192 },
+    Accuracy::Mpfr { bits: 256 },
+];
+
+/// Scalars a simulation can run in: f64 (DOP853 or Taylor) and MPFR (Taylor).
+pub trait SimReal: Real {
+    /// A stepper for `form` at `acc`, starting at (t0, y0).
+    fn stepper<'a>(
+        form: &'a QColumns<Self>,
+        t0: Self,
+        y0: &[Self],
+        acc: Accuracy,
+    ) -> Result<Box<dyn Stepper<Self> + 'a>, IntegrationError>;
+}
+
+impl SimReal for f64 {
+    fn stepper<'a>(
+        form: &'a QColumns<f64>,
+        t0: f64,
+        y0: &[f64],
+        acc: Accuracy,
+    ) -> Result<Box<dyn Stepper<f64> + 'a>, IntegrationError> {
+        match acc {
+            Accuracy::Dop853 { tol } => Ok(Box::new(Dop853::new(form, t0, y0, Dop853Options::with_tol(tol))?)),
+            Accuracy::TaylorF64 { tol } => {
+                Ok(Box::new(Taylor::new(QColumnsTaylor::new(&form.0), t0, y0, TaylorOptions::with_tol(tol))?))
+            }
+            Accuracy::Mpfr { .. } => Err(IntegrationError::InitialState("an MPFR accuracy asked of an f64 simulation".into())),
+        }
+    }
+}
+
+impl SimReal for Mpfr {
+    fn stepper<'a>(
+        form: &'a QColumns<Mpfr>,
+        t0: Mpfr,
+        y0: &[Mpfr],
+        acc: Accuracy,
+    ) -> Result<Box<dyn Stepper<Mpfr> + 'a>, IntegrationError> {
+        match acc {
+            Accuracy::Mpfr { bits } => {
+                Ok(Box::new(Taylor::new(QColumnsTaylor::new(&form.0), t0, y0, TaylorOptions::for_precision(bits))?))
+            }
+            _ => Err(IntegrationError::InitialState("an f64 accuracy asked of an MPFR simulation".into())),
+        }
+    }
+}
+
+/// A swimmer's data at one precision and an accuracy to integrate with.
+#[derive(Clone, Debug)]
+pub struct Sim<R> {
+    /// Derived data at the working precision.
+    pub d: Derived<R>,
+    /// Integrator and tolerance.
+    pub acc: Accuracy,
+    /// Step and time budget.
+    pub limits: Limits,
+}
+
+impl Sim<f64> {
+    /// f64 simulation of `sw`.
+    pub fn f64(sw: &Swimmer, acc: Accuracy) -> Self {
+        Sim { d: sw.d.clone(), acc, limits: Limits::default() }
+    }
+}
+
+impl<R: SimReal> Sim<R> {
+    /// Simulation at the precision of `acc` (the swimmer's data recomputed
+    /// there from its decimals).
+    pub fn new(sw: &Swimmer, acc: Accuracy) -> Result<Self, crate::error::SwimmerError> {
+        Ok(Sim { d: sw.derived_at::<R>(acc.bits())?, acc, limits: Limits::default() })
+    }
+    /// Precision in bits.
+    pub fn prec(&self) -> u32 {
+        self.acc.bits()
+    }
+    /// `x` at the working precision (decimal-exact for short decimals).
+    pub fn num(&self, x: f64) -> R {
+        R::parse_decimal(&format!("{x:?}"), self.prec()).unwrap_or_else(|| R::from_f64(x, self.prec()))
+    }
+    /// The model at (a, ψ).
+    pub fn model(&self, a: f64, psi: f64) -> Result<Model<R>, ParamError> {
+        Ok(Model::new(self.d.p.clone(), Params::from_f64(a, psi, self.prec())?))
+    }
+    /// Integrates from Q(t0) = q0 to `t_end`, calling `observe` after each
+    /// step; returns Q(t_end).
+    pub fn run(
+        &self,
+        model: &Model<R>,
+        q0: &Mat3<R>,
+        t0: &R,
+        t_end: &R,
+        mut observe: impl FnMut(&dyn Stepper<R>, &QColumns<R>),
+    ) -> Result<Mat3<R>, IntegrationError> {
+        let form = QColumns(model.clone());
+        let y0 = form.state(t0, q0);
+        let mut st = R::stepper(&form, t0.clone(), &y0, self.acc)?;
+        integrate_to(&mut *st, t_end, &self.limits, |s| {
+            observe(s, &form);
+            std::ops::ControlFlow::Continue(())
+        })?;
+        Ok(form.rotation(st.t(), st.y()))
+    }
+    /// Q at each of the (increasing) `times`, from Q(t0) = q0, by dense output.
+    pub fn sample(&self, model: &Model<R>, q0: &Mat3<R>, t0: &R, times: &[R]) -> Result<Vec<Mat3<R>>, IntegrationError> {
+        let mut out = Vec::with_capacity(times.len());
+        let Some(t_end) = times.last() else { return Ok(out) };
+        let mut next = 0usize;
+        let n = 6;
+        let mut y = vec![t0.zero_like(); n];
+        while next < times.len() && times[next] <= *t0 {
+            out.push(q0.clone());
+            next += 1;
+        }
+        self.run(model, q0, t0, t_end, |st, form| {
+            while next < times.len() && times[next] <= *st.t() {
+                st.dense(&times[next], &mut y);
+                out.push(form.rotation(&times[next], &y));
+                next += 1;
+            }
+        })?;
+        Ok(out)
+    }
+    /// The SO(3) period of the motion from Q(0) = q0.
+    pub fn period(&self, model: &Model<R>, q0: &Mat3<R>, opts: &PeriodOptions) -> Result<PeriodResult<R>, IntegrationError> {
+        let form = QColumns(model.clone());
+        let t0 = R::from_f64(0.0, self.prec());
+        let y0 = form.state(&t0, q0);
+        let mut st = R::stepper(&form, t0, &y0, self.acc)?;
+        find_period(&mut *st, &form, opts, &self.limits)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_rung_runs_the_same_motion() {
+        let sw = Swimmer::paper_helix();
+        let mut results = Vec::new();
+        for acc in LADDER.iter().take(4) {
+            let q = match acc {
+                Accuracy::Mpfr { .. } => {
+                    let s = Sim::<Mpfr>::new(&sw, *acc).unwrap();
+                    let m = s.model(0.3, 0.8).unwrap();
+                    let q0 = Mat3::identity(s.prec());
+                    s.run(&m, &q0, &s.num(0.0), &s.num(20.0), |_, _| {}).unwrap().to_f64()
+                }
+                _ => {
+                    let s = Sim::<f64>::new(&sw, *acc).unwrap();
+                    let m = s.model(0.3, 0.8).unwrap();
+                    s.run(&m, &Mat3::identity(53), &0.0, &20.0, |_, _| {}).unwrap().to_f64()
+                }
+            };
+            results.push(q);
+        }
+        for (k, q) in results.iter().enumerate().skip(1) {
+            let d = (0..3).flat_map(|i| (0..3).map(move |j| (i, j))).map(|(i, j)| (q[i][j] - results[0][i][j]).abs()).fold(0.0, f64::max);
+            assert!(d < 1e-7, "rung {k}: {d:e}");
+        }
+    }
+}
