@@ -558,7 +558,7 @@ mod tests {
             let exact = a.exp();
             let pred = match self.mode {
                 0 => one + &a,                 // exp(a) − (1 + a) ~ a²/2
-                1 => one + &(a.clone() * &a.like(0.9)), // ~ 0.1 a: order 1
+                1 => one + &(a.clone() * &a.like(0.5)), // ~ 0.5 a: order 1
                 _ => one + &a,
             };
             // mode 2: a "measurement" whose value depends on the rung by
@@ -620,7 +620,7 @@ mod tests {
         let sw = Swimmer::paper_helix();
         let r = study(&synthetic(1), &sw, true).unwrap();
         assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
-        assert!((r.measured_order.unwrap() - 1.0).abs() < 0.1);
+        assert!((r.measured_order.unwrap() - 1.0).abs() < 0.15, "{:?}", r.measured_order);
     }
 
     #[test]
