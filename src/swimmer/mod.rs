@@ -11,6 +11,7 @@
 
 pub mod derived;
 pub mod file;
+pub mod random;
 
 pub use derived::Derived;
 
