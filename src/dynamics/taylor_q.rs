@@ -108,51 +108,108 @@ fn same_type_slice<R: 'static, T: 'static>(xs: &mut [R]) -> Option<&mut [T]> {
     }
 }
 
-/// The f64 recurrence. `x` (6 values per order) and `w` (3 per order) are
-/// order-major copies, so that a Cauchy term reads two contiguous triples.
+/// The f64 recurrence. The six cross-product components of a Cauchy term are
+/// Σ (w_y x_z − w_z x_y); the factors are kept per order in permuted copies
+/// (`xz`, `xy` for the state, `wy`, `wz` for w) so that a term is two
+/// element-wise 6-vector products, which the compiler vectorises.
 fn coefficients_f64(wm: &[[f64; 9]; 2], order: usize, c: &mut [f64], scratch: &mut [f64]) {
     let s = order + 1;
-    let (x, rest) = scratch.split_at_mut(6 * s);
-    let w = &mut rest[..3 * s];
-    for comp in 0..6 {
-        x[comp] = c[comp * s];
+    let (chunks, _) = scratch.as_chunks_mut::<6>();
+    let (xz, rest) = chunks.split_at_mut(s);
+    let (xy, rest) = rest.split_at_mut(s);
+    let (wy, rest) = rest.split_at_mut(s);
+    let wz = &mut rest[..s];
+    // comp → the component paired with w_y (z) and with w_z (y), per column
+    const Z: [usize; 6] = [2, 0, 1, 5, 3, 4];
+    const Y: [usize; 6] = [1, 2, 0, 4, 5, 3];
+    const WY: [usize; 6] = [1, 2, 0, 1, 2, 0];
+    const WZ: [usize; 6] = [2, 0, 1, 2, 0, 1];
+    let put_x = |xz: &mut [f64; 6], xy: &mut [f64; 6], x: &[f64; 6]| {
+        for comp in 0..6 {
+            xz[comp] = x[Z[comp]];
+            xy[comp] = x[Y[comp]];
+        }
+    };
+    let mut xk = [0.0; 6];
+    for (comp, v) in xk.iter_mut().enumerate() {
+        *v = c[comp * s];
     }
+    put_x(&mut xz[0], &mut xy[0], &xk);
     let (w1, w3) = (&wm[0], &wm[1]);
     for k in 0..order {
-        let xk: [f64; 6] = x[6 * k..6 * k + 6].try_into().expect("six components");
-        for r in 0..3 {
+        let mut w = [0.0; 3];
+        for (r, wr) in w.iter_mut().enumerate() {
             let mut v = 0.0;
             for col in 0..3 {
                 v += w1[3 * r + col] * xk[col];
                 v += w3[3 * r + col] * xk[3 + col];
             }
-            w[3 * k + r] = v;
+            *wr = v;
         }
-        // twelve partial sums: + and − parts of the six cross-product components
-        let mut pos = [0.0f64; 6];
-        let mut neg = [0.0f64; 6];
-        for i in 0..=k {
-            let wi: [f64; 3] = w[3 * i..3 * i + 3].try_into().expect("three components");
-            let xj: [f64; 6] = x[6 * (k - i)..6 * (k - i) + 6].try_into().expect("six components");
-            for base in [0usize, 3] {
-                pos[base] += wi[1] * xj[base + 2];
-                neg[base] += wi[2] * xj[base + 1];
-                pos[base + 1] += wi[2] * xj[base];
-                neg[base + 1] += wi[0] * xj[base + 2];
-                pos[base + 2] += wi[0] * xj[base + 1];
-                neg[base + 2] += wi[1] * xj[base];
-            }
+        for comp in 0..6 {
+            wy[k][comp] = w[WY[comp]];
+            wz[k][comp] = w[WZ[comp]];
         }
+        let sum = cauchy_sum(&wy[..=k], &xz[..=k], &wz[..=k], &xy[..=k]);
         let kp1 = (k + 1) as f64;
         for comp in 0..6 {
-            x[6 * (k + 1) + comp] = (pos[comp] - neg[comp]) / kp1;
+            xk[comp] = sum[comp] / kp1;
+            c[comp * s + k + 1] = xk[comp];
+        }
+        put_x(&mut xz[k + 1], &mut xy[k + 1], &xk);
+    }
+}
+
+/// Σᵢ (wyᵢ ∘ xz₍ₖ₋ᵢ₎ − wzᵢ ∘ xy₍ₖ₋ᵢ₎) over the orders i = 0 … k (∘:
+/// element-wise), in SSE2 pairs on x86-64 (part of its baseline).
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[target_feature(enable = "sse2")]
+fn cauchy_cross(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+    use std::arch::x86_64::{__m128d, _mm_add_pd, _mm_cvtsd_f64, _mm_mul_pd, _mm_set_pd, _mm_setzero_pd, _mm_sub_pd, _mm_unpackhi_pd};
+    let pair = |v: &[f64; 6], j: usize| -> __m128d { _mm_set_pd(v[2 * j + 1], v[2 * j]) };
+    let mut pos = [_mm_setzero_pd(); 3];
+    let mut neg = [_mm_setzero_pd(); 3];
+    let terms = wy.iter().zip(xz.iter().rev()).zip(wz.iter().zip(xy.iter().rev()));
+    for ((a, b), (d, e)) in terms {
+        for j in 0..3 {
+            pos[j] = _mm_add_pd(pos[j], _mm_mul_pd(pair(a, j), pair(b, j)));
+            neg[j] = _mm_add_pd(neg[j], _mm_mul_pd(pair(d, j), pair(e, j)));
         }
     }
+    let mut out = [0.0; 6];
+    for j in 0..3 {
+        let v = _mm_sub_pd(pos[j], neg[j]);
+        out[2 * j] = _mm_cvtsd_f64(v);
+        out[2 * j + 1] = _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
+    }
+    out
+}
+
+/// [`cauchy_cross`] where SSE2 is enabled (always, on x86-64).
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+fn cauchy_sum(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+    // SAFETY: the build enables SSE2 (checked by the cfg), so the CPU has it.
+    unsafe { cauchy_cross(wy, xz, wz, xy) }
+}
+
+/// Σᵢ (wyᵢ ∘ xz₍ₖ₋ᵢ₎ − wzᵢ ∘ xy₍ₖ₋ᵢ₎) over the orders i = 0 … k (∘:
+/// element-wise), portable.
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+fn cauchy_sum(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+    let mut pos = [0.0f64; 6];
+    let mut neg = [0.0f64; 6];
+    let terms = wy.iter().zip(xz.iter().rev()).zip(wz.iter().zip(xy.iter().rev()));
+    for ((a, b), (d, e)) in terms {
+        for comp in 0..6 {
+            pos[comp] += a[comp] * b[comp];
+            neg[comp] += d[comp] * e[comp];
+        }
+    }
+    let mut out = [0.0; 6];
     for comp in 0..6 {
-        for k in 1..=order {
-            c[comp * s + k] = x[6 * k + comp];
-        }
+        out[comp] = pos[comp] - neg[comp];
     }
+    out
 }
 
 /// The MPFR recurrence: each product into the temporary `tmp`, then added,
@@ -572,9 +629,14 @@ impl<R: Real> TaylorSystem<R> for QColumnsTaylor<R> {
         6
     }
     fn scratch_len(&self, order: usize) -> usize {
-        // f64: 9 per order; MPFR: 3 per order, accumulator, temporary, and
-        // the fixed-point kernel's scale in the last value
-        9 * (order + 1) + 3
+        if self.w_f64.is_some() {
+            // four permuted 6-vectors per order
+            24 * (order + 1)
+        } else {
+            // 3 per order, accumulator, temporary, and the fixed-point
+            // kernel's scale in the last value
+            3 * (order + 1) + 3
+        }
     }
     fn taylor_coefficients(&self, _t0: &R, order: usize, c: &mut [R], scratch: &mut [R]) {
         if let Some(wm) = &self.w_f64 {

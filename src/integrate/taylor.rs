@@ -24,7 +24,41 @@
 
 use super::{Stats, Stepper};
 use crate::error::IntegrationError;
-use crate::real::Real;
+use crate::real::{Mpfr, Real};
+
+/// |x| as (m, e) with |x| = m·2^e, for comparisons and one logarithm: for
+/// MPFR m ∈ [0.5, 1) and e the binary exponent (any exponent survives), for
+/// f64 (|x|, 0). Zero is (0, i64::MIN), below everything.
+fn magnitude<R: Real>(x: &R) -> (f64, i64) {
+    let any = x as &dyn std::any::Any;
+    let (m, e) = if let Some(v) = any.downcast_ref::<f64>() {
+        (v.abs(), 0)
+    } else if let Some(v) = any.downcast_ref::<Mpfr>() {
+        let (m, e) = v.0.to_f64_exp();
+        (m.abs(), i64::from(e))
+    } else {
+        (x.abs().to_f64(), 0)
+    };
+    if m > 0.0 { (m, e) } else { (0.0, i64::MIN) }
+}
+
+/// ln of the largest |x| (−∞ if all vanish), with one logarithm.
+fn ln_max_abs<'a, R: Real>(xs: impl Iterator<Item = &'a R>) -> f64 {
+    let mut best = (0.0, i64::MIN);
+    for x in xs {
+        let (m, e) = magnitude(x);
+        if e > best.1 || (e == best.1 && m > best.0) {
+            best = (m, e);
+        }
+    }
+    if best.1 == i64::MIN { f64::NEG_INFINITY } else { best.0.ln() + best.1 as f64 * std::f64::consts::LN_2 }
+}
+
+/// ln |x| in f64 (−∞ for 0), at any exponent.
+#[cfg(test)]
+fn ln_abs<R: Real>(x: &R) -> f64 {
+    ln_max_abs(std::iter::once(x))
+}
 
 /// A system whose Taylor coefficients can be computed by recurrences.
 pub trait TaylorSystem<R: Real>: Sync {
@@ -46,7 +80,7 @@ pub struct TaylorOptions {
     pub ln_tol: f64,
     /// Order; `None` for Jorba's rule.
     pub order: Option<usize>,
-    /// Safety factor on the step.
+    /// Safety factor on the step, in (0, 1] (checked by [`Taylor::new`]).
     pub safety: f64,
     /// Largest step.
     pub h_max: f64,
@@ -94,7 +128,6 @@ pub struct Taylor<R: Real, S: TaylorSystem<R>> {
     coeffs: Vec<R>,
     scratch: Vec<R>,
     h_last: R,
-    eps_abs: R,
     stats: Stats,
     prec: u32,
 }
@@ -116,6 +149,12 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
         if !(opts.ln_tol < 0.0 && opts.ln_tol.is_finite()) {
             return Err(IntegrationError::InitialState(format!("tolerance e^{} must lie in (0, 1)", opts.ln_tol)));
         }
+        if !(opts.safety > 0.0 && opts.safety <= 1.0) {
+            return Err(IntegrationError::InitialState(format!("safety factor {} must lie in (0, 1]", opts.safety)));
+        }
+        if !(opts.h_max > 0.0) {
+            return Err(IntegrationError::InitialState(format!("largest step {} must be positive", opts.h_max)));
+        }
         let prec = y0[0].prec();
         let order = opts.order.unwrap_or_else(|| TaylorOptions::jorba_order_ln(opts.ln_tol)).max(2);
         let zero = R::from_f64(0.0, prec);
@@ -132,7 +171,6 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
             coeffs,
             scratch,
             h_last: zero.clone(),
-            eps_abs: R::from_f64(opts.ln_tol, prec).exp(),
             opts,
             stats: Stats::default(),
             prec,
@@ -144,33 +182,29 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
         self.order
     }
 
-    /// Jorba–Zou step from the last two coefficients.
+    /// Jorba–Zou step from the last two coefficients. The norms enter only
+    /// through their logarithms, taken in f64 from the value's f64 mantissa
+    /// and binary exponent (no MPFR `ln`/`exp`, and no f64 underflow at any
+    /// precision): the step needs a few digits, not the working precision.
     fn step_size(&self) -> R {
         let p = self.order;
-        let zero = R::from_f64(0.0, self.prec);
-        let mut x0 = zero.clone();
-        for i in 0..self.n {
-            x0 = x0.max_of(self.coeffs[i * (p + 1)].abs());
-        }
-        let eps = self.eps_abs.clone() * &x0.max_of(zero.like(1.0));
-        let mut h: Option<R> = None;
+        let norm_ln = |k: usize| ln_max_abs((0..self.n).map(|i| &self.coeffs[i * (p + 1) + k]));
+        // ε̃ = ε·max(1, ‖x⁽⁰⁾‖∞)
+        let ln_eps = self.opts.ln_tol + norm_ln(0).max(0.0);
+        let mut ln_h = f64::INFINITY;
         for k in [p - 1, p] {
-            let mut m = zero.clone();
-            for i in 0..self.n {
-                m = m.max_of(self.coeffs[i * (p + 1) + k].abs());
-            }
-            if m > zero {
-                // (eps/m)^(1/k) through logs (stays in range at any precision)
-                let hk = ((eps.clone() / &m).ln() / &zero.like(k as f64)).exp();
-                h = Some(match h {
-                    Some(h0) => h0.min_of(hk),
-                    None => hk,
-                });
+            let m = norm_ln(k);
+            if m > f64::NEG_INFINITY {
+                ln_h = ln_h.min((ln_eps - m) / k as f64);
             }
         }
         // all coefficients zero: the solution is a constant polynomial
-        let h = h.unwrap_or_else(|| zero.like(self.opts.h_max.min(1e3)));
-        (h * &zero.like(self.opts.safety)).min_of(zero.like(self.opts.h_max))
+        if ln_h == f64::INFINITY {
+            return R::from_f64(self.opts.h_max.min(1e3) * self.opts.safety, self.prec).min_of(R::from_f64(self.opts.h_max, self.prec));
+        }
+        let ln_h = ln_h + self.opts.safety.ln();
+        let h = if ln_h.abs() < 700.0 { R::from_f64(ln_h.exp(), self.prec) } else { R::from_f64(ln_h, self.prec).exp() };
+        h.min_of(R::from_f64(self.opts.h_max, self.prec))
     }
 
     fn horner(&self, tau: &R, out: &mut [R]) {
@@ -299,6 +333,27 @@ mod tests {
                 s[0].div_u32(k as u32 + 1);
                 c[k + 1].set(&s[0]);
             }
+        }
+    }
+
+    #[test]
+    fn logarithms_of_norms_survive_any_exponent() {
+        let tiny = Mpfr(rug::Float::with_val(128, 3) >> 5000u32);
+        let huge = Mpfr(rug::Float::with_val(128, -3) << 5000u32);
+        let l3 = 3f64.ln();
+        let ln2 = std::f64::consts::LN_2;
+        assert!((ln_abs(&tiny) - (l3 - 5000.0 * ln2)).abs() < 1e-9);
+        assert!((ln_abs(&huge) - (l3 + 5000.0 * ln2)).abs() < 1e-9);
+        assert_eq!(ln_abs(&Mpfr::from_f64(0.0, 128)), f64::NEG_INFINITY);
+        assert!((ln_abs(&-0.25f64) + 4f64.ln()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_safety_and_largest_step_are_typed_errors() {
+        for (safety, h_max) in [(0.0, 1.0), (1.5, 1.0), (f64::NAN, 1.0), (0.9, 0.0), (0.9, f64::NAN)] {
+            let opts = TaylorOptions { safety, h_max, ..TaylorOptions::with_tol(1e-10) };
+            let e = Taylor::new(Logistic, 0.0, &[0.5], opts).err();
+            assert!(matches!(e, Some(IntegrationError::InitialState(_))), "safety {safety}, h_max {h_max}");
         }
     }
 
