@@ -229,9 +229,9 @@ def main():
     ap.add_argument("--a", type=float, default=1e-3)
     ap.add_argument("--psi", type=float, default=0.2)
     ap.add_argument("--t-end", type=float, default=2e4)
-    ap.add_argument("--t-short", type=float, default=20.0, help="span for mpmath")
+    ap.add_argument("--t-short", type=float, default=10.0, help="span for mpmath")
     ap.add_argument("--bits", default="128,256", help="MPFR precisions for heyoka")
-    ap.add_argument("--ref-bits", type=int, default=0, help="also run heyoka at this precision (cross-check of the reference)")
+    ap.add_argument("--ref-bits", type=int, default=0, help="also run heyoka at this precision, last (cross-check of the reference)")
     ap.add_argument("--repeat", type=int, default=5, help="runs of heyoka f64 (best time)")
     ap.add_argument("--repeat-mp", type=int, default=1, help="runs of heyoka MPFR (best time)")
     ap.add_argument("--mpmath-dps", type=int, default=30)
@@ -245,8 +245,7 @@ def main():
         out.flush()
 
     bits_list = [int(b) for b in args.bits.split(",") if b]
-    if args.ref_bits:
-        bits_list.append(args.ref_bits)
+    mp_bits = mpmath_bits(args.mpmath_dps)
     problems = {}
     t_end, t_short = args.t_end, args.t_short
     if args.params:
@@ -255,12 +254,13 @@ def main():
         t_end, t_short = prm["t_end"], prm["t_short"]
         for key, pr in prm["problems"].items():
             problems[int(key)] = Problem(int(key), pr["a"], pr["sin_psi"], pr["cos_psi"], pr["p"])
-        for b, pr in problems.items():
-            emit({"name": f"P check at {b} bits", "p_max_diff_mpmath_vs_magswim": check_p_against_magswim(pr)})
+        for b, pr in sorted(problems.items()):
+            if b != 53:
+                emit({"name": f"P check at {b} bits", "p_max_diff_mpmath_vs_magswim": check_p_against_magswim(pr)})
     else:
         try:
-            for b in [53] + bits_list + [max(args.mpmath_dps * 4, 128)]:
-                problems[b] = problem_standalone(b if b != 53 else 64, args.a, args.psi)
+            for b in sorted({53, mp_bits, *bits_list, *( [args.ref_bits] if args.ref_bits else [])}):
+                problems[b] = problem_standalone(64 if b == 53 else b, args.a, args.psi)
                 problems[b].bits = b
         except ImportError as e:
             emit({"name": "problem", "skipped": f"mpmath is needed to compute P ({e})"})
@@ -275,7 +275,21 @@ def main():
     for b in bits_list:
         emit(run_heyoka(prob_at(b), t_end, 64.0 * 2.0 ** (-b), args.repeat_mp, f"heyoka mpfr {b}"))
     if not args.no_mpmath:
-        emit(run_mpmath(prob_at(max(args.mpmath_dps * 4, 128)), t_short, args.mpmath_dps, f"mpmath odefun {args.mpmath_dps} digits"))
+        emit(run_mpmath(prob_at(mp_bits), t_short, args.mpmath_dps, f"mpmath odefun {args.mpmath_dps} digits"))
+    if args.ref_bits:
+        emit(run_heyoka(prob_at(args.ref_bits), t_end, 64.0 * 2.0 ** (-args.ref_bits), 1, f"heyoka mpfr {args.ref_bits} (reference check)"))
+
+
+def mpmath_bits(dps):
+    """mpmath's working precision in bits for `dps` digits."""
+    try:
+        import mpmath
+
+        ctx = mpmath.mp.clone()
+        ctx.dps = dps
+        return int(ctx.prec)
+    except ImportError:
+        return int(dps * 3.33) + 4
 
 
 if __name__ == "__main__":

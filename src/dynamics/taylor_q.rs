@@ -5,12 +5,18 @@
 //! (w depends on them alone; c₂ = c₃ × c₁), and their normalised Taylor
 //! coefficients obey
 //!
-//! w⁽ᵏ⁾ = W₁ c₁⁽ᵏ⁾ + W₃ c₃⁽ᵏ⁾, W₁ = −sin ψ P, W₃ = a I − cos ψ P,
+//! w⁽ᵏ⁾ = W₁ c₁⁽ᵏ⁾ + W₃ c₃⁽ᵏ⁾ + a c₃⁽ᵏ⁾, W₁ = −sin ψ P, W₃ = −cos ψ P,
 //!
 //! cⱼ⁽ᵏ⁺¹⁾ = 1/(k+1) Σᵢ₌₀ᵏ w⁽ⁱ⁾ × cⱼ⁽ᵏ⁻ⁱ⁾,
 //!
 //! a Cauchy product per component: 12 multiply-adds per term, 6p² per step
 //! of order p, computed in place without allocation.
+//!
+//! The term a c₃ is kept apart from W₃: folded into the matrix as
+//! a I − cos ψ P, the small Mason number would be rounded at the scale of P,
+//! losing log₂(‖P‖/a) of its bits — a fixed error in the rotation rate that
+//! grows linearly into the phase (at a = 10⁻³ over t = 2·10⁴ it was the
+//! largest error of the f64 and 128-bit runs).
 
 use std::any::{Any, TypeId};
 
@@ -32,10 +38,14 @@ use crate::real::{Mpfr, Real};
 /// `fma` at these precisions, and no copies).
 #[derive(Clone, Debug)]
 pub struct QColumnsTaylor<R> {
+    /// −sin ψ P.
     w1: Mat3<R>,
+    /// −cos ψ P.
     w3: Mat3<R>,
-    /// W₁, W₃ row-major as f64 when `R` is f64.
-    w_f64: Option<[[f64; 9]; 2]>,
+    /// a.
+    a: R,
+    /// W₁, W₃ row-major and a as f64 when `R` is f64.
+    w_f64: Option<([[f64; 9]; 2], f64)>,
     /// W₁, W₃ in fixed point when `R` is MPFR at ≤ 448 bits.
     w_fixed: Option<fixed::FixedW>,
 }
@@ -45,7 +55,7 @@ impl<R: Real> QColumnsTaylor<R> {
     pub fn new(model: &Model<R>) -> Self {
         let pr = &model.params;
         let w1 = model.p.scale(&(-pr.sin_psi.clone()));
-        let w3 = Mat3::identity(model.p.prec()).scale(&pr.a).sub(&model.p.scale(&pr.cos_psi));
+        let w3 = model.p.scale(&(-pr.cos_psi.clone()));
         let flat = |m: &Mat3<R>| -> Option<[f64; 9]> {
             let m = (m as &dyn Any).downcast_ref::<Mat3<f64>>()?;
             let mut out = [0.0; 9];
@@ -54,12 +64,10 @@ impl<R: Real> QColumnsTaylor<R> {
             }
             Some(out)
         };
-        let w_f64 = flat(&w1).zip(flat(&w3)).map(|(a, b)| [a, b]);
-        let w_fixed = match ((&w1 as &dyn Any).downcast_ref::<Mat3<Mpfr>>(), (&w3 as &dyn Any).downcast_ref::<Mat3<Mpfr>>()) {
-            (Some(a), Some(b)) => fixed::FixedW::new(a, b),
-            _ => None,
-        };
-        QColumnsTaylor { w1, w3, w_f64, w_fixed }
+        let a_f64 = (&pr.a as &dyn Any).downcast_ref::<f64>().copied();
+        let w_f64 = flat(&w1).zip(flat(&w3)).zip(a_f64).map(|((w1, w3), a)| ([w1, w3], a));
+        let w_fixed = (model as &dyn Any).downcast_ref::<Model<Mpfr>>().and_then(fixed::FixedW::new);
+        QColumnsTaylor { w1, w3, a: pr.a.clone(), w_f64, w_fixed }
     }
 
     /// The generic recurrence (any [`Real`]): the definition that the f64
@@ -78,6 +86,7 @@ impl<R: Real> QColumnsTaylor<R> {
                     wr.add_mul(&self.w1.0[r][col], &c[col * s + k]);
                     wr.add_mul(&self.w3.0[r][col], &c[(3 + col) * s + k]);
                 }
+                wr.add_mul(&self.a, &c[(3 + r) * s + k]);
             }
             // cⱼ⁽ᵏ⁺¹⁾ = Σ w⁽ⁱ⁾ × cⱼ⁽ᵏ⁻ⁱ⁾ / (k+1)
             for base in [0usize, 3] {
@@ -112,7 +121,15 @@ fn same_type_slice<R: 'static, T: 'static>(xs: &mut [R]) -> Option<&mut [T]> {
 /// Σ (w_y x_z − w_z x_y); the factors are kept per order in permuted copies
 /// (`xz`, `xy` for the state, `wy`, `wz` for w) so that a term is two
 /// element-wise 6-vector products, which the compiler vectorises.
-fn coefficients_f64(wm: &[[f64; 9]; 2], order: usize, c: &mut [f64], scratch: &mut [f64]) {
+///
+/// The body is written once (a macro) and compiled twice on x86-64: for the
+/// baseline (SSE2 pairs) and, chosen at run time, for AVX (the Cauchy sums
+/// in 256-bit registers and the whole kernel in one AVX function, so that
+/// they inline). Both perform the same IEEE operations in the same order (no
+/// fused multiply-add), so the results agree bitwise.
+macro_rules! coefficients_f64_body {
+    ($cauchy:ident, $wm:ident, $a:ident, $order:ident, $c:ident, $scratch:ident) => {{
+        let (wm, a, order, c, scratch) = ($wm, $a, $order, $c, $scratch);
     let s = order + 1;
     let (chunks, _) = scratch.as_chunks_mut::<6>();
     let (xz, rest) = chunks.split_at_mut(s);
@@ -144,20 +161,50 @@ fn coefficients_f64(wm: &[[f64; 9]; 2], order: usize, c: &mut [f64], scratch: &m
                 v += w1[3 * r + col] * xk[col];
                 v += w3[3 * r + col] * xk[3 + col];
             }
-            *wr = v;
+            *wr = v + a * xk[3 + r];
         }
         for comp in 0..6 {
             wy[k][comp] = w[WY[comp]];
             wz[k][comp] = w[WZ[comp]];
         }
-        let sum = cauchy_sum(&wy[..=k], &xz[..=k], &wz[..=k], &xy[..=k]);
+        let sum = $cauchy(&wy[..=k], &xz[..=k], &wz[..=k], &xy[..=k]);
         let kp1 = (k + 1) as f64;
         for comp in 0..6 {
             xk[comp] = sum[comp] / kp1;
-            c[comp * s + k + 1] = xk[comp];
         }
         put_x(&mut xz[k + 1], &mut xy[k + 1], &xk);
     }
+    // back into the caller's layout: component comp of order k is xz[k][ZI[comp]]
+    const ZI: [usize; 6] = [1, 2, 0, 4, 5, 3];
+    for comp in 0..6 {
+        let row = &mut c[comp * s..(comp + 1) * s];
+        for k in 1..s {
+            row[k] = xz[k][ZI[comp]];
+        }
+    }
+    }};
+}
+
+/// The f64 recurrence for the baseline target.
+fn coefficients_f64_base(wm: &[[f64; 9]; 2], a: f64, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+    coefficients_f64_body!(cauchy_sum_base, wm, a, order, c, scratch)
+}
+
+/// The f64 recurrence compiled for AVX.
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[target_feature(enable = "avx")]
+fn coefficients_f64_avx(wm: &[[f64; 9]; 2], a: f64, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+    coefficients_f64_body!(cauchy_cross_avx, wm, a, order, c, scratch)
+}
+
+/// The f64 recurrence: the AVX build where the CPU has AVX.
+fn coefficients_f64(wm: &[[f64; 9]; 2], a: f64, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU has AVX (just checked).
+        return unsafe { coefficients_f64_avx(wm, a, order, c, scratch) };
+    }
+    coefficients_f64_base(wm, a, order, c, scratch)
 }
 
 /// Σᵢ (wyᵢ ∘ xz₍ₖ₋ᵢ₎ − wzᵢ ∘ xy₍ₖ₋ᵢ₎) over the orders i = 0 … k (∘:
@@ -185,9 +232,43 @@ fn cauchy_cross(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6
     out
 }
 
-/// [`cauchy_cross`] where SSE2 is enabled (always, on x86-64).
+/// [`cauchy_cross`] in AVX: lanes 0–3 in one 256-bit register, 4–5 in a
+/// 128-bit one. The same multiplications and additions in the same order
+/// per lane as the SSE2 version (no fused multiply-add), so the results are
+/// bitwise identical on every x86-64 machine; only faster where AVX exists.
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-fn cauchy_sum(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+#[target_feature(enable = "avx")]
+fn cauchy_cross_avx(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+    use std::arch::x86_64::{
+        _mm_add_pd, _mm_loadu_pd, _mm_mul_pd, _mm_setzero_pd, _mm_storeu_pd, _mm_sub_pd, _mm256_add_pd, _mm256_loadu_pd,
+        _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd, _mm256_sub_pd,
+    };
+    let len = wy.len().min(xz.len()).min(wz.len()).min(xy.len());
+    let (mut p4, mut n4) = (_mm256_setzero_pd(), _mm256_setzero_pd());
+    let (mut p2, mut n2) = (_mm_setzero_pd(), _mm_setzero_pd());
+    for i in 0..len {
+        let j = len - 1 - i;
+        let (a, b, d, e) = (wy[i].as_ptr(), xz[j].as_ptr(), wz[i].as_ptr(), xy[j].as_ptr());
+        // SAFETY: each pointer addresses a [f64; 6]: lanes 0–3 and 4–5 are in bounds.
+        unsafe {
+            p4 = _mm256_add_pd(p4, _mm256_mul_pd(_mm256_loadu_pd(a), _mm256_loadu_pd(b)));
+            n4 = _mm256_add_pd(n4, _mm256_mul_pd(_mm256_loadu_pd(d), _mm256_loadu_pd(e)));
+            p2 = _mm_add_pd(p2, _mm_mul_pd(_mm_loadu_pd(a.add(4)), _mm_loadu_pd(b.add(4))));
+            n2 = _mm_add_pd(n2, _mm_mul_pd(_mm_loadu_pd(d.add(4)), _mm_loadu_pd(e.add(4))));
+        }
+    }
+    let mut out = [0.0; 6];
+    // SAFETY: `out` has room for lanes 0–3 and 4–5.
+    unsafe {
+        _mm256_storeu_pd(out.as_mut_ptr(), _mm256_sub_pd(p4, n4));
+        _mm_storeu_pd(out.as_mut_ptr().add(4), _mm_sub_pd(p2, n2));
+    }
+    out
+}
+
+/// [`cauchy_cross`] (SSE2 is enabled on every x86-64 build).
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+fn cauchy_sum_base(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
     // SAFETY: the build enables SSE2 (checked by the cfg), so the CPU has it.
     unsafe { cauchy_cross(wy, xz, wz, xy) }
 }
@@ -195,7 +276,7 @@ fn cauchy_sum(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]
 /// Σᵢ (wyᵢ ∘ xz₍ₖ₋ᵢ₎ − wzᵢ ∘ xy₍ₖ₋ᵢ₎) over the orders i = 0 … k (∘:
 /// element-wise), portable.
 #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-fn cauchy_sum(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+fn cauchy_sum_base(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
     let mut pos = [0.0f64; 6];
     let mut neg = [0.0f64; 6];
     let terms = wy.iter().zip(xz.iter().rev()).zip(wz.iter().zip(xy.iter().rev()));
@@ -214,7 +295,7 @@ fn cauchy_sum(wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]
 
 /// The MPFR recurrence: each product into the temporary `tmp`, then added,
 /// in place in the caller's storage (`w`: 3 values per order).
-fn coefficients_mpfr(w1: &Mat3<Mpfr>, w3: &Mat3<Mpfr>, order: usize, c: &mut [Mpfr], scratch: &mut [Mpfr]) {
+fn coefficients_mpfr(w1: &Mat3<Mpfr>, w3: &Mat3<Mpfr>, a: &Mpfr, order: usize, c: &mut [Mpfr], scratch: &mut [Mpfr]) {
     let s = order + 1;
     let (w, rest) = scratch.split_at_mut(3 * s);
     let (acc, rest) = rest.split_first_mut().expect("scratch holds an accumulator");
@@ -232,6 +313,8 @@ fn coefficients_mpfr(w1: &Mat3<Mpfr>, w3: &Mat3<Mpfr>, order: usize, c: &mut [Mp
                 tmp.assign(&w3.0[r][col].0 * &c[(3 + col) * s + k].0);
                 *wr += &*tmp;
             }
+            tmp.assign(&a.0 * &c[(3 + r) * s + k].0);
+            *wr += &*tmp;
         }
         for base in [0usize, 3] {
             for comp in 0..3 {
@@ -288,6 +371,7 @@ mod fixed {
     use rug::ops::NegAssign;
     use rug::{Assign, Float, Integer};
 
+    use crate::dynamics::Model;
     use crate::linalg::Mat3;
     use crate::real::Mpfr;
 
@@ -396,14 +480,11 @@ mod fixed {
         }
         let (ls, bs) = ((shift / 64) as usize, shift % 64);
         let mut out = [0u64; ACC];
-        for i in 0..n {
+        for (i, o) in out.iter_mut().enumerate().take(n.saturating_sub(ls)) {
             let src = i + ls;
-            if src >= n {
-                break;
-            }
             let lo = m[src] >> bs;
             let hi = if bs > 0 && src + 1 < n { m[src + 1] << (64 - bs) } else { 0 };
-            out[i] = lo | hi;
+            *o = lo | hi;
         }
         let top_ok = out[L - 1] >> (64 - INT_BITS as i64 + LIMIT_BITS) == 0;
         if !top_ok || out[L..n].iter().any(|&x| x != 0) {
@@ -484,9 +565,30 @@ mod fixed {
     }
 
     impl FixedW {
-        /// None if the precision or the matrices are out of the kernel's range.
-        pub(super) fn new(w1: &Mat3<Mpfr>, w3: &Mat3<Mpfr>) -> Option<Self> {
-            let limbs = limbs_for(w1.0[0][0].0.prec())?;
+        /// W₁ = −sin ψ P and W₃ = a I − cos ψ P from the model's data, formed
+        /// exactly (at twice the precision and more) and only then truncated
+        /// to F ≥ bits + 24 fraction bits: the integrated problem is that of
+        /// the data as given, not one perturbed by the rounding of W to the
+        /// working precision (a fixed relative perturbation of 2^(−bits) in
+        /// W moves Q(2·10⁴) of the paper swimmer by ~60 ulps). None if the
+        /// precision or the data are out of the kernel's range.
+        pub(super) fn new(model: &Model<Mpfr>) -> Option<Self> {
+            let bits = model.p.prec();
+            let limbs = limbs_for(bits)?;
+            let ext = 2 * bits + 64;
+            let x = |v: &Mpfr| Mpfr(Float::with_val(ext, &v.0));
+            let pr = &model.params;
+            let (a, s, c) = (x(&pr.a), x(&pr.sin_psi), x(&pr.cos_psi));
+            let mut w1 = Mat3::<Mpfr>::zeros(ext);
+            let mut w3 = Mat3::<Mpfr>::zeros(ext);
+            for r in 0..3 {
+                for col in 0..3 {
+                    let p = x(&model.p.0[r][col]);
+                    w1.0[r][col] = -(p.clone() * &s);
+                    w3.0[r][col] = if r == col { a.clone() - &(p * &c) } else { -(p * &c) };
+                }
+            }
+            let (w1, w3) = (&w1, &w3);
             let mut g = 0i64;
             for m in [w1, w3] {
                 for x in m.0.iter().flatten() {
@@ -548,13 +650,10 @@ mod fixed {
         let p = order as i64;
         let mut e = i64::from(slot.0.to_i32_saturating().unwrap_or(0));
         for _ in 0..MAX_ATTEMPTS {
-            match recurrence(&wm, fw.g, e, f, order, &mut x, &mut w, &recip) {
-                Err((k, l2)) => {
-                    // c̃⁽ᵏ⁾ ≈ 2^l2 too large: lower s so that it lands near 1
-                    e -= (l2 / k as i64).max(0) + 1;
-                    continue;
-                }
-                Ok(()) => {}
+            if let Err((k, l2)) = recurrence(&wm, fw.g, e, f, order, &mut x, &mut w, &recip) {
+                // c̃⁽ᵏ⁾ ≈ 2^l2 too large: lower s so that it lands near 1
+                e -= (l2 / k as i64).max(0) + 1;
+                continue;
             }
             let top = (0..6).filter_map(|comp| x[6 * order + comp].log2_mag()).max().map(|l| l - fi);
             match top {
@@ -639,22 +738,24 @@ impl<R: Real> TaylorSystem<R> for QColumnsTaylor<R> {
         }
     }
     fn taylor_coefficients(&self, _t0: &R, order: usize, c: &mut [R], scratch: &mut [R]) {
-        if let Some(wm) = &self.w_f64 {
-            if let (Some(c), Some(sc)) = (same_type_slice::<R, f64>(c), same_type_slice::<R, f64>(scratch)) {
-                return coefficients_f64(wm, order, c, sc);
-            }
-        }
-        if let (Some(w1), Some(w3)) =
-            ((&self.w1 as &dyn Any).downcast_ref::<Mat3<Mpfr>>(), (&self.w3 as &dyn Any).downcast_ref::<Mat3<Mpfr>>())
+        if let (Some((wm, a)), Some(c64), Some(sc64)) =
+            (&self.w_f64, same_type_slice::<R, f64>(c), same_type_slice::<R, f64>(scratch))
         {
-            if let (Some(c), Some(sc)) = (same_type_slice::<R, Mpfr>(c), same_type_slice::<R, Mpfr>(scratch)) {
-                if let (Some(fw), Some(slot)) = (&self.w_fixed, sc.last_mut()) {
-                    if fixed::coefficients(fw, order, c, slot) {
-                        return;
-                    }
-                }
-                return coefficients_mpfr(w1, w3, order, c, sc);
+            return coefficients_f64(wm, *a, order, c64, sc64);
+        }
+        if let (Some(w1), Some(w3), Some(a), Some(c), Some(sc)) = (
+            (&self.w1 as &dyn Any).downcast_ref::<Mat3<Mpfr>>(),
+            (&self.w3 as &dyn Any).downcast_ref::<Mat3<Mpfr>>(),
+            (&self.a as &dyn Any).downcast_ref::<Mpfr>(),
+            same_type_slice::<R, Mpfr>(c),
+            same_type_slice::<R, Mpfr>(scratch),
+        ) {
+            if let (Some(fw), Some(slot)) = (&self.w_fixed, sc.last_mut())
+                && fixed::coefficients(fw, order, c, slot)
+            {
+                return;
             }
+            return coefficients_mpfr(w1, w3, a, order, c, sc);
         }
         self.coefficients_generic(order, c, scratch)
     }
@@ -695,6 +796,58 @@ mod tests {
                 let diff = (a[i * (order + 1) + k] - b[i * (order + 1) + k]).abs();
                 assert!(diff <= 1e-12 * scale, "component {i}, order {k}: {diff:e} vs {scale:e}");
             }
+        }
+    }
+
+    /// The AVX and SSE2 Cauchy sums are the same operations lane by lane:
+    /// bitwise equal results (so f64 runs do not depend on the CPU).
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    #[test]
+    fn avx_and_sse2_cauchy_sums_agree_bitwise() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for len in [1usize, 2, 7, 16, 45] {
+            let mut row = |_: usize| -> [f64; 6] { std::array::from_fn(|_| next() * 10f64.powi((next() * 8.0) as i32)) };
+            let v: Vec<Vec<[f64; 6]>> = (0..4).map(|_| (0..len).map(&mut row).collect()).collect();
+            // SAFETY: SSE2 is enabled (cfg) and AVX was detected.
+            let (a, b) = unsafe { (cauchy_cross(&v[0], &v[1], &v[2], &v[3]), cauchy_cross_avx(&v[0], &v[1], &v[2], &v[3])) };
+            for i in 0..6 {
+                assert_eq!(a[i].to_bits(), b[i].to_bits(), "length {len}, lane {i}");
+            }
+        }
+    }
+
+    /// The AVX and baseline builds of the whole f64 kernel agree bitwise.
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    #[test]
+    fn avx_and_baseline_f64_kernels_agree_bitwise() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        let s = Swimmer::paper_helix();
+        let m = Model::new(s.d.p.clone(), Params::new(0.3, 1.1).unwrap());
+        let sys = QColumnsTaylor::new(&m);
+        let y = QColumns(m.clone()).state(&0.0, &Mat3::exp_so3(&Vec3([0.2, 0.5, -0.4])));
+        let (wm, a) = sys.w_f64.unwrap();
+        for order in [2usize, 15, 30] {
+            let mut c1 = vec![0.0; 6 * (order + 1)];
+            for i in 0..6 {
+                c1[i * (order + 1)] = y[i];
+            }
+            let mut c2 = c1.clone();
+            let mut sc = vec![0.0; sys.scratch_len(order)];
+            coefficients_f64_base(&wm, a, order, &mut c1, &mut sc);
+            // SAFETY: AVX was detected.
+            unsafe { coefficients_f64_avx(&wm, a, order, &mut c2, &mut sc) };
+            assert!(c1.iter().zip(&c2).all(|(x, y)| x.to_bits() == y.to_bits()), "order {order}");
         }
     }
 
@@ -758,7 +911,7 @@ mod tests {
                     sc.last_mut().unwrap().0.assign(start_scale);
                     assert!(fixed::coefficients(sys.w_fixed.as_ref().unwrap(), order, &mut fx, sc.last_mut().unwrap()));
                     let mut fl = base.clone();
-                    coefficients_mpfr(&sys.w1, &sys.w3, order, &mut fl, &mut sc);
+                    coefficients_mpfr(&sys.w1, &sys.w3, &sys.a, order, &mut fl, &mut sc);
                     for (name, c) in [("fixed", &fx), ("mpfr", &fl)] {
                         let hk = rule_step(c, order, opts.ln_tol);
                         assert!((hk / h - 1.0).abs() < 1e-9, "{bits} bits, a = {a}, {name}: step {hk:e} vs {h:e}");

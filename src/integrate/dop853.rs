@@ -23,6 +23,44 @@ use super::dop853_tableau::{A, BHH, C, D, ER};
 use super::{OdeSystem, Stats, Stepper};
 use crate::error::IntegrationError;
 
+/// The nonzero entries (j, aₛⱼ) of each row s of [`A`] (rows 0–15; row 12
+/// holds the weights b), and how many there are: the stage loops skip the
+/// zeros of the tableau without testing them.
+static A_NONZERO: ([[(usize, f64); 16]; 16], [usize; 16]) = {
+    let mut table = [[(0usize, 0.0f64); 16]; 16];
+    let mut count = [0usize; 16];
+    let mut s = 0;
+    while s < 16 {
+        let mut j = 0;
+        while j < 16 {
+            if A[s][j] != 0.0 {
+                table[s][count[s]] = (j, A[s][j]);
+                count[s] += 1;
+            }
+            j += 1;
+        }
+        s += 1;
+    }
+    (table, count)
+};
+
+/// The nonzero entries of row `s` of [`A`].
+#[inline]
+fn a_row(s: usize) -> &'static [(usize, f64)] {
+    &A_NONZERO.0[s][..A_NONZERO.1[s]]
+}
+
+/// Dimensions up to this keep their stage sums in local arrays.
+const SMALL: usize = 16;
+
+/// Stage `j` of the stage storage `k` (n values each); with N > 0 (then
+/// n = N) through a view of fixed-size rows, so that the loops over its
+/// components have a constant length.
+#[inline(always)]
+fn lane<const N: usize>(k: &[f64], n: usize, j: usize) -> &[f64] {
+    if N > 0 { &k.as_chunks::<N>().0[j] } else { &k[j * n..(j + 1) * n] }
+}
+
 /// Options of [`Dop853`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Dop853Options {
@@ -69,6 +107,10 @@ pub struct Dop853<S: OdeSystem<f64>> {
     y_prev: Vec<f64>,
     y_new: Vec<f64>,
     y_stage: Vec<f64>,
+    /// Σⱼ aₛⱼ kⱼ of a stage, then Σⱼ bⱼ kⱼ of the step.
+    incr: Vec<f64>,
+    /// Σⱼ erⱼ kⱼ, the 5th-order error estimate.
+    err5: Vec<f64>,
     /// Stages, `k[s·n + i]`; stage 0 holds f(t, y) (first same as last).
     k: Vec<f64>,
     facold: f64,
@@ -117,7 +159,9 @@ impl<S: OdeSystem<f64>> Dop853<S> {
             y_prev: y0.to_vec(),
             y_new: vec![0.0; n],
             y_stage: vec![0.0; n],
-            k: vec![0.0; 16 * n],
+            incr: vec![0.0; n],
+            err5: vec![0.0; n],
+            k: vec![0.0; 13 * n],
             facold: 1e-4,
             reject: false,
             stats: Cell::new(Stats::default()),
@@ -171,17 +215,155 @@ impl<S: OdeSystem<f64>> Dop853<S> {
         (100.0 * h.abs()).min(h1).min(h_max) * dir
     }
 
-    fn stage_state(&mut self, s: usize, h: f64) {
-        let n = self.n;
-        self.y_stage.copy_from_slice(&self.y);
-        for (j, &a) in A[s].iter().enumerate().take(s) {
-            if a != 0.0 {
-                let kj = &self.k[j * n..(j + 1) * n];
-                let ha = h * a;
-                for (ys, kv) in self.y_stage.iter_mut().zip(kj) {
-                    *ys += ha * kv;
+    /// y_stage = y + h Σⱼ aₛⱼ kⱼ, the increment summed first (as Hairer's code
+    /// does: one rounding at the scale of y).
+    fn stage_state<const N: usize>(&mut self, s: usize, h: f64) {
+        let n = if N == 0 { self.n } else { N };
+        // with n a small constant the sums live in registers
+        let mut local = [0.0f64; SMALL];
+        let incr = if N > 0 && N <= SMALL { &mut local[..n] } else { &mut self.incr[..n] };
+        let row = a_row(s);
+        // every row starts with a nonzero aₛ₀
+        let (j0, a0) = row[0];
+        for (v, &kv) in incr.iter_mut().zip(lane::<N>(&self.k, n, j0)) {
+            *v = a0 * kv;
+        }
+        for &(j, a) in &row[1..] {
+            for (v, &kv) in incr.iter_mut().zip(lane::<N>(&self.k, n, j)) {
+                *v += a * kv;
+            }
+        }
+        for ((ys, &y), &d) in self.y_stage[..n].iter_mut().zip(&self.y[..n]).zip(incr.iter()) {
+            *ys = y + h * d;
+        }
+    }
+
+    /// [`Stepper::step`] with n = N (N = 0: n = self.n).
+    fn step_n<const N: usize>(&mut self, t_end: f64) -> Result<(), IntegrationError> {
+        let n = if N == 0 { self.n } else { N };
+        let span = t_end - self.t;
+        if span == 0.0 {
+            return Ok(());
+        }
+        let dir = span.signum();
+        let h_max = self.opts.h_max.min(span.abs().max(f64::MIN_POSITIVE));
+        if self.h == 0.0 {
+            self.h = match self.opts.h_init {
+                Some(h) => h.abs().min(h_max) * dir,
+                None => self.initial_step(dir, h_max),
+            };
+        }
+        let (rtol, atol) = (self.opts.rtol, self.opts.atol);
+        loop {
+            let mut h = self.h.abs().min(h_max) * dir;
+            if 0.1 * h.abs() <= self.t.abs() * f64::EPSILON || h == 0.0 {
+                return Err(IntegrationError::StepSizeUnderflow { t: self.t, h, tol: rtol });
+            }
+            // land exactly on t_end when close (Hairer: x + 1.01 h beyond xend)
+            let last = (self.t + 1.01 * h - t_end) * dir > 0.0;
+            if last {
+                h = t_end - self.t;
+            }
+            for (s, &cs) in C.iter().enumerate().take(12).skip(1) {
+                self.stage_state::<N>(s, h);
+                let ts = self.t + cs * h;
+                let (_, rest) = self.k.split_at_mut(s * n);
+                self.sys.rhs(&ts, &self.y_stage, &mut rest[..n]);
+            }
+            self.count_rhs(11);
+            // new solution y + h Σ bⱼ kⱼ (b = A[12][0..12]) and the 5th-order
+            // error Σ erⱼ kⱼ, in one pass over the stages
+            let (mut local_b, mut local_e) = ([0.0f64; SMALL], [0.0f64; SMALL]);
+            let (incr, e5s) = if N > 0 && N <= SMALL {
+                (&mut local_b[..n], &mut local_e[..n])
+            } else {
+                (&mut self.incr[..n], &mut self.err5[..n])
+            };
+            // stage 0 has b₀ ≠ 0 and er₀ ≠ 0; stages 1–4 have both zero
+            for ((v, e), &kv) in incr.iter_mut().zip(e5s.iter_mut()).zip(lane::<N>(&self.k, n, 0)) {
+                *v = A[12][0] * kv;
+                *e = ER[0] * kv;
+            }
+            for j in 5..12 {
+                let (b, er) = (A[12][j], ER[j]);
+                for ((v, e), &kv) in incr.iter_mut().zip(e5s.iter_mut()).zip(lane::<N>(&self.k, n, j)) {
+                    *v += b * kv;
+                    *e += er * kv;
                 }
             }
+            let mut err5 = 0.0;
+            let mut err3 = 0.0;
+            let mut finite = true;
+            for i in 0..n {
+                let yn = self.y[i] + h * incr[i];
+                self.y_new[i] = yn;
+                let sk = atol + rtol * self.y[i].abs().max(yn.abs());
+                // b − b̂₃ = b − bhh at stages 0, 8, 11
+                let mut e3 = incr[i];
+                for &(j, bh) in &BHH {
+                    e3 -= bh * lane::<N>(&self.k, n, j)[i];
+                }
+                err5 += (e5s[i] / sk).powi(2);
+                err3 += (e3 / sk).powi(2);
+                finite &= yn.is_finite();
+            }
+            let mut deno = err5 + 0.01 * err3;
+            if deno <= 0.0 {
+                deno = 1.0;
+            }
+            let err = h.abs() * err5 * (1.0 / (n as f64 * deno)).sqrt();
+            if !err.is_finite() || !finite {
+                // treat as a failed step with the smallest allowed ratio
+                let mut st = self.stats.get();
+                st.rejected_steps += 1;
+                self.stats.set(st);
+                self.h = h * self.opts.fac_min;
+                self.reject = true;
+                if self.h.abs() < f64::MIN_POSITIVE * 1e10 {
+                    return Err(IntegrationError::NonFinite { t: self.t });
+                }
+                continue;
+            }
+            // err^(1/8)
+            let fac11 = err.sqrt().sqrt().sqrt();
+            let fac = (fac11 / self.opts.safety).clamp(1.0 / self.opts.fac_max, 1.0 / self.opts.fac_min);
+            let mut h_new = h / fac;
+            if err <= 1.0 {
+                self.facold = err.max(1e-4);
+                // accept: keep the old f(t, y) at index 12 for the dense output
+                // and put f(t + h, y_new) at index 0 (first same as last)
+                self.k.copy_within(0..n, 12 * n);
+                let t_new = self.t + h;
+                {
+                    let (k0, _) = self.k.split_at_mut(n);
+                    self.sys.rhs(&t_new, &self.y_new, k0);
+                }
+                self.count_rhs(1);
+                // y_prev ← y ← y_new, by swaps
+                std::mem::swap(&mut self.y_prev, &mut self.y);
+                std::mem::swap(&mut self.y, &mut self.y_new);
+                self.t_prev = self.t;
+                self.t = if last { t_end } else { t_new };
+                if h_new.abs() > h_max {
+                    h_new = h_max * dir;
+                }
+                if self.reject {
+                    h_new = h_new.abs().min(h.abs()) * dir;
+                }
+                self.reject = false;
+                // a shortened last step should not shrink the next proposal
+                self.h = if last { h_new.abs().max(self.h.abs()) * dir } else { h_new };
+                let mut st = self.stats.get();
+                st.accepted_steps += 1;
+                self.stats.set(st);
+                return Ok(());
+            }
+            h_new = h / (1.0 / self.opts.fac_min).min(fac11 / self.opts.safety);
+            self.reject = true;
+            let mut st = self.stats.get();
+            st.rejected_steps += 1;
+            self.stats.set(st);
+            self.h = h_new;
         }
     }
 
@@ -213,20 +395,24 @@ impl<S: OdeSystem<f64>> Dop853<S> {
         let DenseCache { cont, extra, scratch, .. } = &mut *dc;
         for e in 0..3 {
             let s = 13 + e;
-            scratch.copy_from_slice(y0);
-            for (j, &a) in A[s].iter().enumerate().take(s) {
+            let (done, rest) = extra.split_at_mut(e * n);
+            // the increment Σⱼ aₛⱼ kⱼ first, as in stage_state
+            let incr = &mut rest[..n];
+            incr.fill(0.0);
+            for (j, &a) in A[s][..s].iter().enumerate() {
                 if a == 0.0 {
                     continue;
                 }
-                let kj: &[f64] = if j >= 13 { &extra[(j - 13) * n..(j - 12) * n] } else { stage(j) };
-                for i in 0..n {
-                    scratch[i] += h * a * kj[i];
+                let kj: &[f64] = if j >= 13 { &done[(j - 13) * n..(j - 12) * n] } else { stage(j) };
+                for (v, &kv) in incr.iter_mut().zip(kj) {
+                    *v += a * kv;
                 }
             }
+            for ((sc, &y), &d) in scratch.iter_mut().zip(y0).zip(incr.iter()) {
+                *sc = y + h * d;
+            }
             let ts = self.t_prev + C[s] * h;
-            let mut out = vec![0.0; n];
-            self.sys.rhs(&ts, scratch, &mut out);
-            extra[e * n..(e + 1) * n].copy_from_slice(&out);
+            self.sys.rhs(&ts, scratch, incr);
         }
         self.count_rhs(3);
         for i in 0..n {
@@ -270,123 +456,13 @@ impl<S: OdeSystem<f64>> Stepper<f64> for Dop853<S> {
     }
 
     fn step(&mut self, t_end: &f64) -> Result<(), IntegrationError> {
-        let n = self.n;
-        let t_end = *t_end;
-        let span = t_end - self.t;
-        if span == 0.0 {
-            return Ok(());
-        }
-        let dir = span.signum();
-        let h_max = self.opts.h_max.min(span.abs().max(f64::MIN_POSITIVE));
-        if self.h == 0.0 {
-            self.h = match self.opts.h_init {
-                Some(h) => h.abs().min(h_max) * dir,
-                None => self.initial_step(dir, h_max),
-            };
-        }
-        let (rtol, atol) = (self.opts.rtol, self.opts.atol);
-        loop {
-            let mut h = self.h.abs().min(h_max) * dir;
-            if 0.1 * h.abs() <= self.t.abs() * f64::EPSILON || h == 0.0 {
-                return Err(IntegrationError::StepSizeUnderflow { t: self.t, h, tol: rtol });
-            }
-            // land exactly on t_end when close (Hairer: x + 1.01 h beyond xend)
-            let last = (self.t + 1.01 * h - t_end) * dir > 0.0;
-            if last {
-                h = t_end - self.t;
-            }
-            for s in 1..12 {
-                self.stage_state(s, h);
-                let ts = self.t + C[s] * h;
-                let (_, rest) = self.k.split_at_mut(s * n);
-                self.sys.rhs(&ts, &self.y_stage, &mut rest[..n]);
-            }
-            self.count_rhs(11);
-            // new solution: y + h Σ b_j k_j with b = A[12][0..12]
-            self.y_new.copy_from_slice(&self.y);
-            for (j, &b) in A[12].iter().enumerate().take(12) {
-                if b != 0.0 {
-                    let kj = &self.k[j * n..(j + 1) * n];
-                    for (yn, kv) in self.y_new.iter_mut().zip(kj) {
-                        *yn += h * b * kv;
-                    }
-                }
-            }
-            let mut err5 = 0.0;
-            let mut err3 = 0.0;
-            let mut finite = true;
-            for i in 0..n {
-                let sk = atol + rtol * self.y[i].abs().max(self.y_new[i].abs());
-                let mut e5 = 0.0;
-                let mut bsum = 0.0;
-                for j in 0..12 {
-                    let kj = self.k[j * n + i];
-                    e5 += ER[j] * kj;
-                    bsum += A[12][j] * kj;
-                }
-                let mut e3 = bsum;
-                for &(j, bh) in &BHH {
-                    e3 -= bh * self.k[j * n + i];
-                }
-                err5 += (e5 / sk).powi(2);
-                err3 += (e3 / sk).powi(2);
-                finite &= self.y_new[i].is_finite();
-            }
-            let mut deno = err5 + 0.01 * err3;
-            if deno <= 0.0 {
-                deno = 1.0;
-            }
-            let err = h.abs() * err5 * (1.0 / (n as f64 * deno)).sqrt();
-            if !err.is_finite() || !finite {
-                // treat as a failed step with the smallest allowed ratio
-                let mut st = self.stats.get();
-                st.rejected_steps += 1;
-                self.stats.set(st);
-                self.h = h * self.opts.fac_min;
-                self.reject = true;
-                if self.h.abs() < f64::MIN_POSITIVE * 1e10 {
-                    return Err(IntegrationError::NonFinite { t: self.t });
-                }
-                continue;
-            }
-            let fac11 = err.powf(1.0 / 8.0);
-            let fac = (fac11 / self.opts.safety).clamp(1.0 / self.opts.fac_max, 1.0 / self.opts.fac_min);
-            let mut h_new = h / fac;
-            if err <= 1.0 {
-                self.facold = err.max(1e-4);
-                // accept: keep the old f(t, y) at index 12 for the dense output
-                // and put f(t + h, y_new) at index 0 (first same as last)
-                self.k.copy_within(0..n, 12 * n);
-                let t_new = self.t + h;
-                {
-                    let (k0, _) = self.k.split_at_mut(n);
-                    self.sys.rhs(&t_new, &self.y_new, k0);
-                }
-                self.count_rhs(1);
-                std::mem::swap(&mut self.y_prev, &mut self.y);
-                self.y.copy_from_slice(&self.y_new);
-                self.t_prev = self.t;
-                self.t = if last { t_end } else { t_new };
-                if h_new.abs() > h_max {
-                    h_new = h_max * dir;
-                }
-                if self.reject {
-                    h_new = h_new.abs().min(h.abs()) * dir;
-                }
-                self.reject = false;
-                // a shortened last step should not shrink the next proposal
-                self.h = if last { h_new.abs().max(self.h.abs()) * dir } else { h_new };
-                let mut st = self.stats.get();
-                st.accepted_steps += 1;
-                self.stats.set(st);
-                return Ok(());
-            }
-            h_new = h / (1.0 / self.opts.fac_min).min(fac11 / self.opts.safety);
-            self.reject = true;
-            let mut st = self.stats.get();
-            st.rejected_steps += 1;
-            self.stats.set(st);
-            self.h = h_new;
+        // the dimensions of the crate's forms get code with n a constant (the
+        // loops over components unrolled); others the same code with n read
+        match self.n {
+            4 => self.step_n::<4>(*t_end),
+            6 => self.step_n::<6>(*t_end),
+            9 => self.step_n::<9>(*t_end),
+            _ => self.step_n::<0>(*t_end),
         }
     }
 
@@ -468,6 +544,28 @@ mod tests {
     }
 
     #[test]
+    fn nonzero_rows_rebuild_the_tableau_and_start_at_stage_zero() {
+        for (s, a_s) in A.iter().enumerate().skip(1) {
+            let row = a_row(s);
+            assert_eq!(row[0].0, 0, "row {s} must start with a nonzero a_s0");
+            let mut rebuilt = [0.0f64; 16];
+            for &(j, a) in row {
+                rebuilt[j] = a;
+            }
+            assert_eq!(rebuilt.map(f64::to_bits), a_s.map(f64::to_bits), "row {s}");
+        }
+    }
+
+    #[test]
+    fn weights_vanish_at_stages_one_to_four() {
+        // the step's b-sum and 5th-order error skip stages 1–4
+        assert!(A[12][0].abs() > 0.0 && ER[0].abs() > 0.0);
+        for j in 1..5 {
+            assert!(A[12][j].abs() == 0.0 && ER[j].abs() == 0.0, "stage {j}");
+        }
+    }
+
+    #[test]
     fn tableau_satisfies_order_conditions() {
         // row sums equal the nodes
         for s in 1..16 {
@@ -490,8 +588,8 @@ mod tests {
             let target = 1.0 / f64::from((q + 1) * (q + 2));
             assert!((s - target).abs() < 1e-12, "q = {q}: {s} vs {target}");
         }
-        assert_eq!(C[11], 1.0);
-        assert_eq!(C[12], 1.0);
+        assert_eq!(C[11].to_bits(), 1f64.to_bits());
+        assert_eq!(C[12].to_bits(), 1f64.to_bits());
     }
 
     #[test]
@@ -543,7 +641,7 @@ mod tests {
         // at the step ends the dense output is the step itself
         let mut out = [0.0; 2];
         s.dense(&10.0, &mut out);
-        assert_eq!(out[0], s.y()[0]);
+        assert_eq!(out[0].to_bits(), s.y()[0].to_bits());
     }
 
     #[test]

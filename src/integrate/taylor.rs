@@ -15,7 +15,10 @@
 //!   rule; its derivative likewise. Events are located on it by
 //!   [`super::events`], at the working precision.
 //! * **Time** is kept at the working precision, so long runs at 256 bits do
-//!   not lose digits to an f64 clock.
+//!   not lose digits to an f64 clock, and each step advances the state by
+//!   exactly the step the clock takes, (t + h) − t, so that the rounding of
+//!   t + h (an ulp of t, large against an ulp of h late in a long run) does
+//!   not accumulate as a phase error.
 //!
 //! References: À. Jorba, M. Zou, "A software package for the numerical
 //! integration of ODEs by means of high-order Taylor methods", Exp. Math. 14
@@ -152,7 +155,7 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
         if !(opts.safety > 0.0 && opts.safety <= 1.0) {
             return Err(IntegrationError::InitialState(format!("safety factor {} must lie in (0, 1]", opts.safety)));
         }
-        if !(opts.h_max > 0.0) {
+        if opts.h_max.is_nan() || opts.h_max <= 0.0 {
             return Err(IntegrationError::InitialState(format!("largest step {} must be positive", opts.h_max)));
         }
         let prec = y0[0].prec();
@@ -267,6 +270,11 @@ impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
             h = span.abs();
         }
         let h_signed = if forward { h } else { -h };
+        // the step the clock takes: t_new − t is h up to the rounding of
+        // t + h (an ulp of t, which at t ≫ h is far more than an ulp of h);
+        // the state is advanced by exactly that step
+        let t_new = if last { t_end.clone() } else { self.t.clone() + &h_signed };
+        let h_signed = t_new.clone() - &self.t;
         let mut y_new = std::mem::take(&mut self.y);
         self.horner(&h_signed, &mut y_new);
         if !y_new.iter().all(Real::is_finite) {
@@ -275,11 +283,7 @@ impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
         }
         self.y = y_new;
         self.t_prev.set(&self.t);
-        if last {
-            self.t.set(t_end);
-        } else {
-            self.t += &h_signed;
-        }
+        self.t = t_new;
         self.h_last = h_signed;
         self.stats.accepted_steps += 1;
         Ok(())
@@ -344,7 +348,8 @@ mod tests {
         let ln2 = std::f64::consts::LN_2;
         assert!((ln_abs(&tiny) - (l3 - 5000.0 * ln2)).abs() < 1e-9);
         assert!((ln_abs(&huge) - (l3 + 5000.0 * ln2)).abs() < 1e-9);
-        assert_eq!(ln_abs(&Mpfr::from_f64(0.0, 128)), f64::NEG_INFINITY);
+        let l0 = ln_abs(&Mpfr::from_f64(0.0, 128));
+        assert!(l0.is_infinite() && l0 < 0.0);
         assert!((ln_abs(&-0.25f64) + 4f64.ln()).abs() < 1e-15);
     }
 
