@@ -22,6 +22,7 @@ pub mod dynamics;
 pub mod equilibria;
 pub mod error;
 pub mod fit;
+pub mod figures;
 pub mod integrate;
 pub mod linalg;
 pub mod period;

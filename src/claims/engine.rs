@@ -113,6 +113,8 @@ pub struct ClaimResult {
     pub section: String,
     /// Statement.
     pub statement: String,
+    /// How it is judged.
+    pub kind: ClaimKind,
     /// Verdict.
     pub verdict: Verdict,
     /// Why, in words.
@@ -453,6 +455,7 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
         label: info.label.into(),
         section: info.section.into(),
         statement: info.statement.into(),
+        kind: info.kind,
         verdict,
         reason,
         claimed_order: info.kind.claimed_order(),

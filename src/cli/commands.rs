@@ -17,7 +17,7 @@ use magswim::report;
 use magswim::sim::{Accuracy, Sim, SimReal};
 use magswim::swimmer::{Swimmer, file};
 
-use super::{Command, Format, SwimmerCmd};
+use super::{Command, FigureFormat, Format, SwimmerCmd};
 
 pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     match cmd {
@@ -33,6 +33,8 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
         }
         Command::Claims { format } => claims(format),
+        Command::Figures { out, swimmer, format, quick, only } => figures(&out, &swimmer, format, quick, only.as_deref()),
+        Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
     }
 }
 
@@ -481,6 +483,78 @@ fn claims(format: Format) -> anyhow::Result<i32> {
             for c in &all {
                 let i = c.info();
                 println!("{:<40} {:<30} {}", i.id, i.label, i.statement);
+            }
+        }
+    }
+    Ok(0)
+}
+
+fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, only: Option<&str>) -> anyhow::Result<i32> {
+    use magswim::figures as fg;
+    let sw = load(sw)?;
+    let fmt = match format {
+        FigureFormat::Svg => fg::Format::Svg,
+        FigureFormat::Png => fg::Format::Png,
+    };
+    let wanted = |name: &str| only.is_none_or(|p| name.starts_with(p));
+    let n = if quick { 6 } else { 40 };
+    let samples = if quick { 60 } else { 400 };
+    let mut marks = fg::a2_points();
+    marks.extend(fg::psi_pi4_points());
+    let mut made = Vec::new();
+    let start = std::time::Instant::now();
+    let mut figs: Vec<Box<dyn Fn() -> anyhow::Result<fg::Figure> + '_>> = Vec::new();
+    if wanted("small-a-comp") {
+        figs.push(Box::new(|| Ok(fg::small_a_comp(&sw, n)?)));
+    }
+    if wanted("a-2") {
+        figs.push(Box::new(|| Ok(fg::magnetic_frame(&sw, "a-2", "Moment in the magnetic frame, a = 2 (fig. a=2)", &fg::a2_points(), samples)?)));
+    }
+    if wanted("psi-pi-4") {
+        figs.push(Box::new(|| {
+            Ok(fg::magnetic_frame(&sw, "psi-pi-4", "Moment in the magnetic frame, ψ = π/4 (fig. psi=pi/4)", &fg::psi_pi4_points(), samples)?)
+        }));
+    }
+    if wanted("param-regimes") {
+        let (na, np) = if quick { (24, 24) } else { (120, 120) };
+        let (sw, marks) = (&sw, marks.clone());
+        figs.push(Box::new(move || Ok(fg::param_regimes(sw, na, np, &marks, &[])?)));
+    }
+    if wanted("convergence") {
+        figs.push(Box::new(|| {
+            let rep = report::verify(&sw, true, &|_| {})?;
+            Ok(fg::convergence(&rep.claims))
+        }));
+    }
+    for f in figs {
+        let fig = f()?;
+        let path = fg::render(&fig, out, fmt).map_err(|e| anyhow::anyhow!(e))?;
+        made.push(path);
+    }
+    for p in &made {
+        println!("{}", p.display());
+    }
+    eprintln!("{} figures in {:.1} s", made.len(), start.elapsed().as_secs_f64());
+    Ok(0)
+}
+
+fn equilibria(a: f64, psi: f64, sw: &str, format: Format) -> anyhow::Result<i32> {
+    let sw = load(sw)?;
+    let model = Model::new(sw.d.p.clone(), Params::new(a, psi)?);
+    let all = magswim::equilibria::all_equilibria(&model, &sw.d);
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "a": a, "psi": psi, "swimmer": sw.name, "equilibria": all }))?),
+        _ => {
+            println!("{} relative equilibria at a = {a}, ψ = {psi} ({} stable)", all.len(), all.iter().filter(|e| e.stable).count());
+            for (k, e) in all.iter().enumerate() {
+                let q = magswim::linalg::Mat3(e.q);
+                let lam = magswim::claims::low_a::lambda_of(&sw.d, &q);
+                println!(
+                    "  #{k}: {} |w| = {:.1e}, λ = {lam:.6}, eigenvalues {}",
+                    if e.stable { "stable  " } else { "unstable" },
+                    e.residual,
+                    e.eigenvalues.iter().map(|(r, i)| if *i == 0.0 { format!("{r:.4e}") } else { format!("{r:.4e}{i:+.4e}i") }).collect::<Vec<_>>().join(", ")
+                );
             }
         }
     }

@@ -135,12 +135,54 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+    /// Draw the paper's figures (and ours) as SVG or PNG files.
+    Figures {
+        /// Output directory.
+        #[arg(long, default_value = "figures")]
+        out: std::path::PathBuf,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// svg or png.
+        #[arg(long, value_enum, default_value = "svg")]
+        format: FigureFormat,
+        /// Fewer points per curve (for tests).
+        #[arg(long)]
+        quick: bool,
+        /// Draw only the figures whose name starts with this.
+        #[arg(long)]
+        only: Option<String>,
+    },
+    /// All relative equilibria at (a, ψ), with their stability.
+    Equilibria {
+        /// Mason number a.
+        #[arg(long)]
+        a: f64,
+        /// Cone angle ψ.
+        #[arg(long)]
+        psi: f64,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
     /// List the claims.
     Claims {
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+}
+
+/// Figure file format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FigureFormat {
+    /// SVG.
+    Svg,
+    /// PNG.
+    Png,
 }
 
 #[derive(Subcommand, Debug)]

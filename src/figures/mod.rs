@@ -1,0 +1,324 @@
+//! The paper's figures, drawn from magswim's own integrations and encoded
+//! formulas (the paper's source has none of its figure files).
+//!
+//! A figure is data first ([`Figure`]: panels of named series and markers),
+//! then drawing ([`render`], SVG or PNG with plotters). Tests check the data
+//! (non-empty, finite) and that the files are produced and well formed.
+//!
+//! | function | paper | content |
+//! |---|---|---|
+//! | [`small_a_comp`] | fig: small a comp | periods vs cos ψ at a = 10⁻³, 0.0159, 0.0208: measured (solid) vs (periodlowa) (dashed) |
+//! | [`magnetic_frame`] with a = 2 | fig: a=2 | Qᵀm in the magnetic frame, projected ⊥ e₃, several ψ |
+//! | [`magnetic_frame`] with ψ = π/4 | fig: psi=pi/4 | the same at ψ = π/4 for several a, e₃ and B marked |
+//! | [`param_regimes`] | fig: param regimes | number of stable relative equilibria over (a, ψ) |
+//! | [`convergence`] | (ours) | every convergence study of a verification report, log–log |
+
+pub mod render;
+
+pub use render::{Format, render};
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+use crate::claims::engine::ClaimResult;
+use crate::claims::low_a::{measured_period, period_formula, transient};
+use crate::dynamics::{Model, Params};
+use crate::equilibria::all_equilibria;
+use crate::error::ClaimError;
+use crate::linalg::Mat3;
+use crate::period::PeriodOptions;
+use crate::sim::{Accuracy, Sim};
+use crate::swimmer::Swimmer;
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Solid line (numerics).
+    Solid,
+    /// Dashed line (predictions).
+    Dashed,
+    /// Markers only.
+    Points,
+}
+
+/// A named curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// (x, y) points.
+    pub points: Vec<(f64, f64)>,
+    /// Line style.
+    pub style: Style,
+    /// Colour index (palette in [`render`]).
+    pub color: usize,
+}
+
+/// A marked point (e₃, B, …).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Marker {
+    /// Legend text.
+    pub name: String,
+    /// Position.
+    pub at: (f64, f64),
+    /// `dot`, `star` or `cross`.
+    pub shape: MarkerShape,
+}
+
+/// Marker shapes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MarkerShape {
+    /// Filled circle (e₃ in the paper).
+    Dot,
+    /// Star (B in the paper), drawn as a triangle.
+    Star,
+    /// Cross (parameter points).
+    Cross,
+}
+
+/// A shaded grid of cells: value → grey level.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shading {
+    /// Cell edges in x.
+    pub x_edges: Vec<f64>,
+    /// Cell edges in y.
+    pub y_edges: Vec<f64>,
+    /// Values, `values[i][j]` for x-cell i, y-cell j.
+    pub values: Vec<Vec<u8>>,
+    /// Legend text per value.
+    pub legend: Vec<(u8, String)>,
+}
+
+/// One panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    /// Title.
+    pub title: String,
+    /// x-axis label.
+    pub x_label: String,
+    /// y-axis label.
+    pub y_label: String,
+    /// Curves.
+    pub series: Vec<Series>,
+    /// Marked points.
+    pub markers: Vec<Marker>,
+    /// Background shading.
+    pub shading: Option<Shading>,
+    /// Force equal scales on both axes (trajectories).
+    pub equal_aspect: bool,
+}
+
+impl Panel {
+    fn new(title: impl Into<String>, x: impl Into<String>, y: impl Into<String>) -> Self {
+        Panel {
+            title: title.into(),
+            x_label: x.into(),
+            y_label: y.into(),
+            series: vec![],
+            markers: vec![],
+            shading: None,
+            equal_aspect: false,
+        }
+    }
+    /// Every point of every series finite, and at least one non-empty series
+    /// or shading.
+    pub fn is_well_formed(&self) -> bool {
+        let finite = self.series.iter().all(|s| s.points.iter().all(|(x, y)| x.is_finite() && y.is_finite()));
+        let nonempty = self.series.iter().any(|s| !s.points.is_empty()) || self.shading.is_some();
+        finite && nonempty
+    }
+}
+
+/// A figure: a title, a file stem and panels laid out in `columns`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// File stem (`small-a-comp`).
+    pub name: String,
+    /// Title.
+    pub title: String,
+    /// Panels.
+    pub panels: Vec<Panel>,
+    /// Panels per row.
+    pub columns: usize,
+}
+
+fn f64_sim(sw: &Swimmer) -> Result<Sim<f64>, ClaimError> {
+    Ok(Sim::<f64>::new(sw, Accuracy::Dop853 { tol: 1e-11 })?)
+}
+
+/// Fig. "small a comp": periods vs cos ψ at a = 10⁻³, 0.0159, 0.0208, measured
+/// in SO(3) (solid) against (periodlowa) (dashed), on the periodic side
+/// ψ ∉ [π/2 − ι − 0.02, π/2 + ι + 0.02], `n` values of ψ per side.
+pub fn small_a_comp(sw: &Swimmer, n: usize) -> Result<Figure, ClaimError> {
+    let sim = f64_sim(sw)?;
+    let iota = sw.d.iota;
+    let mut panels = Vec::new();
+    for (k, a) in [1e-3, 0.0159, 0.0208].into_iter().enumerate() {
+        let mut p = Panel::new(format!("a = {a}"), "cos ψ", "period T");
+        let mut left = (Vec::new(), Vec::new());
+        let mut right = (Vec::new(), Vec::new());
+        for side in 0..2 {
+            for j in 0..n {
+                let f = (j as f64 + 0.5) / n as f64;
+                let psi = if side == 0 { 0.02 + (FRAC_PI_2 - iota - 0.04) * f } else { FRAC_PI_2 + iota + 0.02 + (PI - FRAC_PI_2 - iota - 0.04) * f };
+                let model = sim.model(a, psi)?;
+                let pred = period_formula(&sim.d, &model.params);
+                let target = if side == 0 { &mut left } else { &mut right };
+                if let Ok((t, _)) = measured_period(&sim, &model) {
+                    target.0.push((psi.cos(), t));
+                }
+                target.1.push((psi.cos(), pred));
+            }
+        }
+        for (side, (meas, pred)) in [(0, left), (1, right)] {
+            let tag = if side == 0 { "ψ < π/2 − ι" } else { "ψ > π/2 + ι" };
+            p.series.push(Series { name: format!("numerics, {tag}"), points: meas, style: Style::Solid, color: k });
+            p.series.push(Series { name: format!("(periodlowa), {tag}"), points: pred, style: Style::Dashed, color: k });
+        }
+        panels.push(p);
+    }
+    Ok(Figure { name: "small-a-comp".into(), title: "Periods of the periodic solutions vs cos ψ (fig. small a comp)".into(), panels, columns: 3 })
+}
+
+/// The trajectory of Qᵀm in the magnetic frame projected ⊥ e₃, over one
+/// period (or `window` time units when the motion is not periodic), after
+/// the transient.
+pub fn moment_curve(sim: &Sim<f64>, a: f64, psi: f64, samples: usize) -> Result<Vec<(f64, f64)>, ClaimError> {
+    let model = sim.model(a, psi)?;
+    let tr = transient(&sim.d, 53);
+    let q0 = Mat3::identity(53);
+    let span = match sim.period(&model, &q0, &PeriodOptions { transient: tr, periods: 2, max_time: 2e4 / a.min(1.0) }) {
+        Ok(r) => r.period,
+        Err(_) => 2.0 * PI / a,
+    };
+    let times: Vec<f64> = (0..=samples).map(|k| tr + span * k as f64 / samples as f64).collect();
+    let qs = sim.sample(&model, &q0, &0.0, &times)?;
+    Ok(qs.iter().map(|q| {
+        let m = q.tr_mul_vec(&sim.d.moment);
+        (m.0[0], m.0[1])
+    }).collect())
+}
+
+/// Figs. "a=2" and "psi=pi/4": trajectories of the moment in the magnetic
+/// frame (numerics only), one series per (a, ψ), e₃ at the origin and, when
+/// ψ is fixed, B marked.
+pub fn magnetic_frame(sw: &Swimmer, name: &str, title: &str, points: &[(f64, f64)], samples: usize) -> Result<Figure, ClaimError> {
+    let sim = f64_sim(sw)?;
+    let mut p = Panel::new(title, "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+    p.equal_aspect = true;
+    for (k, &(a, psi)) in points.iter().enumerate() {
+        let c = moment_curve(&sim, a, psi, samples)?;
+        let style = if c.len() > 1 && c.iter().all(|q| (q.0 - c[0].0).abs() < 1e-9 && (q.1 - c[0].1).abs() < 1e-9) { Style::Points } else { Style::Solid };
+        p.series.push(Series { name: format!("a = {a}, ψ = {psi:.4}"), points: c, style, color: k });
+    }
+    p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });
+    let psis: Vec<f64> = points.iter().map(|p| p.1).collect();
+    if psis.iter().all(|x| (x - psis[0]).abs() < 1e-12) {
+        p.markers.push(Marker { name: "B".into(), at: (psis[0].sin(), 0.0), shape: MarkerShape::Star });
+    }
+    Ok(Figure { name: name.into(), title: title.into(), panels: vec![p], columns: 1 })
+}
+
+/// The (a, ψ) points of fig. "a=2".
+pub fn a2_points() -> Vec<(f64, f64)> {
+    [0.1, 0.3, 0.6, 0.9, 1.2].iter().map(|&psi| (2.0, psi)).collect()
+}
+
+/// The (a, ψ) points of fig. "psi=pi/4".
+pub fn psi_pi4_points() -> Vec<(f64, f64)> {
+    [0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 3.0].iter().map(|&a| (a, FRAC_PI_4)).collect()
+}
+
+/// Fig. "param regimes": the number of stable relative equilibria over a
+/// grid of (log₁₀ a, ψ), from [`all_equilibria`], with `marks` (the
+/// parameters of the other figures) as crosses and `periodic` (where the
+/// long-time campaign found stable periodic orbits) as dots.
+pub fn param_regimes(sw: &Swimmer, na: usize, npsi: usize, marks: &[(f64, f64)], periodic: &[(f64, f64)]) -> Result<Figure, ClaimError> {
+    let (la0, la1) = (-3.0f64, 1.0f64);
+    let x_edges: Vec<f64> = (0..=na).map(|i| la0 + (la1 - la0) * i as f64 / na as f64).collect();
+    let y_edges: Vec<f64> = (0..=npsi).map(|j| PI * j as f64 / npsi as f64).collect();
+    use rayon::prelude::*;
+    let values: Vec<Vec<u8>> = (0..na)
+        .into_par_iter()
+        .map(|i| {
+            let a = 10f64.powf(0.5 * (x_edges[i] + x_edges[i + 1]));
+            (0..npsi)
+                .map(|j| {
+                    let psi = 0.5 * (y_edges[j] + y_edges[j + 1]);
+                    match Params::new(a, psi) {
+                        Ok(pr) => all_equilibria(&Model::new(sw.d.p.clone(), pr), &sw.d).iter().filter(|e| e.stable).count().min(3) as u8,
+                        Err(_) => 0,
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let mut p = Panel::new("stable relative equilibria", "log₁₀ a", "ψ");
+    p.shading = Some(Shading {
+        x_edges,
+        y_edges,
+        values,
+        legend: vec![(0, "none".into()), (1, "one".into()), (2, "two".into()), (3, "three or more".into())],
+    });
+    p.series.push(Series {
+        name: "ψ = π/2 ± ι".into(),
+        points: vec![(la0, FRAC_PI_2 - sw.d.iota), (la1, FRAC_PI_2 - sw.d.iota)],
+        style: Style::Dashed,
+        color: 0,
+    });
+    p.series.push(Series { name: String::new(), points: vec![(la0, FRAC_PI_2 + sw.d.iota), (la1, FRAC_PI_2 + sw.d.iota)], style: Style::Dashed, color: 0 });
+    for &(a, psi) in marks {
+        p.markers.push(Marker { name: "figure points".into(), at: (a.log10(), psi), shape: MarkerShape::Cross });
+    }
+    if !periodic.is_empty() {
+        p.series.push(Series {
+            name: "stable periodic orbit found".into(),
+            points: periodic.iter().map(|&(a, psi)| (a.log10(), psi)).collect(),
+            style: Style::Points,
+            color: 1,
+        });
+    }
+    Ok(Figure { name: "param-regimes".into(), title: format!("The parameter plane of `{}` (fig. param regimes)", sw.name), panels: vec![p], columns: 1 })
+}
+
+/// Our fig. 7: every convergence study (asymptotic and exponent claims) of a
+/// verification report, log₁₀ error (or measured quantity) vs log₁₀ of the
+/// asymptotic parameter, with the fitted line and the claimed slope through
+/// the last point.
+pub fn convergence(results: &[ClaimResult]) -> Figure {
+    let mut panels = Vec::new();
+    for r in results {
+        let (Some(claimed), Some(fit)) = (r.claimed_order, r.fit) else { continue };
+        let exponent_kind = matches!(r.kind, crate::claims::ClaimKind::Exponent { .. });
+        let pts: Vec<(f64, f64)> = r
+            .points
+            .iter()
+            .filter(|p| p.resolved && p.param > 0.0)
+            .filter_map(|p| {
+                let y = if exponent_kind { p.measured.iter().map(|x| x * x).sum::<f64>().sqrt() } else if r.max_error_kind == "rel" { p.rel_error } else { p.abs_error };
+                (y > 0.0 && y.is_finite()).then(|| (p.param.log10(), y.log10()))
+            })
+            .collect();
+        if pts.len() < 2 {
+            continue;
+        }
+        let mut p = Panel::new(format!("{} [{}]", r.claim, r.verdict.name()), "log₁₀ parameter", "log₁₀ error");
+        let (x0, x1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| (a.min(q.0), b.max(q.0)));
+        let lc = fit.constant.log10();
+        p.series.push(Series { name: "measured".into(), points: pts.clone(), style: Style::Points, color: 0 });
+        p.series.push(Series {
+            name: format!("fit, slope {:.2}", fit.order),
+            points: vec![(x0, lc + fit.order * x0), (x1, lc + fit.order * x1)],
+            style: Style::Solid,
+            color: 1,
+        });
+        let (xa, ya) = pts[pts.len() - 1];
+        p.series.push(Series {
+            name: format!("claimed slope {claimed}"),
+            points: vec![(x0, ya + claimed * (x0 - xa)), (x1, ya + claimed * (x1 - xa))],
+            style: Style::Dashed,
+            color: 2,
+        });
+        panels.push(p);
+    }
+    Figure { name: "convergence".into(), title: "Convergence studies of the verification report".into(), panels, columns: 4 }
+}

@@ -1,0 +1,232 @@
+//! Drawing a [`Figure`] with plotters, as SVG or PNG. Text uses the DejaVu
+//! Sans font embedded in the binary (assets/DejaVuSans.ttf, Bitstream Vera
+//! licence), so no system font is needed.
+
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{Figure, MarkerShape, Panel, Style};
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Scalable vector graphics.
+    Svg,
+    /// Portable network graphics.
+    Png,
+}
+
+impl Format {
+    /// File extension.
+    pub fn ext(self) -> &'static str {
+        match self {
+            Format::Svg => "svg",
+            Format::Png => "png",
+        }
+    }
+}
+
+static FONT: Once = Once::new();
+static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+fn ensure_font() {
+    FONT.call_once(|| {
+        // a failure here would only lose text; the embedded font is valid
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT_BYTES);
+    });
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+];
+
+/// The magenta of the paper's e₃ and B markers.
+const MAGENTA: RGBColor = RGBColor(221, 0, 147);
+
+/// Writes `fig` to `dir/<name>.<ext>` and returns the path.
+pub fn render(fig: &Figure, dir: &Path, format: Format) -> Result<PathBuf, String> {
+    ensure_font();
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let path = dir.join(format!("{}.{}", fig.name, format.ext()));
+    let cols = fig.columns.max(1);
+    let rows = fig.panels.len().div_ceil(cols).max(1);
+    let (w, h) = ((520 * cols).max(760) as u32, (440 * rows + 50).max(560) as u32);
+    match format {
+        Format::Svg => {
+            let root = SVGBackend::new(&path, (w, h)).into_drawing_area();
+            draw(&root, fig, rows, cols).map_err(|e| format!("drawing {}: {e}", fig.name))?;
+            root.present().map_err(|e| format!("writing {}: {e}", path.display()))?;
+        }
+        Format::Png => {
+            let root = BitMapBackend::new(&path, (w, h)).into_drawing_area();
+            draw(&root, fig, rows, cols).map_err(|e| format!("drawing {}: {e}", fig.name))?;
+            root.present().map_err(|e| format!("writing {}: {e}", path.display()))?;
+        }
+    }
+    Ok(path)
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure, rows: usize, cols: usize) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let titled = root.titled(&fig.title, ("sans-serif", 22)).map_err(|e| e.to_string())?;
+    let areas = titled.split_evenly((rows, cols));
+    for (panel, area) in fig.panels.iter().zip(areas.iter()) {
+        draw_panel(area, panel)?;
+    }
+    Ok(())
+}
+
+fn bounds(panel: &Panel) -> (f64, f64, f64, f64) {
+    let mut xs: Vec<f64> = Vec::new();
+    let mut ys: Vec<f64> = Vec::new();
+    for s in &panel.series {
+        for &(x, y) in &s.points {
+            xs.push(x);
+            ys.push(y);
+        }
+    }
+    for m in &panel.markers {
+        xs.push(m.at.0);
+        ys.push(m.at.1);
+    }
+    if let Some(sh) = &panel.shading {
+        xs.extend([sh.x_edges[0], *sh.x_edges.last().unwrap_or(&1.0)]);
+        ys.extend([sh.y_edges[0], *sh.y_edges.last().unwrap_or(&1.0)]);
+    }
+    let fold = |v: &[f64]| v.iter().filter(|x| x.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let (mut x0, mut x1) = fold(&xs);
+    let (mut y0, mut y1) = fold(&ys);
+    if !(x0.is_finite() && x1.is_finite()) {
+        (x0, x1) = (0.0, 1.0);
+    }
+    if !(y0.is_finite() && y1.is_finite()) {
+        (y0, y1) = (0.0, 1.0);
+    }
+    if panel.equal_aspect {
+        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        let half = 0.5 * (x1 - x0).max(y1 - y0).max(1e-12) * 1.1;
+        return (cx - half, cx + half, cy - half, cy + half);
+    }
+    let pad = |a: f64, b: f64| {
+        let d = (b - a).abs().max(1e-12 * a.abs().max(1.0));
+        (a - 0.05 * d, b + 0.05 * d)
+    };
+    let (x0, x1) = if panel.shading.is_some() { (x0, x1) } else { pad(x0, x1) };
+    let (y0, y1) = if panel.shading.is_some() { (y0, y1) } else { pad(y0, y1) };
+    (x0, x1, y0, y1)
+}
+
+fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let (x0, x1, y0, y1) = bounds(panel);
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.title, ("sans-serif", 16))
+        .margin(12)
+        .x_label_area_size(42)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc(panel.x_label.as_str())
+        .y_desc(panel.y_label.as_str())
+        .label_style(("sans-serif", 12))
+        .axis_desc_style(("sans-serif", 14))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    if let Some(sh) = &panel.shading {
+        let grey = |v: u8| {
+            let g = 255u8.saturating_sub(55 * v);
+            RGBColor(g, g, g)
+        };
+        let mut cells = Vec::new();
+        for (i, col) in sh.values.iter().enumerate() {
+            for (j, &v) in col.iter().enumerate() {
+                if v > 0 {
+                    cells.push(Rectangle::new([(sh.x_edges[i], sh.y_edges[j]), (sh.x_edges[i + 1], sh.y_edges[j + 1])], grey(v).filled()));
+                }
+            }
+        }
+        chart.draw_series(cells).map_err(|e| e.to_string())?;
+        for (v, name) in &sh.legend {
+            let c = grey(*v);
+            chart
+                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
+                .map_err(|e| e.to_string())?
+                .label(format!("{name} stable"))
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], c.filled()));
+        }
+    }
+    for s in &panel.series {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let labelled = !s.name.is_empty();
+        match s.style {
+            Style::Solid => {
+                let a = chart.draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2))).map_err(|e| e.to_string())?;
+                if labelled {
+                    a.label(s.name.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+                }
+            }
+            Style::Dashed => {
+                let a = chart
+                    .draw_series(DashedLineSeries::new(s.points.iter().copied(), 6, 4, color.stroke_width(2)))
+                    .map_err(|e| e.to_string())?;
+                if labelled {
+                    a.label(s.name.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], color.stroke_width(2)));
+                }
+            }
+            Style::Points => {
+                let a = chart
+                    .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(|e| e.to_string())?;
+                if labelled {
+                    a.label(s.name.as_str()).legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+                }
+            }
+        }
+    }
+    let mut named = std::collections::BTreeSet::new();
+    for m in &panel.markers {
+        let first = named.insert(m.name.clone());
+        let a = match m.shape {
+            MarkerShape::Dot => chart.draw_series(std::iter::once(Circle::new(m.at, 5, MAGENTA.filled()))).map_err(|e| e.to_string())?,
+            MarkerShape::Star => chart
+                .draw_series(std::iter::once(TriangleMarker::new(m.at, 7, MAGENTA.filled())))
+                .map_err(|e| e.to_string())?,
+            MarkerShape::Cross => chart.draw_series(std::iter::once(Cross::new(m.at, 5, RED.stroke_width(2)))).map_err(|e| e.to_string())?,
+        };
+        if first {
+            let shape = m.shape;
+            a.label(m.name.as_str()).legend(move |(x, y)| -> DynElement<'static, DB, (i32, i32)> {
+                match shape {
+                    MarkerShape::Dot => Circle::new((x + 10, y), 5, MAGENTA.filled()).into_dyn(),
+                    MarkerShape::Star => TriangleMarker::new((x + 10, y), 7, MAGENTA.filled()).into_dyn(),
+                    MarkerShape::Cross => Cross::new((x + 10, y), 5, RED.stroke_width(2)).into_dyn(),
+                }
+            });
+        }
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 11))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    Ok(())
+}
