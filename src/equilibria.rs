@@ -87,7 +87,7 @@ pub struct EquilibriumInfo {
     pub residual: f64,
 }
 
-/// Samples of the reduced root function along the curve |PB| = a.
+/// Samples of the reduced root function along each loop of the curve |PB| = a.
 const ROOT_SAMPLES: usize = 4096;
 
 /// Every relative equilibrium of (sysQ) at the model's (a, ψ).
@@ -98,72 +98,122 @@ const ROOT_SAMPLES: usize = 4096;
 ///
 /// F₁(B) = |PB|² − a² = 0,   F₂(B) = B·PB − a cos ψ = 0,
 ///
-/// and Q follows from (e₃, B) (`q_from_e3_b`). Writing
-/// B = cos χ β₀ + sin χ (cos ω β₁ + sin ω β₂), |PB|² = sin²χ (σ₁² cos²ω + σ₂² sin²ω) because
-/// Pβ₀ = 0 and Pβ₁ ⊥ Pβ₂, so F₁ = 0 fixes sin χ = a/√(σ₁² cos²ω + σ₂² sin²ω) (where ≤ 1),
-/// with two branches cos χ = ±√(1 − sin²χ). On each branch F₂ is a function of ω alone:
-/// it is sampled at [`ROOT_SAMPLES`] points, every sign change is bracketed and bisected to
-/// f64 resolution, and each root is polished by Newton's method on (sysQ) ([`newton`]). Roots
-/// closer than 10⁻⁷ rad in Q are merged. Double roots (at a fold, where two equilibria merge)
-/// are found only where the sampling sees the sign change.
+/// and Q follows from (e₃, B) (`q_from_e3_b`). In the frame β,
+/// B = x₀β₀ + x₁β₁ + x₂β₂ and |PB|² = σ₁²x₁² + σ₂²x₂² (Pβ₀ = 0, Pβ₁ ⊥ Pβ₂),
+/// so F₁ = 0 is the ellipse x₁ = (a/σ₁) cos θ, x₂ = (a/σ₂) sin θ, lifted to the
+/// sphere by x₀ = ±√(1 − x₁² − x₂²). The curve has two closed loops: for
+/// a < σ₂ the two lifts x₀ > 0 and x₀ < 0 of the whole ellipse; for
+/// σ₂ < a < σ₁ the arcs around θ = 0 and θ = π where x₁² + x₂² ≤ 1, each
+/// closed through x₀ = 0 and parametrised smoothly by θ = θₘ sin s,
+/// x₀ = sign(cos s)√(1 − x₁² − x₂²); for a > σ₁ it is empty. On each loop
+/// F₂ is a periodic function of one parameter: it is sampled at
+/// [`ROOT_SAMPLES`] points; every sign change is bisected, and every local
+/// extremum of F₂ between samples is located by golden-section search, so
+/// that the two close roots of a nearly double root (just before a fold)
+/// are found too. Each root is polished by Newton's method on (sysQ)
+/// ([`newton`]); roots closer than 10⁻⁷ rad in Q are merged.
 pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> Vec<EquilibriumInfo> {
     let pr = &model.params;
     let a = pr.a;
     let (s1, s2) = (d.sigma1, d.sigma2);
-    let b_of = |omega: f64, branch: f64| -> Option<Vec3<f64>> {
-        let rad = (s1 * omega.cos()).powi(2) + (s2 * omega.sin()).powi(2);
-        let sc = a / rad.sqrt();
-        if !(sc <= 1.0) {
-            return None;
-        }
-        let cc = branch * (1.0 - sc * sc).max(0.0).sqrt();
-        Some(d.beta[0].scale(&cc).add(&d.beta[1].scale(&(sc * omega.cos()))).add(&d.beta[2].scale(&(sc * omega.sin()))))
+    let (e1, e2) = (a / s1, a / s2);
+    let point = |theta: f64, x0sign: f64| -> Vec3<f64> {
+        let (x1, x2) = (e1 * theta.cos(), e2 * theta.sin());
+        let x0 = x0sign * (1.0 - x1 * x1 - x2 * x2).max(0.0).sqrt();
+        d.beta[0].scale(&x0).add(&d.beta[1].scale(&x1)).add(&d.beta[2].scale(&x2))
     };
+    // loops as maps s ∈ [0, 2π) ↦ B
+    let mut loops: Vec<Box<dyn Fn(f64) -> Vec3<f64> + '_>> = Vec::new();
+    if e2 < 1.0 {
+        loops.push(Box::new(move |s: f64| point(s, 1.0)));
+        loops.push(Box::new(move |s: f64| point(s, -1.0)));
+    } else if e1 < 1.0 {
+        let sin2 = (1.0 - e1 * e1) / (e2 * e2 - e1 * e1);
+        let tm = sin2.clamp(0.0, 1.0).sqrt().asin();
+        for centre in [0.0, std::f64::consts::PI] {
+            loops.push(Box::new(move |s: f64| point(centre + tm * s.sin(), if s.cos() >= 0.0 { 1.0 } else { -1.0 })));
+        }
+    }
     let f2 = |b: &Vec3<f64>| b.dot(&d.p.mul_vec(b)) - a * pr.cos_psi;
-    let mut found: Vec<EquilibriumInfo> = Vec::new();
-    for branch in [1.0, -1.0] {
+    let mut roots: Vec<Vec3<f64>> = Vec::new();
+    for lp in &loops {
         let n = ROOT_SAMPLES;
-        let om = |k: usize| std::f64::consts::TAU * k as f64 / n as f64;
-        let mut prev: Option<(f64, f64)> = None;
-        for k in 0..=n {
-            let w = om(k);
-            let cur = b_of(w, branch).map(|b| (w, f2(&b)));
-            if let (Some((w0, g0)), Some((w1, g1))) = (prev, cur) {
-                if g0 == 0.0 || (g0 < 0.0) != (g1 < 0.0) {
-                    // bisect
-                    let (mut lo, mut hi, mut glo) = (w0, w1, g0);
+        let g = |s: f64| f2(&lp(s));
+        let ss: Vec<f64> = (0..=n + 1).map(|k| std::f64::consts::TAU * k as f64 / n as f64).collect();
+        let gs: Vec<f64> = ss.iter().map(|&s| g(s)).collect();
+        let bisect = |mut lo: f64, mut hi: f64| -> f64 {
+            let mut glo = g(lo);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                let gm = g(mid);
+                if (gm < 0.0) == (glo < 0.0) {
+                    lo = mid;
+                    glo = gm;
+                } else {
+                    hi = mid;
+                }
+                if hi - lo < 4.0 * f64::EPSILON * hi.abs().max(1.0) {
+                    break;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        for k in 0..n {
+            let (g0, g1) = (gs[k], gs[k + 1]);
+            if g0 == 0.0 || (g0 < 0.0) != (g1 < 0.0) {
+                roots.push(lp(bisect(ss[k], ss[k + 1])));
+            }
+            // an extremum between k and k+2 that may hide two roots
+            if k + 2 <= n + 1 {
+                let (ga, gb, gc) = (gs[k], gs[k + 1], gs[k + 2]);
+                let extremum = (gb - ga) * (gc - gb) < 0.0;
+                let same_sign = (ga < 0.0) == (gb < 0.0) && (gb < 0.0) == (gc < 0.0);
+                if extremum && same_sign {
+                    // golden section for the extremum of sign(gb)·g… towards zero
+                    let sgn = if gb > 0.0 { 1.0 } else { -1.0 };
+                    let (mut lo, mut hi) = (ss[k], ss[k + 2]);
+                    let phi = 0.5 * (5f64.sqrt() - 1.0);
+                    let mut x1 = hi - phi * (hi - lo);
+                    let mut x2 = lo + phi * (hi - lo);
+                    let (mut f1, mut f2v) = (sgn * g(x1), sgn * g(x2));
                     for _ in 0..100 {
-                        let mid = 0.5 * (lo + hi);
-                        let Some(bm) = b_of(mid, branch) else { break };
-                        let gm = f2(&bm);
-                        if (gm < 0.0) == (glo < 0.0) {
-                            lo = mid;
-                            glo = gm;
+                        if f1 < f2v {
+                            hi = x2;
+                            x2 = x1;
+                            f2v = f1;
+                            x1 = hi - phi * (hi - lo);
+                            f1 = sgn * g(x1);
                         } else {
-                            hi = mid;
+                            lo = x1;
+                            x1 = x2;
+                            f1 = f2v;
+                            x2 = lo + phi * (hi - lo);
+                            f2v = sgn * g(x2);
                         }
                         if hi - lo < 1e-15 {
                             break;
                         }
                     }
-                    if let Some(b) = b_of(0.5 * (lo + hi), branch) {
-                        let e3 = d.p.mul_vec(&b).scale(&(1.0 / a));
-                        let guess = crate::dynamics::q_from_e3_b(&e3.normalize(), &b, pr);
-                        if let Some(eq) = newton(model, &guess, 50) {
-                            let dup = found.iter().any(|f| {
-                                let q = Mat3(f.q);
-                                crate::period::rotation_distance(&q, &eq.q) < 1e-7
-                            });
-                            if !dup {
-                                let ev = eigenvalues(&linearisation(model, &eq.q));
-                                let stable = ev.iter().all(|e| e.0 < 0.0);
-                                found.push(EquilibriumInfo { q: eq.q.to_f64(), eigenvalues: ev, stable, residual: eq.residual });
-                            }
-                        }
+                    let sx = 0.5 * (lo + hi);
+                    if sgn * g(sx) < 0.0 {
+                        roots.push(lp(bisect(ss[k], sx)));
+                        roots.push(lp(bisect(sx, ss[k + 2])));
                     }
                 }
             }
-            prev = cur;
+        }
+    }
+    let mut found: Vec<EquilibriumInfo> = Vec::new();
+    for b in roots {
+        let e3 = d.p.mul_vec(&b).scale(&(1.0 / a));
+        let guess = crate::dynamics::q_from_e3_b(&e3.normalize(), &b, pr);
+        if let Some(eq) = newton(model, &guess, 50) {
+            let dup = found.iter().any(|f| crate::period::rotation_distance(&Mat3(f.q), &eq.q) < 1e-7);
+            if !dup {
+                let ev = eigenvalues(&linearisation(model, &eq.q));
+                let stable = ev.iter().all(|e| e.0 < 0.0);
+                found.push(EquilibriumInfo { q: eq.q.to_f64(), eigenvalues: ev, stable, residual: eq.residual });
+            }
         }
     }
     found

@@ -120,6 +120,9 @@ impl SimReal for Mpfr {
 pub struct Sim<R> {
     /// Derived data at the working precision.
     pub d: Derived<R>,
+    /// The same in f64 (for the f64-only methods, such as the enumeration of
+    /// equilibria that seeds a high-precision Newton polish).
+    pub d64: Derived<f64>,
     /// Integrator and tolerance.
     pub acc: Accuracy,
     /// Step and time budget.
@@ -129,7 +132,7 @@ pub struct Sim<R> {
 impl Sim<f64> {
     /// f64 simulation of `sw`.
     pub fn f64(sw: &Swimmer, acc: Accuracy) -> Self {
-        Sim { d: sw.d.clone(), acc, limits: Limits::default() }
+        Sim { d: sw.d.clone(), d64: sw.d.clone(), acc, limits: Limits::default() }
     }
 }
 
@@ -137,7 +140,7 @@ impl<R: SimReal> Sim<R> {
     /// Simulation at the precision of `acc` (the swimmer's data recomputed
     /// there from its decimals).
     pub fn new(sw: &Swimmer, acc: Accuracy) -> Result<Self, crate::error::SwimmerError> {
-        Ok(Sim { d: sw.derived_at::<R>(acc.bits())?, acc, limits: Limits::default() })
+        Ok(Sim { d: sw.derived_at::<R>(acc.bits())?, d64: sw.d.clone(), acc, limits: Limits::default() })
     }
     /// Precision in bits.
     pub fn prec(&self) -> u32 {

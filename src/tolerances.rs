@@ -67,3 +67,12 @@ pub const BOUNDARY_MARGIN: f64 = 0.1;
 /// relative equilibrium is exactly 0; this leaves 10⁻⁶ for the tail of the
 /// exponential approach).
 pub const EQUILIBRIUM_SPEED: f64 = 1e-6;
+
+/// A change in the number of (stable) relative equilibria along ψ, bracketed
+/// to 10⁻¹² in ψ, happens "where an eigenvalue crosses zero" when some
+/// equilibrium at the bracket has an eigenvalue with |Re μ| below this
+/// fraction of the relaxation rate: at a fold |μ| ~ C √δψ ~ 10⁻⁶ C, at a
+/// Hopf point |Re μ| ~ C δψ, far below 10⁻³ for any O(1)…O(10²) constant C,
+/// while a genuine jump without a zero crossing keeps |Re μ| at the scale of
+/// the rates.
+pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;

@@ -18,6 +18,7 @@
 //! registry ([`registry`]) lists them all.
 
 pub mod engine;
+pub mod equilibria;
 pub mod high_a;
 pub mod low_a;
 pub mod model;

@@ -11,6 +11,7 @@ pub fn all() -> Vec<Box<dyn Claim>> {
     v.extend(super::small_psi::claims());
     v.extend(super::so3::claims());
     v.extend(super::numerics::claims());
+    v.extend(super::equilibria::claims());
     v
 }
 

@@ -1,0 +1,226 @@
+//! Claims about the relative equilibria of (sysQ) (issue 8; the paper cites
+//! their full classification to its references and uses them for fig.
+//! "param regimes"): every equilibrium found is a zero of the vector field,
+//! the count changes only where an eigenvalue crosses zero, and at small a
+//! the stable one is the low-a prediction.
+
+use std::f64::consts::FRAC_PI_2;
+
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use crate::dynamics::{Model, Params};
+use crate::equilibria::{all_equilibria, newton};
+use crate::error::ClaimError;
+use crate::linalg::Mat3;
+use crate::sim::{Sim, SimReal};
+use crate::swimmer::Swimmer;
+use crate::tolerances::ZERO_EIGENVALUE_FRACTION;
+
+/// All claims of this module.
+pub fn claims() -> Vec<Box<dyn Claim>> {
+    vec![Box::new(Zeros), Box::new(CountChanges), Box::new(LowAMatch)]
+}
+
+/// `equilibria/zeros`: every relative equilibrium found by
+/// [`all_equilibria`] (in f64) is, after a Newton polish at the working
+/// precision from the decimals of the swimmer file, a zero of w = aQe₃ − PQb
+/// to that precision (256 bits).
+pub struct Zeros;
+
+static ZEROS_INFO: ClaimInfo = ClaimInfo {
+    id: "equilibria/zeros",
+    label: "subsec-numsol (relative equilibria)",
+    section: "6.2, fig. param regimes",
+    statement: "each relative equilibrium found is a zero of the vector field of (sysQ) to working precision",
+    kind: ClaimKind::Identity,
+    corrects: None,
+};
+
+impl Measure for Zeros {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let m64 = Model::new(sim.d64.p.clone(), Params::new(pt.a, pt.psi)?);
+        let found = all_equilibria(&m64, &sim.d64);
+        let model = sim.model(pt.a, pt.psi)?;
+        let mut res = Vec::new();
+        for e in &found {
+            let guess = Mat3::<R>::from_f64(e.q, sim.prec());
+            let r = match newton(&model, &guess, 60) {
+                Some(eq) => model.w(&eq.q.col(0), &eq.q.col(2)).norm(),
+                None => sim.num(1.0),
+            };
+            res.push(r);
+        }
+        let zero = sim.num(0.0);
+        Ok(Raw::vector(vec![zero; res.len()], res).with_note(format!("{} equilibria", found.len())))
+    }
+}
+
+impl Claim for Zeros {
+    fn info(&self) -> &ClaimInfo {
+        &ZEROS_INFO
+    }
+    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+        Ok(())
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        pt.psi
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        let s2 = sw.d.sigma2;
+        let mut v = vec![Point::new(0.1 * s2, FRAC_PI_2 - sw.d.iota / 2.0), Point::new(2.0 * s2, FRAC_PI_2)];
+        if !quick {
+            v.push(Point::new(1.2 * s2, 1.0));
+            v.push(Point::new(3.0 * s2, 2.0));
+        }
+        v
+    }
+    fn first_rung(&self) -> usize {
+        crate::sim::LADDER.len() - 1
+    }
+}
+
+/// `equilibria/count-changes`: along ψ at fixed a, the number of relative
+/// equilibria and of stable ones changes only where an eigenvalue of the
+/// linearised flow crosses zero (a fold, where two equilibria merge, or a
+/// Hopf point). Each change between neighbours of a 96-point ψ grid is
+/// bisected to 10⁻¹² in ψ; at its ends some equilibrium must have
+/// |Re μ| < [`ZERO_EIGENVALUE_FRACTION`] × relaxation rate.
+pub struct CountChanges;
+
+static CC_INFO: ClaimInfo = ClaimInfo {
+    id: "equilibria/count-changes",
+    label: "fig: param regimes",
+    section: "6.2",
+    statement: "the number of (stable) relative equilibria changes only across curves where an eigenvalue crosses zero",
+    kind: ClaimKind::Classification,
+    corrects: None,
+};
+
+fn counts(sw_p: &Mat3<f64>, d: &crate::swimmer::Derived<f64>, a: f64, psi: f64) -> (usize, usize, f64) {
+    let Ok(pr) = Params::new(a, psi) else { return (0, 0, f64::INFINITY) };
+    let all = all_equilibria(&Model::new(sw_p.clone(), pr), d);
+    let stable = all.iter().filter(|e| e.stable).count();
+    let min_re = all.iter().flat_map(|e| e.eigenvalues.iter().map(|x| x.0.abs())).fold(f64::INFINITY, f64::min);
+    (all.len(), stable, min_re)
+}
+
+impl Measure for CountChanges {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let d = &sim.d64;
+        let p = d.p.clone();
+        let n = 96;
+        let psis: Vec<f64> = (1..n).map(|k| std::f64::consts::PI * k as f64 / n as f64).collect();
+        let c: Vec<(usize, usize, f64)> = psis.iter().map(|&psi| counts(&p, d, pt.a, psi)).collect();
+        let tol = ZERO_EIGENVALUE_FRACTION * d.relaxation_rate();
+        let mut changes = 0;
+        let mut bad: Vec<String> = Vec::new();
+        for k in 0..psis.len() - 1 {
+            if (c[k].0, c[k].1) == (c[k + 1].0, c[k + 1].1) {
+                continue;
+            }
+            changes += 1;
+            let (mut lo, mut hi) = (psis[k], psis[k + 1]);
+            let left = (c[k].0, c[k].1);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                let cm = counts(&p, d, pt.a, mid);
+                if (cm.0, cm.1) == left { lo = mid } else { hi = mid }
+                if hi - lo < 1e-12 {
+                    break;
+                }
+            }
+            let m = counts(&p, d, pt.a, lo).2.min(counts(&p, d, pt.a, hi).2);
+            if !(m < tol) {
+                bad.push(format!("ψ ≈ {lo:.9}: smallest |Re μ| = {m:.2e}"));
+            }
+        }
+        let pred = "changes at zero eigenvalues".to_string();
+        let meas = if bad.is_empty() { pred.clone() } else { format!("change without a zero eigenvalue ({})", bad.join("; ")) };
+        let zero = sim.num(0.0);
+        let mut raw = Raw::scalar(zero.clone(), zero).with_note(format!("{changes} changes of the counts along ψ"));
+        raw.labels = Some((pred, meas));
+        Ok(raw)
+    }
+}
+
+impl Claim for CountChanges {
+    fn info(&self) -> &ClaimInfo {
+        &CC_INFO
+    }
+    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+        Ok(())
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        pt.a
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        let s2 = sw.d.sigma2;
+        let fs: &[f64] = if quick { &[1.5, 2.5] } else { &[0.5, 1.3, 2.0, 2.5, 3.2] };
+        fs.iter().map(|f| Point::new(f * s2, 1.0)).collect()
+    }
+    fn first_rung(&self) -> usize {
+        1
+    }
+    fn last_rung(&self) -> usize {
+        1
+    }
+}
+
+/// `equilibria/low-a-match`: at small a inside (π/2 − ι, π/2 + ι), the one
+/// stable equilibrium found by [`all_equilibria`] has
+/// λ = ζ + π/2 − arccos(cos ψ cos ι/(sin ψ sin ι)) + O(a) (the low-a
+/// prediction), an independent route to `low-a/equilibrium`.
+pub struct LowAMatch;
+
+static LM_INFO: ClaimInfo = ClaimInfo {
+    id: "equilibria/low-a-match",
+    label: "sec-lowa",
+    section: "3, 6.2",
+    statement: "at small a the stable relative equilibrium found by enumeration is the low-a prediction λ₋",
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Absolute },
+    corrects: None,
+};
+
+impl Measure for LowAMatch {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let m64 = Model::new(sim.d64.p.clone(), Params::new(pt.a, pt.psi)?);
+        let stable: Vec<_> = all_equilibria(&m64, &sim.d64).into_iter().filter(|e| e.stable).collect();
+        let model = sim.model(pt.a, pt.psi)?;
+        let (lm, _) = crate::claims::low_a::equilibrium_lambdas(&sim.d, &model.params);
+        let meas = match stable.as_slice() {
+            [e] => {
+                let q = newton(&model, &Mat3::<R>::from_f64(e.q, sim.prec()), 60).map(|x| x.q).unwrap_or_else(|| Mat3::from_f64(e.q, sim.prec()));
+                let l = crate::claims::low_a::lambda_of(&sim.d, &q);
+                let two_pi = R::pi(sim.prec()) * &sim.num(2.0);
+                let k = ((l.clone() - &lm) / &two_pi).to_f64().round();
+                l - &(two_pi * &sim.num(k))
+            }
+            other => {
+                return Err(ClaimError::NotApplicable { claim: LM_INFO.id.into(), reason: format!("{} stable equilibria, not one", other.len()) });
+            }
+        };
+        Ok(Raw::scalar(lm, meas))
+    }
+}
+
+impl Claim for LowAMatch {
+    fn info(&self) -> &ClaimInfo {
+        &LM_INFO
+    }
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+        if pt.a > crate::tolerances::REGIME_FACTOR * sw.d.sigma2 {
+            return Err("a is not small".into());
+        }
+        if sw.d.iota - (pt.psi - FRAC_PI_2).abs() < crate::tolerances::BOUNDARY_MARGIN {
+            return Err("ψ must be inside (π/2 − ι, π/2 + ι)".into());
+        }
+        Ok(())
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        pt.a
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        let n = if quick { 4 } else { 6 };
+        let psi = FRAC_PI_2 - sw.d.iota / 3.0;
+        (0..n).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect()
+    }
+}
