@@ -1,0 +1,75 @@
+//! The figures: each is produced, its data are non-empty and finite, and
+//! the SVG parses as XML with the expected title.
+
+use magswim::claims::engine::study;
+use magswim::claims::registry;
+use magswim::figures::{self, Figure, Format, render};
+use magswim::swimmer::Swimmer;
+
+fn check(fig: &Figure, dir: &std::path::Path) {
+    assert!(!fig.panels.is_empty(), "{}: no panels", fig.name);
+    for p in &fig.panels {
+        assert!(p.is_well_formed(), "{}: panel {} has empty or non-finite data", fig.name, p.title);
+    }
+    let path = render(fig, dir, Format::Svg).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{}: SVG does not parse: {e}", path.display()));
+    assert_eq!(doc.root_element().tag_name().name(), "svg");
+    let texts: String = doc.descendants().filter(|n| n.is_text()).map(|n| n.text().unwrap_or("")).collect();
+    assert!(texts.contains(&fig.title), "{}: title missing", fig.name);
+    let png = render(fig, dir, Format::Png).unwrap();
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG", "{}: not a PNG", png.display());
+}
+
+fn out() -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("magswim-figures-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn small_a_comparison() {
+    let sw = Swimmer::paper_helix();
+    let f = figures::small_a_comp(&sw, 3).unwrap();
+    // measured and predicted periods agree to a few per cent at a = 10⁻³
+    let meas = &f.panels[0].series[0].points;
+    let pred = &f.panels[0].series[1].points;
+    for (m, p) in meas.iter().zip(pred) {
+        assert!((m.1 - p.1).abs() / m.1 < 0.05, "{m:?} vs {p:?}");
+    }
+    check(&f, &out());
+}
+
+#[test]
+fn magnetic_frame_trajectories() {
+    let sw = Swimmer::paper_helix();
+    let d = out();
+    check(&figures::magnetic_frame(&sw, "a-2", "a = 2", &figures::a2_points()[..2], 40).unwrap(), &d);
+    let f = figures::magnetic_frame(&sw, "psi-pi-4", "ψ = π/4", &figures::psi_pi4_points()[..3], 40).unwrap();
+    assert_eq!(f.panels[0].markers.len(), 2, "e₃ and B are marked");
+    check(&f, &d);
+}
+
+#[test]
+fn parameter_plane() {
+    let sw = Swimmer::paper_helix();
+    let f = figures::param_regimes(&sw, 12, 12, &figures::a2_points(), &[]).unwrap();
+    let sh = f.panels[0].shading.as_ref().unwrap();
+    // small a, ψ = π/2: one stable equilibrium; small a, ψ near 0: none
+    assert_eq!(sh.values[0][6], 1);
+    assert_eq!(sh.values[0][0], 0);
+    check(&f, &out());
+}
+
+#[test]
+fn convergence_panels() {
+    let sw = Swimmer::paper_helix();
+    let results: Vec<_> = ["low-a/period", "low-a/pb1", "low-a/infinite-period"]
+        .iter()
+        .map(|id| study(registry::find(id).unwrap().as_ref(), &sw, true).unwrap())
+        .collect();
+    let f = figures::convergence(&results);
+    assert_eq!(f.panels.len(), 3);
+    check(&f, &out());
+}
