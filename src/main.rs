@@ -4,6 +4,14 @@
 mod cli;
 
 fn main() {
+    // `magswim … | head` should end quietly, as other command-line tools do,
+    // not panic on a closed pipe
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread
+    // starts is the documented use of signal(2).
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let code = match cli::run() {
         Ok(code) => code,
         Err(e) => {
