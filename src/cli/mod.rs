@@ -33,10 +33,10 @@ pub enum Command {
     /// Measure the SO(3) period of the motion at (a, ψ).
     Period {
         /// Mason number a > 0.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: String,
         /// Cone angle ψ ∈ (0, π), radians.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: String,
         /// Shipped swimmer name or path to a swimmer file.
         #[arg(long, default_value = "paper-helix")]
@@ -46,16 +46,16 @@ pub enum Command {
         precision: Option<u32>,
         /// Transient skipped before measuring (default: the relaxation time
         /// to the working precision).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         transient: Option<f64>,
         /// Give up after this much time (after the transient).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         max_time: Option<f64>,
         /// Step budget.
         #[arg(long)]
         max_steps: Option<usize>,
         /// Wall-clock budget in seconds.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         timeout: Option<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
@@ -64,16 +64,16 @@ pub enum Command {
     /// Integrate from Q(0) = I (or --q0) to t = T and print Q(T).
     Simulate {
         /// Mason number a > 0.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: String,
         /// Cone angle ψ ∈ (0, π).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: String,
         /// Final time.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         t: String,
         /// Initial rotation: 9 numbers (row-major) or a quaternion (q₁,q₂,q₃,q₄), comma-separated.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         q0: Option<String>,
         /// Working precision in bits.
         #[arg(long)]
@@ -85,7 +85,7 @@ pub enum Command {
         #[arg(long)]
         max_steps: Option<usize>,
         /// Wall-clock budget in seconds.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         timeout: Option<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
@@ -117,13 +117,13 @@ pub enum Command {
         /// Claim id (see `magswim claims`).
         claim: String,
         /// Mason number a.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: f64,
         /// Cone angle ψ.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: f64,
         /// Expansion parameter ε (claims that have one).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         eps: Option<f64>,
         /// Shipped swimmer name or path.
         #[arg(long, default_value = "paper-helix")]
@@ -156,10 +156,10 @@ pub enum Command {
     /// All relative equilibria at (a, ψ), with their stability.
     Equilibria {
         /// Mason number a.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: f64,
         /// Cone angle ψ.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: f64,
         /// Shipped swimmer name or path.
         #[arg(long, default_value = "paper-helix")]
@@ -202,6 +202,19 @@ pub enum SwimmerCmd {
 
 /// Parses the arguments and runs the command; returns the exit status.
 pub fn run() -> anyhow::Result<i32> {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand) {
+                let _ = e.print();
+                return Ok(if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 });
+            }
+            // one line: clap's first line without its "error: " prefix
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("bad arguments").trim_start_matches("error: ");
+            anyhow::bail!("{first} (see magswim --help)");
+        }
+    };
     commands::dispatch(cli.command)
 }

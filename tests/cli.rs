@@ -1,0 +1,95 @@
+//! The command line: JSON keys, exit codes, one-line errors.
+
+use std::process::Command;
+
+fn magswim(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_magswim")).args(args).output().expect("runs");
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = magswim(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: not JSON ({e}): {out}"))
+}
+
+#[test]
+fn swimmer_show_json_keys() {
+    let v = json(&["swimmer", "show", "--format", "json"]);
+    for k in ["sigma1", "sigma2", "iota", "zeta", "beta", "eta", "A"] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert!((v["sigma2"].as_f64().unwrap() - 0.0497).abs() < 5e-5);
+    assert_eq!(v["beta"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn period_json_keys_and_value() {
+    let v = json(&["period", "--a", "0.001", "--psi", "0.2", "--format", "json"]);
+    for k in ["period", "error_estimate", "rhs_evaluations"] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert!((v["period"].as_f64().unwrap() - 7092.3565).abs() < 1e-3);
+}
+
+#[test]
+fn period_at_high_precision_reports_its_digits() {
+    let v = json(&["period", "--a", "0.05", "--psi", "0.2", "--precision", "128", "--format", "json"]);
+    let digits = v["correct_digits"].as_u64().unwrap();
+    assert!(digits >= 30, "{digits}");
+    let dec = v["period_decimal"].as_str().unwrap();
+    // the f64 run agrees with the leading digits
+    let f = json(&["period", "--a", "0.05", "--psi", "0.2", "--format", "json"]);
+    let p: f64 = dec.parse().unwrap();
+    assert!((p - f["period"].as_f64().unwrap()).abs() < 1e-8 * p);
+}
+
+#[test]
+fn simulate_json_keys() {
+    let v = json(&["simulate", "--a", "0.3", "--psi", "0.8", "--t", "10", "--precision", "128", "--format", "json"]);
+    let q = v["Q"].as_array().unwrap();
+    assert_eq!(q.len(), 3);
+    for row in q {
+        for x in row.as_array().unwrap() {
+            let s = x.as_str().unwrap();
+            assert!(s.len() > 30, "too few digits: {s}");
+        }
+    }
+}
+
+#[test]
+fn errors_are_one_line_on_stderr_with_a_nonzero_exit() {
+    for args in [
+        vec!["period", "--a", "-1", "--psi", "0.2"],
+        vec!["period", "--a", "0.1", "--psi", "4"],
+        vec!["period", "--a", "nan", "--psi", "0.2"],
+        vec!["swimmer", "show", "--swimmer", "no-such-swimmer"],
+        vec!["check", "no/such-claim", "--a", "0.1", "--psi", "0.2"],
+        vec!["simulate", "--a", "0.1", "--psi", "0.2", "--t", "1", "--q0", "1,2,3"],
+        vec!["period", "--a", "0.1", "--psi", "0.2", "--precision", "20"],
+    ] {
+        let (code, out, err) = magswim(&args);
+        assert_ne!(code, 0, "{args:?} succeeded: {out}");
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(lines.len(), 1, "{args:?}: {err}");
+        assert!(lines[0].starts_with("magswim: error: "), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn claims_lists_every_registered_claim() {
+    let v = json(&["claims", "--format", "json"]);
+    let ids: Vec<&str> = v.as_array().unwrap().iter().map(|c| c["id"].as_str().unwrap()).collect();
+    assert!(ids.contains(&"low-a/period"));
+    assert!(ids.contains(&"low-a/period-integral/corrected"));
+}
+
+#[test]
+fn check_json_keys() {
+    let v = json(&["check", "low-a/period", "--a", "0.002", "--psi", "0.2", "--format", "json"]);
+    for k in ["claim", "label", "swimmer", "a", "psi", "predicted", "measured", "abs_error", "rel_error", "integration_error", "verdict", "reason"] {
+        assert!(v.get(k).is_some(), "missing {k}");
+    }
+    assert_eq!(v["verdict"], "confirmed");
+}
