@@ -233,3 +233,68 @@ mod tests {
         }
     }
 }
+
+/// A high-precision result with the digits that survived recomputation.
+#[derive(Clone, Debug)]
+pub struct Confirmed {
+    /// The value at the requested precision.
+    pub value: Mpfr,
+    /// |value − value at 64 more bits| (plus the method's own spread).
+    pub error: f64,
+    /// ⌊−log₁₀(error/|value|)⌋, capped by the precision's digits.
+    pub digits: usize,
+    /// Integrator statistics of the run at the requested precision.
+    pub stats: crate::integrate::Stats,
+}
+
+/// The correct-digits rule: a result computed at `bits` is recomputed at
+/// `bits + 64` bits (so with a tolerance 2⁻⁶⁴ tighter, as the Taylor
+/// tolerance follows the precision); the digits reported are those of
+/// ⌊−log₁₀(|v − v′|/|v|)⌋ (with the method's own error added to |v − v′|),
+/// never more than the precision carries.
+pub fn correct_digits(rel: f64, bits: u32) -> usize {
+    let cap = (f64::from(bits) * std::f64::consts::LOG10_2).floor() as usize;
+    if !(rel > 0.0) {
+        return cap;
+    }
+    ((-rel.log10()).floor().max(0.0) as usize).min(cap)
+}
+
+/// The SO(3) period from Q(0) = I at `bits` (Taylor in MPFR): the period, the
+/// spread of successive periods, and the statistics. `a` and `psi` are
+/// decimals parsed at that precision.
+pub fn period_mpfr(
+    sw: &Swimmer,
+    a: &str,
+    psi: &str,
+    bits: u32,
+    opts: &PeriodOptions,
+    limits: &Limits,
+) -> Result<(Mpfr, f64, crate::integrate::Stats), crate::error::ClaimError> {
+    let mut sim = Sim::<Mpfr>::new(sw, Accuracy::Mpfr { bits })?;
+    sim.limits = limits.clone();
+    let pa = Mpfr::parse_decimal(a, bits).ok_or(ParamError::Mason(f64::NAN))?;
+    let pp = Mpfr::parse_decimal(psi, bits).ok_or(ParamError::Psi(f64::NAN))?;
+    let model = Model::new(sim.d.p.clone(), Params::new(pa, pp)?);
+    let r = sim.period(&model, &Mat3::identity(bits), opts)?;
+    Ok((r.period, r.error_estimate.to_f64(), r.stats))
+}
+
+/// The SO(3) period at `bits` with its confirmed digits ([`correct_digits`]).
+/// `a` and `psi` are decimals, parsed at the working precision.
+pub fn confirmed_period(
+    sw: &Swimmer,
+    a: &str,
+    psi: &str,
+    bits: u32,
+    opts: &PeriodOptions,
+    limits: &Limits,
+) -> Result<Confirmed, crate::error::ClaimError> {
+    let run = |b: u32| period_mpfr(sw, a, psi, b, opts, limits);
+    let (v, e1, stats) = run(bits)?;
+    let (w, e2, _) = run(bits + 64)?;
+    let diff = (Mpfr(rug::Float::with_val(bits + 64, &v.0)) - &w).abs().to_f64();
+    let error = diff + e1.max(e2);
+    let digits = correct_digits(error / v.to_f64().abs(), bits);
+    Ok(Confirmed { value: v, error, digits, stats })
+}

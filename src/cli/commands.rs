@@ -171,20 +171,18 @@ fn period(
         }
         Some(bits) => {
             let acc = Accuracy::Mpfr { bits };
-            let (t, e, stats) = period_at::<Mpfr>(&sw, a, psi, acc, transient, max_time, &lim)?;
-            // the rule: digits are those that survive recomputation at 64 more
-            // bits and a tolerance 2⁻⁶⁴ tighter
-            let hi = Accuracy::Mpfr { bits: bits + 64 };
-            let (t2, e2, _) = period_at::<Mpfr>(&sw, a, psi, hi, transient, max_time, &lim)?;
-            let diff = (Mpfr(t.0.clone()) - &Mpfr(rug::Float::with_val(bits, &t2.0))).abs().to_f64();
-            let err = diff.max(e.to_f64()).max(e2.to_f64());
-            let digits = correct_digits(err / t.to_f64().abs(), bits);
+            let probe = Sim::<Mpfr>::new(&sw, acc)?;
+            let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&probe.d, bits));
+            let af: f64 = a.parse().unwrap_or(1.0);
+            let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+            let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
+            let c = magswim::sim::confirmed_period(&sw, a, psi, bits, &opts, &lim)?;
             PeriodOut {
-                period: t.to_f64(),
-                decimal: t.to_decimal(digits.max(1)),
-                error: err,
-                digits: Some(digits),
-                stats,
+                period: c.value.to_f64(),
+                decimal: c.value.to_decimal(c.digits.max(1)),
+                error: c.error,
+                digits: Some(c.digits),
+                stats: c.stats,
                 method: acc.label(),
             }
         }
@@ -218,15 +216,6 @@ fn period(
         }
     }
     Ok(0)
-}
-
-/// ⌊−log₁₀(relative error)⌋, capped by the precision's digits.
-pub fn correct_digits(rel: f64, bits: u32) -> usize {
-    let cap = (f64::from(bits) * std::f64::consts::LOG10_2).floor() as usize;
-    if !(rel > 0.0) {
-        return cap;
-    }
-    ((-rel.log10()).floor().max(0.0) as usize).min(cap)
 }
 
 fn parse_q0<R: Real>(text: &str, bits: u32) -> anyhow::Result<Mat3<R>> {
@@ -306,7 +295,7 @@ fn simulate(
             let (q, stats) = simulate_at::<f64>(&sw, a, psi, t, q0, acc, &lim)?;
             let (qr, _) = simulate_at::<f64>(&sw, a, psi, t, q0, Accuracy::TaylorF64 { tol: 1e-16 }, &lim)?;
             let err = q.sub(&qr).max_abs();
-            let digits = correct_digits(err, 53);
+            let digits = magswim::sim::correct_digits(err, 53);
             (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
         }
         Some(bits) => {
@@ -321,7 +310,7 @@ fn simulate(
                     err = err.max(d.abs().to_f64());
                 }
             }
-            let digits = correct_digits(err, bits);
+            let digits = magswim::sim::correct_digits(err, bits);
             (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
         }
     };
