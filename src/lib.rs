@@ -25,6 +25,7 @@ pub mod fit;
 pub mod figures;
 pub mod integrate;
 pub mod linalg;
+pub mod parse;
 pub mod period;
 pub mod real;
 pub mod report;

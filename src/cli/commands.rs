@@ -60,9 +60,7 @@ fn check_precision(p: Option<u32>) -> anyhow::Result<Option<u32>> {
 }
 
 fn parse_params<R: Real>(a: &str, psi: &str, bits: u32) -> anyhow::Result<Params<R>> {
-    let pa = R::parse_decimal(a, bits).with_context(|| format!("--a {a:?} is not a finite number"))?;
-    let pp = R::parse_decimal(psi, bits).with_context(|| format!("--psi {psi:?} is not a finite number"))?;
-    Ok(Params::new(pa, pp)?)
+    Ok(magswim::parse::params::<R>(a, psi, bits)?)
 }
 
 fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
@@ -219,35 +217,7 @@ fn period(
 }
 
 fn parse_q0<R: Real>(text: &str, bits: u32) -> anyhow::Result<Mat3<R>> {
-    let vals: Vec<R> = text
-        .split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|s| !s.is_empty())
-        .map(|s| R::parse_decimal(s, bits).with_context(|| format!("--q0: {s:?} is not a finite number")))
-        .collect::<anyhow::Result<_>>()?;
-    let q = match vals.len() {
-        4 => {
-            let n2 = vals.iter().fold(R::from_f64(0.0, bits), |s, x| s + &x.sqr());
-            if !(n2 > R::from_f64(1e-200, bits)) {
-                bail!("--q0: the quaternion is zero");
-            }
-            magswim::dynamics::quat_to_rotation(&vals)
-        }
-        9 => {
-            let m = Mat3([
-                [vals[0].clone(), vals[1].clone(), vals[2].clone()],
-                [vals[3].clone(), vals[4].clone(), vals[5].clone()],
-                [vals[6].clone(), vals[7].clone(), vals[8].clone()],
-            ]);
-            let defect = m.orthogonality_defect().to_f64();
-            let det = m.det().to_f64();
-            if !(defect < 1e-6 && (det - 1.0).abs() < 1e-6) {
-                bail!("--q0 is not a rotation (‖QᵀQ − I‖ = {defect:.1e}, det = {det:.6})");
-            }
-            m
-        }
-        n => bail!("--q0 needs 4 (a quaternion) or 9 (a rotation, row-major) numbers, got {n}"),
-    };
-    Ok(q)
+    Ok(magswim::parse::rotation::<R>(text, bits)?)
 }
 
 fn simulate_at<R: SimReal>(
