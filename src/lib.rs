@@ -16,6 +16,7 @@
 #![deny(clippy::float_cmp)]
 #![warn(missing_docs)]
 
+pub mod campaign;
 pub mod claims;
 pub mod classify;
 pub mod dynamics;
