@@ -1,6 +1,8 @@
 //! Command-line parsing and the commands.
 
+mod campaign_cmd;
 mod commands;
+mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -135,6 +137,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+    /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
+    Campaign(campaign_cmd::CampaignArgs),
     /// List the claims.
     Claims {
         /// Output format.
@@ -156,6 +160,8 @@ pub enum SwimmerCmd {
     },
     /// The shipped swimmers.
     List,
+    /// Write a validated swimmer file from a plain 6×6 matrix and a moment.
+    New(swimmers_new::NewArgs),
 }
 
 /// Parses the arguments and runs the command; returns the exit status.

@@ -1,17 +1,36 @@
 //! Shared proptest strategies (free functions built with `prop_compose!`, as
 //! nalgebra's `tests/proptest/mod.rs`): they construct valid values rather
-//! than filter, so shrinking ends on small readable counterexamples.
+//! than filter, so every case is used and shrinking ends on small readable
+//! counterexamples.
+//!
+//! Numbers are drawn on decimal grids (an integer divided by a power of
+//! ten) and shrink towards zero or towards the low end of their range, so a
+//! shrunk counterexample reads like `RandomSpec { frame: [0.0, 0.0, 0.0],
+//! alpha2: 0.05, ratio: 0.0, theta: 0.0, v: [0.0, 0.0], delta: 0.05 }`.
+//!
+//! # Families and their margins (stated in `magswim::swimmer::random`)
+//! * [`swimmer`] ([`swimmer_spec`], `RandomSpec`): a symmetric positive
+//!   definite M₂₂ built in the frame of a random rotation whose first column
+//!   is the moment; σ₂ ≥ 0.05, σ₁/σ₂ > 1.149, σ₁ ≤ 2.106, κ(M₂₂) ≤ 145, and
+//!   ι ≤ atan 0.3 = 0.29 (a limit of this family).
+//! * [`swimmer_wide`] ([`invariant_spec`], `InvariantSpec`): M₂₂ built from
+//!   its invariants, σ₂ ∈ \[0.05, 0.5\], σ₁/σ₂ ∈ \[1.2, 4.2\], ι ∈ \[0, 1.2\]
+//!   (the paper's helix has 1.128), ζ ∈ \[0, 2π), κ(M₂₂) < 8.5·10³.
 #![allow(dead_code)]
 
+use magswim::claims::so3::{Curve, Factor};
 use magswim::linalg::{Mat3, Vec3};
+use magswim::real::Real;
 use magswim::swimmer::Swimmer;
-use magswim::swimmer::random::RandomSpec;
+use magswim::swimmer::random::quick::RandomSwimmer;
+use magswim::swimmer::random::{InvariantSpec, RandomSpec};
 use proptest::prelude::*;
 
 prop_compose! {
-    /// A rotation vector with |v| < π (every rotation but the half turns).
-    pub fn rotation_vector()(x in -1.8f64..1.8, y in -1.8f64..1.8, z in -1.8f64..1.8) -> [f64; 3] {
-        [x, y, z]
+    /// A rotation vector with |v| < π (every rotation but the half turns),
+    /// components on a 0.01 grid in \[−1.8, 1.8\].
+    pub fn rotation_vector()(x in -180i32..=180, y in -180i32..=180, z in -180i32..=180) -> [f64; 3] {
+        [f64::from(x) / 100.0, f64::from(y) / 100.0, f64::from(z) / 100.0]
     }
 }
 
@@ -23,26 +42,58 @@ prop_compose! {
 }
 
 prop_compose! {
-    /// A random unit vector.
-    pub fn unit_vector()(z in -1.0f64..1.0, phi in 0.0f64..std::f64::consts::TAU) -> Vec3<f64> {
+    /// A random unit vector (uniform on the sphere: z uniform in \[−1, 1\],
+    /// azimuth uniform), shrinking towards (1, 0, 0)… via z → 0, φ → 0.
+    pub fn unit_vector()(z in -1000i32..=1000, phi in 0i32..6283) -> Vec3<f64> {
+        let (z, phi) = (f64::from(z) / 1000.0, f64::from(phi) / 1000.0);
         let r = (1.0 - z * z).sqrt();
         Vec3([r * phi.cos(), r * phi.sin(), z])
     }
 }
 
 prop_compose! {
+    /// A symmetric positive definite 3×3 matrix with eigenvalues in
+    /// \[λ_min, λ_min·κ\] for κ ≤ `max_condition` (so its condition number is
+    /// at most `max_condition`), in a random frame.
+    pub fn spd_block(lambda_min: f64, max_condition: f64)(
+        f in frame(),
+        t in proptest::array::uniform3(0i32..=1000),
+    ) -> Mat3<f64> {
+        let ev = t.map(|k| lambda_min * max_condition.powf(f64::from(k) / 1000.0));
+        let d = Mat3([[ev[0], 0.0, 0.0], [0.0, ev[1], 0.0], [0.0, 0.0, ev[2]]]);
+        let m = f.mul_mat(&d).mul_mat(&f.transpose());
+        let mut s = m.0;
+        for i in 0..3 {
+            for j in 0..i {
+                let avg = 0.5 * (s[i][j] + s[j][i]);
+                s[i][j] = avg;
+                s[j][i] = avg;
+            }
+        }
+        Mat3(s)
+    }
+}
+
+prop_compose! {
     /// The parameters of a random swimmer, inside the ranges of
-    /// [`RandomSpec`] (σ₂ ≥ 0.05, σ₁/σ₂ > 1.149, M₂₂ well conditioned).
+    /// [`RandomSpec`] (σ₂ ≥ 0.05, σ₁/σ₂ > 1.149, κ(M₂₂) ≤ 145).
     pub fn swimmer_spec()(
         frame in rotation_vector(),
-        alpha2 in 0.05f64..0.5,
-        ratio in 0.0f64..3.0,
-        theta in 0.0f64..std::f64::consts::PI,
-        v0 in -0.21f64..0.21,
-        v1 in -0.21f64..0.21,
-        delta in 0.05f64..2.0,
+        alpha2 in 50i32..=500,
+        ratio in 0i32..=300,
+        theta in 0i32..3141,
+        v0 in -21i32..=21,
+        v1 in -21i32..=21,
+        delta in 5i32..=200,
     ) -> RandomSpec {
-        RandomSpec { frame, alpha2, ratio, theta, v: [v0, v1], delta }
+        RandomSpec {
+            frame,
+            alpha2: f64::from(alpha2) / 1000.0,
+            ratio: f64::from(ratio) / 100.0,
+            theta: f64::from(theta) / 1000.0,
+            v: [f64::from(v0) / 100.0, f64::from(v1) / 100.0],
+            delta: f64::from(delta) / 100.0,
+        }
     }
 }
 
@@ -52,4 +103,81 @@ prop_compose! {
     pub fn swimmer()(spec in swimmer_spec()) -> Swimmer {
         spec.build().expect("RandomSpec ranges guarantee a valid swimmer")
     }
+}
+
+prop_compose! {
+    /// The parameters of a random swimmer given by its invariants
+    /// ([`InvariantSpec`]): σ₂ on a 0.001 grid in \[0.05, 0.5\], σ₁/σ₂ − 1.2
+    /// on a 0.01 grid in \[0, 3\], ι on a 0.001 grid in \[0, 1.2\], ζ on a 0.001
+    /// grid in \[0, 2π), δ on a 0.01 grid in \[0.05, 2\].
+    pub fn invariant_spec()(
+        frame in rotation_vector(),
+        sigma2 in 50i32..=500,
+        ratio in 0i32..=300,
+        iota in 0i32..=1200,
+        zeta in 0i32..6283,
+        delta in 5i32..=200,
+    ) -> InvariantSpec {
+        InvariantSpec {
+            frame,
+            sigma2: f64::from(sigma2) / 1000.0,
+            ratio: f64::from(ratio) / 100.0,
+            iota: f64::from(iota) / 1000.0,
+            zeta: f64::from(zeta) / 1000.0,
+            delta: f64::from(delta) / 100.0,
+        }
+    }
+}
+
+prop_compose! {
+    /// A random valid swimmer over the whole range of ι up to 1.2 (built
+    /// from [`invariant_spec`]; a failure to build would be a finding).
+    /// The value derefs to the `Swimmer` and prints as its spec and
+    /// invariants, so a shrunk counterexample is one line.
+    pub fn swimmer_wide()(spec in invariant_spec()) -> RandomSwimmer {
+        RandomSwimmer::from_spec(spec)
+    }
+}
+
+prop_compose! {
+    /// A factor exp(\[ε v₁ + ε² v₂ + ε³ v₃\]×) of an SO(3) curve, with
+    /// |v₁| ∈ \[0.2, 1\] (so u⁽¹⁾ ≠ 0 for a single factor) and v₂, v₃ with
+    /// components on a 0.01 grid in \[−1, 1\].
+    pub fn curve_factor()(
+        dir in unit_vector(),
+        len in 20i32..=100,
+        v2 in proptest::array::uniform3(-100i32..=100),
+        v3 in proptest::array::uniform3(-100i32..=100),
+    ) -> [[f64; 3]; 3] {
+        let l = f64::from(len) / 100.0;
+        [dir.scale(&l).0, v2.map(|k| f64::from(k) / 100.0), v3.map(|k| f64::from(k) / 100.0)]
+    }
+}
+
+prop_compose! {
+    /// A random smooth curve in SO(3): one to three factors and R₀, as f64
+    /// data (exact at every precision); build it with [`curve_at`].
+    pub fn so3_curve()(
+        factors in proptest::collection::vec(curve_factor(), 1..=3),
+        r0 in rotation_vector(),
+    ) -> (Vec<[[f64; 3]; 3]>, [f64; 3]) {
+        (factors, r0)
+    }
+}
+
+/// The curve of [`so3_curve`]'s data at `prec` bits. R₀ = exp(\[r₀×\]) is
+/// computed at `prec` (so it is orthogonal to that precision).
+pub fn curve_at<R: Real>(data: &(Vec<[[f64; 3]; 3]>, [f64; 3]), prec: u32) -> Curve<R> {
+    let factors = data
+        .0
+        .iter()
+        .map(|f| Factor { v: [Vec3::from_f64(f[0], prec), Vec3::from_f64(f[1], prec), Vec3::from_f64(f[2], prec)] })
+        .collect();
+    Curve { factors, r0: Mat3::exp_so3(&Vec3::from_f64(data.1, prec)) }
+}
+
+/// The condition number of a symmetric positive definite M₂₂.
+pub fn condition(m: &Mat3<f64>) -> f64 {
+    let e = nalgebra::SymmetricEigen::new(magswim::linalg::na::mat3(m)).eigenvalues;
+    e.max() / e.min()
 }
