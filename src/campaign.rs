@@ -518,8 +518,8 @@ pub fn render_table(r: &CampaignReport) -> String {
         r.spec.accuracy.label()
     );
     s.push_str(&format!(
-        "{:>8} {:>7} {:<22} {:<11} {:>5} {:>5} {:>5} {:>5}  {}\n",
-        "a", "ψ", "regime", "low-a pred", "eq", "per", "unres", "unst", "attractors"
+        "{:>8} {:>7} {:<22} {:<11} {:>5} {:>5} {:>5} {:>5} {:>5}  {}\n",
+        "a", "ψ", "regime", "low-a pred", "eq", "per", "unres", "unst", "esc", "attractors"
     ));
     for p in &r.points {
         let attractors = {
@@ -533,7 +533,7 @@ pub fn render_table(r: &CampaignReport) -> String {
             v.join("; ")
         };
         s.push_str(&format!(
-            "{:>8} {:>7.4} {:<22} {:<11} {:>5} {:>5} {:>5} {:>5}  {}\n",
+            "{:>8} {:>7.4} {:<22} {:<11} {:>5} {:>5} {:>5} {:>5} {:>5}  {}\n",
             p.a,
             p.psi,
             p.regime,
@@ -542,9 +542,11 @@ pub fn render_table(r: &CampaignReport) -> String {
             p.periodic,
             p.unresolved,
             p.unstable_equilibrium,
+            p.escalated,
             attractors
         ));
     }
+    s.push_str("(eq: stable relative equilibrium, per: periodic orbit, unres: unresolved within 16× the budget, unst: unstable equilibrium, esc: samples that needed a larger budget)\n");
     let (e, per, u, un) = r.totals();
     s.push_str(&format!(
         "\ntotal: {e} equilibrium, {per} periodic, {u} unresolved, {un} unstable equilibrium; {:.1} s wall on {} threads\n",

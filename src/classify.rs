@@ -3,8 +3,10 @@
 //!
 //! Criteria, in order:
 //! 1. integrate to `t_settle`; if |dQ/dt| < [`EQUILIBRIUM_SPEED`]·a there,
-//!    and it is smaller than at half that time (still decaying), the state is
-//!    on a **relative equilibrium**;
+//!    and it is smaller than at half that time (still decaying) or was
+//!    already below that threshold at half that time (decayed to the
+//!    integrator's noise floor, where it no longer decreases monotonically),
+//!    the state is on a **relative equilibrium**;
 //! 2. otherwise the period finder runs from there (transient 0) for at most
 //!    `t_search`; if two successive periods close on SO(3) it is a **periodic
 //!    orbit** with that period;
@@ -75,7 +77,8 @@ pub fn classify<R: SimReal>(
     let q = form.rotation(st.t(), st.y());
     let speed = model.q_dot(&q).max_abs().to_f64();
     let a = model.params.a.to_f64();
-    if speed < EQUILIBRIUM_SPEED * a && speed <= speed_half {
+    let threshold = EQUILIBRIUM_SPEED * a;
+    if speed < threshold && (speed <= speed_half || speed_half < threshold) {
         return Ok(Behaviour::Equilibrium { q: q.to_f64(), speed });
     }
     let opts = PeriodOptions { transient: 0.0, periods: 2, max_time: t_search };

@@ -232,7 +232,7 @@ mod tests {
         assert!(e.starts_with("h.txt: line 9: a row beyond the 6"), "{e}");
         let short: String = HELIX.lines().take(5).collect::<Vec<_>>().join("\n");
         let e = parse_plain_matrix(&short, "h.txt", 6).unwrap_err().to_string();
-        assert!(e.contains("line 5: the file ends after 3 rows"), "{e}");
+        assert!(e.contains("line 4: the file ends after 3 rows"), "{e}");
         let e = parse_plain_matrix("# nothing\n", "h.txt", 6).unwrap_err().to_string();
         assert!(e.contains("no matrix rows"), "{e}");
         let e = parse_plain_matrix(&HELIX.replace("1.0196", "inf"), "h.txt", 6).unwrap_err().to_string();

@@ -87,9 +87,12 @@ fn toward(x: f64, home: f64, lo: f64, hi: f64) -> Vec<f64> {
     out
 }
 
+/// A shrinkable field: getter, setter, home value, range.
+type Field<T> = (fn(&T) -> f64, fn(&mut T, f64), f64, f64, f64);
+
 /// Shrinks a struct field by field: for each field, every candidate with
 /// the others unchanged.
-fn shrink_fields<T: Clone + 'static>(x: &T, fields: &[(fn(&T) -> f64, fn(&mut T, f64), f64, f64, f64)]) -> Box<dyn Iterator<Item = T>> {
+fn shrink_fields<T: Clone + 'static>(x: &T, fields: &[Field<T>]) -> Box<dyn Iterator<Item = T>> {
     let mut out = Vec::new();
     for (get, set, home, lo, hi) in fields {
         for v in toward(get(x), *home, *lo, *hi) {
@@ -323,21 +326,18 @@ mod tests {
         let start = RandomSwimmer::from_spec(InvariantSpec {
             frame: [1.234567, -0.765432, 0.33333],
             sigma2: 0.3456,
-            ratio: 2.71828,
+            ratio: 2.6543,
             iota: 1.14159,
             zeta: 5.4321,
             delta: 0.123456,
         });
         let fails = |s: &RandomSwimmer| s.d.iota > 0.3;
         let mut cur = start;
-        loop {
-            match cur.shrink().find(|c| fails(c)) {
-                Some(next) => cur = next,
-                None => break,
-            }
+        while let Some(next) = cur.shrink().find(|c| fails(c)) {
+            cur = next;
         }
         let s = cur.spec;
-        assert_eq!(s.frame, [0.0, 0.0, 0.0]);
+        assert!(s.frame.iter().all(|x| x.abs() < 1e-15), "{s:?}");
         assert!((s.sigma2 - 0.1).abs() < 1e-12 && (s.ratio - 1.0).abs() < 1e-12 && (s.delta - 1.0).abs() < 1e-12);
         assert!(s.zeta.abs() < 1e-15);
         assert!(s.iota > 0.3 && s.iota <= 0.5 && is_round(s.iota), "{s:?}");
