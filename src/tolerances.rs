@@ -76,3 +76,10 @@ pub const EQUILIBRIUM_SPEED: f64 = 1e-6;
 /// while a genuine jump without a zero crossing keeps |Re μ| at the scale of
 /// the rates.
 pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
+
+/// Smallest ι for which `low-a/infinite-period` is studied. The law
+/// T ∝ δψ^(−1/2) holds for δψ ≪ 2ι (for δψ ≫ 2ι the formula itself goes as
+/// δψ^(−1)), and δψ must stay ≫ the O(a) shift of the boundary: below
+/// ι = 0.1 the window needs a < 10⁻⁵ and periods beyond 10⁷, out of reach of
+/// a test; such swimmers are `inconclusive` for this claim, with the reason.
+pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;

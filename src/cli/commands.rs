@@ -35,6 +35,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
         Command::Claims { format } => claims(format),
         Command::Figures { out, swimmer, format, quick, only } => figures(&out, &swimmer, format, quick, only.as_deref()),
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
+        Command::Campaign(args) => super::campaign_cmd::run(args),
     }
 }
 
@@ -69,6 +70,7 @@ fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
 
 fn swimmer(action: SwimmerCmd) -> anyhow::Result<i32> {
     match action {
+        SwimmerCmd::New(args) => super::swimmers_new::run(args),
         SwimmerCmd::List => {
             for n in file::shipped_names() {
                 let s = file::shipped(n)?;
