@@ -83,3 +83,13 @@ pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
 /// ι = 0.1 the window needs a < 10⁻⁵ and periods beyond 10⁷, out of reach of
 /// a test; such swimmers are `inconclusive` for this claim, with the reason.
 pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;
+
+/// Length of the transient the small-sin ψ claims (section 5) discard, in
+/// decades: they start on the first-order solution, an O(ε²) distance from the
+/// attracting orbit, and integrate for (ln(1/ε) + this·ln 10)/r, r the slower
+/// relaxation rate (the smaller eigenvalue of A), so the start has decayed to
+/// 10⁻⁹ε³. The smallest error any of them resolves is the O(ε³) error of the
+/// second-order prediction, whose constant is above 10⁻⁴ for every a they
+/// sweep: the left-over transient stays 10⁵ times below it, far inside the
+/// engine's margin of 10³.
+pub const SMALL_PSI_TRANSIENT_DECADES: f64 = 9.0;
