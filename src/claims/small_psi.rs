@@ -1009,9 +1009,30 @@ static DET_INFO: ClaimInfo = ClaimInfo {
     corrects: None,
 };
 
-/// Fixed random swimmers (a deterministic spread of [`RandomSpec`]).
+/// A swimmer whose A is far from diagonal (A₁₂/A₁₁ ≈ 0.17) and whose
+/// β₀·Pβ₁, β₀·Pβ₂ are both non-zero: M₂₂ a generic symmetric positive
+/// definite matrix, the moment generic. The random swimmers of
+/// [`RandomSpec`] couple m weakly to the plane ⊥ m (‖v‖ ≤ 0.3 α₂), so their
+/// A is nearly diagonal in (β₁, β₂), as the helix's is exactly: this one
+/// exercises the off-diagonal terms of the section's formulas.
+pub fn skew_swimmer() -> Result<Swimmer, crate::error::SwimmerError> {
+    use crate::swimmer::{Decimal, MatrixKind};
+    let m = [[1.1372, -0.0092, -0.3892], [-0.0092, 0.1074, 0.1438], [-0.3892, 0.1438, 0.5383]];
+    Swimmer::new(
+        "skew",
+        "generic rotational mobility with a strongly non-diagonal A (magswim small-psi tests)",
+        Some("magswim::claims::small_psi::skew_swimmer".into()),
+        None,
+        MatrixKind::RotationalMobility,
+        m.iter().map(|r| r.iter().map(|&x| Decimal::from_f64(x)).collect()).collect(),
+        [0.9922, 0.0674, -0.1053].map(Decimal::from_f64),
+    )
+}
+
+/// Fixed random swimmers (a deterministic spread of [`RandomSpec`]) and
+/// [`skew_swimmer`].
 pub fn identity_swimmers() -> Vec<Swimmer> {
-    (0..IDENTITY_SWIMMERS)
+    skew_swimmer().into_iter().chain((0..IDENTITY_SWIMMERS)
         .filter_map(|k| {
             let x = k as f64;
             RandomSpec {
@@ -1024,7 +1045,7 @@ pub fn identity_swimmers() -> Vec<Swimmer> {
             }
             .build()
             .ok()
-        })
+        }))
         .collect()
 }
 
