@@ -78,6 +78,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Box::new(OrbitClaim { what: What::Radius { corrected: true } }),
         Box::new(OrbitClaim { what: What::SecondOrder { corrected: false } }),
         Box::new(OrbitClaim { what: What::SecondOrder { corrected: true } }),
+        Box::new(PhaseDrift),
         Box::new(FieldInMagneticFrame { corrected: false }),
         Box::new(FieldInMagneticFrame { corrected: true }),
     ]
@@ -987,6 +988,102 @@ impl Claim for Limits {
     }
 }
 
+// ------------------------------------------------------------ drift
+
+/// `small-psi/phase-drift` (derived, not printed; derivations/small-psi.md):
+/// the mean of τ̇⁽²⁾ makes the phase drift, τ⁽⁰⁾ ↦ τ⁽⁰⁾ + ε²d₂t, with
+/// d₂ = ς(−(a/2) U_c×U_s + (Pβ₁·β₀ τ̃₂ − ς Pβ₂·β₀ τ̃₁)/2 + u₀·[Pβ₂·β₀, −Pβ₁·β₀])
+/// ([`SecondOrder::drift`]). Since τ(t + T) = τ(t) − aT + 2π over one
+/// period T of the motion in the magnetic frame, the drift is 2π/T − a:
+/// measured from the SO(3) period T of (sysQ) ([`crate::period`]) as
+/// (2π/T − a)/ε², against d₂; relative error O(ε²) (the drift is even in ε:
+/// ε ↦ −ε is the half-period time shift of the field). Blocks over a as in
+/// the other sweeps.
+pub struct PhaseDrift;
+
+static DRIFT_INFO: ClaimInfo = ClaimInfo {
+    id: "small-psi/phase-drift",
+    label: "sec-smallpsi (derived)",
+    section: "5.1",
+    statement: "derived, not in the paper: the magnetic-frame period is T = 2π/(a + ε²d₂) + …, d₂ = ⟨τ̇⁽²⁾⟩; relative error of (2π/T − a)/ε² O(ε²)",
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::SinPsi, order: 2.0, norm: ErrorNorm::Relative },
+    corrects: None,
+};
+
+/// The a of the drift sweep (at a ≥ 10 the drift, ~ε²/a, is below what the
+/// period resolves in f64 once divided by ε²; there d₂ tends to the
+/// large-a drift rate of section 4, see derivations/small-psi.md).
+pub const DRIFT_A: [f64; 3] = [1e-2, 1e-1, 1.0];
+/// ε of the drift studies.
+pub const DRIFT_EPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
+
+impl Measure for PhaseDrift {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let bl = blocks(pt, &DRIFT_A);
+        let d = &sim.d;
+        let res: Vec<(R, R, f64, String)> = bl
+            .par_iter()
+            .map(|&(a, psi)| -> Result<(R, R, f64, String), ClaimError> {
+                let model = sim.model(a, psi)?;
+                let pr = &model.params;
+                let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
+                let so = SecondOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::NotApplicable {
+                    claim: DRIFT_INFO.id.into(),
+                    reason: "A or A² + 4a²I is singular".into(),
+                })?;
+                let q0 = first_order_start(d, &so.first, &eps);
+                let t_tr = transient(d, eps.to_f64());
+                let opts = crate::period::PeriodOptions { transient: t_tr, periods: 2, max_time: 3.0 * TAU / a + 100.0 };
+                let r = sim.period(&model, &q0, &opts)?;
+                let e2 = eps.clone() * &eps;
+                let two_pi = R::pi(sim.prec()) * &av.like(2.0);
+                let meas = (two_pi.clone() / &r.period - &av) / &e2;
+                // δ(2π/T)/ε² = 2π δT/(T² ε²)
+                let own = (two_pi / &(r.period.clone() * &r.period * &e2)).to_f64() * r.error_estimate.to_f64();
+                let rel = ((so.drift.clone() - &meas) / &meas).abs().to_f64();
+                let note = format!("a={a:.0e} ς={:+}: d₂ {:.6e} measured {:.6e} rel {rel:.2e}", vs.to_f64(), so.drift.to_f64(), meas.to_f64());
+                Ok((so.drift, meas, own, note))
+            })
+            .collect::<Result<_, _>>()?;
+        let mut pred = Vec::new();
+        let mut meas = Vec::new();
+        let mut own: f64 = 0.0;
+        let mut notes = Vec::new();
+        for (p, m, o, note) in res {
+            let inv = m.like(1.0) / &m.abs();
+            own = own.hypot(o * inv.to_f64());
+            pred.push(p * &inv);
+            meas.push(m * &inv);
+            notes.push(note);
+        }
+        Ok(Raw::vector(pred, meas).with_own_error(own).with_note(format!("blocks weighted by 1/|measured|: {}", notes.join("; "))))
+    }
+}
+
+impl Claim for PhaseDrift {
+    fn info(&self) -> &ClaimInfo {
+        &DRIFT_INFO
+    }
+    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
+        small_eps(pt)
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        eps_of(pt)
+    }
+    fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
+        sweep_points(if quick { &DRIFT_EPS[..3] } else { &DRIFT_EPS })
+    }
+    fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
+        sweep_local(pt)
+    }
+    fn first_rung(&self) -> usize {
+        1
+    }
+    fn last_rung(&self) -> usize {
+        2
+    }
+}
+
 // -------------------------------------------------------- det identity
 
 /// `small-psi/det-identity` (sec-smallpsi): det(a²I + A²) =
@@ -1547,6 +1644,28 @@ mod tests {
                     assert!(((up[i] - um[i]) / (2.0 * h) * a - du[i]).abs() < 1e-7);
                     assert!((du[i] + r[i]).abs() < 1e-12, "u̇ = −A(u + w)");
                 }
+            }
+        }
+    }
+
+    /// The drift d₂ joins the other two regimes: as a → 0 the period of
+    /// section 3, 2π cos ι/(a√(cos²ι − ε²)), gives 2π/T − a → −ε²a/(2cos²ι);
+    /// as a → ∞ the drift rate of section 4, −ς σ₁σ₂ ε²/(2a cos ι), with
+    /// section 4's τ, which for ς = +1 is this τ.
+    #[test]
+    fn drift_joins_the_small_and_large_a_limits() {
+        for sw in std::iter::once(Swimmer::paper_helix()).chain(identity_swimmers()) {
+            let d = &sw.d;
+            let c = d.cos_iota;
+            for vs in [1.0, -1.0] {
+                let a = 1e-4 * d.sigma2;
+                let so = SecondOrder::new(d, &a, &vs).unwrap();
+                let low = -a / (2.0 * c * c);
+                assert!((so.drift - low).abs() < 1e-3 * low.abs(), "a → 0: {} vs {low}", so.drift);
+                let a = 1e4 * d.sigma1;
+                let so = SecondOrder::new(d, &a, &vs).unwrap();
+                let high = -d.sigma1 * d.sigma2 / (2.0 * a * c);
+                assert!((so.drift - high).abs() < 1e-3 * high.abs(), "a → ∞: {} vs {high}", so.drift);
             }
         }
     }
