@@ -551,10 +551,8 @@ fn cache() -> &'static Cache {
 /// share their orbits (key: P, accuracy, a, ψ, samples).
 pub fn cached_orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Arc<Orbit<R>>, ClaimError> {
     let key = format!("{:?}|{}|{a:?}|{psi:?}|{n}", sim.d.p.to_f64(), sim.acc.label());
-    if let Some(v) = cache().lock().ok().and_then(|c| c.get(&key).cloned()) {
-        if let Ok(o) = v.downcast::<Orbit<R>>() {
-            return Ok(o);
-        }
+    if let Some(Ok(o)) = cache().lock().ok().and_then(|c| c.get(&key).cloned()).map(|v| v.downcast::<Orbit<R>>()) {
+        return Ok(o);
     }
     let o = Arc::new(orbit(sim, a, psi, n)?);
     if let Ok(mut c) = cache().lock() {
@@ -1607,9 +1605,9 @@ mod tests {
                         f[2][i] += 2.0 * v[i] * (2.0 * phi).sin() / n as f64;
                     }
                 }
-                for h in 0..3 {
-                    for i in 0..2 {
-                        assert!((f[h][i] - so.forcing[h][i]).abs() < 1e-12, "harmonic {h} comp {i}: {} vs {}", f[h][i], so.forcing[h][i]);
+                for (h, (fh, sh)) in f.iter().zip(&so.forcing).enumerate() {
+                    for (i, (x, y)) in fh.iter().zip(sh).enumerate() {
+                        assert!((x - y).abs() < 1e-12, "harmonic {h} comp {i}: {x} vs {y}");
                     }
                 }
                 // u⁽²⁾ solves u̇ = −A u + f: check by central differences
