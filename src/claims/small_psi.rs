@@ -17,7 +17,12 @@
 //! [`orbit`] starts (sysQ) on the first-order solution, discards a transient
 //! of (ln(1/ε) + [`SMALL_PSI_TRANSIENT_DECADES`]·ln 10)/r (r the slower
 //! relaxation rate), and samples Q at [`SAMPLES`] equispaced times over one
-//! fast period 2π/a. From each sample: the lab frame E = Q R₃(−at)
+//! fast period 2π/a, integrating to each sample time ([`sample_exact`]).
+//! The grid is locked to the orbit's own phase (φ ≈ 0 at the first sample,
+//! from the phase measured at the end of the transient): the phase is a
+//! neutral direction, so integration errors shift it without decay, and
+//! without the lock the engine's rung-to-rung difference would measure the
+//! phase error instead of the error of the quantity. From each sample: the lab frame E = Q R₃(−at)
 //! ([`lab_frame`]); the phase τ = atan2(ς e₁·β₂, e₁·β₁), which is
 //! τ⁽⁰⁾ + ετ⁽¹⁾ + O(ε²) because u⁽¹⁾ × e₁⁽⁰⁾ ∥ β₀; τ⁽⁰⁾ as the constant and
 //! linear part of a least-squares fit of τ by 1, t, cos kat, sin kat
@@ -34,7 +39,9 @@
 //! amplitude ‖u⁽¹⁾‖ₘₛ of the printed (smallpsi-u1) for absolute ones, both
 //! independent of ε at leading order), so that every a weighs alike and the
 //! log–log fit over ε is the fit of one power law. The per-block errors are
-//! in the note of each point. Studies are sweeps.
+//! in the note of each point. Studies are sweeps (quick studies: fewer ε,
+//! the same a). Orbits are memoised per process ([`cached_orbit`]) and
+//! shared by the claims.
 
 use std::any::Any;
 use std::collections::HashMap;
@@ -1509,7 +1516,6 @@ impl Measure for SecondOrderEq {
                 // first order (corrected): ςτ̇⁽¹⁾β₀ + u̇⁽¹⁾ = −P(u⁽¹⁾×β₀) − P n
                 let xi1 = d.p.mul_vec(&u1.cross(&d.beta[0])).add(&d.p.mul_vec(&n)).neg();
                 let t1dot = vs.clone() * &xi1.dot(&d.beta[0]);
-                let u1dot = xi1.axpy(&(-xi1.dot(&d.beta[0])), &d.beta[0]);
                 let u1xb0 = u1.cross(&d.beta[0]);
                 let xi2 = if self.corrected {
                     d.p.mul_vec(&np).scale(&(-t1.clone())).sub(&d.p.mul_vec(&u2.cross(&d.beta[0])))
@@ -1522,9 +1528,7 @@ impl Measure for SecondOrderEq {
                     let rhs = d.p.mul_vec(&inner).scale(&(-vs.clone())).sub(&d.p.mul_vec(&b1.add(&b2)));
                     rhs.axpy(&(-(vs.clone() * &t1)), &u1xb0).axpy(&(vs.clone() * &t1dot), &u1xb0)
                 };
-                // the corrected left side: ξ₂ = u̇⁽²⁾ + ½u×u̇ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u×β₀,
-                // i.e. the right side itself (both forms are ξ₂)
-                let _ = &u1dot;
+                // corrected: ξ₂ = u̇⁽²⁾ + ½u×u̇ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u×β₀ is the right side itself
                 pred.extend(xi2.0);
                 let xi = xi_exact(d, &model, &t, &u1, &u2, &tau, &e);
                 let m = xi.sub(&xi1.scale(&e)).scale(&(e.like(1.0) / &(e.clone() * &e)));
