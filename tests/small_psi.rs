@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 use magswim::claims::engine::{Verdict, check, study};
 use magswim::claims::small_psi::{
     self, DetIdentity, FieldInMagneticFrame, FirstOrder, FirstOrderEq, OrbitClaim, RhsExpansion, SecondOrder,
-    SecondOrderEq, What, ZerothSol, centre, identity_swimmers, m_first, radius,
+    SecondOrderEq, What, ZerothSol, centre, m_first, radius,
 };
 use magswim::claims::{Claim, Point};
 use magswim::fit;

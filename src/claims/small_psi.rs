@@ -33,14 +33,14 @@
 //! # Points: one block or a sweep of a
 //! A point with `eps = None` is one block: the Mason number `a` and cone
 //! angle `psi` given. A point with `eps = Some(ε)` is a sweep: the claim
-//! measures every a of its sweep, each at ψ = asin ε (ς = +1) and at
+//! measures every a of its sweep up to the point's `a`, each at ψ = asin ε (ς = +1) and at
 //! π − asin ε (ς = −1), and concatenates the blocks, each divided by its own
 //! scale (the norm of its measurement for relative claims, the first-order
 //! amplitude ‖u⁽¹⁾‖ₘₛ of the printed (smallpsi-u1) for absolute ones, both
 //! independent of ε at leading order), so that every a weighs alike and the
 //! log–log fit over ε is the fit of one power law. The per-block errors are
-//! in the note of each point. Studies are sweeps (quick studies: fewer ε,
-//! the same a). Orbits are memoised per process ([`cached_orbit`]) and
+//! in the note of each point. Studies are sweeps (quick studies: fewer,
+//! larger ε, and a only up to [`QUICK_A_MAX`]). Orbits are memoised per process ([`cached_orbit`]) and
 //! shared by the claims.
 
 use std::any::Any;
@@ -96,12 +96,11 @@ pub const SAMPLES: usize = 32;
 
 /// The Mason numbers of the sweeps: 10⁻³ … 10².
 pub const SWEEP_A: [f64; 6] = [1e-3, 1e-2, 1e-1, 1.0, 10.0, 100.0];
-/// The sweep of the quick studies.
-pub const SWEEP_A_QUICK: [f64; 4] = [1e-3, 1e-1, 10.0, 100.0];
 /// ε of the first-order studies: 10⁻¹ … 10⁻³ by half decades.
 pub const STUDY_EPS: [f64; 5] = [1e-1, 0.031_622_776_601_683_79, 1e-2, 0.003_162_277_660_168_379, 1e-3];
-/// ε of the quick first-order studies.
-pub const STUDY_EPS_QUICK: [f64; 3] = [1e-1, 0.031_622_776_601_683_79, 1e-2];
+/// ε of the quick first-order studies: 10⁻¹ … 10^(−7/4) by quarter decades
+/// (the larger ε keep the errors resolvable in f64 on every shipped swimmer).
+pub const STUDY_EPS_QUICK: [f64; 4] = [1e-1, 0.056_234_132_519_034_91, 0.031_622_776_601_683_79, 0.017_782_794_100_389_23];
 
 // ------------------------------------------------------- small 2-vectors
 
@@ -547,7 +546,10 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
     Ok(Orbit { a: av, eps, vs, times, q, tau, tau0, drift: c[1] })
 }
 
-type Cache = Mutex<HashMap<String, Arc<dyn Any + Send + Sync>>>;
+/// One memoised orbit: computed once; `None` when its computation failed
+/// (the caller then recomputes it, uncached, to report the error).
+type Cell = Arc<OnceLock<Option<Arc<dyn Any + Send + Sync>>>>;
+type Cache = Mutex<HashMap<String, Cell>>;
 
 fn cache() -> &'static Cache {
     static C: OnceLock<Cache> = OnceLock::new();
@@ -555,17 +557,19 @@ fn cache() -> &'static Cache {
 }
 
 /// [`orbit`], memoised per process: the numerical claims of the section
-/// share their orbits (key: P, accuracy, a, ψ, samples).
+/// share their orbits (key: P, accuracy, a, ψ, samples). Claims running in
+/// parallel that ask for the same orbit wait for the one computation.
 pub fn cached_orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Arc<Orbit<R>>, ClaimError> {
     let key = format!("{:?}|{}|{a:?}|{psi:?}|{n}", sim.d.p.to_f64(), sim.acc.label());
-    if let Some(Ok(o)) = cache().lock().ok().and_then(|c| c.get(&key).cloned()).map(|v| v.downcast::<Orbit<R>>()) {
-        return Ok(o);
+    let cell: Option<Cell> = cache().lock().ok().map(|mut c| c.entry(key).or_default().clone());
+    let Some(cell) = cell else {
+        return Ok(Arc::new(orbit(sim, a, psi, n)?));
+    };
+    let v = cell.get_or_init(|| orbit(sim, a, psi, n).ok().map(|o| Arc::new(o) as Arc<dyn Any + Send + Sync>));
+    match v.clone().map(|v| v.downcast::<Orbit<R>>()) {
+        Some(Ok(o)) => Ok(o),
+        _ => Ok(Arc::new(orbit(sim, a, psi, n)?)),
     }
-    let o = Arc::new(orbit(sim, a, psi, n)?);
-    if let Ok(mut c) = cache().lock() {
-        c.insert(key, o.clone());
-    }
-    Ok(o)
 }
 
 // -------------------------------------------------------- regime, points
@@ -584,12 +588,13 @@ fn small_eps(pt: &Point) -> Result<(), String> {
     }
 }
 
-/// The blocks (a, ψ) of a point (module docs).
+/// The blocks (a, ψ) of a point (module docs): for a sweep, the a of the
+/// sweep up to the point's own a.
 fn blocks(pt: &Point, sweep: &[f64]) -> Vec<(f64, f64)> {
     match pt.eps {
         Some(e) => {
             let s = e.asin();
-            sweep.iter().flat_map(|&a| [(a, s), (a, PI - s)]).collect()
+            sweep.iter().filter(|&&a| a <= pt.a * (1.0 + 1e-9)).flat_map(|&a| [(a, s), (a, PI - s)]).collect()
         }
         None => vec![(pt.a, pt.psi)],
     }
@@ -603,9 +608,14 @@ fn sweep_local(pt: &Point) -> Vec<Point> {
     }
 }
 
-fn sweep_points(eps: &[f64]) -> Vec<Point> {
-    eps.iter().map(|&e| Point::with_eps(1.0, e.asin(), e)).collect()
+/// Sweep points at each ε, sweeping the a up to `a_max`.
+fn sweep_points(eps: &[f64], a_max: f64) -> Vec<Point> {
+    eps.iter().map(|&e| Point::with_eps(a_max, e.asin(), e)).collect()
 }
+
+/// Largest a of the quick first-order sweeps (a = 10² alone costs more than
+/// the rest of a quick sweep; the full studies reach it).
+pub const QUICK_A_MAX: f64 = 10.0;
 
 // ------------------------------------------------------ the orbit claims
 
@@ -729,22 +739,17 @@ static SECONDC_INFO: ClaimInfo = ClaimInfo {
 pub const SECOND_EPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
 /// The second-order sweep of a.
 pub const SECOND_A: [f64; 4] = [1e-2, 1e-1, 1.0, 10.0];
-/// The quick second-order sweep of ε.
-pub const SECOND_EPS_QUICK: [f64; 3] = [0.08, 0.04, 0.02];
-/// The quick second-order sweep of a.
-pub const SECOND_A_QUICK: [f64; 3] = [1e-2, 1.0, 10.0];
+/// The quick second-order sweep of ε (the full one: the O(ε²) term the
+/// printed formula drops is small for some swimmers, e.g. ι ≈ 0.01, and
+/// shows only below ε ≈ 0.02).
+pub const SECOND_EPS_QUICK: [f64; 4] = SECOND_EPS;
 
 impl OrbitClaim {
     fn second(&self) -> bool {
         matches!(self.what, What::SecondOrder { .. })
     }
-    fn sweep(&self, quick: bool) -> &'static [f64] {
-        match (self.second(), quick) {
-            (true, true) => &SECOND_A_QUICK,
-            (true, false) => &SECOND_A,
-            (false, true) => &SWEEP_A_QUICK,
-            (false, false) => &SWEEP_A,
-        }
+    fn sweep(&self) -> &'static [f64] {
+        if self.second() { &SECOND_A } else { &SWEEP_A }
     }
     fn relative(&self) -> bool {
         matches!(self.what, What::U1 | What::Tau1 { .. })
@@ -829,8 +834,7 @@ fn norm<R: Real>(v: &[R]) -> R {
 
 impl Measure for OrbitClaim {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
-        // a sweep measured as in a full study unless the point says otherwise
-        let bl = blocks(pt, self.sweep(false));
+        let bl = blocks(pt, self.sweep());
         let orbits: Vec<Arc<Orbit<R>>> =
             bl.par_iter().map(|&(a, psi)| cached_orbit(sim, a, psi, SAMPLES)).collect::<Result<_, _>>()?;
         let mut pred = Vec::new();
@@ -891,10 +895,10 @@ impl Claim for OrbitClaim {
     }
     fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
         match (self.second(), quick) {
-            (true, true) => sweep_points(&SECOND_EPS_QUICK),
-            (true, false) => sweep_points(&SECOND_EPS),
-            (false, true) => sweep_points(&STUDY_EPS_QUICK),
-            (false, false) => sweep_points(&STUDY_EPS),
+            (true, true) => sweep_points(&SECOND_EPS_QUICK, SECOND_A[SECOND_A.len() - 1]),
+            (true, false) => sweep_points(&SECOND_EPS, SECOND_A[SECOND_A.len() - 1]),
+            (false, true) => sweep_points(&STUDY_EPS_QUICK, QUICK_A_MAX),
+            (false, false) => sweep_points(&STUDY_EPS, SWEEP_A[SWEEP_A.len() - 1]),
         }
     }
     fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
@@ -1020,7 +1024,10 @@ static DRIFT_INFO: ClaimInfo = ClaimInfo {
 /// large-a drift rate of section 4, see derivations/small-psi.md).
 pub const DRIFT_A: [f64; 3] = [1e-2, 1e-1, 1.0];
 /// ε of the drift studies.
-pub const DRIFT_EPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
+pub const DRIFT_EPS: [f64; 5] = [0.16, 0.08, 0.04, 0.02, 0.01];
+/// ε of the quick drift studies (half octaves; the drift divided by ε² loses
+/// resolution fast as ε decreases).
+pub const DRIFT_EPS_QUICK: [f64; 4] = [0.16, 0.113_137_084_989_847_6, 0.08, 0.056_568_542_494_923_8];
 
 impl Measure for PhaseDrift {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
@@ -1076,7 +1083,7 @@ impl Claim for PhaseDrift {
         eps_of(pt)
     }
     fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-        sweep_points(if quick { &DRIFT_EPS[..3] } else { &DRIFT_EPS })
+        sweep_points(if quick { &DRIFT_EPS_QUICK } else { &DRIFT_EPS }, DRIFT_A[DRIFT_A.len() - 1])
     }
     fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
         sweep_local(pt)
