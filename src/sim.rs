@@ -174,6 +174,15 @@ impl<R: SimReal> Sim<R> {
         Ok(form.rotation(st.t(), st.y()))
     }
     /// Q at each of the (increasing) `times`, from Q(t0) = q0, by dense output.
+    ///
+    /// DOP853's continuous extension is of order 7: inside a long step its
+    /// error can exceed the step's own error by one to two orders of magnitude
+    /// (measured: 1.2·10⁻⁹ at mid-step for h ≈ 60 at tolerance 10⁻¹²,
+    /// scaling as h⁸). The engine's integration-error estimate, the
+    /// difference between two rungs, includes it; claims that need the
+    /// state at the sample times to the tolerance integrate to each time
+    /// (as the small-ψ claims do). The Taylor rungs interpolate with the
+    /// step polynomial itself, as accurate as the step.
     pub fn sample(&self, model: &Model<R>, q0: &Mat3<R>, t0: &R, times: &[R]) -> Result<Vec<Mat3<R>>, IntegrationError> {
         let mut out = Vec::with_capacity(times.len());
         let Some(t_end) = times.last() else { return Ok(out) };
