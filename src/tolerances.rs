@@ -83,3 +83,32 @@ pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
 /// ι = 0.1 the window needs a < 10⁻⁵ and periods beyond 10⁷, out of reach of
 /// a test; such swimmers are `inconclusive` for this claim, with the reason.
 pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;
+
+/// Large-a claims (section 4) need |cos ψ| at least this: the relaxation
+/// rate of the guiding system is |cos ψ|·λ_min(A) and the mismatch x carries
+/// 1/cos ψ, so near ψ = π/2 the transient grows without bound and the
+/// first-order terms stop dominating; at 0.2 the paper helix's transient is
+/// ~1200 time units, the longest the studies afford.
+pub const HIGH_A_MIN_COS_PSI: f64 = 0.2;
+
+/// e-folds of the guiding system's slowest relaxation waited before a
+/// large-a measurement: the transient starts at O(1) (or O(1/a) from the
+/// stable family) and must fall below 10⁻³ of the O(1/a)–O(1/a²) effects
+/// measured; e⁻¹⁸ = 1.5·10⁻⁸ does that down to 1/a ~ 10⁻².
+pub const HIGH_A_TRANSIENT_E_FOLDS: f64 = 18.0;
+
+/// Horizon of `high-a/guiding-system`, in units of a/(σ₁σ₂): the time over
+/// which the second-order drift turns the frame by O(sin²ψ/cos ι) rad, so a
+/// wrong or missing g⁽²⁾ would show as an O(1) distance, not O(1/a).
+pub const GUIDE_HORIZON: f64 = 1.0;
+
+/// Samples per field turn for the largest distance of
+/// `high-a/guiding-system`: the distance oscillates at the field's
+/// frequency; 8 samples per turn see its maximum to within cos(π/8) ≈ 8 %,
+/// the same fraction at every a, so the fitted exponent is unaffected.
+pub const GUIDE_SAMPLES_PER_TURN: usize = 8;
+
+/// The drift-rate fit covers the time in which the predicted drift turns τ
+/// by this many radians: long enough for thousands of samples (a/2π per
+/// unit time), short enough that the study stays within seconds.
+pub const DRIFT_WINDOW: f64 = 0.1;
