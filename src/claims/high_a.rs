@@ -352,7 +352,7 @@ pub fn cases<R: SimReal>(sim: &Sim<R>, psi: f64, n_given: usize, n_random: usize
     let mut out = Vec::new();
     let mut k = 0usize;
     let next_psi = |rng: &mut SplitMix, k: usize| {
-        if k % 2 == 0 { rng.uniform(0.05, FRAC_PI_2 - 0.05) } else { rng.uniform(FRAC_PI_2 + 0.05, PI - 0.05) }
+        if k.is_multiple_of(2) { rng.uniform(0.05, FRAC_PI_2 - 0.05) } else { rng.uniform(FRAC_PI_2 + 0.05, PI - 0.05) }
     };
     for i in 0..n_given {
         let ps = if i == 0 { psi } else { next_psi(&mut rng, k) };
@@ -614,7 +614,7 @@ impl Claim for Tau1 {
 /// and 1/a ≤ [`REGIME_FACTOR`]·|cos ψ|/σ₁.
 pub fn high_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), String> {
     let c = pt.psi.cos().abs();
-    if !(c >= HIGH_A_MIN_COS_PSI) {
+    if c.is_nan() || c < HIGH_A_MIN_COS_PSI {
         return Err(format!(
             "|cos ψ| = {c:.3} < {HIGH_A_MIN_COS_PSI}: near ψ = π/2 the relaxation rate |cos ψ|·λ_min(A) and the first-order dynamics vanish"
         ));
@@ -1032,12 +1032,11 @@ fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, V
         if ga < zero && gb >= zero {
             let (mut lo, mut hi, mut glo, mut ghi) = (ta.clone(), tb.clone(), ga.clone(), gb.clone());
             let mut side = 0i8;
-            let mut t = hi.clone();
             for _ in 0..200 {
                 if (hi.clone() - &lo).abs() <= tol_t || ghi == zero {
                     break;
                 }
-                t = (lo.clone() * &ghi - hi.clone() * &glo) / &(ghi.clone() - &glo);
+                let mut t = (lo.clone() * &ghi - hi.clone() * &glo) / &(ghi.clone() - &glo);
                 if !(t > lo && t < hi) {
                     t = (lo.clone() + &hi) / &zero.like(2.0);
                 }
@@ -1046,19 +1045,18 @@ fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, V
                     lo = t.clone();
                     glo = g;
                     if side == -1 {
-                        ghi = ghi / &zero.like(2.0);
+                        ghi /= &zero.like(2.0);
                     }
                     side = -1;
                 } else {
                     hi = t.clone();
                     ghi = g;
                     if side == 1 {
-                        glo = glo / &zero.like(2.0);
+                        glo /= &zero.like(2.0);
                     }
                     side = 1;
                 }
             }
-            let _ = t;
             st.dense(&hi, &mut y);
             out.push((hi, y.clone()));
         }
@@ -1276,7 +1274,7 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         r = residual(&v)?.0;
     }
     let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
-    if !(r_end <= tol.to_f64() * 1e6) {
+    if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
         return Err(ClaimError::NotApplicable {
             claim: DRIFT_INFO.id.into(),
             reason: format!("Newton's method on the return map did not converge: residual {r_start:.1e} → {r_end:.1e} after {iterations} steps"),
@@ -1378,11 +1376,21 @@ pub fn drift_window<R: Real>(d: &Derived<R>, a: f64, psi: f64) -> f64 {
 /// integration error. Stroboscopic sampling at the field period 2π/a is
 /// not: the orbit's period differs from 2π/a, the sampled phase slips slowly
 /// and the O(1/a) fast oscillation u⁽¹⁾ leaks into the fit as a slow
-/// modulation (relative slope errors of 4–8·10⁻³ at a = 5…20 on the paper's
-/// helix, not decreasing with a); averaging over each field period removes
-/// u⁽¹⁾ (zero mean) but leaves an O(1/a²) modulation, a bias of the size of
-/// the error being measured. `derivations/high-a.md` has the numbers
-/// ([`Sampling`] keeps all three for the tests).
+/// modulation (relative slope errors of 3·10⁻⁴–1.3·10⁻² at a = 5…40 on the
+/// paper's helix, erratic in a and far above the error being measured);
+/// averaging e₁, e₂ over each field period removes u⁽¹⁾ (zero mean) but
+/// leaves a bias of up to 1.5·10⁻⁶ (3 % of the error at a = 5) that the fit's
+/// standard error (10⁻⁹) does not show. `derivations/high-a.md` has the
+/// table ([`Sampling`] keeps all three for the tests).
+///
+/// At the MPFR rungs the transient (10³–10⁴ field turns) is not integrated:
+/// the state at its end is taken from an f64 run and the periodic orbit is
+/// found by Newton's method at the working precision ([`orbit_drift`]); τ is
+/// then sampled and fitted the same way over [`ORBIT_FIT_PERIODS`] periods.
+/// That costs a few one-period integrations whatever a is, and resolves the
+/// error where the f64 rungs cannot: the printed rate turns out right to
+/// O(1/a²), and at a = 20 its relative error 2.7·10⁻⁶ is within 1000× of the
+/// DOP853(10⁻¹²) error (4·10⁻⁸).
 pub struct DriftRate;
 
 static DRIFT_INFO: ClaimInfo = ClaimInfo {
