@@ -1472,3 +1472,121 @@ impl Claim for DriftRate {
         4
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::real::Mpfr;
+
+    #[test]
+    fn spectral_derivative_is_exact_up_to_degree_n_over_2_minus_1() {
+        let n = 8;
+        let t = nodes::<f64>(n, 53);
+        let f = |t: f64, k: f64| Vec3([(k * t).sin(), (k * t).cos(), 0.3]);
+        for k in [1.0, 2.0, 3.0] {
+            let v: Vec<Vec3<f64>> = t.iter().map(|&tj| f(tj, k)).collect();
+            for (tj, d) in t.iter().zip(spectral_derivative(&v)) {
+                let exact = Vec3([k * (k * tj).cos(), -k * (k * tj).sin(), 0.0]);
+                assert!(d.sub(&exact).max_abs() < 1e-13, "degree {k}");
+            }
+        }
+        // degree 5 aliases to degree 3 on 8 nodes: the derivative is wrong
+        let v: Vec<Vec3<f64>> = t.iter().map(|&tj| f(tj, 5.0)).collect();
+        let worst = t.iter().zip(spectral_derivative(&v)).map(|(tj, d)| (d.0[0] - 5.0 * (5.0 * tj).cos()).abs()).fold(0.0, f64::max);
+        assert!(worst > 1.0, "{worst}");
+    }
+
+    /// The central difference with step 1 in [`highaexp2_integrand`] equals
+    /// the derivative because the printed u⁽¹⁾ is linear in the cⱼ: compare
+    /// with a step of 10⁻²⁰ at 256 bits.
+    #[test]
+    fn the_directional_derivative_of_u1_is_exact() {
+        let sw = Swimmer::paper_helix();
+        let c = Case::new(sw.derived_at::<Mpfr>(256).unwrap(), 0.8, [0.2, 1.1, -0.4], 0.0).unwrap();
+        let (pm, p) = (&c.d.p, &c.params);
+        let g1 = g1_printed(pm, p, &c.c);
+        let v: Frame<Mpfr> = [g1.cross(&c.c[0]), g1.cross(&c.c[1]), g1.cross(&c.c[2])];
+        let t = Mpfr::from_f64(0.7, 256);
+        let dir = |h: f64| {
+            let h = Mpfr::from_f64(h, 256);
+            let plus: Frame<Mpfr> = [c.c[0].axpy(&h, &v[0]), c.c[1].axpy(&h, &v[1]), c.c[2].axpy(&h, &v[2])];
+            let minus: Frame<Mpfr> = [c.c[0].axpy(&-h.clone(), &v[0]), c.c[1].axpy(&-h.clone(), &v[1]), c.c[2].axpy(&-h.clone(), &v[2])];
+            u1_printed(pm, p, &plus, &t).sub(&u1_printed(pm, p, &minus, &t)).scale(&(Mpfr::from_f64(0.5, 256) / &h))
+        };
+        // rounding in the small step costs ε|u|/h ≈ 10⁻⁷⁷/10⁻²⁰
+        let d = dir(1.0).sub(&dir(1e-20)).max_abs().to_f64();
+        assert!(d < 1e-50, "{d:e}");
+    }
+
+    /// The relaxation rate of the guiding system at c₃ = ςβ₀: the Jacobian of
+    /// ċ₃ = −cos ψ (Pc₃) × c₃ on the plane ⊥ β₀, by central differences, has
+    /// eigenvalues −|cos ψ| eig(A), on both sides of π/2.
+    #[test]
+    fn guide_relaxation_rate_is_cos_psi_times_the_eigenvalues_of_a() {
+        let sw = Swimmer::paper_helix();
+        let d = &sw.d;
+        for psi in [0.5, 2.6] {
+            let cp: f64 = psi.cos();
+            let vs = cp.signum();
+            let f = |c3: &Vec3<f64>| d.p.mul_vec(c3).cross(c3).scale(&(-cp));
+            let base = d.beta[0].scale(&vs);
+            let h = 1e-6;
+            let mut j = [[0.0; 2]; 2];
+            for l in 0..2 {
+                let dir = &d.beta[1 + l];
+                let fp = f(&base.axpy(&h, dir));
+                let fm = f(&base.axpy(&-h, dir));
+                let df = fp.sub(&fm).scale(&(0.5 / h));
+                for k in 0..2 {
+                    j[k][l] = df.dot(&d.beta[1 + k]);
+                }
+            }
+            let tr = j[0][0] + j[1][1];
+            let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+            let disc = (tr * tr - 4.0 * det).max(0.0).sqrt();
+            let slowest = -(tr + disc) / 2.0; // the eigenvalue closest to 0, negated
+            let rate = guide_relaxation_rate(d, psi);
+            assert!((slowest - rate).abs() < 1e-8, "ψ {psi}: {slowest} vs {rate}");
+            assert!(tr < 0.0 && det > 0.0, "stable at c₃ = ςβ₀");
+        }
+    }
+
+    /// τ of [`tau_lab`] advances by exactly α when the body turns by α about
+    /// the lab axis, even with e₃ tilted away from β₀.
+    #[test]
+    fn tau_lab_is_exactly_the_rotation_about_the_lab_axis() {
+        let sw = Swimmer::paper_helix();
+        let e = Mat3::exp_so3(&Vec3([0.05, -0.03, 0.9]));
+        let vs = 1.0;
+        let t0 = tau_lab(&sw.d, &e, &vs);
+        for alpha in [0.1, 1.0, -0.7] {
+            let t1 = tau_lab(&sw.d, &e.mul_mat(&Mat3::rot3(&-alpha)), &vs);
+            let dt = (t1 - t0 + PI).rem_euclid(TAU) - PI;
+            assert!((dt + alpha).abs() < 1e-14, "α {alpha}: Δτ = {dt}");
+        }
+    }
+
+    #[test]
+    fn studies_start_at_a_5_for_the_paper_helix_and_respect_the_regime() {
+        let sw = Swimmer::paper_helix();
+        assert!((study_a0(&sw) - 5.0).abs() < 1e-12);
+        assert!(high_a_regime(&sw, &Point::new(5.0, 0.5)).is_ok());
+        assert!(high_a_regime(&sw, &Point::new(0.5, 0.5)).is_err());
+        assert!(high_a_regime(&sw, &Point::new(50.0, FRAC_PI_2 + 0.05)).is_err());
+        assert!(high_a_regime(&sw, &Point::new(50.0, f64::NAN)).is_err());
+    }
+
+    /// The fixed cases are deterministic and cover both signs of cos ψ.
+    #[test]
+    fn fixed_cases_are_deterministic_and_two_sided() {
+        let sw = Swimmer::paper_helix();
+        let sim = Sim::<f64>::new(&sw, crate::sim::Accuracy::Dop853 { tol: 1e-9 }).unwrap();
+        let a = cases(&sim, 0.7, 4, 2).unwrap();
+        let b = cases(&sim, 0.7, 4, 2).unwrap();
+        assert_eq!(a.len(), 8);
+        for (x, y) in a.iter().zip(&b) {
+            assert!(x.c[0].sub(&y.c[0]).max_abs() < 1e-300 && (x.tau - y.tau).abs() < 1e-300);
+        }
+        assert!(a.iter().any(|c| c.params.cos_psi > 0.0) && a.iter().any(|c| c.params.cos_psi < 0.0));
+    }
+}
