@@ -245,3 +245,24 @@ fn drift_rate_check_at_a_20_resolves_and_confirms() {
     assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
     assert!(r.points.iter().all(|p| p.resolved));
 }
+
+/// The dynamic claims on a random swimmer (a fixed one, far from the
+/// helix: σ₁/σ₂ ≈ 3.5, a different ι): the studies adapt to its σ₁ and
+/// relaxation rate, and the verdicts are the same.
+#[test]
+fn the_dynamic_claims_hold_on_a_random_swimmer() {
+    let spec = magswim::swimmer::random::RandomSpec {
+        frame: [0.4, -1.2, 0.9],
+        alpha2: 0.12,
+        ratio: 2.3,
+        theta: 0.8,
+        v: [0.15, -0.1],
+        delta: 0.6,
+    };
+    let sw = spec.build().unwrap();
+    for c in high_a::claims() {
+        let r = study(c.as_ref(), &sw, true).unwrap();
+        eprintln!("{}: {} {:?} ({:.2} s) {}", r.claim, r.verdict.name(), r.measured_order, r.seconds, r.reason);
+        assert_eq!(r.verdict, Verdict::Confirmed, "{}: {}", r.claim, r.reason);
+    }
+}

@@ -1532,13 +1532,12 @@ mod tests {
             let base = d.beta[0].scale(&vs);
             let h = 1e-6;
             let mut j = [[0.0; 2]; 2];
-            for l in 0..2 {
-                let dir = &d.beta[1 + l];
+            for (l, dir) in d.beta[1..].iter().enumerate() {
                 let fp = f(&base.axpy(&h, dir));
                 let fm = f(&base.axpy(&-h, dir));
                 let df = fp.sub(&fm).scale(&(0.5 / h));
-                for k in 0..2 {
-                    j[k][l] = df.dot(&d.beta[1 + k]);
+                for (k, bk) in d.beta[1..].iter().enumerate() {
+                    j[k][l] = df.dot(bk);
                 }
             }
             let tr = j[0][0] + j[1][1];
