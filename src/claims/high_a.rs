@@ -22,7 +22,7 @@
 //! | `high-a/tau1` | identity | h(f₁)·f₂ at the printed x vs the printed τ̇⁽¹⁾ |
 //! | `high-a/guiding-system` | exponent | max distance between (guide) and (govhigha) on t ≤ a/(σ₁σ₂), ∝ 1/a |
 //! | `high-a/alignment` | asymptotic | angle(e₃, ς m) after the transient, O(1/a) |
-//! | `high-a/mismatch` | asymptotic | a f₃ × (ē₃ − f₃) vs the printed x, relative O(1/a) |
+//! | `high-a/mismatch` | asymptotic | a f₃ × (ē₃ − f₃) vs the printed x, absolute O(1/a) |
 //! | `high-a/drift-rate` | asymptotic | fitted slope of τ(t) vs (tau eq), relative O(1/a) |
 //!
 //! The identity claims are algebra and are checked at 256 bits (the last
@@ -920,7 +920,14 @@ impl Claim for Alignment {
 /// (expandc), cᵢ = fᵢ + ε x × fᵢ. Averaged over one field period, e₃ = c₃ +
 /// O(ε²) (u⁽¹⁾ has zero mean), so x_meas = a f₃ × (ē₃ − f₃) = x + O(1/a).
 /// From the family frame at τ = 0, after the transient; ē₃ by the uniform
-/// rule with [`PERIOD_SAMPLES`] nodes; f at the τ of ē₁. Relative error O(1/a).
+/// rule with [`PERIOD_SAMPLES`] nodes; f at the τ of ē₁. Absolute error
+/// O(1/a), as (expandc) states it (cᵢ = fᵢ + ε x × fᵢ + O(ε²)). A relative
+/// norm was tried first and is wrong for this claim: on a nearly
+/// axisymmetric body x nearly vanishes (|x| = 1.7·10⁻⁵ on the
+/// near-degenerate ellipsoid), the O(1/a) term then dominates the measured
+/// |x_meas| that a relative error divides by, and the relative error
+/// flattens (0.83, 0.65, 0.44, 0.24 at a = 0.5…4) although the absolute error
+/// falls as 1/a (3.5·10⁻⁵ … 4.2·10⁻⁶) — see `derivations/high-a.md`.
 pub struct Mismatch;
 
 static MISMATCH_INFO: ClaimInfo = ClaimInfo {
@@ -928,7 +935,7 @@ static MISMATCH_INFO: ClaimInfo = ClaimInfo {
     label: "govguideo1",
     section: "4.2",
     statement: "the mismatch of cᵢ = fᵢ + ε x × fᵢ is x = (I − f₃f₃ᵀ) Pᵀ (f₃ × g⁽²⁾) / (σ₁σ₂ cos ψ cos ι): a f₃ × (ē₃ − f₃) = x + O(1/a)",
-    kind: ClaimKind::Asymptotic { param: AsymptoticParam::InvA, order: 1.0, norm: ErrorNorm::Relative },
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::InvA, order: 1.0, norm: ErrorNorm::Absolute },
     corrects: None,
 };
 
