@@ -14,6 +14,9 @@
 //! ([`integrate`], [`period`]), and the results ([`claims`]).
 
 #![deny(clippy::float_cmp)]
+// `!(x > 0.0)` is how this crate rejects NaN along with the bad values;
+// index loops are the clearest form of the numerical kernels.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 #![warn(missing_docs)]
 
 pub mod campaign;

@@ -431,12 +431,12 @@ mod tests {
         let d = Mpfr::from_f64(3.0, p);
         let mut z = Mpfr::from_f64(1.0, p);
         z.add_mul(&a, &b);
-        assert_eq!(z.to_f64(), 1.0 - 3.375);
+        assert_eq!(z.to_f64().to_bits(), (1.0f64 - 3.375).to_bits());
         z.set_mul_sub_mul(&a, &b, &c, &d);
-        assert_eq!(z.to_f64(), -3.375 - 0.375);
+        assert_eq!(z.to_f64().to_bits(), (-3.375f64 - 0.375).to_bits());
         z.div_u32(4);
-        assert_eq!(z.to_f64(), (-3.375 - 0.375) / 4.0);
+        assert_eq!(z.to_f64().to_bits(), ((-3.375f64 - 0.375) / 4.0).to_bits());
         let e = Mpfr::epsilon(p);
-        assert_eq!(e.to_f64(), 2f64.powi(1 - 128));
+        assert_eq!(e.to_f64().to_bits(), (2f64.powi(1 - 128)).to_bits());
     }
 }

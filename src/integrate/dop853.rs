@@ -490,8 +490,9 @@ mod tests {
             let target = 1.0 / f64::from((q + 1) * (q + 2));
             assert!((s - target).abs() < 1e-12, "q = {q}: {s} vs {target}");
         }
-        assert_eq!(C[11], 1.0);
-        assert_eq!(C[12], 1.0);
+        // exact data: the nodes c₁₂ = c₁₃ = 1 that a known peer gets wrong
+        assert_eq!(C[11].to_bits(), 1f64.to_bits());
+        assert_eq!(C[12].to_bits(), 1f64.to_bits());
     }
 
     #[test]
@@ -543,7 +544,7 @@ mod tests {
         // at the step ends the dense output is the step itself
         let mut out = [0.0; 2];
         s.dense(&10.0, &mut out);
-        assert_eq!(out[0], s.y()[0]);
+        assert_eq!(out[0].to_bits(), s.y()[0].to_bits());
     }
 
     #[test]

@@ -89,7 +89,7 @@ fn number(src: &str, file: &str, what: &str, v: &Spanned<toml::Value>) -> Result
             }
             match Decimal::parse(&text) {
                 // the text and TOML's value must agree (they do for decimals)
-                Some(d) if d.value == *x => Ok(d),
+                Some(d) if d.value.to_bits() == x.to_bits() => Ok(d),
                 _ => Ok(Decimal::from_f64(*x)),
             }
         }
