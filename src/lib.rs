@@ -31,5 +31,6 @@ pub mod period;
 pub mod real;
 pub mod report;
 pub mod sim;
+pub mod stokes;
 pub mod swimmer;
 pub mod tolerances;

@@ -93,3 +93,45 @@ pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;
 /// sweep: the left-over transient stays 10⁵ times below it, far inside the
 /// engine's margin of 10³.
 pub const SMALL_PSI_TRANSIENT_DECADES: f64 = 9.0;
+
+/// Default source depth λ of the method of fundamental solutions on
+/// ellipsoids: the Stokeslets sit on the confocal ellipsoid whose smallest
+/// semi-axis is λ times the body's (issue 9; the convergence study in
+/// [`crate::stokes`] shows λ between 0.3 and 0.5 converging alike, 0.7 ten
+/// times slower).
+pub const MFS_DEPTH_ELLIPSOID: f64 = 0.5;
+
+/// Default source depth λ on the helical rod: Stokeslets on the capsule of
+/// radius λρ about the centreline (see the study in [`crate::stokes`]).
+pub const MFS_DEPTH_HELIX: f64 = 0.3;
+
+/// Default number of collocation points on an ellipsoid: the prolate
+/// spheroid 2:1 is then within 10⁻⁵ of Chwang & Wu (study in
+/// [`crate::stokes`]).
+pub const MFS_POINTS_ELLIPSOID: usize = 1200;
+
+/// Default number of collocation points on the helical rod: the paper's
+/// helix is then within 1 % of every printed entry above 0.1 (study in
+/// [`crate::stokes`]).
+pub const MFS_POINTS_HELIX: usize = 1300;
+
+/// Largest number of collocation points accepted: the dense 3N×3N matrix
+/// then takes 3.6 GB, a sixth of the machine's memory.
+pub const MFS_MAX_POINTS: usize = 7000;
+
+/// Helix grids: the spacing between rings along the rod is this fraction of
+/// the spacing around it. Found by the study in [`crate::stokes`]: at equal
+/// cost, 0.7 is three times more accurate than square cells (1.0), which
+/// under-resolve the variation along the coils, and than 0.6, which
+/// under-resolves the circumference.
+pub const MFS_HELIX_RING_ASPECT: f64 = 0.7;
+
+/// Helix grids: the collocation grid has this many times more points around
+/// the rod than the source grid (about 1.7 times the points), and the
+/// system is solved in the least-squares sense. A square system (as many
+/// points as Stokeslets) converges erratically on the helix: at some
+/// resolutions the collocation matrix is nearly singular for the rotation
+/// about the two-fold axis (coefficients 100 times larger, D₁₄ off by 60 %);
+/// oversampling removes that at a third of the cost of the square system of
+/// the same accuracy.
+pub const MFS_HELIX_OVERSAMPLING: f64 = 1.3;
