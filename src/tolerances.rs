@@ -135,3 +135,22 @@ pub const MFS_HELIX_RING_ASPECT: f64 = 0.7;
 /// oversampling removes that at a third of the cost of the square system of
 /// the same accuracy.
 pub const MFS_HELIX_OVERSAMPLING: f64 = 1.3;
+
+/// `swimmer compare` and the helix validation judge the entries of a given
+/// drag matrix whose magnitude exceeds this (issue 9: "every entry of the
+/// printed D larger than 0.1 in magnitude"): smaller entries are printed
+/// with 4 decimals, so their relative error is set by rounding, not by the
+/// solver.
+pub const DRAG_COMPARE_THRESHOLD: f64 = 0.1;
+
+/// Largest relative error accepted per entry above
+/// [`DRAG_COMPARE_THRESHOLD`] against the paper's drag matrix (issue 9). The
+/// paper's matrix itself is asymmetric by up to 0.4 % (D₁₄ = 0.1433,
+/// D₄₁ = 0.1427), its own discretisation error.
+pub const PAPER_DRAG_RELATIVE: f64 = 1e-2;
+
+/// Relative accuracy required of the sphere (issue 9).
+pub const SPHERE_DRAG_RELATIVE: f64 = 1e-4;
+
+/// Relative accuracy required against Chwang & Wu's spheroid (issue 9).
+pub const SPHEROID_DRAG_RELATIVE: f64 = 1e-3;

@@ -33,6 +33,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
         }
         Command::Claims { format } => claims(format),
+        Command::Speed(args) => super::geometry::speed(args),
         Command::Figures { out, swimmer, format, quick, only } => figures(&out, &swimmer, format, quick, only.as_deref()),
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
         Command::Campaign(args) => super::campaign_cmd::run(args),
@@ -71,6 +72,9 @@ fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
 fn swimmer(action: SwimmerCmd) -> anyhow::Result<i32> {
     match action {
         SwimmerCmd::New(args) => super::swimmers_new::run(args),
+
+        SwimmerCmd::New(args) => super::geometry::new(args),
+        SwimmerCmd::Compare(args) => super::geometry::compare(args),
         SwimmerCmd::List => {
             for n in file::shipped_names() {
                 let s = file::shipped(n)?;

@@ -4,6 +4,8 @@ mod campaign_cmd;
 mod commands;
 mod swimmers_new;
 
+mod geometry;
+
 use clap::{Parser, Subcommand, ValueEnum};
 
 /// Executable proof checks for "Asymptotic Dynamics of Magnetic Micro-Swimmers".
@@ -172,6 +174,9 @@ pub enum Command {
     },
     /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
     Campaign(campaign_cmd::CampaignArgs),
+
+    /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
+    Speed(geometry::SpeedArgs),
     /// List the claims.
     Claims {
         /// Output format.
@@ -204,6 +209,11 @@ pub enum SwimmerCmd {
     List,
     /// Write a validated swimmer file from a plain 6×6 matrix and a moment.
     New(swimmers_new::NewArgs),
+
+    /// Write a swimmer file whose drag matrix is computed from its shape.
+    New(geometry::NewArgs),
+    /// Compare the drag matrix computed from a swimmer's [geometry] with the one it gives.
+    Compare(geometry::CompareArgs),
 }
 
 /// Parses the arguments and runs the command; returns the exit status.

@@ -25,3 +25,47 @@ pub fn resistance(shape: &Shape, points: Option<usize>, depth: Option<f64>) -> R
     let surface = shape.discretise(n, lam)?;
     mfs::solve(&surface, shape.reference_point())
 }
+
+/// The swimmer of a computed resistance: its `[drag]` matrix as computed
+/// (written with 6 decimals, far below the discretisation error), its
+/// `[geometry]` with the discretisation and the error estimate, and the
+/// moment as given.
+pub fn swimmer_from(
+    shape: &Shape,
+    r: &Resistance,
+    depth: f64,
+    moment: [crate::swimmer::Decimal; 3],
+    name: &str,
+) -> Result<crate::swimmer::Swimmer, crate::error::SwimmerError> {
+    use crate::swimmer::{Decimal, MatrixKind, Swimmer};
+    let matrix: Vec<Vec<Decimal>> = r
+        .d
+        .iter()
+        .map(|row| row.iter().map(|v| Decimal::parse(&format!("{v:.6}")).unwrap_or_else(|| Decimal::from_f64(*v))).collect())
+        .collect();
+    let mut g = shape.geometry();
+    g.points = Some(r.points);
+    g.source_depth = Some(depth);
+    g.discretisation = Some(format!(
+        "{}; error estimate (asymmetry) max |D_ij − D_ji| = {:.2e}, ‖D − Dᵀ‖/‖D‖ = {:.2e}",
+        r.discretisation, r.max_entry_asymmetry, r.asymmetry
+    ));
+    let x0 = r.reference_point;
+    let description = format!(
+        "{} computed by magswim from its shape; drag matrix in the body frame about ({:.6}, {:.6}, {:.6}){}.",
+        shape.name(),
+        x0[0],
+        x0[1],
+        x0[2],
+        if matches!(shape, Shape::Helix(_)) { ", the centre of mass at uniform density" } else { ", the centre" }
+    );
+    Swimmer::new(
+        name,
+        &description,
+        Some(format!("magswim {} (method of fundamental solutions, issue 9)", env!("CARGO_PKG_VERSION"))),
+        Some(g),
+        MatrixKind::Drag,
+        matrix,
+        moment,
+    )
+}

@@ -23,6 +23,7 @@
 //! rotation) it grows linearly with a; past the step-out it drops.
 
 use crate::classify::{Behaviour, classify};
+use crate::figures::{Figure, Panel, Series, Style};
 use crate::dynamics::Model;
 use crate::equilibria::newton;
 use crate::error::IntegrationError;
@@ -160,50 +161,31 @@ pub fn speed(sw: &Swimmer, a: f64, psi: f64) -> Result<Speed, SpeedError> {
     }
 }
 
-/// The step-out curves: mean axial speed on a grid of a for each ψ, written
-/// as an SVG figure. Points whose motion is unresolved are left out (and
-/// returned as errors beside the others).
-pub fn step_out_figure(
-    sw: &Swimmer,
-    a_values: &[f64],
-    psis: &[f64],
-    path: &std::path::Path,
-) -> Result<Vec<Vec<Result<Speed, SpeedError>>>, Box<dyn std::error::Error + Send + Sync>> {
-    use plotters::prelude::*;
+/// The step-out curves: mean axial speed on a grid of a for each ψ, as a
+/// [`Figure`] (one panel; per ψ a solid line through every resolved point and
+/// markers on the relative equilibria), with the computed speeds. Points
+/// whose motion is unresolved are left out of the figure.
+pub fn step_out_figure(sw: &Swimmer, a_values: &[f64], psis: &[f64]) -> (Figure, Vec<Vec<Result<Speed, SpeedError>>>) {
     use rayon::prelude::*;
     let curves: Vec<Vec<Result<Speed, SpeedError>>> =
         psis.iter().map(|&psi| a_values.par_iter().map(|&a| speed(sw, a, psi)).collect()).collect();
-    let (mut lo, mut hi) = (0.0f64, 0.0f64);
-    for s in curves.iter().flatten().flatten() {
-        lo = lo.min(s.axial);
-        hi = hi.max(s.axial);
-    }
-    let pad = 0.05 * (hi - lo).max(1e-12);
-    let a_max = a_values.iter().copied().fold(0.0, f64::max);
-    let root = SVGBackend::new(path, (800, 560)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{}: mean speed along the field axis e3", sw.name), ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..a_max * 1.02, (lo - pad)..(hi + pad))?;
-    chart.configure_mesh().x_desc("Mason number a").y_desc("<V . e3>").draw()?;
-    let colours = [RED, BLUE, GREEN, MAGENTA, CYAN, BLACK];
+    let mut panel = Panel {
+        title: format!("{}: mean speed along the field axis (dots: relative equilibria)", sw.name),
+        x_label: "Mason number a".into(),
+        y_label: "mean V·e₃".into(),
+        series: vec![],
+        markers: vec![],
+        shading: None,
+        equal_aspect: false,
+    };
     for (k, (psi, curve)) in psis.iter().zip(&curves).enumerate() {
-        let c = colours[k % colours.len()];
-        let pts: Vec<(f64, f64)> = curve.iter().flatten().map(|s| (s.a, s.axial)).collect();
-        chart
-            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))?
-            .label(format!("psi = {psi:.3}"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-        // filled marks: relative equilibria; open marks: periodic motions
-        chart.draw_series(curve.iter().flatten().map(|s| {
-            let style = if s.motion == "equilibrium" { c.filled() } else { c.stroke_width(1) };
-            Circle::new((s.a, s.axial), 3, style)
-        }))?;
+        let all: Vec<(f64, f64)> = curve.iter().flatten().map(|s| (s.a, s.axial)).collect();
+        let eq: Vec<(f64, f64)> = curve.iter().flatten().filter(|s| s.motion == "equilibrium").map(|s| (s.a, s.axial)).collect();
+        panel.series.push(Series { name: format!("ψ = {psi:.4}"), points: all, style: Style::Solid, color: k });
+        if !eq.is_empty() {
+            panel.series.push(Series { name: format!("ψ = {psi:.4}, equilibria"), points: eq, style: Style::Points, color: k });
+        }
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.8)).draw()?;
-    root.present()?;
-    Ok(curves)
+    let fig = Figure { name: "speed".into(), title: "Step-out curves: mean swimming speed along e₃ against a".into(), panels: vec![panel], columns: 1 };
+    (fig, curves)
 }

@@ -99,6 +99,10 @@ pub struct Geometry {
     pub semi_axes: Option<Vec<f64>>,
     /// Discretisation used to compute the matrix, if computed.
     pub discretisation: Option<String>,
+    /// Number of Stokeslets of the computation (`magswim swimmer new`).
+    pub points: Option<usize>,
+    /// Source depth λ of the computation.
+    pub source_depth: Option<f64>,
     /// Free text.
     pub notes: Option<String>,
 }
