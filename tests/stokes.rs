@@ -223,7 +223,7 @@ fn speed_needs_the_full_mobility() {
 }
 
 #[test]
-#[ignore = "full-resolution helix study, about a minute on 2 cores: cargo test --release --test stokes -- --ignored --nocapture"]
+#[ignore = "full-resolution helix study, a few minutes on 2 cores: cargo test --release --test stokes -- --ignored --nocapture"]
 fn paper_helix_full_resolution_study() {
     let shape = paper_helix_shape();
     println!("Stokeslets  collocation  seconds  max rel. error (|D|>0.1)  max |Dij-Dji|");
@@ -239,4 +239,31 @@ fn paper_helix_full_resolution_study() {
         last = r.max_entry_asymmetry;
     }
     println!("LU of a 6000×6000 matrix: {:.2} s", stokes::mfs::lu_seconds(6000));
+}
+
+fn magswim(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_magswim")).args(args).output().unwrap()
+}
+
+#[test]
+fn cli_swimmer_new_writes_a_valid_swimmer() {
+    let out = magswim(&["swimmer", "new", "--helix", "r=0.2,pitch=1.0,length=3.0,rod-radius=0.08", "--moment", "0,0.5,1", "--points", "400", "--name", "cli-helix"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let sw = file::parse(&text, "stdout").unwrap();
+    assert_eq!(sw.name, "cli-helix");
+    assert!(sw.geometry.unwrap().discretisation.unwrap().contains("error estimate"));
+    // a bad shape is a one-line error, exit status 2
+    let bad = magswim(&["swimmer", "new", "--helix", "r=0.2,pitch=0.1,length=3.0,rod-radius=0.08", "--moment", "0,0,1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("intersect"));
+}
+
+#[test]
+fn cli_speed_prints_json() {
+    let out = magswim(&["speed", "--a", "0.05", "--psi", "1.0", "--format", "json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["speed"]["motion"], "equilibrium");
+    assert!(v["speed"]["axial"].as_f64().unwrap().is_finite());
 }
