@@ -115,8 +115,10 @@ pub const MFS_POINTS_ELLIPSOID: usize = 1200;
 /// [`crate::stokes`]).
 pub const MFS_POINTS_HELIX: usize = 1300;
 
-/// Largest number of collocation points accepted: the dense 3N×3N matrix
-/// then takes 3.6 GB, a sixth of the machine's memory.
+/// Largest number M of collocation points accepted: the dense matrix (3M
+/// rows, at most 3M columns) then takes at most 3.5 GB, a seventh of the
+/// machine's memory. On the helix M is about 1.7 × the Stokeslets, so this
+/// allows up to about 4000 Stokeslets (two minutes on two cores).
 pub const MFS_MAX_POINTS: usize = 7000;
 
 /// Helix grids: the spacing between rings along the rod is this fraction of

@@ -35,11 +35,11 @@ pub enum StokesError {
         shape: String,
     },
     /// More points than the dense solve can hold.
-    #[error("{points} points need a dense {unknowns}×{unknowns} matrix ({gib:.1} GiB); give at most {maximum} points")]
+    #[error("{points} collocation points need {unknowns} rows of a dense matrix ({gib:.1} GiB), above the limit of {maximum} collocation points; lower --points")]
     TooManyPoints {
         /// Asked for.
         points: usize,
-        /// 3 × points.
+        /// 3 × collocation points.
         unknowns: usize,
         /// Memory of the matrix.
         gib: f64,

@@ -121,7 +121,7 @@ pub fn solve(surface: &Surface, x0: [f64; 3]) -> Result<Resistance, StokesError>
         return Err(StokesError::TooManyPoints {
             points: m,
             unknowns,
-            gib: (unknowns * unknowns * 8) as f64 / (1u64 << 30) as f64,
+            gib: (9 * m * n * 8) as f64 / (1u64 << 30) as f64,
             maximum: max,
         });
     }

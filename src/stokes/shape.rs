@@ -16,16 +16,20 @@
 //!   a tube of radius ρ about it capped by half spheres centred at the end
 //!   points (a "capsule" swept along the helix). Reference point: the centre
 //!   of mass at uniform density (computed exactly, see
-//!   [`Helix::centre_of_mass`]). Collocation points lie on rings: the tube
-//!   rings are normal cross-sections at equal arc length, each with `nθ`
-//!   points; the cap rings are circles of latitude at the same meridian
-//!   spacing 2πρ/nθ, with round(nθ cos φ) points; successive rings are
-//!   staggered by half a spacing. Stokeslets sit at the same parameters on the
-//!   inner capsule of radius λρ swept along the same centreline (y = centre
-//!   + λρ n, where x = centre + ρ n on the surface). The number of tube rings
-//!   is made even, so that the grid is invariant under the helix's two-fold
-//!   symmetry (rotation by π about the line through the centre of mass along
-//!   e₁ when the helix has whole turns).
+//!   [`Helix::centre_of_mass`]). Points lie on rings: the tube rings are
+//!   normal cross-sections at equal arc length, each with `nθ` points, spaced
+//!   [`MFS_HELIX_RING_ASPECT`](crate::tolerances::MFS_HELIX_RING_ASPECT) ×
+//!   2πρ/nθ apart; the cap rings are circles of latitude at meridian spacing
+//!   2πρ/nθ, with round(nθ cos φ) points; successive rings are staggered by
+//!   half a spacing. The Stokeslets sit on such a grid on the inner capsule
+//!   of radius λρ swept along the same centreline (the point centre + λρn for
+//!   the surface point centre + ρn); the collocation points on a finer grid
+//!   on the surface, with
+//!   [`MFS_HELIX_OVERSAMPLING`](crate::tolerances::MFS_HELIX_OVERSAMPLING) ×
+//!   nθ points around, and the system is solved by least squares. The number
+//!   of tube rings is made even, so that each grid is invariant under the
+//!   helix's two-fold symmetry (rotation by π about the line through the
+//!   centre of mass along e₁ when the helix has whole turns).
 
 use nalgebra::Vector3;
 
@@ -266,7 +270,7 @@ impl Helix {
         let rho = self.rod_radius;
         let pi = std::f64::consts::PI;
         let spacing = 2.0 * pi * rho / n_theta as f64;
-        let aspect: f64 = std::env::var("MFS_ASPECT").ok().and_then(|v| v.parse().ok()).unwrap_or(crate::tolerances::MFS_HELIX_RING_ASPECT);
+        let aspect = crate::tolerances::MFS_HELIX_RING_ASPECT;
         let n_cap = ((pi * rho / 2.0 / spacing).round() as usize).max(1);
         let mut n_tube = ((self.length / (spacing * aspect)).round() as usize).max(2);
         if n_tube % 2 == 1 {
