@@ -247,14 +247,14 @@ fn magswim(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn cli_swimmer_new_writes_a_valid_swimmer() {
-    let out = magswim(&["swimmer", "new", "--helix", "r=0.2,pitch=1.0,length=3.0,rod-radius=0.08", "--moment", "0,0.5,1", "--points", "400", "--name", "cli-helix"]);
+    let out = magswim(&["swimmer", "new", "--helix", "r=0.2,pitch=1.0,length=3.0,rod-radius=0.08", "--moment", "0,0.5,1", "--points", "400", "--name", "cli-helix", "--out", "-"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8(out.stdout).unwrap();
     let sw = file::parse(&text, "stdout").unwrap();
     assert_eq!(sw.name, "cli-helix");
     assert!(sw.geometry.unwrap().discretisation.unwrap().contains("error estimate"));
     // a bad shape is a one-line error, exit status 2
-    let bad = magswim(&["swimmer", "new", "--helix", "r=0.2,pitch=0.1,length=3.0,rod-radius=0.08", "--moment", "0,0,1"]);
+    let bad = magswim(&["swimmer", "new", "--helix", "r=0.2,pitch=0.1,length=3.0,rod-radius=0.08", "--moment", "0,0,1", "--out", "-"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("intersect"));
 }

@@ -72,8 +72,6 @@ fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
 fn swimmer(action: SwimmerCmd) -> anyhow::Result<i32> {
     match action {
         SwimmerCmd::New(args) => super::swimmers_new::run(args),
-
-        SwimmerCmd::New(args) => super::geometry::new(args),
         SwimmerCmd::Compare(args) => super::geometry::compare(args),
         SwimmerCmd::List => {
             for n in file::shipped_names() {

@@ -1,5 +1,5 @@
-//! Commands that compute from a body's shape (issue 9): `swimmer new`
-//! (a swimmer file with its computed drag matrix), `swimmer compare`
+//! Commands that compute from a body's shape (issue 9): `swimmer new
+//! --helix/--sphere/--ellipsoid` (the shape half of `swimmers_new`), `swimmer compare`
 //! (computed vs given drag matrix) and `speed` (the swimming speed).
 
 use std::path::PathBuf;
@@ -9,38 +9,11 @@ use serde_json::json;
 
 use magswim::stokes::speed::{self, Speed};
 use magswim::stokes::{self, Ellipsoid, Helix, Shape};
-use magswim::swimmer::{Decimal, MatrixKind, file};
+use magswim::swimmer::{MatrixKind, Swimmer, file};
+
+use super::swimmers_new::NewArgs;
 
 use super::Format;
-
-/// `swimmer new`: a swimmer file from a shape and a moment.
-#[derive(clap::Args, Debug)]
-pub struct NewArgs {
-    /// Helical rod capped by half spheres: r=…,pitch=…,length=…,rod-radius=…
-    #[arg(long, conflicts_with_all = ["sphere", "ellipsoid"])]
-    pub helix: Option<String>,
-    /// Sphere of this radius.
-    #[arg(long, conflicts_with = "ellipsoid")]
-    pub sphere: Option<String>,
-    /// Ellipsoid (or spheroid) with semi-axes A1,A2,A3 along e₁, e₂, e₃.
-    #[arg(long)]
-    pub ellipsoid: Option<String>,
-    /// Magnetic moment X,Y,Z in the body frame.
-    #[arg(long, allow_hyphen_values = true)]
-    pub moment: String,
-    /// Swimmer name (default: from the shape).
-    #[arg(long)]
-    pub name: Option<String>,
-    /// Write the file here (default: standard output).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-    /// Number of Stokeslets (at most; default: the shape's default).
-    #[arg(long)]
-    pub points: Option<usize>,
-    /// Source depth λ ∈ (0, 1) (default: the shape's default).
-    #[arg(long)]
-    pub depth: Option<f64>,
-}
 
 /// `swimmer compare`: the drag matrix computed from the `[geometry]` of a
 /// swimmer file against the one the file gives.
@@ -120,22 +93,23 @@ pub fn parse_helix(text: &str) -> anyhow::Result<Helix> {
     Ok(Helix::new(need(r, "r")?, need(p, "pitch")?, need(l, "length")?, need(rho, "rod-radius")?)?)
 }
 
-fn shape_of(args: &NewArgs) -> anyhow::Result<Shape> {
+fn shape_of(args: &NewArgs) -> anyhow::Result<Option<Shape>> {
     match (&args.helix, &args.sphere, &args.ellipsoid) {
-        (Some(h), None, None) => Ok(Shape::Helix(parse_helix(h)?)),
+        (None, None, None) => Ok(None),
+        (Some(h), None, None) => Ok(Some(Shape::Helix(parse_helix(h)?))),
         (None, Some(s), None) => {
             let r = numbers(s, "--sphere")?;
             if r.len() != 1 {
                 bail!("--sphere takes one radius");
             }
-            Ok(Shape::Ellipsoid(Ellipsoid::new([r[0]; 3])?))
+            Ok(Some(Shape::Ellipsoid(Ellipsoid::new([r[0]; 3])?)))
         }
         (None, None, Some(e)) => {
             let a = numbers(e, "--ellipsoid")?;
             if a.len() != 3 {
                 bail!("--ellipsoid takes three semi-axes A1,A2,A3");
             }
-            Ok(Shape::Ellipsoid(Ellipsoid::new([a[0], a[1], a[2]])?))
+            Ok(Some(Shape::Ellipsoid(Ellipsoid::new([a[0], a[1], a[2]])?)))
         }
         _ => bail!("give exactly one shape: --helix r=…,pitch=…,length=…,rod-radius=…, --sphere R or --ellipsoid A1,A2,A3"),
     }
@@ -148,25 +122,15 @@ fn default_name(shape: &Shape) -> String {
     }
 }
 
-/// `magswim swimmer new`.
-pub fn new(args: NewArgs) -> anyhow::Result<i32> {
-    let shape = shape_of(&args)?;
-    let m = args.moment.split(',').map(str::trim).collect::<Vec<_>>();
-    if m.len() != 3 {
-        bail!("--moment takes three components X,Y,Z (body frame)");
-    }
-    let moment = [0, 1, 2].map(|i| Decimal::parse(m[i]));
-    let [Some(m0), Some(m1), Some(m2)] = moment else { bail!("--moment: `{}` is not three finite numbers", args.moment) };
+/// `magswim swimmer new` with a shape: the swimmer whose drag matrix is
+/// computed from it (`None` when no shape was given).
+pub fn from_shape(args: &NewArgs) -> anyhow::Result<Option<Swimmer>> {
+    let Some(shape) = shape_of(args)? else { return Ok(None) };
+    let moment = super::swimmers_new::parse_moment(&args.moment)?;
     let depth = args.depth.unwrap_or_else(|| shape.default_depth());
     let r = stokes::resistance(&shape, args.points, Some(depth))?;
     let name = args.name.clone().unwrap_or_else(|| default_name(&shape));
-    let sw = stokes::swimmer_from(&shape, &r, depth, [m0, m1, m2], &name)?;
-    let text = file::to_toml(&sw);
-    // the file must read back as the same swimmer
-    let back = file::parse(&text, "<generated>")?;
-    if back.matrix != sw.matrix {
-        bail!("internal error: the generated swimmer file does not read back");
-    }
+    let sw = stokes::swimmer_from(&shape, &r, depth, moment, &name)?;
     eprintln!(
         "{} Stokeslets, {} collocation points; {:.1} s (assembly {:.1}, factorisation {:.1}, solve {:.1}); error estimate max |D_ij − D_ji| = {:.2e}",
         r.points,
@@ -177,14 +141,7 @@ pub fn new(args: NewArgs) -> anyhow::Result<i32> {
         r.seconds.solve,
         r.max_entry_asymmetry
     );
-    match &args.out {
-        Some(p) => {
-            std::fs::write(p, &text).with_context(|| format!("cannot write {}", p.display()))?;
-            eprintln!("wrote {}", p.display());
-        }
-        None => print!("{text}"),
-    }
-    Ok(0)
+    Ok(Some(sw))
 }
 
 /// One entry of a comparison.

@@ -207,11 +207,9 @@ pub enum SwimmerCmd {
     },
     /// The shipped swimmers.
     List,
-    /// Write a validated swimmer file from a plain 6×6 matrix and a moment.
+    /// Write a validated swimmer file from a plain 6×6 matrix, or from a shape
+    /// (drag matrix computed by the Stokes solver), and a moment.
     New(swimmers_new::NewArgs),
-
-    /// Write a swimmer file whose drag matrix is computed from its shape.
-    New(geometry::NewArgs),
     /// Compare the drag matrix computed from a swimmer's [geometry] with the one it gives.
     Compare(geometry::CompareArgs),
 }

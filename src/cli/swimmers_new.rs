@@ -29,7 +29,22 @@ pub struct NewArgs {
     /// Plain 6×6 mobility matrix M = D⁻¹.
     #[arg(long, value_name = "FILE", group = "input")]
     pub from_mobility: Option<PathBuf>,
-    // (`--helix`, from the Stokes-solver part, joins the `input` group here.)
+    /// Helical rod capped by half spheres, r=…,pitch=…,length=…,rod-radius=…:
+    /// the drag matrix is computed by the Stokes solver (`src/stokes/`).
+    #[arg(long, value_name = "r=…,pitch=…,length=…,rod-radius=…", group = "input")]
+    pub helix: Option<String>,
+    /// Sphere of this radius (drag computed).
+    #[arg(long, value_name = "R", group = "input")]
+    pub sphere: Option<String>,
+    /// Ellipsoid or spheroid with semi-axes along e₁, e₂, e₃ (drag computed).
+    #[arg(long, value_name = "A1,A2,A3", group = "input")]
+    pub ellipsoid: Option<String>,
+    /// With a shape: number of Stokeslets, at most (default: the shape's default).
+    #[arg(long)]
+    pub points: Option<usize>,
+    /// With a shape: source depth λ ∈ (0, 1) (default: the shape's default).
+    #[arg(long)]
+    pub depth: Option<f64>,
     /// Magnetic moment in the body frame, X,Y,Z (normalised on load).
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub moment: String,
@@ -149,6 +164,15 @@ fn default_name(path: &Path) -> String {
 
 /// Runs `swimmer new`.
 pub fn run(args: NewArgs) -> anyhow::Result<i32> {
+    let sw = match super::geometry::from_shape(&args)? {
+        Some(sw) => sw,
+        None => from_matrix(&args)?,
+    };
+    let name = sw.name.clone();
+    write(&args, &sw, &name)
+}
+
+fn from_matrix(args: &NewArgs) -> anyhow::Result<Swimmer> {
     let (path, kind, flag) = match (&args.from_drag, &args.from_mobility) {
         (Some(p), None) => (p.clone(), MatrixKind::Drag, "--from-drag"),
         (None, Some(p)) => (p.clone(), MatrixKind::Mobility, "--from-mobility"),
@@ -164,8 +188,11 @@ pub fn run(args: NewArgs) -> anyhow::Result<i32> {
         .clone()
         .unwrap_or_else(|| format!("Created by `magswim swimmer new {flag} {shown} --moment {}`.", args.moment));
     let source = args.source.clone().or_else(|| Some(format!("{} matrix read from {shown}", kind.table())));
-    let sw = build(m, kind, moment, &name, &description, source, &shown)?;
-    let toml_text = file::to_toml(&sw);
+    Ok(build(m, kind, moment, &name, &description, source, &shown)?)
+}
+
+fn write(args: &NewArgs, sw: &Swimmer, name: &str) -> anyhow::Result<i32> {
+    let toml_text = file::to_toml(sw);
     // the file written must load back to the same swimmer
     let back = file::parse(&toml_text, "<generated>")?;
     if back.matrix != sw.matrix || back.moment_input != sw.moment_input {
