@@ -2,9 +2,8 @@
 
 mod campaign_cmd;
 mod commands;
-mod swimmers_new;
-
 mod geometry;
+mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -174,7 +173,6 @@ pub enum Command {
     },
     /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
     Campaign(campaign_cmd::CampaignArgs),
-
     /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
     Speed(geometry::SpeedArgs),
     /// List the claims.

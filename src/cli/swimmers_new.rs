@@ -8,8 +8,9 @@
 //! problem.
 //!
 //! The matrix source is a clap argument group (`input`): exactly one of
-//! its members is given. `--helix` (geometry → drag matrix by a Stokes
-//! solver, another part of the project) joins the same group.
+//! its members is given. `--helix`, `--sphere` and `--ellipsoid` (shape →
+//! drag matrix by the Stokes solver, `src/stokes/`, handled in
+//! `geometry.rs`) belong to the same group.
 
 use std::path::{Path, PathBuf};
 
