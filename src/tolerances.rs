@@ -121,3 +121,66 @@ pub const GUIDE_SAMPLES_PER_TURN: usize = 8;
 /// by this many radians: long enough for thousands of samples (a/2π per
 /// unit time), short enough that the study stays within seconds.
 pub const DRIFT_WINDOW: f64 = 0.1;
+
+/// Default source depth λ of the method of fundamental solutions on
+/// ellipsoids: the Stokeslets sit on the confocal ellipsoid whose smallest
+/// semi-axis is λ times the body's (issue 9; the convergence study in
+/// [`crate::stokes`] shows λ between 0.3 and 0.5 converging alike, 0.7 ten
+/// times slower).
+pub const MFS_DEPTH_ELLIPSOID: f64 = 0.5;
+
+/// Default source depth λ on the helical rod: Stokeslets on the capsule of
+/// radius λρ about the centreline (see the study in [`crate::stokes`]).
+pub const MFS_DEPTH_HELIX: f64 = 0.3;
+
+/// Default number of collocation points on an ellipsoid: the prolate
+/// spheroid 2:1 is then within 10⁻⁵ of Chwang & Wu (study in
+/// [`crate::stokes`]).
+pub const MFS_POINTS_ELLIPSOID: usize = 1200;
+
+/// Default number of collocation points on the helical rod: the paper's
+/// helix is then within 1 % of every printed entry above 0.1 (study in
+/// [`crate::stokes`]).
+pub const MFS_POINTS_HELIX: usize = 1300;
+
+/// Largest number M of collocation points accepted: the dense matrix (3M
+/// rows, at most 3M columns) then takes at most 3.5 GB, a seventh of the
+/// machine's memory. On the helix M is about 1.7 × the Stokeslets, so this
+/// allows up to about 4000 Stokeslets (two minutes on two cores).
+pub const MFS_MAX_POINTS: usize = 7000;
+
+/// Helix grids: the spacing between rings along the rod is this fraction of
+/// the spacing around it. Found by the study in [`crate::stokes`]: at equal
+/// cost, 0.7 is three times more accurate than square cells (1.0), which
+/// under-resolve the variation along the coils, and than 0.6, which
+/// under-resolves the circumference.
+pub const MFS_HELIX_RING_ASPECT: f64 = 0.7;
+
+/// Helix grids: the collocation grid has this many times more points around
+/// the rod than the source grid (about 1.7 times the points), and the
+/// system is solved in the least-squares sense. A square system (as many
+/// points as Stokeslets) converges erratically on the helix: at some
+/// resolutions the collocation matrix is nearly singular for the rotation
+/// about the two-fold axis (coefficients 100 times larger, D₁₄ off by 60 %);
+/// oversampling removes that at a third of the cost of the square system of
+/// the same accuracy.
+pub const MFS_HELIX_OVERSAMPLING: f64 = 1.3;
+
+/// `swimmer compare` and the helix validation judge the entries of a given
+/// drag matrix whose magnitude exceeds this (issue 9: "every entry of the
+/// printed D larger than 0.1 in magnitude"): smaller entries are printed
+/// with 4 decimals, so their relative error is set by rounding, not by the
+/// solver.
+pub const DRAG_COMPARE_THRESHOLD: f64 = 0.1;
+
+/// Largest relative error accepted per entry above
+/// [`DRAG_COMPARE_THRESHOLD`] against the paper's drag matrix (issue 9). The
+/// paper's matrix itself is asymmetric by up to 0.4 % (D₁₄ = 0.1433,
+/// D₄₁ = 0.1427), its own discretisation error.
+pub const PAPER_DRAG_RELATIVE: f64 = 1e-2;
+
+/// Relative accuracy required of the sphere (issue 9).
+pub const SPHERE_DRAG_RELATIVE: f64 = 1e-4;
+
+/// Relative accuracy required against Chwang & Wu's spheroid (issue 9).
+pub const SPHEROID_DRAG_RELATIVE: f64 = 1e-3;

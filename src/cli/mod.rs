@@ -2,6 +2,7 @@
 
 mod campaign_cmd;
 mod commands;
+mod geometry;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -172,6 +173,8 @@ pub enum Command {
     },
     /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
     Campaign(campaign_cmd::CampaignArgs),
+    /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
+    Speed(geometry::SpeedArgs),
     /// List the claims.
     Claims {
         /// Output format.
@@ -202,8 +205,11 @@ pub enum SwimmerCmd {
     },
     /// The shipped swimmers.
     List,
-    /// Write a validated swimmer file from a plain 6×6 matrix and a moment.
+    /// Write a validated swimmer file from a plain 6×6 matrix, or from a shape
+    /// (drag matrix computed by the Stokes solver), and a moment.
     New(swimmers_new::NewArgs),
+    /// Compare the drag matrix computed from a swimmer's [geometry] with the one it gives.
+    Compare(geometry::CompareArgs),
 }
 
 /// Parses the arguments and runs the command; returns the exit status.
