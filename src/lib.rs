@@ -24,6 +24,7 @@ pub mod error;
 pub mod fit;
 pub mod integrate;
 pub mod linalg;
+pub mod orbits;
 pub mod period;
 pub mod real;
 pub mod report;

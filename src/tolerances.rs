@@ -67,3 +67,54 @@ pub const BOUNDARY_MARGIN: f64 = 0.1;
 /// relative equilibrium is exactly 0; this leaves 10⁻⁶ for the tail of the
 /// exponential approach).
 pub const EQUILIBRIUM_SPEED: f64 = 1e-6;
+
+/// Hard accuracy gate of a computed cycle: its trivial Floquet multiplier
+/// (exactly 1 for an autonomous flow, the phase direction) must be within
+/// this of 1, or the point is refused. The monodromy is integrated with the
+/// flow at DOP853 tolerances 10⁻¹²…10⁻¹⁰, which leaves |μ₁ − 1| at 10⁻⁹ or
+/// below on every branch computed (measured: `tests/orbits.rs`); 10⁻⁶ is
+/// three orders above that and still far below the distance from the unit
+/// circle at which the stability of a cycle is read.
+pub const FLOQUET_TRIVIAL_GATE: f64 = 1e-6;
+
+/// Special points of a branch are located by bisection until the arclength
+/// bracket is this fraction of the continuation step: 2⁻³⁰, where the
+/// bracket in the parameter is below the resolution of the test functions
+/// computed from an f64 monodromy.
+pub const CONTINUATION_LOCATE_TOL: f64 = 1e-9;
+
+/// Multiple shooting: the number of segments is chosen so that no segment
+/// stretches or contracts a perturbation by more than this factor. The
+/// segment monodromies are integrated to a relative accuracy of about
+/// 10⁻¹²; a factor of 10⁴ leaves every transverse block resolved to 10⁻⁸
+/// relative, and keeps the Newton matrix of an unstable cycle conditioned
+/// like 10⁴ per segment instead of like its multiplier (10¹¹ and more on
+/// the time-reversed small-a branches).
+pub const SHOOTING_SEGMENT_GROWTH: f64 = 1e4;
+
+/// A computed cycle closes to this (radians of rotation, the largest
+/// closure residual Log(X_{i+1}ᵀ Y_i) over its segments), and Newton's
+/// method for cycles stops below it. DOP853 at 10⁻¹² carries a global error
+/// of 10⁻¹¹…10⁻⁹ over the periods continued (10² … 10⁶ time units, the
+/// longest near the regime boundary), so a smaller residual would be a
+/// cycle of the discretised flow only.
+pub const CYCLE_CLOSURE_TOL: f64 = 1e-9;
+
+/// Branch against direct integration: the period finder's SO(3) period
+/// (section crossings on dense output at 10⁻¹²) and the branch's (Newton
+/// on the shooting equations at 10⁻¹²) agree to this relative difference.
+/// Both carry errors of about 10⁻¹¹ relative; 10⁻⁸ leaves room for the
+/// longest periods and is far below every difference a wrong cycle makes.
+pub const BRANCH_DIRECT_PERIOD_REL: f64 = 1e-8;
+
+/// The point where the period finder stops, flowed for the branch's period,
+/// returns to itself within this angle (radians) when it lies on the
+/// branch's cycle: the transient has decayed to the working precision and
+/// the flow over one period adds about 10⁻¹⁰.
+pub const BRANCH_DIRECT_CLOSURE: f64 = 1e-7;
+
+/// The multipliers of a cycle's time-reversal partner are the inverses of
+/// its own: |ln|μ̃ᵢ| + ln|μ_σ(i)|| below this. Both sets are computed on
+/// segments stretching by at most [`SHOOTING_SEGMENT_GROWTH`], with a
+/// relative accuracy of about 10⁻⁸ each.
+pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;

@@ -1,0 +1,603 @@
+//! Checks made along whole branches.
+//!
+//! * [`closure_check`]: every point is a cycle to working precision (its
+//!   closure residual) and passes the trivial-multiplier gate.
+//! * [`direct_check`]: where the cycle is stable, direct integration from
+//!   Q(0) = I (the period finder) finds the same period, and the point it
+//!   stops on closes with the branch's period.
+//! * [`paper_bound_check`]: `low-a/paper-error-bounds` (sec-dni) on the
+//!   stated ψ ranges, from ψ-branches: the largest relative error of
+//!   (periodlowa) against the branch's period, and where the error crosses
+//!   the bound.
+//! * [`period_order_check`]: `low-a/period` (periodlowa) along an a-branch:
+//!   the order of the relative error in a.
+//! * [`infinite_period_check`]: `low-a/infinite-period` (sec-lowa): the
+//!   exponent of T near the end of a ψ-branch at the regime boundary.
+//! * [`symmetry_check`]: the time-reversal partner of every point of a
+//!   branch is a cycle of the other family, with inverted multipliers.
+//!
+//! Each result carries its numbers and a verdict; the thresholds are in
+//! [`crate::tolerances`].
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use super::branch::{BranchSpec, StartFrom, SwimmerBranch, continue_swimmer};
+use super::continuation::{BranchPoint, correct_cycle};
+use super::error::OrbitError;
+use super::problem::CycleProblem;
+use super::shooting::{Cycle, NewtonOptions, difference, displace, suggested_segments};
+use super::so3::SwimmerCycles;
+use super::start::partner;
+use crate::claims::engine::Verdict;
+use crate::claims::low_a::{PAPER_BOUNDS, period_formula};
+use crate::dynamics::Params;
+use crate::fit::{PowerFit, line, power_law};
+use crate::linalg::Mat3;
+use crate::period::rotation_distance;
+use crate::swimmer::Swimmer;
+use crate::tolerances::{
+    BRANCH_DIRECT_CLOSURE, BRANCH_DIRECT_PERIOD_REL, CYCLE_CLOSURE_TOL, FLOQUET_TRIVIAL_GATE, ORDER_SLACK, SHOOTING_SEGMENT_GROWTH,
+    SYMMETRY_LN_MULTIPLIER_TOL,
+};
+
+/// The relative error of (periodlowa) against a period T at (a, ψ).
+pub fn formula_error(sw: &Swimmer, a: f64, psi: f64, t: f64) -> f64 {
+    match Params::<f64>::new(a, psi) {
+        Ok(p) => ((period_formula(&sw.d, &p) - t) / t).abs(),
+        Err(_) => f64::NAN,
+    }
+}
+
+// ------------------------------------------------------------ closure
+
+/// Closure and gate along a branch.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ClosureCheck {
+    /// Points.
+    pub points: usize,
+    /// Range of the continued parameter (ψ or a).
+    pub range: [f64; 2],
+    /// Largest closure residual (rad).
+    pub max_closure: f64,
+    /// Largest |μ₁ − 1|.
+    pub max_trivial_deviation: f64,
+    /// The closure threshold.
+    pub closure_tol: f64,
+    /// The gate.
+    pub gate: f64,
+    /// Verdict.
+    pub verdict: Verdict,
+}
+
+/// Every point a cycle to working precision, and the gate.
+pub fn closure_check(b: &SwimmerBranch) -> ClosureCheck {
+    let ps: Vec<f64> = b.branch.points.iter().map(|p| b.user_param(p.cycle.param)).collect();
+    let lo = ps.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ps.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mc = b.branch.max_closure();
+    let md = b.branch.max_trivial_deviation();
+    let ok = mc <= CYCLE_CLOSURE_TOL && md <= FLOQUET_TRIVIAL_GATE && !b.branch.points.is_empty();
+    ClosureCheck {
+        points: ps.len(),
+        range: [lo, hi],
+        max_closure: mc,
+        max_trivial_deviation: md,
+        closure_tol: CYCLE_CLOSURE_TOL,
+        gate: FLOQUET_TRIVIAL_GATE,
+        verdict: if ok { Verdict::Confirmed } else { Verdict::Refuted },
+    }
+}
+
+// ----------------------------------------------------- direct integration
+
+/// One comparison with direct integration.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct DirectRow {
+    /// ψ.
+    pub psi: f64,
+    /// a.
+    pub a: f64,
+    /// The branch's period.
+    pub period_branch: f64,
+    /// The period finder's.
+    pub period_direct: f64,
+    /// |T_direct − T_branch| / T_branch.
+    pub rel_diff: f64,
+    /// The period finder's point, flowed for T_branch: rotation angle to itself.
+    pub closure_of_direct_point: f64,
+}
+
+/// Direct integration at stable points of a branch.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct DirectCheck {
+    /// The comparisons.
+    pub rows: Vec<DirectRow>,
+    /// Largest relative period difference.
+    pub max_rel_diff: f64,
+    /// Largest closure of the direct points.
+    pub max_closure: f64,
+    /// Verdict.
+    pub verdict: Verdict,
+}
+
+/// Compares up to `n` stable points (evenly spaced along the branch) with
+/// the period finder run from Q(0) = I at DOP853 tolerance 10⁻¹².
+pub fn direct_check(sw: &Swimmer, b: &SwimmerBranch, n: usize) -> Result<DirectCheck, OrbitError> {
+    let stable: Vec<&BranchPoint<Mat3<f64>>> = b.branch.points.iter().filter(|p| p.floquet.stable).collect();
+    let picks: Vec<&BranchPoint<Mat3<f64>>> = if stable.len() <= n || n < 2 {
+        stable.iter().take(n.max(1)).copied().collect()
+    } else {
+        (0..n).map(|k| stable[k * (stable.len() - 1) / (n - 1)]).collect()
+    };
+    let mut rows = Vec::new();
+    for p in picks {
+        let (psi, a) = b.psi_a(p.cycle.param);
+        let (q, t) = super::start::from_direct_integration(sw, a, psi, 1e-12, Some(40.0 * p.cycle.period + 1e3))?;
+        let prob = b.problem.with_param(p.cycle.param)?;
+        let end = prob.flow(&q, p.cycle.period)?.end;
+        rows.push(DirectRow {
+            psi,
+            a,
+            period_branch: p.cycle.period,
+            period_direct: t,
+            rel_diff: ((t - p.cycle.period) / p.cycle.period).abs(),
+            closure_of_direct_point: rotation_distance(&end, &q),
+        });
+    }
+    let max_rel_diff = rows.iter().map(|r| r.rel_diff).fold(0.0, f64::max);
+    let max_closure = rows.iter().map(|r| r.closure_of_direct_point).fold(0.0, f64::max);
+    let verdict = if rows.is_empty() {
+        Verdict::Inconclusive
+    } else if max_rel_diff <= BRANCH_DIRECT_PERIOD_REL && max_closure <= BRANCH_DIRECT_CLOSURE {
+        Verdict::Confirmed
+    } else {
+        Verdict::Refuted
+    };
+    Ok(DirectCheck { rows, max_rel_diff, max_closure, verdict })
+}
+
+// ------------------------------------------------------- paper's bounds
+
+/// One side of the regime boundary in [`paper_bound_check`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct BoundSide {
+    /// `left` (ψ < π/2 − ι) or `right` (ψ > π/2 + ι).
+    pub side: &'static str,
+    /// The stated range, clipped to the branch's outer end.
+    pub stated_range: [f64; 2],
+    /// The stated margin from π/2 ∓ ι.
+    pub stated_margin: f64,
+    /// Points of the branch inside the stated range.
+    pub points: usize,
+    /// Largest relative error on the stated range.
+    pub max_rel_error: f64,
+    /// Where it is.
+    pub max_at_psi: f64,
+    /// Integration error of the relative error at that point (the same
+    /// cycle recomputed at a 10× tighter tolerance).
+    pub integration_error: f64,
+    /// Scanning from the outer end toward the boundary: the first ψ where
+    /// the relative error reaches the bound (located by bisection), if the
+    /// branch gets there.
+    pub crossing_psi: Option<f64>,
+    /// The margin |crossing − (π/2 ∓ ι)| at which the bound actually holds.
+    pub margin_needed: Option<f64>,
+    /// Verdict on this side.
+    pub verdict: Verdict,
+}
+
+/// `low-a/paper-error-bounds` at one of the paper's a.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct BoundCheck {
+    /// a.
+    pub a: f64,
+    /// The bound.
+    pub bound: f64,
+    /// The two sides.
+    pub sides: Vec<BoundSide>,
+    /// Verdict (refuted if a side is).
+    pub verdict: Verdict,
+    /// Seconds.
+    pub seconds: f64,
+}
+
+/// The cycle at parameter `p` between two points of a branch: the
+/// interpolated guess corrected at fixed p.
+fn cycle_between(
+    problem: &SwimmerCycles,
+    lo: &Cycle<Mat3<f64>>,
+    hi: &Cycle<Mat3<f64>>,
+    p: f64,
+    newton: &NewtonOptions,
+) -> Result<Cycle<Mat3<f64>>, OrbitError> {
+    let prob = problem.with_param(lo.param)?;
+    let f = (p - lo.param) / (hi.param - lo.param);
+    let d = difference(&prob, lo, hi);
+    let mut g = displace(&prob, lo, &d, f);
+    g.param = p;
+    Ok(correct_cycle(problem, g, newton)?.cycle)
+}
+
+/// Bisection for the ψ where `err(ψ) = bound`, between two branch points
+/// with err(lo) < bound ≤ err(hi), to 10⁻⁸ in ψ.
+fn bisect_crossing(sw: &Swimmer, b: &SwimmerBranch, lo: &Cycle<Mat3<f64>>, hi: &Cycle<Mat3<f64>>, bound: f64) -> Option<f64> {
+    let newton = b.branch_newton();
+    let (mut l, mut h) = (lo.clone(), hi.clone());
+    for _ in 0..40 {
+        if (h.param - l.param).abs() < 1e-8 {
+            break;
+        }
+        let mid = 0.5 * (l.param + h.param);
+        let c = cycle_between(&b.problem, &l, &h, mid, &newton).ok()?;
+        let e = formula_error(sw, b.problem.a, mid, c.period);
+        if e < bound {
+            l = c;
+        } else {
+            h = c;
+        }
+    }
+    Some(0.5 * (l.param + h.param))
+}
+
+impl SwimmerBranch {
+    fn branch_newton(&self) -> NewtonOptions {
+        NewtonOptions::default()
+    }
+}
+
+/// The relative error at one branch point, and its integration error from
+/// the same cycle recomputed at tolerance/10.
+fn error_with_integration_error(sw: &Swimmer, b: &SwimmerBranch, p: &BranchPoint<Mat3<f64>>) -> Result<(f64, f64), OrbitError> {
+    let (psi, a) = b.psi_a(p.cycle.param);
+    let e = formula_error(sw, a, psi, p.cycle.period);
+    let mut fine = b.problem.clone();
+    fine.tol = (b.problem.tol / 10.0).max(1e-14);
+    let newton = NewtonOptions { min_iter: 2, ..NewtonOptions::default() };
+    let c = correct_cycle(&fine, p.cycle.clone(), &newton)?;
+    let e2 = formula_error(sw, a, psi, c.cycle.period);
+    Ok((e, (e2 - e).abs()))
+}
+
+fn bound_side(sw: &Swimmer, a: f64, bound: f64, margin: f64, left: bool, seconds: &mut f64) -> Result<BoundSide, OrbitError> {
+    let iota = sw.d.iota;
+    let outer = if left { 0.02 } else { PI - 0.02 };
+    let edge = if left { FRAC_PI_2 - iota - margin } else { FRAC_PI_2 + iota + margin };
+    let boundary = if left { FRAC_PI_2 - iota } else { FRAC_PI_2 + iota };
+    // 1: the stated range, landing on its inner end
+    let spec = BranchSpec::psi(a, outer, edge).starting(StartFrom::LowAFormula);
+    let b1 = continue_swimmer(sw, &spec)?;
+    *seconds += b1.seconds;
+    let pts = &b1.branch.points;
+    let errs: Vec<f64> = pts.iter().map(|p| formula_error(sw, a, p.cycle.param, p.cycle.period)).collect();
+    let (imax, _) = errs.iter().enumerate().fold((0, f64::NEG_INFINITY), |acc, (i, &e)| if e > acc.1 { (i, e) } else { acc });
+    let (max_e, int_err) = error_with_integration_error(sw, &b1, &pts[imax])?;
+    let mut crossing = None;
+    if let Some(j) = errs.iter().position(|&e| e >= bound) {
+        crossing = if j == 0 { Some(pts[0].cycle.param) } else { bisect_crossing(sw, &b1, &pts[j - 1].cycle, &pts[j].cycle, bound) };
+    } else {
+        // 2: beyond the stated range toward the boundary, for where the bound stops holding
+        let mut spec2 = BranchSpec::psi(a, edge, boundary + if left { -1e-3 } else { 1e-3 }).starting(StartFrom::LowAFormula);
+        spec2.options.max_period = 20.0 * pts.last().map(|p| p.cycle.period).unwrap_or(1.0);
+        if let Ok(b2) = continue_swimmer(sw, &spec2) {
+            *seconds += b2.seconds;
+            let p2 = &b2.branch.points;
+            let e2: Vec<f64> = p2.iter().map(|p| formula_error(sw, a, p.cycle.param, p.cycle.period)).collect();
+            if let Some(j) = e2.iter().position(|&e| e >= bound).filter(|&j| j > 0) {
+                crossing = bisect_crossing(sw, &b2, &p2[j - 1].cycle, &p2[j].cycle, bound);
+            }
+        }
+    }
+    let verdict = if max_e + int_err < bound {
+        Verdict::Confirmed
+    } else if max_e - int_err > bound {
+        Verdict::Refuted
+    } else {
+        Verdict::Inconclusive
+    };
+    let range = if left { [outer, edge] } else { [edge, outer] };
+    Ok(BoundSide {
+        side: if left { "left" } else { "right" },
+        stated_range: range,
+        stated_margin: margin,
+        points: pts.len(),
+        max_rel_error: max_e,
+        max_at_psi: pts[imax].cycle.param,
+        integration_error: int_err,
+        margin_needed: crossing.map(|c| (c - boundary).abs()),
+        crossing_psi: crossing,
+        verdict,
+    })
+}
+
+/// `low-a/paper-error-bounds` at the paper's a = `a` (one of
+/// [`PAPER_BOUNDS`]): ψ-branches from ψ = 0.02 and from π − 0.02 to the
+/// inner ends of the stated ranges (the ends ψ = 0 and π are singular for
+/// the parametrisation of (sysQ) by ψ ∈ (0, π); the error there tends to
+/// that of a uniform rotation, 0).
+pub fn paper_bound_check(sw: &Swimmer, a: f64) -> Result<BoundCheck, OrbitError> {
+    let &(_, bound, lm, rm) = PAPER_BOUNDS
+        .iter()
+        .find(|b| (b.0 - a).abs() < 1e-12)
+        .ok_or_else(|| OrbitError::Options(format!("a = {a} is not one of the paper's 10⁻³, 0.0159, 0.0208")))?;
+    let mut seconds = 0.0;
+    let sides = vec![bound_side(sw, a, bound, lm, true, &mut seconds)?, bound_side(sw, a, bound, rm, false, &mut seconds)?];
+    let verdict = if sides.iter().any(|s| s.verdict == Verdict::Refuted) {
+        Verdict::Refuted
+    } else if sides.iter().all(|s| s.verdict == Verdict::Confirmed) {
+        Verdict::Confirmed
+    } else {
+        Verdict::Inconclusive
+    };
+    Ok(BoundCheck { a, bound, sides, verdict, seconds })
+}
+
+// ------------------------------------------------------------ order in a
+
+/// `low-a/period` along an a-branch at fixed ψ.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct OrderCheck {
+    /// ψ.
+    pub psi: f64,
+    /// a range fitted.
+    pub a_range: [f64; 2],
+    /// Points fitted.
+    pub points: usize,
+    /// (a, relative error) of every branch point.
+    pub errors: Vec<[f64; 2]>,
+    /// Fit of error ≈ C aᵠ on a ≤ `a_max_fit`.
+    pub fit: Option<PowerFit>,
+    /// Largest a in the fit.
+    pub a_max_fit: f64,
+    /// Claimed order.
+    pub claimed: f64,
+    /// Verdict.
+    pub verdict: Verdict,
+}
+
+/// The relative error of (periodlowa) along an a-branch at ψ from
+/// `a_from` to `a_to`; the order is fitted on a ≤ `a_max_fit` (the small-a
+/// regime).
+pub fn period_order_check(sw: &Swimmer, psi: f64, a_from: f64, a_to: f64, a_max_fit: f64) -> Result<OrderCheck, OrbitError> {
+    let spec = BranchSpec::a(psi, a_from, a_to).starting(StartFrom::LowAFormula);
+    let b = continue_swimmer(sw, &spec)?;
+    let errors: Vec<[f64; 2]> = b
+        .branch
+        .points
+        .iter()
+        .map(|p| {
+            let a = p.cycle.param.exp();
+            [a, formula_error(sw, a, psi, p.cycle.period)]
+        })
+        .collect();
+    let sel: Vec<&[f64; 2]> = errors.iter().filter(|e| e[0] <= a_max_fit * (1.0 + 1e-12)).collect();
+    let xs: Vec<f64> = sel.iter().map(|e| e[0]).collect();
+    let ys: Vec<f64> = sel.iter().map(|e| e[1]).collect();
+    let fit = power_law(&xs, &ys);
+    let claimed = 1.0;
+    let verdict = match (&fit, xs.len()) {
+        (Some(f), n) if n >= 3 => {
+            if f.order >= claimed - ORDER_SLACK - 3.0 * f.order_stderr {
+                Verdict::Confirmed
+            } else {
+                Verdict::Refuted
+            }
+        }
+        _ => Verdict::Inconclusive,
+    };
+    let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    Ok(OrderCheck { psi, a_range: [lo, hi], points: xs.len(), errors, fit, a_max_fit, claimed, verdict })
+}
+
+// ------------------------------------------------------ infinite period
+
+/// `low-a/infinite-period` at the end of a ψ-branch.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ExponentCheck {
+    /// a.
+    pub a: f64,
+    /// The boundary of the formula, π/2 ∓ ι.
+    pub boundary_formula: f64,
+    /// The fitted boundary ψ_c at this a.
+    pub psi_c: f64,
+    /// ψ_c − (π/2 ∓ ι).
+    pub boundary_shift: f64,
+    /// Fitted exponent of T ≈ C |ψ − ψ_c|^γ.
+    pub exponent: f64,
+    /// Its standard error.
+    pub stderr: f64,
+    /// RMS residual of ln T.
+    pub residual: f64,
+    /// Points fitted (T above `t_min`).
+    pub points: usize,
+    /// Smallest period fitted.
+    pub t_min: f64,
+    /// Largest period reached.
+    pub t_max: f64,
+    /// Range of |ψ − ψ_c| fitted.
+    pub delta_range: [f64; 2],
+    /// Claimed exponent.
+    pub claimed: f64,
+    /// Verdict.
+    pub verdict: Verdict,
+}
+
+/// Fits ln T = c + γ ln |ψ − ψ_c| with ψ_c chosen (golden section) to
+/// minimise the residual, ψ_c beyond the last point on the side of `dir`.
+fn fit_with_unknown_end(psis: &[f64], ts: &[f64], dir: f64) -> Option<(f64, crate::fit::LineFit)> {
+    let last = *psis.last()?;
+    let span = (psis[0] - last).abs();
+    let resid = |pc: f64| -> f64 {
+        let x: Vec<f64> = psis.iter().map(|p| (p - pc).abs().ln()).collect();
+        let y: Vec<f64> = ts.iter().map(|t| t.ln()).collect();
+        line(&x, &y).map(|f| f.residual).unwrap_or(f64::INFINITY)
+    };
+    // ψ_c = last + dir·e^u, u over a wide log range: golden section on a grid's best
+    let us: Vec<f64> = (0..200).map(|k| (span * 1e-14).max(1e-300).ln() + k as f64 * ((span * 10.0).ln() - (span * 1e-14).max(1e-300).ln()) / 199.0).collect();
+    let (mut best_u, mut best_r) = (us[0], f64::INFINITY);
+    for &u in &us {
+        let r = resid(last + dir * u.exp());
+        if r < best_r {
+            best_r = r;
+            best_u = u;
+        }
+    }
+    let step = us[1] - us[0];
+    let (mut lo, mut hi) = (best_u - step, best_u + step);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..80 {
+        let m1 = hi - g * (hi - lo);
+        let m2 = lo + g * (hi - lo);
+        if resid(last + dir * m1.exp()) < resid(last + dir * m2.exp()) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    let pc = last + dir * (0.5 * (lo + hi)).exp();
+    let x: Vec<f64> = psis.iter().map(|p| (p - pc).abs().ln()).collect();
+    let y: Vec<f64> = ts.iter().map(|t| t.ln()).collect();
+    Some((pc, line(&x, &y)?))
+}
+
+/// The growth of T toward the regime boundary at Mason number `a`: a
+/// ψ-branch from `psi_from` toward π/2 ∓ ι (`left`: from below) until
+/// T > `t_stop`; the points with T ≥ `t_min` are fitted with ψ_c free.
+pub fn infinite_period_check(sw: &Swimmer, a: f64, psi_from: f64, left: bool, t_min: f64, t_stop: f64) -> Result<ExponentCheck, OrbitError> {
+    let boundary = if left { FRAC_PI_2 - sw.d.iota } else { FRAC_PI_2 + sw.d.iota };
+    let target = if left { boundary + 0.05 } else { boundary - 0.05 };
+    let mut spec = BranchSpec::psi(a, psi_from, target).starting(StartFrom::LowAFormula);
+    spec.options.max_period = t_stop;
+    let b = continue_swimmer(sw, &spec)?;
+    let pts: Vec<(f64, f64)> = b.branch.points.iter().filter(|p| p.cycle.period >= t_min).map(|p| (p.cycle.param, p.cycle.period)).collect();
+    let t_max = b.branch.points.iter().map(|p| p.cycle.period).fold(0.0, f64::max);
+    let claimed = -0.5;
+    let mk = |verdict, psi_c: f64, exponent, stderr, residual, dr| ExponentCheck {
+        a,
+        boundary_formula: boundary,
+        psi_c,
+        boundary_shift: psi_c - boundary,
+        exponent,
+        stderr,
+        residual,
+        points: pts.len(),
+        t_min,
+        t_max,
+        delta_range: dr,
+        claimed,
+        verdict,
+    };
+    if pts.len() < 4 {
+        return Ok(mk(Verdict::Inconclusive, f64::NAN, f64::NAN, f64::NAN, f64::NAN, [f64::NAN; 2]));
+    }
+    let psis: Vec<f64> = pts.iter().map(|p| p.0).collect();
+    let ts: Vec<f64> = pts.iter().map(|p| p.1).collect();
+    let dir = if left { 1.0 } else { -1.0 };
+    let Some((pc, fit)) = fit_with_unknown_end(&psis, &ts, dir) else {
+        return Ok(mk(Verdict::Inconclusive, f64::NAN, f64::NAN, f64::NAN, f64::NAN, [f64::NAN; 2]));
+    };
+    let ds: Vec<f64> = psis.iter().map(|p| (p - pc).abs()).collect();
+    let dr = [ds.iter().copied().fold(f64::INFINITY, f64::min), ds.iter().copied().fold(0.0, f64::max)];
+    let ok = (fit.slope - claimed).abs() <= ORDER_SLACK + 3.0 * fit.slope_stderr;
+    Ok(mk(if ok { Verdict::Confirmed } else { Verdict::Refuted }, pc, fit.slope, fit.slope_stderr, fit.residual, dr))
+}
+
+// --------------------------------------------------------------- symmetry
+
+/// One point and its time-reversal partner.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SymmetryRow {
+    /// ψ.
+    pub psi: f64,
+    /// a.
+    pub a: f64,
+    /// Period.
+    pub period: f64,
+    /// Shooting segments of the partner.
+    pub segments: usize,
+    /// Closure residual of the mapped partner before any correction (rad).
+    pub mapped_closure: f64,
+    /// Largest chart distance between the mapped and the corrected partner.
+    pub correction: f64,
+    /// |T_partner − T| after correction.
+    pub period_change: f64,
+    /// ln |μ| of the branch point's non-trivial multipliers.
+    pub ln_moduli: Vec<f64>,
+    /// ln |μ̃| of the partner's.
+    pub partner_ln_moduli: Vec<f64>,
+    /// max |ln|μ̃ᵢ| + ln|μ_σ(i)|| over the non-trivial multipliers.
+    pub ln_mismatch: f64,
+    /// Stability of the point and of its partner.
+    pub stable: [bool; 2],
+    /// Lift signs of the point and its partner.
+    pub lift: [i8; 2],
+    /// The partner's |μ₁ − 1|.
+    pub partner_trivial_deviation: f64,
+}
+
+/// The symmetry along a branch.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SymmetryCheck {
+    /// Per point.
+    pub rows: Vec<SymmetryRow>,
+    /// Largest multiplier mismatch.
+    pub max_ln_mismatch: f64,
+    /// Largest correction.
+    pub max_correction: f64,
+    /// Verdict.
+    pub verdict: Verdict,
+}
+
+/// Maps up to `n` points of `b` (evenly spaced) to their partners
+/// ([`partner`]), on as many segments as the multipliers ask
+/// ([`suggested_segments`]), corrects each at its parameter, and compares
+/// the multipliers with the inverses.
+pub fn symmetry_check(b: &SwimmerBranch, n: usize) -> Result<SymmetryCheck, OrbitError> {
+    let pts = &b.branch.points;
+    let picks: Vec<usize> = if pts.len() <= n || n < 2 { (0..pts.len().min(n.max(1))).collect() } else { (0..n).map(|k| k * (pts.len() - 1) / (n - 1)).collect() };
+    let mut rows = Vec::new();
+    for i in picks {
+        let p = &pts[i];
+        let (psi, a) = b.psi_a(p.cycle.param);
+        let prob = b.problem.with_param(p.cycle.param)?;
+        let m = suggested_segments(&p.floquet, SHOOTING_SEGMENT_GROWTH).max(p.cycle.points.len()).min(256);
+        let mapped = partner(&prob, &p.cycle, m)?;
+        let ev0 = super::shooting::evaluate(&prob, &mapped)?;
+        let c = correct_cycle(&prob, mapped.clone(), &NewtonOptions::default())?;
+        let correction = mapped.points.iter().zip(&c.cycle.points).map(|(x, y)| rotation_distance(x, y)).fold(0.0, f64::max);
+        let f2 = c.eval.floquet();
+        let mut own: Vec<f64> = p.floquet.ln_moduli[1..].to_vec();
+        let mut inv: Vec<f64> = f2.ln_moduli[1..].iter().map(|l| -l).collect();
+        own.sort_by(f64::total_cmp);
+        inv.sort_by(f64::total_cmp);
+        let mismatch = own.iter().zip(&inv).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        rows.push(SymmetryRow {
+            psi,
+            a,
+            period: p.cycle.period,
+            segments: m,
+            mapped_closure: ev0.closure,
+            correction,
+            period_change: (c.cycle.period - p.cycle.period).abs(),
+            ln_moduli: p.floquet.ln_moduli[1..].to_vec(),
+            partner_ln_moduli: f2.ln_moduli[1..].to_vec(),
+            ln_mismatch: mismatch,
+            stable: [p.floquet.stable, f2.stable],
+            lift: [p.lift, c.eval.lift],
+            partner_trivial_deviation: f2.trivial_deviation,
+        });
+    }
+    let max_ln_mismatch = rows.iter().map(|r| r.ln_mismatch).fold(0.0, f64::max);
+    let max_correction = rows.iter().map(|r| r.correction).fold(0.0, f64::max);
+    let resolved = pts.iter().all(|p| p.floquet.resolved);
+    let ok = max_ln_mismatch <= SYMMETRY_LN_MULTIPLIER_TOL
+        && rows.iter().all(|r| r.lift[0] == r.lift[1] && r.partner_trivial_deviation <= FLOQUET_TRIVIAL_GATE);
+    let verdict = if rows.is_empty() || !resolved {
+        Verdict::Inconclusive
+    } else if ok {
+        Verdict::Confirmed
+    } else {
+        Verdict::Refuted
+    };
+    Ok(SymmetryCheck { rows, max_ln_mismatch, max_correction, verdict })
+}

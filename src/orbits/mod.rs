@@ -1,0 +1,37 @@
+//! Periodic orbits as objects: shooting, continuation in ψ and in a,
+//! Floquet multipliers, special points, and the paper's formulas checked
+//! along whole branches (issue 10).
+//!
+//! The paper continued cycles with MatCont on the quaternion form; here
+//! they are computed natively on SO(3).
+//!
+//! * The problem ([`problem`]): a [`problem::CycleProblem`] is a
+//!   one-parameter family of flows on a manifold with charts, whose flow
+//!   comes with its variational data. [`so3::SwimmerCycles`] is (sysQ)
+//!   (its variational equation is derived in [`so3`]);
+//!   [`euclid::EuclideanCycles`] is any vector field on ℝⁿ, with
+//!   [`euclid::FoldOfCycles`], a planar field with a known fold of cycles.
+//! * The methods: multiple shooting with Newton ([`shooting`]),
+//!   pseudo-arclength continuation with special points ([`continuation`]),
+//!   multipliers and test functions ([`floquet`]), starting cycles and the
+//!   time-reversal partner ([`start`]).
+//! * The results: branches, and the checks made along them ([`checks`]);
+//!   figures ([`figures`]).
+
+pub mod branch;
+pub mod checks;
+pub mod continuation;
+pub mod error;
+pub mod euclid;
+pub mod figures;
+pub mod floquet;
+pub mod problem;
+pub mod shooting;
+pub mod so3;
+pub mod start;
+
+pub use continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch, correct_cycle};
+pub use error::OrbitError;
+pub use problem::{CycleProblem, Flow};
+pub use shooting::{Cycle, NewtonOptions};
+pub use so3::{SwimmerCycles, SwimmerParam};
