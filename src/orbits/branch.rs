@@ -197,6 +197,7 @@ impl SwimmerBranch {
         match &self.branch.termination {
             Termination::ReachedEnd => "reached the end of the range".into(),
             Termination::MaxPoints => format!("stopped after {} points (raise --max-points)", self.branch.points.len()),
+            Termination::LeftBounds { param } => format!("left the parameter bounds at {:.8}", self.user_param(*param)),
             Termination::PeriodLimit { period } => format!("the period {period:.6e} passed the limit (approach of an infinite-period orbit)"),
             Termination::StepTooSmall { param, h, reason } => format!(
                 "stopped at {} = {:.8}: the step fell to {h:.1e} ({reason})",

@@ -41,6 +41,9 @@ pub struct ContinuationOptions {
     pub h_max: f64,
     /// Most points.
     pub max_points: usize,
+    /// Stop when the parameter leaves this interval (after a fold the
+    /// branch may never reach `p_end`).
+    pub p_bounds: (f64, f64),
     /// Stop when the period exceeds this (approach of an infinite-period orbit).
     pub max_period: f64,
     /// θ of [`StepNorm`].
@@ -70,6 +73,7 @@ impl ContinuationOptions {
             h_max: 0.05,
             max_points: 2000,
             max_period: f64::INFINITY,
+            p_bounds: (f64::NEG_INFINITY, f64::INFINITY),
             period_weight: 1.0,
             newton: NewtonOptions::default(),
             locate: true,
@@ -102,6 +106,11 @@ pub enum Termination {
     ReachedEnd,
     /// `max_points` points.
     MaxPoints,
+    /// The parameter left `p_bounds`.
+    LeftBounds {
+        /// The last parameter.
+        param: f64,
+    },
     /// The period passed `max_period`.
     PeriodLimit {
         /// The last period.
@@ -409,6 +418,10 @@ pub fn continue_branch<P: CycleProblem>(
         }
         if period > opts.max_period {
             break Termination::PeriodLimit { period };
+        }
+        let p_last = points.last().map(|p| p.cycle.param).unwrap_or(f64::NAN);
+        if !(p_last >= opts.p_bounds.0 && p_last <= opts.p_bounds.1) {
+            break Termination::LeftBounds { param: p_last };
         }
         let grow = match iters {
             0..=1 => 2.0,
