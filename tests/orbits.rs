@@ -6,6 +6,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use magswim::claims::engine::Verdict;
 use magswim::orbits::branch::{BranchSpec, StartFrom, continue_swimmer};
 use magswim::orbits::checks::{closure_check, direct_check, formula_error, symmetry_check};
+
 use magswim::orbits::euclid::{EuclideanCycles, FoldOfCycles};
 use magswim::orbits::shooting::{Cycle, evaluate, suggested_segments};
 use magswim::orbits::start::partner;
@@ -60,6 +61,20 @@ fn time_reversal_maps_the_branch_onto_the_other_family() {
         assert!(r.ln_mismatch < 1e-6, "{r:?}");
         assert!(r.ln_moduli.iter().all(|l| *l < -20.0), "strongly stable: {r:?}");
     }
+}
+
+/// The helix's mirror symmetry Q ↦ S Q R₃(π) (S: π about β₁ = e₁) maps
+/// each cycle at ψ onto a cycle at π − ψ with the same period and
+/// multipliers.
+#[test]
+fn mirror_symmetry_maps_psi_to_pi_minus_psi() {
+    let sw = Swimmer::paper_helix();
+    let (axis, res) = magswim::orbits::checks::mirror_axis(&sw).unwrap();
+    assert!(res < 1e-14 && (axis.0[0].abs() - 1.0).abs() < 1e-12, "{axis:?} {res:e}");
+    let b = continue_swimmer(&sw, &BranchSpec::psi(0.0159, 0.20, 0.25).starting(StartFrom::LowAFormula)).unwrap();
+    let m = magswim::orbits::checks::mirror_check(&sw, &b, 3).unwrap();
+    assert_eq!(m.verdict, Verdict::Confirmed, "{m:?}");
+    assert!(m.max_closure < 1e-8 && m.max_ln_mismatch < 1e-6, "{m:?}");
 }
 
 /// The gate: on a single segment, the unstable partner's monodromy (‖M‖ ≈
@@ -147,6 +162,39 @@ fn stability_exchange_at_psi_half_pi() {
     let rows = b.rows();
     assert!(rows.first().unwrap().stable && !rows.last().unwrap().stable);
     assert!(rows.iter().all(|r| r.lift == -1));
+}
+
+/// Every branch check on the paper's helix, with its numbers (about two
+/// minutes): `cargo test --release --test orbits -- --ignored --nocapture`.
+#[test]
+#[ignore = "about two minutes: the branch checks of issue 10 in full"]
+fn branch_checks_on_the_paper_helix() {
+    let sw = Swimmer::paper_helix();
+    let r = magswim::orbits::checks::report(&sw).unwrap();
+    println!("{}", serde_json::to_string_pretty(&r).unwrap());
+    assert_eq!(r.closure_0159.verdict, Verdict::Confirmed);
+    assert_eq!(r.direct_0159.verdict, Verdict::Confirmed);
+    assert_eq!(r.symmetry_0159.verdict, Verdict::Confirmed);
+    for o in &r.orders {
+        assert_eq!(o.verdict, Verdict::Confirmed, "{o:?}");
+    }
+    for e in &r.exponents {
+        assert_eq!(e.verdict, Verdict::Confirmed, "{e:?}");
+    }
+    for f in &r.families {
+        assert_eq!(f.verdict, Verdict::Confirmed, "{f:?}");
+    }
+    // the paper's bound at a = 10⁻³ holds on both sides; at 0.0159 and
+    // 0.0208 it holds on the left and fails on the right, where the error
+    // reaches the bound at the same distance from π/2 + ι as on the left
+    // from π/2 − ι (the helix's dynamics is symmetric under ψ ↦ π − ψ)
+    assert_eq!(r.bounds[0].verdict, Verdict::Confirmed);
+    for b in &r.bounds[1..] {
+        assert_eq!(b.sides[0].verdict, Verdict::Confirmed, "{b:?}");
+        assert_eq!(b.sides[1].verdict, Verdict::Refuted, "{b:?}");
+        let (l, rt) = (b.sides[0].margin_needed.unwrap(), b.sides[1].margin_needed.unwrap());
+        assert!((l - rt).abs() < 1e-6, "{l} vs {rt}");
+    }
 }
 
 /// Bad input gives typed errors, not panics.

@@ -33,6 +33,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
         }
         Command::Claims { format } => claims(format),
+        Command::Continue(args) => super::orbits::run(args),
     }
 }
 

@@ -1,6 +1,7 @@
 //! Command-line parsing and the commands.
 
 mod commands;
+mod orbits;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -135,6 +136,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+    /// Continue a branch of periodic orbits in ψ (--a A --psi-from X --psi-to Y) or in a (--psi P --a-from A0 --a-to A1).
+    Continue(orbits::ContinueArgs),
     /// List the claims.
     Claims {
         /// Output format.

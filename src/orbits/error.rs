@@ -62,6 +62,14 @@ pub enum OrbitError {
     /// No usable starting cycle.
     #[error("no starting cycle: {0}")]
     Start(String),
+    /// A figure could not be drawn or written.
+    #[error("figure {path}: {reason}")]
+    Figure {
+        /// The output path.
+        path: String,
+        /// What failed.
+        reason: String,
+    },
     /// Options out of range.
     #[error("invalid continuation options: {0}")]
     Options(String),

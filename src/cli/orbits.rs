@@ -1,0 +1,206 @@
+//! `magswim continue`: a branch of periodic orbits in ψ (at fixed a) or in
+//! a (at fixed ψ).
+
+use anyhow::{Context, bail};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+
+use magswim::orbits::branch::{BranchSpec, Row, SpecialRow, StartFrom, continue_swimmer};
+use magswim::swimmer::file;
+
+/// Output format of `continue`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum OrbitFormat {
+    /// Human-readable table.
+    Table,
+    /// JSON: {"points": [...], "special_points": [...]}.
+    Json,
+    /// CSV, one branch point per line.
+    Csv,
+}
+
+/// Where the first cycle comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum StartArg {
+    /// Direct integration from Q(0) = I (the period finder).
+    Direct,
+    /// Section 3's low-a formula (needs ψ outside [π/2 − ι, π/2 + ι]).
+    Formula,
+}
+
+/// Arguments of `continue`: `--a A --psi-from X --psi-to Y`, or
+/// `--psi P --a-from A0 --a-to A1`.
+#[derive(Args, Debug)]
+pub struct ContinueArgs {
+    /// Mason number of a ψ-branch.
+    #[arg(long)]
+    pub a: Option<f64>,
+    /// First ψ of a ψ-branch (radians).
+    #[arg(long)]
+    pub psi_from: Option<f64>,
+    /// Last ψ of a ψ-branch.
+    #[arg(long)]
+    pub psi_to: Option<f64>,
+    /// Cone angle of an a-branch.
+    #[arg(long)]
+    pub psi: Option<f64>,
+    /// First a of an a-branch.
+    #[arg(long)]
+    pub a_from: Option<f64>,
+    /// Last a of an a-branch.
+    #[arg(long)]
+    pub a_to: Option<f64>,
+    /// Shipped swimmer name or path to a swimmer file.
+    #[arg(long, default_value = "paper-helix")]
+    pub swimmer: String,
+    /// The first cycle.
+    #[arg(long, value_enum, default_value = "direct")]
+    pub start: StartArg,
+    /// DOP853 tolerance of the flow and its variational equations.
+    #[arg(long, default_value_t = 1e-12)]
+    pub tol: f64,
+    /// Most branch points.
+    #[arg(long, default_value_t = 2000)]
+    pub max_points: usize,
+    /// Stop when the period passes this (approach of the regime boundary).
+    #[arg(long)]
+    pub max_period: Option<f64>,
+    /// Largest continuation step (weighted arclength).
+    #[arg(long)]
+    pub h_max: Option<f64>,
+    /// Do not locate special points by bisection.
+    #[arg(long)]
+    pub no_locate: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: OrbitFormat,
+}
+
+/// Runs `continue`.
+pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
+    let sw = file::resolve(&args.swimmer)?;
+    let mut spec = match (args.a, args.psi_from, args.psi_to, args.psi, args.a_from, args.a_to) {
+        (Some(a), Some(p0), Some(p1), None, None, None) => BranchSpec::psi(a, p0, p1),
+        (None, None, None, Some(psi), Some(a0), Some(a1)) => BranchSpec::a(psi, a0, a1),
+        _ => bail!("give either --a A --psi-from X --psi-to Y (a ψ-branch) or --psi P --a-from A0 --a-to A1 (an a-branch)"),
+    };
+    spec.start = match args.start {
+        StartArg::Direct => StartFrom::Direct,
+        StartArg::Formula => StartFrom::LowAFormula,
+    };
+    spec.tol = args.tol;
+    spec.options.max_points = args.max_points.max(1);
+    if let Some(t) = args.max_period {
+        spec.options.max_period = t;
+    }
+    if let Some(h) = args.h_max {
+        if !(h > 0.0) {
+            bail!("--h-max {h} must be positive");
+        }
+        spec.options.h_max = h;
+        spec.options.h_init = spec.options.h_init.min(h);
+    }
+    spec.options.locate = !args.no_locate;
+    let b = continue_swimmer(&sw, &spec).context("continuation failed")?;
+    let rows = b.rows();
+    let special = b.special_rows();
+    let param = if spec.param == magswim::orbits::SwimmerParam::Psi { "psi" } else { "a" };
+    match args.format {
+        OrbitFormat::Json => {
+            let v = json!({
+                "swimmer": sw.name,
+                "parameter": param,
+                "points": rows,
+                "special_points": special,
+                "termination": b.branch.termination,
+                "termination_text": b.termination_text(),
+                "max_closure_residual": b.branch.max_closure(),
+                "max_trivial_deviation": b.branch.max_trivial_deviation(),
+                "seconds": b.seconds,
+            });
+            println!("{}", serde_json::to_string_pretty(&v)?);
+        }
+        OrbitFormat::Csv => {
+            println!("psi,a,period,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,ln_abs_mu2,ln_abs_mu3,stable,resolved,closure,trivial_deviation,lift,segments,labels");
+            for r in &rows {
+                let m = |k: usize| r.multipliers.get(k).copied().unwrap_or([f64::NAN; 2]);
+                let l = |k: usize| r.ln_moduli.get(k).copied().unwrap_or(f64::NAN);
+                println!(
+                    "{:.17e},{:.17e},{:.17e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{:e},{:e},{},{},{}",
+                    r.psi,
+                    r.a,
+                    r.period,
+                    m(0)[0],
+                    m(0)[1],
+                    m(1)[0],
+                    m(1)[1],
+                    m(2)[0],
+                    m(2)[1],
+                    l(1),
+                    l(2),
+                    r.stable,
+                    r.resolved,
+                    r.closure,
+                    r.trivial_deviation,
+                    r.lift,
+                    r.segments,
+                    r.labels.join(" ")
+                );
+            }
+        }
+        OrbitFormat::Table => print_table(&sw.name, param, &rows, &special, &b.termination_text(), b.seconds),
+    }
+    Ok(0)
+}
+
+fn mult(m: [f64; 2], ln: f64, resolved: bool) -> String {
+    let approx = if resolved { "" } else { "~" };
+    if m[1].abs() > 0.0 {
+        format!("{approx}{:.4e}∠{:+.4}", (m[0] * m[0] + m[1] * m[1]).sqrt(), m[1].atan2(m[0]))
+    } else if m[0] == 0.0 && ln.is_finite() {
+        format!("{approx}e^{ln:.2}")
+    } else {
+        format!("{approx}{:+.4e}", m[0])
+    }
+}
+
+fn print_table(name: &str, param: &str, rows: &[Row], special: &[SpecialRow], term: &str, secs: f64) {
+    println!("branch of cycles of {name}, continued in {param}: {} points, {term} ({secs:.2} s)", rows.len());
+    println!(
+        "{:>12} {:>10} {:>16} {:>14} {:>14} {:>9} {:>9} {:>4} {:>4} {:>6}  special",
+        "psi", "a", "period", "mu2", "mu3", "closure", "|mu1-1|", "lift", "segs", "stable"
+    );
+    for r in rows {
+        let mu = |k: usize| {
+            r.multipliers.get(k).map(|m| mult(*m, r.ln_moduli.get(k).copied().unwrap_or(f64::NAN), r.resolved)).unwrap_or_default()
+        };
+        println!(
+            "{:>12.8} {:>10.6} {:>16.8} {:>14} {:>14} {:>9.1e} {:>9.1e} {:>4} {:>4} {:>6}  {}",
+            r.psi,
+            r.a,
+            r.period,
+            mu(1),
+            mu(2),
+            r.closure,
+            r.trivial_deviation,
+            r.lift,
+            r.segments,
+            if r.stable { "yes" } else { "no" },
+            r.labels.join(" ")
+        );
+    }
+    if special.is_empty() {
+        println!("no special points");
+    }
+    for s in special {
+        println!(
+            "{:<4} psi = {:.10}  a = {:.8}  period = {:.8}{}  multipliers {}",
+            s.label,
+            s.psi,
+            s.a,
+            s.period,
+            if s.located { "" } else { "  (not located: bracket only)" },
+            s.multipliers.iter().map(|m| format!("({:.6}{:+.6}i)", m[0], m[1])).collect::<Vec<_>>().join(" ")
+        );
+    }
+}
