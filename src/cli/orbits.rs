@@ -1,6 +1,9 @@
 //! `magswim continue`: a branch of periodic orbits in ψ (at fixed a) or in
 //! a (at fixed ψ).
 
+use std::fmt::Write as _;
+use std::io::Write as _;
+
 use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -94,7 +97,7 @@ pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
         spec.options.max_period = t;
     }
     if let Some(h) = args.h_max {
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             bail!("--h-max {h} must be positive");
         }
         spec.options.h_max = h;
@@ -105,6 +108,7 @@ pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
     let rows = b.rows();
     let special = b.special_rows();
     let param = if spec.param == magswim::orbits::SwimmerParam::Psi { "psi" } else { "a" };
+    let mut out = String::new();
     match args.format {
         OrbitFormat::Json => {
             let v = json!({
@@ -118,14 +122,18 @@ pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
                 "max_trivial_deviation": b.branch.max_trivial_deviation(),
                 "seconds": b.seconds,
             });
-            println!("{}", serde_json::to_string_pretty(&v)?);
+            writeln!(out, "{}", serde_json::to_string_pretty(&v)?)?;
         }
         OrbitFormat::Csv => {
-            println!("psi,a,period,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,ln_abs_mu2,ln_abs_mu3,stable,resolved,closure,trivial_deviation,lift,segments,labels");
+            writeln!(
+                out,
+                "psi,a,period,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,ln_abs_mu2,ln_abs_mu3,stable,resolved,closure,trivial_deviation,lift,segments,labels"
+            )?;
             for r in &rows {
                 let m = |k: usize| r.multipliers.get(k).copied().unwrap_or([f64::NAN; 2]);
                 let l = |k: usize| r.ln_moduli.get(k).copied().unwrap_or(f64::NAN);
-                println!(
+                writeln!(
+                    out,
                     "{:.17e},{:.17e},{:.17e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{:e},{:e},{},{},{}",
                     r.psi,
                     r.a,
@@ -145,12 +153,16 @@ pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
                     r.lift,
                     r.segments,
                     r.labels.join(" ")
-                );
+                )?;
             }
         }
-        OrbitFormat::Table => print_table(&sw.name, param, &rows, &special, &b.termination_text(), b.seconds),
+        OrbitFormat::Table => table(&mut out, &sw.name, param, &rows, &special, &b.termination_text(), b.seconds)?,
     }
-    Ok(0)
+    // a closed pipe (`| head`) ends the output quietly
+    match std::io::stdout().lock().write_all(out.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(0),
+    }
 }
 
 fn mult(m: [f64; 2], ln: f64, resolved: bool) -> String {
@@ -164,17 +176,19 @@ fn mult(m: [f64; 2], ln: f64, resolved: bool) -> String {
     }
 }
 
-fn print_table(name: &str, param: &str, rows: &[Row], special: &[SpecialRow], term: &str, secs: f64) {
-    println!("branch of cycles of {name}, continued in {param}: {} points, {term} ({secs:.2} s)", rows.len());
-    println!(
+fn table(out: &mut String, name: &str, param: &str, rows: &[Row], special: &[SpecialRow], term: &str, secs: f64) -> std::fmt::Result {
+    writeln!(out, "branch of cycles of {name}, continued in {param}: {} points, {term} ({secs:.2} s)", rows.len())?;
+    writeln!(
+        out,
         "{:>12} {:>10} {:>16} {:>14} {:>14} {:>9} {:>9} {:>4} {:>4} {:>6}  special",
         "psi", "a", "period", "mu2", "mu3", "closure", "|mu1-1|", "lift", "segs", "stable"
-    );
+    )?;
     for r in rows {
         let mu = |k: usize| {
             r.multipliers.get(k).map(|m| mult(*m, r.ln_moduli.get(k).copied().unwrap_or(f64::NAN), r.resolved)).unwrap_or_default()
         };
-        println!(
+        writeln!(
+            out,
             "{:>12.8} {:>10.6} {:>16.8} {:>14} {:>14} {:>9.1e} {:>9.1e} {:>4} {:>4} {:>6}  {}",
             r.psi,
             r.a,
@@ -187,13 +201,14 @@ fn print_table(name: &str, param: &str, rows: &[Row], special: &[SpecialRow], te
             r.segments,
             if r.stable { "yes" } else { "no" },
             r.labels.join(" ")
-        );
+        )?;
     }
     if special.is_empty() {
-        println!("no special points");
+        writeln!(out, "no special points")?;
     }
     for s in special {
-        println!(
+        writeln!(
+            out,
             "{:<4} psi = {:.10}  a = {:.8}  period = {:.8}{}  multipliers {}",
             s.label,
             s.psi,
@@ -201,6 +216,7 @@ fn print_table(name: &str, param: &str, rows: &[Row], special: &[SpecialRow], te
             s.period,
             if s.located { "" } else { "  (not located: bracket only)" },
             s.multipliers.iter().map(|m| format!("({:.6}{:+.6}i)", m[0], m[1])).collect::<Vec<_>>().join(" ")
-        );
+        )?;
     }
+    Ok(())
 }

@@ -151,13 +151,7 @@ impl SwimmerBranch {
             .enumerate()
             .map(|(i, p)| {
                 let (psi, a) = self.psi_a(p.cycle.param);
-                let labels = self
-                    .branch
-                    .special
-                    .iter()
-                    .filter(|s| s.after_point + 1 == i)
-                    .map(|s| s.kind.label().to_string())
-                    .collect();
+                let labels = self.branch.special.iter().filter(|s| s.after_point + 1 == i).map(|s| s.kind.label().to_string()).collect();
                 Row {
                     psi,
                     a,
@@ -198,12 +192,12 @@ impl SwimmerBranch {
             Termination::ReachedEnd => "reached the end of the range".into(),
             Termination::MaxPoints => format!("stopped after {} points (raise --max-points)", self.branch.points.len()),
             Termination::LeftBounds { param } => format!("left the parameter bounds at {:.8}", self.user_param(*param)),
-            Termination::PeriodLimit { period } => format!("the period {period:.6e} passed the limit (approach of an infinite-period orbit)"),
-            Termination::StepTooSmall { param, h, reason } => format!(
-                "stopped at {} = {:.8}: the step fell to {h:.1e} ({reason})",
-                self.problem.param_name(),
-                self.user_param(*param)
-            ),
+            Termination::PeriodLimit { period } => {
+                format!("the period {period:.6e} passed the limit (approach of an infinite-period orbit)")
+            }
+            Termination::StepTooSmall { param, h, reason } => {
+                format!("stopped at {} = {:.8}: the step fell to {h:.1e} ({reason})", self.problem.param_name(), self.user_param(*param))
+            }
             Termination::MultiplierGate { param, deviation } => format!(
                 "stopped at {} = {:.8}: the next point's trivial multiplier was {deviation:.2e} from 1 (accuracy gate)",
                 self.problem.param_name(),

@@ -433,7 +433,9 @@ fn fit_with_unknown_end(psis: &[f64], ts: &[f64], dir: f64) -> Option<(f64, crat
         line(&x, &y).map(|f| f.residual).unwrap_or(f64::INFINITY)
     };
     // ψ_c = last + dir·e^u, u over a wide log range: golden section on a grid's best
-    let us: Vec<f64> = (0..200).map(|k| (span * 1e-14).max(1e-300).ln() + k as f64 * ((span * 10.0).ln() - (span * 1e-14).max(1e-300).ln()) / 199.0).collect();
+    let us: Vec<f64> = (0..200)
+        .map(|k| (span * 1e-14).max(1e-300).ln() + k as f64 * ((span * 10.0).ln() - (span * 1e-14).max(1e-300).ln()) / 199.0)
+        .collect();
     let (mut best_u, mut best_r) = (us[0], f64::INFINITY);
     for &u in &us {
         let r = resid(last + dir * u.exp());
@@ -466,7 +468,14 @@ fn fit_with_unknown_end(psis: &[f64], ts: &[f64], dir: f64) -> Option<(f64, crat
 /// at least `fit_factor` times that period are fitted with ψ_c free
 /// (δψ ∝ T^(−2) for the claimed law, so factors 4 and 60 span two and a
 /// half decades of δψ).
-pub fn infinite_period_check(sw: &Swimmer, a: f64, psi_from: f64, left: bool, fit_factor: f64, stop_factor: f64) -> Result<ExponentCheck, OrbitError> {
+pub fn infinite_period_check(
+    sw: &Swimmer,
+    a: f64,
+    psi_from: f64,
+    left: bool,
+    fit_factor: f64,
+    stop_factor: f64,
+) -> Result<ExponentCheck, OrbitError> {
     let t0 = super::start::from_low_a_formula(sw, a, psi_from)?.1;
     let (t_min, t_stop) = (fit_factor * t0, stop_factor * t0);
     let boundary = if left { FRAC_PI_2 - sw.d.iota } else { FRAC_PI_2 + sw.d.iota };
@@ -474,7 +483,8 @@ pub fn infinite_period_check(sw: &Swimmer, a: f64, psi_from: f64, left: bool, fi
     let mut spec = BranchSpec::psi(a, psi_from, target).starting(StartFrom::LowAFormula);
     spec.options.max_period = t_stop;
     let b = continue_swimmer(sw, &spec)?;
-    let pts: Vec<(f64, f64)> = b.branch.points.iter().filter(|p| p.cycle.period >= t_min).map(|p| (p.cycle.param, p.cycle.period)).collect();
+    let pts: Vec<(f64, f64)> =
+        b.branch.points.iter().filter(|p| p.cycle.period >= t_min).map(|p| (p.cycle.param, p.cycle.period)).collect();
     let t_max = b.branch.points.iter().map(|p| p.cycle.period).fold(0.0, f64::max);
     let claimed = -0.5;
     let mk = |verdict, psi_c: f64, exponent, stderr, residual, dr| ExponentCheck {
@@ -559,7 +569,11 @@ pub struct SymmetryCheck {
 /// the multipliers with the inverses.
 pub fn symmetry_check(b: &SwimmerBranch, n: usize) -> Result<SymmetryCheck, OrbitError> {
     let pts = &b.branch.points;
-    let picks: Vec<usize> = if pts.len() <= n || n < 2 { (0..pts.len().min(n.max(1))).collect() } else { (0..n).map(|k| k * (pts.len() - 1) / (n - 1)).collect() };
+    let picks: Vec<usize> = if pts.len() <= n || n < 2 {
+        (0..pts.len().min(n.max(1))).collect()
+    } else {
+        (0..n).map(|k| k * (pts.len() - 1) / (n - 1)).collect()
+    };
     let mut rows = Vec::new();
     for i in picks {
         let p = &pts[i];
@@ -834,7 +848,14 @@ pub struct MirrorCheck {
 /// checks that they are cycles there with the same multipliers.
 pub fn mirror_check(sw: &Swimmer, b: &SwimmerBranch, n: usize) -> Result<MirrorCheck, OrbitError> {
     let Some((axis, res)) = mirror_axis(sw) else {
-        return Ok(MirrorCheck { axis: [f64::NAN; 3], algebraic_residual: f64::NAN, rows: vec![], max_closure: f64::NAN, max_ln_mismatch: f64::NAN, verdict: Verdict::Inconclusive });
+        return Ok(MirrorCheck {
+            axis: [f64::NAN; 3],
+            algebraic_residual: f64::NAN,
+            rows: vec![],
+            max_closure: f64::NAN,
+            max_ln_mismatch: f64::NAN,
+            verdict: Verdict::Inconclusive,
+        });
     };
     if b.problem.param != super::so3::SwimmerParam::Psi {
         return Err(OrbitError::Options("the mirror check needs a ψ-branch".into()));
@@ -845,11 +866,19 @@ pub fn mirror_check(sw: &Swimmer, b: &SwimmerBranch, n: usize) -> Result<MirrorC
     };
     let r3 = Mat3::rot3(&PI);
     let pts = &b.branch.points;
-    let picks: Vec<usize> = if pts.len() <= n || n < 2 { (0..pts.len().min(n.max(1))).collect() } else { (0..n).map(|k| k * (pts.len() - 1) / (n - 1)).collect() };
+    let picks: Vec<usize> = if pts.len() <= n || n < 2 {
+        (0..pts.len().min(n.max(1))).collect()
+    } else {
+        (0..n).map(|k| k * (pts.len() - 1) / (n - 1)).collect()
+    };
     let mut rows = Vec::new();
     for i in picks {
         let p = &pts[i];
-        let mirrored = Cycle { points: p.cycle.points.iter().map(|x| s.mul_mat(x).mul_mat(&r3)).collect(), period: p.cycle.period, param: PI - p.cycle.param };
+        let mirrored = Cycle {
+            points: p.cycle.points.iter().map(|x| s.mul_mat(x).mul_mat(&r3)).collect(),
+            period: p.cycle.period,
+            param: PI - p.cycle.param,
+        };
         let prob = b.problem.with_param(mirrored.param)?;
         let ev = super::shooting::evaluate(&prob, &mirrored)?;
         let f = ev.floquet();

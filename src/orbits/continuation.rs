@@ -238,7 +238,11 @@ fn scaled(d: &Direction, k: f64) -> Direction {
 }
 
 /// Corrects a single cycle at fixed parameter (phase through its first point).
-pub fn correct_cycle<P: CycleProblem>(problem: &P, guess: Cycle<P::State>, newton: &NewtonOptions) -> Result<Corrected<P::State>, OrbitError> {
+pub fn correct_cycle<P: CycleProblem>(
+    problem: &P,
+    guess: Cycle<P::State>,
+    newton: &NewtonOptions,
+) -> Result<Corrected<P::State>, OrbitError> {
     let prob = problem.with_param(guess.param)?;
     let phase = Phase::at(&prob, &guess.points[0])?;
     correct(&prob, guess, &phase, Constraint::FixedParam, newton)
@@ -437,12 +441,7 @@ pub fn continue_branch<P: CycleProblem>(
 
 /// The test values of a point: fold, period doubling, +1, Neimark–Sacker.
 fn tests<S>(p: &BranchPoint<S>) -> [Option<f64>; 4] {
-    [
-        Some(p.tangent.p),
-        Some(p.floquet.period_doubling_test()),
-        Some(p.floquet.plus_one_test()),
-        p.floquet.neimark_sacker_test(),
-    ]
+    [Some(p.tangent.p), Some(p.floquet.period_doubling_test()), Some(p.floquet.plus_one_test()), p.floquet.neimark_sacker_test()]
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -184,12 +184,16 @@ fn dashes(run: &[(i32, i32)], on: f64, off: f64) -> Vec<Vec<(i32, i32)>> {
 
 // ------------------------------------------------- fig. "small a comp"
 
+/// One a of [`small_a_comp_right`]: (a, branch points (cos ψ, T), formula
+/// points (cos ψ, T)); NaN points separate the pieces.
+pub type PeriodCurves = (f64, Vec<(f64, f64)>, Vec<(f64, f64)>);
+
 /// The data of [`small_a_comp_right`]: for each a, the branches
 /// (cos ψ, T) from continuation and the formula's curve.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct SmallACompData {
     /// Per a: (a, branch points (cos ψ, T), formula points (cos ψ, T)).
-    pub curves: Vec<(f64, Vec<(f64, f64)>, Vec<(f64, f64)>)>,
+    pub curves: Vec<PeriodCurves>,
     /// Top of the period axis.
     pub t_max: f64,
 }
@@ -242,8 +246,17 @@ pub fn small_a_comp_right(sw: &Swimmer, path: &Path) -> Result<SmallACompData, O
         root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
         let xt: Vec<(f64, String)> = (-4..=4).map(|k| (f64::from(k) * 0.25, format!("{:.2}", f64::from(k) * 0.25))).collect();
         let yt: Vec<(f64, String)> = (0..=8).map(|k| (f64::from(k) * 200.0, format!("{}", k * 200))).collect();
-        axes(&root, &frame, &mut texts, &xt, &yt, "cos ψ", "SO(3) period T", "fig. small a comp, right: continuation (solid) vs (periodlowa) (dashed)")
-            .map_err(|e| fig_err(path, e))?;
+        axes(
+            &root,
+            &frame,
+            &mut texts,
+            &xt,
+            &yt,
+            "cos ψ",
+            "SO(3) period T",
+            "fig. small a comp, right: continuation (solid) vs (periodlowa) (dashed)",
+        )
+        .map_err(|e| fig_err(path, e))?;
         let colours = [RGBColor(0, 0, 0), RGBColor(30, 90, 200)];
         for (k, (a, num, formula)) in curves.iter().enumerate() {
             let c = colours[k % 2];
@@ -369,10 +382,8 @@ pub fn families(sw: &Swimmer, path: &Path, opts: &FamiliesOptions) -> Result<Fam
 fn draw_families(sw: &Swimmer, path: &Path, data: &FamiliesData) -> Result<(), OrbitError> {
     let (w, h) = (1000u32, 480u32);
     let yr = (-2.0, 2.0);
-    let frames = [
-        Frame { x0: 80, y0: 40, w: 380, h: 360, xr: (0.0, PI), yr },
-        Frame { x0: 580, y0: 40, w: 380, h: 360, xr: (0.0, PI), yr },
-    ];
+    let frames =
+        [Frame { x0: 80, y0: 40, w: 380, h: 360, xr: (0.0, PI), yr }, Frame { x0: 580, y0: 40, w: 380, h: 360, xr: (0.0, PI), yr }];
     let mut svg = String::new();
     let mut texts = Texts::default();
     let iota = sw.d.iota;

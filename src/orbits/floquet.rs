@@ -151,7 +151,8 @@ pub fn multipliers<S>(flows: &[Flow<S>]) -> Floquet {
             let tr = prod.trace();
             let disc = tr * tr - 4.0 * det_b;
             let ln_geo = 0.5 * ln_det_b;
-            if ln_geo <= ln_noise && !(tr.abs().ln() > ln_noise) {
+            let ln_tr = tr.abs().ln();
+            if ln_geo <= ln_noise && (ln_tr.is_nan() || ln_tr <= ln_noise) {
                 // both below the noise: only the product is known; report
                 // its geometric mean for both
                 resolved = false;
@@ -167,7 +168,7 @@ pub fn multipliers<S>(flows: &[Flow<S>]) -> Floquet {
                 let sq = disc.sqrt();
                 let big = 0.5 * (tr + if tr >= 0.0 { sq } else { -sq });
                 let ln_big = big.abs().ln();
-                if !(ln_big > ln_noise) {
+                if ln_big.is_nan() || ln_big <= ln_noise {
                     resolved = false;
                     let small = 0.5 * (tr - if tr >= 0.0 { sq } else { -sq });
                     (vec![Complex::new(big, 0.0), Complex::new(small, 0.0)], vec![ln_big, small.abs().ln()])
@@ -197,7 +198,7 @@ fn householder_basis(v: &DVector<f64>) -> DMatrix<f64> {
     let n = v.len();
     let norm = v.norm();
     let mut h = DMatrix::<f64>::identity(n, n);
-    if !(norm > 0.0) {
+    if norm.is_nan() || norm <= 0.0 {
         return h;
     }
     let mut u = v / norm;

@@ -277,12 +277,7 @@ pub fn difference<P: CycleProblem>(problem: &P, base: &Cycle<P::State>, x: &Cycl
 /// base ⊕ h·dir.
 pub fn displace<P: CycleProblem>(problem: &P, base: &Cycle<P::State>, dir: &Direction, h: f64) -> Cycle<P::State> {
     Cycle {
-        points: base
-            .points
-            .iter()
-            .zip(&dir.v)
-            .map(|(x, v)| problem.retract(x, &v.iter().map(|c| c * h).collect::<Vec<_>>()))
-            .collect(),
+        points: base.points.iter().zip(&dir.v).map(|(x, v)| problem.retract(x, &v.iter().map(|c| c * h).collect::<Vec<_>>())).collect(),
         period: base.period + h * dir.t,
         param: base.param + h * dir.p,
     }
@@ -383,23 +378,22 @@ pub fn correct<P: CycleProblem>(
         if !delta.iter().all(|v| v.is_finite()) {
             return Err(OrbitError::Singular { param_name: base.param_name(), param: c.param });
         }
-        let biggest = (0..m)
-            .map(|i| (0..n).map(|a| delta[i * n + a].powi(2)).sum::<f64>().sqrt())
-            .fold(0.0, f64::max);
+        let biggest = (0..m).map(|i| (0..n).map(|a| delta[i * n + a].powi(2)).sum::<f64>().sqrt()).fold(0.0, f64::max);
         if biggest > opts.max_correction {
-            return Err(fail(&c, it, res, format!("a correction of {biggest:.3} exceeds {} (the guess is outside the basin)", opts.max_correction)));
+            return Err(fail(
+                &c,
+                it,
+                res,
+                format!("a correction of {biggest:.3} exceeds {} (the guess is outside the basin)", opts.max_correction),
+            ));
         }
-        c.points = c
-            .points
-            .iter()
-            .enumerate()
-            .map(|(i, x)| prob.retract(x, &(0..n).map(|a| delta[i * n + a]).collect::<Vec<_>>()))
-            .collect();
+        c.points =
+            c.points.iter().enumerate().map(|(i, x)| prob.retract(x, &(0..n).map(|a| delta[i * n + a]).collect::<Vec<_>>())).collect();
         c.period += delta[nm];
         if let Constraint::Arclength { .. } = constraint {
             c.param += delta[nm + 1];
         }
-        if !(c.period > 0.0) {
+        if c.period.is_nan() || c.period <= 0.0 {
             return Err(fail(&c, it, res, format!("the period became {} ≤ 0", c.period)));
         }
     }
@@ -439,11 +433,7 @@ pub fn tangent<P: CycleProblem>(
     let mut rhs = DVector::<f64>::zeros(nm + 2);
     rhs[nm + 1] = 1.0;
     let sol = jm.lu().solve(&rhs).ok_or(OrbitError::Singular { param_name: problem.param_name(), param: c.cycle.param })?;
-    let mut d = Direction {
-        v: (0..m).map(|i| (0..n).map(|a| sol[i * n + a]).collect()).collect(),
-        t: sol[nm],
-        p: sol[nm + 1],
-    };
+    let mut d = Direction { v: (0..m).map(|i| (0..n).map(|a| sol[i * n + a]).collect()).collect(), t: sol[nm], p: sol[nm + 1] };
     let len = norm.norm(&d);
     if !(len.is_finite() && len > 0.0) {
         return Err(OrbitError::Singular { param_name: problem.param_name(), param: c.cycle.param });

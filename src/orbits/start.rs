@@ -29,11 +29,7 @@ pub fn from_direct_integration(sw: &Swimmer, a: f64, psi: f64, tol: f64, max_tim
     let model = sim.model(a, psi)?;
     let guess = period_formula(&sim.d, &model.params);
     let scale = if guess.is_finite() { guess } else { 2.0 * std::f64::consts::PI / a };
-    let opts = PeriodOptions {
-        transient: transient(&sim.d, 53),
-        periods: 2,
-        max_time: max_time.unwrap_or(20.0 * scale + 1e3),
-    };
+    let opts = PeriodOptions { transient: transient(&sim.d, 53), periods: 2, max_time: max_time.unwrap_or(20.0 * scale + 1e3) };
     let r = sim.period(&model, &Mat3::identity(53), &opts)?;
     Ok((r.q_at_closing, r.period))
 }
