@@ -324,7 +324,11 @@ pub fn continue_branch<P: CycleProblem>(
     let mut special = Vec::new();
     let mut h = opts.h_init;
     let mut use_tangent = true;
+    let at_end = (points[0].cycle.param - opts.p_end).abs() <= 4.0 * f64::EPSILON * opts.p_end.abs().max(1.0);
     let termination = loop {
+        if at_end {
+            break Termination::ReachedEnd;
+        }
         if points.len() >= opts.max_points {
             break Termination::MaxPoints;
         }
