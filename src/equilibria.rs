@@ -73,6 +73,152 @@ pub fn eigenvalues<R: Real>(m: &Mat3<R>) -> Vec<(f64, f64)> {
     ev
 }
 
+/// A relative equilibrium with its stability.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct EquilibriumInfo {
+    /// Q* (row-major).
+    #[serde(rename = "Q")]
+    pub q: [[f64; 3]; 3],
+    /// Eigenvalues (re, im) of the linearised flow v̇ = Q*ᵀJ v, sorted by real part, largest first.
+    pub eigenvalues: Vec<(f64, f64)>,
+    /// All eigenvalues have negative real part.
+    pub stable: bool,
+    /// |w(Q*)| after Newton's polish.
+    pub residual: f64,
+}
+
+/// Samples of the reduced root function along each loop of the curve |PB| = a.
+const ROOT_SAMPLES: usize = 4096;
+
+/// Every relative equilibrium of (sysQ) at the model's (a, ψ).
+///
+/// # Reduction to one dimension
+/// w = 0 ⇔ a e₃ = P B with e₃ = Q e₃, B = Q b. Then e₃ = PB/a, and the
+/// constraints |e₃| = 1, e₃·B = cos ψ become, for B ∈ S²,
+///
+/// F₁(B) = |PB|² − a² = 0,   F₂(B) = B·PB − a cos ψ = 0,
+///
+/// and Q follows from (e₃, B) (`q_from_e3_b`). In the frame β,
+/// B = x₀β₀ + x₁β₁ + x₂β₂ and |PB|² = σ₁²x₁² + σ₂²x₂² (Pβ₀ = 0, Pβ₁ ⊥ Pβ₂),
+/// so F₁ = 0 is the ellipse x₁ = (a/σ₁) cos θ, x₂ = (a/σ₂) sin θ, lifted to the
+/// sphere by x₀ = ±√(1 − x₁² − x₂²). The curve has two closed loops: for
+/// a < σ₂ the two lifts x₀ > 0 and x₀ < 0 of the whole ellipse; for
+/// σ₂ < a < σ₁ the arcs around θ = 0 and θ = π where x₁² + x₂² ≤ 1, each
+/// closed through x₀ = 0 and parametrised smoothly by θ = θₘ sin s,
+/// x₀ = sign(cos s)√(1 − x₁² − x₂²); for a > σ₁ it is empty. On each loop
+/// F₂ is a periodic function of one parameter: it is sampled at
+/// [`ROOT_SAMPLES`] points; every sign change is bisected, and every local
+/// extremum of F₂ between samples is located by golden-section search, so
+/// that the two close roots of a nearly double root (just before a fold)
+/// are found too. Each root is polished by Newton's method on (sysQ)
+/// ([`newton`]); roots closer than 10⁻⁷ rad in Q are merged.
+pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> Vec<EquilibriumInfo> {
+    let pr = &model.params;
+    let a = pr.a;
+    let (s1, s2) = (d.sigma1, d.sigma2);
+    let (e1, e2) = (a / s1, a / s2);
+    let point = |theta: f64, x0sign: f64| -> Vec3<f64> {
+        let (x1, x2) = (e1 * theta.cos(), e2 * theta.sin());
+        let x0 = x0sign * (1.0 - x1 * x1 - x2 * x2).max(0.0).sqrt();
+        d.beta[0].scale(&x0).add(&d.beta[1].scale(&x1)).add(&d.beta[2].scale(&x2))
+    };
+    // loops as maps s ∈ [0, 2π) ↦ B
+    let mut loops: Vec<Box<dyn Fn(f64) -> Vec3<f64> + '_>> = Vec::new();
+    if e2 < 1.0 {
+        loops.push(Box::new(move |s: f64| point(s, 1.0)));
+        loops.push(Box::new(move |s: f64| point(s, -1.0)));
+    } else if e1 < 1.0 {
+        let sin2 = (1.0 - e1 * e1) / (e2 * e2 - e1 * e1);
+        let tm = sin2.clamp(0.0, 1.0).sqrt().asin();
+        for centre in [0.0, std::f64::consts::PI] {
+            loops.push(Box::new(move |s: f64| point(centre + tm * s.sin(), if s.cos() >= 0.0 { 1.0 } else { -1.0 })));
+        }
+    }
+    let f2 = |b: &Vec3<f64>| b.dot(&d.p.mul_vec(b)) - a * pr.cos_psi;
+    let mut roots: Vec<Vec3<f64>> = Vec::new();
+    for lp in &loops {
+        let n = ROOT_SAMPLES;
+        let g = |s: f64| f2(&lp(s));
+        let ss: Vec<f64> = (0..=n + 1).map(|k| std::f64::consts::TAU * k as f64 / n as f64).collect();
+        let gs: Vec<f64> = ss.iter().map(|&s| g(s)).collect();
+        let bisect = |mut lo: f64, mut hi: f64| -> f64 {
+            let mut glo = g(lo);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                let gm = g(mid);
+                if (gm < 0.0) == (glo < 0.0) {
+                    lo = mid;
+                    glo = gm;
+                } else {
+                    hi = mid;
+                }
+                if hi - lo < 4.0 * f64::EPSILON * hi.abs().max(1.0) {
+                    break;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        for k in 0..n {
+            let (g0, g1) = (gs[k], gs[k + 1]);
+            if g0 == 0.0 || (g0 < 0.0) != (g1 < 0.0) {
+                roots.push(lp(bisect(ss[k], ss[k + 1])));
+            }
+            // an extremum between k and k+2 that may hide two roots
+            if k + 2 <= n + 1 {
+                let (ga, gb, gc) = (gs[k], gs[k + 1], gs[k + 2]);
+                let extremum = (gb - ga) * (gc - gb) < 0.0;
+                let same_sign = (ga < 0.0) == (gb < 0.0) && (gb < 0.0) == (gc < 0.0);
+                if extremum && same_sign {
+                    // golden section for the extremum of sign(gb)·g… towards zero
+                    let sgn = if gb > 0.0 { 1.0 } else { -1.0 };
+                    let (mut lo, mut hi) = (ss[k], ss[k + 2]);
+                    let phi = 0.5 * (5f64.sqrt() - 1.0);
+                    let mut x1 = hi - phi * (hi - lo);
+                    let mut x2 = lo + phi * (hi - lo);
+                    let (mut f1, mut f2v) = (sgn * g(x1), sgn * g(x2));
+                    for _ in 0..100 {
+                        if f1 < f2v {
+                            hi = x2;
+                            x2 = x1;
+                            f2v = f1;
+                            x1 = hi - phi * (hi - lo);
+                            f1 = sgn * g(x1);
+                        } else {
+                            lo = x1;
+                            x1 = x2;
+                            f1 = f2v;
+                            x2 = lo + phi * (hi - lo);
+                            f2v = sgn * g(x2);
+                        }
+                        if hi - lo < 1e-15 {
+                            break;
+                        }
+                    }
+                    let sx = 0.5 * (lo + hi);
+                    if sgn * g(sx) < 0.0 {
+                        roots.push(lp(bisect(ss[k], sx)));
+                        roots.push(lp(bisect(sx, ss[k + 2])));
+                    }
+                }
+            }
+        }
+    }
+    let mut found: Vec<EquilibriumInfo> = Vec::new();
+    for b in roots {
+        let e3 = d.p.mul_vec(&b).scale(&(1.0 / a));
+        let guess = crate::dynamics::q_from_e3_b(&e3.normalize(), &b, pr);
+        if let Some(eq) = newton(model, &guess, 50) {
+            let dup = found.iter().any(|f| crate::period::rotation_distance(&Mat3(f.q), &eq.q) < 1e-7);
+            if !dup {
+                let ev = eigenvalues(&linearisation(model, &eq.q));
+                let stable = ev.iter().all(|e| e.0 < 0.0);
+                found.push(EquilibriumInfo { q: eq.q.to_f64(), eigenvalues: ev, stable, residual: eq.residual });
+            }
+        }
+    }
+    found
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -92,5 +238,20 @@ mod tests {
         let eq = newton(&m, &guess, 50).unwrap();
         assert!(eq.residual < 1e-14);
         assert!(m.q_dot(&eq.q).max_abs() < 1e-13);
+    }
+
+    #[test]
+    fn small_a_inside_the_regime_has_one_stable_and_one_unstable_equilibrium() {
+        let sw = Swimmer::paper_helix();
+        let m = Model::new(sw.d.p.clone(), Params::new(0.005, 1.3).unwrap());
+        let all = all_equilibria(&m, &sw.d);
+        assert!(all.iter().all(|e| e.residual < 1e-13));
+        assert_eq!(all.iter().filter(|e| e.stable).count(), 1, "{all:?}");
+        // outside the regime at small a: none
+        let m = Model::new(sw.d.p.clone(), Params::new(0.005, 0.2).unwrap());
+        assert!(all_equilibria(&m, &sw.d).is_empty());
+        // above σ₁ there can be none: |PB| ≤ σ₁ < a
+        let m = Model::new(sw.d.p.clone(), Params::new(0.3, 1.3).unwrap());
+        assert!(all_equilibria(&m, &sw.d).is_empty());
     }
 }

@@ -16,15 +16,18 @@
 #![deny(clippy::float_cmp)]
 #![warn(missing_docs)]
 
+pub mod campaign;
 pub mod claims;
 pub mod classify;
 pub mod dynamics;
 pub mod equilibria;
 pub mod error;
 pub mod fit;
+pub mod figures;
 pub mod integrate;
 pub mod linalg;
 pub mod orbits;
+pub mod parse;
 pub mod period;
 pub mod real;
 pub mod report;

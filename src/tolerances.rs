@@ -68,6 +68,32 @@ pub const BOUNDARY_MARGIN: f64 = 0.1;
 /// exponential approach).
 pub const EQUILIBRIUM_SPEED: f64 = 1e-6;
 
+/// A change in the number of (stable) relative equilibria along ψ, bracketed
+/// to 10⁻¹² in ψ, happens "where an eigenvalue crosses zero" when some
+/// equilibrium at the bracket has an eigenvalue with |Re μ| below this
+/// fraction of the relaxation rate: at a fold |μ| ~ C √δψ ~ 10⁻⁶ C, at a
+/// Hopf point |Re μ| ~ C δψ, far below 10⁻³ for any O(1)…O(10²) constant C,
+/// while a genuine jump without a zero crossing keeps |Re μ| at the scale of
+/// the rates.
+pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
+
+/// Smallest ι for which `low-a/infinite-period` is studied. The law
+/// T ∝ δψ^(−1/2) holds for δψ ≪ 2ι (for δψ ≫ 2ι the formula itself goes as
+/// δψ^(−1)), and δψ must stay ≫ the O(a) shift of the boundary: below
+/// ι = 0.1 the window needs a < 10⁻⁵ and periods beyond 10⁷, out of reach of
+/// a test; such swimmers are `inconclusive` for this claim, with the reason.
+pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;
+
+/// Length of the transient the small-sin ψ claims (section 5) discard, in
+/// decades: they start on the first-order solution, an O(ε²) distance from the
+/// attracting orbit, and integrate for (ln(1/ε) + this·ln 10)/r, r the slower
+/// relaxation rate (the smaller eigenvalue of A), so the start has decayed to
+/// 10⁻⁹ε³. The smallest error any of them resolves is the O(ε³) error of the
+/// second-order prediction, whose constant is above 10⁻⁴ for every a they
+/// sweep: the left-over transient stays 10⁵ times below it, far inside the
+/// engine's margin of 10³.
+pub const SMALL_PSI_TRANSIENT_DECADES: f64 = 9.0;
+
 /// Hard accuracy gate of a computed cycle: its trivial Floquet multiplier
 /// (exactly 1 for an autonomous flow, the phase direction) must be within
 /// this of 1, or the point is refused. The monodromy is integrated with the

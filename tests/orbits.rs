@@ -211,6 +211,8 @@ fn figures_are_written() {
         let t0 = num.iter().filter(|p| p.0.is_finite()).map(|p| p.1).fold(f64::INFINITY, f64::min);
         assert!((t0 * a / (2.0 * PI) - 1.0).abs() < 0.05, "a = {a}: {t0}");
     }
+    let fig = magswim::orbits::figures::small_a_comp_right_figure(&sw).unwrap();
+    assert!(fig.panels[0].is_well_formed() && fig.panels[0].series.len() == 8);
     let svg = std::fs::read_to_string(&p1).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("cos ψ") && svg.contains("a = 0.0159"));
     let p2 = dir.join("families.svg");
@@ -220,6 +222,11 @@ fn figures_are_written() {
     assert_eq!(f.special.iter().filter(|s| s.kind == SpecialKind::NeimarkSacker).count(), 2, "{:?}", f.special);
     assert!(f.points.iter().any(|p| p.stable_a()) && f.points.iter().any(|p| p.stable_b()));
     assert!(std::fs::read_to_string(&p2).unwrap().contains("family B"));
+    // the same as data for the shared renderer of `magswim figures`
+    let fig = magswim::orbits::figures::families_figure(&f);
+    assert!(fig.panels.iter().all(|p| p.is_well_formed()));
+    let svg = magswim::figures::render(&fig, &dir, magswim::figures::Format::Svg).unwrap();
+    assert!(std::fs::metadata(svg).unwrap().len() > 1000);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -440,3 +440,87 @@ fn draw_families(sw: &Swimmer, path: &Path, data: &FamiliesData) -> Result<(), O
     }
     write(path, texts.inject(&svg))
 }
+
+// ------------------------------------- the same figures as crate::figures data
+
+/// [`small_a_comp_right`] as a [`crate::figures::Figure`], for the shared
+/// renderer of `magswim figures` ([`crate::figures::render`], SVG or PNG with
+/// text): one panel, per a and side of the boundary the continued periods
+/// (solid) and (periodlowa) (dashed), T ≤ 1600.
+pub fn small_a_comp_right_figure(sw: &Swimmer) -> Result<crate::figures::Figure, OrbitError> {
+    use crate::figures::{Figure, Panel, Series, Style};
+    let t_max = 1600.0;
+    let iota = sw.d.iota;
+    let mut panel = Panel {
+        title: "continuation (solid) vs (periodlowa) (dashed)".into(),
+        x_label: "cos ψ".into(),
+        y_label: "SO(3) period T".into(),
+        series: vec![],
+        markers: vec![],
+        shading: None,
+        equal_aspect: false,
+    };
+    for (k, a) in [0.0159, 0.0208].into_iter().enumerate() {
+        for (side, b) in small_a_branches(sw, a, 1.3 * t_max)?.into_iter().enumerate() {
+            let tag = if side == 0 { "ψ < π/2 − ι" } else { "ψ > π/2 + ι" };
+            let mut num: Vec<(f64, f64)> =
+                b.branch.points.iter().filter(|p| p.cycle.period <= t_max).map(|p| (p.cycle.param.cos(), p.cycle.period)).collect();
+            num.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let (lo, hi) = if side == 0 { (0.001, FRAC_PI_2 - iota - 1e-6) } else { (FRAC_PI_2 + iota + 1e-6, PI - 0.001) };
+            let mut formula: Vec<(f64, f64)> = (0..=600)
+                .filter_map(|j| {
+                    let psi = lo + (hi - lo) * f64::from(j) / 600.0;
+                    let t = Params::<f64>::new(a, psi).map(|p| period_formula(&sw.d, &p)).ok()?;
+                    (t.is_finite() && t <= t_max).then_some((psi.cos(), t))
+                })
+                .collect();
+            formula.sort_by(|x, y| x.0.total_cmp(&y.0));
+            panel.series.push(Series { name: format!("a = {a}, continuation, {tag}"), points: num, style: Style::Solid, color: k });
+            panel.series.push(Series { name: format!("a = {a}, (periodlowa), {tag}"), points: formula, style: Style::Dashed, color: k });
+        }
+    }
+    Ok(Figure {
+        name: "small-a-comp-right-continuation".into(),
+        title: "fig. small a comp, right panel, from continuation in ψ".into(),
+        panels: vec![panel],
+        columns: 1,
+    })
+}
+
+/// [`families`]' data as a [`crate::figures::Figure`]: two panels (family
+/// A, family B) in (ψ, log₁₀ a), stable cycles and unstable ones as point
+/// series, special points as stars, infinite-period ends as crosses.
+pub fn families_figure(data: &FamiliesData) -> crate::figures::Figure {
+    use crate::figures::{Figure, Marker, MarkerShape, Panel, Series, Style};
+    let panel = |b: bool| {
+        let title = if b { "family B = A under Q(t) ↦ Q(−t) R₂(π)" } else { "family A (stable for small ψ)" };
+        let pick = |stable: bool| -> Vec<(f64, f64)> {
+            data.points.iter().filter(|p| (if b { p.stable_b() } else { p.stable_a() }) == stable).map(|p| (p.psi, p.a.log10())).collect()
+        };
+        let mut markers: Vec<Marker> =
+            data.special.iter().map(|s| Marker { name: s.label.clone(), at: (s.psi, s.a.log10()), shape: MarkerShape::Star }).collect();
+        markers.extend(data.infinite_period_ends.iter().map(|(psi, a)| Marker {
+            name: "infinite period".into(),
+            at: (*psi, a.log10()),
+            shape: MarkerShape::Cross,
+        }));
+        Panel {
+            title: title.into(),
+            x_label: "ψ".into(),
+            y_label: "log₁₀ a".into(),
+            series: vec![
+                Series { name: "stable cycle".into(), points: pick(true), style: Style::Points, color: 2 },
+                Series { name: "unstable cycle".into(), points: pick(false), style: Style::Points, color: 7 },
+            ],
+            markers,
+            shading: None,
+            equal_aspect: false,
+        }
+    };
+    Figure {
+        name: "orbit-families".into(),
+        title: "the two families of cycles across (ψ, a), with stability and special points".into(),
+        panels: vec![panel(false), panel(true)],
+        columns: 2,
+    }
+}
