@@ -29,6 +29,7 @@ pub mod fit;
 pub mod figures;
 pub mod integrate;
 pub mod linalg;
+pub mod orbits;
 pub mod parse;
 pub mod period;
 pub mod real;

@@ -34,6 +34,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
         }
         Command::Claims { format } => claims(format),
         Command::Speed(args) => super::geometry::speed(args),
+        Command::Continue(args) => super::orbits::run(args),
         Command::Figures { out, swimmer, format, quick, only } => figures(&out, &swimmer, format, quick, only.as_deref()),
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
         Command::Campaign(args) => super::campaign_cmd::run(args),

@@ -3,6 +3,7 @@
 mod campaign_cmd;
 mod commands;
 mod geometry;
+mod orbits;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -138,6 +139,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+    /// Continue a branch of periodic orbits in ψ (--a A --psi-from X --psi-to Y) or in a (--psi P --a-from A0 --a-to A1).
+    Continue(orbits::ContinueArgs),
     /// Draw the paper's figures (and ours) as SVG or PNG files.
     Figures {
         /// Output directory.
