@@ -14,19 +14,27 @@
 //! ([`integrate`], [`period`]), and the results ([`claims`]).
 
 #![deny(clippy::float_cmp)]
+// `!(x > 0.0)` is how this crate rejects NaN along with the bad values;
+// index loops are the clearest form of the numerical kernels.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
 #![warn(missing_docs)]
 
+pub mod campaign;
 pub mod claims;
 pub mod classify;
 pub mod dynamics;
 pub mod equilibria;
 pub mod error;
 pub mod fit;
+pub mod figures;
 pub mod integrate;
 pub mod linalg;
+pub mod orbits;
+pub mod parse;
 pub mod period;
 pub mod real;
 pub mod report;
 pub mod sim;
+pub mod stokes;
 pub mod swimmer;
 pub mod tolerances;

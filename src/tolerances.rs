@@ -67,3 +67,171 @@ pub const BOUNDARY_MARGIN: f64 = 0.1;
 /// relative equilibrium is exactly 0; this leaves 10⁻⁶ for the tail of the
 /// exponential approach).
 pub const EQUILIBRIUM_SPEED: f64 = 1e-6;
+
+/// A change in the number of (stable) relative equilibria along ψ, bracketed
+/// to 10⁻¹² in ψ, happens "where an eigenvalue crosses zero" when some
+/// equilibrium at the bracket has an eigenvalue with |Re μ| below this
+/// fraction of the relaxation rate: at a fold |μ| ~ C √δψ ~ 10⁻⁶ C, at a
+/// Hopf point |Re μ| ~ C δψ, far below 10⁻³ for any O(1)…O(10²) constant C,
+/// while a genuine jump without a zero crossing keeps |Re μ| at the scale of
+/// the rates.
+pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
+
+/// Smallest ι for which `low-a/infinite-period` is studied. The law
+/// T ∝ δψ^(−1/2) holds for δψ ≪ 2ι (for δψ ≫ 2ι the formula itself goes as
+/// δψ^(−1)), and δψ must stay ≫ the O(a) shift of the boundary: below
+/// ι = 0.1 the window needs a < 10⁻⁵ and periods beyond 10⁷, out of reach of
+/// a test; such swimmers are `inconclusive` for this claim, with the reason.
+pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;
+
+/// Length of the transient the small-sin ψ claims (section 5) discard, in
+/// decades: they start on the first-order solution, an O(ε²) distance from the
+/// attracting orbit, and integrate for (ln(1/ε) + this·ln 10)/r, r the slower
+/// relaxation rate (the smaller eigenvalue of A), so the start has decayed to
+/// 10⁻⁹ε³. The smallest error any of them resolves is the O(ε³) error of the
+/// second-order prediction, whose constant is above 10⁻⁴ for every a they
+/// sweep: the left-over transient stays 10⁵ times below it, far inside the
+/// engine's margin of 10³.
+pub const SMALL_PSI_TRANSIENT_DECADES: f64 = 9.0;
+/// Large-a claims (section 4) need |cos ψ| at least this: the relaxation
+/// rate of the guiding system is |cos ψ|·λ_min(A) and the mismatch x carries
+/// 1/cos ψ, so near ψ = π/2 the transient grows without bound and the
+/// first-order terms stop dominating; at 0.2 the paper helix's transient is
+/// ~1200 time units, the longest the studies afford.
+pub const HIGH_A_MIN_COS_PSI: f64 = 0.2;
+
+/// e-folds of the guiding system's slowest relaxation waited before a
+/// large-a measurement: the transient starts at O(1) (or O(1/a) from the
+/// stable family) and must fall below 10⁻³ of the O(1/a)–O(1/a²) effects
+/// measured; e⁻¹⁸ = 1.5·10⁻⁸ does that down to 1/a ~ 10⁻².
+pub const HIGH_A_TRANSIENT_E_FOLDS: f64 = 18.0;
+
+/// Horizon of `high-a/guiding-system`, in units of a/(σ₁σ₂): the time over
+/// which the second-order drift turns the frame by O(sin²ψ/cos ι) rad, so a
+/// wrong or missing g⁽²⁾ would show as an O(1) distance, not O(1/a).
+pub const GUIDE_HORIZON: f64 = 1.0;
+
+/// Samples per field turn for the largest distance of
+/// `high-a/guiding-system`: the distance oscillates at the field's
+/// frequency; 8 samples per turn see its maximum to within cos(π/8) ≈ 8 %,
+/// the same fraction at every a, so the fitted exponent is unaffected.
+pub const GUIDE_SAMPLES_PER_TURN: usize = 8;
+
+/// The drift-rate fit covers the time in which the predicted drift turns τ
+/// by this many radians: long enough for thousands of samples (a/2π per
+/// unit time), short enough that the study stays within seconds.
+pub const DRIFT_WINDOW: f64 = 0.1;
+
+/// Default source depth λ of the method of fundamental solutions on
+/// ellipsoids: the Stokeslets sit on the confocal ellipsoid whose smallest
+/// semi-axis is λ times the body's (issue 9; the convergence study in
+/// [`crate::stokes`] shows λ between 0.3 and 0.5 converging alike, 0.7 ten
+/// times slower).
+pub const MFS_DEPTH_ELLIPSOID: f64 = 0.5;
+
+/// Default source depth λ on the helical rod: Stokeslets on the capsule of
+/// radius λρ about the centreline (see the study in [`crate::stokes`]).
+pub const MFS_DEPTH_HELIX: f64 = 0.3;
+
+/// Default number of collocation points on an ellipsoid: the prolate
+/// spheroid 2:1 is then within 10⁻⁵ of Chwang & Wu (study in
+/// [`crate::stokes`]).
+pub const MFS_POINTS_ELLIPSOID: usize = 1200;
+
+/// Default number of collocation points on the helical rod: the paper's
+/// helix is then within 1 % of every printed entry above 0.1 (study in
+/// [`crate::stokes`]).
+pub const MFS_POINTS_HELIX: usize = 1300;
+
+/// Largest number M of collocation points accepted: the dense matrix (3M
+/// rows, at most 3M columns) then takes at most 3.5 GB, a seventh of the
+/// machine's memory. On the helix M is about 1.7 × the Stokeslets, so this
+/// allows up to about 4000 Stokeslets (two minutes on two cores).
+pub const MFS_MAX_POINTS: usize = 7000;
+
+/// Helix grids: the spacing between rings along the rod is this fraction of
+/// the spacing around it. Found by the study in [`crate::stokes`]: at equal
+/// cost, 0.7 is three times more accurate than square cells (1.0), which
+/// under-resolve the variation along the coils, and than 0.6, which
+/// under-resolves the circumference.
+pub const MFS_HELIX_RING_ASPECT: f64 = 0.7;
+
+/// Helix grids: the collocation grid has this many times more points around
+/// the rod than the source grid (about 1.7 times the points), and the
+/// system is solved in the least-squares sense. A square system (as many
+/// points as Stokeslets) converges erratically on the helix: at some
+/// resolutions the collocation matrix is nearly singular for the rotation
+/// about the two-fold axis (coefficients 100 times larger, D₁₄ off by 60 %);
+/// oversampling removes that at a third of the cost of the square system of
+/// the same accuracy.
+pub const MFS_HELIX_OVERSAMPLING: f64 = 1.3;
+
+/// `swimmer compare` and the helix validation judge the entries of a given
+/// drag matrix whose magnitude exceeds this (issue 9: "every entry of the
+/// printed D larger than 0.1 in magnitude"): smaller entries are printed
+/// with 4 decimals, so their relative error is set by rounding, not by the
+/// solver.
+pub const DRAG_COMPARE_THRESHOLD: f64 = 0.1;
+
+/// Largest relative error accepted per entry above
+/// [`DRAG_COMPARE_THRESHOLD`] against the paper's drag matrix (issue 9). The
+/// paper's matrix itself is asymmetric by up to 0.4 % (D₁₄ = 0.1433,
+/// D₄₁ = 0.1427), its own discretisation error.
+pub const PAPER_DRAG_RELATIVE: f64 = 1e-2;
+
+/// Relative accuracy required of the sphere (issue 9).
+pub const SPHERE_DRAG_RELATIVE: f64 = 1e-4;
+
+/// Relative accuracy required against Chwang & Wu's spheroid (issue 9).
+pub const SPHEROID_DRAG_RELATIVE: f64 = 1e-3;
+
+/// Hard accuracy gate of a computed cycle: its trivial Floquet multiplier
+/// (exactly 1 for an autonomous flow, the phase direction) must be within
+/// this of 1, or the point is refused. The monodromy is integrated with the
+/// flow at DOP853 tolerances 10⁻¹²…10⁻¹⁰, which leaves |μ₁ − 1| at 10⁻⁹ or
+/// below on every branch computed (measured: `tests/orbits.rs`); 10⁻⁶ is
+/// three orders above that and still far below the distance from the unit
+/// circle at which the stability of a cycle is read.
+pub const FLOQUET_TRIVIAL_GATE: f64 = 1e-6;
+
+/// Special points of a branch are located by bisection until the arclength
+/// bracket is this fraction of the continuation step: 2⁻³⁰, where the
+/// bracket in the parameter is below the resolution of the test functions
+/// computed from an f64 monodromy.
+pub const CONTINUATION_LOCATE_TOL: f64 = 1e-9;
+
+/// Multiple shooting: the number of segments is chosen so that no segment
+/// stretches or contracts a perturbation by more than this factor. The
+/// segment monodromies are integrated to a relative accuracy of about
+/// 10⁻¹²; a factor of 10⁴ leaves every transverse block resolved to 10⁻⁸
+/// relative, and keeps the Newton matrix of an unstable cycle conditioned
+/// like 10⁴ per segment instead of like its multiplier (10¹¹ and more on
+/// the time-reversed small-a branches).
+pub const SHOOTING_SEGMENT_GROWTH: f64 = 1e4;
+
+/// A computed cycle closes to this (radians of rotation, the largest
+/// closure residual Log(X_{i+1}ᵀ Y_i) over its segments), and Newton's
+/// method for cycles stops below it. DOP853 at 10⁻¹² carries a global error
+/// of 10⁻¹¹…10⁻⁹ over the periods continued (10² … 10⁶ time units, the
+/// longest near the regime boundary), so a smaller residual would be a
+/// cycle of the discretised flow only.
+pub const CYCLE_CLOSURE_TOL: f64 = 1e-9;
+
+/// Branch against direct integration: the period finder's SO(3) period
+/// (section crossings on dense output at 10⁻¹²) and the branch's (Newton
+/// on the shooting equations at 10⁻¹²) agree to this relative difference.
+/// Both carry errors of about 10⁻¹¹ relative; 10⁻⁸ leaves room for the
+/// longest periods and is far below every difference a wrong cycle makes.
+pub const BRANCH_DIRECT_PERIOD_REL: f64 = 1e-8;
+
+/// The point where the period finder stops, flowed for the branch's period,
+/// returns to itself within this angle (radians) when it lies on the
+/// branch's cycle: the transient has decayed to the working precision and
+/// the flow over one period adds about 10⁻¹⁰.
+pub const BRANCH_DIRECT_CLOSURE: f64 = 1e-7;
+
+/// The multipliers of a cycle's time-reversal partner are the inverses of
+/// its own: |ln|μ̃ᵢ| + ln|μ_σ(i)|| below this. Both sets are computed on
+/// segments stretching by at most [`SHOOTING_SEGMENT_GROWTH`], with a
+/// relative accuracy of about 10⁻⁸ each.
+pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;

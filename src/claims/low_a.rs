@@ -24,7 +24,7 @@ use crate::period::PeriodOptions;
 use crate::real::Real;
 use crate::sim::{Sim, SimReal};
 use crate::swimmer::{Derived, Swimmer};
-use crate::tolerances::{BOUNDARY_MARGIN, REGIME_FACTOR};
+use crate::tolerances::{BOUNDARY_MARGIN, MIN_IOTA_INFINITE_PERIOD, REGIME_FACTOR};
 
 /// All claims of section 3.
 pub fn claims() -> Vec<Box<dyn Claim>> {
@@ -677,15 +677,25 @@ impl Claim for InfinitePeriod {
     }
     fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
         small_a(sw, pt)?;
+        if sw.d.iota < MIN_IOTA_INFINITE_PERIOD {
+            return Err(format!(
+                "ι = {:.4} < {MIN_IOTA_INFINITE_PERIOD}: the δψ^(−1/2) law needs δψ ≪ ι (for δψ ≫ 2ι even (periodlowa) gives δψ^(−1)), out of reach at affordable a for so narrow a band",
+                sw.d.iota
+            ));
+        }
         if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err("ψ must be on the periodic side".into()) }
     }
     fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64 {
         (pt.psi - FRAC_PI_2).abs() - sw.d.iota
     }
+    /// δψ = min(0.2, ι/4)·2⁻ᵏ at a = 0.002 σ₂: the law T ∝ δψ^(−1/2) holds for
+    /// δψ ≪ 2ι (cos(ι − ψ) = sin(2ι + δψ) stays O(1)) and δψ ≫ the O(a) shift
+    /// of the boundary at finite a.
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
         let a = 0.002 * sw.d.sigma2;
         let n = if quick { 4 } else { 6 };
-        (0..n).map(|k| Point::new(a, FRAC_PI_2 - sw.d.iota - 0.2 / 2f64.powi(k))).collect()
+        let d0 = 0.2f64.min(sw.d.iota / 4.0);
+        (0..n).map(|k| Point::new(a, FRAC_PI_2 - sw.d.iota - d0 / 2f64.powi(k))).collect()
     }
     fn last_rung(&self) -> usize {
         2

@@ -17,7 +17,7 @@ use magswim::report;
 use magswim::sim::{Accuracy, Sim, SimReal};
 use magswim::swimmer::{Swimmer, file};
 
-use super::{Command, Format, SwimmerCmd};
+use super::{Command, FigureFormat, Format, SwimmerCmd};
 
 pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     match cmd {
@@ -33,6 +33,11 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
         }
         Command::Claims { format } => claims(format),
+        Command::Speed(args) => super::geometry::speed(args),
+        Command::Continue(args) => super::orbits::run(args),
+        Command::Figures { out, swimmer, format, quick, only } => figures(&out, &swimmer, format, quick, only.as_deref()),
+        Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
+        Command::Campaign(args) => super::campaign_cmd::run(args),
     }
 }
 
@@ -58,9 +63,7 @@ fn check_precision(p: Option<u32>) -> anyhow::Result<Option<u32>> {
 }
 
 fn parse_params<R: Real>(a: &str, psi: &str, bits: u32) -> anyhow::Result<Params<R>> {
-    let pa = R::parse_decimal(a, bits).with_context(|| format!("--a {a:?} is not a finite number"))?;
-    let pp = R::parse_decimal(psi, bits).with_context(|| format!("--psi {psi:?} is not a finite number"))?;
-    Ok(Params::new(pa, pp)?)
+    Ok(magswim::parse::params::<R>(a, psi, bits)?)
 }
 
 fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
@@ -69,6 +72,8 @@ fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
 
 fn swimmer(action: SwimmerCmd) -> anyhow::Result<i32> {
     match action {
+        SwimmerCmd::New(args) => super::swimmers_new::run(args),
+        SwimmerCmd::Compare(args) => super::geometry::compare(args),
         SwimmerCmd::List => {
             for n in file::shipped_names() {
                 let s = file::shipped(n)?;
@@ -169,20 +174,18 @@ fn period(
         }
         Some(bits) => {
             let acc = Accuracy::Mpfr { bits };
-            let (t, e, stats) = period_at::<Mpfr>(&sw, a, psi, acc, transient, max_time, &lim)?;
-            // the rule: digits are those that survive recomputation at 64 more
-            // bits and a tolerance 2⁻⁶⁴ tighter
-            let hi = Accuracy::Mpfr { bits: bits + 64 };
-            let (t2, e2, _) = period_at::<Mpfr>(&sw, a, psi, hi, transient, max_time, &lim)?;
-            let diff = (Mpfr(t.0.clone()) - &Mpfr(rug::Float::with_val(bits, &t2.0))).abs().to_f64();
-            let err = diff.max(e.to_f64()).max(e2.to_f64());
-            let digits = correct_digits(err / t.to_f64().abs(), bits);
+            let probe = Sim::<Mpfr>::new(&sw, acc)?;
+            let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&probe.d, bits));
+            let af: f64 = a.parse().unwrap_or(1.0);
+            let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+            let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
+            let c = magswim::sim::confirmed_period(&sw, a, psi, bits, &opts, &lim)?;
             PeriodOut {
-                period: t.to_f64(),
-                decimal: t.to_decimal(digits.max(1)),
-                error: err,
-                digits: Some(digits),
-                stats,
+                period: c.value.to_f64(),
+                decimal: c.value.to_decimal(c.digits.max(1)),
+                error: c.error,
+                digits: Some(c.digits),
+                stats: c.stats,
                 method: acc.label(),
             }
         }
@@ -218,45 +221,8 @@ fn period(
     Ok(0)
 }
 
-/// ⌊−log₁₀(relative error)⌋, capped by the precision's digits.
-pub fn correct_digits(rel: f64, bits: u32) -> usize {
-    let cap = (f64::from(bits) * std::f64::consts::LOG10_2).floor() as usize;
-    if !(rel > 0.0) {
-        return cap;
-    }
-    ((-rel.log10()).floor().max(0.0) as usize).min(cap)
-}
-
 fn parse_q0<R: Real>(text: &str, bits: u32) -> anyhow::Result<Mat3<R>> {
-    let vals: Vec<R> = text
-        .split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|s| !s.is_empty())
-        .map(|s| R::parse_decimal(s, bits).with_context(|| format!("--q0: {s:?} is not a finite number")))
-        .collect::<anyhow::Result<_>>()?;
-    let q = match vals.len() {
-        4 => {
-            let n2 = vals.iter().fold(R::from_f64(0.0, bits), |s, x| s + &x.sqr());
-            if !(n2 > R::from_f64(1e-200, bits)) {
-                bail!("--q0: the quaternion is zero");
-            }
-            magswim::dynamics::quat_to_rotation(&vals)
-        }
-        9 => {
-            let m = Mat3([
-                [vals[0].clone(), vals[1].clone(), vals[2].clone()],
-                [vals[3].clone(), vals[4].clone(), vals[5].clone()],
-                [vals[6].clone(), vals[7].clone(), vals[8].clone()],
-            ]);
-            let defect = m.orthogonality_defect().to_f64();
-            let det = m.det().to_f64();
-            if !(defect < 1e-6 && (det - 1.0).abs() < 1e-6) {
-                bail!("--q0 is not a rotation (‖QᵀQ − I‖ = {defect:.1e}, det = {det:.6})");
-            }
-            m
-        }
-        n => bail!("--q0 needs 4 (a quaternion) or 9 (a rotation, row-major) numbers, got {n}"),
-    };
-    Ok(q)
+    Ok(magswim::parse::rotation::<R>(text, bits)?)
 }
 
 fn simulate_at<R: SimReal>(
@@ -304,7 +270,7 @@ fn simulate(
             let (q, stats) = simulate_at::<f64>(&sw, a, psi, t, q0, acc, &lim)?;
             let (qr, _) = simulate_at::<f64>(&sw, a, psi, t, q0, Accuracy::TaylorF64 { tol: 1e-16 }, &lim)?;
             let err = q.sub(&qr).max_abs();
-            let digits = correct_digits(err, 53);
+            let digits = magswim::sim::correct_digits(err, 53);
             (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
         }
         Some(bits) => {
@@ -319,7 +285,7 @@ fn simulate(
                     err = err.max(d.abs().to_f64());
                 }
             }
-            let digits = correct_digits(err, bits);
+            let digits = magswim::sim::correct_digits(err, bits);
             (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
         }
     };
@@ -481,6 +447,78 @@ fn claims(format: Format) -> anyhow::Result<i32> {
             for c in &all {
                 let i = c.info();
                 println!("{:<40} {:<30} {}", i.id, i.label, i.statement);
+            }
+        }
+    }
+    Ok(0)
+}
+
+fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, only: Option<&str>) -> anyhow::Result<i32> {
+    use magswim::figures as fg;
+    let sw = load(sw)?;
+    let fmt = match format {
+        FigureFormat::Svg => fg::Format::Svg,
+        FigureFormat::Png => fg::Format::Png,
+    };
+    let wanted = |name: &str| only.is_none_or(|p| name.starts_with(p));
+    let n = if quick { 6 } else { 40 };
+    let samples = if quick { 60 } else { 400 };
+    let mut marks = fg::a2_points();
+    marks.extend(fg::psi_pi4_points());
+    let mut made = Vec::new();
+    let start = std::time::Instant::now();
+    let mut figs: Vec<Box<dyn Fn() -> anyhow::Result<fg::Figure> + '_>> = Vec::new();
+    if wanted("small-a-comp") {
+        figs.push(Box::new(|| Ok(fg::small_a_comp(&sw, n)?)));
+    }
+    if wanted("a-2") {
+        figs.push(Box::new(|| Ok(fg::magnetic_frame(&sw, "a-2", "Moment in the magnetic frame, a = 2 (fig. a=2)", &fg::a2_points(), samples)?)));
+    }
+    if wanted("psi-pi-4") {
+        figs.push(Box::new(|| {
+            Ok(fg::magnetic_frame(&sw, "psi-pi-4", "Moment in the magnetic frame, ψ = π/4 (fig. psi=pi/4)", &fg::psi_pi4_points(), samples)?)
+        }));
+    }
+    if wanted("param-regimes") {
+        let (na, np) = if quick { (24, 24) } else { (120, 120) };
+        let (sw, marks) = (&sw, marks.clone());
+        figs.push(Box::new(move || Ok(fg::param_regimes(sw, na, np, &marks, &[])?)));
+    }
+    if wanted("convergence") {
+        figs.push(Box::new(|| {
+            let rep = report::verify(&sw, true, &|_| {})?;
+            Ok(fg::convergence(&rep.claims))
+        }));
+    }
+    for f in figs {
+        let fig = f()?;
+        let path = fg::render(&fig, out, fmt).map_err(|e| anyhow::anyhow!(e))?;
+        made.push(path);
+    }
+    for p in &made {
+        println!("{}", p.display());
+    }
+    eprintln!("{} figures in {:.1} s", made.len(), start.elapsed().as_secs_f64());
+    Ok(0)
+}
+
+fn equilibria(a: f64, psi: f64, sw: &str, format: Format) -> anyhow::Result<i32> {
+    let sw = load(sw)?;
+    let model = Model::new(sw.d.p.clone(), Params::new(a, psi)?);
+    let all = magswim::equilibria::all_equilibria(&model, &sw.d);
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "a": a, "psi": psi, "swimmer": sw.name, "equilibria": all }))?),
+        _ => {
+            println!("{} relative equilibria at a = {a}, ψ = {psi} ({} stable)", all.len(), all.iter().filter(|e| e.stable).count());
+            for (k, e) in all.iter().enumerate() {
+                let q = magswim::linalg::Mat3(e.q);
+                let lam = magswim::claims::low_a::lambda_of(&sw.d, &q);
+                println!(
+                    "  #{k}: {} |w| = {:.1e}, λ = {lam:.6}, eigenvalues {}",
+                    if e.stable { "stable  " } else { "unstable" },
+                    e.residual,
+                    e.eigenvalues.iter().map(|(r, i)| if *i == 0.0 { format!("{r:.4e}") } else { format!("{r:.4e}{i:+.4e}i") }).collect::<Vec<_>>().join(", ")
+                );
             }
         }
     }

@@ -1,6 +1,10 @@
 //! Command-line parsing and the commands.
 
+mod campaign_cmd;
 mod commands;
+mod geometry;
+mod orbits;
+mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -33,10 +37,10 @@ pub enum Command {
     /// Measure the SO(3) period of the motion at (a, ψ).
     Period {
         /// Mason number a > 0.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: String,
         /// Cone angle ψ ∈ (0, π), radians.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: String,
         /// Shipped swimmer name or path to a swimmer file.
         #[arg(long, default_value = "paper-helix")]
@@ -46,16 +50,16 @@ pub enum Command {
         precision: Option<u32>,
         /// Transient skipped before measuring (default: the relaxation time
         /// to the working precision).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         transient: Option<f64>,
         /// Give up after this much time (after the transient).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         max_time: Option<f64>,
         /// Step budget.
         #[arg(long)]
         max_steps: Option<usize>,
         /// Wall-clock budget in seconds.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         timeout: Option<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
@@ -64,16 +68,16 @@ pub enum Command {
     /// Integrate from Q(0) = I (or --q0) to t = T and print Q(T).
     Simulate {
         /// Mason number a > 0.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: String,
         /// Cone angle ψ ∈ (0, π).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: String,
         /// Final time.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         t: String,
         /// Initial rotation: 9 numbers (row-major) or a quaternion (q₁,q₂,q₃,q₄), comma-separated.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         q0: Option<String>,
         /// Working precision in bits.
         #[arg(long)]
@@ -85,7 +89,7 @@ pub enum Command {
         #[arg(long)]
         max_steps: Option<usize>,
         /// Wall-clock budget in seconds.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         timeout: Option<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
@@ -117,13 +121,13 @@ pub enum Command {
         /// Claim id (see `magswim claims`).
         claim: String,
         /// Mason number a.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a: f64,
         /// Cone angle ψ.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         psi: f64,
         /// Expansion parameter ε (claims that have one).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         eps: Option<f64>,
         /// Shipped swimmer name or path.
         #[arg(long, default_value = "paper-helix")]
@@ -135,12 +139,60 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+    /// Continue a branch of periodic orbits in ψ (--a A --psi-from X --psi-to Y) or in a (--psi P --a-from A0 --a-to A1).
+    Continue(orbits::ContinueArgs),
+    /// Draw the paper's figures (and ours) as SVG or PNG files.
+    Figures {
+        /// Output directory.
+        #[arg(long, default_value = "figures")]
+        out: std::path::PathBuf,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// svg or png.
+        #[arg(long, value_enum, default_value = "svg")]
+        format: FigureFormat,
+        /// Fewer points per curve (for tests).
+        #[arg(long)]
+        quick: bool,
+        /// Draw only the figures whose name starts with this.
+        #[arg(long)]
+        only: Option<String>,
+    },
+    /// All relative equilibria at (a, ψ), with their stability.
+    Equilibria {
+        /// Mason number a.
+        #[arg(long, allow_hyphen_values = true)]
+        a: f64,
+        /// Cone angle ψ.
+        #[arg(long, allow_hyphen_values = true)]
+        psi: f64,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+    /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
+    Campaign(campaign_cmd::CampaignArgs),
+    /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
+    Speed(geometry::SpeedArgs),
     /// List the claims.
     Claims {
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+}
+
+/// Figure file format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FigureFormat {
+    /// SVG.
+    Svg,
+    /// PNG.
+    Png,
 }
 
 #[derive(Subcommand, Debug)]
@@ -156,10 +208,28 @@ pub enum SwimmerCmd {
     },
     /// The shipped swimmers.
     List,
+    /// Write a validated swimmer file from a plain 6×6 matrix, or from a shape
+    /// (drag matrix computed by the Stokes solver), and a moment.
+    New(swimmers_new::NewArgs),
+    /// Compare the drag matrix computed from a swimmer's [geometry] with the one it gives.
+    Compare(geometry::CompareArgs),
 }
 
 /// Parses the arguments and runs the command; returns the exit status.
 pub fn run() -> anyhow::Result<i32> {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand) {
+                let _ = e.print();
+                return Ok(if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 });
+            }
+            // one line: clap's first line without its "error: " prefix
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("bad arguments").trim_start_matches("error: ");
+            anyhow::bail!("{first} (see magswim --help)");
+        }
+    };
     commands::dispatch(cli.command)
 }

@@ -588,6 +588,7 @@ mod tests {
             let target = 1.0 / f64::from((q + 1) * (q + 2));
             assert!((s - target).abs() < 1e-12, "q = {q}: {s} vs {target}");
         }
+        // exact data: the nodes c₁₂ = c₁₃ = 1 that a known peer gets wrong
         assert_eq!(C[11].to_bits(), 1f64.to_bits());
         assert_eq!(C[12].to_bits(), 1f64.to_bits());
     }
