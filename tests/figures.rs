@@ -73,3 +73,18 @@ fn convergence_panels() {
     assert_eq!(f.panels.len(), 3);
     check(&f, &out());
 }
+
+#[test]
+fn large_a_and_small_psi_comparisons() {
+    let sw = Swimmer::paper_helix();
+    let d = out();
+    let f = figures::large_a_comp(&sw, 100.0, &[0.3], 40).unwrap();
+    // numerics and the first-order prediction are within O(1/a²) of each other
+    let (num, pred) = (&f.panels[0].series[0].points, &f.panels[0].series[1].points);
+    let size = |c: &Vec<(f64, f64)>| c.iter().map(|p| p.0.hypot(p.1)).fold(0.0, f64::max);
+    assert!((size(num) - size(pred)).abs() < 0.1 * size(pred), "{} vs {}", size(num), size(pred));
+    check(&f, &d);
+    let f = figures::small_psi_comp(&sw, 0.1, &[0.05], 40).unwrap();
+    assert_eq!(f.panels.len(), 2);
+    check(&f, &d);
+}

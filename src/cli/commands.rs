@@ -465,35 +465,59 @@ fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, o
     let samples = if quick { 60 } else { 400 };
     let mut marks = fg::a2_points();
     marks.extend(fg::psi_pi4_points());
-    let mut made = Vec::new();
+    marks.extend(fg::small_psi_points());
     let start = std::time::Instant::now();
-    let mut figs: Vec<Box<dyn Fn() -> anyhow::Result<fg::Figure> + '_>> = Vec::new();
-    if wanted("small-a-comp") {
-        figs.push(Box::new(|| Ok(fg::small_a_comp(&sw, n)?)));
-    }
-    if wanted("a-2") {
-        figs.push(Box::new(|| Ok(fg::magnetic_frame(&sw, "a-2", "Moment in the magnetic frame, a = 2 (fig. a=2)", &fg::a2_points(), samples)?)));
-    }
-    if wanted("psi-pi-4") {
-        figs.push(Box::new(|| {
-            Ok(fg::magnetic_frame(&sw, "psi-pi-4", "Moment in the magnetic frame, ψ = π/4 (fig. psi=pi/4)", &fg::psi_pi4_points(), samples)?)
-        }));
-    }
-    if wanted("param-regimes") {
-        let (na, np) = if quick { (24, 24) } else { (120, 120) };
-        let (sw, marks) = (&sw, marks.clone());
-        figs.push(Box::new(move || Ok(fg::param_regimes(sw, na, np, &marks, &[])?)));
-    }
-    if wanted("convergence") {
-        figs.push(Box::new(|| {
-            let rep = report::verify(&sw, true, &|_| {})?;
+    type Job<'a> = (&'static str, Box<dyn Fn() -> anyhow::Result<fg::Figure> + 'a>);
+    let sw = &sw;
+    let marks = &marks;
+    let jobs: Vec<Job> = vec![
+        ("small-a-comp", Box::new(move || Ok(fg::small_a_comp(sw, n)?))),
+        ("small-a-comp-right", Box::new(move || Ok(magswim::orbits::figures::small_a_comp_right_figure(sw).map_err(|e| anyhow::anyhow!("{e}"))?))),
+        ("large-a-comp", Box::new(move || Ok(fg::large_a_comp(sw, 100.0, &[0.3, 0.8, 2.3, 2.9], samples)?))),
+        ("a-2", Box::new(move || Ok(fg::magnetic_frame(sw, "a-2", "Moment in the magnetic frame, a = 2 (fig. a=2)", &fg::a2_points(), samples)?))),
+        ("small-psi-comp", Box::new(move || Ok(fg::small_psi_comp(sw, 0.1, &[0.01, 0.05, 0.2, 1.0], samples)?))),
+        ("psi-pi-4", Box::new(move || Ok(fg::magnetic_frame(sw, "psi-pi-4", "Moment in the magnetic frame, ψ = π/4 (fig. psi=pi/4)", &fg::psi_pi4_points(), samples)?))),
+        ("param-regimes", Box::new(move || {
+            let (na, np) = if quick { (24, 24) } else { (120, 120) };
+            // where the long-time campaign finds stable periodic orbits
+            let periodic: Vec<(f64, f64)> = if quick {
+                Vec::new()
+            } else {
+                let spec = magswim::campaign::CampaignSpec { a: vec![0.002, 0.01, 0.05, 0.2, 1.0, 5.0], samples: 6, ..magswim::campaign::CampaignSpec::paper() };
+                let rep = magswim::campaign::run(sw, &spec, &|| {})?;
+                rep.points.iter().filter(|p| p.periodic > 0).map(|p| (p.a, p.psi)).collect()
+            };
+            Ok(fg::param_regimes(sw, na, np, marks, &periodic)?)
+        })),
+        ("families", Box::new(move || {
+            let mut opts = magswim::orbits::figures::FamiliesOptions::default();
+            if quick {
+                opts.a_levels = vec![0.0159, 0.2, 2.0];
+            }
+            let tmp = std::env::temp_dir().join(format!("magswim-families-{}.svg", std::process::id()));
+            let data = magswim::orbits::figures::families(sw, &tmp, &opts).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let _ = std::fs::remove_file(&tmp);
+            Ok(magswim::orbits::figures::families_figure(&data))
+        })),
+        ("step-out", Box::new(move || {
+            let a_values: Vec<f64> = (0..if quick { 6 } else { 24 }).map(|k| 0.01 * 10f64.powf(k as f64 * if quick { 0.5 } else { 0.125 })).collect();
+            Ok(magswim::stokes::speed::step_out_figure(sw, &a_values, &[0.3, std::f64::consts::FRAC_PI_4, 1.2]).0)
+        })),
+        ("convergence", Box::new(move || {
+            let rep = report::verify(sw, true, &|_| {})?;
             Ok(fg::convergence(&rep.claims))
-        }));
-    }
-    for f in figs {
-        let fig = f()?;
+        })),
+    ];
+    let mut made = Vec::new();
+    for (name, job) in jobs.iter().filter(|(name, _)| wanted(name)) {
+        let t = std::time::Instant::now();
+        let fig = job()?;
         let path = fg::render(&fig, out, fmt).map_err(|e| anyhow::anyhow!(e))?;
+        eprintln!("{name}: {:.1} s", t.elapsed().as_secs_f64());
         made.push(path);
+    }
+    if made.is_empty() {
+        bail!("no figure name starts with {:?}", only.unwrap_or(""));
     }
     for p in &made {
         println!("{}", p.display());

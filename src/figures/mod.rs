@@ -322,3 +322,92 @@ pub fn convergence(results: &[ClaimResult]) -> Figure {
     }
     Figure { name: "convergence".into(), title: "Convergence studies of the verification report".into(), panels, columns: 4 }
 }
+
+/// The first-order large-a prediction of Qᵀm over one field turn (section
+/// 4): with the frame f of (fasbetas) (τ = 0; the curve as a set does not
+/// depend on τ), g⁽²⁾ and x as printed, u⁽¹⁾(T) as printed,
+/// eᵢ = fᵢ + (x + u⁽¹⁾(T)) × fᵢ / a and Qᵀm = R₃ᵀ(T)(eᵢ·m)ᵢ, projected ⊥ e₃.
+pub fn large_a_prediction(sw: &Swimmer, a: f64, psi: f64, samples: usize) -> Result<Vec<(f64, f64)>, ClaimError> {
+    use crate::claims::high_a::{f_frame, g2_fasbetas_printed, u1_printed, x_printed};
+    let d = &sw.d;
+    let p = Params::new(a, psi)?;
+    let f = f_frame(d, &0.0, &p.varsigma());
+    let g2 = g2_fasbetas_printed(d, &p);
+    let x = x_printed(d, &p, &f, &g2);
+    Ok((0..=samples)
+        .map(|k| {
+            let t = 2.0 * PI * k as f64 / samples as f64;
+            let w = x.add(&u1_printed(&d.p, &p, &f, &t)).scale(&(1.0 / a));
+            let e: Vec<f64> = f.iter().map(|fi| fi.add(&w.cross(fi)).dot(&d.moment)).collect();
+            // R₃ᵀ(T) (e₁·m, e₂·m)
+            let (s, c) = t.sin_cos();
+            (c * e[0] + s * e[1], -s * e[0] + c * e[1])
+        })
+        .collect())
+}
+
+/// Fig. "large a comp": Qᵀm in the magnetic frame at a = 100 for several ψ,
+/// numerics (solid) against the first-order large-a prediction (dashed),
+/// projected ⊥ e₃, e₃ marked.
+pub fn large_a_comp(sw: &Swimmer, a: f64, psis: &[f64], samples: usize) -> Result<Figure, ClaimError> {
+    let sim = f64_sim(sw)?;
+    let mut p = Panel::new(format!("a = {a}"), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+    p.equal_aspect = true;
+    for (k, &psi) in psis.iter().enumerate() {
+        p.series.push(Series { name: format!("numerics, ψ = {psi}"), points: moment_curve(&sim, a, psi, samples)?, style: Style::Solid, color: k });
+        p.series.push(Series { name: format!("section 4, ψ = {psi}"), points: large_a_prediction(sw, a, psi, samples)?, style: Style::Dashed, color: k });
+    }
+    p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });
+    Ok(Figure { name: "large-a-comp".into(), title: format!("Moment in the magnetic frame, a = {a} (fig. large a comp)"), panels: vec![p], columns: 1 })
+}
+
+/// The small-ψ predictions of Qᵀm over one turn φ ∈ [0, 2π): first order
+/// (smallpsi-m mag) and second order with the corrections of
+/// derivations/small-psi.md (u⁽²⁾ derived there, full phase τ⁽⁰⁾ + ετ⁽¹⁾).
+pub fn small_psi_prediction(sw: &Swimmer, a: f64, psi: f64, second: bool, samples: usize) -> Option<Vec<(f64, f64)>> {
+    use crate::claims::small_psi::{FirstOrder, SecondOrder, m_first, m_second};
+    let d = &sw.d;
+    let vs = psi.cos().signum();
+    let eps = psi.sin();
+    let fo = FirstOrder::new(d, &a, &vs)?;
+    let so = if second { Some(SecondOrder::new(d, &a, &vs)?) } else { None };
+    Some(
+        (0..=samples)
+            .map(|k| {
+                let phi = 2.0 * PI * k as f64 / samples as f64;
+                let m = match &so {
+                    Some(s) => m_second(s, &phi, &eps, true),
+                    None => m_first(&fo, &phi, &eps),
+                };
+                (m.0[0], m.0[1])
+            })
+            .collect(),
+    )
+}
+
+/// Fig. "small psi comp": ψ = 0.1 and several a, numerics (solid) against
+/// the first-order (top) and second-order (bottom) small-ψ predictions
+/// (dashed); e₃ and B marked.
+pub fn small_psi_comp(sw: &Swimmer, psi: f64, a_values: &[f64], samples: usize) -> Result<Figure, ClaimError> {
+    let sim = f64_sim(sw)?;
+    let mut panels = Vec::new();
+    for (second, title) in [(false, "first order (smallpsi-m mag)"), (true, "second order (derivations/small-psi.md)")] {
+        let mut p = Panel::new(format!("ψ = {psi}: {title}"), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+        p.equal_aspect = true;
+        for (k, &a) in a_values.iter().enumerate() {
+            p.series.push(Series { name: format!("numerics, a = {a}"), points: moment_curve(&sim, a, psi, samples)?, style: Style::Solid, color: k });
+            if let Some(pred) = small_psi_prediction(sw, a, psi, second, samples) {
+                p.series.push(Series { name: format!("prediction, a = {a}"), points: pred, style: Style::Dashed, color: k });
+            }
+        }
+        p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });
+        p.markers.push(Marker { name: "B".into(), at: (psi.sin(), 0.0), shape: MarkerShape::Star });
+        panels.push(p);
+    }
+    Ok(Figure { name: "small-psi-comp".into(), title: format!("Moment in the magnetic frame, ψ = {psi} (fig. small psi comp)"), panels, columns: 2 })
+}
+
+/// The (a, ψ) points of fig. "small psi comp".
+pub fn small_psi_points() -> Vec<(f64, f64)> {
+    [0.01, 0.05, 0.2, 1.0].iter().map(|&a| (a, 0.1)).collect()
+}
