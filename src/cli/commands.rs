@@ -23,31 +23,57 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     match cmd {
         Command::Swimmer { action } => swimmer(action),
         Command::Period { a, psi, swimmer, precision, transient, max_time, max_steps, timeout, format } => {
-            period(&a, &psi, &swimmer, precision, transient, max_time, limits(max_steps, timeout), format)
+            period(&a, &psi, &swimmer, precision, transient, max_time, limits(max_steps, timeout)?, format)
         }
         Command::Simulate { a, psi, t, q0, precision, swimmer, max_steps, timeout, format } => {
-            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, limits(max_steps, timeout), format)
+            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, limits(max_steps, timeout)?, format)
         }
-        Command::Verify { swimmer, format, quick, strict, quiet, only } => verify(&swimmer, format, quick, strict, quiet, only),
-        Command::Check { claim, a, psi, eps, swimmer, precision, format } => {
+        Command::Verify { swimmer, format, quick, strict, quiet, only, timeout } => {
+            global_timeout(timeout)?;
+            verify(&swimmer, format, quick, strict, quiet, only)
+        }
+        Command::Check { claim, a, psi, eps, swimmer, precision, timeout, format } => {
+            global_timeout(timeout)?;
             check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
         }
         Command::Claims { format } => claims(format),
         Command::Speed(args) => super::geometry::speed(args),
         Command::Continue(args) => super::orbits::run(args),
-        Command::Figures { out, swimmer, format, quick, only } => figures(&out, &swimmer, format, quick, only.as_deref()),
+        Command::Figures { out, swimmer, format, quick, only, timeout } => {
+            global_timeout(timeout)?;
+            figures(&out, &swimmer, format, quick, only.as_deref())
+        }
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
         Command::Campaign(args) => super::campaign_cmd::run(args),
     }
 }
 
-fn limits(max_steps: Option<usize>, timeout: Option<f64>) -> Limits {
+/// Validates `--timeout` and sets the process-wide integration budget.
+fn global_timeout(timeout: Option<f64>) -> anyhow::Result<()> {
+    if let Some(t) = timeout {
+        if !(t > 0.0 && t.is_finite()) {
+            bail!("--timeout must be a finite number of seconds > 0, got {t}");
+        }
+    }
+    magswim::integrate::set_global_timeout(timeout);
+    Ok(())
+}
+
+fn limits(max_steps: Option<usize>, timeout: Option<f64>) -> anyhow::Result<Limits> {
     let mut l = Limits::default();
     if let Some(m) = max_steps {
+        if m == 0 {
+            bail!("--max-steps must be at least 1");
+        }
         l.max_steps = m;
     }
+    if let Some(t) = timeout {
+        if !(t > 0.0 && t.is_finite()) {
+            bail!("--timeout must be a finite number of seconds > 0, got {t}");
+        }
+    }
     l.timeout_seconds = timeout;
-    l
+    Ok(l)
 }
 
 fn load(name: &str) -> anyhow::Result<Swimmer> {
@@ -414,15 +440,17 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
         _ => {
             println!("{} ({}): {}", r.claim, r.label, r.statement);
             println!("swimmer {}, a = {a}, ψ = {psi}{}", sw.name, eps.map(|e| format!(", ε = {e}")).unwrap_or_default());
+            // a point that could not be measured has no error: "—", not NaN
+            let num = |x: f64, digits: usize| if x.is_finite() { format!("{x:.digits$e}") } else { "—".to_string() };
             for p in &r.points {
                 println!(
-                    "  param {:.4e}: predicted {:?}\n                 measured  {:?}\n                 abs error {:.3e}, rel error {:.3e}, integration error {:.2e} [{}] {}",
+                    "  param {:.4e}: predicted {:?}\n                 measured  {:?}\n                 abs error {}, rel error {}, integration error {} [{}] {}",
                     p.param,
                     p.predicted.iter().map(|x| format!("{x:.10e}")).collect::<Vec<_>>(),
                     p.measured.iter().map(|x| format!("{x:.10e}")).collect::<Vec<_>>(),
-                    p.abs_error,
-                    p.rel_error,
-                    p.integration_error,
+                    num(p.abs_error, 3),
+                    num(p.rel_error, 3),
+                    num(p.integration_error, 2),
                     p.accuracy,
                     if p.reason.is_empty() { String::new() } else { format!("— {}", p.reason) }
                 );

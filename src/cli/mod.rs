@@ -115,6 +115,10 @@ pub enum Command {
         /// Only the claims whose id starts with this.
         #[arg(long)]
         only: Option<String>,
+        /// Wall-clock budget in seconds for all integrations of the command;
+        /// when it runs out, the remaining points are `inconclusive` (timeout).
+        #[arg(long, allow_hyphen_values = true)]
+        timeout: Option<f64>,
     },
     /// Check one claim at one point.
     Check {
@@ -135,6 +139,10 @@ pub enum Command {
         /// Start the accuracy ladder at this precision (bits; > 53 means MPFR).
         #[arg(long)]
         precision: Option<u32>,
+        /// Wall-clock budget in seconds for all integrations of the command;
+        /// when it runs out, the remaining points are `inconclusive` (timeout).
+        #[arg(long, allow_hyphen_values = true)]
+        timeout: Option<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
@@ -158,6 +166,10 @@ pub enum Command {
         /// Draw only the figures whose name starts with this.
         #[arg(long)]
         only: Option<String>,
+        /// Wall-clock budget in seconds for all integrations of the command;
+        /// when it runs out, the figure being drawn fails with a timeout error.
+        #[arg(long, allow_hyphen_values = true)]
+        timeout: Option<f64>,
     },
     /// All relative equilibria at (a, ψ), with their stability.
     Equilibria {

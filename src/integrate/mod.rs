@@ -56,6 +56,30 @@ impl Default for Limits {
     }
 }
 
+/// A process-wide wall-clock budget that every [`integrate_to`] loop obeys
+/// besides its own [`Limits`]: the command line sets it from `--timeout`
+/// for commands that run many integrations (`check`, `verify`, `figures`),
+/// so that no command runs unbounded. Once it has run out, every
+/// integration stops at its next budget check with
+/// [`IntegrationError::Timeout`] (a claim's point then becomes
+/// `inconclusive` with that reason, never a wrong number).
+static GLOBAL_BUDGET: std::sync::Mutex<Option<(std::time::Instant, f64)>> = std::sync::Mutex::new(None);
+
+/// Sets (or with `None` clears) the process-wide budget of `seconds` from now.
+pub fn set_global_timeout(seconds: Option<f64>) {
+    let mut g = GLOBAL_BUDGET.lock().unwrap_or_else(|e| e.into_inner());
+    *g = seconds.map(|s| (std::time::Instant::now(), s));
+}
+
+/// `Some(budget)` when the process-wide budget has run out.
+fn global_budget_exhausted() -> Option<f64> {
+    let g = GLOBAL_BUDGET.lock().unwrap_or_else(|e| e.into_inner());
+    match *g {
+        Some((start, s)) if start.elapsed().as_secs_f64() > s => Some(s),
+        _ => None,
+    }
+}
+
 /// An integrator that advances one accepted step at a time and interpolates
 /// inside the last step.
 pub trait Stepper<R: Real> {
@@ -100,8 +124,13 @@ pub fn integrate_to<R: Real, S: Stepper<R> + ?Sized>(
                 t_end: t_end.to_f64(),
             });
         }
-        if let Some(s) = limits.timeout_seconds {
-            if steps % 64 == 0 && start.elapsed().as_secs_f64() > s {
+        if steps % 64 == 0 {
+            if let Some(s) = limits.timeout_seconds {
+                if start.elapsed().as_secs_f64() > s {
+                    return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
+                }
+            }
+            if let Some(s) = global_budget_exhausted() {
                 return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
             }
         }
