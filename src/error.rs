@@ -172,6 +172,21 @@ pub enum IntegrationError {
         /// Target time.
         t_end: f64,
     },
+    /// A tolerance finer than the arithmetic can resolve: the integrator
+    /// would either underflow its step or silently return an error above
+    /// the tolerance, so it refuses to start.
+    #[error(
+        "tolerance 10^{tol_log10:.2} is below what {bits}-bit arithmetic resolves (smallest accepted: 10^{floor_log10:.2}); loosen it, or integrate with the MPFR Taylor method at a higher --precision"
+    )]
+    ToleranceBelowPrecision {
+        /// log₁₀ of the tolerance asked (a logarithm: MPFR tolerances
+        /// underflow f64).
+        tol_log10: f64,
+        /// Working precision in bits.
+        bits: u32,
+        /// log₁₀ of the smallest tolerance accepted at this precision.
+        floor_log10: f64,
+    },
     /// The step size fell below the resolution of t.
     #[error(
         "step size underflow at t = {t:.6e} (h = {h:.3e}): the tolerance {tol:.1e} cannot be met at this precision; loosen it or raise --precision"

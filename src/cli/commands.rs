@@ -23,24 +23,26 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     match cmd {
         Command::Swimmer { action } => swimmer(action),
         Command::Period { a, psi, swimmer, precision, transient, max_time, max_steps, timeout, format } => {
-            period(&a, &psi, &swimmer, precision, transient, max_time, limits(max_steps, timeout)?, format)
+            global_budget(timeout, max_steps)?;
+            period(&a, &psi, &swimmer, precision, transient, max_time, limits(max_steps, Some(timeout))?, format)
         }
         Command::Simulate { a, psi, t, q0, precision, swimmer, max_steps, timeout, format } => {
-            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, limits(max_steps, timeout)?, format)
+            global_budget(timeout, max_steps)?;
+            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, limits(max_steps, Some(timeout))?, format)
         }
-        Command::Verify { swimmer, format, quick, strict, quiet, only, timeout } => {
-            global_timeout(timeout)?;
+        Command::Verify { swimmer, format, quick, strict, quiet, only, timeout, max_steps } => {
+            global_budget(timeout, max_steps)?;
             verify(&swimmer, format, quick, strict, quiet, only)
         }
-        Command::Check { claim, a, psi, eps, swimmer, precision, timeout, format } => {
-            global_timeout(timeout)?;
+        Command::Check { claim, a, psi, eps, swimmer, precision, timeout, max_steps, format } => {
+            global_budget(timeout, max_steps)?;
             check_cmd(&claim, a, psi, eps, &swimmer, precision, format)
         }
         Command::Claims { format } => claims(format),
         Command::Speed(args) => super::geometry::speed(args),
         Command::Continue(args) => super::orbits::run(args),
-        Command::Figures { out, swimmer, format, quick, only, timeout } => {
-            global_timeout(timeout)?;
+        Command::Figures { out, swimmer, format, quick, only, timeout, max_steps } => {
+            global_budget(timeout, max_steps)?;
             figures(&out, &swimmer, format, quick, only.as_deref())
         }
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
@@ -48,14 +50,11 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     }
 }
 
-/// Validates `--timeout` and sets the process-wide integration budget.
-fn global_timeout(timeout: Option<f64>) -> anyhow::Result<()> {
-    if let Some(t) = timeout {
-        if !(t > 0.0 && t.is_finite()) {
-            bail!("--timeout must be a finite number of seconds > 0, got {t}");
-        }
-    }
-    magswim::integrate::set_global_timeout(timeout);
+/// Validates `--timeout` / `--max-steps` and sets the process-wide
+/// integration budget.
+fn global_budget(timeout: f64, max_steps: Option<usize>) -> anyhow::Result<()> {
+    let l = limits(max_steps, Some(timeout))?;
+    magswim::integrate::set_global_budget(l.timeout_seconds, max_steps.map(|_| l.max_steps));
     Ok(())
 }
 
@@ -294,7 +293,7 @@ fn simulate(
         None => {
             let acc = Accuracy::Dop853 { tol: 1e-13 };
             let (q, stats) = simulate_at::<f64>(&sw, a, psi, t, q0, acc, &lim)?;
-            let (qr, _) = simulate_at::<f64>(&sw, a, psi, t, q0, Accuracy::TaylorF64 { tol: 1e-16 }, &lim)?;
+            let (qr, _) = simulate_at::<f64>(&sw, a, psi, t, q0, Accuracy::TaylorF64 { tol: 1e-15 }, &lim)?;
             let err = q.sub(&qr).max_abs();
             let digits = magswim::sim::correct_digits(err, 53);
             (fixed(&q, digits), err, stats, acc.label(), q.to_f64())

@@ -59,8 +59,8 @@ pub enum Command {
         #[arg(long)]
         max_steps: Option<usize>,
         /// Wall-clock budget in seconds.
-        #[arg(long, allow_hyphen_values = true)]
-        timeout: Option<f64>,
+        #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
+        timeout: f64,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
@@ -89,8 +89,8 @@ pub enum Command {
         #[arg(long)]
         max_steps: Option<usize>,
         /// Wall-clock budget in seconds.
-        #[arg(long, allow_hyphen_values = true)]
-        timeout: Option<f64>,
+        #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
+        timeout: f64,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
@@ -117,8 +117,11 @@ pub enum Command {
         only: Option<String>,
         /// Wall-clock budget in seconds for all integrations of the command;
         /// when it runs out, the remaining points are `inconclusive` (timeout).
-        #[arg(long, allow_hyphen_values = true)]
-        timeout: Option<f64>,
+        #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]
+        timeout: f64,
+        /// Step budget of each integration (default: 5·10⁷).
+        #[arg(long)]
+        max_steps: Option<usize>,
     },
     /// Check one claim at one point.
     Check {
@@ -141,8 +144,11 @@ pub enum Command {
         precision: Option<u32>,
         /// Wall-clock budget in seconds for all integrations of the command;
         /// when it runs out, the remaining points are `inconclusive` (timeout).
-        #[arg(long, allow_hyphen_values = true)]
-        timeout: Option<f64>,
+        #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
+        timeout: f64,
+        /// Step budget of each integration (default: 5·10⁷).
+        #[arg(long)]
+        max_steps: Option<usize>,
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
@@ -168,8 +174,11 @@ pub enum Command {
         only: Option<String>,
         /// Wall-clock budget in seconds for all integrations of the command;
         /// when it runs out, the figure being drawn fails with a timeout error.
-        #[arg(long, allow_hyphen_values = true)]
-        timeout: Option<f64>,
+        #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]
+        timeout: f64,
+        /// Step budget of each integration (default: 5·10⁷).
+        #[arg(long)]
+        max_steps: Option<usize>,
     },
     /// All relative equilibria at (a, ψ), with their stability.
     Equilibria {

@@ -149,6 +149,16 @@ impl<S: OdeSystem<f64>> Dop853<S> {
                 opts.rtol, opts.atol
             )));
         }
+        // Hairer's DOP853 refuses rtol ≤ 10·uround (uround ≈ 2.3·10⁻¹⁶):
+        // below it the local error test compares roundoff with roundoff.
+        let floor = 10.0 * f64::EPSILON;
+        if opts.rtol <= floor {
+            return Err(IntegrationError::ToleranceBelowPrecision {
+                tol_log10: opts.rtol.log10(),
+                bits: 53,
+                floor_log10: floor.log10(),
+            });
+        }
         let mut s = Dop853 {
             sys,
             n,

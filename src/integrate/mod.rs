@@ -56,28 +56,32 @@ impl Default for Limits {
     }
 }
 
-/// A process-wide wall-clock budget that every [`integrate_to`] loop obeys
-/// besides its own [`Limits`]: the command line sets it from `--timeout`
-/// for commands that run many integrations (`check`, `verify`, `figures`),
-/// so that no command runs unbounded. Once it has run out, every
+/// A process-wide budget that every [`integrate_to`] loop obeys besides its
+/// own [`Limits`]: a wall-clock deadline and a cap on the steps of any one
+/// loop. The command line sets it from `--timeout` / `--max-steps` for the
+/// commands that run many integrations (`check`, `verify`, `figures`), so
+/// that no command runs unbounded. Once the deadline has passed, every
 /// integration stops at its next budget check with
 /// [`IntegrationError::Timeout`] (a claim's point then becomes
 /// `inconclusive` with that reason, never a wrong number).
-static GLOBAL_BUDGET: std::sync::Mutex<Option<(std::time::Instant, f64)>> = std::sync::Mutex::new(None);
-
-/// Sets (or with `None` clears) the process-wide budget of `seconds` from now.
-pub fn set_global_timeout(seconds: Option<f64>) {
-    let mut g = GLOBAL_BUDGET.lock().unwrap_or_else(|e| e.into_inner());
-    *g = seconds.map(|s| (std::time::Instant::now(), s));
+#[derive(Clone, Copy, Debug)]
+struct GlobalBudget {
+    start: std::time::Instant,
+    seconds: Option<f64>,
+    max_steps: Option<usize>,
 }
 
-/// `Some(budget)` when the process-wide budget has run out.
-fn global_budget_exhausted() -> Option<f64> {
-    let g = GLOBAL_BUDGET.lock().unwrap_or_else(|e| e.into_inner());
-    match *g {
-        Some((start, s)) if start.elapsed().as_secs_f64() > s => Some(s),
-        _ => None,
-    }
+static GLOBAL_BUDGET: std::sync::Mutex<Option<GlobalBudget>> = std::sync::Mutex::new(None);
+
+/// Sets the process-wide budget: `seconds` of wall clock from now and at
+/// most `max_steps` steps per integration loop (`None`: no global limit).
+pub fn set_global_budget(seconds: Option<f64>, max_steps: Option<usize>) {
+    let mut g = GLOBAL_BUDGET.lock().unwrap_or_else(|e| e.into_inner());
+    *g = Some(GlobalBudget { start: std::time::Instant::now(), seconds, max_steps });
+}
+
+fn global_budget() -> Option<GlobalBudget> {
+    *GLOBAL_BUDGET.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 /// An integrator that advances one accepted step at a time and interpolates
@@ -111,28 +115,39 @@ pub fn integrate_to<R: Real, S: Stepper<R> + ?Sized>(
 ) -> Result<(), IntegrationError> {
     let start = std::time::Instant::now();
     let forward = *t_end >= *stepper.t();
-    let mut steps = 0usize;
+    let global = global_budget();
+    let max_steps = match global.and_then(|g| g.max_steps) {
+        Some(m) => m.min(limits.max_steps),
+        None => limits.max_steps,
+    };
+    // The clock is read at every step at first, then at a stride that keeps
+    // the reads about 10 ms apart (a DOP853 step in f64 takes ~0.5 µs, a
+    // Taylor step at 4096 bits seconds): cheap, and never late by more than
+    // one stride.
+    let (mut steps, mut next_check) = (0usize, 0usize);
     loop {
         let done = if forward { *stepper.t() >= *t_end } else { *stepper.t() <= *t_end };
         if done {
             return Ok(());
         }
-        if steps >= limits.max_steps {
-            return Err(IntegrationError::MaxSteps {
-                max_steps: limits.max_steps,
-                t_reached: stepper.t().to_f64(),
-                t_end: t_end.to_f64(),
-            });
+        if steps >= max_steps {
+            return Err(IntegrationError::MaxSteps { max_steps, t_reached: stepper.t().to_f64(), t_end: t_end.to_f64() });
         }
-        if steps % 64 == 0 {
+        if steps >= next_check {
+            let elapsed = start.elapsed().as_secs_f64();
             if let Some(s) = limits.timeout_seconds {
-                if start.elapsed().as_secs_f64() > s {
+                if elapsed > s {
                     return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
                 }
             }
-            if let Some(s) = global_budget_exhausted() {
-                return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
+            if let Some(GlobalBudget { start: g0, seconds: Some(s), .. }) = global {
+                if g0.elapsed().as_secs_f64() > s {
+                    return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
+                }
             }
+            let per_step = if steps == 0 { f64::INFINITY } else { elapsed / steps as f64 };
+            let stride = (0.01 / per_step).clamp(1.0, 4096.0) as usize;
+            next_check = steps + stride;
         }
         stepper.step(t_end)?;
         steps += 1;

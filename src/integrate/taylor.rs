@@ -158,7 +158,20 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
         if opts.h_max.is_nan() || opts.h_max <= 0.0 {
             return Err(IntegrationError::InitialState(format!("largest step {} must be positive", opts.h_max)));
         }
-        let prec = y0[0].prec();
+        let prec = y0.first().map_or(t0.prec(), Real::prec);
+        // The smallest tolerance a p-bit Taylor step can meet: 4 units of
+        // 2^(−p) (the magswim ladder asks 64·2^(−p) in MPFR and 1e-15 ≈
+        // 4.5·2^(−52) in f64). Below it the step-size rule only shrinks the
+        // step without reducing the error.
+        let ln_floor = (2.0 - f64::from(prec)) * std::f64::consts::LN_2;
+        if opts.ln_tol < ln_floor {
+            let log10 = |ln: f64| ln / std::f64::consts::LN_10;
+            return Err(IntegrationError::ToleranceBelowPrecision {
+                tol_log10: log10(opts.ln_tol),
+                bits: prec,
+                floor_log10: log10(ln_floor),
+            });
+        }
         let order = opts.order.unwrap_or_else(|| TaylorOptions::jorba_order_ln(opts.ln_tol)).max(2);
         let zero = R::from_f64(0.0, prec);
         let coeffs = vec![zero.clone(); n * (order + 1)];
