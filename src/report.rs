@@ -90,17 +90,19 @@ pub fn render_table(r: &VerifyReport) -> String {
         r.swimmer.zeta,
         if r.quick { "  [quick]" } else { "" }
     );
+    // the claim column is as wide as the longest id (ids are ASCII)
+    let w = r.claims.iter().map(|c| c.claim.len()).max().unwrap_or(5).max(5);
     let _ = writeln!(
         s,
-        "{:<38} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7}",
+        "{:<w$} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7}",
         "claim", "label", "verdict", "claimed", "measured", "max error", "time/s"
     );
-    let _ = writeln!(s, "{}", "-".repeat(125));
+    let _ = writeln!(s, "{}", "-".repeat(w + 87));
     for c in &r.claims {
         let label: String = c.label.chars().take(28).collect();
         let _ = writeln!(
             s,
-            "{:<38} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7.2}",
+            "{:<w$} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7.2}",
             c.claim,
             label,
             c.verdict.name(),
