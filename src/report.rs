@@ -177,7 +177,9 @@ pub fn sig(x: f64, digits: usize) -> String {
 
 /// The text kept in `snapshots/`: verdicts, orders to one decimal, errors
 /// to one significant digit (as a decade: the exponent of the largest
-/// relative error), and point counts. Timings and full-precision numbers are
+/// relative error; "ulps" for a confirmed identity, whose residual at the
+/// working precision is rounding noise), and point counts. Timings and
+/// full-precision numbers are
 /// left out, so the text is stable across machines, thread counts and
 /// debug/release builds while still changing when a formula, an integrator
 /// or a swimmer does.
@@ -194,7 +196,14 @@ pub fn render_snapshot(r: &VerifyReport) -> String {
     );
     for c in &r.claims {
         let resolved = c.points.iter().filter(|p| p.resolved).count();
-        let decade = c.max_error.filter(|x| *x > 0.0).map(|x| format!("1e{}", x.log10().floor() as i32)).unwrap_or("—".into());
+        // a confirmed identity holds to the working precision: its residual
+        // (0 or a few ulps at 256 bits) is rounding noise, shown as "ulps"
+        let identity_holds = matches!(c.kind, crate::claims::ClaimKind::Identity) && c.verdict == Verdict::Confirmed;
+        let decade = if identity_holds {
+            "ulps".to_string()
+        } else {
+            c.max_error.filter(|x| *x > 0.0).map(|x| format!("1e{}", x.log10().floor() as i32)).unwrap_or("—".into())
+        };
         let _ = writeln!(
             s,
             "{:<40} {:<12} claimed {:>5} measured {:>5} max-error-decade {:>6} {:<9} points {}/{}",

@@ -98,3 +98,50 @@ proptest! {
         }
     }
 }
+
+/// The swimmer file the `swimmer_numbers` fuzz target builds from raw bytes
+/// (read as little-endian f64: nine entries of M₂₂, then the moment).
+fn swimmer_numbers_text(data: &[u8]) -> String {
+    let mut nums = data.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap()));
+    let mut next = || nums.next().unwrap_or(0.0);
+    let fmt = |x: f64| {
+        if x.is_nan() {
+            "nan".to_string()
+        } else if x.is_infinite() {
+            if x > 0.0 { "inf".into() } else { "-inf".into() }
+        } else {
+            format!("{x:e}")
+        }
+    };
+    let mut m = String::new();
+    for i in 0..3 {
+        let row: Vec<String> = (0..3).map(|_| fmt(next())).collect();
+        m.push_str(&format!("[{}]{}", row.join(", "), if i < 2 { ", " } else { "" }));
+    }
+    let moment: Vec<String> = (0..3).map(|_| fmt(next())).collect();
+    format!("name = \"f\"\n[rotational_mobility]\nmatrix = [{m}]\n[moment]\nm = [{}]\n", moment.join(", "))
+}
+
+/// Inputs on which a fuzz target failed, kept as regression tests
+/// (`tests/fuzz_regressions/<target>-<hash>`, the raw bytes of the crash).
+#[test]
+fn fuzz_regressions() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fuzz_regressions");
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let data = std::fs::read(&path).unwrap();
+        if name.starts_with("swimmer_numbers-") {
+            assert_sane(&swimmer_numbers_text(&data));
+        } else if name.starts_with("swimmer_file-") {
+            if let Ok(text) = std::str::from_utf8(&data) {
+                assert_sane(text);
+            }
+        } else {
+            panic!("unknown fuzz target of {name}");
+        }
+        n += 1;
+    }
+    assert!(n >= 1);
+}

@@ -136,13 +136,15 @@ fn swimmer(action: SwimmerCmd) -> anyhow::Result<i32> {
                     if !s.description.is_empty() {
                         println!("  {}", s.description);
                     }
-                    println!("  σ₁ = {:.10}   σ₂ = {:.10}", d.sigma1, d.sigma2);
+                    // ten decimals, or ten significant digits for numbers below 10⁻³
+                    let g = |x: f64| if x != 0.0 && x.abs() < 1e-3 { format!("{x:.9e}") } else { format!("{x:.10}") };
+                    println!("  σ₁ = {}   σ₂ = {}", g(d.sigma1), g(d.sigma2));
                     println!("  ι  = {:.10}   ζ  = {:.10}   (π/2 − ι = {:.6}, π/2 + ι = {:.6})", d.iota, d.zeta, std::f64::consts::FRAC_PI_2 - d.iota, std::f64::consts::FRAC_PI_2 + d.iota);
                     for (n, v) in [("β₀", &d.beta[0]), ("β₁", &d.beta[1]), ("β₂", &d.beta[2]), ("η₀", &d.eta[0]), ("η₁", &d.eta[1]), ("η₂", &d.eta[2])] {
                         println!("  {n} = [{:+.10}, {:+.10}, {:+.10}]", v.0[0], v.0[1], v.0[2]);
                     }
-                    println!("  A  = [[{:+.10}, {:+.10}], [{:+.10}, {:+.10}]]   det A = {:.10}", a[0][0], a[0][1], a[1][0], a[1][1], det_a);
-                    println!("  ‖m‖ as given = {:.8}, asymmetry of the given matrix = {:.2e}", s.moment_norm, s.asymmetry);
+                    println!("  A  = [[{}, {}], [{}, {}]]   det A = {}", g(a[0][0]), g(a[0][1]), g(a[1][0]), g(a[1][1]), g(det_a));
+                    println!("  ‖m‖ as given = {}, asymmetry of the given matrix = {:.2e}", g(s.moment_norm), s.asymmetry);
                 }
             }
             Ok(0)

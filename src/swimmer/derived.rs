@@ -160,7 +160,14 @@ impl<R: Real> Derived<R> {
         }
         let e1 = pb1.scale(&(zero.like(1.0) / &sigma1));
         let e2 = pb2.scale(&(zero.like(1.0) / &sigma2));
-        let m22inv = m22.inverse()?;
+        // η₀ ∝ M₂₂⁻¹m is invariant under scaling M₂₂: invert M₂₂ / max|M₂₂ᵢⱼ|,
+        // so that a block with entries of 10⁻¹⁰⁰ (determinant 10⁻³⁰⁰, below
+        // f64's normal range) is inverted as accurately as one of order 1
+        let scale = m22.max_abs();
+        if !(scale > zero) {
+            return None;
+        }
+        let m22inv = m22.scale(&(zero.like(1.0) / &scale)).inverse()?;
         let e0 = m22inv.mul_vec(&b0).normalize();
         let cos_iota = b0.dot(&e0);
         let sz = b1.dot(&e0); // sin ι sin ζ
@@ -173,6 +180,14 @@ impl<R: Real> Derived<R> {
         }
         let bp = |i: &Vec3<R>, j: &Vec3<R>| i.dot(&p.mul_vec(j));
         let a_matrix = Mat2([[-bp(&b1, &b2), bp(&b1, &b1)], [-bp(&b2, &b2), bp(&b2, &b1)]]);
+        // nothing non-finite leaves here (the caller turns None into a typed error)
+        let finite = [&b1, &b2, &e0, &e1, &e2].iter().all(|v| v.0.iter().all(Real::is_finite))
+            && [&sigma1, &sigma2, &cos_iota, &sin_iota, &iota, &zeta].iter().all(|x| x.is_finite())
+            && a_matrix.0.iter().flatten().all(Real::is_finite)
+            && p.is_finite();
+        if !finite {
+            return None;
+        }
         Some(Derived {
             kind: MatrixKind::RotationalMobility,
             input: None,
