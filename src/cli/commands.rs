@@ -23,12 +23,12 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     match cmd {
         Command::Swimmer { action } => swimmer(action),
         Command::Period { a, psi, swimmer, precision, transient, max_time, max_steps, timeout, format } => {
-            global_budget(timeout, max_steps)?;
-            period(&a, &psi, &swimmer, precision, transient, max_time, limits(max_steps, Some(timeout))?, format)
+            let lim = global_budget(timeout, max_steps)?;
+            period(&a, &psi, &swimmer, precision, transient, max_time, lim, format)
         }
         Command::Simulate { a, psi, t, q0, precision, swimmer, max_steps, timeout, format } => {
-            global_budget(timeout, max_steps)?;
-            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, limits(max_steps, Some(timeout))?, format)
+            let lim = global_budget(timeout, max_steps)?;
+            simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, lim, format)
         }
         Command::Verify { swimmer, format, quick, strict, quiet, only, timeout, max_steps } => {
             global_budget(timeout, max_steps)?;
@@ -50,15 +50,13 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
     }
 }
 
-/// Validates `--timeout` / `--max-steps` and sets the process-wide
-/// integration budget.
-fn global_budget(timeout: f64, max_steps: Option<usize>) -> anyhow::Result<()> {
-    let l = limits(max_steps, Some(timeout))?;
-    magswim::integrate::set_global_budget(l.timeout_seconds, max_steps.map(|_| l.max_steps));
-    Ok(())
-}
-
-fn limits(max_steps: Option<usize>, timeout: Option<f64>) -> anyhow::Result<Limits> {
+/// Validates `--timeout` / `--max-steps`, sets the process-wide integration
+/// budget (which every integration loop of the command obeys) and returns
+/// the per-loop limits that go with it.
+fn global_budget(timeout: f64, max_steps: Option<usize>) -> anyhow::Result<Limits> {
+    if !(timeout > 0.0 && timeout.is_finite()) {
+        bail!("--timeout must be a finite number of seconds > 0, got {timeout}");
+    }
     let mut l = Limits::default();
     if let Some(m) = max_steps {
         if m == 0 {
@@ -66,12 +64,7 @@ fn limits(max_steps: Option<usize>, timeout: Option<f64>) -> anyhow::Result<Limi
         }
         l.max_steps = m;
     }
-    if let Some(t) = timeout {
-        if !(t > 0.0 && t.is_finite()) {
-            bail!("--timeout must be a finite number of seconds > 0, got {t}");
-        }
-    }
-    l.timeout_seconds = timeout;
+    magswim::integrate::set_global_budget(Some(timeout), max_steps);
     Ok(l)
 }
 

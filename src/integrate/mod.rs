@@ -58,9 +58,9 @@ impl Default for Limits {
 
 /// A process-wide budget that every [`integrate_to`] loop obeys besides its
 /// own [`Limits`]: a wall-clock deadline and a cap on the steps of any one
-/// loop. The command line sets it from `--timeout` / `--max-steps` for the
-/// commands that run many integrations (`check`, `verify`, `figures`), so
-/// that no command runs unbounded. Once the deadline has passed, every
+/// loop. The command line sets it from `--timeout` / `--max-steps` for every
+/// command that integrates (`period`, `simulate`, `check`, `verify`,
+/// `figures`), so that no command runs unbounded. Once the deadline has passed, every
 /// integration stops at its next budget check with
 /// [`IntegrationError::Timeout`] (a claim's point then becomes
 /// `inconclusive` with that reason, never a wrong number).
