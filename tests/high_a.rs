@@ -12,7 +12,7 @@ use magswim::claims::high_a::{
     g2_fasbetas_printed, g2_printed, g2_quadrature, highaexp2_integrand, mean, tau1_printed, u1_residuals, v_of,
     x_components_printed, x_printed, x_pseudo_inverse, x_solved,
 };
-use magswim::claims::{Claim, Point};
+use magswim::claims::Point;
 use magswim::dynamics::Params;
 use magswim::linalg::{Mat3, Vec3};
 use magswim::real::{Mpfr, Real};

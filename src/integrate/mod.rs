@@ -135,15 +135,15 @@ pub fn integrate_to<R: Real, S: Stepper<R> + ?Sized>(
         }
         if steps >= next_check {
             let elapsed = start.elapsed().as_secs_f64();
-            if let Some(s) = limits.timeout_seconds {
-                if elapsed > s {
-                    return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
-                }
+            if let Some(s) = limits.timeout_seconds
+                && elapsed > s
+            {
+                return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
             }
-            if let Some(GlobalBudget { start: g0, seconds: Some(s), .. }) = global {
-                if g0.elapsed().as_secs_f64() > s {
-                    return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
-                }
+            if let Some(GlobalBudget { start: g0, seconds: Some(s), .. }) = global
+                && g0.elapsed().as_secs_f64() > s
+            {
+                return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
             }
             let per_step = if steps == 0 { f64::INFINITY } else { elapsed / steps as f64 };
             let stride = (0.01 / per_step).clamp(1.0, 4096.0) as usize;
