@@ -26,7 +26,7 @@ use crate::error::IntegrationError;
 /// The nonzero entries (j, aₛⱼ) of each row s of [`A`] (rows 0–15; row 12
 /// holds the weights b), and how many there are: the stage loops skip the
 /// zeros of the tableau without testing them.
-static A_NONZERO: ([[(usize, f64); 16]; 16], [usize; 16]) = {
+const A_NONZERO: ([[(usize, f64); 16]; 16], [usize; 16]) = {
     let mut table = [[(0usize, 0.0f64); 16]; 16];
     let mut count = [0usize; 16];
     let mut s = 0;
@@ -226,8 +226,12 @@ impl<S: OdeSystem<f64>> Dop853<S> {
     }
 
     /// y_stage = y + h Σⱼ aₛⱼ kⱼ, the increment summed first (as Hairer's code
-    /// does: one rounding at the scale of y).
-    fn stage_state<const N: usize>(&mut self, s: usize, h: f64) {
+    /// does: one rounding at the scale of y). With the stage a constant the
+    /// row's nonzeros and their count are constants too, so the sum is
+    /// unrolled with the coefficients as immediates (no table loads).
+    #[inline(always)]
+    fn stage_state<const N: usize, const STAGE: usize>(&mut self, h: f64) {
+        let s = STAGE;
         let n = if N == 0 { self.n } else { N };
         // with n a small constant the sums live in registers
         let mut local = [0.0f64; SMALL];
@@ -274,12 +278,15 @@ impl<S: OdeSystem<f64>> Dop853<S> {
             if last {
                 h = t_end - self.t;
             }
-            for (s, &cs) in C.iter().enumerate().take(12).skip(1) {
-                self.stage_state::<N>(s, h);
-                let ts = self.t + cs * h;
-                let (_, rest) = self.k.split_at_mut(s * n);
-                self.sys.rhs(&ts, &self.y_stage, &mut rest[..n]);
+            macro_rules! stages {
+                ($($s:literal)*) => {$(
+                    self.stage_state::<N, $s>(h);
+                    let ts = self.t + C[$s] * h;
+                    let (_, rest) = self.k.split_at_mut($s * n);
+                    self.sys.rhs(&ts, &self.y_stage, &mut rest[..n]);
+                )*};
             }
+            stages!(1 2 3 4 5 6 7 8 9 10 11);
             self.count_rhs(11);
             // new solution y + h Σ bⱼ kⱼ (b = A[12][0..12]) and the 5th-order
             // error Σ erⱼ kⱼ, in one pass over the stages
