@@ -53,7 +53,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
 /// Validates `--timeout` / `--max-steps`, sets the process-wide integration
 /// budget (which every integration loop of the command obeys) and returns
 /// the per-loop limits that go with it.
-fn global_budget(timeout: f64, max_steps: Option<usize>) -> anyhow::Result<Limits> {
+pub(super) fn global_budget(timeout: f64, max_steps: Option<usize>) -> anyhow::Result<Limits> {
     if !(timeout > 0.0 && timeout.is_finite()) {
         bail!("--timeout must be a finite number of seconds > 0, got {timeout}");
     }

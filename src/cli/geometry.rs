@@ -36,6 +36,9 @@ pub struct CompareArgs {
 /// `speed`: the mean swimming velocity at (a, ψ), or the step-out figure.
 #[derive(clap::Args, Debug)]
 pub struct SpeedArgs {
+    /// Wall-clock budget in seconds for all integrations of the command.
+    #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
+    pub timeout: f64,
     /// Mason number a > 0 (required without --figure).
     #[arg(long)]
     pub a: Option<f64>,
@@ -239,6 +242,7 @@ fn speed_line(s: &Speed) -> String {
 
 /// `magswim speed`.
 pub fn speed(args: SpeedArgs) -> anyhow::Result<i32> {
+    super::commands::global_budget(args.timeout, None)?;
     let sw = file::resolve(&args.swimmer)?;
     speed::m12(&sw)?;
     if let Some(path) = &args.figure {

@@ -35,6 +35,9 @@ pub enum StartArg {
 /// `--psi P --a-from A0 --a-to A1`.
 #[derive(Args, Debug)]
 pub struct ContinueArgs {
+    /// Wall-clock budget in seconds for all integrations of the branch.
+    #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]
+    pub timeout: f64,
     /// Mason number of a ψ-branch.
     #[arg(long)]
     pub a: Option<f64>,
@@ -81,6 +84,7 @@ pub struct ContinueArgs {
 
 /// Runs `continue`.
 pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
+    super::commands::global_budget(args.timeout, None)?;
     let sw = file::resolve(&args.swimmer)?;
     let mut spec = match (args.a, args.psi_from, args.psi_to, args.psi, args.a_from, args.a_to) {
         (Some(a), Some(p0), Some(p1), None, None, None) => BranchSpec::psi(a, p0, p1),
