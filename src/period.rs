@@ -143,6 +143,19 @@ pub fn find_period<R: Real, F: Form<R>, S: Stepper<R> + ?Sized>(
         std::ops::ControlFlow::Continue(())
     })?;
     if periods.len() < want {
+        // a motion that settled on a relative equilibrium after the transient
+        // (slow relaxation, e.g. inside the band π/2 ± ι at small a) is said
+        // as such, not as a missing period
+        let q_end = form.rotation(stepper.t(), stepper.y());
+        let speed_end = form.model().q_dot(&q_end).norm();
+        if speed_end <= tiny {
+            return Err(IntegrationError::NoPeriod(format!(
+                "relative equilibrium: |dQ/dt| fell from {:.3e} after the transient to {:.3e} at t = {:.6e} (`magswim equilibria` lists them)",
+                speed.to_f64(),
+                speed_end.to_f64(),
+                stepper.t().to_f64()
+            )));
+        }
         return Err(IntegrationError::NoPeriod(format!(
             "{} of {} periods closed (closure: rotation distance < {:.0e} rad) by t = {:.6e}; the motion may be quasi-periodic, still in its transient, or slower than --max-time allows",
             periods.len(),

@@ -139,8 +139,9 @@ fn psi_near_zero_and_pi_give_the_field_period() {
 /// a = 0.01 the two sides of π/2 − ι agree (the band's edge at a = 0.01 lies
 /// elsewhere: π/2 ± ι is its a → 0 limit), the mirror ψ ↦ π − ψ gives the
 /// same period (derivations/orbits-mirror-symmetry.md), and at π/2 the
-/// stable relative equilibrium makes the lab-frame motion quasi-periodic:
-/// "no period found", said as such.
+/// motion from Q(0) = I settles on the stable relative equilibrium
+/// (eigenvalues −0.016, −0.049, −0.10 by `magswim equilibria`): "no period
+/// found: relative equilibrium", with |dQ/dt| at the end, said as such.
 #[test]
 fn psi_near_the_band_edges() {
     let iota = Swimmer::paper_helix().d.iota;
@@ -158,7 +159,7 @@ fn psi_near_the_band_edges() {
     for w in periods.windows(2) {
         assert!((w[0].0 - w[1].0).abs() < 10.0 * (w[0].1 + w[1].1) + 1e-6 * w[0].0, "{periods:?}");
     }
-    expect_error(&format!("period --a 0.01 --psi {:.17}", PI / 2.0), "no period found", 10.0);
+    expect_error(&format!("period --a 0.01 --psi {:.17}", PI / 2.0), "no period found: relative equilibrium", 10.0);
 }
 
 /// a = 10⁶ and 10⁻⁹: DOP853 in f64 against the Taylor method at 128 bits.
