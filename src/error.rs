@@ -120,6 +120,18 @@ pub enum SwimmerError {
         /// Threshold.
         tolerance: f64,
     },
+    /// A validation error of the matrix or the moment, with the file and the
+    /// line of the table it comes from ([`SwimmerError::root`] gives the
+    /// error itself).
+    #[error("{file}: line {line}: {error}")]
+    InFile {
+        /// File.
+        file: String,
+        /// Line of the matrix or of the moment.
+        line: usize,
+        /// The error (not a `source`: the message already contains it).
+        error: Box<SwimmerError>,
+    },
     /// No shipped swimmer of that name and no such file.
     #[error("unknown swimmer `{name}`: not a shipped swimmer ({known}) and not a readable file")]
     Unknown {
@@ -155,6 +167,16 @@ pub enum ParamError {
     /// A tolerance that is not in (0, 1).
     #[error("tolerance {0} must lie in (0, 1)")]
     Tolerance(f64),
+}
+
+impl SwimmerError {
+    /// The error without the file and line of [`SwimmerError::InFile`].
+    pub fn root(&self) -> &SwimmerError {
+        match self {
+            SwimmerError::InFile { error, .. } => error.root(),
+            other => other,
+        }
+    }
 }
 
 /// Problems during integration.

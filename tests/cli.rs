@@ -93,3 +93,24 @@ fn check_json_keys() {
     }
     assert_eq!(v["verdict"], "confirmed");
 }
+
+/// `check --precision` starts the accuracy ladder at that precision: every
+/// point of the local study is measured in MPFR, and agrees with the f64
+/// measurement to the f64 integration error.
+#[test]
+fn check_precision_starts_the_ladder_in_mpfr() {
+    let args = ["check", "low-a/period", "--a", "0.01", "--psi", "0.2", "--format", "json"];
+    let f = json(&args);
+    let mut hi_args = args.to_vec();
+    hi_args.extend(["--precision", "128"]);
+    let m = json(&hi_args);
+    for p in m["local_study"].as_array().unwrap() {
+        assert!(p["accuracy"].as_str().unwrap().starts_with("taylor-mpfr"), "{p}");
+    }
+    assert!(f["local_study"][0]["accuracy"].as_str().unwrap().starts_with("dop853"));
+    let (x, y) = (f["measured"][0].as_f64().unwrap(), m["measured"][0].as_f64().unwrap());
+    assert!((x - y).abs() <= 1e3 * f["integration_error"].as_f64().unwrap().max(1e-12) * x.abs(), "{x} vs {y}");
+    let (code, _, err) = magswim(&["check", "low-a/period", "--a", "0.01", "--psi", "0.2", "--precision", "512"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("53 … 256 bits"), "{err}");
+}

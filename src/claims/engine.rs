@@ -247,6 +247,60 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
     })
 }
 
+/// A claim whose accuracy ladder starts at a chosen rung (`magswim check
+/// --precision`): the measurements start there instead of at the claim's
+/// own first rung, and may climb one rung above it (so that the integration
+/// error is still estimated by a recomputation).
+pub struct StartingAt<'a> {
+    /// The claim.
+    pub claim: &'a dyn Claim,
+    /// The first rung asked ([`LADDER`] index).
+    pub rung: usize,
+}
+
+impl StartingAt<'_> {
+    /// The ladder rung of a precision in bits: the first rung with at least
+    /// that many bits, but never the top one (it needs a rung above it).
+    /// `None` for 53 bits (the claim's own start) and above the top rung.
+    pub fn rung_of_bits(bits: u32) -> Option<usize> {
+        if bits <= 53 {
+            return None;
+        }
+        let top = LADDER.len() - 1;
+        LADDER.iter().position(|acc| acc.bits() >= bits).map(|r| r.min(top - 1))
+    }
+}
+
+impl crate::claims::Measured for StartingAt<'_> {
+    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: crate::sim::Accuracy) -> Result<crate::claims::RawF, ClaimError> {
+        self.claim.measure_at(sw, pt, acc)
+    }
+}
+
+impl Claim for StartingAt<'_> {
+    fn info(&self) -> &crate::claims::ClaimInfo {
+        self.claim.info()
+    }
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+        self.claim.applies(sw, pt)
+    }
+    fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64 {
+        self.claim.param_value(sw, pt)
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        self.claim.study_points(sw, quick)
+    }
+    fn local_points(&self, sw: &Swimmer, pt: &Point) -> Vec<Point> {
+        self.claim.local_points(sw, pt)
+    }
+    fn first_rung(&self) -> usize {
+        self.claim.first_rung().max(self.rung)
+    }
+    fn last_rung(&self) -> usize {
+        self.claim.last_rung().max(self.first_rung() + 1).min(LADDER.len() - 1)
+    }
+}
+
 /// Point-wise verdicts for the kinds that have them.
 fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
     if !p.reason.is_empty() && p.predicted.is_empty() {

@@ -6,7 +6,7 @@ use anyhow::{Context, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
-use magswim::claims::engine::{ClaimResult, Verdict, check, study};
+use magswim::claims::engine::{ClaimResult, StartingAt, Verdict, check, study};
 use magswim::claims::{Point, registry};
 use magswim::dynamics::{Model, Params, rotation_to_quat};
 use magswim::integrate::Limits;
@@ -403,9 +403,16 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
     let sw = load(sw)?;
     Params::<f64>::new(a, psi)?;
     let c = registry::find(claim).ok_or_else(|| magswim::error::ClaimError::Unknown(claim.into()))?;
-    let _ = check_precision(precision)?;
     let pt = Point { a, psi, eps };
-    let r = check(c.as_ref(), &sw, &pt)?;
+    let r = match check_precision(precision)? {
+        None => check(c.as_ref(), &sw, &pt)?,
+        Some(bits) => {
+            let rung = StartingAt::rung_of_bits(bits).ok_or_else(|| {
+                anyhow::anyhow!("check --precision takes 53 … 256 bits (the accuracy ladder's MPFR rungs are 128, 192 and 256), got {bits}")
+            })?;
+            check(&StartingAt { claim: c.as_ref(), rung }, &sw, &pt)?
+        }
+    };
     let p0 = r.points.first();
     match format {
         Format::Json => {

@@ -163,6 +163,7 @@ pub fn parse(src: &str, file: &str) -> Result<Swimmer, SwimmerError> {
         number(src, file, "[moment] m", &mv[2])?,
     ];
     let line = line_of(src, m.matrix.span().start);
+    let moment_line = line_of(src, raw.moment.m.span().start);
     Swimmer::new(
         &raw.name,
         raw.description.as_deref().unwrap_or(""),
@@ -172,16 +173,23 @@ pub fn parse(src: &str, file: &str) -> Result<Swimmer, SwimmerError> {
         matrix,
         moment,
     )
-    .map_err(|e| locate(e, file, line))
+    .map_err(|e| locate(e, file, line, moment_line))
 }
 
-/// Adds file and line to the errors [`Swimmer::new`] raises without them.
-fn locate(e: SwimmerError, file: &str, line: usize) -> SwimmerError {
+/// Adds file and line to the errors [`Swimmer::new`] raises without them:
+/// the matrix's line, or the moment's for a bad moment.
+fn locate(e: SwimmerError, file: &str, line: usize, moment_line: usize) -> SwimmerError {
     match e {
         SwimmerError::Shape { what, expected, detail, .. } => {
             SwimmerError::Shape { file: file.into(), line, what, expected, detail }
         }
         SwimmerError::NonFinite { what, text, .. } => SwimmerError::NonFinite { file: file.into(), line, what, text },
+        e @ SwimmerError::BadMoment { .. } => SwimmerError::InFile { file: file.into(), line: moment_line, error: Box::new(e) },
+        e @ (SwimmerError::Asymmetric { .. }
+        | SwimmerError::NotPositiveDefinite { .. }
+        | SwimmerError::Singular { .. }
+        | SwimmerError::DegenerateSingularValues { .. }
+        | SwimmerError::RankDeficient { .. }) => SwimmerError::InFile { file: file.into(), line, error: Box::new(e) },
         other => other,
     }
 }
@@ -332,17 +340,23 @@ m = [0.0, 0.1736, 0.9848]
     #[test]
     fn bad_matrices_and_moments_get_typed_errors() {
         let indefinite = GOOD.replace("[0.05, 0.0, 0.0]", "[-0.05, 0.0, 0.0]");
-        assert!(matches!(parse(&indefinite, "t").unwrap_err(), SwimmerError::NotPositiveDefinite { .. }));
+        let e = parse(&indefinite, "t").unwrap_err();
+        assert!(matches!(e.root(), SwimmerError::NotPositiveDefinite { .. }));
+        // the file and the line of the matrix are named
+        assert!(e.to_string().starts_with("t: line "), "{e}");
         let asym = GOOD.replace("[0.0, -0.019, 1.0]", "[0.0, 0.019, 1.0]");
-        assert!(matches!(parse(&asym, "t").unwrap_err(), SwimmerError::Asymmetric { .. }));
+        assert!(matches!(parse(&asym, "t").unwrap_err().root(), SwimmerError::Asymmetric { .. }));
         let zero = GOOD.replace("m = [0.0, 0.1736, 0.9848]", "m = [0.0, 0.0, 0.0]");
-        assert!(matches!(parse(&zero, "t").unwrap_err(), SwimmerError::BadMoment { .. }));
+        let e = parse(&zero, "t").unwrap_err();
+        assert!(matches!(e.root(), SwimmerError::BadMoment { .. }));
+        let moment_line = GOOD.lines().position(|l| l.starts_with("m = ")).unwrap() + 1;
+        assert!(e.to_string().starts_with(&format!("t: line {moment_line}: ")), "{e}");
         // an isotropic M₂₂ has σ₁ = σ₂
         let iso = GOOD
             .replace("[0.0, 0.05, -0.019]", "[0.0, 0.05, 0.0]")
             .replace("[0.0, -0.019, 1.0]", "[0.0, 0.0, 0.05]");
         let e = parse(&iso, "t").unwrap_err();
-        assert!(matches!(e, SwimmerError::DegenerateSingularValues { .. }), "{e}");
+        assert!(matches!(e.root(), SwimmerError::DegenerateSingularValues { .. }), "{e}");
         assert!(e.to_string().contains("undefined"));
     }
 
