@@ -371,26 +371,12 @@ pub fn cases<R: SimReal>(sim: &Sim<R>, psi: f64, n_given: usize, n_random: usize
     Ok(out)
 }
 
-/// A generic point for the algebraic claims (they do not depend on a).
-const ANY: Point = Point { a: 1.0, psi: 1.0, eps: None };
-
 macro_rules! identity_boilerplate {
     ($info:expr) => {
         fn info(&self) -> &ClaimInfo {
             &$info
         }
-        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
-            Ok(())
-        }
-        fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
-            f64::NAN
-        }
-        fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-            vec![ANY]
-        }
-        fn first_rung(&self) -> usize {
-            crate::sim::LADDER.len() - 1
-        }
+        identity_claim_boilerplate!();
     };
 }
 

@@ -17,6 +17,29 @@
 //! (section 5), [`so3`] (appendix A) and [`numerics`] (section 6). The
 //! registry ([`registry`]) lists them all.
 
+/// A generic point for the algebraic claims (they do not depend on a or ψ).
+pub(crate) const ANY: Point = Point { a: 1.0, psi: 1.0, eps: None };
+
+/// The [`Claim`] methods every identity claim shares: it applies everywhere,
+/// has no asymptotic parameter, is checked once at [`ANY`], at the top rung
+/// (256 bits). Defined before the modules so that all of them can use it.
+macro_rules! identity_claim_boilerplate {
+    () => {
+        fn applies(&self, _sw: &$crate::swimmer::Swimmer, _pt: &$crate::claims::Point) -> Result<(), String> {
+            Ok(())
+        }
+        fn param_value(&self, _sw: &$crate::swimmer::Swimmer, _pt: &$crate::claims::Point) -> f64 {
+            f64::NAN
+        }
+        fn study_points(&self, _sw: &$crate::swimmer::Swimmer, _quick: bool) -> Vec<$crate::claims::Point> {
+            vec![$crate::claims::ANY]
+        }
+        fn first_rung(&self) -> usize {
+            $crate::sim::LADDER.len() - 1
+        }
+    };
+}
+
 pub mod engine;
 pub mod equilibria;
 pub mod high_a;

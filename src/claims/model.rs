@@ -25,25 +25,6 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
 }
 
 /// A generic point for the algebraic claims (they do not depend on a, ψ).
-const ANY: Point = Point { a: 1.0, psi: 1.0, eps: None };
-
-macro_rules! identity_claim_boilerplate {
-    () => {
-        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
-            Ok(())
-        }
-        fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
-            f64::NAN
-        }
-        fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-            vec![ANY]
-        }
-        fn first_rung(&self) -> usize {
-            crate::sim::LADDER.len() - 1
-        }
-    };
-}
-
 /// `swimmer/symmetrised-mobility` (app-swimmer).
 ///
 /// M = ½D⁻¹ + ½D⁻ᵀ; M₂₂ symmetric positive definite. Checked at 256 bits:
@@ -251,7 +232,7 @@ impl Claim for PaperHelix {
         f64::NAN
     }
     fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-        vec![ANY]
+        vec![crate::claims::ANY]
     }
     fn first_rung(&self) -> usize {
         crate::sim::LADDER.len() - 1
