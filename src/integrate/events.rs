@@ -60,12 +60,14 @@ pub struct EventWatcher<R: Real, E: EventFn<R>> {
     /// Interior sample points per step (0: the step end only).
     pub samples: usize,
     last: Option<R>,
+    /// The dense-output state at a sample point (kept: no allocation per step).
+    scratch: Vec<R>,
 }
 
 impl<R: Real, E: EventFn<R>> EventWatcher<R, E> {
     /// New watcher; call [`EventWatcher::start`] with the initial state.
     pub fn new(event: E, direction: Direction) -> Self {
-        EventWatcher { event, direction, samples: DEFAULT_SAMPLES, last: None }
+        EventWatcher { event, direction, samples: DEFAULT_SAMPLES, last: None, scratch: Vec::new() }
     }
 
     /// The same with `samples` interior points per step.
@@ -97,7 +99,8 @@ impl<R: Real, E: EventFn<R>> EventWatcher<R, E> {
         };
         let (t0, t1) = (stepper.t_prev().clone(), stepper.t().clone());
         let parts = self.samples + 1;
-        let mut y = vec![zero.clone(); stepper.y().len()];
+        let mut y = std::mem::take(&mut self.scratch);
+        y.resize(stepper.y().len(), zero.clone());
         let (mut ta, mut ga) = (t0.clone(), g0);
         for k in 1..=parts {
             let (tb, gb) = if k == parts {
@@ -111,11 +114,13 @@ impl<R: Real, E: EventFn<R>> EventWatcher<R, E> {
                 (tb, gb)
             };
             if wanted(&ga, &gb) {
+                self.scratch = y;
                 return Some(locate_in(stepper, &self.event, ta, tb, ga, gb));
             }
             ta = tb;
             ga = gb;
         }
+        self.scratch = y;
         None
     }
 }
