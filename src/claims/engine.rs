@@ -47,8 +47,16 @@ pub enum Verdict {
     Confirmed,
     /// The numbers disagree beyond what the order allows.
     Refuted,
-    /// The numbers cannot decide (integration error, regime, too few points).
+    /// The claim applies, but the numbers cannot decide (integration error,
+    /// too few resolved points, a fit too noisy to judge).
     Inconclusive,
+    /// The claim does not apply here: the point is outside its regime, or
+    /// the statement is about another swimmer.
+    #[serde(rename = "not-applicable")]
+    NotApplicable,
+    /// Proved exactly, for every swimmer in the claim's domain (exact
+    /// rational-function algebra, not a sample).
+    Proved,
 }
 
 impl Verdict {
@@ -58,6 +66,8 @@ impl Verdict {
             Verdict::Confirmed => "confirmed",
             Verdict::Refuted => "refuted",
             Verdict::Inconclusive => "inconclusive",
+            Verdict::NotApplicable => "not-applicable",
+            Verdict::Proved => "proved",
         }
     }
 }
