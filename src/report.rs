@@ -69,6 +69,25 @@ pub fn verify(sw: &Swimmer, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Re
     Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() })
 }
 
+/// "1 proved, 40 confirmed, …": every verdict that occurs, in a fixed order.
+pub fn counts(r: &VerifyReport) -> String {
+    let all = [Verdict::Proved, Verdict::Confirmed, Verdict::Refuted, Verdict::Inconclusive, Verdict::NotApplicable];
+    let parts: Vec<String> = all
+        .iter()
+        .filter(|v| **v == Verdict::Confirmed || **v == Verdict::Refuted || r.count(**v) > 0)
+        .map(|v| format!("{} {}", r.count(*v), v.name()))
+        .collect();
+    parts.join(", ")
+}
+
+/// The power of a claim's study, as the report's "detects" column.
+fn detects(c: &ClaimResult) -> String {
+    match (&c.power, c.verdict) {
+        (Some(p), Verdict::Confirmed | Verdict::Proved) => p.short(),
+        _ => "—".into(),
+    }
+}
+
 fn order(x: Option<f64>) -> String {
     x.map(|v| format!("{v:.2}")).unwrap_or_else(|| "—".into())
 }
@@ -94,34 +113,53 @@ pub fn render_table(r: &VerifyReport) -> String {
     let w = r.claims.iter().map(|c| c.claim.len()).max().unwrap_or(5).max(5);
     let _ = writeln!(
         s,
-        "{:<w$} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7}",
-        "claim", "label", "verdict", "claimed", "measured", "max error", "time/s"
+        "{:<w$} {:<28} {:<14} {:>7} {:>8} {:>19} {:>12} {:>7}",
+        "claim", "label", "verdict", "claimed", "measured", "max error", "detects", "time/s"
     );
-    let _ = writeln!(s, "{}", "-".repeat(w + 87));
+    let _ = writeln!(s, "{}", "-".repeat(w + 102));
     for c in &r.claims {
         let label: String = c.label.chars().take(28).collect();
         let _ = writeln!(
             s,
-            "{:<w$} {:<28} {:<12} {:>7} {:>8} {:>19} {:>7.2}",
+            "{:<w$} {:<28} {:<14} {:>7} {:>8} {:>19} {:>12} {:>7.2}",
             c.claim,
             label,
             c.verdict.name(),
             order(c.claimed_order),
             order(c.measured_order),
             format!("{} {}", sci(c.max_error), c.max_error_kind),
+            detects(c),
             c.seconds
         );
     }
+    let _ = writeln!(s, "\n{}, in {:.1} s", counts(r), r.seconds);
     let _ = writeln!(
         s,
-        "\n{} confirmed, {} refuted, {} inconclusive, in {:.1} s",
-        r.count(Verdict::Confirmed),
-        r.count(Verdict::Refuted),
-        r.count(Verdict::Inconclusive),
-        r.seconds
+        "detects: the smallest relative change of the prediction the study refutes, and the sign flips of its components it refutes"
     );
     for c in r.claims.iter().filter(|c| c.verdict != Verdict::Confirmed) {
         let _ = writeln!(s, "  {} {}: {}", c.verdict.name(), c.claim, c.reason);
+    }
+    s
+}
+
+/// The power of every study (`magswim verify --power`): per claim, the
+/// smallest relative change of the prediction that its measurements refute
+/// (both signs) and the sign flips of the prediction's components they
+/// refute (see `claims::power`).
+pub fn render_power(r: &VerifyReport) -> String {
+    let mut s = String::new();
+    let w = r.claims.iter().map(|c| c.claim.len()).max().unwrap_or(5).max(5);
+    let _ = writeln!(s, "\npower of the studies (the same measurements against perturbed predictions)");
+    let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}", "claim", "verdict", "smallest change refuted", "sign flips refuted");
+    for c in &r.claims {
+        let Some(p) = &c.power else { continue };
+        let rel = match p.smallest_relative_detected {
+            Some(d) => format!("{d:.0e}"),
+            None if c.points.iter().all(|q| q.predicted.iter().all(|v| *v == 0.0)) => "(predicts 0)".into(),
+            None => "none ≥ 1e-1".into(),
+        };
+        let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}", c.claim, c.verdict.name(), rel, format!("{}/{}", p.sign_flips_detected, p.sign_flips));
     }
     s
 }
@@ -139,28 +177,23 @@ pub fn render_markdown(r: &VerifyReport) -> String {
         r.swimmer.zeta,
         if r.quick { " (quick studies)" } else { "" }
     );
-    let _ = writeln!(s, "| claim | label | verdict | claimed order | measured order | max error | reason |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| claim | label | verdict | claimed order | measured order | max error | detects | reason |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
     for c in &r.claims {
         let _ = writeln!(
             s,
-            "| `{}` | {} | **{}** | {} | {} | {} | {} |",
+            "| `{}` | {} | **{}** | {} | {} | {} | {} | {} |",
             c.claim,
             c.label,
             c.verdict.name(),
             order(c.claimed_order),
             order(c.measured_order),
             format!("{} {}", sci(c.max_error), c.max_error_kind),
+            detects(c),
             c.reason.replace('|', "\\|")
         );
     }
-    let _ = writeln!(
-        s,
-        "\n{} confirmed, {} refuted, {} inconclusive.",
-        r.count(Verdict::Confirmed),
-        r.count(Verdict::Refuted),
-        r.count(Verdict::Inconclusive)
-    );
+    let _ = writeln!(s, "\n{}.", counts(r));
     s
 }
 
@@ -206,7 +239,7 @@ pub fn render_snapshot(r: &VerifyReport) -> String {
         };
         let _ = writeln!(
             s,
-            "{:<40} {:<12} claimed {:>5} measured {:>5} max-error-decade {:>6} {:<9} points {}/{}",
+            "{:<40} {:<14} claimed {:>5} measured {:>5} max-error-decade {:>6} {:<9} points {}/{} detects {}",
             c.claim,
             c.verdict.name(),
             c.claimed_order.map(|v| format!("{v:.1}")).unwrap_or("—".into()),
@@ -214,7 +247,8 @@ pub fn render_snapshot(r: &VerifyReport) -> String {
             decade,
             c.max_error_kind,
             resolved,
-            c.points.len()
+            c.points.len(),
+            detects(c)
         );
     }
     s

@@ -29,18 +29,71 @@ pub const DEFAULT_MAX_STEPS: usize = 50_000_000;
 pub const IDENTITY_ULPS: f64 = 1e4;
 
 /// A measurement's integration error must be at least this many times
-/// smaller than the asymptotic error it is compared with (issue 4).
+/// smaller than the asymptotic error it is compared with.
 pub const INTEGRATION_MARGIN: f64 = 1e3;
 
-/// A fitted order is accepted as the claimed order `p` when it is at least
-/// `p − ORDER_SLACK − 3·(standard error of the slope)`. The slack covers the
-/// pre-asymptotic curvature of a log–log line over a decade or two of the
-/// parameter, where the next term of the expansion still bends the fit by a
-/// few tenths.
+/// A fitted order (or exponent) is accepted as the claimed order `p` when it
+/// is at least `p − ORDER_SLACK` (exponents: within ± ORDER_SLACK) over the
+/// [`TAIL_POINTS`] values of the study nearest the limit.
+/// The slack covers the pre-asymptotic curvature of a log–log line over a
+/// decade or two of the parameter, where the next term of the expansion still
+/// bends the fit by a few tenths. It is fixed: the fit's own uncertainty never
+/// widens it (a noisier fit is not easier to accept; see [`FIT_NOISE_LIMIT`]).
 pub const ORDER_SLACK: f64 = 0.3;
 
-/// A study whose smallest relative error is above this is refuted whatever
-/// its slope: the prediction does not approach the measurement.
+/// Largest standard error of a fitted order for which the fit decides. A
+/// log–log line through errors that follow a power law has a standard error
+/// of a few hundredths; one above 0.25 means the errors do not follow any
+/// single power (a sign change of the error inside the study, a plateau
+/// starting, noise from the measurement), and an order read off it could be
+/// wrong by the slack itself. Such a study is `inconclusive` (after extending
+/// itself), never confirmed.
+pub const FIT_NOISE_LIMIT: f64 = 0.25;
+
+/// Distinct parameter values at the end of a study nearest the limit that
+/// are fitted on their own. A formula with a wrong constant or term has an
+/// error that stops shrinking once the wrong part dominates, and it dominates
+/// first at the smallest parameter: three values (a factor 4 in the
+/// parameter) see that turn even when a fit over the whole study averages it
+/// away.
+pub const TAIL_POINTS: usize = 3;
+
+/// Fewest distinct resolved parameter values for a study to decide: the
+/// whole-study fit and the tail fit then share at most all but one point.
+pub const MIN_STUDY_POINTS: usize = 4;
+
+/// An error that changes sign between two parameter values p₁ > p₂ of a
+/// study is pre-asymptotic there: next to its zero it is smaller than its
+/// leading term and its local slope is meaningless. For e = c₁p − c₂p² the
+/// local order at p is 1 + p/(p* − p), within the slack 0.3 of 1 only for
+/// p ≤ p*/4.3; the points at most p₁/4 are fitted (p* < p₁, so they are
+/// at least that far beyond the zero).
+pub const SIGN_CHANGE_MARGIN: f64 = 4.0;
+
+/// The error of a study "changes sign" between consecutive parameter values
+/// when the cosine of the angle between its difference vectors is below
+/// this (for a scalar, −1: a sign flip). A vector whose direction drifts
+/// (samples at other phases of the motion at each parameter) turns by less
+/// than 120° between neighbours; a reversal is a zero crossing.
+pub const SIGN_CHANGE_ANGLE_COS: f64 = -0.5;
+
+/// A tail fit short of the claimed order is `inconclusive` instead of
+/// `refuted` when its order is closer to the claimed one than the fit over
+/// the preceding window by more than this (the error is still converging,
+/// as past a sign change) and the error still decreases towards the limit. A
+/// wrong constant or term does the opposite: the local order falls towards
+/// 0 as the wrong part takes over. The step is the scatter of local orders of
+/// clean power laws measured in the studies (a few hundredths) times three.
+pub const CONVERGING_ORDER_STEP: f64 = 0.1;
+
+/// Points a study adds, once, towards the limit when it cannot decide.
+pub const STUDY_EXTENSION: usize = 2;
+
+/// A study whose smallest error is above this fraction of the size of the
+/// measured quantity is refuted whatever its slope: the prediction does not
+/// approach the measurement. This applies to every claim with a nonzero
+/// prediction, in the relative and the absolute norm alike (a prediction of 0
+/// for a quantity of size 1 has relative error 1).
 pub const RELATIVE_ERROR_CEILING: f64 = 0.5;
 
 /// Relative accuracy with which the period finder closes an orbit on SO(3):

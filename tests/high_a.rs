@@ -66,7 +66,7 @@ fn algebra_residuals<R: Real>(c: &Case<R>) -> Vec<(&'static str, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(common::seeded(48, "high_a/1"))]
 
     /// The averaging algebra (g1, u1, g2, the value on the family, x, τ̇⁽¹⁾)
     /// in f64 on random swimmers, frames, ψ and τ: relative residuals ≤ 1e-11.
@@ -85,7 +85,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(12))]
+    #![proptest_config(common::seeded(12, "high_a/2"))]
 
     /// The same at 256 bits (frames built at 256 bits from the rotation
     /// vector, so exactly orthonormal there): relative residuals ≤ 1e-70.

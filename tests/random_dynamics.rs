@@ -18,7 +18,7 @@ fn claim(id: &str) -> Box<dyn magswim::claims::Claim> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(16))]
+    #![proptest_config(common::seeded(16, "random_dynamics/1"))]
 
     /// `high-a/drift-rate` (tau eq): the slow rotation rate of the body
     /// about the average field is −ς σ₁σ₂ sin²ψ / (2 a cos ι) to O(1/a²)

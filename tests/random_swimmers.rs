@@ -44,7 +44,7 @@ fn from_block(m22: &Mat3<f64>, moment: [f64; 3]) -> Swimmer {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(common::seeded(64, "random_swimmers/1"))]
 
     /// The margins stated for `common::swimmer()` hold.
     #[test]
@@ -89,8 +89,9 @@ proptest! {
     /// `swimmer/iota-zeta` in f64, to 10⁴ ulps, on the standard family.
     #[test]
     fn iota_zeta_reconstruct_eta0(sw in common::swimmer()) {
-        for r in iota_zeta_residuals(&sw.d) {
-            prop_assert!(r <= ulps(53), "residual {r:e} for {:?}", sw.description);
+        let (pred, meas) = iota_zeta_residuals(&sw.d);
+        for (p, m) in pred.iter().zip(&meas) {
+            prop_assert!((p - m).abs() <= ulps(53), "residual {:e} for {:?}", p - m, sw.description);
         }
     }
 
@@ -100,7 +101,9 @@ proptest! {
     #[test]
     fn svd_frames_and_iota_zeta_hold_in_f64_over_all_iota(sw in common::swimmer_wide()) {
         let tol = ulps(53) * common::condition(&sw.d.m22);
-        for r in svd_residuals(&sw.d).into_iter().chain(iota_zeta_residuals(&sw.d)) {
+        let (pred, meas) = iota_zeta_residuals(&sw.d);
+        let iz = pred.iter().zip(&meas).map(|(p, m)| (p - m).abs());
+        for r in svd_residuals(&sw.d).into_iter().chain(iz) {
             prop_assert!(r <= tol, "residual {r:e} > {tol:e} for {sw:?}");
         }
     }
@@ -144,7 +147,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(16))]
+    #![proptest_config(common::seeded(16, "random_swimmers/2"))]
 
     /// `swimmer/svd-frames` at 256 bits: the decimals of the swimmer are
     /// re-parsed at 256 bits and every residual is within the engine's rule.
@@ -176,7 +179,7 @@ fn periodic_psi(iota: f64, u: f64, upper: bool) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(common::seeded(32, "random_swimmers/3"))]
 
     /// `low-a/period-integral/corrected` in f64 and at 256 bits: the
     /// quadrature equals sign(cos ψ) 2π cos ι/√(cos(ι+ψ) cos(ι−ψ)) on both
@@ -224,7 +227,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8))]
+    #![proptest_config(common::seeded(8, "random_swimmers/4"))]
 
     /// Quick dynamic property of `low-a/period` (periodlowa): on a random
     /// swimmer (ι up to 1.2) at a random ψ on the periodic side, the claim's

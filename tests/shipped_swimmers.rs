@@ -5,13 +5,40 @@
 //!
 //! Adding a swimmer is adding a file and accepting one snapshot
 //! (`cargo insta review`). The snapshot is `report::render_snapshot`:
-//! verdicts, orders to one decimal, error decades and point counts, no
-//! timings and no full-precision numbers, so it is stable across machines
-//! and thread counts and changes when a formula, an integrator or a
-//! swimmer does.
+//! verdicts, orders to one decimal, error decades, point counts and the
+//! power of each study, no timings and no full-precision numbers, so it is
+//! stable across machines and thread counts and changes when a formula, an
+//! integrator or a swimmer does.
+//!
+//! The tests run what the report says: the full studies of every shipped
+//! swimmer too (the paper's helix among them, whose full report is pinned
+//! verdict by verdict), and no quick study may confirm what the full study
+//! of the same swimmer refutes.
 
-use magswim::report;
+use std::collections::BTreeMap;
+use std::sync::OnceLock;
+
+use magswim::claims::ClaimKind;
+use magswim::claims::engine::Verdict;
+use magswim::report::{self, VerifyReport};
 use magswim::swimmer::file;
+
+/// The quick and the full report of every shipped swimmer, computed once
+/// for all the tests of this file.
+fn reports() -> &'static BTreeMap<String, (VerifyReport, VerifyReport)> {
+    static R: OnceLock<BTreeMap<String, (VerifyReport, VerifyReport)>> = OnceLock::new();
+    R.get_or_init(|| {
+        file::shipped_names()
+            .into_iter()
+            .map(|name| {
+                let sw = file::shipped(name).unwrap();
+                let quick = report::verify(&sw, true, &|_| {}).unwrap();
+                let full = report::verify(&sw, false, &|_| {}).unwrap();
+                (name.to_string(), (quick, full))
+            })
+            .collect()
+    })
+}
 
 #[test]
 fn every_shipped_swimmer_validates_and_states_its_source() {
@@ -35,14 +62,91 @@ fn every_shipped_swimmer_has_its_verification_snapshot() {
     // every swimmer is checked (and every new or changed snapshot written)
     // before the test fails, so one `cargo insta review` sees them all
     let mut failed = Vec::new();
-    for name in file::shipped_names() {
-        let sw = file::shipped(name).unwrap();
-        let rep = report::verify(&sw, true, &|_| {}).unwrap();
-        let text = report::render_snapshot(&rep);
+    for (name, (quick, _)) in reports() {
+        let text = report::render_snapshot(quick);
         let r = std::panic::catch_unwind(|| insta::assert_snapshot!(format!("verify-quick-{name}"), text));
         if r.is_err() {
-            failed.push(name);
+            failed.push(name.clone());
         }
     }
     assert!(failed.is_empty(), "snapshots differ for {failed:?}: review them with `cargo insta review`");
+}
+
+/// The printed formulas the full studies refute on the paper's helix: the
+/// errata of the paper (derivations/), each with its corrected claim
+/// confirmed. Every other claim is confirmed.
+const HELIX_REFUTED: [&str; 13] = [
+    "low-a/equilibrium-interval-iota",
+    "low-a/period-integral",
+    "low-a/paper-error-bounds",
+    "small-psi/rhs-expansion",
+    "small-psi/zeroth-sol",
+    "small-psi/first-order-eq",
+    "small-psi/tau1",
+    "small-psi/second-order-eq",
+    "small-psi/circle-centre",
+    "small-psi/circle-radius",
+    "small-psi/second-order",
+    "small-psi/field-magnetic-frame",
+    "so3/expansion-matrix-form",
+];
+
+#[test]
+fn the_full_report_of_the_paper_helix_is_pinned_verdict_by_verdict() {
+    let (_, full) = &reports()["paper-helix"];
+    for c in &full.claims {
+        let expected = if HELIX_REFUTED.contains(&c.claim.as_str()) { Verdict::Refuted } else { Verdict::Confirmed };
+        assert_eq!(c.verdict, expected, "{}: {}", c.claim, c.reason);
+    }
+}
+
+#[test]
+fn no_quick_study_confirms_what_the_full_study_refutes() {
+    for (name, (quick, full)) in reports() {
+        for (q, f) in quick.claims.iter().zip(&full.claims) {
+            assert_eq!(q.claim, f.claim);
+            if f.verdict == Verdict::Refuted {
+                assert_ne!(q.verdict, Verdict::Confirmed, "{name}: {} is refuted by the full study ({}) but confirmed by the quick one ({})", f.claim, f.reason, q.reason);
+            }
+            if q.verdict == Verdict::Refuted {
+                assert_ne!(f.verdict, Verdict::Confirmed, "{name}: {} is refuted by the quick study ({}) but confirmed by the full one ({})", q.claim, q.reason, f.reason);
+            }
+        }
+    }
+}
+
+/// A claim whose prediction is not 0 everywhere, judged by a study.
+fn predicts_something(c: &magswim::claims::engine::ClaimResult) -> bool {
+    c.points.iter().any(|p| p.predicted.iter().any(|v| *v != 0.0))
+}
+
+#[test]
+fn re_judging_the_unperturbed_measurements_gives_the_same_verdict() {
+    for (name, (quick, full)) in reports() {
+        for c in quick.claims.iter().chain(&full.claims) {
+            if let Some(p) = &c.power {
+                assert_eq!(p.unperturbed, c.verdict, "{name}: {}", c.claim);
+            }
+        }
+    }
+}
+
+/// The power of the full studies on the paper's helix: every confirmed
+/// asymptotic or identity claim with a nonzero prediction refutes a 1 %
+/// change of its prediction (both signs) and every sign flip of a
+/// component, from the same measurements.
+#[test]
+fn the_full_studies_of_the_paper_helix_detect_one_percent_and_every_sign_flip() {
+    let (_, full) = &reports()["paper-helix"];
+    let mut weak = Vec::new();
+    for c in full.claims.iter().filter(|c| c.verdict == Verdict::Confirmed && predicts_something(c)) {
+        if !matches!(c.kind, ClaimKind::Asymptotic { .. } | ClaimKind::Identity) {
+            continue;
+        }
+        let p = c.power.as_ref().expect("asymptotic and identity claims have a power");
+        if !p.smallest_relative_detected.is_some_and(|d| d <= 1e-2) || p.sign_flips_detected < p.sign_flips {
+            weak.push(format!("{}: {p:?}", c.claim));
+        }
+    }
+    assert!(weak.is_empty(), "studies that miss a 1 % change or a sign flip:\n{}", weak.join("\n"));
 }

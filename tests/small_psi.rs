@@ -137,7 +137,7 @@ prop_compose! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8))]
+    #![proptest_config(common::seeded(8, "small_psi/1"))]
 
     /// The algebraic claims on random swimmers: the identity holds at 256
     /// bits, the printed expansions are refuted and the corrected confirmed.

@@ -22,7 +22,7 @@ fn fitted(c: &magswim::claims::so3::Curve<Mpfr>, v: Variant) -> (f64, f64) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(common::seeded(48, "so3_expansion/1"))]
 
     #[test]
     fn second_order_expansion_has_a_third_order_residual(data in common::so3_curve()) {

@@ -9,14 +9,47 @@
 //! unresolved is `inconclusive`.
 //!
 //! # Verdicts
+//! A point outside the claim's regime, or a claim about another swimmer, is
+//! `not-applicable`; a claim none of whose points applies is too. A claim
+//! that applies but whose numbers cannot decide is `inconclusive`. An exact
+//! proof for every swimmer is `proved` (see `crate::proofs`).
+//!
 //! * **Asymptotic** (study): the errors e(p) at the resolved points are fitted
-//!   by e ≈ C pᵠ (log–log least squares). `confirmed` when
-//!   q ≥ claimed − [`ORDER_SLACK`] − 3 s(q) and the smallest relative error is
-//!   below [`RELATIVE_ERROR_CEILING`]; `refuted` otherwise; `inconclusive`
-//!   with fewer than three resolved points. A measured order above the
-//!   claimed one is reported as it is, and confirms.
-//! * **Exponent**: the measured quantity itself is fitted; `confirmed` when
-//!   |q − claimed| ≤ [`ORDER_SLACK`] + 3 s(q).
+//!   by e ≈ C pᵠ (log–log least squares) over each run of [`TAIL_POINTS`]
+//!   consecutive parameter values; the run nearest the limit is the tail.
+//!   - `refuted` when the smallest error is above [`RELATIVE_ERROR_CEILING`]
+//!     of the measured quantity (for a nonzero prediction, in either norm:
+//!     predicting 0, or any O(1) wrong value, for a quantity of size 1
+//!     fails);
+//!   - an error of a scalar quantity that changes sign inside the study is
+//!     pre-asymptotic up to the change: only the points a factor
+//!     [`SIGN_CHANGE_MARGIN`] beyond the last change are fitted;
+//!   - `refuted` when the whole-study order (at least five values) is short
+//!     of claimed − [`ORDER_SLACK`] even two standard errors up: an error
+//!     that does not shrink is refuted whatever its scatter;
+//!   - `inconclusive` when fewer than [`MIN_STUDY_POINTS`] values are left,
+//!     or the tail fit is too noisy to decide (standard error above
+//!     [`FIT_NOISE_LIMIT`]). The fit's uncertainty never widens the
+//!     acceptance: the slack is fixed, and a noisy fit is not confirmed;
+//!   - `confirmed` when the tail order is at least claimed − [`ORDER_SLACK`]
+//!     (a measured order above the claimed one is reported as it is, and
+//!     confirms);
+//!   - otherwise `refuted`: a wrong constant or term makes the error stop
+//!     shrinking where the wrong part dominates, and it dominates first at
+//!     the smallest parameter, so the local order falls towards 0 there. The
+//!     one exception is an error still converging — the tail order closer to
+//!     the claimed one than the preceding window's by more than
+//!     [`CONVERGING_ORDER_STEP`], and positive — which is `inconclusive`.
+//!   Before giving up, a study that cannot decide extends itself once by
+//!   [`STUDY_EXTENSION`] points towards the limit in each undecided block.
+//!   A study of several blocks (ψ and π − ψ, several a of a sweep in sin ψ)
+//!   with enough points in each is judged block by block: refuted when one
+//!   block is, confirmed when one block is and none refutes (the report names
+//!   the blocks that cannot decide), inconclusive otherwise. The fit over the
+//!   whole study is reported beside the tail's.
+//! * **Exponent**: the measured quantity itself is fitted, by the same
+//!   windows; `confirmed` when the tail decides and |q − claimed| ≤
+//!   [`ORDER_SLACK`], `refuted` when it is further off and not converging.
 //! * **Identity**: `confirmed` when the residual is within
 //!   [`IDENTITY_ULPS`] ulps of the working precision (times the scale of the
 //!   measured value), `refuted` otherwise.
@@ -25,9 +58,12 @@
 //! * **Classification**: the labels agree or they do not.
 //!
 //! A single-point `check` of an asymptotic or exponent claim runs the same
-//! rule on a local study of three points: the point and its asymptotic
-//! parameter doubled and quadrupled (halved and quartered when doubling
-//! leaves the regime).
+//! rule on a local study of five points: the point and its asymptotic
+//! parameter doubled up to sixteen times (halved, when doubling leaves the
+//! regime).
+//!
+//! What each study would refute is measured by [`super::power`]: the same
+//! measurements re-judged against perturbed predictions.
 
 use std::time::Instant;
 
@@ -37,7 +73,10 @@ use crate::fit::{PowerFit, power_law};
 use crate::real::{Mpfr, Real};
 use crate::sim::LADDER;
 use crate::swimmer::Swimmer;
-use crate::tolerances::{IDENTITY_ULPS, INTEGRATION_MARGIN, ORDER_SLACK, RELATIVE_ERROR_CEILING};
+use crate::tolerances::{
+    CONVERGING_ORDER_STEP, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
+    SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, STUDY_EXTENSION, TAIL_POINTS,
+};
 
 /// A verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -90,6 +129,9 @@ pub struct PointResult {
     pub measured: Vec<f64>,
     /// Measurement with every digit of its precision.
     pub measured_decimal: Vec<String>,
+    /// pred − meas by component, computed at the working precision.
+    #[serde(skip)]
+    pub difference: Vec<f64>,
     /// ‖pred − meas‖.
     pub abs_error: f64,
     /// ‖pred − meas‖/‖meas‖.
@@ -110,6 +152,9 @@ pub struct PointResult {
     /// Remark.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+    /// The quantity itself, when `predicted` and `measured` are normalised.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub physical: Option<super::Physical>,
 }
 
 /// A claim's result: a study or a local check.
@@ -148,6 +193,8 @@ pub struct ClaimResult {
     /// The printed claim this one corrects.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub corrects: Option<String>,
+    /// What the study's measurements would refute ([`super::power`]).
+    pub power: Option<super::power::Power>,
     /// Wall time in seconds.
     pub seconds: f64,
 }
@@ -197,15 +244,17 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
             predicted: vec![],
             measured: vec![],
             measured_decimal: vec![],
+            difference: vec![],
             abs_error: f64::NAN,
             rel_error: f64::NAN,
             integration_error: f64::NAN,
             accuracy: String::new(),
             resolved: false,
-            verdict: Verdict::Inconclusive,
+            verdict: Verdict::NotApplicable,
             reason: format!("outside the claim's regime: {why}"),
             labels: None,
             note: None,
+            physical: None,
         });
     }
     let (first, last) = (claim.first_rung().min(LADDER.len() - 1), claim.last_rung().min(LADDER.len() - 1));
@@ -245,6 +294,7 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
         predicted: cur.predicted,
         measured: cur.measured,
         measured_decimal: cur.measured_decimal,
+        difference: cur.difference,
         abs_error: cur.abs_error,
         rel_error: cur.rel_error,
         integration_error: ie,
@@ -254,6 +304,7 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
         reason,
         labels: cur.labels,
         note: cur.note,
+        physical: cur.physical,
     })
 }
 
@@ -313,8 +364,8 @@ impl Claim for StartingAt<'_> {
 
 /// Point-wise verdicts for the kinds that have them.
 fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
-    if !p.reason.is_empty() && p.predicted.is_empty() {
-        return; // outside the regime
+    if p.verdict == Verdict::NotApplicable || (!p.reason.is_empty() && p.predicted.is_empty()) {
+        return; // outside the regime, or the measurement failed
     }
     match kind {
         ClaimKind::Identity => {
@@ -371,11 +422,16 @@ fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
 }
 
 /// Combines point verdicts (pointwise kinds) or fits (asymptotic kinds).
-fn combine(kind: &ClaimKind, points: &mut [PointResult]) -> (Verdict, String, Option<PowerFit>) {
+pub(crate) fn combine(kind: &ClaimKind, points: &mut [PointResult]) -> (Verdict, String, Option<PowerFit>) {
     for p in points.iter_mut() {
         let bits = p.accuracy.split('(').nth(1).and_then(|s| s.trim_end_matches(')').parse::<u32>().ok());
         let bits = if p.accuracy.starts_with("taylor-mpfr") { bits.unwrap_or(53) } else { 53 };
         point_verdict(kind, p, bits);
+    }
+    let applicable = points.iter().filter(|p| p.verdict != Verdict::NotApplicable).count();
+    if applicable == 0 {
+        let why = points.first().map(|p| p.reason.clone()).unwrap_or_else(|| "no points".into());
+        return (Verdict::NotApplicable, format!("no point of the study is in the claim's domain: {why}"), None);
     }
     match kind {
         ClaimKind::Identity | ClaimKind::Bound | ClaimKind::Classification => {
@@ -384,88 +440,289 @@ fn combine(kind: &ClaimKind, points: &mut [PointResult]) -> (Verdict, String, Op
             if let Some(r) = refuted.first() {
                 (
                     Verdict::Refuted,
-                    format!("{} of {} points refute it; e.g. at a = {}, ψ = {}: {}", refuted.len(), points.len(), r.a, r.psi, r.reason),
+                    format!("{} of {} points refute it; e.g. at a = {}, ψ = {}: {}", refuted.len(), applicable, r.a, r.psi, r.reason),
                     None,
                 )
-            } else if confirmed == points.len() && !points.is_empty() {
+            } else if confirmed == applicable {
                 (Verdict::Confirmed, format!("all {confirmed} points agree"), None)
             } else {
-                (Verdict::Inconclusive, format!("{confirmed} of {} points decide; the others cannot", points.len()), None)
+                (Verdict::Inconclusive, format!("{confirmed} of {applicable} points decide; the others cannot"), None)
             }
         }
-        ClaimKind::Asymptotic { order, .. } | ClaimKind::Exponent { exponent: order, .. } => {
-            let exponent_kind = matches!(kind, ClaimKind::Exponent { .. });
-            let used: Vec<&PointResult> = points
-                .iter()
-                .filter(|p| p.resolved && !p.predicted.is_empty())
-                .filter(|p| if exponent_kind { p.measured_norm_ok() } else { p.abs_error > 0.0 })
-                .collect();
-            if used.len() < 3 {
-                let why = points.iter().find(|p| !p.reason.is_empty() && !p.resolved).map(|p| p.reason.clone()).unwrap_or_default();
-                return (
-                    Verdict::Inconclusive,
-                    format!("only {} of {} points resolve the error; {why}", used.len(), points.len()),
-                    None,
-                );
-            }
-            let x: Vec<f64> = used.iter().map(|p| p.param).collect();
-            let y: Vec<f64> = used
-                .iter()
-                .map(|p| if exponent_kind { vec_norm(&p.measured) } else { study_error(kind, p) })
-                .collect();
-            let Some(fit) = power_law(&x, &y) else {
-                return (Verdict::Inconclusive, "the fit failed (parameter values coincide)".into(), None);
-            };
-            let slack = ORDER_SLACK + 3.0 * fit.order_stderr;
-            if exponent_kind {
-                if (fit.order - order).abs() <= slack {
-                    (
-                        Verdict::Confirmed,
-                        format!("fitted exponent {:.3} ± {:.3} matches {order} (allowed ± {slack:.2})", fit.order, fit.order_stderr),
-                        Some(fit),
-                    )
-                } else {
-                    (
-                        Verdict::Refuted,
-                        format!("fitted exponent {:.3} ± {:.3} differs from {order} by more than {slack:.2}", fit.order, fit.order_stderr),
-                        Some(fit),
-                    )
-                }
-            } else {
-                // the ceiling applies to relative errors; an absolute error
-                // of a quantity predicted to vanish has relative error 1
-                let relative = matches!(kind, ClaimKind::Asymptotic { norm: ErrorNorm::Relative, .. });
-                let min_rel =
-                    if relative { used.iter().map(|p| p.rel_error).fold(f64::INFINITY, f64::min) } else { 0.0 };
-                if fit.order >= order - slack && min_rel <= RELATIVE_ERROR_CEILING {
-                    let beat = if fit.order > order + slack { " (better than claimed)" } else { "" };
-                    (
-                        Verdict::Confirmed,
-                        format!(
-                            "fitted order {:.3} ± {:.3} ≥ {order} − {slack:.2}{beat}; error ≈ {:.3e}·p^{:.2}",
-                            fit.order, fit.order_stderr, fit.constant, fit.order
-                        ),
-                        Some(fit),
-                    )
-                } else if min_rel > RELATIVE_ERROR_CEILING {
-                    (
-                        Verdict::Refuted,
-                        format!("the relative error stays above {RELATIVE_ERROR_CEILING} (smallest {min_rel:.3e}): the prediction does not approach the measurement"),
-                        Some(fit),
-                    )
-                } else {
-                    (
-                        Verdict::Refuted,
-                        format!(
-                            "fitted order {:.3} ± {:.3} is below the claimed {order} − {slack:.2}: the error does not shrink at the claimed rate",
-                            fit.order, fit.order_stderr
-                        ),
-                        Some(fit),
-                    )
-                }
-            }
+        ClaimKind::Asymptotic { order, .. } | ClaimKind::Exponent { exponent: order, .. } => judge_fit(kind, *order, points),
+    }
+}
+
+/// The values a study fits: the error (asymptotic claims) or the measured
+/// quantity (exponent claims), at the resolved points.
+fn fitted_values(kind: &ClaimKind, points: &[PointResult]) -> (Vec<f64>, Vec<f64>) {
+    let exponent_kind = matches!(kind, ClaimKind::Exponent { .. });
+    points
+        .iter()
+        .filter(|p| p.resolved && !p.predicted.is_empty() && p.verdict != Verdict::NotApplicable)
+        .map(|p| (p.param, if exponent_kind { vec_norm(&p.measured) } else { study_error(kind, p) }))
+        .filter(|(x, y)| *x > 0.0 && x.is_finite() && *y > 0.0 && y.is_finite())
+        .unzip()
+}
+
+/// The coordinates of a point other than its asymptotic parameter: points
+/// that share them form one block of a study (one ψ of a study in a, one
+/// side of ψ = π/2 of a study in sin ψ, …).
+fn block_key(param: AsymptoticParam, p: &PointResult) -> (u64, u64, u64) {
+    let bits = |x: f64| x.to_bits();
+    let h = std::f64::consts::FRAC_PI_2;
+    let eps = p.eps.map_or(0, bits);
+    match param {
+        AsymptoticParam::A | AsymptoticParam::InvA => (0, bits(p.psi), eps),
+        AsymptoticParam::SinPsi | AsymptoticParam::DeltaPsi => (bits(p.a), u64::from(p.psi > h), eps),
+        AsymptoticParam::Eps => (bits(p.a), bits(p.psi), 0),
+    }
+}
+
+/// The rule for asymptotic and exponent claims (module docs): a study made
+/// of several blocks, each with enough points of its own, is judged block by
+/// block (a block's constant is its own, and pooling blocks with different
+/// constants blurs the fit); it is refuted when a block is, confirmed when a
+/// block is and none refutes.
+fn judge_fit(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict, String, Option<PowerFit>) {
+    let param = match kind {
+        ClaimKind::Asymptotic { param, .. } | ClaimKind::Exponent { param, .. } => *param,
+        _ => return judge_block(kind, order, points),
+    };
+    let mut blocks: Vec<((u64, u64, u64), Vec<PointResult>)> = Vec::new();
+    for p in points.iter().filter(|p| p.verdict != Verdict::NotApplicable) {
+        let k = block_key(param, p);
+        match blocks.iter_mut().find(|(key, _)| *key == k) {
+            Some((_, v)) => v.push(p.clone()),
+            None => blocks.push((k, vec![p.clone()])),
         }
     }
+    let enough = |v: &[PointResult]| {
+        let (x, _) = fitted_values(kind, v);
+        let mut d = x;
+        d.sort_by(f64::total_cmp);
+        d.dedup();
+        d.len() >= MIN_STUDY_POINTS
+    };
+    if blocks.len() < 2 || !blocks.iter().all(|(_, v)| enough(v)) {
+        return judge_block(kind, order, points);
+    }
+    let name = |v: &[PointResult]| {
+        let p = &v[0];
+        match param {
+            AsymptoticParam::A | AsymptoticParam::InvA => format!("ψ = {}", p.psi),
+            AsymptoticParam::Eps => format!("a = {}, ψ = {}", p.a, p.psi),
+            _ => format!("a = {}, ψ {} π/2", p.a, if p.psi > std::f64::consts::FRAC_PI_2 { ">" } else { "<" }),
+        }
+    };
+    let judged: Vec<(String, (Verdict, String, Option<PowerFit>))> =
+        blocks.iter().map(|(_, v)| (name(v), judge_block(kind, order, v))).collect();
+    if let Some((n, (v, r, f))) = judged.iter().find(|(_, j)| j.0 == Verdict::Refuted) {
+        return (*v, format!("block {n}: {r}"), *f);
+    }
+    let confirmed: Vec<&(String, (Verdict, String, Option<PowerFit>))> =
+        judged.iter().filter(|(_, j)| j.0 == Verdict::Confirmed).collect();
+    let undecided: Vec<&(String, (Verdict, String, Option<PowerFit>))> =
+        judged.iter().filter(|(_, j)| j.0 != Verdict::Confirmed).collect();
+    if confirmed.is_empty() {
+        let (n, (v, r, f)) = undecided[0];
+        return (*v, format!("block {n}: {r}"), *f);
+    }
+    // no block refutes: report the confirming block with the lowest order,
+    // and name the blocks whose numbers cannot decide
+    let (n, (_, r, f)) = confirmed
+        .iter()
+        .min_by(|a, b| {
+            let o = |j: &(Verdict, String, Option<PowerFit>)| j.2.map_or(f64::INFINITY, |f| f.order);
+            o(&a.1).total_cmp(&o(&b.1))
+        })
+        .expect("at least one confirming block");
+    let rest = if undecided.is_empty() {
+        String::new()
+    } else {
+        format!("; undecided: {}", undecided.iter().map(|(n, (_, r, _))| format!("block {n}: {r}")).collect::<Vec<_>>().join("; "))
+    };
+    (Verdict::Confirmed, format!("{} of {} blocks confirm, none refutes; lowest, {n}: {r}{rest}", confirmed.len(), judged.len()), *f)
+}
+
+/// The rule on one block of points (module docs).
+fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict, String, Option<PowerFit>) {
+    let exponent_kind = matches!(kind, ClaimKind::Exponent { .. });
+    // the size of the error relative to the quantity: a prediction that does
+    // not approach the measurement fails whatever the slope (not for claims
+    // whose prediction is 0: their quantity itself vanishes)
+    let predicts_something = points.iter().any(|p| p.predicted.iter().any(|v| *v != 0.0));
+    let min_rel = points
+        .iter()
+        .filter(|p| p.resolved && !p.predicted.is_empty())
+        .map(|p| p.rel_error)
+        .filter(|v| v.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    if !exponent_kind && predicts_something && min_rel > RELATIVE_ERROR_CEILING {
+        let (x, y) = fitted_values(kind, points);
+        return (
+            Verdict::Refuted,
+            format!(
+                "the error stays above {RELATIVE_ERROR_CEILING} of the quantity (smallest relative error {min_rel:.3e}): the prediction does not approach the measurement"
+            ),
+            power_law(&x, &y),
+        );
+    }
+    // an error that changes sign inside the study is pre-asymptotic up to
+    // the change: only the points a factor SIGN_CHANGE_MARGIN beyond the last
+    // change (towards the limit) are fitted
+    let (kept, crossing) = if exponent_kind { (points.to_vec(), None) } else { beyond_sign_change(points) };
+    let (x, y) = fitted_values(kind, &kept);
+    let mut distinct = x.clone();
+    distinct.sort_by(f64::total_cmp);
+    distinct.dedup();
+    let crossing_text = crossing.map(|c| format!("the error changes sign near p = {c:.3e}; ")).unwrap_or_default();
+    if distinct.len() < MIN_STUDY_POINTS {
+        let why = points.iter().find(|p| !p.reason.is_empty() && !p.resolved).map(|p| p.reason.clone()).unwrap_or_default();
+        return (
+            Verdict::Inconclusive,
+            format!(
+                "{crossing_text}only {} of {} points resolve the error{} (at least {MIN_STUDY_POINTS} values needed){}",
+                x.len(),
+                points.len(),
+                if crossing.is_some() { " beyond it" } else { "" },
+                if why.is_empty() { String::new() } else { format!("; {why}") }
+            ),
+            power_law(&x, &y),
+        );
+    }
+    let Some(fit) = power_law(&x, &y) else {
+        return (Verdict::Inconclusive, "the fit failed (parameter values coincide)".into(), None);
+    };
+    let windows = local_orders(&x, &y);
+    let Some(&tail_fit) = windows.last() else {
+        return (Verdict::Inconclusive, "the fit failed (parameter values coincide)".into(), Some(fit));
+    };
+    let previous = windows.len().checked_sub(2).map(|i| windows[i]);
+    let what = if exponent_kind { "exponent" } else { "order" };
+    let described = |f: &PowerFit| format!("{:.3} ± {:.3}", f.order, f.order_stderr);
+    let summary = format!("over the study {}; at the {TAIL_POINTS} values nearest the limit {}", described(&fit), described(&tail_fit));
+    // an error that does not shrink over the study, whatever its scatter, is
+    // refuted: even the fit's most favourable reading (two standard errors
+    // up) is short of the claimed order
+    let significantly_short =
+        if exponent_kind { (fit.order - order).abs() - 2.0 * fit.order_stderr > ORDER_SLACK } else { fit.order + 2.0 * fit.order_stderr < order - ORDER_SLACK };
+    if significantly_short && distinct.len() >= MIN_STUDY_POINTS + 1 {
+        return (
+            Verdict::Refuted,
+            format!(
+                "{crossing_text}fitted {what} over the study {} is short of {order} by more than {ORDER_SLACK} even two standard errors up: the {} does not follow the claimed law ({summary})",
+                described(&fit),
+                if exponent_kind { "quantity" } else { "error" }
+            ),
+            Some(fit),
+        );
+    }
+    // the tail decides; the whole-study fit is reported (its curvature is the
+    // approach to the limit, not evidence about it)
+    if tail_fit.order_stderr > FIT_NOISE_LIMIT {
+        return (
+            Verdict::Inconclusive,
+            format!("{crossing_text}the fit is too noisy to decide: standard error above {FIT_NOISE_LIMIT} ({summary})"),
+            Some(fit),
+        );
+    }
+    let off = |q: f64| if exponent_kind { (q - order).abs() } else { order - q };
+    if off(tail_fit.order) <= ORDER_SLACK {
+        let beat = if !exponent_kind && tail_fit.order > order + ORDER_SLACK { " (better than claimed)" } else { "" };
+        return (
+            Verdict::Confirmed,
+            format!(
+                "{crossing_text}fitted {what} nearest the limit {} {} {order}{}{beat} ({summary}){}",
+                described(&tail_fit),
+                if exponent_kind { "matches" } else { "≥" },
+                if exponent_kind { format!(" within ± {ORDER_SLACK}") } else { format!(" − {ORDER_SLACK}") },
+                if exponent_kind { String::new() } else { format!("; error ≈ {:.3e}·p^{:.2}", fit.constant, fit.order) }
+            ),
+            Some(fit),
+        );
+    }
+    // short of the claim nearest the limit: refuted, unless the local order
+    // is still moving towards the claimed one (an error still converging,
+    // e.g. past a sign change), where more points decide
+    if let Some(prev) = previous {
+        let towards =
+            off(tail_fit.order) < off(prev.order) - CONVERGING_ORDER_STEP && off(tail_fit.order) <= 2.0 * ORDER_SLACK;
+        let decreasing = exponent_kind || tail_fit.order > 0.0;
+        if towards && decreasing {
+            return (
+                Verdict::Inconclusive,
+                format!(
+                    "{crossing_text}the local {what} is still moving towards {order} ({:.3} before, {:.3} nearest the limit): the study does not reach the limit ({summary})",
+                    prev.order, tail_fit.order
+                ),
+                Some(fit),
+            );
+        }
+    }
+    let rule = if exponent_kind { format!("differs from {order} by more than {ORDER_SLACK}") } else { format!("is below {order} − {ORDER_SLACK}") };
+    (
+        Verdict::Refuted,
+        format!(
+            "{crossing_text}fitted {what} nearest the limit {} {rule}: the {} does not follow the claimed law ({summary})",
+            described(&tail_fit),
+            if exponent_kind { "quantity" } else { "error" }
+        ),
+        Some(fit),
+    )
+}
+
+/// The points of a block beyond its last sign change of the error (towards
+/// the limit, by a factor [`SIGN_CHANGE_MARGIN`] in the parameter), and the
+/// parameter value before that change, for a scalar quantity: its error
+/// changes sign between two consecutive parameter values when the cosine of
+/// their differences is below [`SIGN_CHANGE_ANGLE_COS`].
+fn beyond_sign_change(points: &[PointResult]) -> (Vec<PointResult>, Option<f64>) {
+    let mut used: Vec<&PointResult> = points
+        .iter()
+        .filter(|p| p.resolved && !p.difference.is_empty() && p.param.is_finite() && p.param > 0.0 && p.abs_error > 0.0)
+        .collect();
+    // only a scalar quantity has a sign that means the same at every point:
+    // the components of a vector of samples are other phases of the motion
+    // at each parameter value
+    if used.iter().any(|p| p.difference.len() != 1) {
+        return (points.to_vec(), None);
+    }
+    used.sort_by(|a, b| b.param.total_cmp(&a.param));
+    let cos = |a: &PointResult, b: &PointResult| {
+        let dot: f64 = a.difference.iter().zip(&b.difference).map(|(x, y)| x * y).sum();
+        let na: f64 = a.difference.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let nb: f64 = b.difference.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if na > 0.0 && nb > 0.0 && a.difference.len() == b.difference.len() { dot / (na * nb) } else { 1.0 }
+    };
+    let mut crossing = None;
+    for w in used.windows(2) {
+        if cos(w[0], w[1]) < SIGN_CHANGE_ANGLE_COS {
+            crossing = Some(w[0].param);
+        }
+    }
+    match crossing {
+        None => (points.to_vec(), None),
+        Some(c) => (points.iter().filter(|p| p.param <= c / SIGN_CHANGE_MARGIN * (1.0 + 1e-12)).cloned().collect(), Some(c)),
+    }
+}
+
+/// Fits over every run of [`TAIL_POINTS`] consecutive distinct parameter
+/// values, from the largest values to those nearest the limit (the last is
+/// the tail fit).
+fn local_orders(x: &[f64], y: &[f64]) -> Vec<PowerFit> {
+    let mut distinct: Vec<f64> = x.to_vec();
+    distinct.sort_by(|a, b| b.total_cmp(a));
+    distinct.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * b.abs());
+    let mut out = Vec::new();
+    for w in distinct.windows(TAIL_POINTS) {
+        let (hi, lo) = (w[0] * (1.0 + 1e-12), w[TAIL_POINTS - 1] * (1.0 - 1e-12));
+        let (wx, wy): (Vec<f64>, Vec<f64>) = x.iter().zip(y).filter(|(p, _)| **p <= hi && **p >= lo).map(|(p, e)| (*p, *e)).unzip();
+        if let Some(f) = power_law(&wx, &wy) {
+            out.push(f);
+        }
+    }
+    out
 }
 
 fn vec_norm(v: &[f64]) -> f64 {
@@ -479,11 +736,6 @@ fn study_error(kind: &ClaimKind, p: &PointResult) -> f64 {
     }
 }
 
-impl PointResult {
-    fn measured_norm_ok(&self) -> bool {
-        vec_norm(&self.measured) > 0.0
-    }
-}
 
 /// Runs `claim` over `points` and judges the whole.
 pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<ClaimResult, ClaimError> {
@@ -495,7 +747,7 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
             Ok(r) => results.push(r),
             Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, format!("integration failed: {e}"))),
             Err(ClaimError::NotApplicable { reason, .. }) => {
-                results.push(failed_point(claim, sw, pt, format!("outside the claim's regime: {reason}")))
+                results.push(failed_point(claim, sw, pt, format!("the measurement did not complete: {reason}")))
             }
             Err(e) => return Err(e),
         }
@@ -514,7 +766,7 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
         ),
         ClaimKind::Classification => (None, ""),
     };
-    Ok(ClaimResult {
+    let mut result = ClaimResult {
         claim: info.id.into(),
         label: info.label.into(),
         section: info.section.into(),
@@ -530,8 +782,11 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
         max_error_kind: max_error_kind.into(),
         points: results,
         corrects: info.corrects.map(String::from),
+        power: None,
         seconds: start.elapsed().as_secs_f64(),
-    })
+    };
+    result.power = super::power::power(&result);
+    Ok(result)
 }
 
 fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: String) -> PointResult {
@@ -543,6 +798,7 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: String) -> 
         predicted: vec![],
         measured: vec![],
         measured_decimal: vec![],
+        difference: vec![],
         abs_error: f64::NAN,
         rel_error: f64::NAN,
         integration_error: f64::NAN,
@@ -552,13 +808,80 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: String) -> 
         reason,
         labels: None,
         note: None,
+        physical: None,
     }
 }
 
-/// The convergence study (or sweep) of `claim` on `sw`.
+/// The convergence study (or sweep) of `claim` on `sw`. An asymptotic or
+/// exponent study that cannot decide (too few resolved points, a fit too
+/// noisy) extends itself once, by [`STUDY_EXTENSION`] more points further
+/// towards the limit along its last two parameter values.
 pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult, ClaimError> {
-    run_points(claim, sw, &claim.study_points(sw, quick))
+    let points = claim.study_points(sw, quick);
+    let r = run_points(claim, sw, &points)?;
+    if r.verdict != Verdict::Inconclusive {
+        return Ok(r);
+    }
+    let extra = extension(claim, sw, &r.points);
+    if extra.is_empty() {
+        return Ok(r);
+    }
+    let mut all = points;
+    all.extend(extra);
+    let mut r2 = run_points(claim, sw, &all)?;
+    r2.reason = format!("{} (the study was extended by {} points towards the limit)", r2.reason, all.len() - r.points.len());
+    r2.seconds += r.seconds;
+    Ok(r2)
 }
+
+/// Up to [`STUDY_EXTENSION`] points beyond the smallest parameter value of
+/// each block of an asymptotic or exponent study, on the geometric sequence
+/// of the block's two smallest values, that are in the claim's regime.
+fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult]) -> Vec<Point> {
+    let kind = claim.info().kind;
+    let (param, order) = match kind {
+        ClaimKind::Asymptotic { param, order, .. } | ClaimKind::Exponent { param, exponent: order } => (param, order),
+        _ => return vec![],
+    };
+    let mut blocks: Vec<((u64, u64, u64), Vec<&PointResult>)> = Vec::new();
+    for p in done.iter().filter(|p| p.verdict != Verdict::NotApplicable && p.param.is_finite() && p.param > 0.0) {
+        let k = block_key(param, p);
+        match blocks.iter_mut().find(|(key, _)| *key == k) {
+            Some((_, v)) => v.push(p),
+            None => blocks.push((k, vec![p])),
+        }
+    }
+    let mut out = Vec::new();
+    let several = blocks.len() > 1;
+    for (_, mut v) in blocks {
+        // a block that decides on its own needs no more points
+        let owned: Vec<PointResult> = v.iter().map(|p| (*p).clone()).collect();
+        if several && judge_block(&kind, order, &owned).0 == Verdict::Confirmed {
+            continue;
+        }
+        v.sort_by(|a, b| a.param.total_cmp(&b.param));
+        v.dedup_by(|a, b| a.param == b.param);
+        let [smallest, next, ..] = v[..] else {
+            continue;
+        };
+        let ratio = smallest.param / next.param;
+        if !(ratio > 0.0 && ratio < 1.0) {
+            continue;
+        }
+        let base = Point { a: smallest.a, psi: smallest.psi, eps: smallest.eps };
+        out.extend(
+            (1..=STUDY_EXTENSION)
+                .map(|k| set_param(param, sw, &base, smallest.param * ratio.powi(k as i32)))
+                .filter(|q| claim.applies(sw, q).is_ok()),
+        );
+    }
+    out
+}
+
+/// The local study of `check`: the point and its asymptotic parameter
+/// doubled up to 16 times (or halved, when doubling leaves the regime), five
+/// points, so that the end of the study nearest the limit has its own fit.
+const LOCAL_FACTORS: [f64; 5] = [1.0, 2.0, 4.0, 8.0, 16.0];
 
 /// Moves the asymptotic parameter of `pt` to `value`.
 pub fn set_param(param: AsymptoticParam, sw: &Swimmer, pt: &Point, value: f64) -> Point {
@@ -588,15 +911,15 @@ pub fn check(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<ClaimResult,
     let points = match info.kind {
         ClaimKind::Asymptotic { param, .. } | ClaimKind::Exponent { param, .. } => {
             let custom = claim.local_points(sw, pt);
-            if custom.len() >= 3 {
+            if custom.len() >= MIN_STUDY_POINTS {
                 custom
             } else {
                 let v = claim.param_value(sw, pt);
-                let up: Vec<Point> = [1.0, 2.0, 4.0].iter().map(|f| set_param(param, sw, pt, v * f)).collect();
+                let up: Vec<Point> = LOCAL_FACTORS.iter().map(|f| set_param(param, sw, pt, v * f)).collect();
                 if up.iter().all(|q| claim.applies(sw, q).is_ok()) {
                     up
                 } else {
-                    [1.0, 0.5, 0.25].iter().map(|f| set_param(param, sw, pt, v * f)).collect()
+                    LOCAL_FACTORS.iter().map(|f| set_param(param, sw, pt, v / f)).collect()
                 }
             }
         }
@@ -626,6 +949,12 @@ mod tests {
             let pred = match self.mode {
                 0 => one + &a,                 // exp(a) − (1 + a) ~ a²/2
                 1 => one + &(a.clone() * &a.like(0.5)), // ~ 0.5 a: order 1
+                // the right formula with a planted relative error of 10⁻³:
+                // the error stops at 10⁻³ below a ≈ 0.045
+                3 => (one + &a) * &a.like(1.0 + 1e-3),
+                // a true order-2 law whose error changes sign at a = 0.05:
+                // exp a − pred = a² − 20a³ + O(a³)
+                4 => one + &a + &(a.clone() * &a * &a.like(-0.5)) + &(a.clone() * &a * &a * &a.like(20.0 - 1.0 / 6.0)),
                 _ => one + &a,
             };
             // mode 2: a "measurement" whose value depends on the rung by
@@ -653,7 +982,8 @@ mod tests {
             pt.a
         }
         fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-            (0..6).map(|k| Point::new(0.1 / 2f64.powi(k), 1.0)).collect()
+            let start = if self.mode == 4 { 0.2 } else { 0.1 };
+            (0..7).map(|k| Point::new(start / 2f64.powi(k), 1.0)).collect()
         }
         fn last_rung(&self) -> usize {
             2
@@ -688,6 +1018,41 @@ mod tests {
         let r = study(&synthetic(1), &sw, true).unwrap();
         assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
         assert!((r.measured_order.unwrap() - 1.0).abs() < 0.15, "{:?}", r.measured_order);
+    }
+
+    #[test]
+    fn a_planted_relative_error_of_a_thousandth_is_refuted() {
+        let sw = Swimmer::paper_helix();
+        let r = study(&synthetic(3), &sw, true).unwrap();
+        assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
+        assert!(r.reason.contains("nearest the limit"), "{}", r.reason);
+    }
+
+    #[test]
+    fn a_true_law_whose_error_changes_sign_is_not_refuted() {
+        let sw = Swimmer::paper_helix();
+        let r = study(&synthetic(4), &sw, true).unwrap();
+        assert_ne!(r.verdict, Verdict::Refuted, "{}", r.reason);
+        assert!(r.reason.contains("changes sign"), "{}", r.reason);
+    }
+
+    #[test]
+    fn power_of_a_clean_study_detects_small_changes_and_sign_flips() {
+        let sw = Swimmer::paper_helix();
+        let r = study(&synthetic(0), &sw, true).unwrap();
+        let p = r.power.clone().expect("an asymptotic claim has a power");
+        assert_eq!(p.unperturbed, r.verdict);
+        // the smallest error of the study is a²/2 ≈ 5·10⁻⁶ at a = 1.6·10⁻³
+        assert!(p.smallest_relative_detected.is_some_and(|d| d <= 1e-3), "{p:?}");
+        assert_eq!((p.sign_flips_detected, p.sign_flips), (1, 1), "{p:?}");
+    }
+
+    #[test]
+    fn check_judges_from_five_points() {
+        let sw = Swimmer::paper_helix();
+        let r = check(&synthetic(0), &sw, &Point::new(1e-3, 1.0)).unwrap();
+        assert_eq!(r.points.len(), 5);
+        assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! Claims about the relative equilibria of (sysQ) (issue 8; the paper cites
+//! Claims about the relative equilibria of (sysQ) (the paper cites
 //! their full classification to its references and uses them for fig.
 //! "param regimes"): every equilibrium found is a zero of the vector field,
 //! the count changes only where an eigenvalue crosses zero, and at small a
@@ -39,6 +39,13 @@ impl Measure for Zeros {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
         let m64 = Model::new(sim.d64.p.clone(), Params::new(pt.a, pt.psi)?);
         let found = all_equilibria(&m64, &sim.d64);
+        if found.is_empty() {
+            // nothing found is nothing checked, not a confirmation
+            return Err(ClaimError::NotApplicable {
+                claim: ZEROS_INFO.id.into(),
+                reason: format!("no relative equilibrium was found at a = {}, ψ = {}: nothing to check", pt.a, pt.psi),
+            });
+        }
         let model = sim.model(pt.a, pt.psi)?;
         let mut res = Vec::new();
         for e in &found {
@@ -133,6 +140,13 @@ impl Measure for CountChanges {
                 bad.push(format!("ψ ≈ {lo:.9}: smallest |Re μ| = {m:.2e}"));
             }
         }
+        if changes == 0 {
+            // a count that never changes has no change to check
+            return Err(ClaimError::NotApplicable {
+                claim: CC_INFO.id.into(),
+                reason: format!("the counts do not change along ψ at a = {}: nothing to check", pt.a),
+            });
+        }
         let pred = "changes at zero eigenvalues".to_string();
         let meas = if bad.is_empty() { pred.clone() } else { format!("change without a zero eigenvalue ({})", bad.join("; ")) };
         let zero = sim.num(0.0);
@@ -219,8 +233,13 @@ impl Claim for LowAMatch {
         pt.a
     }
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let n = if quick { 4 } else { 6 };
+        // as the studies of section 3: both signs of cos ψ, the quick study
+        // one halving short of the full one
+        let n = if quick { 7 } else { 8 };
         let psi = FRAC_PI_2 - sw.d.iota / 3.0;
-        (0..n).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect()
+        [psi, std::f64::consts::PI - psi]
+            .into_iter()
+            .flat_map(|psi| (0..n).map(move |k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)))
+            .collect()
     }
 }

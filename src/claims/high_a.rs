@@ -621,6 +621,24 @@ pub fn study_a0(sw: &Swimmer) -> f64 {
     (x / e).round() * e
 }
 
+/// The points of a large-a study at ψ (and π − ψ in the full study, the
+/// other sign of cos ψ): the quick study a₀/2 … 4a₀, the full one a₀ … 8a₀,
+/// four values each (the cost of a point of the drift rate grows like
+/// a^1.7).
+pub fn study_grid(sw: &Swimmer, quick: bool, psi: f64) -> Vec<Point> {
+    study_grid_n(sw, quick, psi, 4)
+}
+
+/// As [`study_grid`] with `n` values of a per ψ, for the claims whose cost
+/// grows only like a (one field period after an a-independent transient):
+/// their O(1/a) error must fall below a wrong constant of 1 %, which takes
+/// a up to 16a₀ (quick) and 64a₀ (full).
+pub fn study_grid_n(sw: &Swimmer, quick: bool, psi: f64, n: usize) -> Vec<Point> {
+    let a0 = study_a0(sw);
+    let (first, psis) = if quick { (0.5 * a0, vec![psi]) } else { (a0, vec![psi, PI - psi]) };
+    psis.into_iter().flat_map(|psi| (0..n).map(move |k| Point::new(first * 2f64.powi(k as i32), psi))).collect()
+}
+
 /// a₀·2ᵏ, k = 0 … n−1.
 pub fn study_as(sw: &Swimmer, n: usize) -> Vec<f64> {
     let a0 = study_a0(sw);
@@ -840,7 +858,7 @@ impl Measure for GuidingSystem {
 impl Claim for GuidingSystem {
     dynamic_boilerplate!(GUIDE_INFO);
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_as(sw, if quick { 3 } else { 4 }).into_iter().map(|a| Point::new(a, GUIDE_PSI)).collect()
+        study_grid(sw, quick, GUIDE_PSI)
     }
     fn last_rung(&self) -> usize {
         1
@@ -892,7 +910,7 @@ impl Measure for Alignment {
 impl Claim for Alignment {
     dynamic_boilerplate!(ALIGN_INFO);
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_as(sw, if quick { 3 } else { 4 }).into_iter().map(|a| Point::new(a, ALIGN_PSI)).collect()
+        study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 })
     }
     fn last_rung(&self) -> usize {
         1
@@ -953,7 +971,7 @@ impl Measure for Mismatch {
 impl Claim for Mismatch {
     dynamic_boilerplate!(MISMATCH_INFO);
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_as(sw, if quick { 3 } else { 4 }).into_iter().map(|a| Point::new(a, MISMATCH_PSI)).collect()
+        study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 })
     }
     fn last_rung(&self) -> usize {
         1
@@ -1454,9 +1472,11 @@ impl Measure for DriftRate {
 impl Claim for DriftRate {
     dynamic_boilerplate!(DRIFT_INFO);
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let n = if quick { 3 } else { 4 };
-        let psis: &[f64] = if quick { &DRIFT_PSIS[..1] } else { &DRIFT_PSIS };
-        psis.iter().flat_map(|&psi| study_as(sw, n).into_iter().map(move |a| Point::new(a, psi))).collect()
+        // both signs of cos ψ in the quick study too: ς enters the drift rate
+        DRIFT_PSIS
+            .iter()
+            .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
+            .collect()
     }
     fn first_rung(&self) -> usize {
         1

@@ -83,15 +83,28 @@ fn equilibrium_side(sw: &Swimmer, psi: f64) -> Result<(), String> {
     }
 }
 
-/// The ψ of the studies on the periodic side: the middle of (0, π/2 − ι).
-fn study_psi(sw: &Swimmer) -> f64 {
-    (FRAC_PI_2 - sw.d.iota) / 2.0
+/// The ψ of the studies on the periodic side: the middle of (0, π/2 − ι)
+/// and its mirror image in π − ψ (cos ψ of both signs: every term odd in
+/// cos ψ is exercised).
+fn study_psis(sw: &Swimmer) -> [f64; 2] {
+    let psi = (FRAC_PI_2 - sw.d.iota) / 2.0;
+    [psi, PI - psi]
 }
 
-/// The a of the studies: 0.2·σ₂ halved `n` times.
-fn study_as(sw: &Swimmer, n: usize) -> Vec<f64> {
-    (0..n).map(|k| 0.2 * sw.d.sigma2 / 2f64.powi(k as i32)).collect()
+/// Points of the studies in a: 0.2·σ₂ halved n − 1 times, `n` =
+/// [`LOW_A_QUICK`] or [`LOW_A_FULL`], at each ψ of `psis`. The quick study
+/// reaches the same smallest a as the full one less one halving: a wrong
+/// term or constant shows where the O(a) error has fallen below it, and the
+/// cost of a point grows only like 1/a (its period).
+fn study_grid(sw: &Swimmer, quick: bool, psis: &[f64]) -> Vec<Point> {
+    let n = if quick { LOW_A_QUICK } else { LOW_A_FULL };
+    psis.iter().flat_map(|&psi| (0..n).map(move |k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k as i32), psi))).collect()
 }
+
+/// Points per ψ of the quick studies in a.
+const LOW_A_QUICK: usize = 7;
+/// Points per ψ of the full studies in a.
+const LOW_A_FULL: usize = 8;
 
 /// Time for the inner layer to decay below the working precision:
 /// (bits·ln 2 + 10)/r, r the fast relaxation rate (the smaller eigenvalue of A).
@@ -168,7 +181,7 @@ macro_rules! low_a_boilerplate {
             pt.a
         }
         fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-            study_as(sw, if quick { 4 } else { 6 }).into_iter().map(|a| Point::new(a, study_psi(sw))).collect()
+            study_grid(sw, quick, &study_psis(sw))
         }
         fn last_rung(&self) -> usize {
             3
@@ -511,7 +524,7 @@ impl Claim for Equilibrium {
     }
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
         let psi = FRAC_PI_2 - sw.d.iota / 2.0;
-        study_as(sw, if quick { 4 } else { 6 }).into_iter().map(|a| Point::new(a, psi)).collect()
+        study_grid(sw, quick, &[psi, PI - psi])
     }
 }
 
@@ -759,14 +772,18 @@ impl Claim for PaperErrorBounds {
         pt.psi
     }
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let n = if quick { 2 } else { 5 };
+        // fractions of each range, from its end at the regime boundary
+        // (where the error is largest, so a bound that fails, fails there
+        // first) outwards; the quick study keeps the end and the middle
+        let fs: &[f64] = if quick { &[0.05, 0.5] } else { &[0.05, 0.1, 0.3, 0.5, 0.7, 0.9] };
         let mut v = Vec::new();
         for (a, _, l, r) in PAPER_BOUNDS {
             let lo = FRAC_PI_2 - sw.d.iota - l;
             let hi = FRAC_PI_2 + sw.d.iota + r;
-            for k in 0..n {
-                let f = (k as f64 + 0.5) / n as f64;
-                v.push(Point::new(a, lo * f));
+            for &f in fs {
+                // the left range runs from the boundary end lo down to 0
+                let f_left = 1.0 - f;
+                v.push(Point::new(a, lo * f_left));
                 v.push(Point::new(a, hi + (PI - hi) * f));
             }
         }

@@ -46,6 +46,7 @@ pub mod high_a;
 pub mod low_a;
 pub mod model;
 pub mod numerics;
+pub mod power;
 pub mod registry;
 pub mod small_psi;
 pub mod so3;
@@ -194,16 +195,31 @@ pub struct Raw<R> {
     pub labels: Option<(String, String)>,
     /// Free remark shown in the report.
     pub note: Option<String>,
+    /// The quantity itself, when the study judges a normalised version of
+    /// it (blocks pooled with weights).
+    pub physical: Option<Physical>,
+}
+
+/// A prediction and a measurement in the paper's units, beside the
+/// normalised ones a study judges, and the normalisation.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Physical {
+    /// Prediction, as the quantity itself.
+    pub predicted: Vec<f64>,
+    /// Measurement, as the quantity itself.
+    pub measured: Vec<f64>,
+    /// How the study's values are made from these.
+    pub normalisation: String,
 }
 
 impl<R: Real> Raw<R> {
     /// Scalar prediction and measurement.
     pub fn scalar(predicted: R, measured: R) -> Self {
-        Raw { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None }
+        Raw { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None }
     }
     /// Vector prediction and measurement.
     pub fn vector(predicted: Vec<R>, measured: Vec<R>) -> Self {
-        Raw { predicted, measured, own_error: 0.0, labels: None, note: None }
+        Raw { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None }
     }
     /// With the measurement's own error estimate.
     pub fn with_own_error(mut self, e: f64) -> Self {
@@ -227,6 +243,9 @@ pub struct RawF {
     pub measured: Vec<f64>,
     /// Measurement as decimals with every digit the precision carries.
     pub measured_decimal: Vec<String>,
+    /// pred − meas, component by component, computed at the working
+    /// precision and then rounded (so an error of 10⁻⁴⁰ survives).
+    pub difference: Vec<f64>,
     /// ‖pred − meas‖₂.
     pub abs_error: f64,
     /// abs_error / ‖meas‖₂ (abs_error when the measurement is 0).
@@ -239,6 +258,8 @@ pub struct RawF {
     pub labels: Option<(String, String)>,
     /// Note.
     pub note: Option<String>,
+    /// The quantity itself, when the study judges a normalised version.
+    pub physical: Option<Physical>,
     /// Working precision.
     pub bits: u32,
 }
@@ -248,10 +269,12 @@ impl<R: Real> From<Raw<R>> for RawF {
         let zero = r.measured.first().or(r.predicted.first()).map(|x| x.zero_like()).unwrap_or_else(|| R::from_f64(0.0, 53));
         let mut d2 = zero.clone();
         let mut m2 = zero.clone();
+        let mut difference = Vec::with_capacity(r.predicted.len());
         for (p, m) in r.predicted.iter().zip(&r.measured) {
             let d = p.clone() - m;
             d2.add_mul(&d, &d);
             m2.add_mul(m, m);
+            difference.push(d.to_f64());
         }
         let abs = d2.sqrt();
         let mn = m2.sqrt();
@@ -261,12 +284,14 @@ impl<R: Real> From<Raw<R>> for RawF {
             predicted: r.predicted.iter().map(Real::to_f64).collect(),
             measured: r.measured.iter().map(Real::to_f64).collect(),
             measured_decimal: r.measured.iter().map(|x| x.to_decimal(digits)).collect(),
+            difference,
             abs_error: abs.to_f64(),
             rel_error: rel.to_f64(),
             measured_norm: mn.to_f64(),
             own_error: r.own_error,
             labels: r.labels,
             note: r.note,
+            physical: r.physical,
             bits: zero.prec(),
         }
     }

@@ -153,8 +153,12 @@ impl Claim for SvdFrames {
 }
 
 /// `swimmer/iota-zeta` (sec-Pmat): η₀ = cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂)
-/// with ι ∈ \[0, π/2), ζ ∈ \[0, 2π): reconstruction residual from the angles,
-/// and the ranges as 0/1 indicators.
+/// with ι ∈ \[0, π/2), ζ ∈ \[0, 2π). Predicted: the components of the right
+/// side in the β frame, (cos ι, sin ι sin ζ, −sin ι cos ζ), from the
+/// swimmer's ι and ζ. Measured: the components (η₀·β₀, η₀·β₁, η₀·β₂) of
+/// η₀ = M₂₂⁻¹m/‖M₂₂⁻¹m‖ solved afresh from the swimmer's M₂₂ and m by
+/// Cramer's rule (not the η₀ that ι and ζ were computed from), and the ranges
+/// as 0/1 indicators (predicted 0).
 pub struct IotaZeta;
 
 static IZ_INFO: ClaimInfo = ClaimInfo {
@@ -166,29 +170,49 @@ static IZ_INFO: ClaimInfo = ClaimInfo {
     corrects: None,
 };
 
-/// The reconstruction residual of `swimmer/iota-zeta`.
-pub fn iota_zeta_residuals<R: Real>(d: &crate::swimmer::Derived<R>) -> Vec<R> {
+/// The right side cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂) in the β frame.
+pub fn iota_zeta_components<R: Real>(d: &crate::swimmer::Derived<R>) -> [R; 3] {
     let (ci, si) = (d.iota.cos(), d.iota.sin());
     let (cz, sz) = (d.zeta.cos(), d.zeta.sin());
-    let rec = d.beta[0].scale(&ci).add(&d.beta[1].scale(&(si.clone() * &sz)).sub(&d.beta[2].scale(&(si * &cz))));
+    [ci, si.clone() * &sz, (si * &cz).neg()]
+}
+
+/// η₀ = M₂₂⁻¹m/‖M₂₂⁻¹m‖ by Cramer's rule on the swimmer's matrix and moment.
+fn eta0_by_cramer<R: Real>(d: &crate::swimmer::Derived<R>) -> Vec3<R> {
+    let m = &d.m22;
+    let cols = [m.col(0), m.col(1), m.col(2)];
+    let det = cols[0].dot(&cols[1].cross(&cols[2]));
+    let mut x = Vec::with_capacity(3);
+    for k in 0..3 {
+        let mut c = cols.clone();
+        c[k] = d.moment.clone();
+        x.push(c[0].dot(&c[1].cross(&c[2])) / &det);
+    }
+    let v = Vec3::new(x[0].clone(), x[1].clone(), x[2].clone());
+    v.normalize()
+}
+
+/// Prediction and measurement of `swimmer/iota-zeta`.
+pub fn iota_zeta_residuals<R: Real>(d: &crate::swimmer::Derived<R>) -> (Vec<R>, Vec<R>) {
+    let eta = eta0_by_cramer(d);
     let zero = d.iota.zero_like();
     let pi = R::pi(zero.prec());
     let half_pi = pi.clone() / &zero.like(2.0);
     let two_pi = pi * &zero.like(2.0);
     let in_iota = d.iota >= zero && d.iota < half_pi;
     let in_zeta = d.zeta >= zero && d.zeta < two_pi;
-    vec![
-        rec.sub(&d.eta[0]).max_abs(),
-        if in_iota { zero.clone() } else { zero.like(1.0) },
-        if in_zeta { zero.clone() } else { zero.like(1.0) },
-    ]
+    let mut pred: Vec<R> = iota_zeta_components(d).to_vec();
+    let mut meas: Vec<R> = (0..3).map(|k| eta.dot(&d.beta[k])).collect();
+    pred.extend([zero.clone(), zero.clone()]);
+    meas.push(if in_iota { zero.clone() } else { zero.like(1.0) });
+    meas.push(if in_zeta { zero.clone() } else { zero.like(1.0) });
+    (pred, meas)
 }
 
 impl Measure for IotaZeta {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
-        let r = iota_zeta_residuals(&sim.d);
-        let zero = sim.d.iota.zero_like();
-        Ok(Raw::vector(vec![zero; r.len()], r))
+        let (pred, meas) = iota_zeta_residuals(&sim.d);
+        Ok(Raw::vector(pred, meas))
     }
 }
 

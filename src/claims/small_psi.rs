@@ -98,9 +98,18 @@ pub const SAMPLES: usize = 32;
 pub const SWEEP_A: [f64; 6] = [1e-3, 1e-2, 1e-1, 1.0, 10.0, 100.0];
 /// ε of the first-order studies: 10⁻¹ … 10⁻³ by half decades.
 pub const STUDY_EPS: [f64; 5] = [1e-1, 0.031_622_776_601_683_79, 1e-2, 0.003_162_277_660_168_379, 1e-3];
-/// ε of the quick first-order studies: 10⁻¹ … 10^(−7/4) by quarter decades
-/// (the larger ε keep the errors resolvable in f64 on every shipped swimmer).
-pub const STUDY_EPS_QUICK: [f64; 4] = [1e-1, 0.056_234_132_519_034_91, 0.031_622_776_601_683_79, 0.017_782_794_100_389_23];
+/// ε of the quick first-order studies: 10⁻¹ … 10^(−9/4) by quarter decades.
+/// They reach ε ≈ 0.006 so that the first-order error (O(ε) relative) falls
+/// well below a wrong constant of 1 %: at ε = 0.018 it is still a few per
+/// cent on some swimmers. The a of the sweep stop at [`QUICK_A_MAX`].
+pub const STUDY_EPS_QUICK: [f64; 6] = [
+    1e-1,
+    0.056_234_132_519_034_91,
+    0.031_622_776_601_683_79,
+    0.017_782_794_100_389_23,
+    1e-2,
+    0.005_623_413_251_903_491,
+];
 
 // ------------------------------------------------------- small 2-vectors
 
@@ -600,13 +609,17 @@ fn blocks(pt: &Point, sweep: &[f64]) -> Vec<(f64, f64)> {
     }
 }
 
-/// Local study of a sweep point: ε, ε/2, ε/4.
+/// Local study of a sweep point: ε, ε/2, … ε/16 (five points, as every
+/// `check`).
 fn sweep_local(pt: &Point) -> Vec<Point> {
     match pt.eps {
-        Some(e) => [1.0, 0.5, 0.25].iter().map(|f| Point { eps: Some(e * f), ..*pt }).collect(),
+        Some(e) => LOCAL_EPS_FACTORS.iter().map(|f| Point { eps: Some(e * f), ..*pt }).collect(),
         None => vec![*pt],
     }
 }
+
+/// The factors of ε of a local study (`check`).
+const LOCAL_EPS_FACTORS: [f64; 5] = [1.0, 0.5, 0.25, 0.125, 0.0625];
 
 /// Sweep points at each ε, sweeping the a up to `a_max`.
 fn sweep_points(eps: &[f64], a_max: f64) -> Vec<Point> {
@@ -840,8 +853,13 @@ impl Measure for OrbitClaim {
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         let mut notes = Vec::new();
+        let mut phys_pred = Vec::new();
+        let mut phys_meas = Vec::new();
+        let mut weights = Vec::new();
         for o in &orbits {
             let (p, m, note) = self.block(sim, o)?;
+            phys_pred.extend(p.iter().map(Real::to_f64));
+            phys_meas.extend(m.iter().map(Real::to_f64));
             let scale = if self.relative() {
                 norm(&m)
             } else {
@@ -860,6 +878,7 @@ impl Measure for OrbitClaim {
                 if note.is_empty() { String::new() } else { format!(" ({note})") }
             ));
             let inv = o.a.like(1.0) / &scale;
+            weights.push(format!("{:.6e} (a = {:.0e})", inv.to_f64(), o.a.to_f64()));
             pred.extend(p.into_iter().map(|x| x * &inv));
             meas.extend(m.into_iter().map(|x| x * &inv));
         }
@@ -868,7 +887,18 @@ impl Measure for OrbitClaim {
         } else {
             "one block".to_string()
         };
-        Ok(Raw::vector(pred, meas).with_note(format!("{head}: {}", notes.join("; "))))
+        let mut raw = Raw::vector(pred, meas).with_note(format!("{head}: {}", notes.join("; ")));
+        raw.physical = Some(crate::claims::Physical {
+            predicted: phys_pred,
+            measured: phys_meas,
+            normalisation: format!(
+                "each block multiplied by {} ({}) before pooling: {}",
+                if self.relative() { "1/‖meas‖" } else { "1/(rms ‖u⁽¹⁾‖)" },
+                if self.relative() { "relative" } else { "absolute" },
+                weights.join(", ")
+            ),
+        });
+        Ok(raw)
     }
 }
 
@@ -1027,7 +1057,7 @@ pub const DRIFT_A: [f64; 3] = [1e-2, 1e-1, 1.0];
 pub const DRIFT_EPS: [f64; 5] = [0.16, 0.08, 0.04, 0.02, 0.01];
 /// ε of the quick drift studies (half octaves; the drift divided by ε² loses
 /// resolution fast as ε decreases).
-pub const DRIFT_EPS_QUICK: [f64; 4] = [0.16, 0.113_137_084_989_847_6, 0.08, 0.056_568_542_494_923_8];
+pub const DRIFT_EPS_QUICK: [f64; 6] = [0.16, 0.113_137_084_989_847_6, 0.08, 0.056_568_542_494_923_8, 0.04, 0.028_284_271_247_461_9];
 
 impl Measure for PhaseDrift {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
@@ -1226,12 +1256,14 @@ macro_rules! eps_boilerplate {
             eps_of(pt)
         }
         fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-            let n = if quick { 4 } else { 6 };
+            // evaluations of formulas along the exact motion, cheap: the quick
+            // study is the full one less its last halving
+            let n = if quick { 7 } else { 8 };
             (0..n).map(|k| 0.1 / 2f64.powi(k)).map(|e| Point::with_eps(1.0, e.asin(), e)).collect()
         }
         fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
             let e = eps_of(pt);
-            [1.0, 0.5, 0.25].iter().map(|f| Point::with_eps(pt.a, (e * f).asin(), e * f)).collect()
+            LOCAL_EPS_FACTORS.iter().map(|f| Point::with_eps(pt.a, (e * f).asin(), e * f)).collect()
         }
         fn first_rung(&self) -> usize {
             crate::sim::LADDER.len() - 1

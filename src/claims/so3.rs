@@ -282,11 +282,11 @@ impl Claim for Expansion {
     fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
         study_eps(quick).into_iter().map(|e| Point::with_eps(1.0, 1.0, e)).collect()
     }
-    /// A local check at ε uses ε, ε/10, ε/100 (the default doubling would
+    /// A local check at ε uses ε, ε/10, … ε/10⁴ (the default doubling would
     /// leave the regime for ε near 0.5 and resolve less).
     fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
         let e = pt.eps.unwrap_or(1e-3);
-        [1.0, 0.1, 0.01].iter().map(|f| Point::with_eps(pt.a, pt.psi, e * f)).collect()
+        [1.0, 0.1, 0.01, 1e-3, 1e-4].iter().map(|f| Point::with_eps(pt.a, pt.psi, e * f)).collect()
     }
     /// 256 bits only: the residual at ε = 10⁻¹⁰ is 10⁻³⁰, out of reach of f64.
     fn first_rung(&self) -> usize {

@@ -30,9 +30,9 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             let lim = global_budget(timeout, max_steps)?;
             simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, lim, format)
         }
-        Command::Verify { swimmer, format, quick, strict, quiet, only, timeout, max_steps } => {
+        Command::Verify { swimmer, format, quick, strict, quiet, only, power, timeout, max_steps } => {
             global_budget(timeout, max_steps)?;
-            verify(&swimmer, format, quick, strict, quiet, only)
+            verify(&swimmer, format, quick, strict, quiet, only, power)
         }
         Command::Check { claim, a, psi, eps, swimmer, precision, timeout, max_steps, format } => {
             global_budget(timeout, max_steps)?;
@@ -361,7 +361,7 @@ fn progress_bar(n: usize, quiet: bool) -> ProgressBar {
     pb
 }
 
-fn verify(sw: &str, format: Format, quick: bool, strict: bool, quiet: bool, only: Option<String>) -> anyhow::Result<i32> {
+fn verify(sw: &str, format: Format, quick: bool, strict: bool, quiet: bool, only: Option<String>, power: bool) -> anyhow::Result<i32> {
     let sw = load(sw)?;
     let rep = if let Some(prefix) = only {
         let claims: Vec<_> = registry::all().into_iter().filter(|c| c.info().id.starts_with(&prefix)).collect();
@@ -396,6 +396,9 @@ fn verify(sw: &str, format: Format, quick: bool, strict: bool, quiet: bool, only
         Format::Markdown => print!("{}", report::render_markdown(&rep)),
         Format::Table => print!("{}", report::render_table(&rep)),
     }
+    if power && !matches!(format, Format::Json) {
+        print!("{}", report::render_power(&rep));
+    }
     Ok(if strict && rep.count(Verdict::Refuted) > 0 { 1 } else { 0 })
 }
 
@@ -423,8 +426,12 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
                 "a": a,
                 "psi": psi,
                 "eps": eps,
-                "predicted": p0.map(|p| p.predicted.clone()),
-                "measured": p0.map(|p| p.measured.clone()),
+                // the quantity itself; a study's normalised values beside it
+                "predicted": p0.map(|p| p.physical.as_ref().map_or_else(|| p.predicted.clone(), |q| q.predicted.clone())),
+                "measured": p0.map(|p| p.physical.as_ref().map_or_else(|| p.measured.clone(), |q| q.measured.clone())),
+                "study_predicted": p0.and_then(|p| p.physical.as_ref().map(|_| p.predicted.clone())),
+                "study_measured": p0.and_then(|p| p.physical.as_ref().map(|_| p.measured.clone())),
+                "normalisation": p0.and_then(|p| p.physical.as_ref().map(|q| q.normalisation.clone())),
                 "abs_error": p0.map(|p| p.abs_error),
                 "rel_error": p0.map(|p| p.rel_error),
                 "integration_error": p0.map(|p| p.integration_error),
@@ -455,6 +462,14 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
                     p.accuracy,
                     if p.reason.is_empty() { String::new() } else { format!("— {}", p.reason) }
                 );
+                if let Some(q) = &p.physical {
+                    println!(
+                        "                 the quantity itself: predicted {:?}\n                                      measured  {:?}\n                 {}",
+                        q.predicted.iter().map(|x| format!("{x:.10e}")).collect::<Vec<_>>(),
+                        q.measured.iter().map(|x| format!("{x:.10e}")).collect::<Vec<_>>(),
+                        q.normalisation
+                    );
+                }
                 if let Some(n) = &p.note {
                     println!("                 note: {n}");
                 }

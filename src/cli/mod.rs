@@ -115,6 +115,11 @@ pub enum Command {
         /// Only the claims whose id starts with this.
         #[arg(long)]
         only: Option<String>,
+        /// Also print the power of every study: the smallest relative change
+        /// of each prediction, and the sign flips of its components, that the
+        /// same measurements refute (JSON always carries it as `power`).
+        #[arg(long)]
+        power: bool,
         /// Wall-clock budget in seconds for all integrations of the command;
         /// when it runs out, the remaining points are `inconclusive` (timeout).
         #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]

@@ -181,3 +181,31 @@ pub fn condition(m: &Mat3<f64>) -> f64 {
     let e = nalgebra::SymmetricEigen::new(magswim::linalg::na::mat3(m)).eigenvalues;
     e.max() / e.min()
 }
+
+/// The proptest configuration of one property block: `cases` cases (or
+/// `PROPTEST_CASES` from the environment, for deeper runs) and its own seed,
+/// `PROPTEST_RNG_SEED` (fixed in `.cargo/config.toml`, so CI draws the same
+/// swimmers every run) salted with `salt`, so that each property draws its
+/// own swimmers instead of every property drawing the same ones.
+pub fn seeded(cases: u32, salt: &str) -> ProptestConfig {
+    let base = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.trim().parse::<u64>().ok()).unwrap_or(20191130);
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|s| s.trim().parse().ok()).unwrap_or(cases);
+    ProptestConfig { cases, rng_seed: proptest::test_runner::RngSeed::Fixed(base ^ salt_of(salt)), ..ProptestConfig::default() }
+}
+
+/// FNV-1a of `s`: a stable 64-bit salt.
+pub fn salt_of(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+/// The seed of a quickcheck generator: `QUICKCHECK_SEED` from the environment
+/// (default the proptest seed) salted with `salt`, so quickcheck properties
+/// are as deterministic as the proptest ones.
+pub fn quickcheck_gen(salt: &str) -> quickcheck::Gen {
+    let base = std::env::var("QUICKCHECK_SEED")
+        .or_else(|_| std::env::var("PROPTEST_RNG_SEED"))
+        .ok()
+        .and_then(|s| s.trim().parse::<u64>().ok())
+        .unwrap_or(20191130);
+    quickcheck::Gen::from_size_and_seed(100, base ^ salt_of(salt))
+}
