@@ -32,11 +32,14 @@ fn out() -> std::path::PathBuf {
 fn small_a_comparison() {
     let sw = Swimmer::paper_helix();
     let f = figures::small_a_comp(&sw, 3).unwrap();
-    // measured and predicted periods agree to a few per cent at a = 10⁻³
+    // measured and predicted periods agree at a = 10⁻³ to the O(a²)
+    // relative error of the helix (4.5·10⁻³ at a = 0.01, so ~5·10⁻⁵ here);
+    // 10⁻³ is 20 times that and 50 times below a 5 % mismatch
     let meas = &f.panels[0].series[0].points;
     let pred = &f.panels[0].series[1].points;
+    assert!(!meas.is_empty() && meas.len() == pred.len());
     for (m, p) in meas.iter().zip(pred) {
-        assert!((m.1 - p.1).abs() / m.1 < 0.05, "{m:?} vs {p:?}");
+        assert!((m.1 - p.1).abs() / m.1 < 1e-3, "{m:?} vs {p:?}");
     }
     check(&f, &out());
 }

@@ -82,12 +82,18 @@ fn infinite_period_grows_like_inverse_square_root() {
     assert!((r.measured_order.unwrap() + 0.5).abs() < 0.1);
 }
 
-/// The quick sweep of section 6.3's bounds stays inside the ranges where
-/// they hold; the full sweep (and `check` at a = 0.0159, ψ = 2.80) finds the
-/// bound 0.0198 exceeded near the right end of its stated range.
+/// The sweep of section 6.3's bounds, quick and full, samples each range
+/// from its end at the regime boundary (where the error is largest): both
+/// find the bounds 0.0198 (a = 0.0159) and 0.0291 (a = 0.0208) exceeded at
+/// the start of their right ranges, the others hold; `check` at a = 0.0159,
+/// ψ = 2.80 refutes it too.
 #[test]
 fn paper_error_bounds() {
-    assert_verdict("low-a/paper-error-bounds", Verdict::Confirmed);
+    let r = assert_verdict("low-a/paper-error-bounds", Verdict::Refuted);
+    let refuting: Vec<(f64, f64)> = r.points.iter().filter(|p| p.verdict == Verdict::Refuted).map(|p| (p.a, p.psi)).collect();
+    assert!(!refuting.is_empty() && refuting.iter().all(|(a, psi)| (*a == 0.0159 || *a == 0.0208) && *psi > 2.7), "{refuting:?}");
+    let full = study(registry::find("low-a/paper-error-bounds").unwrap().as_ref(), &Swimmer::paper_helix(), false).unwrap();
+    assert_eq!(full.verdict, Verdict::Refuted, "{}", full.reason);
     let c = registry::find("low-a/paper-error-bounds").unwrap();
     let r = check(c.as_ref(), &Swimmer::paper_helix(), &Point::new(0.0159, 2.80)).unwrap();
     assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
@@ -95,10 +101,15 @@ fn paper_error_bounds() {
     assert!((m - 0.0353).abs() < 5e-4, "relative error {m}");
 }
 
-/// A point outside the regime is inconclusive, not refuted.
+/// A point outside the regime is not applicable, neither refuted nor
+/// confirmed; a claim about the paper's helix does not apply to another
+/// swimmer.
 #[test]
-fn outside_the_regime_is_inconclusive() {
+fn outside_the_regime_is_not_applicable() {
     let c = registry::find("low-a/period").unwrap();
     let r = check(c.as_ref(), &Swimmer::paper_helix(), &Point::new(0.5, 0.2)).unwrap();
-    assert_eq!(r.verdict, Verdict::Inconclusive, "{}", r.reason);
+    assert_eq!(r.verdict, Verdict::NotApplicable, "{}", r.reason);
+    let other = magswim::swimmer::file::shipped("generic-body").unwrap();
+    let c = registry::find("low-a/paper-error-bounds").unwrap();
+    assert_eq!(study(c.as_ref(), &other, true).unwrap().verdict, Verdict::NotApplicable);
 }

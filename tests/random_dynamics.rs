@@ -40,3 +40,67 @@ proptest! {
         prop_assert_eq!(r.verdict, Verdict::Confirmed, "{} (order {:?}) for {:?}", r.reason, r.measured_order, sw);
     }
 }
+
+/// The printed formulas that the studies refute on the paper's helix (the
+/// paper's misprints, each with a confirmed correction); on a random
+/// swimmer they may be refuted or not (a misprinted term can vanish for
+/// some bodies), every other claim must not be.
+const PRINTED_MISPRINTS: [&str; 13] = [
+    "low-a/equilibrium-interval-iota",
+    "low-a/period-integral",
+    "low-a/paper-error-bounds",
+    "small-psi/rhs-expansion",
+    "small-psi/zeroth-sol",
+    "small-psi/first-order-eq",
+    "small-psi/tau1",
+    "small-psi/second-order-eq",
+    "small-psi/circle-centre",
+    "small-psi/circle-radius",
+    "small-psi/second-order",
+    "small-psi/field-magnetic-frame",
+    "so3/expansion-matrix-form",
+];
+
+proptest! {
+    // a quick `verify` of every claim takes 3–5 s per swimmer on 2 cores
+    #![proptest_config(ProptestConfig { max_shrink_iters: 4, ..common::seeded(3, "random_dynamics/every-claim") })]
+
+    /// Every claim's quick study on a random swimmer: no claim outside the
+    /// paper's misprints is refuted, re-judging the unperturbed measurements
+    /// gives the same verdict, and every confirmed asymptotic study with a
+    /// nonzero prediction refutes every sign flip of a component that carries
+    /// 5 % of it, and a 1 % change of its prediction (both signs) wherever its
+    /// own error nearest the limit is below 0.1 % of the quantity (a study
+    /// whose asymptotic error is still larger cannot see 1 %: it must see
+    /// 10 %; e.g. the mismatch x of a body with small ι, whose O(1/a) error is
+    /// large against x itself).
+    #[test]
+    fn every_claim_on_random_swimmers(sw in common::swimmer_wide()) {
+        let rep = magswim::report::verify(&sw, true, &|_| {}).unwrap();
+        let mut weak = Vec::new();
+        for c in &rep.claims {
+            if !PRINTED_MISPRINTS.contains(&c.claim.as_str()) {
+                prop_assert_ne!(c.verdict, Verdict::Refuted, "{}: {} for {:?}", c.claim, c.reason, sw);
+            }
+            if let Some(p) = &c.power {
+                prop_assert_eq!(p.unperturbed, c.verdict, "{}", c.claim);
+                let nonzero = c.points.iter().any(|q| q.predicted.iter().any(|v| *v != 0.0));
+                let asymptotic = matches!(c.kind, magswim::claims::ClaimKind::Asymptotic { .. });
+                let nearest = c
+                    .points
+                    .iter()
+                    .filter(|q| q.resolved && q.param.is_finite())
+                    .min_by(|a, b| a.param.total_cmp(&b.param))
+                    .map_or(f64::INFINITY, |q| q.rel_error);
+                let required = if nearest <= 1e-3 { 1e-2 } else { 1e-1 };
+                if c.verdict == Verdict::Confirmed && nonzero && asymptotic
+                    && (!p.smallest_relative_detected.is_some_and(|d| d <= required) || p.sign_flips_detected < p.sign_flips)
+                {
+                    weak.push(format!("{}: {:?}", c.claim, p));
+                }
+            }
+        }
+        eprintln!("{:?}: σ₁ {:.4} σ₂ {:.4} ι {:.4} ζ {:.4}\n{}", sw.spec, sw.d.sigma1, sw.d.sigma2, sw.d.iota, sw.d.zeta, magswim::report::render_snapshot(&rep));
+        prop_assert!(weak.is_empty(), "weak studies for {:?}:\n{}", sw, weak.join("\n"));
+    }
+}

@@ -231,9 +231,10 @@ proptest! {
 
     /// Quick dynamic property of `low-a/period` (periodlowa): on a random
     /// swimmer (ι up to 1.2) at a random ψ on the periodic side, the claim's
-    /// study over a = 0.2σ₂ … 0.00625σ₂ (six halvings, as the registry's
-    /// study) confirms the relative error O(a) (the engine's verdict: fitted
-    /// order ≥ 1 − 0.3 − 3s).
+    /// study over a = 0.2σ₂ … 0.2σ₂/2⁸ (nine values, one more than the
+    /// registry's full study) confirms the relative error O(a) (the engine's
+    /// verdict: order nearest the limit ≥ 1 − 0.3), or cannot decide because
+    /// the error changes sign too near the end of the sequence.
     ///
     /// Finding (first run of this property, with three points a = 0.1σ₂,
     /// 0.05σ₂, 0.025σ₂): on some swimmers the period error changes sign near
@@ -241,7 +242,8 @@ proptest! {
     /// three-point fit across the crossover gives order 0.27 and refutes a
     /// true claim. The shrunk case is pinned in
     /// `period_error_changes_sign_on_some_swimmers` below; the property now
-    /// uses the study's deeper sequence, where the asymptotic regime is.
+    /// uses a deeper sequence, where the asymptotic regime is, and the engine
+    /// fits only the points a factor 4 beyond a sign change of the error.
     #[test]
     fn low_a_period_converges_at_order_one(
         sw in common::swimmer_wide(),
@@ -249,9 +251,13 @@ proptest! {
         upper in any::<bool>(),
     ) {
         let psi = periodic_psi(sw.d.iota, f64::from(u) / 1000.0, upper);
-        let points: Vec<Point> = (0..6).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect();
+        let points: Vec<Point> = (0..9).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect();
         let r = run_points(&Period, &sw, &points).unwrap();
-        prop_assert_eq!(r.verdict, Verdict::Confirmed, "ψ = {}: {} for {:?}", psi, r.reason, sw);
+        // a sign change of the error deep in the sequence (the O(1) term of
+        // the period nearly cancels on some bodies at ψ > π/2) leaves too few
+        // points beyond it: inconclusive, never refuted
+        let undecided_by_a_sign_change = r.verdict == Verdict::Inconclusive && r.reason.contains("changes sign");
+        prop_assert!(r.verdict == Verdict::Confirmed || undecided_by_a_sign_change, "ψ = {}: {:?} {} for {:?}", psi, r.verdict, r.reason, sw);
     }
 }
 
@@ -275,18 +281,21 @@ fn spd_blocks_and_unit_vectors_are_what_they_say() {
 /// `low_a_period_converges_at_order_one`: the signed period error
 /// (formula − measured) is +2.03 at a = 0.01 and −0.52 at a = 0.0025, tends
 /// to −1.3 as a → 0 (so the relative error is O(a) with the constant
-/// 1.3/T₀·a), and the engine's six-point study confirms order ≈ 0.9. For
-/// the paper helix the constant vanishes and the error is O(a²).
+/// 1.3/T₀·a). The engine sees the sign change between a = 0.01 and 0.005
+/// and fits only a ≤ 0.0025 (a factor 4 beyond it), where the order is
+/// ≈ 0.9: confirmed. For the paper helix the constant vanishes and the error
+/// is O(a²).
 #[test]
 fn period_error_changes_sign_on_some_swimmers() {
     let sw = magswim::swimmer::random::InvariantSpec { frame: [0.0, 0.0, 0.0], sigma2: 0.05, ratio: 1.68, iota: 0.92, zeta: 5.612, delta: 1.09 }
         .build()
         .unwrap();
     let psi = 2.86623430653209;
-    let pts: Vec<Point> = (0..6).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect();
+    let pts: Vec<Point> = (0..9).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect();
     let r = run_points(&Period, &sw, &pts).unwrap();
     let signed: Vec<f64> = r.points.iter().map(|p| p.predicted[0] - p.measured[0]).collect();
     assert!(signed[0] > 1.0 && signed[2] < -0.3, "{signed:?}");
     assert!((signed[5] + 1.3).abs() < 0.1, "{signed:?}");
     assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
+    assert!(r.reason.contains("changes sign"), "{}", r.reason);
 }

@@ -132,6 +132,9 @@ pub struct PointResult {
     /// pred − meas by component, computed at the working precision.
     #[serde(skip)]
     pub difference: Vec<f64>,
+    /// Components per sample of the vectors (0: unrelated components).
+    #[serde(skip)]
+    pub stride: usize,
     /// ‖pred − meas‖.
     pub abs_error: f64,
     /// ‖pred − meas‖/‖meas‖.
@@ -245,6 +248,7 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
             measured: vec![],
             measured_decimal: vec![],
             difference: vec![],
+            stride: 0,
             abs_error: f64::NAN,
             rel_error: f64::NAN,
             integration_error: f64::NAN,
@@ -295,6 +299,7 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
         measured: cur.measured,
         measured_decimal: cur.measured_decimal,
         difference: cur.difference,
+        stride: cur.stride,
         abs_error: cur.abs_error,
         rel_error: cur.rel_error,
         integration_error: ie,
@@ -558,7 +563,7 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
         .map(|p| p.rel_error)
         .filter(|v| v.is_finite())
         .fold(f64::INFINITY, f64::min);
-    if !exponent_kind && predicts_something && min_rel > RELATIVE_ERROR_CEILING {
+    if !exponent_kind && predicts_something && min_rel.is_finite() && min_rel > RELATIVE_ERROR_CEILING {
         let (x, y) = fitted_values(kind, points);
         return (
             Verdict::Refuted,
@@ -799,6 +804,7 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: String) -> 
         measured: vec![],
         measured_decimal: vec![],
         difference: vec![],
+        stride: 0,
         abs_error: f64::NAN,
         rel_error: f64::NAN,
         integration_error: f64::NAN,

@@ -289,7 +289,7 @@ impl Measure for Pb1 {
             pred.extend(pb1_formula(d, &model.params, &lam).0);
             meas.extend(m.0);
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Raw::vector(pred, meas).with_stride(3))
     }
 }
 
@@ -336,7 +336,7 @@ impl Measure for LambdaOde {
             pred.push(model.params.cos_psi.clone());
             meas.push(q.col(2).dot(&d.beta[0]));
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Raw::vector(pred, meas).with_stride(2))
     }
 }
 
@@ -507,7 +507,7 @@ impl Measure for Equilibrium {
             pred.push(sim.num(sign));
             meas.push(sim.num(if max_re < 0.0 { -1.0 } else { 1.0 }));
         }
-        Ok(Raw::vector(pred, meas).with_note(notes.join("; ")))
+        Ok(Raw::vector(pred, meas).with_stride(2).with_note(notes.join("; ")))
     }
 }
 

@@ -198,6 +198,11 @@ pub struct Raw<R> {
     /// The quantity itself, when the study judges a normalised version of
     /// it (blocks pooled with weights).
     pub physical: Option<Physical>,
+    /// The number of components of one sample when the vectors are samples
+    /// of one quantity (along a period, over blocks): component k of every
+    /// sample is the same component of the quantity. 0: the components are
+    /// unrelated. The power of a study flips a component of every sample.
+    pub stride: usize,
 }
 
 /// A prediction and a measurement in the paper's units, beside the
@@ -215,15 +220,20 @@ pub struct Physical {
 impl<R: Real> Raw<R> {
     /// Scalar prediction and measurement.
     pub fn scalar(predicted: R, measured: R) -> Self {
-        Raw { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None }
+        Raw { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
     }
     /// Vector prediction and measurement.
     pub fn vector(predicted: Vec<R>, measured: Vec<R>) -> Self {
-        Raw { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None }
+        Raw { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
     }
     /// With the measurement's own error estimate.
     pub fn with_own_error(mut self, e: f64) -> Self {
         self.own_error = e;
+        self
+    }
+    /// With the number of components of one sample (see [`Raw::stride`]).
+    pub fn with_stride(mut self, n: usize) -> Self {
+        self.stride = n;
         self
     }
     /// With a note.
@@ -260,6 +270,8 @@ pub struct RawF {
     pub note: Option<String>,
     /// The quantity itself, when the study judges a normalised version.
     pub physical: Option<Physical>,
+    /// Components per sample ([`Raw::stride`]).
+    pub stride: usize,
     /// Working precision.
     pub bits: u32,
 }
@@ -292,6 +304,7 @@ impl<R: Real> From<Raw<R>> for RawF {
             labels: r.labels,
             note: r.note,
             physical: r.physical,
+            stride: r.stride,
             bits: zero.prec(),
         }
     }

@@ -275,6 +275,9 @@ impl Claim for PaperHelix {
 const FORMS_A: f64 = 0.5;
 const FORMS_PSI: f64 = 0.7;
 const FORMS_T: f64 = 40.0;
+/// Smallest DOP853 tolerance of the form checks (module text at
+/// `forms_claim_boilerplate`).
+const FORMS_MIN_TOL: f64 = 1e-10;
 
 fn forms_q0<R: Real>(prec: u32) -> Mat3<R> {
     Mat3::exp_so3(&Vec3::from_f64([0.3, -0.5, 0.8], prec))
@@ -299,9 +302,11 @@ fn max_diff(a: &Mat3<f64>, b: &Mat3<f64>) -> f64 {
 macro_rules! forms_claim_boilerplate {
     () => {
         fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
+            // below 10⁻¹⁰ the rounding error of f64, amplified along the
+            // motion, is no longer small against the tolerance
             match pt.eps {
-                Some(e) if e > 0.0 && e < 1.0 => Ok(()),
-                _ => Err("give the DOP853 tolerance as --eps in (0, 1)".into()),
+                Some(e) if (FORMS_MIN_TOL..1.0).contains(&e) => Ok(()),
+                _ => Err(format!("give the DOP853 tolerance as --eps in [{FORMS_MIN_TOL:e}, 1)")),
             }
         }
         fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -418,9 +423,15 @@ impl Claim for QuaternionCorrection {
 }
 
 /// `forms/time-reversal-symmetry` (subsec-numsol): (sysQ) is invariant under
-/// Q(t) ↦ Q(−t) R₂(π). With Q₁ = Φ_T(Q₀), the symmetry gives
-/// Φ_T(Q₁ R₂(π)) = Q₀ R₂(π); the residual of that identity is measured
-/// (DOP853 at ε on the Q form), and must vanish with ε.
+/// Q(t) ↦ Q(−t) R₂(π). With Q̃(t) = Q(−t)R, R = R₂(π) = diag(−1, 1, −1),
+/// Q̃′ = −[w(Q̃R)×]Q̃, so the symmetry is the identity w(QR) = −w(Q) of the
+/// angular velocity w(Q) = aQe₃ − PQb of (sysQ) (Re₃ = −e₃ and Rb = −b).
+/// Its residual is measured at the working precision (256 bits) for
+/// rotations far from any symmetry at (a, ψ) on both sides of every regime,
+/// and must vanish to the precision. (A check by integrating the motion
+/// forwards and the partner back measures the integrator's tolerance law
+/// instead, and fails on fast-relaxing bodies, whose reversed motion
+/// amplifies the integration error exponentially.)
 pub struct TimeReversal;
 
 static TR_INFO: ClaimInfo = ClaimInfo {
@@ -428,24 +439,30 @@ static TR_INFO: ClaimInfo = ClaimInfo {
     label: "subsec-numsol",
     section: "6.2",
     statement: "(sysQ) is invariant under Q(t) ↦ Q(−t) R₂(π)",
-    kind: ClaimKind::Asymptotic { param: AsymptoticParam::Eps, order: 1.0, norm: ErrorNorm::Absolute },
+    kind: ClaimKind::Identity,
     corrects: None,
 };
 
+/// The (a, ψ) of the time-reversal identity: small, moderate and large a,
+/// both signs of cos ψ.
+const TR_POINTS: [(f64, f64); 6] = [(1e-3, 0.3), (1e-3, 2.6), (0.5, 0.7), (0.5, 2.2), (50.0, 1.1), (50.0, 2.9)];
+
 impl Measure for TimeReversal {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
-        let tol = pt.eps.unwrap_or(1e-8);
-        let m = crate::dynamics::Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(pt.a, pt.psi)?);
-        let form = QForm(m);
-        let q0 = forms_q0::<f64>(53);
-        let (q1, _) = dop853_to(&form, &q0, FORMS_T, tol)?;
-        let (q2, _) = dop853_to(&form, &time_reversal_partner(&q1), FORMS_T, tol)?;
-        let target = time_reversal_partner(&q0);
-        let e = max_diff(&q2, &target);
-        // the motion itself is not trivial: Q₁ is far from Q₀
-        let moved = max_diff(&q1, &q0);
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let prec = sim.prec();
+        let mut res = Vec::new();
+        for &(a, psi) in &TR_POINTS {
+            let model = sim.model(a, psi)?;
+            for v in [[0.3, -0.5, 0.8], [1.9, 0.4, -0.7], [-0.5, 0.2, 2.4]] {
+                let q = Mat3::exp_so3(&Vec3::from_f64(v, prec));
+                let qr = time_reversal_partner(&q);
+                let w = model.w(&q.col(0), &q.col(2));
+                let wr = model.w(&qr.col(0), &qr.col(2));
+                res.extend(wr.add(&w).0);
+            }
+        }
         let zero = sim.num(0.0);
-        Ok(Raw::scalar(zero.clone(), zero.like(e)).with_note(format!("‖Q(T) − Q(0)‖ = {moved:.2} (the motion is not trivial)")))
+        Ok(Raw::vector(vec![zero; res.len()], res).with_note("w(QR₂(π)) + w(Q) at 3 rotations × 6 (a, ψ)"))
     }
 }
 
@@ -453,6 +470,6 @@ impl Claim for TimeReversal {
     fn info(&self) -> &ClaimInfo {
         &TR_INFO
     }
-    forms_claim_boilerplate!();
+    identity_claim_boilerplate!();
 }
 

@@ -9,11 +9,16 @@
 //!   change counts as detected when both signs are refuted. The smallest δ
 //!   detected is `smallest_relative_detected`: a printed constant off by less
 //!   than that could pass this study unnoticed.
-//! * **sign flips**: each component of the prediction vector negated at
-//!   every point of the study. A component whose flip changes the prediction
-//!   by less than [`SIGNIFICANT_FLIP`] of its norm at every point is skipped
-//!   (0 on the paper's helix by symmetry, say: its sign is a smaller change
-//!   than the relative changes a study is asked to detect).
+//! * **sign flips**: each component of the prediction negated at every point
+//!   of the study — in every sample, when the prediction is a vector of
+//!   samples of one quantity (along a period, over blocks; the claim gives
+//!   the number of components of a sample), as a formula's sign error would. A component whose flip changes the prediction
+//!   by less than [`SIGNIFICANT_FLIP`] of its norm at one of the
+//!   [`crate::tolerances::TAIL_POINTS`] points nearest the limit (where a
+//!   study decides) is skipped:
+//!   0 on the paper's helix by symmetry, or one sample of hundreds near a
+//!   zero of its curve, its sign is a smaller change than a formula's sign
+//!   error, which flips a term at every sample.
 //!   `sign_flips_detected` of `sign_flips` are refuted.
 //!
 //! The perturbed error at a point is ‖(pred − meas) + Δpred‖, from the
@@ -28,8 +33,9 @@ use super::engine::{ClaimResult, PointResult, Verdict, combine};
 use crate::tolerances::INTEGRATION_MARGIN;
 
 /// A sign flip is tried when it changes the prediction by at least this
-/// fraction of its norm at some point of the study.
-pub const SIGNIFICANT_FLIP: f64 = 1e-2;
+/// fraction of its norm at some point of the study (5 %: five times the
+/// relative change every study must refute).
+pub const SIGNIFICANT_FLIP: f64 = 5e-2;
 
 /// The relative changes tried, largest first.
 pub const RELATIVE_CHANGES: [f64; 4] = [1e-1, 1e-2, 1e-3, 1e-4];
@@ -116,18 +122,34 @@ pub fn power(r: &ClaimResult) -> Option<Power> {
         None
     };
     let width = r.points.iter().map(|p| p.predicted.len()).max().unwrap_or(0);
+    // a flip is one component of the quantity, in every sample when the
+    // vectors are samples of it (stride), else one entry
+    let stride = r.points.iter().map(|p| p.stride).max().unwrap_or(0);
+    let classes = if stride > 0 { stride.min(width) } else { width };
+    let in_class = |j: usize, k: usize| if stride > 0 { j % stride == k } else { j == k };
+    // the points nearest the limit decide a study: a flip counts when it is
+    // significant at each of them (for studies without a parameter, at every
+    // point)
+    let mut nearest: Vec<&PointResult> = r.points.iter().filter(|p| !p.predicted.is_empty()).collect();
+    nearest.sort_by(|a, b| a.param.total_cmp(&b.param));
+    if nearest.iter().all(|p| p.param.is_finite()) {
+        nearest.truncate(crate::tolerances::TAIL_POINTS);
+    }
     let mut tried = 0;
     let mut detected = 0;
-    for k in 0..width {
-        let significant = r.points.iter().any(|p| {
-            let n = p.predicted.iter().map(|v| v * v).sum::<f64>().sqrt();
-            p.predicted.get(k).is_some_and(|v| 2.0 * v.abs() >= SIGNIFICANT_FLIP * n && *v != 0.0)
-        });
+    for k in 0..classes {
+        let significant = !nearest.is_empty()
+            && nearest.iter().all(|p| {
+                let n = p.predicted.iter().map(|v| v * v).sum::<f64>().sqrt();
+                let flipped =
+                    p.predicted.iter().enumerate().filter(|(j, _)| in_class(*j, k)).map(|(_, v)| v * v).sum::<f64>().sqrt();
+                n > 0.0 && 2.0 * flipped >= SIGNIFICANT_FLIP * n
+            });
         if !significant {
             continue;
         }
         tried += 1;
-        if rejudge(r, &|j, v| if j == k { -v } else { v }) == Verdict::Refuted {
+        if rejudge(r, &|j, v| if in_class(j, k) { -v } else { v }) == Verdict::Refuted {
             detected += 1;
         }
     }

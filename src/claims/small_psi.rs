@@ -887,7 +887,12 @@ impl Measure for OrbitClaim {
         } else {
             "one block".to_string()
         };
-        let mut raw = Raw::vector(pred, meas).with_note(format!("{head}: {}", notes.join("; ")));
+        let stride = match self.what {
+            What::U1 | What::Centre { .. } => 2,
+            What::Tau1 { .. } | What::Radius { .. } => 1,
+            What::MagneticFrame | What::SecondOrder { .. } => 3,
+        };
+        let mut raw = Raw::vector(pred, meas).with_stride(stride).with_note(format!("{head}: {}", notes.join("; ")));
         raw.physical = Some(crate::claims::Physical {
             predicted: phys_pred,
             measured: phys_meas,
@@ -1009,7 +1014,15 @@ impl Claim for Limits {
         if self.large_a { 1.0 / pt.a } else { pt.a }
     }
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let n = if quick { 3 } else { 5 };
+        // a → 0 is cheap (the motion slows): seven halvings, a factor 128,
+        // so that an exponent 0.3 off (a factor 4 over the range) shows;
+        // a → ∞ costs like a: five doublings in the full study
+        let n = match (self.large_a, quick) {
+            (true, true) => 4,
+            (true, false) => 5,
+            (false, true) => 7,
+            (false, false) => 8,
+        };
         let psi = LIMITS_EPS.asin();
         (0..n)
             .map(|k| {
@@ -1098,7 +1111,7 @@ impl Measure for PhaseDrift {
             meas.push(m * &inv);
             notes.push(note);
         }
-        Ok(Raw::vector(pred, meas).with_own_error(own).with_note(format!("blocks weighted by 1/|measured|: {}", notes.join("; "))))
+        Ok(Raw::vector(pred, meas).with_stride(1).with_own_error(own).with_note(format!("blocks weighted by 1/|measured|: {}", notes.join("; "))))
     }
 }
 
