@@ -36,5 +36,6 @@ pub mod real;
 pub mod report;
 pub mod sim;
 pub mod stokes;
+pub mod survey;
 pub mod swimmer;
 pub mod tolerances;

@@ -4,7 +4,7 @@
 use std::io::IsTerminal;
 
 use anyhow::bail;
-use clap::{Args, ValueEnum};
+use clap::{Args, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use magswim::campaign::{self, CampaignSpec};
@@ -24,7 +24,11 @@ pub enum CampaignFormat {
 
 /// Arguments of `campaign`.
 #[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct CampaignArgs {
+    /// `merge`: combine the sample files of the shards into the report.
+    #[command(subcommand)]
+    pub action: Option<CampaignAction>,
     /// The grid: `a=A1,A2,…;psi=P1,P2,…`, or a preset: `paper` (7 × 12
     /// points from a = 0.002 to 20 and ψ = 0.1 to 3.04) or `small` (3 × 3).
     #[arg(long, default_value = "paper")]
@@ -50,10 +54,40 @@ pub struct CampaignArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Run shard I of K: the samples k ≡ I (mod K), k = (grid point)·samples + sample;
+    /// needs --out. `magswim campaign merge` makes the report of the shards.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Write the classified samples as JSON Lines to this file (one per
+    /// line, resumed when rerun with the same arguments) instead of a report.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+}
+
+/// `campaign merge`.
+#[derive(Subcommand, Debug)]
+pub enum CampaignAction {
+    /// The report of the shards' sample files (checked complete, without duplicates, of one campaign).
+    Merge {
+        /// Sample files of the shards.
+        #[arg(required = true)]
+        files: Vec<std::path::PathBuf>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "table")]
+        format: CampaignFormat,
+    },
 }
 
 /// Runs `campaign`.
 pub fn run(args: CampaignArgs) -> anyhow::Result<i32> {
+    if let Some(CampaignAction::Merge { files, format }) = &args.action {
+        let paths: Vec<&std::path::Path> = files.iter().map(|p| p.as_path()).collect();
+        let (key, rows) = campaign::merge_shards(&paths)?;
+        let seconds = rows.iter().map(|r| r.seconds).sum::<f64>();
+        let report = campaign::assemble(&key, &rows, seconds);
+        print_report(&report, *format)?;
+        return Ok(0);
+    }
     let sw = file::resolve(&args.swimmer)?;
     if !(args.tol > 0.0 && args.tol < 1.0) {
         return Err(magswim::error::ParamError::Tolerance(args.tol).into());
@@ -79,12 +113,45 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<i32> {
         }
         pb
     };
+    if args.shard.is_some() || args.out.is_some() {
+        let Some(out) = &args.out else { bail!("--shard needs --out FILE (the shard's samples, JSON Lines)") };
+        let shard = magswim::survey::Shard::parse(args.shard.as_deref().unwrap_or("0/1"))?;
+        let key = campaign::ShardSpec::of(&sw, &spec).ok_or_else(|| anyhow::anyhow!("a sharded campaign runs DOP853"))?;
+        let (file, done) = campaign::open_shard_output(out, &key, (shard.index, shard.count))?;
+        let file = std::sync::Mutex::new(file);
+        pb.set_length((shard.index..key.jobs()).step_by(shard.count).filter(|k| !done.contains(k)).count() as u64);
+        let start = std::time::Instant::now();
+        let n = campaign::run_shard::<anyhow::Error>(&sw, &spec, (shard.index, shard.count), &done, &|row| {
+            use std::io::Write;
+            let line = serde_json::to_string(&row)? + "\n";
+            let mut f = file.lock().unwrap_or_else(|e| e.into_inner());
+            f.write_all(line.as_bytes())?;
+            f.flush()?;
+            pb.inc(1);
+            Ok(())
+        })?;
+        pb.finish_and_clear();
+        if !args.quiet {
+            eprintln!(
+                "campaign shard {shard}: {n} samples in {:.1} s ({} already in {}, skipped)",
+                start.elapsed().as_secs_f64(),
+                done.len(),
+                out.display()
+            );
+        }
+        return Ok(0);
+    }
     let report = campaign::run(&sw, &spec, &|| pb.inc(1))?;
     pb.finish_and_clear();
-    match args.format {
-        CampaignFormat::Json => println!("{}", serde_json::to_string_pretty(&report)?),
-        CampaignFormat::Csv => print!("{}", campaign::render_csv(&report)),
-        CampaignFormat::Table => print!("{}", campaign::render_table(&report)),
-    }
+    print_report(&report, args.format)?;
     Ok(0)
+}
+
+fn print_report(report: &campaign::CampaignReport, format: CampaignFormat) -> anyhow::Result<()> {
+    match format {
+        CampaignFormat::Json => println!("{}", serde_json::to_string_pretty(report)?),
+        CampaignFormat::Csv => print!("{}", campaign::render_csv(report)),
+        CampaignFormat::Table => print!("{}", campaign::render_table(report)),
+    }
+    Ok(())
 }

@@ -47,6 +47,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
         }
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
         Command::Campaign(args) => super::campaign_cmd::run(args),
+        Command::Survey(args) => super::survey_cmd::run(args),
     }
 }
 

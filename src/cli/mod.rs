@@ -4,6 +4,7 @@ mod campaign_cmd;
 mod commands;
 mod geometry;
 mod orbits;
+mod survey_cmd;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -197,6 +198,8 @@ pub enum Command {
     },
     /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
     Campaign(campaign_cmd::CampaignArgs),
+    /// The claims over a population of random swimmers, sharded; `survey merge`, `survey report`.
+    Survey(survey_cmd::SurveyArgs),
     /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
     Speed(geometry::SpeedArgs),
     /// List the claims.

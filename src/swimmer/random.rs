@@ -198,6 +198,10 @@ pub struct InvariantSpec {
     pub delta: f64,
 }
 
+/// The stream index of [`InvariantSpec::nth`] (distinct from the campaign's
+/// grid-point streams, which count from 0).
+pub const SURVEY_STREAM: u64 = 0x5356_5259;
+
 /// Largest ι of [`InvariantSpec`].
 pub const MAX_IOTA: f64 = 1.2;
 /// Bound on κ(M₂₂) over the ranges of [`InvariantSpec`].
@@ -254,6 +258,26 @@ impl InvariantSpec {
             }
         }
         (out, f.col(0).0)
+    }
+
+    /// A draw uniform over the ranges of the fields (the ranges of the
+    /// quickcheck generator): frame components in \[−1.8, 1.8\], σ₂, r, ι, ζ
+    /// and δ uniform in their ranges, in that order from `g`.
+    pub fn draw(g: &mut SplitMix64) -> Self {
+        let frame = [g.uniform(-1.8, 1.8), g.uniform(-1.8, 1.8), g.uniform(-1.8, 1.8)];
+        let sigma2 = g.uniform(0.05, 0.5);
+        let ratio = g.uniform(0.0, 3.0);
+        let iota = g.uniform(0.0, MAX_IOTA);
+        let zeta = g.uniform(0.0, std::f64::consts::TAU);
+        let delta = g.uniform(0.05, 2.0);
+        InvariantSpec { frame, sigma2, ratio, iota, zeta, delta }
+    }
+
+    /// Swimmer `j` of the family seeded by `seed`: a draw from the stream
+    /// (seed, [`SURVEY_STREAM`], j), so it depends on (seed, j) only, not on
+    /// which other swimmers are drawn or in which order.
+    pub fn nth(seed: u64, j: u64) -> Self {
+        Self::draw(&mut SplitMix64::stream(seed, SURVEY_STREAM, j))
     }
 
     /// The swimmer (given by its rotational mobility block).

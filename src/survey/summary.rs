@@ -1,0 +1,330 @@
+//! `magswim survey report`: per claim, the fraction of swimmers on which it
+//! is confirmed, refuted, inconclusive, not applicable or proved, the worst
+//! error, the distribution of the fitted order, where it fails in the
+//! (ι, σ₂/σ₁) plane, and the figures (verdict over that plane, order
+//! histogram) drawn by [`crate::figures::render`].
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use super::{Row, SurveyError, SurveySpec};
+use crate::figures::render::{Format, render};
+use crate::figures::{Figure, Panel, Series, Style};
+
+/// The verdict names, in the order of the tables.
+pub const VERDICTS: [&str; 5] = ["confirmed", "proved", "refuted", "inconclusive", "not-applicable"];
+
+/// Where a claim is refuted.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Failures {
+    /// Smallest and largest ι of the refuting swimmers.
+    pub iota: (f64, f64),
+    /// Smallest and largest σ₂/σ₁ of the refuting swimmers.
+    pub sigma_ratio: (f64, f64),
+    /// The first refuting job and its reason.
+    pub example_job: usize,
+    /// Its reason.
+    pub example_reason: String,
+}
+
+/// The distribution of the fitted order.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Orders {
+    /// Rows with a fitted order.
+    pub count: usize,
+    /// Smallest.
+    pub min: f64,
+    /// 10th percentile.
+    pub p10: f64,
+    /// Median.
+    pub median: f64,
+    /// 90th percentile.
+    pub p90: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+/// One claim over the survey.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ClaimSummary {
+    /// Claim id.
+    pub claim: String,
+    /// Swimmers (rows) seen.
+    pub swimmers: usize,
+    /// Count per verdict, in the order of [`VERDICTS`].
+    pub counts: [usize; 5],
+    /// Claimed order (when the claim has one).
+    pub claimed_order: Option<f64>,
+    /// The largest headline error, its kind and the job.
+    pub worst_error: Option<(f64, String, usize)>,
+    /// Fitted orders.
+    pub orders: Option<Orders>,
+    /// Where it is refuted.
+    pub failures: Option<Failures>,
+}
+
+impl ClaimSummary {
+    /// Count of `verdict`.
+    pub fn count(&self, verdict: &str) -> usize {
+        VERDICTS.iter().position(|v| *v == verdict).map_or(0, |i| self.counts[i])
+    }
+    /// Confirmed or proved on every swimmer.
+    pub fn holds_everywhere(&self) -> bool {
+        self.count("confirmed") + self.count("proved") == self.swimmers
+    }
+}
+
+/// The whole report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SurveyReport {
+    /// Seed.
+    pub seed: u64,
+    /// Swimmers asked.
+    pub swimmers: usize,
+    /// Distinct swimmers present.
+    pub swimmers_present: usize,
+    /// Quick studies.
+    pub quick: bool,
+    /// Selection.
+    pub only: String,
+    /// One summary per claim, in registry order.
+    pub claims: Vec<ClaimSummary>,
+}
+
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    let pos = q * (sorted.len() - 1) as f64;
+    let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
+    sorted[lo] + (pos - lo as f64) * (sorted[hi] - sorted[lo])
+}
+
+/// Summarises sorted rows of one survey.
+pub fn summarise(spec: &SurveySpec, rows: &[Row]) -> SurveyReport {
+    let mut claims = Vec::new();
+    for id in spec.claim_ids() {
+        let rs: Vec<&Row> = rows.iter().filter(|r| r.claim == id).collect();
+        if rs.is_empty() {
+            continue;
+        }
+        let mut counts = [0usize; 5];
+        for r in &rs {
+            if let Some(i) = VERDICTS.iter().position(|v| *v == r.verdict) {
+                counts[i] += 1;
+            }
+        }
+        let worst_error = rs
+            .iter()
+            .filter_map(|r| r.max_error.map(|e| (e, r.max_error_kind.clone(), r.job)))
+            .fold(None, |m: Option<(f64, String, usize)>, x| match m {
+                Some(m) if m.0 >= x.0 => Some(m),
+                _ => Some(x),
+            });
+        let mut ord: Vec<f64> = rs.iter().filter_map(|r| r.measured_order).collect();
+        ord.sort_by(f64::total_cmp);
+        let orders = (!ord.is_empty()).then(|| Orders {
+            count: ord.len(),
+            min: ord[0],
+            p10: quantile(&ord, 0.1),
+            median: quantile(&ord, 0.5),
+            p90: quantile(&ord, 0.9),
+            max: ord[ord.len() - 1],
+        });
+        let refuted: Vec<&&Row> = rs.iter().filter(|r| r.verdict == "refuted").collect();
+        let failures = refuted.first().map(|first| {
+            let range = |f: &dyn Fn(&Row) -> f64| {
+                refuted.iter().map(|r| f(r)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+            };
+            Failures {
+                iota: range(&|r| r.iota),
+                sigma_ratio: range(&|r| r.sigma2 / r.sigma1),
+                example_job: first.job,
+                example_reason: first.reason.clone(),
+            }
+        });
+        claims.push(ClaimSummary {
+            claim: id,
+            swimmers: rs.len(),
+            counts,
+            claimed_order: rs.iter().find_map(|r| r.claimed_order),
+            worst_error,
+            orders,
+            failures,
+        });
+    }
+    let present: std::collections::BTreeSet<usize> = rows.iter().map(|r| r.job).collect();
+    SurveyReport { seed: spec.seed, swimmers: spec.swimmers, swimmers_present: present.len(), quick: spec.quick, only: spec.only.clone(), claims }
+}
+
+fn pct(n: usize, of: usize) -> String {
+    if n == 0 { "·".into() } else { format!("{:.1}", 100.0 * n as f64 / of as f64) }
+}
+
+fn sci(x: f64) -> String {
+    format!("{x:.2e}")
+}
+
+/// The plain-text report.
+pub fn render_table(r: &SurveyReport) -> String {
+    let mut s = format!(
+        "survey of {} random swimmers (seed {}, {} studies{}): {} swimmers present\n",
+        r.swimmers,
+        r.seed,
+        if r.quick { "quick" } else { "full" },
+        if r.only.is_empty() { String::new() } else { format!(", claims {}…", r.only) },
+        r.swimmers_present
+    );
+    let w = r.claims.iter().map(|c| c.claim.chars().count()).max().unwrap_or(5).max(5);
+    let _ = writeln!(
+        s,
+        "{:<w$} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}  {:>18}  {:>7} {:>24}",
+        "claim", "n", "conf%", "prov%", "ref%", "inc%", "n/a%", "worst error", "claimed", "order min/median/max"
+    );
+    let _ = writeln!(s, "{}", "-".repeat(w + 95));
+    for c in &r.claims {
+        let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
+        let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2} / {:.2} / {:.2}", o.min, o.median, o.max));
+        let _ = writeln!(
+            s,
+            "{:<w$} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}  {:>18}  {:>7} {:>24}",
+            c.claim,
+            c.swimmers,
+            pct(c.counts[0], c.swimmers),
+            pct(c.counts[1], c.swimmers),
+            pct(c.counts[2], c.swimmers),
+            pct(c.counts[3], c.swimmers),
+            pct(c.counts[4], c.swimmers),
+            worst,
+            c.claimed_order.map_or("—".into(), |o| format!("{o:.2}")),
+            ord
+        );
+    }
+    let holds: Vec<&str> = r.claims.iter().filter(|c| c.holds_everywhere()).map(|c| c.claim.as_str()).collect();
+    let _ = writeln!(s, "\nconfirmed or proved on every swimmer ({} claims): {}", holds.len(), holds.join(", "));
+    let refuted = r.claims.iter().filter(|c| c.failures.is_some()).count();
+    let _ = writeln!(s, "\nrefuted on some swimmer ({refuted} claims){}", if refuted == 0 { ": none" } else { ":" });
+    for c in r.claims.iter().filter(|c| c.failures.is_some()) {
+        if let Some(f) = &c.failures {
+            let _ = writeln!(
+                s,
+                "  {} on {} of {}: ι ∈ [{:.3}, {:.3}], σ₂/σ₁ ∈ [{:.3}, {:.3}]; e.g. job {}: {}",
+                c.claim,
+                c.count("refuted"),
+                c.swimmers,
+                f.iota.0,
+                f.iota.1,
+                f.sigma_ratio.0,
+                f.sigma_ratio.1,
+                f.example_job,
+                f.example_reason
+            );
+        }
+    }
+    let other: Vec<String> = r
+        .claims
+        .iter()
+        .filter(|c| !c.holds_everywhere() && c.failures.is_none())
+        .map(|c| {
+            format!("{} ({} inconclusive, {} not applicable)", c.claim, c.count("inconclusive"), c.count("not-applicable"))
+        })
+        .collect();
+    if !other.is_empty() {
+        let _ = writeln!(s, "\nnever refuted, but not decided on every swimmer: {}", other.join(", "));
+    }
+    s
+}
+
+/// A Markdown table (for notes and READMEs).
+pub fn render_markdown(r: &SurveyReport) -> String {
+    let mut s = String::from("| claim | n | confirmed % | proved % | refuted % | inconclusive % | n/a % | worst error | order min / median / max |\n|---|---|---|---|---|---|---|---|---|\n");
+    for c in &r.claims {
+        let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
+        let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2} / {:.2} / {:.2}", o.min, o.median, o.max));
+        let _ = writeln!(
+            s,
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |",
+            c.claim,
+            c.swimmers,
+            pct(c.counts[0], c.swimmers),
+            pct(c.counts[1], c.swimmers),
+            pct(c.counts[2], c.swimmers),
+            pct(c.counts[3], c.swimmers),
+            pct(c.counts[4], c.swimmers),
+            worst,
+            ord
+        );
+    }
+    s
+}
+
+/// Palette index of a verdict.
+fn colour(v: &str) -> usize {
+    match v {
+        "confirmed" => 2,
+        "proved" => 0,
+        "refuted" => 1,
+        "inconclusive" => 4,
+        _ => 5,
+    }
+}
+
+/// The figure of one claim: its verdict over the (ι, σ₂/σ₁) plane, and the
+/// histogram of its fitted order (when it has one) with the claimed order.
+pub fn claim_figure(rows: &[Row], claim: &str) -> Figure {
+    let rs: Vec<&Row> = rows.iter().filter(|r| r.claim == claim).collect();
+    let mut plane = Panel {
+        title: "verdict per swimmer".into(),
+        x_label: "ι".into(),
+        y_label: "σ₂/σ₁".into(),
+        series: vec![],
+        markers: vec![],
+        shading: None,
+        equal_aspect: false,
+    };
+    for v in VERDICTS {
+        let pts: Vec<(f64, f64)> = rs.iter().filter(|r| r.verdict == v).map(|r| (r.iota, r.sigma2 / r.sigma1)).collect();
+        if !pts.is_empty() {
+            plane.series.push(Series { name: format!("{v} ({})", pts.len()), points: pts, style: Style::Points, color: colour(v) });
+        }
+    }
+    let mut panels = vec![plane];
+    let ord: Vec<f64> = rs.iter().filter_map(|r| r.measured_order).collect();
+    if !ord.is_empty() {
+        let claimed = rs.iter().find_map(|r| r.claimed_order);
+        let lo = ord.iter().copied().fold(f64::INFINITY, f64::min).min(claimed.unwrap_or(f64::INFINITY));
+        let hi = ord.iter().copied().fold(f64::NEG_INFINITY, f64::max).max(claimed.unwrap_or(f64::NEG_INFINITY));
+        let bins = 30usize;
+        let width = ((hi - lo) / bins as f64).max(1e-3);
+        let mut counts = vec![0usize; bins];
+        for x in &ord {
+            counts[(((x - lo) / width) as usize).min(bins - 1)] += 1;
+        }
+        let mut outline = vec![(lo, 0.0)];
+        for (i, c) in counts.iter().enumerate() {
+            let (x0, x1) = (lo + i as f64 * width, lo + (i + 1) as f64 * width);
+            outline.extend([(x0, *c as f64), (x1, *c as f64)]);
+        }
+        outline.push((lo + bins as f64 * width, 0.0));
+        let top = *counts.iter().max().unwrap_or(&1) as f64;
+        let mut hist = Panel {
+            title: "fitted order".into(),
+            x_label: "order".into(),
+            y_label: "swimmers".into(),
+            series: vec![Series { name: format!("fitted ({})", ord.len()), points: outline, style: Style::Solid, color: 0 }],
+            markers: vec![],
+            shading: None,
+            equal_aspect: false,
+        };
+        if let Some(c) = claimed {
+            hist.series.push(Series { name: format!("claimed {c}"), points: vec![(c, 0.0), (c, top)], style: Style::Dashed, color: 1 });
+        }
+        panels.push(hist);
+    }
+    let columns = panels.len();
+    Figure { name: format!("survey-{}", claim.replace('/', "_")), title: format!("{claim} over {} swimmers", rs.len()), panels, columns }
+}
+
+/// Draws one figure per claim of the report into `dir`.
+pub fn figures(rows: &[Row], report: &SurveyReport, dir: &Path, format: Format) -> Result<Vec<PathBuf>, SurveyError> {
+    report.claims.iter().map(|c| render(&claim_figure(rows, &c.claim), dir, format).map_err(SurveyError::Figure)).collect()
+}
