@@ -646,7 +646,9 @@ pub fn run_shard<E: From<ClaimError> + Send>(
 }
 
 /// The report of a complete set of sample rows (every job once, one
-/// campaign; checked by the caller), as [`run`] would have made it.
+/// campaign; checked by the caller), as [`run`] would have made it, except
+/// for the times: `seconds` is what the caller passes (the merge passes the
+/// classifications' summed time) and `threads` is 1.
 pub fn assemble(spec: &ShardSpec, rows: &[SampleRow], seconds: f64) -> CampaignReport {
     let mut by_job: Vec<Option<&SampleRow>> = vec![None; spec.jobs()];
     for r in rows {
@@ -663,7 +665,7 @@ pub fn assemble(spec: &ShardSpec, rows: &[SampleRow], seconds: f64) -> CampaignR
         .enumerate()
         .map(|(i, &(a, psi))| PointSummary::of(&rd, a, psi, &samples[i * c.samples..((i + 1) * c.samples).min(samples.len())]))
         .collect();
-    CampaignReport { swimmer: spec.swimmer.clone(), spec: c, points, seconds, threads: rayon::current_num_threads() }
+    CampaignReport { swimmer: spec.swimmer.clone(), spec: c, points, seconds, threads: 1 }
 }
 
 /// What can go wrong with the files of a sharded campaign.

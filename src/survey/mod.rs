@@ -148,6 +148,9 @@ pub enum SurveyError {
     /// Parquet asked without the feature.
     #[error("{0}: Parquet output needs the `parquet` feature (cargo build --release --features parquet); without it write JSON Lines (.jsonl)")]
     NoParquet(String),
+    /// A Parquet file given to merge or report.
+    #[error("{0}: merge and report read JSON Lines (the shards' files or a merged .jsonl); Parquet is an output for other tools")]
+    ParquetInput(String),
     /// A claim's study failed outright.
     #[error("job {job} (swimmer {seed}/{job}), claim {claim}: {source}")]
     Claim {

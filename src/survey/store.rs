@@ -237,6 +237,9 @@ pub fn load(paths: &[&Path]) -> Result<(SurveySpec, Vec<Row>), SurveyError> {
     let mut seen: BTreeMap<(usize, String), String> = BTreeMap::new();
     let mut ids: Option<Vec<String>> = None;
     for path in paths {
+        if is_parquet(path) {
+            return Err(SurveyError::ParquetInput(path.display().to_string()));
+        }
         let parsed = read(path)?;
         if parsed.partial_at.is_some() {
             return Err(SurveyError::PartialRow { path: path.display().to_string() });
