@@ -161,7 +161,7 @@ pub enum SurveyError {
         /// The claim.
         claim: String,
         /// Why.
-        source: crate::error::ClaimError,
+        source: Box<crate::error::ClaimError>,
     },
     /// The swimmer could not be built (a finding: the family is valid by construction).
     #[error("swimmer {seed}/{job}: {source}")]
@@ -171,7 +171,7 @@ pub enum SurveyError {
         /// The job.
         job: usize,
         /// Why.
-        source: crate::error::SwimmerError,
+        source: Box<crate::error::SwimmerError>,
     },
     /// A figure could not be drawn.
     #[error("figure: {0}")]
@@ -324,16 +324,16 @@ impl Row {
 pub fn run_job(spec: &SurveySpec, claims: &[Box<dyn Claim>], j: usize) -> Result<Vec<Row>, SurveyError> {
     let sw = InvariantSpec::nth(spec.seed, j as u64)
         .build()
-        .map_err(|source| SurveyError::Swimmer { seed: spec.seed, job: j, source })?;
+        .map_err(|e| SurveyError::Swimmer { seed: spec.seed, job: j, source: Box::new(e) })?;
     let sw = crate::swimmer::Swimmer { name: format!("survey-{}-{j}", spec.seed), ..sw };
     claims
         .par_iter()
         .map(|c| {
-            let r = study(c.as_ref(), &sw, spec.quick).map_err(|source| SurveyError::Claim {
+            let r = study(c.as_ref(), &sw, spec.quick).map_err(|e| SurveyError::Claim {
                 seed: spec.seed,
                 job: j,
                 claim: c.info().id.into(),
-                source,
+                source: Box::new(e),
             })?;
             Ok(Row {
                 format: FORMAT.into(),
