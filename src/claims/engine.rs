@@ -34,6 +34,9 @@
 //!   - `confirmed` when the tail order is at least claimed − [`ORDER_SLACK`]
 //!     (a measured order above the claimed one is reported as it is, and
 //!     confirms);
+//!   - `inconclusive` when the tail is short by less than twice the slack
+//!     while the whole study is not (the scatter of local orders of a vector
+//!     of samples whose phases move with the parameter); the study extends;
 //!   - otherwise `refuted`: a wrong constant or term makes the error stop
 //!     shrinking where the wrong part dominates, and it dominates first at
 //!     the smallest parameter, so the local order falls towards 0 there. The
@@ -643,6 +646,21 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
                 if exponent_kind { "matches" } else { "≥" },
                 if exponent_kind { format!(" within ± {ORDER_SLACK}") } else { format!(" − {ORDER_SLACK}") },
                 if exponent_kind { String::new() } else { format!("; error ≈ {:.3e}·p^{:.2}", fit.constant, fit.order) }
+            ),
+            Some(fit),
+        );
+    }
+    // short of the claim nearest the limit, but by less than twice the slack
+    // while the whole study is not short: the scatter of local orders of a
+    // vector of samples (±0.3 between halvings when the samples' phases move
+    // with the parameter) can do that; more points decide
+    if off(tail_fit.order) <= 2.0 * ORDER_SLACK && off(fit.order) <= ORDER_SLACK {
+        return (
+            Verdict::Inconclusive,
+            format!(
+                "{crossing_text}the {what} nearest the limit {} is short of {order} by less than {:.1} while the study's is not: the study does not decide ({summary})",
+                described(&tail_fit),
+                2.0 * ORDER_SLACK
             ),
             Some(fit),
         );

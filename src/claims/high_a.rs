@@ -912,8 +912,11 @@ impl Claim for Alignment {
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
         study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 })
     }
+    /// Up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
+    /// error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
+    /// 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a.
     fn last_rung(&self) -> usize {
-        1
+        2
     }
 }
 
@@ -973,8 +976,11 @@ impl Claim for Mismatch {
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
         study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 })
     }
+    /// Up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
+    /// error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
+    /// 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a.
     fn last_rung(&self) -> usize {
-        1
+        2
     }
 }
 
