@@ -1,4 +1,4 @@
-//! Issue 2's benchmark: magswim's DOP853 against the `ode_solvers` crate's
+//! Benchmark: magswim's DOP853 against the `ode_solvers` crate's
 //! Dop853 on the same right-hand side.
 //!
 //! Problem: the corrected quaternion form of the paper swimmer
@@ -157,7 +157,7 @@ fn main() {
     if !filter.is_empty() && !filter.iter().any(|f| "dop853_vs_ode_solvers".contains(f.as_str())) {
         return;
     }
-    println!("# DOP853: magswim vs ode_solvers (issue 2)\n");
+    println!("# DOP853: magswim vs ode_solvers\n");
     println!(
         "Corrected quaternion form of the paper swimmer, a = {A}, ψ = {PSI}, Q(0) = I, t ∈ [0, {T_END:e}], rtol = atol = {TOL:e}."
     );

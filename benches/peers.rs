@@ -1,4 +1,4 @@
-//! Issue 3's side-by-side benchmark: magswim's Taylor method (f64, 128, 256
+//! Side-by-side benchmark: magswim's Taylor method (f64, 128, 256
 //! bits) and DOP853 against heyoka (f64 and MPFR, LLVM JIT) and mpmath's
 //! `odefun`, on the paper swimmer's (sysQ) at a = 10⁻³, ψ = 0.2 from
 //! Q(0) = I over t ∈ [0, 2·10⁴] (mpmath: [0, 10]).
@@ -174,7 +174,7 @@ fn main() {
     let quick = args.iter().any(|a| a == "--quick");
     let (runs_f64, runs_mp, budget) = if quick { (20, 1, 5.0) } else { (200, 3, 30.0) };
 
-    println!("# magswim vs heyoka and mpmath (issue 3)\n");
+    println!("# magswim vs heyoka and mpmath\n");
     println!("Paper swimmer, (sysQ) at a = {A}, ψ = {PSI}, Q(0) = I, t ∈ [0, {T_END:e}] (mpmath: [0, {T_SHORT}]).");
     let t0 = std::time::Instant::now();
     let (q_ref, _) = taylor_mpfr(REF_BITS, T_END);

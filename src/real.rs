@@ -8,7 +8,7 @@
 //!
 //! Arithmetic goes through the standard operators, by value and by reference
 //! (`a + &b`, `x *= &y`). The hot loops (Taylor coefficients, Horner) use the
-//! in-place helpers [`Real::add_mul`], [`Real::sub_mul`] and
+//! in-place operations [`Real::add_mul`], [`Real::sub_mul`] and
 //! [`Real::set_mul_sub_mul`], which map to MPFR's `fma`, `fms` and `fmms` and
 //! allocate nothing.
 
@@ -423,7 +423,7 @@ mod tests {
     }
 
     #[test]
-    fn fused_helpers_match_plain_arithmetic() {
+    fn fused_operations_match_plain_arithmetic() {
         let p = 128;
         let a = Mpfr::from_f64(1.5, p);
         let b = Mpfr::from_f64(-2.25, p);

@@ -29,7 +29,8 @@ pub const DEFAULT_MAX_STEPS: usize = 50_000_000;
 pub const IDENTITY_ULPS: f64 = 1e4;
 
 /// A measurement's integration error must be at least this many times
-/// smaller than the asymptotic error it is compared with (issue 4).
+/// smaller than the asymptotic error it is compared with, so that the
+/// fitted order is the claim's and not the integrator's.
 pub const INTEGRATION_MARGIN: f64 = 1e3;
 
 /// A fitted order is accepted as the claimed order `p` when it is at least
@@ -124,7 +125,7 @@ pub const DRIFT_WINDOW: f64 = 0.1;
 
 /// Default source depth λ of the method of fundamental solutions on
 /// ellipsoids: the Stokeslets sit on the confocal ellipsoid whose smallest
-/// semi-axis is λ times the body's (issue 9; the convergence study in
+/// semi-axis is λ times the body's (the convergence study in
 /// [`crate::stokes`] shows λ between 0.3 and 0.5 converging alike, 0.7 ten
 /// times slower).
 pub const MFS_DEPTH_ELLIPSOID: f64 = 0.5;
@@ -167,22 +168,22 @@ pub const MFS_HELIX_RING_ASPECT: f64 = 0.7;
 pub const MFS_HELIX_OVERSAMPLING: f64 = 1.3;
 
 /// `swimmer compare` and the helix validation judge the entries of a given
-/// drag matrix whose magnitude exceeds this (issue 9: "every entry of the
-/// printed D larger than 0.1 in magnitude"): smaller entries are printed
+/// drag matrix whose magnitude exceeds this (every entry of the printed D
+/// larger than 0.1 in magnitude): smaller entries are printed
 /// with 4 decimals, so their relative error is set by rounding, not by the
 /// solver.
 pub const DRAG_COMPARE_THRESHOLD: f64 = 0.1;
 
 /// Largest relative error accepted per entry above
-/// [`DRAG_COMPARE_THRESHOLD`] against the paper's drag matrix (issue 9). The
+/// [`DRAG_COMPARE_THRESHOLD`] against the paper's drag matrix. The
 /// paper's matrix itself is asymmetric by up to 0.4 % (D₁₄ = 0.1433,
 /// D₄₁ = 0.1427), its own discretisation error.
 pub const PAPER_DRAG_RELATIVE: f64 = 1e-2;
 
-/// Relative accuracy required of the sphere (issue 9).
+/// Relative accuracy required of the sphere against Stokes' 6π, 8π.
 pub const SPHERE_DRAG_RELATIVE: f64 = 1e-4;
 
-/// Relative accuracy required against Chwang & Wu's spheroid (issue 9).
+/// Relative accuracy required against Chwang & Wu's spheroid.
 pub const SPHEROID_DRAG_RELATIVE: f64 = 1e-3;
 
 /// Hard accuracy gate of a computed cycle: its trivial Floquet multiplier

@@ -1,4 +1,4 @@
-//! Determinism (issue 11): the same command on the same input prints
+//! Determinism: the same command on the same input prints
 //! byte-identical JSON, run to run and with 1 or 2 rayon threads.
 //!
 //! The only keys allowed to differ are wall-clock timings (`seconds`), which

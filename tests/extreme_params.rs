@@ -1,11 +1,11 @@
-//! Extreme parameters (issue 11): a from 10⁻⁹ to 10⁶, ψ within 10⁻¹² of 0,
+//! Extreme parameters: a from 10⁻⁹ to 10⁶, ψ within 10⁻¹² of 0,
 //! π/2 ± ι and π, tolerances from 10⁻³ to below what f64 resolves,
 //! precisions from 53 to 4096 bits. Every case either answers, and the test
 //! says how it knows the answer is right, or ends with a clear one-line
 //! error, within a bounded time.
 //!
 //! `cargo test --release --test extreme_params -- --nocapture` prints the
-//! table (input, outcome, time) quoted in the closing note of issue 11.
+//! table (input, outcome, time).
 
 use std::process::Command;
 use std::time::Instant;

@@ -235,7 +235,7 @@ fn every_high_a_claim_is_confirmed_on_the_paper_helix() {
     }
 }
 
-/// The headline single-point check, as in the issue: a local study at
+/// The headline single-point check: a local study at
 /// a = 20, 10, 5 that resolves every point and confirms.
 #[test]
 fn drift_rate_check_at_a_20_resolves_and_confirms() {

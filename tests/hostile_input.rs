@@ -1,4 +1,4 @@
-//! Hostile input (issue 11): arbitrary bytes as swimmer files, structurally
+//! Hostile input: arbitrary bytes as swimmer files, structurally
 //! valid files with numerically hostile entries, and arbitrary command-line
 //! numbers. Every case ends in `Ok` (with finite derived data) or in a typed
 //! error: never a panic, a hang or a NaN in the output.

@@ -1,5 +1,5 @@
 //! Periodic orbits: shooting, continuation, multipliers and special points
-//! (issue 10). Each test runs in well under a second in release mode.
+//! on the paper's helix. Each test runs in well under a second in release mode.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -36,7 +36,7 @@ fn paper_helix_branch_at_a_0159() {
     assert!(b.branch.special.is_empty());
     let last = rows.last().unwrap();
     assert!((last.psi - 2.80).abs() < 1e-14);
-    // the lead's period finder value at ψ = 2.80
+    // the value of the period finder (`magswim period`) at ψ = 2.80
     assert!((last.period - 612.69241705).abs() < 1e-6, "{}", last.period);
     // the formula misses it by 3.5 %
     let e = formula_error(&sw, 0.0159, 2.80, last.period);
@@ -167,7 +167,7 @@ fn stability_exchange_at_psi_half_pi() {
 /// Every branch check on the paper's helix, with its numbers (about two
 /// minutes): `cargo test --release --test orbits -- --ignored --nocapture`.
 #[test]
-#[ignore = "about two minutes: the branch checks of issue 10 in full"]
+#[ignore = "about two minutes: the branch checks in full"]
 fn branch_checks_on_the_paper_helix() {
     let sw = Swimmer::paper_helix();
     let r = magswim::orbits::checks::report(&sw).unwrap();
@@ -247,7 +247,7 @@ fn bad_input_is_refused() {
     assert!(matches!(continue_branch(&prob, outer_cycle(&prob, -0.1), &o), Err(OrbitError::Options(_))));
 }
 
-// ------------------------------------------------------------- helpers
+// ------------------------------------------------------- shared pieces
 
 /// The outer cycle of [`FoldOfCycles`] at μ, perturbed off the circle.
 fn outer_cycle(prob: &EuclideanCycles<FoldOfCycles>, mu: f64) -> Cycle<Vec<f64>> {

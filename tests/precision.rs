@@ -1,4 +1,4 @@
-//! The high-precision path (issue 3): results at 128, 192 and 256 bits agree
+//! The high-precision path: results at 128, 192 and 256 bits agree
 //! to the digits each claims; the invariants hold to the working precision
 //! after long runs; the confirmed-digits rule is honest.
 

@@ -1,5 +1,5 @@
 //! Quick property versions of the dynamic claims of sections 4 and 5 over
-//! random swimmers (issue 7): `high-a/drift-rate` and `small-psi/u1` run
+//! random swimmers: `high-a/drift-rate` and `small-psi/u1` run
 //! their quick convergence study (the same points, rungs and verdict rules
 //! as `magswim verify --quick`) on swimmers drawn by
 //! `common::swimmer_wide()` (σ₂ ≥ 0.05, σ₁/σ₂ ≥ 1.05, every ι and ζ), and

@@ -1,4 +1,4 @@
-//! Issue 9: the Stokes-flow solver against closed forms and the paper's
+//! The Stokes-flow solver against closed forms and the paper's
 //! helix, the swimmer files it writes, and the swimming speed.
 //!
 //! Resolutions here keep the file inside its budget (about 15 s of CPU in
@@ -50,7 +50,7 @@ fn sphere_scales_with_radius() {
 
 #[test]
 fn prolate_spheroid_matches_chwang_and_wu_to_1e_3() {
-    // semi-axes 2 (axis e₃) and 1: the numbers of issue 9
+    // semi-axes 2 (axis e₃) and 1: Chwang & Wu's values
     let printed = [22.6938, 25.9916, 40.5480, 75.6458];
     let cw = reference::prolate_chwang_wu(2.0, 1.0).unwrap();
     for (c, p) in cw.iter().zip(printed) {

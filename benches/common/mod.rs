@@ -1,4 +1,4 @@
-//! Shared by the benchmark harnesses: the problem of issues 2 and 3 (the
+//! Shared by the benchmark harnesses: the problem they all integrate (the
 //! paper swimmer at a = 10⁻³, ψ = 0.2 over t ∈ [0, 2·10⁴] from Q(0) = I), the
 //! tight reference, wall-clock timing, and table output.
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Peer integrators on the paper swimmer's (sysQ), for `cargo bench --bench peers`.
 
-The problem (issue 3): Q' = [(a Q e3 - P Q b) x] Q, b = (sin psi, 0, cos psi),
+The problem: Q' = [(a Q e3 - P Q b) x] Q, b = (sin psi, 0, cos psi),
 the full 9-component matrix Q (row-major), from Q(0) = I, at a = 1e-3,
 psi = 0.2, over t in [0, 2e4] (mpmath: a shorter span).
 

@@ -1,4 +1,4 @@
-//! Claims about the relative equilibria of (sysQ) (issue 8; the paper cites
+//! Claims about the relative equilibria of (sysQ) (the paper cites
 //! their full classification to its references and uses them for fig.
 //! "param regimes"): every equilibrium found is a zero of the vector field,
 //! the count changes only where an eigenvalue crosses zero, and at small a

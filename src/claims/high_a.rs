@@ -262,7 +262,7 @@ pub fn x_solved<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<
     f[0].scale(&(x1 / &det)).axpy(&(x2 / &det), &f[1])
 }
 
-/// The lead's form of the equilibrium (`derivations/high-a.md`):
+/// The equilibrium through the pseudo-inverse of P (`derivations/high-a.md`):
 /// x = f₃ × P⁺(g⁽²⁾ − μ f₃)/cos ψ, μ = (g⁽²⁾·η₀)/(f₃·η₀), P⁺ = Σᵢ₌₁,₂ βᵢηᵢᵀ/σᵢ.
 pub fn x_pseudo_inverse<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<R>) -> Vec3<R> {
     let mu = g2.dot(&d.eta[0]) / &f[2].dot(&d.eta[0]);

@@ -43,7 +43,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
     ]
 }
 
-// ----------------------------------------------------------------- helpers
+// ------------------------------------------------------- shared pieces
 
 /// The small-a regime: a ≤ [`REGIME_FACTOR`]·min(σ₁, σ₂) (the paper: "a ≪ min{σ₁, σ₂}").
 fn small_a(sw: &Swimmer, pt: &Point) -> Result<(), String> {

@@ -1,4 +1,4 @@
-//! Commands that compute from a body's shape (issue 9): `swimmer new
+//! Commands that compute from a body's shape: `swimmer new
 //! --helix/--sphere/--ellipsoid` (the shape half of `swimmers_new`), `swimmer compare`
 //! (computed vs given drag matrix) and `speed` (the swimming speed).
 

@@ -1,6 +1,6 @@
 //! Periodic orbits as objects: shooting, continuation in ψ and in a,
 //! Floquet multipliers, special points, and the paper's formulas checked
-//! along whole branches (issue 10).
+//! along whole branches.
 //!
 //! The paper continued cycles with MatCont on the quaternion form; here
 //! they are computed natively on SO(3).

@@ -1,5 +1,5 @@
 //! Drag (resistance) matrices of rigid bodies in unbounded Stokes flow, from
-//! their shape, by the method of fundamental solutions (issue 9), and the
+//! their shape, by the method of fundamental solutions, and the
 //! swimming speed they imply.
 //!
 //! * [`mfs`]: the method and its conventions — D maps (linear; angular
@@ -17,7 +17,7 @@
 //! The computed D is not exactly symmetric; max |Dᵢⱼ − Dⱼᵢ| is reported as
 //! its error estimate (it falls with the resolution like the error itself).
 //!
-//! # Convergence (measured; 2 cores shared with other agents' builds, load 7–10)
+//! # Convergence (measured on 2 cores shared with other builds, load 7–10)
 //!
 //! N is the number of Stokeslets (3N unknowns); errors are the largest
 //! relative error of the diagonal resistances against the exact values
@@ -118,7 +118,7 @@ pub fn swimmer_from(
     Swimmer::new(
         name,
         &description,
-        Some(format!("magswim {} (method of fundamental solutions, issue 9)", env!("CARGO_PKG_VERSION"))),
+        Some(format!("magswim {}, method of fundamental solutions", env!("CARGO_PKG_VERSION"))),
         Some(g),
         MatrixKind::Drag,
         matrix,

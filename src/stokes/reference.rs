@@ -11,8 +11,7 @@
 //!   - axial torque     8πa³ · (4/3) e³ (1 − e²) / (2e − (1 − e²)𝓛)
 //!   - transverse torque 8πa³ · (4/3) e³ (2 − e²) / (−2e + (1 + e²)𝓛)
 //!
-//!   For a = 2, b = 1 these are 22.6938, 25.9916, 40.5480, 75.6458 (the
-//!   numbers of issue 9).
+//!   For a = 2, b = 1 these are 22.6938, 25.9916, 40.5480, 75.6458.
 //! * Any ellipsoid, semi-axes a₁, a₂, a₃ (Oberbeck 1876, Edwardes 1892,
 //!   Jeffery 1922): with Δ(λ) = √((a₁² + λ)(a₂² + λ)(a₃² + λ)),
 //!   χ = ∫₀^∞ dλ/Δ = 2R_F(a₁², a₂², a₃²) and
@@ -122,7 +121,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn chwang_wu_gives_the_numbers_of_the_issue() {
+    fn chwang_wu_gives_the_values_for_semi_axes_2_and_1() {
         let v = prolate_chwang_wu(2.0, 1.0).unwrap();
         for (x, r) in v.iter().zip([22.6938, 25.9916, 40.5480, 75.6458]) {
             assert!((x - r).abs() < 5e-5, "{x} vs {r}");

@@ -80,8 +80,8 @@ impl MatrixKind {
     }
 }
 
-/// Optional description of the body's shape (informative; issue 9 computes
-/// drag matrices from it).
+/// Optional description of the body's shape (informative; `swimmer compare`
+/// computes the drag matrix from it).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Geometry {
