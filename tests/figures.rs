@@ -88,3 +88,25 @@ fn large_a_and_small_psi_comparisons() {
     assert_eq!(f.panels.len(), 2);
     check(&f, &d);
 }
+
+/// The two solid loops of fig. "small psi comp": over one SO(3) period the
+/// moment goes twice round its circle; the first-order prediction runs its
+/// circle exactly twice, the numerics' two passes are apart, and the
+/// second-order prediction reproduces that split.
+#[test]
+fn small_psi_two_loops_are_the_second_order() {
+    let sw = Swimmer::paper_helix();
+    let sim = magswim::sim::Sim::<f64>::new(&sw, magswim::sim::Accuracy::Dop853 { tol: 1e-11 }).unwrap();
+    for a in [0.05, 0.2] {
+        let num = figures::moment_curve(&sim, a, 0.1, 200).unwrap();
+        let first = figures::small_psi_prediction(&sw, a, 0.1, false, 200).unwrap();
+        let second = figures::small_psi_prediction(&sw, a, 0.1, true, 200).unwrap();
+        let size = num.iter().map(|p| (p.0 - num[0].0).hypot(p.1 - num[0].1)).fold(0.0, f64::max);
+        let (sn, s1, s2) = (figures::loop_split(&num), figures::loop_split(&first), figures::loop_split(&second));
+        println!("a = {a}: loop size {size:.3e}, split numerics {sn:.3e}, first order {s1:.3e}, second order {s2:.3e}");
+        assert!(s1 < 1e-12, "a = {a}: the first-order curve is one circle run twice ({s1:e})");
+        assert!(sn > 0.05 * size, "a = {a}: the numerical passes are apart ({sn:e} of {size:e})");
+        // the split is O(ε²) and its prediction good to O(ε³): relative error O(ε), ε = sin 0.1
+        assert!((s2 / sn - 1.0).abs() < 2.0 * 0.1f64.sin(), "a = {a}: the second order splits them alike ({s2:e} vs {sn:e})");
+    }
+}

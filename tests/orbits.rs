@@ -212,7 +212,13 @@ fn figures_are_written() {
         assert!((t0 * a / (2.0 * PI) - 1.0).abs() < 0.05, "a = {a}: {t0}");
     }
     let fig = magswim::orbits::figures::small_a_comp_right_figure(&sw).unwrap();
-    assert!(fig.panels[0].is_well_formed() && fig.panels[0].series.len() == 8);
+    // one panel per periodic range, each on its own side of cos ψ = 0
+    assert_eq!(fig.panels.len(), 2);
+    for (k, p) in fig.panels.iter().enumerate() {
+        assert!(p.is_well_formed() && p.series.len() == 4, "{}", p.title);
+        let sign = if k == 0 { 1.0 } else { -1.0 };
+        assert!(p.series.iter().all(|s| s.points.iter().all(|q| q.0 * sign > 0.0)), "{}", p.title);
+    }
     let svg = std::fs::read_to_string(&p1).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("cos ψ") && svg.contains("a = 0.0159"));
     let p2 = dir.join("families.svg");

@@ -7,7 +7,7 @@
 //!
 //! | function | paper | content |
 //! |---|---|---|
-//! | [`small_a_comp`] | fig: small a comp | periods vs cos ψ at a = 10⁻³, 0.0159, 0.0208: measured (solid) vs (periodlowa) (dashed) |
+//! | [`small_a_comp`] | fig: small a comp | periods vs cos ψ at a = 10⁻³, 0.0159, 0.0208 on the two periodic ranges: measured (solid) vs (periodlowa) (dashed) |
 //! | [`magnetic_frame`] with a = 2 | fig: a=2 | Qᵀm in the magnetic frame, projected ⊥ e₃, several ψ |
 //! | [`magnetic_frame`] with ψ = π/4 | fig: psi=pi/4 | the same at ψ = π/4 for several a, e₃ and B marked |
 //! | [`param_regimes`] | fig: param regimes | number of stable relative equilibria over (a, ψ) |
@@ -146,37 +146,36 @@ fn f64_sim(sw: &Swimmer) -> Result<Sim<f64>, ClaimError> {
 }
 
 /// Fig. "small a comp": periods vs cos ψ at a = 10⁻³, 0.0159, 0.0208, measured
-/// in SO(3) (solid) against (periodlowa) (dashed), on the periodic side
-/// ψ ∉ [π/2 − ι − 0.02, π/2 + ι + 0.02], `n` values of ψ per side.
+/// in SO(3) (solid) against (periodlowa) (dashed), `n` values of ψ on each
+/// periodic range, ψ ∈ [0.02, π/2 − ι − 0.02] and [π/2 + ι + 0.02, π − 0.02].
+/// On the paper's helix these are cos ψ ∈ [0.91, 1] and [−1, −0.91]: one
+/// panel per range (left and right) and per a (rows), each with its own axes,
+/// so that the data fill them; between the ranges (the relative equilibria)
+/// there is no period.
 pub fn small_a_comp(sw: &Swimmer, n: usize) -> Result<Figure, ClaimError> {
     let sim = f64_sim(sw)?;
     let iota = sw.d.iota;
     let mut panels = Vec::new();
     for (k, a) in [1e-3, 0.0159, 0.0208].into_iter().enumerate() {
-        let mut p = Panel::new(format!("a = {a}"), "cos ψ", "period T");
-        let mut left = (Vec::new(), Vec::new());
-        let mut right = (Vec::new(), Vec::new());
         for side in 0..2 {
+            let range = if side == 0 { "ψ < π/2 − ι" } else { "ψ > π/2 + ι" };
+            let mut p = Panel::new(format!("a = {a}, {range}"), "cos ψ", "period T");
+            let (mut meas, mut pred) = (Vec::new(), Vec::new());
             for j in 0..n {
                 let f = (j as f64 + 0.5) / n as f64;
                 let psi = if side == 0 { 0.02 + (FRAC_PI_2 - iota - 0.04) * f } else { FRAC_PI_2 + iota + 0.02 + (PI - FRAC_PI_2 - iota - 0.04) * f };
                 let model = sim.model(a, psi)?;
-                let pred = period_formula(&sim.d, &model.params);
-                let target = if side == 0 { &mut left } else { &mut right };
                 if let Ok((t, _)) = measured_period(&sim, &model) {
-                    target.0.push((psi.cos(), t));
+                    meas.push((psi.cos(), t));
                 }
-                target.1.push((psi.cos(), pred));
+                pred.push((psi.cos(), period_formula(&sim.d, &model.params)));
             }
+            p.series.push(Series { name: "numerics (SO(3) period)".into(), points: meas, style: Style::Solid, color: k });
+            p.series.push(Series { name: "(periodlowa)".into(), points: pred, style: Style::Dashed, color: k });
+            panels.push(p);
         }
-        for (side, (meas, pred)) in [(0, left), (1, right)] {
-            let tag = if side == 0 { "ψ < π/2 − ι" } else { "ψ > π/2 + ι" };
-            p.series.push(Series { name: format!("numerics, {tag}"), points: meas, style: Style::Solid, color: k });
-            p.series.push(Series { name: format!("(periodlowa), {tag}"), points: pred, style: Style::Dashed, color: k });
-        }
-        panels.push(p);
     }
-    Ok(Figure { name: "small-a-comp".into(), title: "Periods of the periodic solutions vs cos ψ (fig. small a comp)".into(), panels, columns: 3 })
+    Ok(Figure { name: "small-a-comp".into(), title: "Periods of the periodic solutions vs cos ψ (fig. small a comp)".into(), panels, columns: 2 })
 }
 
 /// The trajectory of Qᵀm in the magnetic frame projected ⊥ e₃, over one
@@ -386,18 +385,34 @@ pub fn small_psi_prediction(sw: &Swimmer, a: f64, psi: f64, second: bool, sample
 }
 
 /// Fig. "small psi comp": ψ = 0.1 and several a, numerics (solid) against
-/// the first-order (top) and second-order (bottom) small-ψ predictions
+/// the first-order (left) and second-order (right) small-ψ predictions
 /// (dashed); e₃ and B marked.
+///
+/// Over one SO(3) period (≈ 2π/a) the moment goes twice round its circle:
+/// the first-order tilt u⁽¹⁾(φ) is a first harmonic of φ = a t + τ⁽⁰⁾, and
+/// R₃ᵀ(φ) turns it into a constant (the centre) plus a second harmonic (the
+/// circle), so the first-order curve is one circle run twice
+/// ([`loop_split`] = 0). The second order adds odd harmonics, which move the
+/// two passes apart: the two solid loops of each a, which the second-order
+/// prediction (right) shows as well.
 pub fn small_psi_comp(sw: &Swimmer, psi: f64, a_values: &[f64], samples: usize) -> Result<Figure, ClaimError> {
     let sim = f64_sim(sw)?;
     let mut panels = Vec::new();
-    for (second, title) in [(false, "first order (smallpsi-m mag)"), (true, "second order (derivations/small-psi.md)")] {
+    for (second, title, what) in [
+        (false, "first order (smallpsi-m mag)", "first order: one circle, run twice"),
+        (true, "second order (derivations/small-psi.md)", "second order: two loops"),
+    ] {
         let mut p = Panel::new(format!("ψ = {psi}: {title}"), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
         p.equal_aspect = true;
         for (k, &a) in a_values.iter().enumerate() {
-            p.series.push(Series { name: format!("numerics, a = {a}"), points: moment_curve(&sim, a, psi, samples)?, style: Style::Solid, color: k });
+            p.series.push(Series {
+                name: format!("a = {a}, numerics: one period, two loops"),
+                points: moment_curve(&sim, a, psi, samples)?,
+                style: Style::Solid,
+                color: k,
+            });
             if let Some(pred) = small_psi_prediction(sw, a, psi, second, samples) {
-                p.series.push(Series { name: format!("prediction, a = {a}"), points: pred, style: Style::Dashed, color: k });
+                p.series.push(Series { name: format!("a = {a}, {what}"), points: pred, style: Style::Dashed, color: k });
             }
         }
         p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });
@@ -405,6 +420,14 @@ pub fn small_psi_comp(sw: &Swimmer, psi: f64, a_values: &[f64], samples: usize) 
         panels.push(p);
     }
     Ok(Figure { name: "small-psi-comp".into(), title: format!("Moment in the magnetic frame, ψ = {psi} (fig. small psi comp)"), panels, columns: 2 })
+}
+
+/// How far apart the two halves of a closed curve sampled at `2n + 1`
+/// equispaced points (first = last) are: the largest distance between the
+/// points k and k + n. 0 for a curve that runs twice round the same loop.
+pub fn loop_split(curve: &[(f64, f64)]) -> f64 {
+    let n = curve.len().saturating_sub(1) / 2;
+    (0..n).map(|k| (curve[k].0 - curve[k + n].0).hypot(curve[k].1 - curve[k + n].1)).fold(0.0, f64::max)
 }
 
 /// The (a, ψ) points of fig. "small psi comp".

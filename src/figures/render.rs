@@ -60,7 +60,8 @@ pub fn render(fig: &Figure, dir: &Path, format: Format) -> Result<PathBuf, Strin
     let path = dir.join(format!("{}.{}", fig.name, format.ext()));
     let cols = fig.columns.max(1);
     let rows = fig.panels.len().div_ceil(cols).max(1);
-    let (w, h) = ((520 * cols).max(760) as u32, (440 * rows + 50).max(560) as u32);
+    let legend = fig.panels.iter().map(|p| legend_width(&legend_entries(p))).max().unwrap_or(0) as usize;
+    let (w, h) = (((520 + legend) * cols).max(760) as u32, (440 * rows + 50).max(560) as u32);
     match format {
         Format::Svg => {
             let root = SVGBackend::new(&path, (w, h)).into_drawing_area();
@@ -129,10 +130,99 @@ fn bounds(panel: &Panel) -> (f64, f64, f64, f64) {
     (x0, x1, y0, y1)
 }
 
-fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> Result<(), String>
+/// What a legend line shows beside its text.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Swatch {
+    Line(RGBColor),
+    Dashed(RGBColor),
+    Dot(RGBColor),
+    Marker(MarkerShape),
+    Cell(RGBColor),
+}
+
+fn grey(v: u8) -> RGBColor {
+    let g = 255u8.saturating_sub(55 * v);
+    RGBColor(g, g, g)
+}
+
+/// The legend of a panel: every shading level, named series and marker, in
+/// drawing order (a name given twice is listed once).
+fn legend_entries(panel: &Panel) -> Vec<(String, Swatch)> {
+    let mut out: Vec<(String, Swatch)> = Vec::new();
+    if let Some(sh) = &panel.shading {
+        for (v, name) in &sh.legend {
+            out.push((format!("{name} stable"), Swatch::Cell(grey(*v))));
+        }
+    }
+    for s in panel.series.iter().filter(|s| !s.name.is_empty()) {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let swatch = match s.style {
+            Style::Solid => Swatch::Line(color),
+            Style::Dashed => Swatch::Dashed(color),
+            Style::Points => Swatch::Dot(color),
+        };
+        out.push((s.name.clone(), swatch));
+    }
+    for m in &panel.markers {
+        out.push((m.name.clone(), Swatch::Marker(m.shape)));
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    out.retain(|(name, _)| seen.insert(name.clone()));
+    out
+}
+
+const LEGEND_FONT: u32 = 12;
+const LEGEND_LINE: i32 = 18;
+
+/// Pixel width of the legend strip beside a panel (0 without a legend): the
+/// longest text at [`LEGEND_FONT`] (DejaVu Sans needs at most about 0.62 of
+/// the font size per character) plus the swatch.
+fn legend_width(entries: &[(String, Swatch)]) -> u32 {
+    let chars = entries.iter().map(|(n, _)| n.chars().count()).max().unwrap_or(0) as u32;
+    if entries.is_empty() { 0 } else { 48 + (chars * LEGEND_FONT * 62).div_ceil(100) }
+}
+
+/// Draws the legend in its own strip beside the data, never over it.
+fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, entries: &[(String, Swatch)]) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    for (k, (name, swatch)) in entries.iter().enumerate() {
+        let y = 48 + LEGEND_LINE * k as i32;
+        match *swatch {
+            Swatch::Line(c) => area.draw(&PathElement::new(vec![(6, y), (30, y)], c.stroke_width(2))).map_err(e)?,
+            Swatch::Dashed(c) => {
+                area.draw(&PathElement::new(vec![(6, y), (13, y)], c.stroke_width(2))).map_err(e)?;
+                area.draw(&PathElement::new(vec![(18, y), (25, y)], c.stroke_width(2))).map_err(e)?;
+            }
+            Swatch::Dot(c) => area.draw(&Circle::new((18, y), 3, c.filled())).map_err(e)?,
+            Swatch::Cell(c) => {
+                area.draw(&Rectangle::new([(8, y - 6), (28, y + 6)], c.filled())).map_err(e)?;
+                area.draw(&Rectangle::new([(8, y - 6), (28, y + 6)], BLACK.stroke_width(1))).map_err(e)?;
+            }
+            Swatch::Marker(MarkerShape::Dot) => area.draw(&Circle::new((18, y), 5, MAGENTA.filled())).map_err(e)?,
+            Swatch::Marker(MarkerShape::Star) => area.draw(&TriangleMarker::new((18, y), 7, MAGENTA.filled())).map_err(e)?,
+            Swatch::Marker(MarkerShape::Cross) => area.draw(&Cross::new((18, y), 5, RED.stroke_width(2))).map_err(e)?,
+        }
+        area.draw(&Text::new(name.clone(), (38, y - 7), ("sans-serif", LEGEND_FONT).into_font())).map_err(e)?;
+    }
+    Ok(())
+}
+
+fn draw_panel<DB: DrawingBackend>(whole: &DrawingArea<DB, Shift>, panel: &Panel) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let entries = legend_entries(panel);
+    let lw = legend_width(&entries);
+    let (area, strip) = if lw == 0 {
+        (whole.clone(), None)
+    } else {
+        let (l, r) = whole.split_horizontally(whole.dim_in_pixel().0 as i32 - lw as i32);
+        (l, Some(r))
+    };
+    let area = &area;
     let (x0, x1, y0, y1) = bounds(panel);
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 16))
@@ -150,10 +240,6 @@ where
         .draw()
         .map_err(|e| e.to_string())?;
     if let Some(sh) = &panel.shading {
-        let grey = |v: u8| {
-            let g = 255u8.saturating_sub(55 * v);
-            RGBColor(g, g, g)
-        };
         let mut cells = Vec::new();
         for (i, col) in sh.values.iter().enumerate() {
             for (j, &v) in col.iter().enumerate() {
@@ -163,70 +249,34 @@ where
             }
         }
         chart.draw_series(cells).map_err(|e| e.to_string())?;
-        for (v, name) in &sh.legend {
-            let c = grey(*v);
-            chart
-                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
-                .map_err(|e| e.to_string())?
-                .label(format!("{name} stable"))
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 16, y + 5)], c.filled()));
-        }
     }
     for s in &panel.series {
         let color = PALETTE[s.color % PALETTE.len()];
-        let labelled = !s.name.is_empty();
         match s.style {
             Style::Solid => {
-                let a = chart.draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2))).map_err(|e| e.to_string())?;
-                if labelled {
-                    a.label(s.name.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
-                }
+                chart.draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2))).map_err(|e| e.to_string())?;
             }
             Style::Dashed => {
-                let a = chart
+                chart
                     .draw_series(DashedLineSeries::new(s.points.iter().copied(), 6, 4, color.stroke_width(2)))
                     .map_err(|e| e.to_string())?;
-                if labelled {
-                    a.label(s.name.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], color.stroke_width(2)));
-                }
             }
             Style::Points => {
-                let a = chart
-                    .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .map_err(|e| e.to_string())?;
-                if labelled {
-                    a.label(s.name.as_str()).legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
-                }
+                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled()))).map_err(|e| e.to_string())?;
             }
         }
     }
-    let mut named = std::collections::BTreeSet::new();
     for m in &panel.markers {
-        let first = named.insert(m.name.clone());
-        let a = match m.shape {
+        match m.shape {
             MarkerShape::Dot => chart.draw_series(std::iter::once(Circle::new(m.at, 5, MAGENTA.filled()))).map_err(|e| e.to_string())?,
             MarkerShape::Star => chart
                 .draw_series(std::iter::once(TriangleMarker::new(m.at, 7, MAGENTA.filled())))
                 .map_err(|e| e.to_string())?,
             MarkerShape::Cross => chart.draw_series(std::iter::once(Cross::new(m.at, 5, RED.stroke_width(2)))).map_err(|e| e.to_string())?,
         };
-        if first {
-            let shape = m.shape;
-            a.label(m.name.as_str()).legend(move |(x, y)| -> DynElement<'static, DB, (i32, i32)> {
-                match shape {
-                    MarkerShape::Dot => Circle::new((x + 10, y), 5, MAGENTA.filled()).into_dyn(),
-                    MarkerShape::Star => TriangleMarker::new((x + 10, y), 7, MAGENTA.filled()).into_dyn(),
-                    MarkerShape::Cross => Cross::new((x + 10, y), 5, RED.stroke_width(2)).into_dyn(),
-                }
-            });
-        }
     }
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", 11))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| e.to_string())?;
+    if let Some(strip) = &strip {
+        draw_legend(strip, &entries)?;
+    }
     Ok(())
 }

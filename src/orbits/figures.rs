@@ -445,24 +445,27 @@ fn draw_families(sw: &Swimmer, path: &Path, data: &FamiliesData) -> Result<(), O
 
 /// [`small_a_comp_right`] as a [`crate::figures::Figure`], for the shared
 /// renderer of `magswim figures` ([`crate::figures::render`], SVG or PNG with
-/// text): one panel, per a and side of the boundary the continued periods
-/// (solid) and (periodlowa) (dashed), T ≤ 1600.
+/// text): one panel per periodic range (ψ < π/2 − ι, ψ > π/2 + ι, i.e.
+/// cos ψ near 1 and near −1), each on its own axes, with per a the continued
+/// periods (solid) and (periodlowa) (dashed), T ≤ 1600.
 pub fn small_a_comp_right_figure(sw: &Swimmer) -> Result<crate::figures::Figure, OrbitError> {
     use crate::figures::{Figure, Panel, Series, Style};
     let t_max = 1600.0;
     let iota = sw.d.iota;
-    let mut panel = Panel {
-        title: "continuation (solid) vs (periodlowa) (dashed)".into(),
-        x_label: "cos ψ".into(),
-        y_label: "SO(3) period T".into(),
-        series: vec![],
-        markers: vec![],
-        shading: None,
-        equal_aspect: false,
-    };
+    let mut panels: Vec<Panel> = ["ψ < π/2 − ι", "ψ > π/2 + ι"]
+        .iter()
+        .map(|range| Panel {
+            title: format!("{range}: continuation (solid) vs (periodlowa) (dashed)"),
+            x_label: "cos ψ".into(),
+            y_label: "SO(3) period T".into(),
+            series: vec![],
+            markers: vec![],
+            shading: None,
+            equal_aspect: false,
+        })
+        .collect();
     for (k, a) in [0.0159, 0.0208].into_iter().enumerate() {
         for (side, b) in small_a_branches(sw, a, 1.3 * t_max)?.into_iter().enumerate() {
-            let tag = if side == 0 { "ψ < π/2 − ι" } else { "ψ > π/2 + ι" };
             let mut num: Vec<(f64, f64)> =
                 b.branch.points.iter().filter(|p| p.cycle.period <= t_max).map(|p| (p.cycle.param.cos(), p.cycle.period)).collect();
             num.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -475,15 +478,16 @@ pub fn small_a_comp_right_figure(sw: &Swimmer) -> Result<crate::figures::Figure,
                 })
                 .collect();
             formula.sort_by(|x, y| x.0.total_cmp(&y.0));
-            panel.series.push(Series { name: format!("a = {a}, continuation, {tag}"), points: num, style: Style::Solid, color: k });
-            panel.series.push(Series { name: format!("a = {a}, (periodlowa), {tag}"), points: formula, style: Style::Dashed, color: k });
+            let panel = &mut panels[side.min(1)];
+            panel.series.push(Series { name: format!("a = {a}, continuation"), points: num, style: Style::Solid, color: k });
+            panel.series.push(Series { name: format!("a = {a}, (periodlowa)"), points: formula, style: Style::Dashed, color: k });
         }
     }
     Ok(Figure {
         name: "small-a-comp-right-continuation".into(),
         title: "fig. small a comp, right panel, from continuation in ψ".into(),
-        panels: vec![panel],
-        columns: 1,
+        panels,
+        columns: 2,
     })
 }
 
