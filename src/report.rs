@@ -56,13 +56,37 @@ impl VerifyReport {
 /// not depend on the thread count). `progress` is called once per finished
 /// claim with its id.
 pub fn verify(sw: &Swimmer, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Result<VerifyReport, ClaimError> {
+    verify_claims(sw, quick, &registry::all(), &|event| {
+        if let Progress::Finished(id) = event {
+            progress(id)
+        }
+    })
+}
+
+/// A claim's study starting or finishing, as [`verify_claims`] reports it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Progress<'a> {
+    /// The study of this claim starts.
+    Started(&'a str),
+    /// The study of this claim is done.
+    Finished(&'a str),
+}
+
+/// Runs the studies of `claims` on `sw` in parallel, in the order given, and
+/// reports each start and end to `progress`.
+pub fn verify_claims(
+    sw: &Swimmer,
+    quick: bool,
+    claims: &[Box<dyn crate::claims::Claim>],
+    progress: &(dyn Fn(Progress<'_>) + Sync),
+) -> Result<VerifyReport, ClaimError> {
     let start = std::time::Instant::now();
-    let claims = registry::all();
     let results: Result<Vec<ClaimResult>, ClaimError> = claims
         .par_iter()
         .map(|c| {
+            progress(Progress::Started(c.info().id));
             let r = study(c.as_ref(), sw, quick);
-            progress(c.info().id);
+            progress(Progress::Finished(c.info().id));
             r
         })
         .collect();

@@ -1,11 +1,9 @@
 //! `magswim campaign`: the long-time campaign of section 6.2 (see
 //! `magswim::campaign` for the method and the criteria).
 
-use std::io::IsTerminal;
 
 use anyhow::bail;
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use magswim::campaign::{self, CampaignSpec};
 use magswim::sim::Accuracy;
@@ -47,9 +45,6 @@ pub struct CampaignArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: CampaignFormat,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
 }
 
 /// Runs `campaign`.
@@ -70,15 +65,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<i32> {
     spec.accuracy = Accuracy::Dop853 { tol: args.tol };
     spec.budget.timeout_seconds = Some(args.timeout);
     let n = spec.points().len() * spec.samples;
-    let pb = if args.quiet || !std::io::stderr().is_terminal() {
-        ProgressBar::hidden()
-    } else {
-        let pb = ProgressBar::new(n as u64);
-        if let Ok(style) = ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} samples (eta {eta})") {
-            pb.set_style(style);
-        }
-        pb
-    };
+    let pb = super::progress::bar(n as u64, "samples");
     let report = campaign::run(&sw, &spec, &|| pb.inc(1))?;
     pb.finish_and_clear();
     match args.format {

@@ -1,12 +1,9 @@
 //! The commands.
 
-use std::io::IsTerminal;
-
 use anyhow::{Context, bail};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
-use magswim::claims::engine::{ClaimResult, StartingAt, Verdict, check, study};
+use magswim::claims::engine::{StartingAt, Verdict, check};
 use magswim::claims::{Point, registry};
 use magswim::dynamics::{Model, Params, rotation_to_quat};
 use magswim::integrate::Limits;
@@ -30,9 +27,9 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             let lim = global_budget(timeout, max_steps)?;
             simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, lim, format)
         }
-        Command::Verify { swimmer, format, quick, strict, quiet, only, timeout, max_steps } => {
+        Command::Verify { swimmer, format, quick, strict, only, timeout, max_steps } => {
             global_budget(timeout, max_steps)?;
-            verify(&swimmer, format, quick, strict, quiet, only)
+            verify(&swimmer, format, quick, strict, only)
         }
         Command::Check { claim, a, psi, eps, swimmer, precision, timeout, max_steps, format } => {
             global_budget(timeout, max_steps)?;
@@ -186,6 +183,10 @@ fn period(
     format: Format,
 ) -> anyhow::Result<i32> {
     let sw = load(sw)?;
+    let pb = super::progress::spinner(format!(
+        "period at a = {a}, ψ = {psi}{}",
+        precision.map(|b| format!(", {b} bits and {} to confirm the digits", b + 64)).unwrap_or_default()
+    ));
     let out = match check_precision(precision)? {
         None => {
             let acc = Accuracy::Dop853 { tol: 1e-12 };
@@ -210,6 +211,7 @@ fn period(
             }
         }
     };
+    pb.finish_and_clear();
     match format {
         Format::Json => {
             let mut v = json!({
@@ -284,6 +286,7 @@ fn simulate(
     format: Format,
 ) -> anyhow::Result<i32> {
     let sw = load(sw)?;
+    let pb = super::progress::spinner(format!("Q({t}) at a = {a}, ψ = {psi}, and again more accurately to confirm the digits"));
     let (entries, err, stats, method, q_f64) = match check_precision(precision)? {
         None => {
             let acc = Accuracy::Dop853 { tol: 1e-13 };
@@ -309,6 +312,7 @@ fn simulate(
             (fixed(&q, digits), err, stats, acc.label(), q.to_f64())
         }
     };
+    pb.finish_and_clear();
     match format {
         Format::Json => {
             let v = json!({
@@ -350,47 +354,30 @@ fn fixed<R: Real>(q: &Mat3<R>, places: usize) -> Vec<Vec<String>> {
         .collect()
 }
 
-fn progress_bar(n: usize, quiet: bool) -> ProgressBar {
-    if quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let pb = ProgressBar::new(n as u64);
-    if let Ok(style) = ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} {msg}") {
-        pb.set_style(style);
-    }
-    pb
-}
-
-fn verify(sw: &str, format: Format, quick: bool, strict: bool, quiet: bool, only: Option<String>) -> anyhow::Result<i32> {
+fn verify(sw: &str, format: Format, quick: bool, strict: bool, only: Option<String>) -> anyhow::Result<i32> {
     let sw = load(sw)?;
-    let rep = if let Some(prefix) = only {
-        let claims: Vec<_> = registry::all().into_iter().filter(|c| c.info().id.starts_with(&prefix)).collect();
+    let mut claims = registry::all();
+    if let Some(prefix) = only {
+        claims.retain(|c| c.info().id.starts_with(&prefix));
         if claims.is_empty() {
             bail!("no claim id starts with {prefix:?}; `magswim claims` lists them");
         }
-        let pb = progress_bar(claims.len(), quiet);
-        let start = std::time::Instant::now();
-        use rayon::prelude::*;
-        let results: Result<Vec<ClaimResult>, _> = claims
-            .par_iter()
-            .map(|c| {
-                let r = study(c.as_ref(), &sw, quick);
+    }
+    // the bar names the claims being studied (up to one per thread)
+    let pb = super::progress::bar(claims.len() as u64, "claims");
+    let running = std::sync::Mutex::new(Vec::<String>::new());
+    let rep = report::verify_claims(&sw, quick, &claims, &|event| {
+        let Ok(mut run) = running.lock() else { return };
+        match event {
+            report::Progress::Started(id) => run.push(id.to_string()),
+            report::Progress::Finished(id) => {
+                run.retain(|r| r != id);
                 pb.inc(1);
-                pb.set_message(c.info().id);
-                r
-            })
-            .collect();
-        pb.finish_and_clear();
-        report::VerifyReport { swimmer: report::SwimmerSummary::of(&sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() }
-    } else {
-        let pb = progress_bar(registry::all().len(), quiet);
-        let r = report::verify(&sw, quick, &|id: &str| {
-            pb.inc(1);
-            pb.set_message(id.to_string());
-        })?;
-        pb.finish_and_clear();
-        r
-    };
+            }
+        }
+        pb.set_message(run.join(", "));
+    })?;
+    pb.finish_and_clear();
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds }))?),
         Format::Markdown => print!("{}", report::render_markdown(&rep)),
@@ -404,6 +391,7 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
     Params::<f64>::new(a, psi)?;
     let c = registry::find(claim).ok_or_else(|| magswim::error::ClaimError::Unknown(claim.into()))?;
     let pt = Point { a, psi, eps };
+    let pb = super::progress::spinner(format!("{claim}: local study at a = {a}, ψ = {psi}{}", eps.map(|e| format!(", ε = {e}")).unwrap_or_default()));
     let r = match check_precision(precision)? {
         None => check(c.as_ref(), &sw, &pt)?,
         Some(bits) => {
@@ -413,6 +401,7 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
             check(&StartingAt { claim: c.as_ref(), rung }, &sw, &pt)?
         }
     };
+    pb.finish_and_clear();
     let p0 = r.points.first();
     match format {
         Format::Json => {
@@ -537,14 +526,32 @@ fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, o
             Ok(fg::convergence(&rep.claims))
         })),
     ];
+    let chosen: Vec<&Job> = jobs.iter().filter(|(name, _)| wanted(name)).collect();
+    // the bar counts figures weighted by their usual share of the time, so
+    // that its estimate of the time left holds across cheap and costly ones
+    let weight = |name: &str| -> u64 {
+        match name {
+            "param-regimes" | "families" => 8,
+            "small-a-comp" | "small-a-comp-right" | "convergence" | "step-out" => 3,
+            _ => 1,
+        }
+    };
+    let total: u64 = chosen.iter().map(|(name, _)| weight(name)).sum();
+    let count = chosen.len();
+    let pb = super::progress::fraction("the figures");
+    let mut done = 0;
     let mut made = Vec::new();
-    for (name, job) in jobs.iter().filter(|(name, _)| wanted(name)) {
+    for (name, job) in chosen {
+        pb.set_message(format!("drawing {name} ({} of {count} done)", made.len()));
         let t = std::time::Instant::now();
         let fig = job()?;
         let path = fg::render(&fig, out, fmt).map_err(|e| anyhow::anyhow!(e))?;
-        eprintln!("{name}: {:.1} s", t.elapsed().as_secs_f64());
+        pb.suspend(|| eprintln!("{name}: {:.1} s", t.elapsed().as_secs_f64()));
+        done += weight(name);
+        pb.set_position(1000 * done / total.max(1));
         made.push(path);
     }
+    pb.finish_and_clear();
     if made.is_empty() {
         bail!("no figure name starts with {:?}", only.unwrap_or(""));
     }

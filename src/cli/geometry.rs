@@ -131,8 +131,10 @@ pub fn from_shape(args: &NewArgs) -> anyhow::Result<Option<Swimmer>> {
     let Some(shape) = shape_of(args)? else { return Ok(None) };
     let moment = super::swimmers_new::parse_moment(&args.moment)?;
     let depth = args.depth.unwrap_or_else(|| shape.default_depth());
+    let pb = super::progress::spinner(format!("drag matrix of the {} by the method of fundamental solutions", shape.name()));
     let r = stokes::resistance(&shape, args.points, Some(depth))?;
-    let name = args.name.clone().unwrap_or_else(|| default_name(&shape));
+    pb.finish_and_clear();
+    let name = super::swimmers_new::chosen_name(args, || default_name(&shape));
     let sw = stokes::swimmer_from(&shape, &r, depth, moment, &name)?;
     eprintln!(
         "{} Stokeslets, {} collocation points; {:.1} s (assembly {:.1}, factorisation {:.1}, solve {:.1}); error estimate max |D_ij − D_ji| = {:.2e}",
@@ -165,7 +167,9 @@ pub fn compare(args: CompareArgs) -> anyhow::Result<i32> {
         bail!("swimmer `{}` gives a [{}] matrix; compare needs a [drag] matrix", sw.name, sw.kind.table());
     }
     let shape = Shape::from_geometry(g)?;
+    let pb = super::progress::spinner(format!("drag matrix of the {} of `{}` by the method of fundamental solutions", shape.name(), sw.name));
     let r = stokes::resistance(&shape, args.points, args.depth)?;
+    pb.finish_and_clear();
     let threshold = magswim::tolerances::DRAG_COMPARE_THRESHOLD;
     let mut entries = Vec::new();
     let mut worst: f64 = 0.0;
@@ -251,7 +255,9 @@ pub fn speed(args: SpeedArgs) -> anyhow::Result<i32> {
             bail!("--a-max must be > 0 and --a-points ≥ 2");
         }
         let a_values: Vec<f64> = (1..=args.a_points).map(|k| args.a_max * k as f64 / args.a_points as f64).collect();
+        let pb = super::progress::spinner(format!("step-out curves: {} values of a for each of {} ψ", a_values.len(), psis.len()));
         let (fig, curves) = speed::step_out_figure(&sw, &a_values, &psis);
+        pb.finish_and_clear();
         let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).map(PathBuf::from).unwrap_or_else(|| PathBuf::from("."));
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("speed").to_string();
         let fig = magswim::figures::Figure { name: stem, ..fig };
@@ -280,7 +286,9 @@ pub fn speed(args: SpeedArgs) -> anyhow::Result<i32> {
         return Ok(0);
     }
     let (Some(a), Some(psi)) = (args.a, args.psi) else { bail!("give --a and --psi (or --figure PATH for the step-out curves)") };
+    let pb = super::progress::spinner(format!("mean swimming velocity at a = {a}, ψ = {psi}"));
     let s = speed::speed(&sw, a, psi)?;
+    pb.finish_and_clear();
     match args.format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "swimmer": sw.name, "speed": s }))?),
         _ => println!("{}", speed_line(&s)),

@@ -4,6 +4,7 @@ mod campaign_cmd;
 mod commands;
 mod geometry;
 mod orbits;
+mod progress;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -14,6 +15,10 @@ use clap::{Parser, Subcommand, ValueEnum};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// No progress bar or spinner on the terminal (they are never drawn when
+    /// stderr is not a terminal).
+    #[arg(long, global = true)]
+    pub quiet: bool,
 }
 
 /// Output format.
@@ -109,9 +114,6 @@ pub enum Command {
         /// Exit with status 1 when a claim is refuted.
         #[arg(long)]
         strict: bool,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
         /// Only the claims whose id starts with this.
         #[arg(long)]
         only: Option<String>,
@@ -252,5 +254,6 @@ pub fn run() -> anyhow::Result<i32> {
             anyhow::bail!("{first} (see magswim --help)");
         }
     };
+    progress::set_quiet(cli.quiet);
     commands::dispatch(cli.command)
 }

@@ -8,7 +8,7 @@ use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use serde_json::json;
 
-use magswim::orbits::branch::{BranchSpec, Row, SpecialRow, StartFrom, continue_swimmer};
+use magswim::orbits::branch::{BranchSpec, Row, SpecialRow, StartFrom, continue_swimmer_observed};
 use magswim::swimmer::file;
 
 /// Output format of `continue`.
@@ -108,7 +108,22 @@ pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
         spec.options.h_init = spec.options.h_init.min(h);
     }
     spec.options.locate = !args.no_locate;
-    let b = continue_swimmer(&sw, &spec).context("continuation failed")?;
+    // progress: the share of the parameter range covered (in ln a for an
+    // a-branch), the current point and its period
+    let is_psi = spec.param == magswim::orbits::SwimmerParam::Psi;
+    let (p_from, p_to) = if is_psi { (spec.psi, spec.end) } else { (spec.a.ln(), spec.end.ln()) };
+    let pb = super::progress::fraction(if is_psi { "the ψ range" } else { "the a range (log scale)" });
+    let count = std::sync::atomic::AtomicUsize::new(0);
+    let b = continue_swimmer_observed(&sw, &spec, &|pt| {
+        let n = count.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        let p = pt.cycle.param;
+        let share = if p_to != p_from { ((p - p_from) / (p_to - p_from)).clamp(0.0, 1.0) } else { 1.0 };
+        pb.set_position((1000.0 * share) as u64);
+        let at = if is_psi { format!("ψ = {p:.6}") } else { format!("a = {:.6}", p.exp()) };
+        pb.set_message(format!("point {n}: {at}, T = {:.4}", pt.cycle.period));
+    })
+    .context("continuation failed")?;
+    pb.finish_and_clear();
     let rows = b.rows();
     let special = b.special_rows();
     let param = if spec.param == magswim::orbits::SwimmerParam::Psi { "psi" } else { "a" };

@@ -49,7 +49,9 @@ pub struct NewArgs {
     /// Magnetic moment in the body frame, X,Y,Z (normalised on load).
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub moment: String,
-    /// Swimmer name (default: the matrix file's stem).
+    /// Swimmer name (default: the stem of --out, so that a file written to
+    /// swimmers/ is named as its file must be; without --out, the matrix
+    /// file's stem or a name made from the shape).
     #[arg(long)]
     pub name: Option<String>,
     /// Output path (default: NAME.toml in the current directory; `-` for stdout).
@@ -157,6 +159,18 @@ pub fn build(
     })
 }
 
+/// The name to give: `--name`, else the stem of `--out` (a swimmer file's
+/// name must match its file name), else `fallback`.
+pub(super) fn chosen_name(args: &NewArgs, fallback: impl FnOnce() -> String) -> String {
+    if let Some(n) = &args.name {
+        return n.clone();
+    }
+    match &args.out {
+        Some(out) if out.as_os_str() != "-" => default_name(out),
+        _ => fallback(),
+    }
+}
+
 fn default_name(path: &Path) -> String {
     let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("swimmer");
     let s: String = stem.chars().map(|c| if c.is_alphanumeric() || c == '-' || c == '_' { c } else { '-' }).collect();
@@ -183,7 +197,7 @@ fn from_matrix(args: &NewArgs) -> anyhow::Result<Swimmer> {
     let text = std::fs::read_to_string(&path).map_err(|e| SwimmerError::Io { path: shown.clone(), reason: e.to_string() })?;
     let m = parse_plain_matrix(&text, &shown, 6)?;
     let moment = parse_moment(&args.moment)?;
-    let name = args.name.clone().unwrap_or_else(|| default_name(&path));
+    let name = chosen_name(args, || default_name(&path));
     let description = args
         .description
         .clone()

@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use super::continuation::{Branch, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch};
+use super::continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch_observed};
 use super::error::OrbitError;
 use super::problem::CycleProblem;
 use super::shooting::{Cycle, cycle_from_trajectory};
@@ -218,6 +218,12 @@ pub fn first_cycle(sw: &Swimmer, spec: &BranchSpec, problem: &SwimmerCycles) -> 
 
 /// Starts and continues the branch of `spec`.
 pub fn continue_swimmer(sw: &Swimmer, spec: &BranchSpec) -> Result<SwimmerBranch, OrbitError> {
+    continue_swimmer_observed(sw, spec, &|_| {})
+}
+
+/// [`continue_swimmer`], calling `on_point` with every point added to the
+/// branch (its parameter is ψ, or ln a for an a-branch).
+pub fn continue_swimmer_observed(sw: &Swimmer, spec: &BranchSpec, on_point: &dyn Fn(&BranchPoint<Mat3<f64>>)) -> Result<SwimmerBranch, OrbitError> {
     let clock = Instant::now();
     let problem = SwimmerCycles::new(sw, spec.a, spec.psi, spec.param, spec.tol)?;
     let mut opts = spec.options.clone();
@@ -234,6 +240,6 @@ pub fn continue_swimmer(sw: &Swimmer, spec: &BranchSpec) -> Result<SwimmerBranch
         return Err(crate::error::ParamError::Psi(spec.end).into());
     }
     let c = first_cycle(sw, spec, &problem)?;
-    let branch = continue_branch(&problem, c, &opts)?;
+    let branch = continue_branch_observed(&problem, c, &opts, on_point)?;
     Ok(SwimmerBranch { problem, branch, seconds: clock.elapsed().as_secs_f64() })
 }

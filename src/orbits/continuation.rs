@@ -305,6 +305,17 @@ pub fn continue_branch<P: CycleProblem>(
     start: Cycle<P::State>,
     opts: &ContinuationOptions,
 ) -> Result<Branch<P::State>, OrbitError> {
+    continue_branch_observed(problem, start, opts, &|_| {})
+}
+
+/// [`continue_branch`], calling `on_point` with every point added to the
+/// branch (the first one included), e.g. to show progress.
+pub fn continue_branch_observed<P: CycleProblem>(
+    problem: &P,
+    start: Cycle<P::State>,
+    opts: &ContinuationOptions,
+    on_point: &dyn Fn(&BranchPoint<P::State>),
+) -> Result<Branch<P::State>, OrbitError> {
     opts.validate()?;
     let theta = opts.period_weight;
     let first = correct_cycle(problem, start, &opts.newton)?;
@@ -320,6 +331,7 @@ pub fn continue_branch<P: CycleProblem>(
         });
     }
     let mut total_steps = p0.steps;
+    on_point(&p0);
     let mut points = vec![p0];
     let mut special = Vec::new();
     let mut h = opts.h_init;
@@ -420,6 +432,7 @@ pub fn continue_branch<P: CycleProblem>(
         let iters = next.iterations;
         let (next, cut) = maybe_resegment(problem, next, opts, sign_p)?;
         use_tangent = cut;
+        on_point(&next);
         points.push(next);
         if landed {
             break Termination::ReachedEnd;

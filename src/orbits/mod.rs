@@ -30,7 +30,7 @@ pub mod shooting;
 pub mod so3;
 pub mod start;
 
-pub use continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch, correct_cycle};
+pub use continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch, continue_branch_observed, correct_cycle};
 pub use error::OrbitError;
 pub use problem::{CycleProblem, Flow};
 pub use shooting::{Cycle, NewtonOptions};
