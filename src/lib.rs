@@ -4,9 +4,13 @@
 //! Micro-Swimmers* (P. Rüegg-Reymond and T. Lessinnes).
 //!
 //! A rigid permanent magnet in Stokes flow, driven by a field rotating at
-//! Mason number a on a cone of angle ψ, turns with angular velocity
-//! ω = P B, P = M₂₂\[m×\]; its orientation Q ∈ SO(3) obeys
-//! Q̇ = \[(a Q e₃ − P Q b) ×\] Q (sysQ). The paper derives closed forms in
+//! Mason number $a$ on a cone of angle $\psi$, turns with angular velocity
+//! $\omega = P B$, $P = M_{22}\[m\times\]$; its orientation $Q \in SO(3)$ obeys
+//!
+//! $$\dot Q = \[(a\\, Q e_3 - P Q b)\times\]\\, Q, \qquad b = (\sin\psi, 0, \cos\psi) \qquad \text{(sysQ)}.$$
+//!
+//! (The formulas of the documentation are rendered by KaTeX; see the
+//! README's "Documentation" section.) The paper derives closed forms in
 //! three limits. magswim encodes every claim as a function, measures it
 //! against high-precision integration and gives a verdict with its numbers.
 //!

@@ -1,16 +1,22 @@
 //! Claims of section 4: asymptotic dynamics at large Mason number a.
 //!
-//! With T = a t and ε = 1/a, (govhigha) is averaged by the near-identity
-//! transformation (nearidentity) eᵢ = cᵢ + ε u⁽¹⁾ × cᵢ + …, which turns it
-//! into the guiding system (guide) for the frame cᵢ:
+//! With $T = a t$ and $\varepsilon = 1/a$, (govhigha) is averaged by the
+//! near-identity transformation
 //!
-//! dcᵢ/dt = (g⁽¹⁾ + ε g⁽²⁾) × cᵢ, g⁽¹⁾ = −cos ψ P c₃ (g1),
-//! g⁽²⁾ = ½ sin²ψ (P(c₁ × Pc₂) + P(Pc₁ × c₂) − Pc₁ × Pc₂) (g2),
+//! $$e_i = c_i + \varepsilon\\, u^{(1)}\times c_i + \dots \qquad \text{(nearidentity)},$$
 //!
-//! with u⁽¹⁾ = sin ψ (−sin T Pc₁ + cos T Pc₂) (u1). The guiding system
-//! relaxes to c₃ = ς β₀ (ς = sign cos ψ), where the frame drifts slowly
-//! about the average field: e₃ = ς m + O(1/a), the mismatch x of
-//! (govguideo1), and τ̇ = −ς σ₁σ₂ sin²ψ/(2 a cos ι) (tau eq).
+//! which turns it into the guiding system (guide) for the frame $c_i$:
+//!
+//! $$\frac{dc_i}{dt} = \big(g^{(1)} + \varepsilon\\, g^{(2)}\big)\times c_i, \qquad g^{(1)} = -\cos\psi\\, P c_3 \qquad \text{(g1)},$$
+//!
+//! $$g^{(2)} = \tfrac12 \sin^2\psi\\, \big(P(c_1\times P c_2) + P(P c_1\times c_2) - P c_1\times P c_2\big) \qquad \text{(g2)},$$
+//!
+//! with $u^{(1)} = \sin\psi\\, (-\sin T\\, P c_1 + \cos T\\, P c_2)$ (u1). The guiding
+//! system relaxes to $c_3 = \varsigma \beta_0$ ($\varsigma = \operatorname{sign}\cos\psi$),
+//! where the frame drifts slowly about the average field: $e_3 = \varsigma m + O(1/a)$,
+//! the mismatch $x$ of (govguideo1), and
+//!
+//! $$\dot\tau = -\varsigma\\, \frac{\sigma_1\sigma_2\sin^2\psi}{2 a\cos\iota} \qquad \text{(tau eq)}.$$
 //!
 //! # The claims
 //! | id | kind | what is measured |

@@ -1,11 +1,18 @@
 //! Claims of section 3: periodic orbits at small Mason number a.
 //!
-//! After an inner layer of O(1) time in which the field B aligns with the
-//! moment β₀ = m, the rotation axis e₃ moves on the cone
-//! e₃ = cos ψ β₀ + sin ψ (cos λ β₁ + sin λ β₂) (deflambdalowa) with
-//! dλ/dT = cos ψ − sin ψ tan ι sin(λ − ζ), T = a t (dTlambda). Outside
-//! ψ ∈ \[π/2 − ι, π/2 + ι\] this has no equilibrium and the motion is periodic
-//! with period 2π cos ι / (a √(cos(ι+ψ) cos(ι−ψ))) (periodlowa).
+//! After an inner layer of O(1) time in which the field $B$ aligns with the
+//! moment $\beta_0 = m$, the rotation axis $e_3$ moves on the cone
+//!
+//! $$e_3 = \cos\psi\\, \beta_0 + \sin\psi\\, (\cos\lambda\\, \beta_1 + \sin\lambda\\, \beta_2) \qquad \text{(deflambdalowa)}$$
+//!
+//! with
+//!
+//! $$\frac{d\lambda}{dT} = \cos\psi - \sin\psi\\, \tan\iota\\, \sin(\lambda - \zeta), \qquad T = a t \qquad \text{(dTlambda)}.$$
+//!
+//! Outside $\psi \in \[\pi/2 - \iota,\ \pi/2 + \iota\]$ this has no equilibrium and the
+//! motion is periodic with period
+//!
+//! $$T_Q = \frac{2\pi\cos\iota}{a\sqrt{\cos(\iota+\psi)\cos(\iota-\psi)}} \qquad \text{(periodlowa)}.$$
 //!
 //! Section 3 states the regime boundary twice, differently: ψ = π/2 ± ι in
 //! its summary and its analysis, and "stable equilibria for ψ ∈ \[ι, π − ι\]"

@@ -1,11 +1,19 @@
 //! Claims of section 5: asymptotic dynamics at small ε = sin ψ.
 //!
-//! Near the stable family e₃ = ςβ₀ (ς = sign cos ψ) the lab frame is
-//! eᵢ = exp(\[η×\]) eᵢ⁽⁰⁾(τ), η = εu⁽¹⁾ + ε²u⁽²⁾ + …, with
-//! e₁⁽⁰⁾ = cos τ β₁ + ς sin τ β₂, e₂⁽⁰⁾ = −sin τ β₁ + ς cos τ β₂, e₃⁽⁰⁾ = ςβ₀
-//! and τ = τ⁽⁰⁾ + ετ⁽¹⁾ + ε²τ⁽²⁾. The first-order tilt u⁽¹⁾ = u₁β₁ + u₂β₂
-//! solves u̇ = −A u − A w(φ), φ = a t + τ⁽⁰⁾ (smallpsi-u1), and the magnetic
-//! moment seen in the magnetic frame, Qᵀm, runs on a circle (smallpsi-m mag).
+//! Near the stable family $e_3 = \varsigma\beta_0$ ($\varsigma = \operatorname{sign}\cos\psi$)
+//! the lab frame is
+//!
+//! $$e_i = \exp(\[\eta\times\])\\, e_i^{(0)}(\tau), \qquad \eta = \varepsilon u^{(1)} + \varepsilon^2 u^{(2)} + \dots,$$
+//!
+//! $$e_1^{(0)} = \cos\tau\\, \beta_1 + \varsigma\sin\tau\\, \beta_2, \qquad e_2^{(0)} = -\sin\tau\\, \beta_1 + \varsigma\cos\tau\\, \beta_2, \qquad e_3^{(0)} = \varsigma\beta_0,$$
+//!
+//! and $\tau = \tau^{(0)} + \varepsilon\tau^{(1)} + \varepsilon^2\tau^{(2)}$. The first-order tilt
+//! $u^{(1)} = u_1\beta_1 + u_2\beta_2$ solves
+//!
+//! $$\dot u = -A u - A\\, w(\varphi), \qquad \varphi = a t + \tau^{(0)} \qquad \text{(smallpsi-u1)},$$
+//!
+//! and the magnetic moment seen in the magnetic frame, $Q^{T} m$, runs on a
+//! circle (smallpsi-m mag).
 //!
 //! Every printed formula of the section is encoded as printed; where the
 //! numbers refute one, a `…/corrected` claim carries the corrected formula,
