@@ -9,8 +9,8 @@
 //!
 //! $$\dot Q = \[(a\\, Q e_3 - P Q b)\times\]\\, Q, \qquad b = (\sin\psi, 0, \cos\psi) \qquad \text{(sysQ)}.$$
 //!
-//! (The formulas of the documentation are rendered by KaTeX; see the
-//! README's "Documentation" section.) The paper derives closed forms in
+//! (`cargo doc-tex` renders the formulas with KaTeX; see the README's
+//! "Documentation" section.) The paper derives closed forms in
 //! three limits. magswim encodes every claim as a function, measures it
 //! against high-precision integration and gives a verdict with its numbers.
 //!
