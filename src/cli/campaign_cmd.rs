@@ -1,11 +1,9 @@
 //! `magswim campaign`: the long-time campaign of section 6.2 (see
 //! `magswim::campaign` for the method and the criteria).
 
-use std::io::IsTerminal;
 
 use anyhow::bail;
 use clap::{Args, Subcommand, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use magswim::campaign::{self, CampaignSpec};
 use magswim::sim::Accuracy;
@@ -51,9 +49,6 @@ pub struct CampaignArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: CampaignFormat,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
     /// Run shard I of K: the samples k ≡ I (mod K), k = (grid point)·samples + sample;
     /// needs --out. `magswim campaign merge` makes the report of the shards.
     #[arg(long)]
@@ -104,15 +99,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<i32> {
     spec.accuracy = Accuracy::Dop853 { tol: args.tol };
     spec.budget.timeout_seconds = Some(args.timeout);
     let n = spec.points().len() * spec.samples;
-    let pb = if args.quiet || !std::io::stderr().is_terminal() {
-        ProgressBar::hidden()
-    } else {
-        let pb = ProgressBar::new(n as u64);
-        if let Ok(style) = ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} samples (eta {eta})") {
-            pb.set_style(style);
-        }
-        pb
-    };
+    let pb = super::progress::bar(n as u64, "samples");
     if args.shard.is_some() || args.out.is_some() {
         let Some(out) = &args.out else { bail!("--shard needs --out FILE (the shard's samples, JSON Lines)") };
         let shard = magswim::survey::Shard::parse(args.shard.as_deref().unwrap_or("0/1"))?;
@@ -131,7 +118,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<i32> {
             Ok(())
         })?;
         pb.finish_and_clear();
-        if !args.quiet {
+        if !super::progress::quiet() {
             eprintln!(
                 "campaign shard {shard}: {n} samples in {:.1} s ({} already in {}, skipped)",
                 start.elapsed().as_secs_f64(),

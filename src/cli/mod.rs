@@ -5,6 +5,7 @@ mod commands;
 mod geometry;
 mod orbits;
 mod survey_cmd;
+mod progress;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -15,6 +16,10 @@ use clap::{Parser, Subcommand, ValueEnum};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// No progress bar or spinner on the terminal (they are never drawn when
+    /// stderr is not a terminal).
+    #[arg(long, global = true)]
+    pub quiet: bool,
 }
 
 /// Output format.
@@ -110,9 +115,6 @@ pub enum Command {
         /// Exit with status 1 when a claim is refuted.
         #[arg(long)]
         strict: bool,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
         /// Only the claims whose id starts with this.
         #[arg(long)]
         only: Option<String>,
@@ -260,5 +262,6 @@ pub fn run() -> anyhow::Result<i32> {
             anyhow::bail!("{first} (see magswim --help)");
         }
     };
+    progress::set_quiet(cli.quiet);
     commands::dispatch(cli.command)
 }

@@ -48,9 +48,6 @@ pub struct RunArgs {
     /// Output file (JSON Lines); an existing one of the same survey and shard is resumed.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// No progress bar and no closing line.
-    #[arg(long)]
-    pub quiet: bool,
 }
 
 /// `survey merge` / `survey report`.
@@ -123,7 +120,7 @@ fn survey(a: RunArgs) -> anyhow::Result<i32> {
     let claims = spec.claims();
     let (output, resumed) = Output::open(&out, &spec, shard)?;
     let pending: Vec<usize> = shard.jobs(spec.swimmers).filter(|j| !resumed.done.contains(j)).collect();
-    let pb = if a.quiet || !std::io::stderr().is_terminal() {
+    let pb = if super::progress::quiet() || !std::io::stderr().is_terminal() {
         ProgressBar::hidden()
     } else {
         let pb = ProgressBar::new(pending.len() as u64);
@@ -141,7 +138,7 @@ fn survey(a: RunArgs) -> anyhow::Result<i32> {
     });
     pb.finish_and_clear();
     result?;
-    if !a.quiet {
+    if !super::progress::quiet() {
         let secs = start.elapsed().as_secs_f64();
         let mut resumed_note = String::new();
         if !resumed.done.is_empty() {

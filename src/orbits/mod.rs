@@ -1,6 +1,6 @@
 //! Periodic orbits as objects: shooting, continuation in ψ and in a,
 //! Floquet multipliers, special points, and the paper's formulas checked
-//! along whole branches (issue 10).
+//! along whole branches.
 //!
 //! The paper continued cycles with MatCont on the quaternion form; here
 //! they are computed natively on SO(3).
@@ -30,7 +30,7 @@ pub mod shooting;
 pub mod so3;
 pub mod start;
 
-pub use continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch, correct_cycle};
+pub use continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch, continue_branch_observed, correct_cycle};
 pub use error::OrbitError;
 pub use problem::{CycleProblem, Flow};
 pub use shooting::{Cycle, NewtonOptions};
