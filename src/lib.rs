@@ -24,6 +24,7 @@ pub mod claims;
 pub mod classify;
 pub mod dynamics;
 pub mod equilibria;
+pub mod exact;
 pub mod error;
 pub mod fit;
 pub mod figures;

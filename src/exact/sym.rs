@@ -1,0 +1,831 @@
+//! Exact rational functions: a numerator polynomial over a denominator kept
+//! as a product of powers of normalised factors, modulo the relations
+//! ς² = 1, s² = 1 − c² (for each angle) and ρ² = radicand (square roots
+//! registered on the fly). [`Sym`] implements [`Real`], so every formula of
+//! `src/claims/` that is generic over the scalar runs on symbols unchanged:
+//! an identity is proved when the numerator of the difference reduces to 0.
+//!
+//! What has no exact value (π, exp, atan2, comparisons of non-constants, sin
+//! of anything but an integer multiple of an angle variable) gives a
+//! *poisoned* value carrying the reason; a proof that meets one fails with
+//! that reason instead of guessing.
+//!
+//! The reduction is sound: it only replaces a power by an equal expression.
+//! It is also complete for the fixed relations (their leading monomials
+//! ς², sφ², sψ², sθ², ρ² are pairwise coprime, so they form a Gröbner basis),
+//! which is why a nonzero remainder is reported with a counterexample point,
+//! never taken as a refutation by itself.
+
+use std::cell::RefCell;
+use std::fmt;
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+use std::sync::Arc;
+
+use rug::Rational;
+
+use super::poly::{Mono, NV, ONE_MONO, Poly, Var};
+use crate::real::Real;
+
+/// The angle variables: (angle, cosine, sine).
+pub const ANGLES: [(Var, Var, Var); 3] =
+    [(Var::PHI, Var::C_PHI, Var::S_PHI), (Var::PSI, Var::C_PSI, Var::S_PSI), (Var::THETA, Var::C_THETA, Var::S_THETA)];
+
+/// Slots for registered square roots.
+const ROOT_VARS: [Var; 4] = [Var(27), Var(28), Var(29), Var(30)];
+
+#[derive(Default)]
+struct Ctx {
+    /// (radicand, root variable, relation ρ² = polynomial).
+    roots: Vec<(Sym, Var, Poly)>,
+    /// The relations in force (fixed ones and the roots'), cached.
+    rels: Option<Vec<(Var, Poly)>>,
+    max_terms: usize,
+    max_degree: u32,
+}
+
+thread_local! {
+    static CTX: RefCell<Ctx> = RefCell::new(Ctx::default());
+}
+
+/// Size statistics of one computation: the largest polynomial produced.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Sizes {
+    /// Most terms of any product.
+    pub max_terms: usize,
+    /// Highest total degree of any product.
+    pub max_degree: u32,
+}
+
+/// Starts a fresh context on this thread (no roots, statistics zeroed).
+pub fn reset() {
+    CTX.with(|c| *c.borrow_mut() = Ctx::default());
+}
+
+/// The statistics since the last [`reset`].
+pub fn sizes() -> Sizes {
+    CTX.with(|c| {
+        let c = c.borrow();
+        Sizes { max_terms: c.max_terms, max_degree: c.max_degree }
+    })
+}
+
+/// Records the size of a product.
+pub(crate) fn note_size(p: &Poly) {
+    CTX.with(|c| {
+        if let Ok(mut c) = c.try_borrow_mut() {
+            c.max_terms = c.max_terms.max(p.len());
+            if p.len() > 0 {
+                c.max_degree = c.max_degree.max(p.degree());
+            }
+        }
+    });
+}
+
+/// The registered square roots: (root variable, radicand as text).
+pub fn roots() -> Vec<(Var, String)> {
+    CTX.with(|c| c.borrow().roots.iter().map(|(s, v, _)| (*v, s.to_string())).collect())
+}
+
+fn relations() -> Vec<(Var, Poly)> {
+    if let Some(r) = CTX.with(|c| c.borrow().rels.clone()) {
+        return r;
+    }
+    let r = build_relations();
+    CTX.with(|c| c.borrow_mut().rels = Some(r.clone()));
+    r
+}
+
+fn build_relations() -> Vec<(Var, Poly)> {
+    let one = Poly::one();
+    let mut r = vec![(Var::VARSIGMA, one.clone())];
+    for (_, c, s) in ANGLES {
+        r.push((s, one.sub(&Poly::var(c).mul(&Poly::var(c)))));
+    }
+    CTX.with(|c| {
+        for (_, v, p) in &c.borrow().roots {
+            r.push((*v, p.clone()));
+        }
+    });
+    r
+}
+
+/// Reduces a polynomial modulo the relations (no variable with a relation
+/// keeps an exponent ≥ 2).
+pub fn reduce(p: &Poly) -> Poly {
+    let rels = relations();
+    reduce_with(p, &rels)
+}
+
+fn reduce_with(p: &Poly, rels: &[(Var, Poly)]) -> Poly {
+    let needs = |m: &Mono| rels.iter().any(|(v, _)| m[v.0 as usize] >= 2);
+    if !p.terms().iter().any(|(m, _)| needs(m)) {
+        return p.clone();
+    }
+    let mut keep = Vec::new();
+    let mut todo = Poly::zero();
+    for (m, c) in p.terms() {
+        match rels.iter().find(|(v, _)| m[v.0 as usize] >= 2) {
+            None => keep.push((*m, c.clone())),
+            Some((v, rhs)) => {
+                let i = v.0 as usize;
+                let k = u32::from(m[i] / 2);
+                let mut m2 = *m;
+                m2[i] %= 2;
+                todo = todo.add(&rhs.pow(k).mul(&Poly::term(m2, c.clone())));
+            }
+        }
+    }
+    Poly::from_terms(keep).add(&reduce_with(&todo, rels))
+}
+
+/// An exact value: `num / Π fᵢ^kᵢ`, or a poisoned value with the reason.
+#[derive(Clone)]
+pub struct Sym {
+    num: Poly,
+    den: Vec<(Poly, u32)>,
+    bad: Option<Arc<str>>,
+}
+
+impl Sym {
+    /// A polynomial.
+    pub fn poly(p: Poly) -> Sym {
+        Sym { num: reduce(&p), den: Vec::new(), bad: None }
+    }
+    /// A variable.
+    pub fn var(v: Var) -> Sym {
+        Sym::poly(Poly::var(v))
+    }
+    /// A rational constant.
+    pub fn rat(c: Rational) -> Sym {
+        Sym::poly(Poly::constant(c))
+    }
+    /// n/d.
+    pub fn frac(n: i64, d: i64) -> Sym {
+        Sym::rat(Rational::from((n, d)))
+    }
+    /// An integer.
+    pub fn int(n: i64) -> Sym {
+        Sym::rat(Rational::from(n))
+    }
+    /// A poisoned value.
+    pub fn poisoned(why: &str) -> Sym {
+        Sym { num: Poly::zero(), den: Vec::new(), bad: Some(Arc::from(why)) }
+    }
+    /// Why the value has no exact form, if it has none.
+    pub fn poison(&self) -> Option<&str> {
+        self.bad.as_deref()
+    }
+    /// The numerator.
+    pub fn num(&self) -> &Poly {
+        &self.num
+    }
+    /// The denominator factors.
+    pub fn den_factors(&self) -> &[(Poly, u32)] {
+        &self.den
+    }
+    /// The denominator, expanded.
+    pub fn den_poly(&self) -> Poly {
+        let mut d = Poly::one();
+        for (f, k) in &self.den {
+            d = d.mul(&f.pow(*k));
+        }
+        d
+    }
+    /// Whether the value is exactly 0 (not poisoned, numerator 0).
+    pub fn is_zero(&self) -> bool {
+        self.bad.is_none() && self.num.is_zero()
+    }
+    /// The constant, if the value is one.
+    pub fn as_constant(&self) -> Option<Rational> {
+        if self.bad.is_some() {
+            return None;
+        }
+        if self.num.is_zero() {
+            return Some(Rational::new());
+        }
+        let c = self.num.as_constant()?;
+        if self.den.is_empty() { Some(c) } else { None }
+    }
+    fn poison_of(a: &Sym, b: &Sym) -> Option<Arc<str>> {
+        a.bad.clone().or_else(|| b.bad.clone())
+    }
+    /// Normalises a factor: monomial content split into variables, the rest
+    /// with leading coefficient 1; returns (constant to divide the numerator
+    /// by, factors).
+    fn factorise(p: &Poly) -> (Rational, Vec<(Poly, u32)>) {
+        let (m, rest) = p.split_content();
+        let mut out = Vec::new();
+        for (i, &e) in m.iter().enumerate() {
+            if e > 0 {
+                out.push((Poly::var(Var(i as u8)), u32::from(e)));
+            }
+        }
+        let lc = rest.leading_coeff();
+        if let Some(c) = rest.as_constant() {
+            return (c, out);
+        }
+        let normal = rest.scale(&Rational::from(lc.clone().recip()));
+        out.push((normal, 1));
+        (lc, out)
+    }
+    fn merge(a: &[(Poly, u32)], b: &[(Poly, u32)], add: bool) -> Vec<(Poly, u32)> {
+        let mut out: Vec<(Poly, u32)> = a.to_vec();
+        for (f, k) in b {
+            match out.iter_mut().find(|(g, _)| g == f) {
+                Some((_, e)) => *e = if add { *e + k } else { (*e).max(*k) },
+                None => out.push((f.clone(), *k)),
+            }
+        }
+        out
+    }
+    /// num·Π over the factors of `target` missing from `have`.
+    fn lift(num: &Poly, have: &[(Poly, u32)], target: &[(Poly, u32)]) -> Poly {
+        let mut n = num.clone();
+        for (f, k) in target {
+            let e = have.iter().find(|(g, _)| g == f).map(|x| x.1).unwrap_or(0);
+            if *k > e {
+                n = n.mul(&f.pow(k - e));
+            }
+        }
+        n
+    }
+    fn add_sym(&self, o: &Sym) -> Sym {
+        if let Some(b) = Sym::poison_of(self, o) {
+            return Sym { num: Poly::zero(), den: vec![], bad: Some(b) };
+        }
+        if o.num.is_zero() {
+            return self.clone();
+        }
+        if self.num.is_zero() {
+            return o.clone();
+        }
+        if self.den == o.den {
+            return Sym { num: reduce(&self.num.add(&o.num)), den: self.den.clone(), bad: None }.clean();
+        }
+        let den = Sym::merge(&self.den, &o.den, false);
+        let n = Sym::lift(&self.num, &self.den, &den).add(&Sym::lift(&o.num, &o.den, &den));
+        Sym { num: reduce(&n), den, bad: None }.clean()
+    }
+    fn mul_sym(&self, o: &Sym) -> Sym {
+        if let Some(b) = Sym::poison_of(self, o) {
+            return Sym { num: Poly::zero(), den: vec![], bad: Some(b) };
+        }
+        if self.num.is_zero() || o.num.is_zero() {
+            return Sym::int(0);
+        }
+        Sym { num: reduce(&self.num.mul(&o.num)), den: Sym::merge(&self.den, &o.den, true), bad: None }.clean()
+    }
+    /// 1/self.
+    pub fn recip(&self) -> Sym {
+        if self.bad.is_some() {
+            return self.clone();
+        }
+        if self.num.is_zero() {
+            return Sym::poisoned("division by zero");
+        }
+        let (c, factors) = Sym::factorise(&self.num);
+        let n = self.den_poly().scale(&Rational::from(c.recip()));
+        Sym { num: reduce(&n), den: factors, bad: None }.clean()
+    }
+    fn clean(mut self) -> Sym {
+        if self.num.is_zero() {
+            self.den.clear();
+        }
+        self.den.retain(|(_, k)| *k > 0);
+        self.den.sort_by(|a, b| a.0.terms().cmp(b.0.terms()).then(a.1.cmp(&b.1)));
+        self
+    }
+    /// Integer power.
+    pub fn pow(&self, n: i32) -> Sym {
+        let mut r = Sym::int(1);
+        for _ in 0..n.unsigned_abs() {
+            r = r.mul_sym(self);
+        }
+        if n < 0 { r.recip() } else { r }
+    }
+    /// Substitutes v ↦ value in numerator and denominator.
+    pub fn subst(&self, v: Var, value: &Sym) -> Sym {
+        if self.bad.is_some() {
+            return self.clone();
+        }
+        let horner = |p: &Poly| -> Sym {
+            let deg = p.degree_in(v);
+            let mut acc = Sym::int(0);
+            for k in (0..=deg).rev() {
+                acc = acc.mul_sym(value).add_sym(&Sym::poly(p.coeff_of(v, k as u8)));
+            }
+            acc
+        };
+        let mut out = horner(&self.num);
+        for (f, k) in &self.den {
+            let fv = if f.contains(v) { horner(f) } else { Sym { num: f.clone(), den: vec![], bad: None } };
+            if fv.is_zero() {
+                return Sym::poisoned("a denominator vanishes under the substitution");
+            }
+            out = out.mul_sym(&fv.pow(*k as i32).recip());
+        }
+        out
+    }
+    /// The derivative along the derivation that sends each listed variable
+    /// to the given value (all others to 0), by the quotient rule.
+    pub fn derive(&self, rules: &[(Var, Sym)]) -> Sym {
+        if self.bad.is_some() {
+            return self.clone();
+        }
+        let dp = |p: &Poly| -> Sym {
+            let mut s = Sym::int(0);
+            for (v, dv) in rules {
+                if p.contains(*v) {
+                    s = s.add_sym(&Sym::poly(p.partial(*v)).mul_sym(dv));
+                }
+            }
+            s
+        };
+        // d(N/F) = dN/F − N Σ kᵢ dfᵢ/(fᵢ F)
+        let base = Sym { num: Poly::one(), den: self.den.clone(), bad: None };
+        let mut out = dp(&self.num).mul_sym(&base);
+        for (f, k) in &self.den {
+            let df = dp(f);
+            if df.is_zero() {
+                continue;
+            }
+            let fi = Sym { num: Poly::one(), den: vec![(f.clone(), 1)], bad: None };
+            let term = Sym { num: self.num.clone(), den: vec![], bad: None }
+                .mul_sym(&base)
+                .mul_sym(&fi)
+                .mul_sym(&df)
+                .mul_sym(&Sym::int(i64::from(*k)));
+            out = out.sub_sym(&term);
+        }
+        out
+    }
+    fn sub_sym(&self, o: &Sym) -> Sym {
+        self.add_sym(&o.neg_sym())
+    }
+    fn neg_sym(&self) -> Sym {
+        Sym { num: self.num.neg(), den: self.den.clone(), bad: self.bad.clone() }
+    }
+    /// Whether a variable occurs in the numerator or the denominator.
+    pub fn contains(&self, v: Var) -> bool {
+        self.num.contains(v) || self.den.iter().any(|(f, _)| f.contains(v))
+    }
+    /// The exact average over the angle whose cosine and sine are (c, s):
+    /// ⟨cⁿ⟩ = C(n, n/2)/2ⁿ for even n, 0 for odd n, and every term odd in s
+    /// averages to 0 (after reduction s appears at most linearly). `None`
+    /// when the denominator depends on the angle.
+    pub fn average(&self, c: Var, s: Var) -> Option<Sym> {
+        if self.bad.is_some() {
+            return Some(self.clone());
+        }
+        if self.den.iter().any(|(f, _)| f.contains(c) || f.contains(s)) {
+            return None;
+        }
+        let (ci, si) = (c.0 as usize, s.0 as usize);
+        let mut t = Vec::new();
+        for (m, k) in self.num.terms() {
+            if m[si] % 2 == 1 {
+                continue;
+            }
+            let n = u32::from(m[ci]);
+            let sn = u32::from(m[si]);
+            // ⟨cⁿ s^{2j}⟩ with s² = 1 − c² is reduced already: sn = 0
+            if sn != 0 || n % 2 == 1 {
+                if sn != 0 {
+                    return None;
+                }
+                continue;
+            }
+            let mut m2 = *m;
+            m2[ci] = 0;
+            let w = Rational::from((binom(n, n / 2), rug::Integer::from(1) << n));
+            t.push((m2, Rational::from(k * &w)));
+        }
+        Some(Sym { num: Poly::from_terms(t), den: self.den.clone(), bad: None }.clean())
+    }
+    /// The coefficient of vᵏ, for a denominator free of v.
+    pub fn coeff(&self, v: Var, k: u8) -> Option<Sym> {
+        if self.den.iter().any(|(f, _)| f.contains(v)) {
+            return None;
+        }
+        Some(Sym { num: self.num.coeff_of(v, k), den: self.den.clone(), bad: self.bad.clone() }.clean())
+    }
+    /// The value at a rational point (`None` where a denominator vanishes).
+    pub fn eval(&self, pt: &[Rational; NV]) -> Option<Rational> {
+        if self.bad.is_some() {
+            return None;
+        }
+        let d = self.den.iter().fold(Rational::from(1), |acc, (f, k)| {
+            let v = f.eval(pt);
+            let mut p = Rational::from(1);
+            for _ in 0..*k {
+                p *= &v;
+            }
+            acc * p
+        });
+        if d == 0 {
+            return None;
+        }
+        Some(self.num.eval(pt) / d)
+    }
+    /// Size of the numerator: (terms, total degree).
+    pub fn size(&self) -> (usize, u32) {
+        (self.num.len(), self.num.degree())
+    }
+}
+
+fn binom(n: u32, k: u32) -> rug::Integer {
+    let mut r = rug::Integer::from(1);
+    for i in 0..k {
+        r *= n - i;
+        r /= i + 1;
+    }
+    r
+}
+
+impl fmt::Display for Sym {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(b) = &self.bad {
+            return write!(f, "<no exact value: {b}>");
+        }
+        let show = |p: &Poly| if p.len() > 12 { format!("<{} terms, degree {}>", p.len(), p.degree()) } else { p.to_string() };
+        if self.den.is_empty() {
+            return write!(f, "{}", show(&self.num));
+        }
+        let d: Vec<String> = self
+            .den
+            .iter()
+            .map(|(p, k)| if *k == 1 { format!("({})", show(p)) } else { format!("({})^{k}", show(p)) })
+            .collect();
+        write!(f, "({}) / {}", show(&self.num), d.join("·"))
+    }
+}
+
+impl fmt::Debug for Sym {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl PartialEq for Sym {
+    fn eq(&self, o: &Sym) -> bool {
+        self.bad.is_none() && o.bad.is_none() && self.sub_sym(o).num.is_zero()
+    }
+}
+
+impl PartialOrd for Sym {
+    fn partial_cmp(&self, o: &Sym) -> Option<std::cmp::Ordering> {
+        match (self.as_constant(), o.as_constant()) {
+            (Some(a), Some(b)) => a.partial_cmp(&b),
+            _ if self == o => Some(std::cmp::Ordering::Equal),
+            _ => None,
+        }
+    }
+}
+
+macro_rules! binop {
+    ($tr:ident, $m:ident, $tra:ident, $ma:ident, $f:expr) => {
+        impl $tr for Sym {
+            type Output = Sym;
+            fn $m(self, o: Sym) -> Sym {
+                $f(&self, &o)
+            }
+        }
+        impl<'a> $tr<&'a Sym> for Sym {
+            type Output = Sym;
+            fn $m(self, o: &'a Sym) -> Sym {
+                $f(&self, o)
+            }
+        }
+        impl<'a> $tra<&'a Sym> for Sym {
+            fn $ma(&mut self, o: &'a Sym) {
+                *self = $f(self, o);
+            }
+        }
+    };
+}
+
+binop!(Add, add, AddAssign, add_assign, |a: &Sym, b: &Sym| a.add_sym(b));
+binop!(Sub, sub, SubAssign, sub_assign, |a: &Sym, b: &Sym| a.sub_sym(b));
+binop!(Mul, mul, MulAssign, mul_assign, |a: &Sym, b: &Sym| a.mul_sym(b));
+binop!(Div, div, DivAssign, div_assign, |a: &Sym, b: &Sym| a.mul_sym(&b.recip()));
+
+impl Neg for Sym {
+    type Output = Sym;
+    fn neg(self) -> Sym {
+        self.neg_sym()
+    }
+}
+
+/// cos kθ and sin kθ as polynomials in (c, s), reduced.
+fn multiple_angle(k: i64, c: Var, s: Var) -> (Sym, Sym) {
+    let (cv, sv) = (Sym::var(c), Sym::var(s));
+    let (mut ck, mut sk) = (Sym::int(1), Sym::int(0));
+    for _ in 0..k.unsigned_abs() {
+        let nc = ck.clone() * &cv - &(sk.clone() * &sv);
+        let ns = sk * &cv + &(ck * &sv);
+        ck = nc;
+        sk = ns;
+    }
+    if k < 0 { (ck, -sk) } else { (ck, sk) }
+}
+
+impl Sym {
+    fn trig(&self) -> Result<(Sym, Sym), Sym> {
+        if self.bad.is_some() {
+            return Err(self.clone());
+        }
+        if self.num.is_zero() {
+            return Ok((Sym::int(1), Sym::int(0)));
+        }
+        if self.den.is_empty()
+            && let Some((v, k)) = self.num.as_int_multiple_of_var()
+            && let Some((_, c, s)) = ANGLES.iter().find(|(a, _, _)| *a == v)
+        {
+            return Ok(multiple_angle(k, *c, *s));
+        }
+        Err(Sym::poisoned(&format!("sin/cos of {self}, which is not an integer multiple of an angle variable")))
+    }
+    fn sqrt_sym(&self) -> Sym {
+        if self.bad.is_some() {
+            return self.clone();
+        }
+        if self.num.is_zero() {
+            return Sym::int(0);
+        }
+        if let Some(c) = self.as_constant()
+            && c > 0
+        {
+            let (n, d) = (c.numer().clone(), c.denom().clone());
+            if n.is_perfect_square() && d.is_perfect_square() {
+                return Sym::rat(Rational::from((n.sqrt(), d.sqrt())));
+            }
+        }
+        let found = CTX.with(|c| c.borrow().roots.iter().find(|(r, _, _)| r == self).map(|(_, v, _)| *v));
+        let v = match found {
+            Some(v) => v,
+            None => {
+                let n = CTX.with(|c| c.borrow().roots.len());
+                let Some(&v) = ROOT_VARS.get(n) else {
+                    return Sym::poisoned("more than four square roots in one computation");
+                };
+                let rel = reduce(&self.num.mul(&self.den_poly()));
+                CTX.with(|c| {
+                    let mut c = c.borrow_mut();
+                    c.roots.push((self.clone(), v, rel));
+                    c.rels = None;
+                });
+                v
+            }
+        };
+        Sym { num: Poly::var(v), den: self.den.clone(), bad: None }
+    }
+}
+
+fn parse_decimal_exact(s: &str) -> Option<Rational> {
+    let s = s.trim();
+    let (mant, exp) = match s.find(['e', 'E']) {
+        Some(i) => (&s[..i], s[i + 1..].parse::<i32>().ok()?),
+        None => (s, 0),
+    };
+    let (neg, mant) = match mant.strip_prefix('-') {
+        Some(m) => (true, m),
+        None => (false, mant.strip_prefix('+').unwrap_or(mant)),
+    };
+    let (ip, fp) = mant.split_once('.').unwrap_or((mant, ""));
+    if ip.is_empty() && fp.is_empty() || !ip.chars().chain(fp.chars()).all(|c| c.is_ascii_digit()) {
+        return None;
+    }
+    let digits: rug::Integer = format!("0{ip}{fp}").parse().ok()?;
+    let e = exp - fp.len() as i32;
+    let mut r = Rational::from(digits);
+    if e >= 0 {
+        r *= Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, e as u32)));
+    } else {
+        r /= Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, (-e) as u32)));
+    }
+    Some(if neg { -r } else { r })
+}
+
+impl Real for Sym {
+    fn prec(&self) -> u32 {
+        0
+    }
+    fn from_f64(x: f64, _prec: u32) -> Self {
+        match Rational::from_f64(x) {
+            Some(r) => Sym::rat(r),
+            None => Sym::poisoned("a non-finite number"),
+        }
+    }
+    fn from_i64(n: i64, _prec: u32) -> Self {
+        Sym::int(n)
+    }
+    fn parse_decimal(s: &str, _prec: u32) -> Option<Self> {
+        parse_decimal_exact(s).map(Sym::rat)
+    }
+    fn pi(_prec: u32) -> Self {
+        Sym::poisoned("π")
+    }
+    fn epsilon(_prec: u32) -> Self {
+        Sym::int(0)
+    }
+    fn to_f64(&self) -> f64 {
+        self.as_constant().map(|c| c.to_f64()).unwrap_or(f64::NAN)
+    }
+    fn to_decimal(&self, _digits: usize) -> String {
+        self.to_string()
+    }
+    fn sqrt(&self) -> Self {
+        self.sqrt_sym()
+    }
+    fn sin(&self) -> Self {
+        match self.trig() {
+            Ok((_, s)) => s,
+            Err(p) => p,
+        }
+    }
+    fn cos(&self) -> Self {
+        match self.trig() {
+            Ok((c, _)) => c,
+            Err(p) => p,
+        }
+    }
+    fn acos(&self) -> Self {
+        Sym::poisoned("acos")
+    }
+    fn asin(&self) -> Self {
+        Sym::poisoned("asin")
+    }
+    fn atan2(&self, _x: &Self) -> Self {
+        Sym::poisoned("atan2")
+    }
+    fn exp(&self) -> Self {
+        Sym::poisoned("exp")
+    }
+    fn ln(&self) -> Self {
+        Sym::poisoned("ln")
+    }
+    fn abs(&self) -> Self {
+        match self.as_constant() {
+            Some(c) => Sym::rat(c.abs()),
+            None => Sym::poisoned("|·| of a non-constant"),
+        }
+    }
+    fn powi(&self, n: i32) -> Self {
+        self.pow(n)
+    }
+    fn is_finite(&self) -> bool {
+        self.bad.is_none()
+    }
+    fn add_mul(&mut self, a: &Self, b: &Self) {
+        *self = self.add_sym(&a.mul_sym(b));
+    }
+    fn sub_mul(&mut self, a: &Self, b: &Self) {
+        *self = self.sub_sym(&a.mul_sym(b));
+    }
+    fn set_mul_sub_mul(&mut self, a: &Self, b: &Self, c: &Self, d: &Self) {
+        *self = a.mul_sym(b).sub_sym(&c.mul_sym(d));
+    }
+    fn set(&mut self, other: &Self) {
+        *self = other.clone();
+    }
+    fn set_f64(&mut self, x: f64) {
+        *self = Sym::from_f64(x, 0);
+    }
+    fn div_u32(&mut self, n: u32) {
+        *self = self.mul_sym(&Sym::rat(Rational::from((1, n))));
+    }
+    fn mul_i32(&mut self, n: i32) {
+        *self = self.mul_sym(&Sym::int(i64::from(n)));
+    }
+    fn max_of(self, other: Self) -> Self {
+        match self.partial_cmp(&other) {
+            Some(std::cmp::Ordering::Less) => other,
+            Some(_) => self,
+            None => Sym::poisoned("max of non-constants"),
+        }
+    }
+    fn min_of(self, other: Self) -> Self {
+        match self.partial_cmp(&other) {
+            Some(std::cmp::Ordering::Greater) => other,
+            Some(_) => self,
+            None => Sym::poisoned("min of non-constants"),
+        }
+    }
+    /// ±1 for a constant; ±ς for ±cos ψ (ς = sign cos ψ is the variable ς
+    /// with ς² = 1); poisoned otherwise.
+    fn signum_like(&self) -> Self {
+        if let Some(c) = self.as_constant() {
+            return Sym::int(if c < 0 { -1 } else { 1 });
+        }
+        let cpsi = Sym::var(Var::C_PSI);
+        if *self == cpsi {
+            return Sym::var(Var::VARSIGMA);
+        }
+        if *self == -cpsi {
+            return -Sym::var(Var::VARSIGMA);
+        }
+        Sym::poisoned("the sign of a non-constant")
+    }
+}
+
+/// A rational point with every relation satisfied: ς = `vs`, each (c, s) on
+/// the unit circle from tᵢ by c = (1 − t²)/(1 + t²), s = 2t/(1 + t²), the
+/// angle variables at 0 (they only appear inside sin and cos), and the other
+/// variables as given (`values`, by variable).
+pub fn rational_point(values: &[(Var, Rational)], vs: i64, ts: [Rational; 3]) -> [Rational; NV] {
+    let mut pt: [Rational; NV] = std::array::from_fn(|_| Rational::new());
+    for (v, x) in values {
+        pt[v.0 as usize] = x.clone();
+    }
+    pt[Var::VARSIGMA.0 as usize] = Rational::from(vs);
+    for ((_, c, s), t) in ANGLES.iter().zip(ts) {
+        let t2 = Rational::from(&t * &t);
+        let d = Rational::from(1 + &t2);
+        pt[c.0 as usize] = Rational::from(1 - &t2) / &d;
+        pt[s.0 as usize] = Rational::from(2 * &t) / &d;
+    }
+    pt
+}
+
+/// The monomial 1 (re-export for callers that build terms).
+pub const ONE: Mono = ONE_MONO;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::real::Real;
+
+    fn v(x: Var) -> Sym {
+        Sym::var(x)
+    }
+
+    #[test]
+    fn fractions_cancel_and_combine() {
+        reset();
+        let x = v(Var::X);
+        let y = v(Var::Y);
+        // 1/x + 1/y − (x + y)/(xy) = 0
+        let e = Sym::int(1) / &x + &(Sym::int(1) / &y) - &((x.clone() + &y) / &(x.clone() * &y));
+        assert!(e.is_zero(), "{e}");
+        // 1/(1+x²) − 1/(1+x²) with the factor built twice
+        let f = Sym::int(1) / &(Sym::int(1) + &(x.clone() * &x));
+        let twice = Sym::int(2) + &(x.clone() * &x * &Sym::int(2));
+        assert!((f.clone() - &(Sym::int(2) / &twice)).is_zero());
+        assert!(!(f + &Sym::int(1)).is_zero());
+    }
+
+    #[test]
+    fn relations_reduce() {
+        reset();
+        let c = v(Var::C_PHI);
+        let s = v(Var::S_PHI);
+        assert!((c.clone() * &c + &(s.clone() * &s) - &Sym::int(1)).is_zero());
+        let vs = v(Var::VARSIGMA);
+        assert!((vs.clone() * &vs - &Sym::int(1)).is_zero());
+        // cos 2φ = 2c² − 1, sin 3φ = 3s − 4s³
+        let phi = v(Var::PHI);
+        let two = Sym::int(2) * &phi;
+        assert!((two.cos() - &(Sym::int(2) * &c * &c - &Sym::int(1))).is_zero());
+        let s3 = (Sym::int(3) * &phi).sin();
+        assert!((s3 - &(Sym::int(3) * &s - &(Sym::int(4) * &s * &s * &s))).is_zero());
+        // sin of a non-angle is poisoned, not a guess
+        assert!((phi.clone() + &Sym::int(1)).sin().poison().is_some());
+    }
+
+    #[test]
+    fn averages_and_derivatives() {
+        reset();
+        let c = v(Var::C_PHI);
+        let s = v(Var::S_PHI);
+        let avg = |e: &Sym| e.average(Var::C_PHI, Var::S_PHI).unwrap();
+        assert_eq!(avg(&(c.clone() * &c)), Sym::frac(1, 2));
+        assert_eq!(avg(&(c.clone() * &s)), Sym::int(0));
+        assert_eq!(avg(&c.pow(4)), Sym::frac(3, 8));
+        assert_eq!(avg(&(s.clone() * &s * &c * &c)), Sym::frac(1, 8));
+        let d = [(Var::C_PHI, -s.clone()), (Var::S_PHI, c.clone())];
+        assert_eq!((s.clone() * &c).derive(&d), c.clone() * &c - &(s.clone() * &s));
+        // quotient rule: d/dx (1/x) = −1/x²
+        let x = v(Var::X);
+        let q = (Sym::int(1) / &x).derive(&[(Var::X, Sym::int(1))]);
+        assert_eq!(q, -(Sym::int(1) / &(x.clone() * &x)));
+    }
+
+    #[test]
+    fn square_roots_are_variables_with_their_relation() {
+        reset();
+        let x = v(Var::X);
+        let r = (Sym::int(1) + &(x.clone() * &x)).sqrt();
+        assert!((r.clone() * &r - &(Sym::int(1) + &(x.clone() * &x))).is_zero());
+        let q = (Sym::int(1) / &(Sym::int(2) + &x)).sqrt();
+        assert!((q.clone() * &q * &(Sym::int(2) + &x) - &Sym::int(1)).is_zero());
+        assert_eq!(Sym::frac(9, 4).sqrt(), Sym::frac(3, 2));
+        assert_eq!(roots().len(), 2);
+    }
+
+    #[test]
+    fn decimals_are_exact() {
+        assert_eq!(parse_decimal_exact("0.1"), Some(Rational::from((1, 10))));
+        assert_eq!(parse_decimal_exact("-1.25e2"), Some(Rational::from(-125)));
+        assert_eq!(parse_decimal_exact("x"), None);
+    }
+}
