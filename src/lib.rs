@@ -33,6 +33,7 @@ pub mod linalg;
 pub mod orbits;
 pub mod parse;
 pub mod period;
+pub mod proofs;
 pub mod real;
 pub mod report;
 pub mod sim;

@@ -66,7 +66,10 @@ pub fn verify(sw: &Swimmer, quick: bool, progress: &(dyn Fn(&str) + Sync)) -> Re
             r
         })
         .collect();
-    Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() })
+    let mut claims = results?;
+    // the exact proofs (swimmer-independent, computed once per process)
+    crate::proofs::apply(&mut claims);
+    Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims, seconds: start.elapsed().as_secs_f64() })
 }
 
 fn order(x: Option<f64>) -> String {
@@ -114,13 +117,14 @@ pub fn render_table(r: &VerifyReport) -> String {
     }
     let _ = writeln!(
         s,
-        "\n{} confirmed, {} refuted, {} inconclusive, in {:.1} s",
+        "\n{} proved, {} confirmed, {} refuted, {} inconclusive, in {:.1} s",
+        r.count(Verdict::Proved),
         r.count(Verdict::Confirmed),
         r.count(Verdict::Refuted),
         r.count(Verdict::Inconclusive),
         r.seconds
     );
-    for c in r.claims.iter().filter(|c| c.verdict != Verdict::Confirmed) {
+    for c in r.claims.iter().filter(|c| !matches!(c.verdict, Verdict::Confirmed | Verdict::Proved)) {
         let _ = writeln!(s, "  {} {}: {}", c.verdict.name(), c.claim, c.reason);
     }
     s
@@ -156,7 +160,8 @@ pub fn render_markdown(r: &VerifyReport) -> String {
     }
     let _ = writeln!(
         s,
-        "\n{} confirmed, {} refuted, {} inconclusive.",
+        "\n{} proved, {} confirmed, {} refuted, {} inconclusive.",
+        r.count(Verdict::Proved),
         r.count(Verdict::Confirmed),
         r.count(Verdict::Refuted),
         r.count(Verdict::Inconclusive)
@@ -198,7 +203,8 @@ pub fn render_snapshot(r: &VerifyReport) -> String {
         let resolved = c.points.iter().filter(|p| p.resolved).count();
         // a confirmed identity holds to the working precision: its residual
         // (0 or a few ulps at 256 bits) is rounding noise, shown as "ulps"
-        let identity_holds = matches!(c.kind, crate::claims::ClaimKind::Identity) && c.verdict == Verdict::Confirmed;
+        let identity_holds =
+            matches!(c.kind, crate::claims::ClaimKind::Identity) && matches!(c.verdict, Verdict::Confirmed | Verdict::Proved);
         let decade = if identity_holds {
             "ulps".to_string()
         } else {

@@ -150,6 +150,11 @@ pub struct ClaimResult {
     pub corrects: Option<String>,
     /// Wall time in seconds.
     pub seconds: f64,
+    /// For an asymptotic claim: `proved` when its predicted formula follows
+    /// exactly from the lower-order solution, `refuted` when the exact
+    /// algebra shows it does not (set by `crate::proofs::apply`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub derivation: Option<String>,
 }
 
 fn diff_norm(a: &[String], b: &[String]) -> f64 {
@@ -531,6 +536,7 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
         points: results,
         corrects: info.corrects.map(String::from),
         seconds: start.elapsed().as_secs_f64(),
+        derivation: None,
     })
 }
 

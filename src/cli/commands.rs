@@ -47,6 +47,8 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
         }
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
         Command::Campaign(args) => super::campaign_cmd::run(args),
+        Command::Prove { claim, format } => super::proofs_cmd::prove(claim.as_deref().unwrap_or(""), format),
+        Command::Errata { format, swimmer, quick, out } => super::proofs_cmd::errata(format, &swimmer, quick, out.as_deref()),
     }
 }
 
@@ -381,7 +383,9 @@ fn verify(sw: &str, format: Format, quick: bool, strict: bool, quiet: bool, only
             })
             .collect();
         pb.finish_and_clear();
-        report::VerifyReport { swimmer: report::SwimmerSummary::of(&sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() }
+        let mut claims = results?;
+        magswim::proofs::apply(&mut claims);
+        report::VerifyReport { swimmer: report::SwimmerSummary::of(&sw), quick, claims, seconds: start.elapsed().as_secs_f64() }
     } else {
         let pb = progress_bar(registry::all().len(), quiet);
         let r = report::verify(&sw, quick, &|id: &str| {

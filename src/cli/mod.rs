@@ -4,6 +4,7 @@ mod campaign_cmd;
 mod commands;
 mod geometry;
 mod orbits;
+mod proofs_cmd;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -199,12 +200,45 @@ pub enum Command {
     Campaign(campaign_cmd::CampaignArgs),
     /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
     Speed(geometry::SpeedArgs),
+    /// The exact proofs: what is proved for every swimmer, with the sizes of
+    /// the polynomials and the time of each proof.
+    Prove {
+        /// Only the steps whose claim id starts with this.
+        claim: Option<String>,
+        /// Output format (table or json).
+        #[arg(long, value_enum, default_value = "table")]
+        format: Format,
+    },
+    /// The paper's misprints established by the verdicts and the proofs.
+    Errata {
+        /// markdown or json.
+        #[arg(long, value_enum, default_value = "markdown")]
+        format: ErrataFormat,
+        /// Shipped swimmer name or path.
+        #[arg(long, default_value = "paper-helix")]
+        swimmer: String,
+        /// Short studies (fewer points).
+        #[arg(long)]
+        quick: bool,
+        /// Write to this file instead of stdout.
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+    },
     /// List the claims.
     Claims {
         /// Output format.
         #[arg(long, value_enum, default_value = "table")]
         format: Format,
     },
+}
+
+/// Errata format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ErrataFormat {
+    /// Markdown (the text of docs/errata.md).
+    Markdown,
+    /// JSON.
+    Json,
 }
 
 /// Figure file format.

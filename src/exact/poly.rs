@@ -12,15 +12,26 @@ use std::fmt;
 use rug::Rational;
 
 /// Number of variables.
-pub const NV: usize = 32;
+pub const NV: usize = 50;
 
 /// The variables. Angles (φ, ψ, θ) stand for themselves only as arguments of
 /// sin and cos; their cosines and sines are the variables cφ, sφ, … with the
 /// relation s² = 1 − c². ρ₁ … ρ₄ are square roots registered on the fly.
 pub const VAR_NAMES: [&str; NV] = [
     "σ₁", "x", "y", "z", "a", "ε", "ς", "φ", "cφ", "sφ", "ψ", "cψ", "sψ", "p", "q", "r", "θ", "cθ", "sθ", "τ₁", "u₁", "u₂",
-    "u₃", "v₁", "v₂", "v₃", "μ", "ρ₁", "ρ₂", "ρ₃", "ρ₄", "w",
+    "u₃", "v₁", "v₂", "v₃", "μ", "ρ₁", "ρ₂", "ρ₃", "ρ₄", "w", "P₀₀", "P₀₁", "P₀₂", "P₁₀", "P₁₁", "P₁₂", "P₂₀", "P₂₁", "P₂₂",
+    "c₁₁", "c₁₂", "c₁₃", "c₂₁", "c₂₂", "c₂₃", "c₃₁", "c₃₂", "c₃₃",
 ];
+
+/// The variable Pᵢⱼ of a generic matrix.
+pub fn p_entry(i: usize, j: usize) -> Var {
+    Var((32 + 3 * i + j) as u8)
+}
+
+/// The variable of component k of a generic vector cⱼ (j, k = 0, 1, 2).
+pub fn c_entry(j: usize, k: usize) -> Var {
+    Var((41 + 3 * j + k) as u8)
+}
 
 /// A variable, by index into [`VAR_NAMES`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -339,6 +350,31 @@ impl Poly {
             .iter()
             .map(|(m, c)| m.iter().enumerate().fold(c.to_f64(), |t, (i, &e)| t * pt[i].powi(i32::from(e))))
             .sum()
+    }
+    /// self/f when f divides self exactly (multivariate division by the
+    /// largest exponent vector), else `None`.
+    pub fn div_exact(&self, f: &Poly) -> Option<Poly> {
+        let (lf, lc) = f.terms.last()?.clone();
+        let mut rem = self.clone();
+        let mut q = Vec::new();
+        let mut steps = 0usize;
+        while let Some((lm, c)) = rem.terms.last().cloned() {
+            steps += 1;
+            if steps > 4 * (self.len() + 1) {
+                return None;
+            }
+            let mut m = lm;
+            for (x, y) in m.iter_mut().zip(&lf) {
+                if *x < *y {
+                    return None;
+                }
+                *x -= *y;
+            }
+            let k = Rational::from(&c / &lc);
+            rem = rem.sub(&f.mul_mono(&m).scale(&k));
+            q.push((m, k));
+        }
+        Some(Poly::from_terms(q))
     }
     /// The monomial content: the largest monomial dividing every term, and
     /// the quotient.

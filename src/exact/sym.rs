@@ -291,6 +291,18 @@ impl Sym {
         if self.num.is_zero() {
             self.den.clear();
         }
+        // cancel the factors the numerator is divisible by
+        for (f, k) in self.den.iter_mut() {
+            while *k > 0 && f.len() <= self.num.len() {
+                match self.num.div_exact(f) {
+                    Some(q) => {
+                        self.num = q;
+                        *k -= 1;
+                    }
+                    None => break,
+                }
+            }
+        }
         self.den.retain(|(_, k)| *k > 0);
         self.den.sort_by(|a, b| a.0.terms().cmp(b.0.terms()).then(a.1.cmp(&b.1)));
         self
