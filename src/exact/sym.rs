@@ -421,6 +421,16 @@ impl Sym {
         }
         Some(Sym { num: self.num.coeff_of(v, k), den: self.den.clone(), bad: self.bad.clone() }.clean())
     }
+    /// Drops the terms of degree > k in v (a truncated power series in v;
+    /// unchanged when a denominator depends on v).
+    pub fn truncate(&self, v: Var, k: u8) -> Sym {
+        if self.bad.is_some() || self.den.iter().any(|(f, _)| f.contains(v)) {
+            return self.clone();
+        }
+        let i = v.0 as usize;
+        let t: Vec<_> = self.num.terms().iter().filter(|(m, _)| m[i] <= k).cloned().collect();
+        Sym { num: Poly::from_terms(t), den: self.den.clone(), bad: None }.clean()
+    }
     /// The value at a rational point (`None` where a denominator vanishes).
     pub fn eval(&self, pt: &[Rational; NV]) -> Option<Rational> {
         if self.bad.is_some() {

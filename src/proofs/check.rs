@@ -62,34 +62,41 @@ fn candidate_points() -> Vec<[Rational; NV]> {
     let q = |n: i64, d: i64| Rational::from((n, d));
     let mut pts = Vec::new();
     let swimmers = [[q(1, 1), q(1, 2), q(1, 10), q(1, 1)], [q(2, 1), q(1, 3), q(1, 5), q(1, 1)]];
-    for s in &swimmers {
-        for vs in [1, -1] {
-                        // θ stays at 0: where it stands for τ⁽¹⁾ (zeroth order), τ₁ = 0 too
-            for ts in [[q(0, 1), q(0, 1), q(0, 1)], [q(1, 2), q(1, 3), q(0, 1)], [q(1, 3), q(-1, 2), q(0, 1)]] {
-                let values = vec![
-                    (Var::SIGMA1, s[0].clone()),
-                    (Var::X, s[1].clone()),
-                    (Var::Y, s[2].clone()),
-                    (Var::Z, s[3].clone()),
-                    (Var::MU, q(10, 1)),
-                    (Var::A, q(1, 2)),
-                    (Var::EPS, q(1, 10)),
-                    // A = [[p, q], [w, r]] = [[2, 1/2], [1/2, 1]] with β₀·Pβ₁ = v₁ = 1,
-                    // β₀·Pβ₂ = v₂ = 3/2 (v₁v₂ = q(p + r): β₁, β₂ singular vectors)
-                    // is the swimmer M₂₂ = [[μ, −v₂, v₁], [−v₂, p, q], [v₁, q, r]]
-                    (Var::P, q(2, 1)),
-                    (Var::Q, q(1, 2)),
-                    (Var::R, q(1, 1)),
-                    (Var::TAU1, q(0, 1)),
-                    (Var::U1, q(1, 2)),
-                    (Var::U2, q(-1, 3)),
-                    (Var::U3, q(1, 5)),
-                    (Var::V1, q(1, 1)),
-                    (Var::V2, q(3, 2)),
-                    (Var::V3, q(-1, 2)),
-                    (Var::W, q(1, 2)),
-                ];
-                pts.push(rational_point(&values, vs, ts.clone()));
+    // τ₁ = 0 first: where θ stands for τ⁽¹⁾ (zeroth order), θ = 0 matches it
+    for tau1 in [q(0, 1), q(1, 2)] {
+        for s in &swimmers {
+            for vs in [1, -1] {
+                for ts in [[q(0, 1), q(0, 1), q(0, 1)], [q(1, 2), q(1, 3), q(0, 1)], [q(1, 3), q(-1, 2), q(0, 1)]] {
+                    let values = vec![
+                        (Var::SIGMA1, s[0].clone()),
+                        (Var::X, s[1].clone()),
+                        (Var::Y, s[2].clone()),
+                        (Var::Z, s[3].clone()),
+                        (Var::MU, q(10, 1)),
+                        (Var::A, q(1, 2)),
+                        (Var::EPS, q(1, 10)),
+                        // A = [[p, q], [w, r]] = [[2, 1/2], [1/2, 1]] with β₀·Pβ₁ = v₁ = 1,
+                        // β₀·Pβ₂ = v₂ = 3/2 (v₁v₂ = q(p + r): β₁, β₂ singular vectors)
+                        // is the swimmer M₂₂ = [[μ, −v₂, v₁], [−v₂, p, q], [v₁, q, r]]
+                        (Var::P, q(2, 1)),
+                        (Var::Q, q(1, 2)),
+                        (Var::R, q(1, 1)),
+                        (Var::TAU1, tau1.clone()),
+                        (Var::U1, q(1, 2)),
+                        (Var::U2, q(-1, 3)),
+                        (Var::U3, q(1, 5)),
+                        (Var::V1, q(1, 1)),
+                        (Var::V2, q(3, 2)),
+                        (Var::V3, q(-1, 2)),
+                        (Var::W, q(1, 2)),
+                    ];
+                    let mut pt = rational_point(&values, vs, ts.clone());
+                    // the other symbols (derivatives, τ⁽²⁾ in the second order): small distinct values
+                    for (k, x) in pt.iter_mut().enumerate().skip(32) {
+                        *x = q(k as i64 - 30, 7);
+                    }
+                    pts.push(pt);
+                }
             }
         }
     }

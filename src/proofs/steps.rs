@@ -225,21 +225,22 @@ fn cos_psi_expansion(c: &mut Checker, plus: bool) {
 
 /// `small-psi/rhs-expansion` (printed: `plus = true`, the −ς(ε²/2) term): the
 /// exact right side −(P B) × eᵢ with B = ε(cos at e₁ + sin at e₂) + cos ψ e₃
-/// minus the expansion, for every frame and swimmer, is
+/// minus the expansion, for every matrix P and vectors eᵢ, is
 /// −(cos ψ − ς(1 ± ε²/2))(P e₃) × eᵢ (an identity), and
 /// cos ψ − ς(1 ± ε²/2) is O(ε³) for the corrected sign only.
 pub fn rhs_expansion(plus: bool) -> Outcome {
     let mut c = Checker::new();
-    let d = generic();
-    let es = cols(&generic_frame());
+    // linear in P and in the frame: any matrix and any three vectors
+    let pm = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| v(p_entry(i, j)))));
+    let es: [Vec3<Sym>; 3] = std::array::from_fn(|j| Vec3(std::array::from_fn(|k| v(c_entry(j, k)))));
     let (e, vs, cpsi) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::C_PSI));
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
     let b = es[0].scale(&(e.clone() * &ct)).axpy(&(e.clone() * &st), &es[1]).axpy(&cpsi, &es[2]);
-    let omega = d.p.mul_vec(&b);
+    let omega = pm.mul_vec(&b);
     let half_e2 = e.clone() * &e * &Sym::frac(1, 2);
     let c2 = if plus { -(vs.clone() * &half_e2) } else { vs.clone() * &half_e2 };
     let r = es[0].scale(&ct).axpy(&st, &es[1]);
-    let (pe3, pr1) = (d.p.mul_vec(&es[2]), d.p.mul_vec(&r));
+    let (pe3, pr1) = (pm.mul_vec(&es[2]), pm.mul_vec(&r));
     let coef = cpsi.clone() - &(vs.clone() - &c2);
     let mut rem = Vec::new();
     for ei in &es {
@@ -589,4 +590,134 @@ pub fn lambda_ode() -> Outcome {
 /// σ₂ of the generic swimmer, for the tests.
 pub fn sigma2() -> Sym {
     swimmer::sigma2()
+}
+
+/// The skew part of a matrix as a vector: M = [ξ×] + symmetric.
+fn axial(m: &Mat3<Sym>) -> Vec3<Sym> {
+    let h = Sym::frac(1, 2);
+    Vec3([
+        (m.0[2][1].clone() - &m.0[1][2]) * &h,
+        (m.0[0][2].clone() - &m.0[2][0]) * &h,
+        (m.0[1][0].clone() - &m.0[0][1]) * &h,
+    ])
+}
+
+fn coeff_vec(x: &Vec3<Sym>, k: u8) -> Vec3<Sym> {
+    Vec3(x.0.clone().map(|c| c.coeff(Var::EPS, k).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))))
+}
+
+/// `small-psi/second-order-eq` (printed: `corrected = false`): the frame
+/// E = exp([η×])E₀(τ) to O(ε²), η = εu⁽¹⁾ + ε²u⁽²⁾ (u⁽ⁱ⁾ ⊥ β₀),
+/// τ = τ⁽⁰⁾ + ετ⁽¹⁾ + ε²τ⁽²⁾, with u⁽ⁱ⁾, u̇⁽ⁱ⁾, τ⁽ⁱ⁾, τ̇⁽ⁱ⁾ independent
+/// symbols. Its angular velocity (the axial part of Ė Eᵀ) at O(ε²) is
+/// u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀ (the corrected left side), and
+/// the O(ε²) part of −P B there (cos ψ = ς(1 − ε²/2), φ = at + τ⁽⁰⁾) is
+/// −τ⁽¹⁾P(−sin φ β₁ + ς cos φ β₂) − P(u⁽²⁾×β₀) (the corrected right side). For
+/// the printed equation, (left − right)(printed) − (left − right)(true), which
+/// does not contain u̇⁽²⁾, must vanish for it to give the true u̇⁽²⁾.
+pub fn second_order_eq(corrected: bool) -> Outcome {
+    let mut c = Checker::new();
+    // β the axes; P any matrix with Pβ₀ = 0 (every swimmer's P is one)
+    let mut d = generic();
+    let z = int(0);
+    d.p = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| if j == 0 { z.clone() } else { v(c_entry(j, i)) })));
+    let tr = |m: Mat3<Sym>| Mat3(m.0.map(|row| row.map(|x| x.truncate(Var::EPS, 2))));
+    let (e, vs) = (v(Var::EPS), v(Var::VARSIGMA));
+    let inplane = |x: Var, y: Var| d.beta[1].scale(&v(x)).axpy(&v(y), &d.beta[2]);
+    let (u1, u2) = (inplane(Var::U1, Var::U2), inplane(Var::V1, Var::V2));
+    let (du1, du2) = (inplane(p_entry(0, 0), p_entry(0, 1)), inplane(p_entry(0, 2), p_entry(1, 0)));
+    let (t1, dt1, t2, dt2) = (v(Var::TAU1), v(p_entry(1, 1)), v(p_entry(1, 2)), v(p_entry(2, 0)));
+    let e2 = e.clone() * &e;
+    let half = Sym::frac(1, 2);
+    let dd = d_phi(&int(1));
+    let dm = |m: &Mat3<Sym>| Mat3(m.0.clone().map(|row| row.map(|x| x.derive(&dd))));
+    let e0 = small_psi::e0_frame(&d, &phi(), &vs);
+    let (e0p, e0pp) = (dm(&e0), dm(&dm(&e0)));
+    let delta = e.clone() * &t1 + &(e2.clone() * &t2);
+    let ddelta = e.clone() * &dt1 + &(e2.clone() * &dt2);
+    let eta = u1.scale(&e).add(&u2.scale(&e2));
+    let deta = du1.scale(&e).add(&du2.scale(&e2));
+    let (h, dh) = (eta.cross_matrix(), deta.cross_matrix());
+    let x = tr(Mat3::identity(0).add(&h).add(&h.mul_mat(&h).scale(&half)));
+    let dx = tr(dh.add(&dh.mul_mat(&h).add(&h.mul_mat(&dh)).scale(&half)));
+    let f = tr(e0.add(&e0p.scale(&delta)).add(&e0pp.scale(&(delta.clone() * &delta * &half))));
+    let df = tr(e0p.add(&e0pp.scale(&delta)).scale(&ddelta));
+    let frame = tr(x.mul_mat(&f));
+    let dframe = tr(dx.mul_mat(&f).add(&x.mul_mat(&df)));
+    let xi = axial(&tr(dframe.mul_mat(&frame.transpose())));
+    let xi2 = coeff_vec(&xi, 2);
+    let b0 = &d.beta[0];
+    let lhs_true = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(vs.clone() * &dt2))).add(&u1.cross(b0).scale(&(vs.clone() * &dt1)));
+    // −P B at O(ε²)
+    let es = cols(&frame);
+    let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
+    let cpsi = vs.clone() * &(int(1) - &(e2.clone() * &half));
+    let b = es[0].scale(&(e.clone() * &ct)).axpy(&(e.clone() * &st), &es[1]).axpy(&cpsi, &es[2]);
+    let pb2 = coeff_vec(&d.p.mul_vec(&b).neg(), 2);
+    let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
+    let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
+    let sin_phi = st * &cp + &(ct * &sp);
+    let nprime = d.beta[1].scale(&(-sin_phi.clone())).axpy(&(vs.clone() * &cos_phi), &d.beta[2]);
+    let rhs_true = d.p.mul_vec(&nprime).scale(&(-t1.clone())).sub(&d.p.mul_vec(&u2.cross(b0)));
+    if corrected {
+        c.zero("O(ε²) angular velocity − (u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀)", &diff(&xi2, &lhs_true));
+        c.zero("O(ε²) part of −P B − (−τ⁽¹⁾P n′(φ) − P(u⁽²⁾×β₀))", &diff(&pb2, &rhs_true));
+    } else {
+        let lhs_p = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(vs.clone() * &dt2))).add(&u1.cross(b0).scale(&(vs.clone() * &t1)));
+        let inner = u2.cross(b0).add(&u1.cross(&u1.cross(b0)).scale(&half));
+        let rhs_p = d.p.mul_vec(&inner).scale(&(-vs.clone())).sub(&d.p.mul_vec(&u1.cross(&d.beta[1]).scale(&cos_phi).add(&u1.cross(&d.beta[2]).scale(&(vs.clone() * &sin_phi)))));
+        let printed = lhs_p.sub(&rhs_p);
+        let truth = xi2.sub(&pb2);
+        c.zero("(left − right)(printed) − (O(ε²) angular velocity − O(ε²) part of −P B)", &diff(&printed, &truth));
+    }
+    c.finish()
+}
+
+/// `small-psi/magnetic-frame`, `small-psi/second-order` (printed) and
+/// `…/second-order/corrected` (`full_phase`): Qᵀm = R₃ᵀ(at)[eᵢ·β₀] on the
+/// frame E = exp([η×])E₀(τ) to O(ε²) (η = εu⁽¹⁾ + ε²u⁽²⁾ ⊥ β₀, τ = τ⁽⁰⁾ +
+/// ετ⁽¹⁾ + ε²τ⁽²⁾, all independent symbols; θ = at, φ-angle = τ⁽⁰⁾) against
+/// R₃ᵀ(at + τ⁽⁰⁾ [+ ετ⁽¹⁾])([0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] +
+/// ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2]), the rotation's phase shift expanded
+/// by Taylor; to O(ε^`order`).
+pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
+    let mut c = Checker::new();
+    let d = generic();
+    let (e, vs) = (v(Var::EPS), v(Var::VARSIGMA));
+    let inplane = |x: Var, y: Var| d.beta[1].scale(&v(x)).axpy(&v(y), &d.beta[2]);
+    let (u1, u2) = (inplane(Var::U1, Var::U2), inplane(Var::V1, Var::V2));
+    let (t1, t2) = (v(Var::TAU1), v(p_entry(1, 2)));
+    let e2 = e.clone() * &e;
+    let half = Sym::frac(1, 2);
+    let dd = d_phi(&int(1));
+    let dm = |m: &Mat3<Sym>| Mat3(m.0.clone().map(|row| row.map(|x| x.derive(&dd))));
+    let e0 = small_psi::e0_frame(&d, &phi(), &vs);
+    let (e0p, e0pp) = (dm(&e0), dm(&dm(&e0)));
+    let delta = e.clone() * &t1 + &(e2.clone() * &t2);
+    let h = u1.scale(&e).add(&u2.scale(&e2)).cross_matrix();
+    let x = Mat3::identity(0).add(&h).add(&h.mul_mat(&h).scale(&half));
+    let f = e0.add(&e0p.scale(&delta)).add(&e0pp.scale(&(delta.clone() * &delta * &half)));
+    let frame = x.mul_mat(&f);
+    let w = frame.transpose().mul_vec(&d.beta[0]);
+    let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
+    let rot = |cth: &Sym, sth: &Sym, y: &Vec3<Sym>| {
+        Vec3([cth.clone() * &y.0[0] + &(sth.clone() * &y.0[1]), cth.clone() * &y.0[1] - &(sth.clone() * &y.0[0]), y.0[2].clone()])
+    };
+    let exact = rot(&ct, &st, &w);
+    let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
+    let cc = ct.clone() * &cp - &(st.clone() * &sp);
+    let ss = st * &cp + &(ct * &sp);
+    let dl = if full_phase { e.clone() * &t1 } else { int(0) };
+    let dl2 = dl.clone() * &dl * &half;
+    let cth = cc.clone() - &(dl.clone() * &ss) - &(dl2.clone() * &cc);
+    let sth = ss.clone() + &(dl * &cc) - &(dl2 * &ss);
+    let (a1, a2, b1, b2) = (v(Var::U1), v(Var::U2), v(Var::V1), v(Var::V2));
+    let mut vec = Vec3([-(e.clone() * &a2), vs.clone() * &e * &a1, vs.clone()]);
+    if order > 2 {
+        let sq = (a1.clone() * &a1 + &(a2.clone() * &a2)) * &half;
+        vec = vec.add(&Vec3([-(e2.clone() * &b2), vs.clone() * &e2 * &b1, -(vs.clone() * &e2 * &sq)]));
+    }
+    let pred = rot(&cth, &sth, &vec);
+    c.order("Qᵀm(formula) − R₃ᵀ(at)Eᵀβ₀", &diff(&pred, &exact), Var::EPS, order);
+    c.finish()
 }
