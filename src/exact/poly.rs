@@ -12,7 +12,7 @@ use std::fmt;
 use rug::Rational;
 
 /// Number of variables.
-pub const NV: usize = 50;
+pub const NV: usize = 57;
 
 /// The variables. Angles (φ, ψ, θ) stand for themselves only as arguments of
 /// sin and cos; their cosines and sines are the variables cφ, sφ, … with the
@@ -20,8 +20,15 @@ pub const NV: usize = 50;
 pub const VAR_NAMES: [&str; NV] = [
     "σ₁", "x", "y", "z", "a", "ε", "ς", "φ", "cφ", "sφ", "ψ", "cψ", "sψ", "p", "q", "r", "θ", "cθ", "sθ", "τ₁", "u₁", "u₂",
     "u₃", "v₁", "v₂", "v₃", "μ", "ρ₁", "ρ₂", "ρ₃", "ρ₄", "w", "P₀₀", "P₀₁", "P₀₂", "P₁₀", "P₁₁", "P₁₂", "P₂₀", "P₂₁", "P₂₂",
-    "c₁₁", "c₁₂", "c₁₃", "c₂₁", "c₂₂", "c₂₃", "c₃₁", "c₃₂", "c₃₃",
+    "c₁₁", "c₁₂", "c₁₃", "c₂₁", "c₂₂", "c₂₃", "c₃₁", "c₃₂", "c₃₃", "u̇₁⁽¹⁾", "u̇₂⁽¹⁾", "u̇₁⁽²⁾", "u̇₂⁽²⁾", "τ̇⁽¹⁾", "τ⁽²⁾",
+    "τ̇⁽²⁾",
 ];
+
+/// The symbols of the second order of section 5: u̇⁽¹⁾ (2), u̇⁽²⁾ (2), τ̇⁽¹⁾,
+/// τ⁽²⁾, τ̇⁽²⁾, in that order.
+pub fn second_order_symbol(k: usize) -> Var {
+    Var((50 + k) as u8)
+}
 
 /// The variable Pᵢⱼ of a generic matrix.
 pub fn p_entry(i: usize, j: usize) -> Var {

@@ -4,7 +4,7 @@
 
 use rug::Rational;
 
-use crate::exact::poly::{NV, Var, term_text};
+use crate::exact::poly::{NV, Var, c_entry, term_text};
 use crate::exact::sym::{self, Sym, rational_point};
 
 /// The result of one proof.
@@ -45,7 +45,8 @@ fn swimmer_text(pt: &[Rational; NV], used: &[Var], a_level: bool) -> String {
         }
         return String::new();
     }
-    if used.iter().any(|v| [Var::SIGMA1, Var::X, Var::Y, Var::Z].contains(v)) {
+    let p_columns = (0..3).flat_map(|i| [c_entry(1, i), c_entry(2, i)]).any(|v| used.contains(&v));
+    if p_columns || used.iter().any(|v| [Var::SIGMA1, Var::X, Var::Y, Var::Z].contains(v)) {
         let g = |v: Var| pt[v.0 as usize].clone();
         if let Some(m) = crate::exact::swimmer::rational_swimmer(&g(Var::SIGMA1), &g(Var::X), &g(Var::Y), &g(Var::Z), &g(Var::MU)) {
             return format!(" ({})", show(&m));
@@ -61,6 +62,7 @@ fn swimmer_text(pt: &[Rational; NV], used: &[Var], a_level: bool) -> String {
 fn candidate_points() -> Vec<[Rational; NV]> {
     let q = |n: i64, d: i64| Rational::from((n, d));
     let mut pts = Vec::new();
+    let p = crate::exact::swimmer::generic().p;
     let swimmers = [[q(1, 1), q(1, 2), q(1, 10), q(1, 1)], [q(2, 1), q(1, 3), q(1, 5), q(1, 1)]];
     // τ₁ = 0 first: where θ stands for τ⁽¹⁾ (zeroth order), θ = 0 matches it
     for tau1 in [q(0, 1), q(1, 2)] {
@@ -94,6 +96,15 @@ fn candidate_points() -> Vec<[Rational; NV]> {
                     // the other symbols (derivatives, τ⁽²⁾ in the second order): small distinct values
                     for (k, x) in pt.iter_mut().enumerate().skip(32) {
                         *x = q(k as i64 - 30, 7);
+                    }
+                    // where c₂ᵢ, c₃ᵢ stand for the columns Pβ₁, Pβ₂ of a P with Pβ₀ = 0
+                    // (second order), they are those of this point's swimmer
+                    for i in 0..3 {
+                        for j in 1..3 {
+                            if let Some(x) = p.0[i][j].eval(&pt) {
+                                pt[c_entry(j, i).0 as usize] = x;
+                            }
+                        }
                     }
                     pts.push(pt);
                 }

@@ -7,7 +7,7 @@
 use crate::claims::{high_a, small_psi};
 use crate::dynamics::Params;
 use crate::exact::swimmer::{self, cayley, generic, generic_frame, params};
-use crate::exact::poly::{c_entry, p_entry};
+use crate::exact::poly::{c_entry, p_entry, second_order_symbol};
 use crate::exact::{Sym, Var, average_vec, d_phi, derive_vec, entries, vec_of};
 use crate::linalg::{Mat2, Mat3, Vec3};
 use crate::real::Real;
@@ -621,12 +621,14 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     let mut d = generic();
     let z = int(0);
     d.p = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| if j == 0 { z.clone() } else { v(c_entry(j, i)) })));
+    // (c₂ᵢ, c₃ᵢ) are the columns Pβ₁, Pβ₂
     let tr = |m: Mat3<Sym>| Mat3(m.0.map(|row| row.map(|x| x.truncate(Var::EPS, 2))));
     let (e, vs) = (v(Var::EPS), v(Var::VARSIGMA));
     let inplane = |x: Var, y: Var| d.beta[1].scale(&v(x)).axpy(&v(y), &d.beta[2]);
     let (u1, u2) = (inplane(Var::U1, Var::U2), inplane(Var::V1, Var::V2));
-    let (du1, du2) = (inplane(p_entry(0, 0), p_entry(0, 1)), inplane(p_entry(0, 2), p_entry(1, 0)));
-    let (t1, dt1, t2, dt2) = (v(Var::TAU1), v(p_entry(1, 1)), v(p_entry(1, 2)), v(p_entry(2, 0)));
+    let k = second_order_symbol;
+    let (du1, du2) = (inplane(k(0), k(1)), inplane(k(2), k(3)));
+    let (t1, dt1, t2, dt2) = (v(Var::TAU1), v(k(4)), v(k(5)), v(k(6)));
     let e2 = e.clone() * &e;
     let half = Sym::frac(1, 2);
     let dd = d_phi(&int(1));
@@ -686,7 +688,7 @@ pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
     let (e, vs) = (v(Var::EPS), v(Var::VARSIGMA));
     let inplane = |x: Var, y: Var| d.beta[1].scale(&v(x)).axpy(&v(y), &d.beta[2]);
     let (u1, u2) = (inplane(Var::U1, Var::U2), inplane(Var::V1, Var::V2));
-    let (t1, t2) = (v(Var::TAU1), v(p_entry(1, 2)));
+    let (t1, t2) = (v(Var::TAU1), v(second_order_symbol(5)));
     let e2 = e.clone() * &e;
     let half = Sym::frac(1, 2);
     let dd = d_phi(&int(1));
