@@ -124,6 +124,15 @@ pub fn render_table(r: &VerifyReport) -> String {
         r.count(Verdict::Inconclusive),
         r.seconds
     );
+    let derived = |v: &str| r.claims.iter().filter(|c| c.derivation.as_deref() == Some(v)).count();
+    if derived("proved") + derived("refuted") > 0 {
+        let _ = writeln!(
+            s,
+            "exact derivations (`magswim prove`): {} asymptotic formulas follow exactly from the lower order, {} printed ones do not",
+            derived("proved"),
+            derived("refuted")
+        );
+    }
     for c in r.claims.iter().filter(|c| !matches!(c.verdict, Verdict::Confirmed | Verdict::Proved)) {
         let _ = writeln!(s, "  {} {}: {}", c.verdict.name(), c.claim, c.reason);
     }
