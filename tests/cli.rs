@@ -114,3 +114,29 @@ fn check_precision_starts_the_ladder_in_mpfr() {
     assert_eq!(code, 2);
     assert!(err.contains("53 … 256 bits"), "{err}");
 }
+
+#[test]
+fn prove_json_and_unknown_claim() {
+    let v = json(&["prove", "high-a/g1", "--format", "json"]);
+    let steps = v["steps"].as_array().unwrap();
+    assert_eq!(steps.len(), 1);
+    assert_eq!(steps[0]["verdict"], "proved");
+    assert!(steps[0]["max_terms"].as_u64().unwrap() > 0);
+    let v = json(&["prove", "so3/expansion-matrix-form", "--format", "json"]);
+    let printed = v["steps"].as_array().unwrap().iter().find(|s| s["claim"] == "so3/expansion-matrix-form").unwrap();
+    assert_eq!(printed["verdict"], "refuted");
+    assert!(printed["counterexample"].as_str().is_some());
+    let (code, _, err) = magswim(&["prove", "no-such-claim"]);
+    assert_eq!(code, 2);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+}
+
+#[test]
+fn verify_json_marks_proved_identities_and_derivations() {
+    let v = json(&["verify", "--only", "small-psi/det", "--quick", "--quiet", "--format", "json"]);
+    assert_eq!(v["claims"][0]["verdict"], "proved");
+    let v = json(&["verify", "--only", "so3/expansion-matrix-form", "--quick", "--quiet", "--format", "json"]);
+    let c = v["claims"].as_array().unwrap();
+    assert_eq!(c[0]["derivation"], "refuted");
+    assert_eq!(c[1]["derivation"], "proved");
+}

@@ -130,7 +130,7 @@ impl Poly {
     }
     /// From unsorted terms (merges equal monomials, drops zeros).
     pub fn from_terms(mut t: Vec<(Mono, Rational)>) -> Self {
-        t.sort_by(|a, b| a.0.cmp(&b.0));
+        t.sort_by_key(|a| a.0);
         let mut out: Vec<(Mono, Rational)> = Vec::with_capacity(t.len());
         for (m, c) in t {
             match out.last_mut() {

@@ -129,9 +129,9 @@ pub fn rational_swimmer(s1: &Rational, x: &Rational, y: &Rational, z: &Rational,
         }
     }
     let m2 = Rational::from(&m[0][0] * &m[1][1]) - Rational::from(&m[0][1] * &m[1][0]);
-    let det = Rational::from(&m[0][0] * (Rational::from(&m[1][1] * &m[2][2]) - Rational::from(&m[1][2] * &m[2][1])))
-        - Rational::from(&m[0][1] * (Rational::from(&m[1][0] * &m[2][2]) - Rational::from(&m[1][2] * &m[2][0])))
-        + Rational::from(&m[0][2] * (Rational::from(&m[1][0] * &m[2][1]) - Rational::from(&m[1][1] * &m[2][0])));
+    let det = (&m[0][0] * (Rational::from(&m[1][1] * &m[2][2]) - Rational::from(&m[1][2] * &m[2][1])))
+        - (&m[0][1] * (Rational::from(&m[1][0] * &m[2][2]) - Rational::from(&m[1][2] * &m[2][0])))
+        + (&m[0][2] * (Rational::from(&m[1][0] * &m[2][1]) - Rational::from(&m[1][1] * &m[2][0])));
     (m[0][0] > 0 && m2 > 0 && det > 0).then_some(m)
 }
 

@@ -69,12 +69,22 @@ pub fn sizes() -> Sizes {
     })
 }
 
+/// Puts back statistics saved by [`sizes`] (for side computations that
+/// should not count, such as building counterexample points).
+pub fn restore_sizes(s: Sizes) {
+    CTX.with(|c| {
+        let mut c = c.borrow_mut();
+        c.max_terms = s.max_terms;
+        c.max_degree = s.max_degree;
+    });
+}
+
 /// Records the size of a product.
 pub(crate) fn note_size(p: &Poly) {
     CTX.with(|c| {
         if let Ok(mut c) = c.try_borrow_mut() {
             c.max_terms = c.max_terms.max(p.len());
-            if p.len() > 0 {
+            if !p.is_empty() {
                 c.max_degree = c.max_degree.max(p.degree());
             }
         }
@@ -224,7 +234,7 @@ impl Sym {
         if let Some(c) = rest.as_constant() {
             return (c, out);
         }
-        let normal = rest.scale(&Rational::from(lc.clone().recip()));
+        let normal = rest.scale(&lc.clone().recip());
         out.push((normal, 1));
         (lc, out)
     }
@@ -284,7 +294,7 @@ impl Sym {
             return Sym::poisoned("division by zero");
         }
         let (c, factors) = Sym::factorise(&self.num);
-        let n = self.den_poly().scale(&Rational::from(c.recip()));
+        let n = self.den_poly().scale(&c.recip());
         Sym { num: reduce(&n), den: factors, bad: None }.clean()
     }
     fn clean(mut self) -> Sym {

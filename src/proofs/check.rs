@@ -40,7 +40,7 @@ fn swimmer_text(pt: &[Rational; NV], used: &[Var], a_level: bool) -> String {
         if used.iter().any(|v| [Var::P, Var::Q, Var::R, Var::W, Var::V1, Var::V2].contains(v)) {
             let g = |v: Var| pt[v.0 as usize].clone();
             let (p, q, r, v1, v2) = (g(Var::P), g(Var::Q), g(Var::R), g(Var::V1), g(Var::V2));
-            let m = [[Rational::from(10), Rational::from(-&v2), v1.clone()], [Rational::from(-v2), p, q.clone()], [v1, q, r]];
+            let m = [[Rational::from(10), Rational::from(-&v2), v1.clone()], [(-v2), p, q.clone()], [v1, q, r]];
             return format!(" ({})", show(&m));
         }
         return String::new();
@@ -62,7 +62,9 @@ fn swimmer_text(pt: &[Rational; NV], used: &[Var], a_level: bool) -> String {
 fn candidate_points() -> Vec<[Rational; NV]> {
     let q = |n: i64, d: i64| Rational::from((n, d));
     let mut pts = Vec::new();
+    let saved = sym::sizes();
     let p = crate::exact::swimmer::generic().p;
+    sym::restore_sizes(saved);
     let swimmers = [[q(1, 1), q(1, 2), q(1, 10), q(1, 1)], [q(2, 1), q(1, 3), q(1, 5), q(1, 1)]];
     // τ₁ = 0 first: where θ stands for τ⁽¹⁾ (zeroth order), θ = 0 matches it
     for tau1 in [q(0, 1), q(1, 2)] {

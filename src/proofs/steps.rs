@@ -362,7 +362,10 @@ fn a_level() -> Derived<Sym> {
 /// φ = a t + τ⁽⁰⁾ with u⁽¹⁾ of (smallpsi-u1) and τ⁽¹⁾ = τ̃₁ cos φ + τ̃₂ sin φ
 /// (the claim's `FirstOrder` and `tau_tilde`), on [`a_level`]: β₁, β₂
 /// components (`small-psi/u1`) and β₀ component (`small-psi/tau1`).
-fn first_order_residual(corrected_tau: bool) -> Result<(Vec<Sym>, Sym, (Sym, Sym)), String> {
+/// (β₁, β₂ components, β₀ component, (τ̃₁, τ̃₂)) of the first-order residual.
+type FirstOrderResidual = (Vec<Sym>, Sym, (Sym, Sym));
+
+fn first_order_residual(corrected_tau: bool) -> Result<FirstOrderResidual, String> {
     let d = a_level();
     let (a, vs) = (v(Var::A), v(Var::VARSIGMA));
     let fo = small_psi::FirstOrder::new(&d, &a, &vs).ok_or("a²I + A² singular")?;
