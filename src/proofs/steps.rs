@@ -667,6 +667,7 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     if corrected {
         c.zero("O(ε²) angular velocity − (u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀)", &diff(&xi2, &lhs_true));
         c.zero("O(ε²) part of −P B − (−τ⁽¹⁾P n′(φ) − P(u⁽²⁾×β₀))", &diff(&pb2, &rhs_true));
+        second_order_solution(&mut c);
     } else {
         let lhs_p = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(vs.clone() * &dt2))).add(&u1.cross(b0).scale(&(vs.clone() * &t1)));
         let inner = u2.cross(b0).add(&u1.cross(&u1.cross(b0)).scale(&half));
@@ -725,4 +726,49 @@ pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
     let pred = rot(&cth, &sth, &vec);
     c.order("Qᵀm(formula) − R₃ᵀ(at)Eᵀβ₀", &diff(&pred, &exact), Var::EPS, order);
     c.finish()
+}
+
+/// The derived second-order solution (`SecondOrder` of the claim module, on
+/// [`a_level`] with A symmetric: every symmetric A, a, ς, β₀·Pβⱼ): with u⁽¹⁾ of (smallpsi-u1) and
+/// the corrected τ⁽¹⁾, the β₁, β₂ components of the corrected second-order
+/// equation read u̇⁽²⁾ = −A u⁽²⁾ + f(φ) with f the claim's `forcing_at`, the
+/// claim's u⁽²⁾ solves it, and the drift d₂ is the φ-average of τ̇⁽²⁾ from
+/// the β₀ component.
+fn second_order_solution(c: &mut Checker) {
+    // A symmetric (every swimmer's A is: `circle_lemmas`)
+    let mut d = a_level();
+    d.a_matrix.0[1][0] = d.a_matrix.0[0][1].clone();
+    d.p.0[2][2] = -d.a_matrix.0[1][0].clone();
+    let (a, vs) = (v(Var::A), v(Var::VARSIGMA));
+    let Some(so) = small_psi::SecondOrder::new(&d, &a, &vs) else {
+        c.zero("SecondOrder::new (A or A² + 4a² singular)", &[Sym::poisoned("singular")]);
+        return;
+    };
+    let fo = &so.first;
+    let ph = phi();
+    let dt = d_phi(&a);
+    let emb = |x: &[Sym; 2]| d.beta[1].scale(&x[0]).axpy(&x[1], &d.beta[2]);
+    let u1 = emb(&fo.u(&ph));
+    let du1 = derive_vec(&u1, &dt);
+    let tau1 = so.tau1_at(&ph);
+    let dtau1 = tau1.derive(&dt);
+    let u2 = emb(&so.u2(&ph));
+    let du2 = derive_vec(&u2, &dt);
+    let b0 = &d.beta[0];
+    let nprime = d.beta[1].scale(&(-ph.sin())).axpy(&(vs.clone() * &ph.cos()), &d.beta[2]);
+    let half = Sym::frac(1, 2);
+    // right side minus the left side's terms other than u̇⁽²⁾ and ςτ̇⁽²⁾β₀
+    let rest = d.p.mul_vec(&nprime).scale(&(-tau1.clone())).sub(&d.p.mul_vec(&u2.cross(b0)))
+        .sub(&u1.cross(&du1).scale(&half))
+        .sub(&u1.cross(b0).scale(&(vs.clone() * &dtau1)));
+    c.zero("u̇⁽²⁾ − (β₁, β₂ components of the corrected equation)", &[du2.0[1].clone() - &rest.0[1], du2.0[2].clone() - &rest.0[2]]);
+    let f = so.forcing_at(&d, &ph);
+    let au2 = d.a_matrix.mul_vec(&so.u2(&ph));
+    c.zero("forcing_at − (u̇⁽²⁾ + A u⁽²⁾)", &[f[0].clone() - &(du2.0[1].clone() + &au2[0]), f[1].clone() - &(du2.0[2].clone() + &au2[1])]);
+    // ςτ̇⁽²⁾ = β₀ component of `rest` (u̇⁽²⁾ ⊥ β₀): d₂ = ⟨τ̇⁽²⁾⟩
+    let dtau2 = vs.clone() * &rest.0[0];
+    match dtau2.average(Var::C_PHI, Var::S_PHI) {
+        Some(m) => c.zero("d₂ − ⟨τ̇⁽²⁾⟩_φ", &[so.drift.clone() - &m]),
+        None => c.zero("⟨τ̇⁽²⁾⟩", &[Sym::poisoned("average")]),
+    }
 }
