@@ -90,7 +90,10 @@ pub fn verify_claims(
             r
         })
         .collect();
-    Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims: results?, seconds: start.elapsed().as_secs_f64() })
+    let mut claims = results?;
+    // the exact proofs (swimmer-independent, computed once per process)
+    crate::proofs::apply(&mut claims);
+    Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims, seconds: start.elapsed().as_secs_f64() })
 }
 
 /// "1 proved, 40 confirmed, …": every verdict that occurs, in a fixed order.
@@ -161,7 +164,16 @@ pub fn render_table(r: &VerifyReport) -> String {
         s,
         "detects: the smallest relative change of the prediction the study refutes, and the sign flips of its components it refutes"
     );
-    for c in r.claims.iter().filter(|c| c.verdict != Verdict::Confirmed) {
+    let derived = |v: &str| r.claims.iter().filter(|c| c.derivation.as_deref() == Some(v)).count();
+    if derived("proved") + derived("refuted") > 0 {
+        let _ = writeln!(
+            s,
+            "exact derivations (`magswim prove`): {} asymptotic formulas follow exactly from the lower order, {} printed ones do not",
+            derived("proved"),
+            derived("refuted")
+        );
+    }
+    for c in r.claims.iter().filter(|c| !matches!(c.verdict, Verdict::Confirmed | Verdict::Proved)) {
         let _ = writeln!(s, "  {} {}: {}", c.verdict.name(), c.claim, c.reason);
     }
     s
@@ -255,7 +267,8 @@ pub fn render_snapshot(r: &VerifyReport) -> String {
         let resolved = c.points.iter().filter(|p| p.resolved).count();
         // a confirmed identity holds to the working precision: its residual
         // (0 or a few ulps at 256 bits) is rounding noise, shown as "ulps"
-        let identity_holds = matches!(c.kind, crate::claims::ClaimKind::Identity) && c.verdict == Verdict::Confirmed;
+        let identity_holds =
+            matches!(c.kind, crate::claims::ClaimKind::Identity) && matches!(c.verdict, Verdict::Confirmed | Verdict::Proved);
         let decade = if identity_holds {
             "ulps".to_string()
         } else {

@@ -83,7 +83,8 @@ proptest! {
                 prop_assert_ne!(c.verdict, Verdict::Refuted, "{}: {} for {:?}", c.claim, c.reason, sw);
             }
             if let Some(p) = &c.power {
-                prop_assert_eq!(p.unperturbed, c.verdict, "{}", c.claim);
+                let numeric = if c.verdict == Verdict::Proved { Verdict::Confirmed } else { c.verdict };
+                prop_assert_eq!(p.unperturbed, numeric, "{}", c.claim);
                 let nonzero = c.points.iter().any(|q| q.predicted.iter().any(|v| *v != 0.0));
                 let asymptotic = matches!(c.kind, magswim::claims::ClaimKind::Asymptotic { .. });
                 let nearest = c

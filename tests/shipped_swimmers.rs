@@ -95,8 +95,11 @@ const HELIX_REFUTED: [&str; 13] = [
 fn the_full_report_of_the_paper_helix_is_pinned_verdict_by_verdict() {
     let (_, full) = &reports()["paper-helix"];
     for c in &full.claims {
-        let expected = if HELIX_REFUTED.contains(&c.claim.as_str()) { Verdict::Refuted } else { Verdict::Confirmed };
-        assert_eq!(c.verdict, expected, "{}: {}", c.claim, c.reason);
+        if HELIX_REFUTED.contains(&c.claim.as_str()) {
+            assert_eq!(c.verdict, Verdict::Refuted, "{}: {}", c.claim, c.reason);
+        } else {
+            assert!(matches!(c.verdict, Verdict::Confirmed | Verdict::Proved), "{}: {:?} {}", c.claim, c.verdict, c.reason);
+        }
     }
 }
 
@@ -125,7 +128,9 @@ fn re_judging_the_unperturbed_measurements_gives_the_same_verdict() {
     for (name, (quick, full)) in reports() {
         for c in quick.claims.iter().chain(&full.claims) {
             if let Some(p) = &c.power {
-                assert_eq!(p.unperturbed, c.verdict, "{name}: {}", c.claim);
+                // a proved identity was confirmed by its numbers first
+                let numeric = if c.verdict == Verdict::Proved { Verdict::Confirmed } else { c.verdict };
+                assert_eq!(p.unperturbed, numeric, "{name}: {}", c.claim);
             }
         }
     }
@@ -139,7 +144,7 @@ fn re_judging_the_unperturbed_measurements_gives_the_same_verdict() {
 fn the_full_studies_of_the_paper_helix_detect_one_percent_and_every_sign_flip() {
     let (_, full) = &reports()["paper-helix"];
     let mut weak = Vec::new();
-    for c in full.claims.iter().filter(|c| c.verdict == Verdict::Confirmed && predicts_something(c)) {
+    for c in full.claims.iter().filter(|c| matches!(c.verdict, Verdict::Confirmed | Verdict::Proved) && predicts_something(c)) {
         if !matches!(c.kind, ClaimKind::Asymptotic { .. } | ClaimKind::Identity) {
             continue;
         }

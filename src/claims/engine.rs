@@ -203,6 +203,11 @@ pub struct ClaimResult {
     pub power: Option<super::power::Power>,
     /// Wall time in seconds.
     pub seconds: f64,
+    /// For an asymptotic claim: `proved` when its predicted formula follows
+    /// exactly from the lower-order solution, `refuted` when the exact
+    /// algebra shows it does not (set by `crate::proofs::apply`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub derivation: Option<String>,
 }
 
 fn diff_norm(a: &[String], b: &[String]) -> f64 {
@@ -807,6 +812,7 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
         corrects: info.corrects.map(String::from),
         power: None,
         seconds: start.elapsed().as_secs_f64(),
+        derivation: None,
     };
     result.power = super::power::power(&result);
     Ok(result)
