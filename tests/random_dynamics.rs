@@ -41,25 +41,6 @@ proptest! {
     }
 }
 
-/// The printed formulas that the studies refute on the paper's helix (the
-/// paper's misprints, each with a confirmed correction); on a random
-/// swimmer they may be refuted or not (a misprinted term can vanish for
-/// some bodies), every other claim must not be.
-const PRINTED_MISPRINTS: [&str; 13] = [
-    "low-a/equilibrium-interval-iota",
-    "low-a/period-integral",
-    "low-a/paper-error-bounds",
-    "small-psi/rhs-expansion",
-    "small-psi/zeroth-sol",
-    "small-psi/first-order-eq",
-    "small-psi/tau1",
-    "small-psi/second-order-eq",
-    "small-psi/circle-centre",
-    "small-psi/circle-radius",
-    "small-psi/second-order",
-    "small-psi/field-magnetic-frame",
-    "so3/expansion-matrix-form",
-];
 
 proptest! {
     // a quick `verify` of every claim takes 3–5 s per swimmer on 2 cores
@@ -79,7 +60,7 @@ proptest! {
         let rep = magswim::report::verify(&sw, true, &|_| {}).unwrap();
         let mut weak = Vec::new();
         for c in &rep.claims {
-            if !PRINTED_MISPRINTS.contains(&c.claim.as_str()) {
+            if !common::PRINTED_MISPRINTS.contains(&c.claim.as_str()) {
                 prop_assert_ne!(c.verdict, Verdict::Refuted, "{}: {} for {:?}", c.claim, c.reason, sw);
             }
             if let Some(p) = &c.power {

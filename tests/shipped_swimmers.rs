@@ -15,6 +15,8 @@
 //! verdict by verdict), and no quick study may confirm what the full study
 //! of the same swimmer refutes.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
@@ -72,30 +74,12 @@ fn every_shipped_swimmer_has_its_verification_snapshot() {
     assert!(failed.is_empty(), "snapshots differ for {failed:?}: review them with `cargo insta review`");
 }
 
-/// The printed formulas the full studies refute on the paper's helix: the
-/// errata of the paper (derivations/), each with its corrected claim
-/// confirmed. Every other claim is confirmed.
-const HELIX_REFUTED: [&str; 13] = [
-    "low-a/equilibrium-interval-iota",
-    "low-a/period-integral",
-    "low-a/paper-error-bounds",
-    "small-psi/rhs-expansion",
-    "small-psi/zeroth-sol",
-    "small-psi/first-order-eq",
-    "small-psi/tau1",
-    "small-psi/second-order-eq",
-    "small-psi/circle-centre",
-    "small-psi/circle-radius",
-    "small-psi/second-order",
-    "small-psi/field-magnetic-frame",
-    "so3/expansion-matrix-form",
-];
 
 #[test]
 fn the_full_report_of_the_paper_helix_is_pinned_verdict_by_verdict() {
     let (_, full) = &reports()["paper-helix"];
     for c in &full.claims {
-        if HELIX_REFUTED.contains(&c.claim.as_str()) {
+        if common::PRINTED_MISPRINTS.contains(&c.claim.as_str()) {
             assert_eq!(c.verdict, Verdict::Refuted, "{}: {}", c.claim, c.reason);
         } else {
             assert!(matches!(c.verdict, Verdict::Confirmed | Verdict::Proved), "{}: {:?} {}", c.claim, c.verdict, c.reason);

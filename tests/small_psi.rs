@@ -22,18 +22,7 @@ use proptest::prelude::*;
 /// paper's helix: every printed formula found wrong is refuted, every
 /// corrected one and every printed one that holds is confirmed.
 fn expected(id: &str) -> Verdict {
-    const REFUTED: [&str; 9] = [
-        "small-psi/rhs-expansion",
-        "small-psi/zeroth-sol",
-        "small-psi/first-order-eq",
-        "small-psi/tau1",
-        "small-psi/second-order-eq",
-        "small-psi/circle-centre",
-        "small-psi/circle-radius",
-        "small-psi/second-order",
-        "small-psi/field-magnetic-frame",
-    ];
-    if REFUTED.contains(&id) { Verdict::Refuted } else { Verdict::Confirmed }
+    if common::PRINTED_MISPRINTS.contains(&id) { Verdict::Refuted } else { Verdict::Confirmed }
 }
 
 /// Every small-ψ claim's quick study on the paper's helix, with the orders.

@@ -209,3 +209,24 @@ pub fn quickcheck_gen(salt: &str) -> quickcheck::Gen {
         .unwrap_or(20191130);
     quickcheck::Gen::from_size_and_seed(100, base ^ salt_of(salt))
 }
+
+/// The printed formulas the studies refute on the paper's helix: the paper's
+/// misprints (derivations/, docs/errata.md), each with a confirmed or proved
+/// correction. Every other claim is confirmed or proved there; on another
+/// swimmer a misprinted term can vanish, so these may or may not be refuted,
+/// and every other claim must not be.
+pub const PRINTED_MISPRINTS: [&str; 13] = [
+    "low-a/equilibrium-interval-iota",
+    "low-a/period-integral",
+    "low-a/paper-error-bounds",
+    "small-psi/rhs-expansion",
+    "small-psi/zeroth-sol",
+    "small-psi/first-order-eq",
+    "small-psi/tau1",
+    "small-psi/second-order-eq",
+    "small-psi/circle-centre",
+    "small-psi/circle-radius",
+    "small-psi/second-order",
+    "small-psi/field-magnetic-frame",
+    "so3/expansion-matrix-form",
+];
