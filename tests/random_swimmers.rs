@@ -233,8 +233,8 @@ proptest! {
     /// swimmer (ι up to 1.2) at a random ψ on the periodic side, the claim's
     /// study over a = 0.2σ₂ … 0.2σ₂/2⁸ (nine values, one more than the
     /// registry's full study) confirms the relative error O(a) (the engine's
-    /// verdict: order nearest the limit ≥ 1 − 0.3), or cannot decide because
-    /// the error changes sign too near the end of the sequence.
+    /// verdict: order nearest the limit ≥ 1 − 0.3); where the error changes
+    /// sign too near the end of the sequence, three halvings more decide.
     ///
     /// Finding (first run of this property, with three points a = 0.1σ₂,
     /// 0.05σ₂, 0.025σ₂): on some swimmers the period error changes sign near
@@ -251,13 +251,15 @@ proptest! {
         upper in any::<bool>(),
     ) {
         let psi = periodic_psi(sw.d.iota, f64::from(u) / 1000.0, upper);
-        let points: Vec<Point> = (0..9).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect();
-        let r = run_points(&Period, &sw, &points).unwrap();
+        let seq = |n: i32| -> Vec<Point> { (0..n).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect() };
+        let mut r = run_points(&Period, &sw, &seq(9)).unwrap();
         // a sign change of the error deep in the sequence (the O(1) term of
         // the period nearly cancels on some bodies at ψ > π/2) leaves too few
-        // points beyond it: inconclusive, never refuted
-        let undecided_by_a_sign_change = r.verdict == Verdict::Inconclusive && r.reason.contains("changes sign");
-        prop_assert!(r.verdict == Verdict::Confirmed || undecided_by_a_sign_change, "ψ = {}: {:?} {} for {:?}", psi, r.verdict, r.reason, sw);
+        // points beyond it: three halvings more, and then it must confirm
+        if r.verdict == Verdict::Inconclusive && r.reason.contains("changes sign") {
+            r = run_points(&Period, &sw, &seq(12)).unwrap();
+        }
+        prop_assert_eq!(r.verdict, Verdict::Confirmed, "ψ = {}: {} for {:?}", psi, r.reason, sw);
     }
 }
 
