@@ -71,6 +71,76 @@ pub const LADDER: [Accuracy; 6] = [
     Accuracy::Mpfr { bits: 256 },
 ];
 
+/// A rung of [`LADDER`], by name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Rung {
+    /// DOP853 at 10⁻⁹.
+    Dop853Coarse = 0,
+    /// DOP853 at 10⁻¹².
+    Dop853Fine = 1,
+    /// Taylor in f64 at 10⁻¹⁵.
+    TaylorF64 = 2,
+    /// Taylor in MPFR at 128 bits.
+    Mpfr128 = 3,
+    /// Taylor in MPFR at 192 bits.
+    Mpfr192 = 4,
+    /// Taylor in MPFR at 256 bits.
+    Mpfr256 = 5,
+}
+
+impl Rung {
+    /// Every rung, cheapest first (the order of [`LADDER`]).
+    pub const ALL: [Rung; 6] = [Rung::Dop853Coarse, Rung::Dop853Fine, Rung::TaylorF64, Rung::Mpfr128, Rung::Mpfr192, Rung::Mpfr256];
+    /// The most accurate rung.
+    pub const TOP: Rung = Rung::Mpfr256;
+    /// The integrator and accuracy of this rung.
+    pub fn accuracy(self) -> Accuracy {
+        LADDER[self as usize]
+    }
+    /// The next, more accurate rung (`None` at the top).
+    pub fn next(self) -> Option<Rung> {
+        Rung::ALL.get(self as usize + 1).copied()
+    }
+    /// The first rung with at least `bits` bits, but never the top one (a
+    /// measurement needs a rung above it to estimate its integration error).
+    /// `None` for 53 bits or fewer (the claim's own start) and above the top
+    /// rung.
+    pub fn of_bits(bits: u32) -> Option<Rung> {
+        if bits <= 53 {
+            return None;
+        }
+        let below_top = Rung::ALL[Rung::ALL.len() - 2];
+        Rung::ALL.iter().find(|r| r.accuracy().bits() >= bits).map(|&r| r.min(below_top))
+    }
+}
+
+/// The rungs a claim's measurements may use: they start at `first` and
+/// climb, one rung at a time, at most to `last`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Rungs {
+    /// The first rung measured.
+    pub first: Rung,
+    /// The last rung the engine may climb to (long integrations cap it).
+    pub last: Rung,
+}
+
+impl Rungs {
+    /// The whole ladder.
+    pub const ALL: Rungs = Rungs { first: Rung::Dop853Coarse, last: Rung::TOP };
+    /// From `first` to `last`.
+    pub const fn new(first: Rung, last: Rung) -> Self {
+        Rungs { first, last }
+    }
+    /// These rungs started no lower than `start`, and allowed one rung above
+    /// the start so that the integration error is still estimated.
+    pub fn starting_at(self, start: Rung) -> Rungs {
+        let first = self.first.max(start);
+        let above = first.next().unwrap_or(first);
+        Rungs { first, last: self.last.max(above) }
+    }
+}
+
 /// Scalars a simulation can run in: f64 (DOP853 or Taylor) and MPFR (Taylor).
 pub trait SimReal: Real {
     /// A stepper for `form` at `acc`, starting at (t0, y0).

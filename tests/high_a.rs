@@ -7,10 +7,14 @@
 mod common;
 
 use magswim::claims::engine::{Verdict, check, study};
-use magswim::claims::high_a::{
-    self, Case, Guide, QUAD_NODES, Sampling, drift_fit, drift_window, frame_of, g1_printed, g1_quadrature,
-    g2_fasbetas_printed, g2_printed, g2_quadrature, highaexp2_integrand, mean, tau1_printed, u1_residuals, v_of,
-    x_components_printed, x_printed, x_pseudo_inverse, x_solved,
+use magswim::claims::high_a::{self, u1_residuals};
+use magswim::measure::averaging::{QUAD_NODES, g1_quadrature, g2_quadrature, highaexp2_integrand, mean};
+use magswim::measure::cases::Case;
+use magswim::measure::drift::{Sampling, drift_fit, drift_window};
+use magswim::measure::guide::Guide;
+use magswim::paper::high_a::{
+    frame_of, g1_printed, g2_fasbetas_printed, g2_printed, tau1_printed, v_of, x_components_printed, x_printed,
+    x_pseudo_inverse, x_solved,
 };
 use magswim::claims::Point;
 use magswim::dynamics::Params;
@@ -154,7 +158,7 @@ fn a_guiding_system_without_g2_leaves_the_full_system() {
     let mut dist = Vec::new();
     for second_order in [true, false] {
         let g = Guide { p: sw.d.p.clone(), params: Params::new(a, psi).unwrap(), second_order };
-        let c = high_a::guide_samples(&g, &e0, &[t_end], 1e-12).unwrap().remove(0);
+        let c = magswim::measure::guide::guide_samples(&g, &e0, &[t_end], 1e-12).unwrap().remove(0);
         dist.push((0..3).map(|i| e.col(i).sub(&c[i]).norm()).fold(0.0, f64::max));
     }
     assert!(dist[0] * a < 0.5, "with g⁽²⁾: a·D = {}", dist[0] * a);

@@ -18,7 +18,7 @@ use magswim::swimmer::Swimmer;
 fn periods_at_three_precisions_agree_to_their_digits() {
     let spec = magswim::swimmer::random::RandomSpec { frame: [0.4, -0.3, 0.9], alpha2: 0.5, ratio: 0.6, theta: 0.7, v: [0.1, -0.05], delta: 0.5 };
     let sw = spec.build().unwrap();
-    let tr = magswim::claims::low_a::transient(&sw.d, 320);
+    let tr = magswim::measure::transient::inner_layer(&sw.d, 320);
     let opts = PeriodOptions { transient: tr, periods: 2, max_time: 1e4 };
     let lim = Limits::default();
     let runs: Vec<(Mpfr, f64)> = [128u32, 192, 256, 320]

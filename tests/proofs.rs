@@ -4,7 +4,7 @@
 //! refutation. The Markdown derivations name these tests.
 
 use magswim::claims::engine::Verdict;
-use magswim::claims::small_psi;
+use magswim::paper::small_psi;
 use magswim::exact::swimmer::generic;
 use magswim::exact::{Sym, Var};
 use magswim::proofs::check::Checker;
@@ -143,9 +143,9 @@ fn planted_errors_are_refuted() {
     let p = magswim::exact::swimmer::params();
     let f = magswim::exact::swimmer::generic_frame();
     let fr = [f.col(0), f.col(1), f.col(2)];
-    let bs = magswim::claims::high_a::b_star(&p, &fr, &Sym::var(Var::PHI));
+    let bs = magswim::paper::high_a::b_star(&p, &fr, &Sym::var(Var::PHI));
     let avg = magswim::exact::average_vec(&d.p.mul_vec(&bs).neg()).unwrap();
-    let g1 = magswim::claims::high_a::g1_printed(&d.p, &p, &fr).scale(&Sym::int(2));
+    let g1 = magswim::paper::high_a::g1_printed(&d.p, &p, &fr).scale(&Sym::int(2));
     c.zero("⟨−PB⋆⟩ − 2g⁽¹⁾", &avg.sub(&g1).0);
     let o = c.finish();
     assert!(!o.holds && o.counterexample.is_some(), "{o:?}");

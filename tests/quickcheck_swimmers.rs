@@ -5,7 +5,8 @@
 
 mod common;
 
-use magswim::claims::low_a::{equilibrium_lambdas, period_formula, period_integral};
+use magswim::claims::low_a::period_integral;
+use magswim::paper::low_a::{equilibrium_lambdas, period_formula};
 use magswim::dynamics::Params;
 use magswim::swimmer::random::quick::{HighA, LowA, RandomSwimmer, SmallPsi};
 use quickcheck::{QuickCheck, TestResult};

@@ -13,7 +13,8 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use magswim::claims::engine::{Verdict, run_points, study};
-use magswim::claims::low_a::{Period, PeriodIntegral, period_formula, period_integral};
+use magswim::claims::low_a::{Period, PeriodIntegral, period_integral};
+use magswim::paper::low_a::period_formula;
 use magswim::claims::model::{IotaZeta, SvdFrames, iota_zeta_residuals, svd_residuals};
 use magswim::claims::{Claim, Point};
 use magswim::dynamics::Params;

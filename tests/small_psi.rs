@@ -10,9 +10,9 @@ use std::f64::consts::PI;
 
 use magswim::claims::engine::{Verdict, check, study};
 use magswim::claims::small_psi::{
-    self, DetIdentity, FieldInMagneticFrame, FirstOrder, FirstOrderEq, OrbitClaim, RhsExpansion, SecondOrder,
-    SecondOrderEq, What, ZerothSol, centre, m_first, radius,
+    self, DetIdentity, FieldInMagneticFrame, FirstOrderEq, OrbitClaim, RhsExpansion, SecondOrderEq, What, ZerothSol,
 };
+use magswim::paper::small_psi::{FirstOrder, SecondOrder, centre, m_first, radius};
 use magswim::claims::{Claim, Point};
 use magswim::fit;
 use magswim::swimmer::Swimmer;

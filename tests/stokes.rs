@@ -186,7 +186,7 @@ fn speed_on_a_relative_equilibrium_is_a_m12_m22_inverse_e3() {
     let m22 = nalgebra::Matrix3::from_fn(|i, j| *m.get(3 + i, 3 + j));
     let m12n = nalgebra::Matrix3::from_fn(|i, j| m12.0[i][j]);
     // the equilibrium again, from the classifier's route
-    let settle = magswim::claims::low_a::transient(&sim.d, 53);
+    let settle = magswim::measure::transient::inner_layer(&sim.d, 53);
     let q = sim.run(&model, &magswim::linalg::Mat3::identity(53), &0.0, &settle, |_, _| {}).unwrap();
     let q = magswim::equilibria::newton(&model, &q, 50).unwrap().q;
     let e3 = nalgebra::Vector3::new(q.0[0][2], q.0[1][2], q.0[2][2]);
@@ -206,7 +206,7 @@ fn speed_on_a_periodic_motion_does_not_depend_on_the_phase_or_the_samples() {
     let sim = magswim::sim::Sim::f64(&sw, magswim::sim::Accuracy::Dop853 { tol: 1e-12 });
     let model = sim.model(0.3, 1.0).unwrap();
     let m12 = speed::m12(&sw).unwrap();
-    let settle = magswim::claims::low_a::transient(&sim.d, 53);
+    let settle = magswim::measure::transient::inner_layer(&sim.d, 53);
     let r = sim.period(&model, &magswim::linalg::Mat3::identity(53), &magswim::period::PeriodOptions { transient: settle, periods: 2, max_time: 1e4 }).unwrap();
     // start a third of a period further along the orbit
     let q1 = sim.sample(&model, &r.q_at_closing, &0.0, &[t / 3.0]).unwrap().remove(0);

@@ -1,7 +1,7 @@
 //! From measurements to verdicts.
 //!
 //! # The accuracy ladder
-//! A measurement is taken at two successive rungs of [`LADDER`]; the second
+//! A measurement is taken at two successive rungs of [`crate::sim::LADDER`] ([`Rung`]); the second
 //! is reported, with |v_{k+1} − v_k| (plus the measurement's own error
 //! estimate) as its integration error. While the claim's error is not at
 //! least [`INTEGRATION_MARGIN`] times that integration error, the engine
@@ -74,7 +74,7 @@ use super::{AsymptoticParam, Claim, ClaimKind, ErrorNorm, Point, RawF};
 use crate::error::ClaimError;
 use crate::fit::{PowerFit, power_law};
 use crate::real::{Mpfr, Real};
-use crate::sim::LADDER;
+use crate::sim::{Rung, Rungs};
 use crate::swimmer::Swimmer;
 use crate::tolerances::{
     CONVERGING_ORDER_STEP, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
@@ -244,6 +244,11 @@ fn in_norm(kind: &ClaimKind, r: &RawF, abs_err: f64) -> f64 {
 /// Measures `claim` at `pt`, climbing the accuracy ladder until the error is
 /// resolved (see the module docs). The verdict field is provisional.
 pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResult, ClaimError> {
+    evaluate_on(claim, sw, pt, claim.rungs())
+}
+
+/// [`evaluate`] on the given rungs of the ladder.
+pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) -> Result<PointResult, ClaimError> {
     let info = claim.info();
     let param = claim.param_value(sw, pt);
     if let Err(why) = claim.applies(sw, pt) {
@@ -269,16 +274,15 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
             physical: None,
         });
     }
-    let (first, last) = (claim.first_rung().min(LADDER.len() - 1), claim.last_rung().min(LADDER.len() - 1));
-    let mut prev = claim.measure_at(sw, pt, LADDER[first])?;
+    let (first, last) = (rungs.first, rungs.last.max(rungs.first));
+    let mut prev = claim.measure_at(sw, pt, first.accuracy())?;
     let mut rung = first;
     let mut ie = in_norm(&info.kind, &prev, prev.own_error);
     let mut cur = prev.clone();
     let single = matches!(info.kind, ClaimKind::Identity | ClaimKind::Classification) || first == last;
     if !single {
-        loop {
-            let next = rung + 1;
-            cur = claim.measure_at(sw, pt, LADDER[next])?;
+        while let Some(next) = rung.next() {
+            cur = claim.measure_at(sw, pt, next.accuracy())?;
             rung = next;
             let d = diff_norm(&prev.measured_decimal, &cur.measured_decimal);
             ie = in_norm(&info.kind, &cur, d + cur.own_error);
@@ -295,7 +299,7 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
         format!(
             "integration error {ie:.2e} is not {INTEGRATION_MARGIN:.0e}× below the error {:.2e}, even at {}",
             target(&info.kind, &cur),
-            LADDER[rung].label()
+            rung.accuracy().label()
         )
     };
     Ok(PointResult {
@@ -311,7 +315,7 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
         abs_error: cur.abs_error,
         rel_error: cur.rel_error,
         integration_error: ie,
-        accuracy: LADDER[rung].label(),
+        accuracy: rung.accuracy().label(),
         resolved: resolved || single,
         verdict: Verdict::Inconclusive,
         reason,
@@ -319,60 +323,6 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
         note: cur.note,
         physical: cur.physical,
     })
-}
-
-/// A claim whose accuracy ladder starts at a chosen rung (`magswim check
-/// --precision`): the measurements start there instead of at the claim's
-/// own first rung, and may climb one rung above it (so that the integration
-/// error is still estimated by a recomputation).
-pub struct StartingAt<'a> {
-    /// The claim.
-    pub claim: &'a dyn Claim,
-    /// The first rung asked ([`LADDER`] index).
-    pub rung: usize,
-}
-
-impl StartingAt<'_> {
-    /// The ladder rung of a precision in bits: the first rung with at least
-    /// that many bits, but never the top one (it needs a rung above it).
-    /// `None` for 53 bits (the claim's own start) and above the top rung.
-    pub fn rung_of_bits(bits: u32) -> Option<usize> {
-        if bits <= 53 {
-            return None;
-        }
-        let top = LADDER.len() - 1;
-        LADDER.iter().position(|acc| acc.bits() >= bits).map(|r| r.min(top - 1))
-    }
-}
-
-impl crate::claims::Measured for StartingAt<'_> {
-    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: crate::sim::Accuracy) -> Result<crate::claims::RawF, ClaimError> {
-        self.claim.measure_at(sw, pt, acc)
-    }
-}
-
-impl Claim for StartingAt<'_> {
-    fn info(&self) -> &crate::claims::ClaimInfo {
-        self.claim.info()
-    }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
-        self.claim.applies(sw, pt)
-    }
-    fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64 {
-        self.claim.param_value(sw, pt)
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        self.claim.study_points(sw, quick)
-    }
-    fn local_points(&self, sw: &Swimmer, pt: &Point) -> Vec<Point> {
-        self.claim.local_points(sw, pt)
-    }
-    fn first_rung(&self) -> usize {
-        self.claim.first_rung().max(self.rung)
-    }
-    fn last_rung(&self) -> usize {
-        self.claim.last_rung().max(self.first_rung() + 1).min(LADDER.len() - 1)
-    }
 }
 
 /// Point-wise verdicts for the kinds that have them.
@@ -767,11 +717,16 @@ fn study_error(kind: &ClaimKind, p: &PointResult) -> f64 {
 
 /// Runs `claim` over `points` and judges the whole.
 pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<ClaimResult, ClaimError> {
+    run_points_on(claim, sw, points, claim.rungs())
+}
+
+/// [`run_points`] on the given rungs of the ladder.
+pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: Rungs) -> Result<ClaimResult, ClaimError> {
     let start = Instant::now();
     let info = claim.info();
     let mut results = Vec::with_capacity(points.len());
     for pt in points {
-        match evaluate(claim, sw, pt) {
+        match evaluate_on(claim, sw, pt, rungs) {
             Ok(r) => results.push(r),
             Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, format!("integration failed: {e}"))),
             Err(ClaimError::NotApplicable { reason, .. }) => {
@@ -937,6 +892,14 @@ pub fn set_param(param: AsymptoticParam, sw: &Swimmer, pt: &Point, value: f64) -
 /// asymptotic and exponent claims the verdict comes from a local study
 /// (module docs).
 pub fn check(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<ClaimResult, ClaimError> {
+    check_from(claim, sw, pt, None)
+}
+
+/// [`check`] with the measurements started no lower than `start` (`magswim
+/// check --precision`), and allowed one rung above it, so that the
+/// integration error is still estimated by a recomputation.
+pub fn check_from(claim: &dyn Claim, sw: &Swimmer, pt: &Point, start: Option<Rung>) -> Result<ClaimResult, ClaimError> {
+    let rungs = start.map_or(claim.rungs(), |r| claim.rungs().starting_at(r));
     let info = claim.info();
     let points = match info.kind {
         ClaimKind::Asymptotic { param, .. } | ClaimKind::Exponent { param, .. } => {
@@ -955,7 +918,7 @@ pub fn check(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<ClaimResult,
         }
         _ => vec![*pt],
     };
-    run_points(claim, sw, &points)
+    run_points_on(claim, sw, &points, rungs)
 }
 
 #[cfg(test)]
@@ -1015,8 +978,8 @@ mod tests {
             let start = if self.mode == 4 { 0.2 } else { 0.1 };
             (0..7).map(|k| Point::new(start / 2f64.powi(k), 1.0)).collect()
         }
-        fn last_rung(&self) -> usize {
-            2
+        fn rungs(&self) -> Rungs {
+            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
         }
     }
     fn synthetic(mode: u8) -> Synthetic {

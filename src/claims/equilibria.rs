@@ -11,7 +11,7 @@ use crate::dynamics::{Model, Params};
 use crate::equilibria::{all_equilibria, newton};
 use crate::error::ClaimError;
 use crate::linalg::Mat3;
-use crate::sim::{Sim, SimReal};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
 use crate::tolerances::ZERO_EIGENVALUE_FRACTION;
 
@@ -80,8 +80,8 @@ impl Claim for Zeros {
         }
         v
     }
-    fn first_rung(&self) -> usize {
-        crate::sim::LADDER.len() - 1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
     }
 }
 
@@ -171,11 +171,8 @@ impl Claim for CountChanges {
         let fs: &[f64] = if quick { &[1.5, 2.5] } else { &[0.5, 1.3, 2.0, 2.5, 3.2] };
         fs.iter().map(|f| Point::new(f * s2, 1.0)).collect()
     }
-    fn first_rung(&self) -> usize {
-        1
-    }
-    fn last_rung(&self) -> usize {
-        1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
     }
 }
 
@@ -199,11 +196,11 @@ impl Measure for LowAMatch {
         let m64 = Model::new(sim.d64.p.clone(), Params::new(pt.a, pt.psi)?);
         let stable: Vec<_> = all_equilibria(&m64, &sim.d64).into_iter().filter(|e| e.stable).collect();
         let model = sim.model(pt.a, pt.psi)?;
-        let (lm, _) = crate::claims::low_a::equilibrium_lambdas(&sim.d, &model.params);
+        let (lm, _) = crate::paper::low_a::equilibrium_lambdas(&sim.d, &model.params);
         let meas = match stable.as_slice() {
             [e] => {
                 let q = newton(&model, &Mat3::<R>::from_f64(e.q, sim.prec()), 60).map(|x| x.q).unwrap_or_else(|| Mat3::from_f64(e.q, sim.prec()));
-                let l = crate::claims::low_a::lambda_of(&sim.d, &q);
+                let l = crate::paper::low_a::lambda_of(&sim.d, &q);
                 let two_pi = R::pi(sim.prec()) * &sim.num(2.0);
                 let k = ((l.clone() - &lm) / &two_pi).to_f64().round();
                 l - &(two_pi * &sim.num(k))

@@ -47,23 +47,25 @@
 //! the studies cost the same on every swimmer of the same σ₁/σ₂.
 //! Derivation and findings: `derivations/high-a.md`.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{PI, TAU};
 
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{Model, Params, lab_frame};
 use crate::error::ClaimError;
-use crate::fit::line;
 use crate::integrate::dop853::{Dop853, Dop853Options};
-use crate::integrate::events::EventFn;
-use crate::integrate::{OdeSystem, Stepper, integrate_to};
+use crate::integrate::{Stepper, integrate_to};
 use crate::linalg::{Mat3, Vec3};
-use crate::period::rotation_distance;
+use crate::measure::averaging::*;
+use crate::measure::cases::*;
+use crate::measure::drift::*;
+use crate::measure::guide::*;
+use crate::measure::transient;
+use crate::paper::high_a::*;
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
-use crate::swimmer::random::RandomSpec;
-use crate::swimmer::{Derived, Swimmer};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
+use crate::swimmer::Swimmer;
 use crate::tolerances::{
-    DRIFT_WINDOW, GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN, HIGH_A_MIN_COS_PSI, HIGH_A_TRANSIENT_E_FOLDS, PERIOD_CLOSURE_ANGLE,
+    GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN, HIGH_A_MIN_COS_PSI,
     REGIME_FACTOR,
 };
 
@@ -80,301 +82,6 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Box::new(Tau1),
         Box::new(DriftRate),
     ]
-}
-
-// ------------------------------------------------------------- the algebra
-
-/// Nodes of the uniform quadrature rule over one period in T. The rule
-/// (1/N)Σⱼ F(2πj/N) integrates e^{ikT} exactly unless k is a non-zero
-/// multiple of N, so it is exact for trigonometric polynomials of degree
-/// ≤ N − 1; the integrands of (g1) and (highaexp2) have degree 1 and 2
-/// (products of two degree-1 factors), and the spectral derivative of u⁽¹⁾
-/// ([`spectral_derivative`]) is exact for degree ≤ N/2 − 1 = 3. With N = 8
-/// both hold with a margin; with N = 2 the degree-2 terms alias, which a
-/// test shows.
-pub const QUAD_NODES: usize = 8;
-
-/// A frame (c₁, c₂, c₃) in body components.
-pub type Frame<R> = [Vec3<R>; 3];
-
-/// The columns of a rotation as a frame.
-pub fn frame_of<R: Real>(m: &Mat3<R>) -> Frame<R> {
-    [m.col(0), m.col(1), m.col(2)]
-}
-
-/// B⋆(x₁, x₂, x₃, T) = sin ψ (cos T x₁ + sin T x₂) + cos ψ x₃ (section 4.1).
-pub fn b_star<R: Real>(p: &Params<R>, c: &Frame<R>, t: &R) -> Vec3<R> {
-    let (s, co) = (t.sin(), t.cos());
-    c[0].scale(&(p.sin_psi.clone() * &co)).axpy(&(p.sin_psi.clone() * &s), &c[1]).axpy(&p.cos_psi, &c[2])
-}
-
-/// (g1) as printed: g⁽¹⁾ = −cos ψ P c₃.
-pub fn g1_printed<R: Real>(pm: &Mat3<R>, p: &Params<R>, c: &Frame<R>) -> Vec3<R> {
-    pm.mul_vec(&c[2]).scale(&(-p.cos_psi.clone()))
-}
-
-/// (u1) as printed, with 𝒜 = 0: u⁽¹⁾ = sin ψ (−sin T Pc₁ + cos T Pc₂).
-pub fn u1_printed<R: Real>(pm: &Mat3<R>, p: &Params<R>, c: &Frame<R>, t: &R) -> Vec3<R> {
-    let (s, co) = (t.sin(), t.cos());
-    pm.mul_vec(&c[0]).scale(&(-(p.sin_psi.clone() * &s))).axpy(&(p.sin_psi.clone() * &co), &pm.mul_vec(&c[1]))
-}
-
-/// (g2) as printed: ½ sin²ψ (P(c₁ × Pc₂) + P(Pc₁ × c₂) − Pc₁ × Pc₂).
-pub fn g2_printed<R: Real>(pm: &Mat3<R>, p: &Params<R>, c: &Frame<R>) -> Vec3<R> {
-    let pc1 = pm.mul_vec(&c[0]);
-    let pc2 = pm.mul_vec(&c[1]);
-    let v = pm.mul_vec(&c[0].cross(&pc2)).add(&pm.mul_vec(&pc1.cross(&c[1]))).sub(&pc1.cross(&pc2));
-    v.scale(&(p.sin_psi.sqr() * &p.sin_psi.like(0.5)))
-}
-
-/// g⁽²⁾ on the stable family, as printed after (expandguide):
-/// ς ½ sin²ψ (P(β₁ × Pβ₂ − β₂ × Pβ₁) − σ₁σ₂ η₀).
-pub fn g2_fasbetas_printed<R: Real>(d: &Derived<R>, p: &Params<R>) -> Vec3<R> {
-    let b = &d.beta;
-    let w = b[1].cross(&d.p.mul_vec(&b[2])).sub(&b[2].cross(&d.p.mul_vec(&b[1])));
-    let v = d.p.mul_vec(&w).sub(&d.eta[0].scale(&(d.sigma1.clone() * &d.sigma2)));
-    v.scale(&(p.varsigma() * &p.sin_psi.sqr() * &p.sin_psi.like(0.5)))
-}
-
-/// The frame fᵢ(τ) of (fasbetas): f₁ = cos τ β₁ + sin τ β₂,
-/// f₂ = ς(−sin τ β₁ + cos τ β₂), f₃ = ς β₀.
-pub fn f_frame<R: Real>(d: &Derived<R>, tau: &R, varsigma: &R) -> Frame<R> {
-    let (s, c) = (tau.sin(), tau.cos());
-    let f1 = d.beta[1].scale(&c).axpy(&s, &d.beta[2]);
-    let f2 = d.beta[1].scale(&(-s)).axpy(&c, &d.beta[2]).scale(varsigma);
-    let f3 = d.beta[0].scale(varsigma);
-    [f1, f2, f3]
-}
-
-/// The nodes Tⱼ = 2πj/n at the working precision.
-pub fn nodes<R: Real>(n: usize, prec: u32) -> Vec<R> {
-    let two_pi = R::pi(prec) * &R::from_f64(2.0, prec);
-    (0..n).map(|j| two_pi.clone() * &R::from_i64(j as i64, prec) / &R::from_i64(n as i64, prec)).collect()
-}
-
-/// The mean (1/n)Σⱼ vⱼ (n ≥ 1).
-pub fn mean<R: Real>(v: &[Vec3<R>]) -> Vec3<R> {
-    let prec = v.first().map(Vec3::prec).unwrap_or(53);
-    let mut s = Vec3::zeros(prec);
-    for x in v {
-        s = s.add(x);
-    }
-    s.scale(&(R::from_i64(1, prec) / &R::from_i64(v.len().max(1) as i64, prec)))
-}
-
-/// The derivative at the nodes Tⱼ = 2πj/n of the trigonometric interpolant
-/// of the samples `v` (n even): with aₖ = (2/n)Σⱼ vⱼ cos kTⱼ and
-/// bₖ = (2/n)Σⱼ vⱼ sin kTⱼ, v′(Tⱼ) = Σₖ k(−aₖ sin kTⱼ + bₖ cos kTⱼ),
-/// k = 1 … n/2 − 1. Exact (to rounding) for trigonometric polynomials of
-/// degree ≤ n/2 − 1: a derivative with no truncation error.
-pub fn spectral_derivative<R: Real>(v: &[Vec3<R>]) -> Vec<Vec3<R>> {
-    let n = v.len();
-    let prec = v.first().map(Vec3::prec).unwrap_or(53);
-    let t = nodes::<R>(n, prec);
-    let two_over_n = R::from_i64(2, prec) / &R::from_i64(n.max(1) as i64, prec);
-    let mut out = vec![Vec3::zeros(prec); n];
-    for k in 1..(n / 2) {
-        let kk = R::from_i64(k as i64, prec);
-        let mut a = Vec3::zeros(prec);
-        let mut b = Vec3::zeros(prec);
-        for (tj, vj) in t.iter().zip(v) {
-            let kt = kk.clone() * tj;
-            a = a.axpy(&kt.cos(), vj);
-            b = b.axpy(&kt.sin(), vj);
-        }
-        let (a, b) = (a.scale(&two_over_n), b.scale(&two_over_n));
-        for (o, tj) in out.iter_mut().zip(&t) {
-            let kt = kk.clone() * tj;
-            let term = a.scale(&(-(kt.sin()))).axpy(&kt.cos(), &b).scale(&kk);
-            *o = o.add(&term);
-        }
-    }
-    out
-}
-
-/// g⁽¹⁾ measured: −⟨P B⋆⟩_T by the uniform rule with `n` nodes.
-pub fn g1_quadrature<R: Real>(pm: &Mat3<R>, p: &Params<R>, c: &Frame<R>, n: usize) -> Vec3<R> {
-    let v: Vec<Vec3<R>> = nodes::<R>(n, p.prec()).iter().map(|t| pm.mul_vec(&b_star(p, c, t)).neg()).collect();
-    mean(&v)
-}
-
-/// The right side of (highaexp2) without its −g⁽²⁾, at the nodes Tⱼ:
-/// F(T) = −P(u⁽¹⁾ × B⋆) − ∂u⁽¹⁾/∂cⱼ·(g⁽¹⁾ × cⱼ) − ½ u⁽¹⁾ × ∂_T u⁽¹⁾ + g⁽¹⁾ × u⁽¹⁾,
-/// with the printed u⁽¹⁾ and g⁽¹⁾. ∂_T u⁽¹⁾ is the spectral derivative of the
-/// samples; the directional derivative Σⱼ ∂u⁽¹⁾/∂cⱼ·vⱼ (vⱼ = g⁽¹⁾ × cⱼ) is the
-/// central difference (u⁽¹⁾(c + v) − u⁽¹⁾(c − v))/2, exact for functions of
-/// degree ≤ 2 in the cⱼ (the printed u⁽¹⁾ is linear in them).
-pub fn highaexp2_integrand<R: Real>(pm: &Mat3<R>, p: &Params<R>, c: &Frame<R>, n: usize) -> Vec<Vec3<R>> {
-    let t = nodes::<R>(n, p.prec());
-    let g1 = g1_printed(pm, p, c);
-    let u: Vec<Vec3<R>> = t.iter().map(|tj| u1_printed(pm, p, c, tj)).collect();
-    let du = spectral_derivative(&u);
-    let v: Frame<R> = [g1.cross(&c[0]), g1.cross(&c[1]), g1.cross(&c[2])];
-    let plus: Frame<R> = [c[0].add(&v[0]), c[1].add(&v[1]), c[2].add(&v[2])];
-    let minus: Frame<R> = [c[0].sub(&v[0]), c[1].sub(&v[1]), c[2].sub(&v[2])];
-    let half = p.a.like(0.5);
-    t.iter()
-        .zip(u.iter().zip(&du))
-        .map(|(tj, (uj, duj))| {
-            let dir = u1_printed(pm, p, &plus, tj).sub(&u1_printed(pm, p, &minus, tj)).scale(&half);
-            pm.mul_vec(&uj.cross(&b_star(p, c, tj)))
-                .neg()
-                .sub(&dir)
-                .sub(&uj.cross(duj).scale(&half))
-                .add(&g1.cross(uj))
-        })
-        .collect()
-}
-
-/// g⁽²⁾ measured: the T-average of the right side of (highaexp2) without
-/// −g⁽²⁾ (the average of ∂_T u⁽²⁾ vanishes for a periodic u⁽²⁾).
-pub fn g2_quadrature<R: Real>(pm: &Mat3<R>, p: &Params<R>, c: &Frame<R>, n: usize) -> Vec3<R> {
-    mean(&highaexp2_integrand(pm, p, c, n))
-}
-
-/// The printed equilibrium of (govguideo1):
-/// x = (I − f₃f₃ᵀ) Pᵀ (f₃ × g⁽²⁾) / (σ₁σ₂ cos ψ cos ι).
-pub fn x_printed<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<R>) -> Vec3<R> {
-    let w = d.p.transpose().mul_vec(&f[2].cross(g2));
-    let w = w.axpy(&(-(f[2].dot(&w))), &f[2]);
-    w.scale(&(p.a.like(1.0) / &(d.sigma1.clone() * &d.sigma2 * &p.cos_psi * &d.cos_iota)))
-}
-
-/// The printed components \[x₁, x₂\] = \[Pf₁, Pf₂\]·(f₃ × g⁽²⁾)/(σ₁σ₂ cos ψ cos ι).
-pub fn x_components_printed<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<R>) -> [R; 2] {
-    let w = f[2].cross(g2);
-    let den = d.sigma1.clone() * &d.sigma2 * &p.cos_psi * &d.cos_iota;
-    [d.p.mul_vec(&f[0]).dot(&w) / &den, d.p.mul_vec(&f[1]).dot(&w) / &den]
-}
-
-/// v = −cos ψ P(x × f₃) + g⁽²⁾, so that h(fᵢ) = v × fᵢ (after govguideo1).
-pub fn v_of<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<R>, x: &Vec3<R>) -> Vec3<R> {
-    d.p.mul_vec(&x.cross(&f[2])).scale(&(-p.cos_psi.clone())).add(g2)
-}
-
-/// The equilibrium of ẋ₁ = h(f₂)·f₃ = v·f₁, ẋ₂ = h(f₃)·f₁ = v·f₂ solved
-/// directly: x = x₁f₁ + x₂f₂ with M\[x₁, x₂\] = r, M_kl = −cos ψ f_k·P(f_l × f₃),
-/// r_k = −f_k·g⁽²⁾, by Cramer's rule.
-pub fn x_solved<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<R>) -> Vec3<R> {
-    let m = |k: usize, l: usize| -(p.cos_psi.clone() * &f[k].dot(&d.p.mul_vec(&f[l].cross(&f[2]))));
-    let (m11, m12, m21, m22) = (m(0, 0), m(0, 1), m(1, 0), m(1, 1));
-    let (r1, r2) = (-(f[0].dot(g2)), -(f[1].dot(g2)));
-    let mut det = m11.zero_like();
-    det.set_mul_sub_mul(&m11, &m22, &m12, &m21);
-    let mut x1 = m11.zero_like();
-    x1.set_mul_sub_mul(&r1, &m22, &m12, &r2);
-    let mut x2 = m11.zero_like();
-    x2.set_mul_sub_mul(&m11, &r2, &r1, &m21);
-    f[0].scale(&(x1 / &det)).axpy(&(x2 / &det), &f[1])
-}
-
-/// The equilibrium through the pseudo-inverse of P (`derivations/high-a.md`):
-/// x = f₃ × P⁺(g⁽²⁾ − μ f₃)/cos ψ, μ = (g⁽²⁾·η₀)/(f₃·η₀), P⁺ = Σᵢ₌₁,₂ βᵢηᵢᵀ/σᵢ.
-pub fn x_pseudo_inverse<R: Real>(d: &Derived<R>, p: &Params<R>, f: &Frame<R>, g2: &Vec3<R>) -> Vec3<R> {
-    let mu = g2.dot(&d.eta[0]) / &f[2].dot(&d.eta[0]);
-    let w = g2.axpy(&(-mu), &f[2]);
-    let pw = d.beta[1].scale(&(d.eta[1].dot(&w) / &d.sigma1)).add(&d.beta[2].scale(&(d.eta[2].dot(&w) / &d.sigma2)));
-    f[2].cross(&pw).scale(&(p.a.like(1.0) / &p.cos_psi))
-}
-
-/// The printed drift rate of (tau eq) after the substitution of x:
-/// τ̇⁽¹⁾ = −ς σ₁σ₂ sin²ψ/(2 cos ι) (per unit ε = 1/a).
-pub fn tau1_printed<R: Real>(d: &Derived<R>, p: &Params<R>) -> R {
-    -(p.varsigma() * &d.sigma1 * &d.sigma2 * &p.sin_psi.sqr() / &(d.cos_iota.clone() * &p.a.like(2.0)))
-}
-
-// ------------------------------------------------ fixed-seed random cases
-
-/// SplitMix64: a deterministic generator for the registry's fixed cases.
-#[derive(Clone, Debug)]
-pub struct SplitMix(pub u64);
-
-impl SplitMix {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in \[lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    /// A random rotation vector with |vᵢ| < 1.8.
-    pub fn rotation_vector(&mut self) -> [f64; 3] {
-        [self.uniform(-1.8, 1.8), self.uniform(-1.8, 1.8), self.uniform(-1.8, 1.8)]
-    }
-    /// A random swimmer inside the ranges of [`RandomSpec`].
-    pub fn swimmer_spec(&mut self) -> RandomSpec {
-        RandomSpec {
-            frame: self.rotation_vector(),
-            alpha2: self.uniform(0.05, 0.5),
-            ratio: self.uniform(0.0, 3.0),
-            theta: self.uniform(0.0, PI),
-            v: [self.uniform(-0.21, 0.21), self.uniform(-0.21, 0.21)],
-            delta: self.uniform(0.05, 2.0),
-        }
-    }
-}
-
-/// Seed of the registry's fixed cases.
-const CASE_SEED: u64 = 0x4849_4748_2D41; // "HIGH-A"
-
-/// One algebraic test case: a swimmer at the working precision, ψ, a random
-/// right-handed frame c and a random τ for the frame f of (fasbetas).
-#[derive(Clone, Debug)]
-pub struct Case<R> {
-    /// Swimmer data.
-    pub d: Derived<R>,
-    /// Parameters (a = 1; the algebra does not depend on a).
-    pub params: Params<R>,
-    /// A random frame.
-    pub c: Frame<R>,
-    /// A random τ.
-    pub tau: R,
-}
-
-impl<R: Real> Case<R> {
-    /// A case from f64 data (exact binary values carried to `prec`).
-    pub fn new(d: Derived<R>, psi: f64, rotation_vector: [f64; 3], tau: f64) -> Result<Self, ClaimError> {
-        let prec = d.sigma1.prec();
-        let params = Params::from_f64(1.0, psi, prec)?;
-        let c = frame_of(&Mat3::exp_so3(&Vec3::from_f64(rotation_vector, prec)));
-        Ok(Case { d, params, c, tau: R::from_f64(tau, prec) })
-    }
-    /// The frame f of (fasbetas) at this case's τ and ς.
-    pub fn f(&self) -> Frame<R> {
-        f_frame(&self.d, &self.tau, &self.params.varsigma())
-    }
-}
-
-/// The fixed cases: `n_given` on the given swimmer (the first at `psi`) and
-/// `n_random` on each of two fixed random swimmers, ψ alternating between
-/// (0, π/2) and (π/2, π) so that both signs ς occur.
-pub fn cases<R: SimReal>(sim: &Sim<R>, psi: f64, n_given: usize, n_random: usize) -> Result<Vec<Case<R>>, ClaimError> {
-    let mut rng = SplitMix(CASE_SEED);
-    let mut out = Vec::new();
-    let mut k = 0usize;
-    let next_psi = |rng: &mut SplitMix, k: usize| {
-        if k.is_multiple_of(2) { rng.uniform(0.05, FRAC_PI_2 - 0.05) } else { rng.uniform(FRAC_PI_2 + 0.05, PI - 0.05) }
-    };
-    for i in 0..n_given {
-        let ps = if i == 0 { psi } else { next_psi(&mut rng, k) };
-        k += 1;
-        out.push(Case::new(sim.d.clone(), ps, rng.rotation_vector(), rng.uniform(0.0, TAU))?);
-    }
-    for _ in 0..2 {
-        let sw = rng.swimmer_spec().build()?;
-        let d = sw.derived_at::<R>(sim.prec())?;
-        for _ in 0..n_random {
-            let ps = next_psi(&mut rng, k);
-            k += 1;
-            out.push(Case::new(d.clone(), ps, rng.rotation_vector(), rng.uniform(0.0, TAU))?);
-        }
-    }
-    Ok(out)
 }
 
 macro_rules! identity_boilerplate {
@@ -651,34 +358,6 @@ pub fn study_as(sw: &Swimmer, n: usize) -> Vec<f64> {
     (0..n).map(|k| a0 * 2f64.powi(k as i32)).collect()
 }
 
-/// The slowest relaxation rate of (guide0) at the stable family c₃ = ςβ₀:
-/// the linearisation of ċ₃ = −cos ψ (P c₃) × c₃ there is |cos ψ| \[β₀×\]P on
-/// the plane ⊥ β₀, whose eigenvalues are −|cos ψ| times those of the
-/// compression A of M₂₂ (the stability matrix |cos ψ| P\[β₀×\] of section
-/// 4.2 has the same), so the rate is |cos ψ| λ_min(A).
-pub fn guide_relaxation_rate<R: Real>(d: &Derived<R>, psi: f64) -> f64 {
-    psi.cos().abs() * d.relaxation_rate().to_f64()
-}
-
-/// Time after which the transient from e₃(0) has decayed by
-/// e^−[`HIGH_A_TRANSIENT_E_FOLDS`]: (folds + ln(π/θ))/r, with θ the angle
-/// from e₃(0) to the repelling family c₃ = −ςβ₀ (escaping from near it takes
-/// ln(π/θ)/r longer) and r the rate of [`guide_relaxation_rate`].
-pub fn transient_time<R: Real>(d: &Derived<R>, psi: f64, e3_0: &Vec3<f64>) -> f64 {
-    let vs = if psi.cos() < 0.0 { -1.0 } else { 1.0 };
-    let b0 = Vec3(d.beta[0].to_f64());
-    let rep = b0.scale(&(-vs));
-    let theta = e3_0.cross(&rep).norm().atan2(e3_0.dot(&rep)).max(1e-300);
-    (HIGH_A_TRANSIENT_E_FOLDS + (PI / theta).ln().max(0.0)) / guide_relaxation_rate(d, psi)
-}
-
-/// Q(0) = E(0) = \[f₁ f₂ f₃\] at τ = 0: a start on the stable family of
-/// (fasbetas), which leaves only an O(1/a) transient.
-pub fn q_on_family<R: Real>(d: &Derived<R>, p: &Params<R>) -> Mat3<R> {
-    let f = f_frame(d, &p.a.zero_like(), &p.varsigma());
-    Mat3::from_cols(&f[0], &f[1], &f[2])
-}
-
 /// Q at t₀ + k·(2π/a)/n, k = 0 … n−1 (one field period), from Q(0) = q0.
 fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
     let a = model.params.a.clone();
@@ -688,12 +367,6 @@ fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0
     let qs = sim.sample(model, q0, &sim.num(0.0), &times)?;
     Ok(times.into_iter().zip(qs).collect())
 }
-
-/// Samples per field period for the period averages and maxima: the motion
-/// is smooth and periodic on the field's period up to an O(1/a³) slip, so the
-/// uniform rule converges geometrically; 32 nodes put its error far below
-/// the O(1/a²) terms the averages are compared with.
-const PERIOD_SAMPLES: usize = 32;
 
 /// The angle between two vectors, atan2(|u × v|, u·v).
 fn angle<R: Real>(u: &Vec3<R>, v: &Vec3<R>) -> R {
@@ -715,77 +388,6 @@ macro_rules! dynamic_boilerplate {
 }
 
 // ---------------------------------------------------------- guiding system
-
-/// The guiding system (guide) in the time t: dcᵢ/dt = (g⁽¹⁾ + g⁽²⁾/a) × cᵢ
-/// with the printed g⁽¹⁾, g⁽²⁾; state (c₁, c₂, c₃), 9 components. Without
-/// `second_order` it is (guide0).
-#[derive(Clone, Debug)]
-pub struct Guide<R> {
-    /// P.
-    pub p: Mat3<R>,
-    /// (a, ψ).
-    pub params: Params<R>,
-    /// Keep the ε g⁽²⁾ term.
-    pub second_order: bool,
-}
-
-impl<R: Real> Guide<R> {
-    /// The angular velocity g⁽¹⁾ + ε g⁽²⁾ at c.
-    pub fn omega(&self, c: &Frame<R>) -> Vec3<R> {
-        let g1 = g1_printed(&self.p, &self.params, c);
-        if self.second_order {
-            let eps = self.params.a.like(1.0) / &self.params.a;
-            g1.axpy(&eps, &g2_printed(&self.p, &self.params, c))
-        } else {
-            g1
-        }
-    }
-}
-
-fn frame_from_slice<R: Real>(y: &[R]) -> Frame<R> {
-    let v = |k: usize| Vec3([y[3 * k].clone(), y[3 * k + 1].clone(), y[3 * k + 2].clone()]);
-    [v(0), v(1), v(2)]
-}
-
-impl<R: Real> OdeSystem<R> for Guide<R> {
-    fn dim(&self) -> usize {
-        9
-    }
-    fn rhs(&self, _t: &R, y: &[R], dy: &mut [R]) {
-        let c = frame_from_slice(y);
-        let w = self.omega(&c);
-        for (k, ck) in c.iter().enumerate() {
-            let [x, yy, z] = w.cross(ck).0;
-            dy[3 * k] = x;
-            dy[3 * k + 1] = yy;
-            dy[3 * k + 2] = z;
-        }
-    }
-}
-
-/// The guiding system sampled at `times` (increasing, ≥ 0) from c(0) = c0,
-/// by DOP853 at `tol` with dense output.
-pub fn guide_samples(g: &Guide<f64>, c0: &Frame<f64>, times: &[f64], tol: f64) -> Result<Vec<Frame<f64>>, ClaimError> {
-    let y0: Vec<f64> = c0.iter().flat_map(|v| v.0).collect();
-    let mut st = Dop853::new(g, 0.0, &y0, Dop853Options::with_tol(tol))?;
-    let mut out = Vec::with_capacity(times.len());
-    let mut next = 0usize;
-    while next < times.len() && times[next] <= 0.0 {
-        out.push(c0.clone());
-        next += 1;
-    }
-    let Some(&t_end) = times.last() else { return Ok(out) };
-    let mut y = vec![0.0; 9];
-    integrate_to(&mut st, &t_end, &Default::default(), |s| {
-        while next < times.len() && times[next] <= *s.t() {
-            s.dense(&times[next], &mut y);
-            out.push(frame_from_slice(&y));
-            next += 1;
-        }
-        std::ops::ControlFlow::Continue(())
-    })?;
-    Ok(out)
-}
 
 /// Tolerances of the two guiding-system runs of `high-a/guiding-system`:
 /// the distance is taken with the first, and the change between the two is
@@ -866,8 +468,8 @@ impl Claim for GuidingSystem {
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
         study_grid(sw, quick, GUIDE_PSI)
     }
-    fn last_rung(&self) -> usize {
-        1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Coarse, Rung::Dop853Fine)
     }
 }
 
@@ -878,7 +480,7 @@ const GUIDE_PSI: f64 = 1.0;
 // ---------------------------------------------------------------- alignment
 
 /// `high-a/alignment` (sec-higha): e₃ = ς m + O(1/a). From Q(0) = I, after
-/// the transient of [`transient_time`], the largest angle between e₃ and ς m
+/// the transient of [`transient::high_a`], the largest angle between e₃ and ς m
 /// over one field period ([`PERIOD_SAMPLES`] samples) is measured; predicted
 /// 0, absolute error O(1/a). The study's ψ = π − 0.5 has ς = −1 and starts
 /// 0.17 rad from the repelling family (e₃(0) = d₃ is near +m on the paper's
@@ -902,7 +504,7 @@ impl Measure for Alignment {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let q0 = Mat3::identity(sim.prec());
-        let t_tr = transient_time(d, pt.psi, &Vec3([0.0, 0.0, 1.0]));
+        let t_tr = transient::high_a(d, pt.psi, &Vec3([0.0, 0.0, 1.0]));
         let target = d.beta[0].scale(&model.params.varsigma());
         let mut worst = sim.num(0.0);
         for (_, q) in one_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES)? {
@@ -921,8 +523,8 @@ impl Claim for Alignment {
     /// Up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
     /// error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
     /// 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a.
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
     }
 }
 
@@ -963,7 +565,7 @@ impl Measure for Mismatch {
         let d = &sim.d;
         let p = &model.params;
         let q0 = q_on_family(d, p);
-        let t_tr = transient_time(d, pt.psi, &Vec3(q0.col(2).to_f64()));
+        let t_tr = transient::high_a(d, pt.psi, &Vec3(q0.col(2).to_f64()));
         let s = one_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES)?;
         let es: Vec<Mat3<R>> = s.iter().map(|(t, q)| lab_frame(q, &p.a, t)).collect();
         let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
@@ -985,406 +587,18 @@ impl Claim for Mismatch {
     /// Up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
     /// error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
     /// 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a.
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
     }
 }
 
 // --------------------------------------------------------------- drift rate
 
-/// The section g(Q) = ⟨Q − Q_ref, Q̇_ref⟩_F of the motion relative to the
-/// field (the state of (sysQ)), on the columns form.
-struct QSection<R: Real> {
-    form: crate::dynamics::QColumns<R>,
-    q_ref: Mat3<R>,
-    normal: Mat3<R>,
-}
-
-fn frob<R: Real>(a: &Mat3<R>, b: &Mat3<R>) -> R {
-    let mut s = a.0[0][0].zero_like();
-    for i in 0..3 {
-        for j in 0..3 {
-            s.add_mul(&a.0[i][j], &b.0[i][j]);
-        }
-    }
-    s
-}
-
-impl<R: Real> EventFn<R> for QSection<R> {
-    fn value(&self, t: &R, y: &[R]) -> R {
-        use crate::dynamics::Form;
-        frob(&self.form.rotation(t, y).sub(&self.q_ref), &self.normal)
-    }
-    fn derivative(&self, t: &R, y: &[R], _dy: &[R]) -> R {
-        use crate::dynamics::Form;
-        frob(&self.form.0.q_dot(&self.form.rotation(t, y)), &self.normal)
-    }
-}
-
-/// Sub-intervals per step in which the section function is sampled: a
-/// high-order Taylor step at 128–256 bits can span more than half a field
-/// turn, and a rising and a falling zero inside one step would cancel in the
-/// signs at its ends; 8 samples per step leave at most 1/8 of a step between
-/// samples, far less than the half turn between the zeros.
-const SECTION_SUBSTEPS: usize = 8;
-
-/// The rising zeros of the section function inside the last accepted step,
-/// located on the dense output by the Illinois (modified regula falsi)
-/// method to a few units of the working precision in time.
-fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, Vec<R>)> {
-    let (t0, t1) = (st.t_prev().clone(), st.t().clone());
-    let n = st.y().len();
-    let zero = t0.zero_like();
-    let mut y = vec![zero.clone(); n];
-    let g_at = |t: &R, y: &mut Vec<R>| {
-        st.dense(t, y);
-        ev.value(t, y)
-    };
-    let width = t1.clone() - &t0;
-    let tol_t = t1.abs().max_of(width.abs()) * &R::epsilon(zero.prec()) * &zero.like(4.0);
-    let mut out = Vec::new();
-    let mut ta = t0.clone();
-    let mut ga = g_at(&ta, &mut y);
-    for k in 1..=SECTION_SUBSTEPS {
-        let tb = if k == SECTION_SUBSTEPS {
-            t1.clone()
-        } else {
-            t0.clone() + &(width.clone() * &zero.like(k as f64) / &zero.like(SECTION_SUBSTEPS as f64))
-        };
-        let gb = g_at(&tb, &mut y);
-        if ga < zero && gb >= zero {
-            let (mut lo, mut hi, mut glo, mut ghi) = (ta.clone(), tb.clone(), ga.clone(), gb.clone());
-            let mut side = 0i8;
-            for _ in 0..200 {
-                if (hi.clone() - &lo).abs() <= tol_t || ghi == zero {
-                    break;
-                }
-                let mut t = (lo.clone() * &ghi - hi.clone() * &glo) / &(ghi.clone() - &glo);
-                if !(t > lo && t < hi) {
-                    t = (lo.clone() + &hi) / &zero.like(2.0);
-                }
-                let g = g_at(&t, &mut y);
-                if g < zero {
-                    lo = t.clone();
-                    glo = g;
-                    if side == -1 {
-                        ghi /= &zero.like(2.0);
-                    }
-                    side = -1;
-                } else {
-                    hi = t.clone();
-                    ghi = g;
-                    if side == 1 {
-                        glo /= &zero.like(2.0);
-                    }
-                    side = 1;
-                }
-            }
-            st.dense(&hi, &mut y);
-            out.push((hi, y.clone()));
-        }
-        ta = tb;
-        ga = gb;
-    }
-    out
-}
-
-/// τ as the rotation of the body about the lab axis e₃ seen from the lab:
-/// τ = −ς atan2(e₂·β₁, e₁·β₁), the azimuth of the body vector β₁ in the lab
-/// (e₁, e₂) plane up to the sign ς. On (fasbetas) e₁·β₁ = cos τ and
-/// e₂·β₁ = −ς sin τ, so this is the paper's τ up to O(1/a); unlike
-/// atan2(e₁·β₂, e₁·β₁) it advances by exactly α when the body turns by α
-/// about e₃ (E ↦ E R₃(−α)), whatever the tilt of e₃.
-pub fn tau_lab<R: Real>(d: &Derived<R>, e: &Mat3<R>, varsigma: &R) -> R {
-    let (x, y) = (e.col(0).dot(&d.beta[1]), e.col(1).dot(&d.beta[1]));
-    -(varsigma.clone() * &y.atan2(&x))
-}
-
-/// What a drift-rate measurement found.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DriftFit {
-    /// Fitted slope dτ/dt.
-    pub slope: f64,
-    /// Its standard error.
-    pub slope_stderr: f64,
-    /// RMS residual of the line (rad).
-    pub residual: f64,
-    /// Samples (section crossings) fitted.
-    pub samples: usize,
-    /// Start of the fit window (end of the transient).
-    pub t_start: f64,
-    /// Length of the window.
-    pub window: f64,
-}
-
-/// How the fast oscillation is removed from the τ samples.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Sampling {
-    /// At the crossings of a Poincaré section of (sysQ): once per period of
-    /// the motion relative to the field, at the same point of that period.
-    Section,
-    /// Stroboscopically at t₀ + k·2π/a (the field's period).
-    Stroboscopic,
-    /// Averages of e₁, e₂ over each field period ([`PERIOD_SAMPLES`] nodes).
-    PeriodAverage,
-}
-
-/// Fits τ(t) by a line over `window` after the transient, from the family
-/// frame at τ = 0 (see [`DriftRate`] for why the section sampling is used).
-pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampling: Sampling) -> Result<DriftFit, ClaimError> {
-    let d = &sim.d;
-    let p = &model.params;
-    let vs = p.varsigma();
-    let psi = p.psi.to_f64();
-    let q0 = q_on_family(d, p);
-    let t_tr = transient_time(d, psi, &Vec3(q0.col(2).to_f64()));
-    let a = p.a.to_f64();
-    let (mut ts, mut taus) = (Vec::new(), Vec::new());
-    match sampling {
-        Sampling::Section => {
-            let q_ref = sim.run(model, &q0, &sim.num(0.0), &sim.num(t_tr), |_, _| {})?;
-            let form = crate::dynamics::QColumns(model.clone());
-            let normal = model.q_dot(&q_ref);
-            let sec = QSection { form, q_ref: q_ref.clone(), normal };
-            let closure = sim.num(PERIOD_CLOSURE_ANGLE);
-            let t0 = sim.num(t_tr);
-            let t1 = sim.num(t_tr + window);
-            sim.run(model, &q_ref, &t0, &t1, |st, form| {
-                use crate::dynamics::Form;
-                for (t, y) in rising_crossings(st, &sec) {
-                    let q = form.rotation(&t, &y);
-                    if rotation_distance(&q, &q_ref) < closure {
-                        let e = lab_frame(&q, &p.a, &t);
-                        ts.push(t.to_f64() - t_tr);
-                        taus.push(tau_lab(d, &e, &vs).to_f64());
-                    }
-                }
-            })?;
-        }
-        Sampling::Stroboscopic | Sampling::PeriodAverage => {
-            let per = TAU / a;
-            let k_max = (window / per).floor() as usize;
-            let n = if sampling == Sampling::Stroboscopic { 1 } else { PERIOD_SAMPLES };
-            let times: Vec<R> = (0..k_max * n)
-                .map(|j| sim.num(t_tr) + &(R::pi(sim.prec()) * &p.a.like(2.0) * &p.a.like(j as f64 / n as f64) / &p.a))
-                .collect();
-            let qs = sim.sample(model, &q0, &sim.num(0.0), &times)?;
-            for k in 0..k_max {
-                let es: Vec<Mat3<R>> = (0..n).map(|j| lab_frame(&qs[k * n + j], &p.a, &times[k * n + j])).collect();
-                let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
-                let e2 = mean(&es.iter().map(|e| e.col(1)).collect::<Vec<_>>());
-                let e = Mat3::from_cols(&e1, &e2, &e1.cross(&e2));
-                ts.push(times[k * n].to_f64() - t_tr + per * (n as f64 - 1.0) / (2.0 * n as f64));
-                taus.push(tau_lab(d, &e, &vs).to_f64());
-            }
-        }
-    }
-    // unwrap
-    for k in 1..taus.len() {
-        let dlt = taus[k] - taus[k - 1];
-        taus[k] -= TAU * (dlt / TAU).round();
-    }
-    let fit = line(&ts, &taus).ok_or_else(|| ClaimError::NotApplicable {
-        claim: DRIFT_INFO.id.into(),
-        reason: format!("only {} samples of τ in the window of length {window:.1}", ts.len()),
-    })?;
-    Ok(DriftFit {
-        slope: fit.slope,
-        slope_stderr: fit.slope_stderr,
-        residual: fit.residual,
-        samples: ts.len(),
-        t_start: t_tr,
-        window,
-    })
-}
-
-/// The periodic orbit of (sysQ) after the transient, found by Newton's
-/// method on the return map of the section through `q_star` (a state near
-/// the orbit), and the line fitted to τ at `periods` further crossings, all at
-/// the working precision. The section is the hyperplane
-/// ⟨Q − Q*, Q̇(Q*)⟩_F = 0; its points are charted by v ⊥ w* (w* the angular
-/// velocity of the flow at Q*): Q(v) = exp(\[(v + s ŵ*)×\]) Q* with s solving
-/// the section equation, and log(Q Q*ᵀ) projected on the plane ⊥ w* inverts
-/// the chart. The Jacobian of the return map is taken by forward
-/// differences with step 2^(−bits/2). Each Newton step costs three
-/// integrations over one period, whatever a is: this is what makes the MPFR
-/// rungs cheap at large a, where waiting out the transient would cost
-/// ~10⁴–10⁵ field turns.
-pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, periods: usize) -> Result<OrbitDrift<R>, ClaimError> {
-    let d = &sim.d;
-    let p = &model.params;
-    let prec = sim.prec();
-    let zero = sim.num(0.0);
-    let normal = model.q_dot(q_star);
-    let w = model.w(&q_star.col(0), &q_star.col(2));
-    let what = w.normalize();
-    // an orthonormal basis of the plane ⊥ w*
-    let trial = if what.0[0].abs() < zero.like(0.6) { Vec3::basis(0, prec) } else { Vec3::basis(1, prec) };
-    let n1 = trial.axpy(&(-trial.dot(&what)), &what).normalize();
-    let n2 = what.cross(&n1);
-    let eps = R::epsilon(prec);
-    let g = |q: &Mat3<R>| frob(&q.sub(q_star), &normal);
-    let sec = QSection { form: crate::dynamics::QColumns(model.clone()), q_ref: q_star.clone(), normal: normal.clone() };
-    let on_section = |v: &[R; 2]| -> Mat3<R> {
-        let u = n1.scale(&v[0]).axpy(&v[1], &n2);
-        let mut s = zero.clone();
-        for _ in 0..60 {
-            let q = Mat3::exp_so3(&u.axpy(&s, &what)).mul_mat(q_star);
-            let gv = g(&q);
-            let dg = frob(&what.cross_matrix().mul_mat(&q), &normal);
-            let ds = gv / &dg;
-            s -= &ds;
-            if ds.abs() <= eps.clone() * &zero.like(16.0) {
-                break;
-            }
-        }
-        Mat3::exp_so3(&u.axpy(&s, &what)).mul_mat(q_star)
-    };
-    let chart = |q: &Mat3<R>| -> [R; 2] {
-        let u = q.mul_mat(&q_star.transpose()).log_so3();
-        [u.dot(&n1), u.dot(&n2)]
-    };
-    let t_guess = TAU / p.a.to_f64();
-    // first rising crossing after half a turn
-    let ret = |q0: &Mat3<R>| -> Result<(R, Mat3<R>), ClaimError> {
-        let half = sim.num(0.5 * t_guess);
-        let mut found: Option<(R, Mat3<R>)> = None;
-        sim.run(model, q0, &zero, &sim.num(1.5 * t_guess), |st, form| {
-            use crate::dynamics::Form;
-            for (t, y) in rising_crossings(st, &sec) {
-                if found.is_none() && t > half {
-                    let q = form.rotation(&t, &y);
-                    found = Some((t, q));
-                }
-            }
-        })?;
-        found.ok_or_else(|| ClaimError::NotApplicable {
-            claim: DRIFT_INFO.id.into(),
-            reason: "the motion did not return to its section within 1.5 field turns".into(),
-        })
-    };
-    let residual = |v: &[R; 2]| -> Result<([R; 2], R, Mat3<R>), ClaimError> {
-        let q0 = on_section(v);
-        let (t, q1) = ret(&q0)?;
-        let u = chart(&q1);
-        Ok(([u[0].clone() - &v[0], u[1].clone() - &v[1]], t, q0))
-    };
-    let mut v = [zero.clone(), zero.clone()];
-    let h = R::from_f64(2f64.powf(-(f64::from(prec)) / 2.0), prec);
-    let tol = eps.clone() * &zero.like(1024.0);
-    let mut iterations = 0usize;
-    let (mut r, _, _) = residual(&v)?;
-    let r_start = r[0].abs().max_of(r[1].abs()).to_f64();
-    while r[0].abs().max_of(r[1].abs()) > tol && iterations < 12 {
-        iterations += 1;
-        let mut jac = [[zero.clone(), zero.clone()], [zero.clone(), zero.clone()]];
-        for k in 0..2 {
-            let mut vk = v.clone();
-            vk[k] += &h;
-            let (rk, _, _) = residual(&vk)?;
-            for i in 0..2 {
-                jac[i][k] = (rk[i].clone() - &r[i]) / &h;
-            }
-        }
-        let mut det = zero.clone();
-        det.set_mul_sub_mul(&jac[0][0], &jac[1][1], &jac[0][1], &jac[1][0]);
-        let mut d0 = zero.clone();
-        d0.set_mul_sub_mul(&r[0], &jac[1][1], &jac[0][1], &r[1]);
-        let mut d1 = zero.clone();
-        d1.set_mul_sub_mul(&jac[0][0], &r[1], &r[0], &jac[1][0]);
-        v[0] -= &(d0 / &det);
-        v[1] -= &(d1 / &det);
-        r = residual(&v)?.0;
-    }
-    let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
-    if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
-        return Err(ClaimError::NotApplicable {
-            claim: DRIFT_INFO.id.into(),
-            reason: format!("Newton's method on the return map did not converge: residual {r_start:.1e} → {r_end:.1e} after {iterations} steps"),
-        });
-    }
-    // τ at the next crossings of the converged orbit
-    let q0 = on_section(&v);
-    let vs = p.varsigma();
-    let half = sim.num(0.5 * t_guess);
-    let mut ts = vec![zero.clone()];
-    let mut taus = vec![tau_lab(d, &q0, &vs)];
-    sim.run(model, &q0, &zero, &sim.num((periods as f64 + 0.5) * t_guess), |st, form| {
-        use crate::dynamics::Form;
-        for (t, y) in rising_crossings(st, &sec) {
-            if t > ts.last().cloned().unwrap_or_else(|| zero.clone()) + &half {
-                let q = form.rotation(&t, &y);
-                taus.push(tau_lab(d, &lab_frame(&q, &p.a, &t), &vs));
-                ts.push(t);
-            }
-        }
-    })?;
-    let two_pi = R::pi(prec) * &zero.like(2.0);
-    for k in 1..taus.len() {
-        let dl = (taus[k].clone() - &taus[k - 1]) / &two_pi;
-        let n = dl.to_f64().round();
-        taus[k] -= &(two_pi.clone() * &zero.like(n));
-    }
-    let (slope, stderr) = line_r(&ts, &taus);
-    let period = ts.get(1).cloned().unwrap_or_else(|| zero.clone());
-    Ok(OrbitDrift { slope, slope_stderr: stderr, period, iterations, residual: r_end, crossings: ts.len() })
-}
-
-/// What [`orbit_drift`] found.
-#[derive(Clone, Debug)]
-pub struct OrbitDrift<R> {
-    /// Fitted slope dτ/dt.
-    pub slope: R,
-    /// Its standard error.
-    pub slope_stderr: f64,
-    /// The orbit's period T_Q.
-    pub period: R,
-    /// Newton steps.
-    pub iterations: usize,
-    /// Final residual of the return map.
-    pub residual: f64,
-    /// Crossings fitted.
-    pub crossings: usize,
-}
-
-/// Least-squares line y ≈ c + s x at the working precision: (s, standard error of s).
-fn line_r<R: Real>(x: &[R], y: &[R]) -> (R, f64) {
-    let n = x.len().min(y.len());
-    let zero = x.first().map(|v| v.zero_like()).unwrap_or_else(|| R::from_f64(0.0, 53));
-    if n < 2 {
-        return (zero, f64::INFINITY);
-    }
-    let nf = zero.like(n as f64);
-    let mx = x[..n].iter().fold(zero.clone(), |s, v| s + v) / &nf;
-    let my = y[..n].iter().fold(zero.clone(), |s, v| s + v) / &nf;
-    let (mut sxx, mut sxy) = (zero.clone(), zero.clone());
-    for (a, b) in x[..n].iter().zip(&y[..n]) {
-        let dx = a.clone() - &mx;
-        sxx.add_mul(&dx, &dx);
-        sxy.add_mul(&dx, &(b.clone() - &my));
-    }
-    let s = sxy / &sxx;
-    let c = my - &(s.clone() * &mx);
-    let mut ss = zero.clone();
-    for (a, b) in x[..n].iter().zip(&y[..n]) {
-        let r = b.clone() - &c - &(s.clone() * a);
-        ss.add_mul(&r, &r);
-    }
-    let se = if n > 2 { (ss / &zero.like((n - 2) as f64) / &sxx).sqrt().to_f64() } else { 0.0 };
-    (s, se)
-}
-
-/// The fit window: the time over which the predicted drift turns τ by
-/// [`DRIFT_WINDOW`] rad, |τ̇|⁻¹·DRIFT_WINDOW = DRIFT_WINDOW·2a cos ι/(σ₁σ₂ sin²ψ).
-pub fn drift_window<R: Real>(d: &Derived<R>, a: f64, psi: f64) -> f64 {
-    DRIFT_WINDOW * 2.0 * a * d.cos_iota.to_f64() / (d.sigma1.to_f64() * d.sigma2.to_f64() * psi.sin().powi(2))
-}
-
 /// `high-a/drift-rate` (tau eq): τ(t) = τ₀ − ε ς σ₁σ₂ sin²ψ t/(2 cos ι) +
 /// O(ε²): the drift rate is −ς σ₁σ₂ sin²ψ/(2 a cos ι), relative error O(1/a).
 ///
 /// Measured: from the family frame at τ = 0, after the transient of
-/// [`transient_time`], τ ([`tau_lab`]) is sampled once per period of the
+/// [`transient::high_a`], τ ([`tau_lab`]) is sampled once per period of the
 /// motion relative to the field — at the crossings of a Poincaré section of
 /// (sysQ) through the state at the end of the transient — over the window of
 /// [`drift_window`] (τ turns by [`DRIFT_WINDOW`] rad), and fitted by a line
@@ -1448,7 +662,7 @@ impl Measure for DriftRate {
             // the transient in f64, then the orbit by Newton at the working precision
             let m64 = Model::new(Mat3(sim.d.p.to_f64()), Params::new(pt.a, pt.psi)?);
             let q0 = Mat3(q_on_family(&sim.d, &model.params).to_f64());
-            let t_tr = transient_time(&sim.d, pt.psi, &Vec3(q0.col(2).0));
+            let t_tr = transient::high_a(&sim.d, pt.psi, &Vec3(q0.col(2).0));
             let form = crate::dynamics::QColumns(m64);
             let y0 = crate::dynamics::Form::state(&form, &0.0, &q0);
             let mut st = Dop853::new(&form, 0.0, &y0, Dop853Options::with_tol(1e-12))?;
@@ -1490,16 +704,16 @@ impl Claim for DriftRate {
             .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
             .collect()
     }
-    fn first_rung(&self) -> usize {
-        1
-    }
-    fn last_rung(&self) -> usize {
-        4
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::Mpfr192)
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use std::f64::consts::FRAC_PI_2;
+
+    use crate::measure::transient::guide_relaxation_rate;
     use super::*;
     use crate::real::Mpfr;
 

@@ -26,10 +26,13 @@ use crate::classify::classify;
 use crate::dynamics::{Model, q_from_e3_b};
 use crate::equilibria::{eigenvalues, linearisation, newton};
 use crate::error::ClaimError;
-use crate::linalg::{Mat3, Vec3};
-use crate::period::PeriodOptions;
+use crate::linalg::Mat3;
+use crate::measure::period::measured_period;
+use crate::measure::transient;
+use crate::paper::low_a::*;
+use crate::paper::numerics::PAPER_BOUNDS;
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::{Derived, Swimmer};
 use crate::tolerances::{BOUNDARY_MARGIN, MIN_IOTA_INFINITE_PERIOD, REGIME_FACTOR};
 
@@ -113,61 +116,6 @@ const LOW_A_QUICK: usize = 7;
 /// Points per ψ of the full studies in a.
 const LOW_A_FULL: usize = 8;
 
-/// Time for the inner layer to decay below the working precision:
-/// (bits·ln 2 + 10)/r, r the fast relaxation rate (the smaller eigenvalue of A).
-pub fn transient<R: Real>(d: &Derived<R>, bits: u32) -> f64 {
-    (f64::from(bits) * LN_2 + 10.0) / d.relaxation_rate().to_f64()
-}
-
-/// c = cos ψ and k = sin ψ tan ι of (dTlambda).
-fn c_k<R: Real>(d: &Derived<R>, p: &crate::dynamics::Params<R>) -> (R, R) {
-    let tan_iota = d.sin_iota.clone() / &d.cos_iota;
-    (p.cos_psi.clone(), p.sin_psi.clone() * &tan_iota)
-}
-
-/// The period of (periodlowa) as printed: 2π cos ι / (a √(cos(ι+ψ) cos(ι−ψ))).
-pub fn period_formula<R: Real>(d: &Derived<R>, p: &crate::dynamics::Params<R>) -> R {
-    let two_pi = R::pi(p.prec()) * &p.a.like(2.0);
-    let prod = (d.iota.clone() + &p.psi).cos() * &(d.iota.clone() - &p.psi).cos();
-    two_pi * &d.cos_iota / &(p.a.clone() * &prod.sqrt())
-}
-
-/// λ of (deflambdalowa) from e₃ = Q e₃: atan2(e₃·β₂, e₃·β₁).
-pub fn lambda_of<R: Real>(d: &Derived<R>, q: &Mat3<R>) -> R {
-    let e3 = q.col(2);
-    e3.dot(&d.beta[2]).atan2(&e3.dot(&d.beta[1]))
-}
-
-/// `x − 2π·round((x − y)/2π)`: the branch of the angle x nearest y.
-fn nearest_branch<R: Real>(x: &R, y: &R) -> R {
-    let two_pi = R::pi(x.prec()) * &x.like(2.0);
-    let k = ((x.clone() - y) / &two_pi).to_f64().round();
-    x.clone() - &(two_pi * &x.like(k))
-}
-
-/// The exact solution of (dTlambda) with λ(T₀) = λ₀, at T₀ + ΔT, when
-/// |c| > k (no equilibrium): with μ = λ − ζ and s = √(c² − k²),
-/// μ(T) = 2 atan((s tan φ + k)/c), φ = φ₀ + s ΔT/2, continued across the
-/// poles of tan φ (each adds 2π sign c).
-pub fn lambda_solution<R: Real>(c: &R, k: &R, zeta: &R, lambda0: &R, dt: &R) -> R {
-    let pi = R::pi(c.prec());
-    let two = c.like(2.0);
-    let one = c.like(1.0);
-    let s = (c.sqr() - &k.sqr()).sqrt();
-    // μ₀ ∈ (−π, π], u₀ = tan(μ₀/2), tan φ₀ = (c u₀ − k)/s
-    let mu0 = nearest_branch(&(lambda0.clone() - zeta), &c.zero_like());
-    let half = mu0 / &two;
-    let u0 = half.sin() / &half.cos();
-    let phi0 = ((c.clone() * &u0 - k) / &s).atan2(&one);
-    let phi = phi0 + &(s.clone() * dt / &two);
-    let m = (phi.clone() / &pi).to_f64().round();
-    let phir = phi - &(pi.clone() * &c.like(m));
-    let tan = phir.sin() / &phir.cos();
-    let mu = ((s * &tan + k) / c).atan2(&one) * &two;
-    let sign = if *c > c.zero_like() { 1.0 } else { -1.0 };
-    zeta.clone() + &mu + &(pi * &c.like(2.0 * m * sign))
-}
-
 /// Q at the times `t_tr + k·span/(n−1)`, k = 0 … n−1, from Q(0) = I.
 fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
     let times: Vec<R> = (0..n).map(|k| sim.num(t_tr) + &sim.num(span * k as f64 / (n - 1).max(1) as f64)).collect();
@@ -190,8 +138,8 @@ macro_rules! low_a_boilerplate {
         fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
             study_grid(sw, quick, &study_psis(sw))
         }
-        fn last_rung(&self) -> usize {
-            3
+        fn rungs(&self) -> $crate::sim::Rungs {
+            $crate::sim::Rungs::new($crate::sim::Rung::Dop853Coarse, $crate::sim::Rung::Mpfr128)
         }
     };
 }
@@ -235,7 +183,7 @@ impl Measure for InnerAlignment {
         let b_start = q0.mul_vec(&model.params.b());
         let start_angle = b_start.cross(&d.beta[0]).norm().atan2(&b_start.dot(&d.beta[0])).to_f64();
         // escaping −β₀ takes ln(1/10⁻²)/r longer than the plain transient
-        let t_tr = transient(d, sim.prec()) + (1e2f64).ln() / d.relaxation_rate().to_f64();
+        let t_tr = transient::inner_layer(d, sim.prec()) + (1e2f64).ln() / d.relaxation_rate().to_f64();
         let span = period_formula(d, &model.params).to_f64();
         let n = 9;
         let times: Vec<R> = (0..n).map(|k| sim.num(t_tr + span * k as f64 / (n - 1) as f64)).collect();
@@ -271,21 +219,11 @@ static PB1_INFO: ClaimInfo = ClaimInfo {
     corrects: None,
 };
 
-/// The printed P B⁽¹⁾ at λ.
-pub fn pb1_formula<R: Real>(d: &Derived<R>, p: &crate::dynamics::Params<R>, lambda: &R) -> Vec3<R> {
-    let tan_iota = d.sin_iota.clone() / &d.cos_iota;
-    let v = d.beta[1]
-        .scale(&lambda.cos())
-        .add(&d.beta[2].scale(&lambda.sin()))
-        .add(&d.beta[0].scale(&((lambda.clone() - &d.zeta).sin() * &tan_iota)));
-    v.scale(&p.sin_psi)
-}
-
 impl Measure for Pb1 {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
-        let t_tr = transient(d, sim.prec());
+        let t_tr = transient::inner_layer(d, sim.prec());
         let span = period_formula(d, &model.params).to_f64();
         let mut pred = Vec::new();
         let mut meas = Vec::new();
@@ -327,7 +265,7 @@ impl Measure for LambdaOde {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let (c, k) = c_k(d, &model.params);
-        let t_tr = transient(d, sim.prec());
+        let t_tr = transient::inner_layer(d, sim.prec());
         let span = period_formula(d, &model.params).to_f64();
         let s = samples(sim, &model, t_tr, span, 9)?;
         let (t0, q0) = &s[0];
@@ -402,7 +340,7 @@ impl Measure for RegimeBoundary {
         let (c, k) = (pt.psi.cos(), pt.psi.sin() * iota.tan());
         // slow relaxation onto the λ-equilibrium: rate a √(k² − c²)
         let slow = pt.a * (k * k - c * c).abs().sqrt().max(1e-3);
-        let t_settle = transient(d, 53) + 40.0 / slow;
+        let t_settle = transient::inner_layer(d, 53) + 40.0 / slow;
         let t_search = 3.0 * 2.0 * PI / (pt.a * (c * c - k * k).abs().sqrt().max(1e-3));
         let b = classify(sim, &model, &Mat3::identity(sim.prec()), t_settle, t_search)?;
         let pred = self.predicted(iota, pt.psi);
@@ -450,11 +388,8 @@ impl Claim for RegimeBoundary {
             .filter(|q| self.applies(sw, q).is_ok())
             .collect()
     }
-    fn last_rung(&self) -> usize {
-        1
-    }
-    fn first_rung(&self) -> usize {
-        1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
     }
 }
 
@@ -477,14 +412,6 @@ static EQ_INFO: ClaimInfo = ClaimInfo {
     kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Absolute },
     corrects: None,
 };
-
-/// The printed λ± of the equilibria.
-pub fn equilibrium_lambdas<R: Real>(d: &Derived<R>, p: &crate::dynamics::Params<R>) -> (R, R) {
-    let arg = p.cos_psi.clone() * &d.cos_iota / &(p.sin_psi.clone() * &d.sin_iota);
-    let ac = arg.acos();
-    let base = d.zeta.clone() + &(R::pi(p.prec()) / &p.a.like(2.0));
-    (base.clone() - &ac, base + &ac)
-}
 
 impl Measure for Equilibrium {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
@@ -552,17 +479,6 @@ static PERIOD_INFO: ClaimInfo = ClaimInfo {
     kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Relative },
     corrects: None,
 };
-
-/// The measured SO(3) period and its spread.
-pub fn measured_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>) -> Result<(R, f64), ClaimError> {
-    let d = &sim.d;
-    let t_tr = transient(d, sim.prec());
-    let guess = period_formula(d, &model.params).to_f64();
-    let guess = if guess.is_finite() { guess } else { 2.0 * PI / model.params.a.to_f64() };
-    let opts = PeriodOptions { transient: t_tr, periods: 2, max_time: 4.0 * guess + 100.0 };
-    let r = sim.period(model, &Mat3::identity(sim.prec()), &opts)?;
-    Ok((r.period, r.error_estimate.to_f64()))
-}
 
 impl Measure for Period {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
@@ -660,8 +576,8 @@ impl Claim for PeriodIntegral {
         v.extend(fr.iter().map(|f| Point::new(1.0, hi + (PI - hi) * f)));
         v
     }
-    fn first_rung(&self) -> usize {
-        crate::sim::LADDER.len() - 1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
     }
 }
 
@@ -717,8 +633,8 @@ impl Claim for InfinitePeriod {
         let d0 = 0.2f64.min(sw.d.iota / 4.0);
         (0..n).map(|k| Point::new(a, FRAC_PI_2 - sw.d.iota - d0 / 2f64.powi(k))).collect()
     }
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
     }
 }
 
@@ -740,10 +656,6 @@ static PEB_INFO: ClaimInfo = ClaimInfo {
     kind: ClaimKind::Bound,
     corrects: None,
 };
-
-/// (a, bound, left margin, right margin) of section 6.3.
-pub const PAPER_BOUNDS: [(f64, f64, f64, f64); 3] =
-    [(1e-3, 7.6922e-5, 0.1988, 0.2235), (0.0159, 0.0198, 0.2267, 0.1002), (0.0208, 0.0291, 0.2126, 0.1297)];
 
 impl Measure for PaperErrorBounds {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
@@ -796,8 +708,8 @@ impl Claim for PaperErrorBounds {
         }
         v
     }
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
     }
 }
 

@@ -34,8 +34,8 @@ macro_rules! identity_claim_boilerplate {
         fn study_points(&self, _sw: &$crate::swimmer::Swimmer, _quick: bool) -> Vec<$crate::claims::Point> {
             vec![$crate::claims::ANY]
         }
-        fn first_rung(&self) -> usize {
-            $crate::sim::LADDER.len() - 1
+        fn rungs(&self) -> $crate::sim::Rungs {
+            $crate::sim::Rungs::new($crate::sim::Rung::TOP, $crate::sim::Rung::TOP)
         }
     };
 }
@@ -53,7 +53,7 @@ pub mod so3;
 
 use crate::error::ClaimError;
 use crate::real::{Mpfr, Real};
-use crate::sim::{Accuracy, Sim, SimReal};
+use crate::sim::{Accuracy, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
 
 /// The small (or large) parameter of an asymptotic claim.
@@ -356,12 +356,9 @@ pub trait Claim: Measured {
         let _ = sw;
         vec![*pt]
     }
-    /// First rung of the accuracy ladder (0: DOP853 at 10⁻⁹).
-    fn first_rung(&self) -> usize {
-        0
-    }
-    /// Last rung the engine may climb to (long integrations cap it).
-    fn last_rung(&self) -> usize {
-        crate::sim::LADDER.len() - 1
+    /// The rungs of the accuracy ladder its measurements may use: by
+    /// default all of them, from DOP853 at 10⁻⁹ up.
+    fn rungs(&self) -> Rungs {
+        Rungs::ALL
     }
 }

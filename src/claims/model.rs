@@ -6,9 +6,10 @@ use crate::dynamics::{EbForm, Form, LabForm, QForm, QuatForm, time_reversal_part
 use crate::error::ClaimError;
 use crate::integrate::dop853::{Dop853, Dop853Options};
 use crate::integrate::{Stepper, integrate_to};
+use crate::paper::model::iota_zeta_components;
 use crate::linalg::{Mat3, Vec3};
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::{MatrixKind, Swimmer};
 
 /// All claims of this module.
@@ -170,13 +171,6 @@ static IZ_INFO: ClaimInfo = ClaimInfo {
     corrects: None,
 };
 
-/// The right side cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂) in the β frame.
-pub fn iota_zeta_components<R: Real>(d: &crate::swimmer::Derived<R>) -> [R; 3] {
-    let (ci, si) = (d.iota.cos(), d.iota.sin());
-    let (cz, sz) = (d.zeta.cos(), d.zeta.sin());
-    [ci, si.clone() * &sz, (si * &cz).neg()]
-}
-
 /// η₀ = M₂₂⁻¹m/‖M₂₂⁻¹m‖ by Cramer's rule on the swimmer's matrix and moment.
 fn eta0_by_cramer<R: Real>(d: &crate::swimmer::Derived<R>) -> Vec3<R> {
     let m = &d.m22;
@@ -258,8 +252,8 @@ impl Claim for PaperHelix {
     fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
         vec![crate::claims::ANY]
     }
-    fn first_rung(&self) -> usize {
-        crate::sim::LADDER.len() - 1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
     }
 }
 
@@ -315,11 +309,8 @@ macro_rules! forms_claim_boilerplate {
         fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
             forms_points(quick)
         }
-        fn first_rung(&self) -> usize {
-            2
-        }
-        fn last_rung(&self) -> usize {
-            3
+        fn rungs(&self) -> $crate::sim::Rungs {
+            $crate::sim::Rungs::new($crate::sim::Rung::TaylorF64, $crate::sim::Rung::Mpfr128)
         }
     };
 }

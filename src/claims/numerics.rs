@@ -6,7 +6,7 @@ use std::f64::consts::FRAC_PI_2;
 use super::{Claim, ClaimInfo, ClaimKind, Measure, Point, Raw};
 use crate::campaign::{Budget, EQ_OR_PERIODIC, PointSummary, RegimeData, run_point};
 use crate::error::ClaimError;
-use crate::sim::{Sim, SimReal};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
 use crate::tolerances::BOUNDARY_MARGIN;
 
@@ -98,10 +98,7 @@ impl Claim for LongTimeBehaviour {
         v.push(Point::with_eps(s2, 0.15f64.asin(), n));
         v
     }
-    fn first_rung(&self) -> usize {
-        1
-    }
-    fn last_rung(&self) -> usize {
-        1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
     }
 }

@@ -51,23 +51,24 @@
 //! larger ε, and a only up to [`QUICK_A_MAX`]). Orbits are memoised per process ([`cached_orbit`]) and
 //! shared by the claims.
 
-use std::any::Any;
-use std::collections::HashMap;
-use std::f64::consts::{LN_10, PI, TAU};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
 use rayon::prelude::*;
 
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
-use crate::dynamics::{Model, Params, lab_frame, moment_in_magnetic_frame};
+use crate::dynamics::{Model, Params};
 use crate::error::ClaimError;
 use crate::fit;
-use crate::linalg::{Mat2, Mat3, Vec3};
+use crate::linalg::{Mat3, Vec3};
+use crate::measure::small_psi_orbit::*;
+use crate::measure::transient;
+use crate::paper::small_psi::*;
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::random::RandomSpec;
 use crate::swimmer::{Derived, Swimmer};
-use crate::tolerances::{REGIME_FACTOR, SMALL_PSI_TRANSIENT_DECADES};
+use crate::tolerances::REGIME_FACTOR;
 
 /// All claims of section 5.
 pub fn claims() -> Vec<Box<dyn Claim>> {
@@ -119,475 +120,7 @@ pub const STUDY_EPS_QUICK: [f64; 6] = [
     0.005_623_413_251_903_491,
 ];
 
-// ------------------------------------------------------- small 2-vectors
-
-type V2<R> = [R; 2];
-
-fn v2_add<R: Real>(x: &V2<R>, y: &V2<R>) -> V2<R> {
-    [x[0].clone() + &y[0], x[1].clone() + &y[1]]
-}
-fn v2_sub<R: Real>(x: &V2<R>, y: &V2<R>) -> V2<R> {
-    [x[0].clone() - &y[0], x[1].clone() - &y[1]]
-}
-fn v2_scale<R: Real>(x: &V2<R>, s: &R) -> V2<R> {
-    [x[0].clone() * s, x[1].clone() * s]
-}
-fn v2_dot<R: Real>(x: &V2<R>, y: &V2<R>) -> R {
-    let mut s = x[0].clone() * &y[0];
-    s.add_mul(&x[1], &y[1]);
-    s
-}
-/// The planar cross product x₁y₂ − x₂y₁.
-fn v2_cross<R: Real>(x: &V2<R>, y: &V2<R>) -> R {
-    let mut s = x[0].zero_like();
-    s.set_mul_sub_mul(&x[0], &y[1], &x[1], &y[0]);
-    s
-}
-/// [x₂, −x₁]: the components on (β₁, β₂) of u × β₀ for u = x₁β₁ + x₂β₂.
-fn v2_j<R: Real>(x: &V2<R>) -> V2<R> {
-    [x[1].clone(), -x[0].clone()]
-}
-fn col<R: Real>(m: &Mat2<R>, j: usize) -> V2<R> {
-    [m.0[0][j].clone(), m.0[1][j].clone()]
-}
-
-// ------------------------------------------------------------- formulas
-
-/// The first-order solution (smallpsi-u1) as printed:
-/// [u₁, u₂] = −a(a²I + A²)⁻¹A v(φ) − (a²I + A²)⁻¹A² w(φ),
-/// v = [ς cos φ, sin φ], w = [−ς sin φ, cos φ], so u = cos φ U_c + sin φ U_s.
-#[derive(Clone, Debug)]
-pub struct FirstOrder<R> {
-    /// a.
-    pub a: R,
-    /// ς.
-    pub vs: R,
-    /// M₁ = −a(a²I + A²)⁻¹A.
-    pub m1: Mat2<R>,
-    /// M₂ = −(a²I + A²)⁻¹A².
-    pub m2: Mat2<R>,
-    /// U_c = ςM₁e₁ + M₂e₂.
-    pub uc: V2<R>,
-    /// U_s = M₁e₂ − ςM₂e₁.
-    pub us: V2<R>,
-    /// (a²I + A²)⁻¹.
-    pub k: Mat2<R>,
-}
-
-impl<R: Real> FirstOrder<R> {
-    /// From the swimmer's A at Mason number a and sign ς.
-    pub fn new(d: &Derived<R>, a: &R, vs: &R) -> Option<Self> {
-        let am = &d.a_matrix;
-        let a2 = am.mul_mat(am);
-        let k = a2.add_identity(&(a.clone() * a)).inverse()?;
-        let m1 = k.mul_mat(am).scale(&(-a.clone()));
-        let m2 = k.mul_mat(&a2).scale(&a.like(-1.0));
-        let uc = v2_add(&v2_scale(&col(&m1, 0), vs), &col(&m2, 1));
-        let us = v2_sub(&col(&m1, 1), &v2_scale(&col(&m2, 0), vs));
-        Some(FirstOrder { a: a.clone(), vs: vs.clone(), m1, m2, uc, us, k })
-    }
-    /// [u₁, u₂] at φ.
-    pub fn u(&self, phi: &R) -> V2<R> {
-        v2_add(&v2_scale(&self.uc, &phi.cos()), &v2_scale(&self.us, &phi.sin()))
-    }
-    /// du/dt at φ (φ̇ = a).
-    pub fn u_dot(&self, phi: &R) -> V2<R> {
-        let v = v2_sub(&v2_scale(&self.us, &phi.cos()), &v2_scale(&self.uc, &phi.sin()));
-        v2_scale(&v, &self.a)
-    }
-    /// RMS of ‖u⁽¹⁾‖ over a period: √((|U_c|² + |U_s|²)/2).
-    pub fn rms(&self) -> R {
-        let s = v2_dot(&self.uc, &self.uc) + &v2_dot(&self.us, &self.us);
-        (s * &self.a.like(0.5)).sqrt()
-    }
-}
-
-/// (τ̃₁, τ̃₂) of τ⁽¹⁾ = τ̃₁ cos φ + τ̃₂ sin φ. `corrected = false`: as printed,
-/// τ̃₁ = (ς/a)[Pβ₂·β₀, −Pβ₁·β₀]·(−a(a²I+A²)⁻¹A e₂ + ς(a²I+A²)⁻¹A² e₁) − Pβ₂·β₀/a,
-/// τ̃₂ = (ς/a)[Pβ₂·β₀, −Pβ₁·β₀]·(ςa(a²I+A²)⁻¹A e₁ + (a²I+A²)⁻¹A² e₂) + ς Pβ₁·β₀/a.
-/// `corrected = true`: the integral of the β₀ projection of the first-order
-/// equation, ςτ̇⁽¹⁾ = u₁ Pβ₂·β₀ − u₂ Pβ₁·β₀ − Pβ₁·β₀ cos φ − ς Pβ₂·β₀ sin φ:
-/// τ̃₁ = (Pβ₂·β₀ − ς g·U_s)/a, τ̃₂ = ς(g·U_c − Pβ₁·β₀)/a, g = [Pβ₂·β₀, −Pβ₁·β₀]
-/// (the negatives of the printed ones).
-pub fn tau_tilde<R: Real>(d: &Derived<R>, fo: &FirstOrder<R>, corrected: bool) -> (R, R) {
-    let (a, vs) = (&fo.a, &fo.vs);
-    let p01 = d.beta_p_beta(0, 1);
-    let p02 = d.beta_p_beta(0, 2);
-    let g = [p02.clone(), -p01.clone()];
-    if corrected {
-        let t1 = (p02 - &(vs.clone() * &v2_dot(&g, &fo.us))) / a;
-        let t2 = vs.clone() * &(v2_dot(&g, &fo.uc) - &p01) / a;
-        return (t1, t2);
-    }
-    let am = &d.a_matrix;
-    let ka = fo.k.mul_mat(am);
-    let ka2 = fo.k.mul_mat(&am.mul_mat(am));
-    let inner1 = v2_add(&v2_scale(&col(&ka, 1), &(-a.clone())), &v2_scale(&col(&ka2, 0), vs));
-    let inner2 = v2_add(&v2_scale(&col(&ka, 0), &(vs.clone() * a)), &col(&ka2, 1));
-    let t1 = vs.clone() / a * &v2_dot(&g, &inner1) - &(p02 / a);
-    let t2 = vs.clone() / a * &v2_dot(&g, &inner2) + &(vs.clone() / a * &p01);
-    (t1, t2)
-}
-
-/// The second-order solution (derivations/small-psi.md, "Second order"):
-/// u⁽²⁾ = u₀ + C cos 2φ + S sin 2φ with u₀ = A⁻¹f̄,
-/// C = (A² + 4a²I)⁻¹(A f_c − 2a f_s), S = (A² + 4a²I)⁻¹(2a f_c + A f_s), where
-/// f̄, f_c, f_s are the harmonics of the forcing
-/// f = τ⁽¹⁾ A v(φ) − ς τ̇⁽¹⁾ [u₂⁽¹⁾, −u₁⁽¹⁾] of u̇⁽²⁾ = −A u⁽²⁾ + f, and the
-/// drift d₂ = ⟨τ̇⁽²⁾⟩ of the phase.
-#[derive(Clone, Debug)]
-pub struct SecondOrder<R> {
-    /// The first-order data.
-    pub first: FirstOrder<R>,
-    /// (τ̃₁, τ̃₂), corrected.
-    pub tau1: (R, R),
-    /// u₀ = ⟨u⁽²⁾⟩.
-    pub u0: V2<R>,
-    /// Coefficient of cos 2φ.
-    pub c: V2<R>,
-    /// Coefficient of sin 2φ.
-    pub s: V2<R>,
-    /// The harmonics (f̄, f_c, f_s) of the forcing.
-    pub forcing: [V2<R>; 3],
-    /// d₂ = ⟨τ̇⁽²⁾⟩ = ς(−(a/2) U_c×U_s + (Pβ₁·β₀ τ̃₂ − ς Pβ₂·β₀ τ̃₁)/2 + u₀·[Pβ₂·β₀, −Pβ₁·β₀]).
-    pub drift: R,
-}
-
-impl<R: Real> SecondOrder<R> {
-    /// From the swimmer at Mason number a and sign ς.
-    pub fn new(d: &Derived<R>, a: &R, vs: &R) -> Option<Self> {
-        let first = FirstOrder::new(d, a, vs)?;
-        let (t1, t2) = tau_tilde(d, &first, true);
-        let am = &d.a_matrix;
-        let half = a.like(0.5);
-        let e1 = [a.like(1.0), a.zero_like()];
-        let e2 = [a.zero_like(), a.like(1.0)];
-        let vsa2 = vs.clone() * a * &half;
-        let (juc, jus) = (v2_j(&first.uc), v2_j(&first.us));
-        let vt1 = vs.clone() * &t1;
-        let vt2 = vs.clone() * &t2;
-        // ½A(ςT₁e₁ + T₂e₂) − (ςa/2)(T₂ J U_c − T₁ J U_s)
-        let fbar = v2_sub(
-            &v2_scale(&am.mul_vec(&v2_add(&v2_scale(&e1, &vt1), &v2_scale(&e2, &t2))), &half),
-            &v2_scale(&v2_sub(&v2_scale(&juc, &t2), &v2_scale(&jus, &t1)), &vsa2),
-        );
-        // ½A(ςT₁e₁ − T₂e₂) − (ςa/2)(T₂ J U_c + T₁ J U_s)
-        let fc = v2_sub(
-            &v2_scale(&am.mul_vec(&v2_sub(&v2_scale(&e1, &vt1), &v2_scale(&e2, &t2))), &half),
-            &v2_scale(&v2_add(&v2_scale(&juc, &t2), &v2_scale(&jus, &t1)), &vsa2),
-        );
-        // ½A(ςT₂e₁ + T₁e₂) − (ςa/2)(T₂ J U_s − T₁ J U_c)
-        let fs = v2_sub(
-            &v2_scale(&am.mul_vec(&v2_add(&v2_scale(&e1, &vt2), &v2_scale(&e2, &t1))), &half),
-            &v2_scale(&v2_sub(&v2_scale(&jus, &t2), &v2_scale(&juc, &t1)), &vsa2),
-        );
-        let u0 = am.inverse()?.mul_vec(&fbar);
-        let two_a = a.like(2.0) * a;
-        let l = am.mul_mat(am).add_identity(&(two_a.clone() * &two_a)).inverse()?;
-        let c = l.mul_vec(&v2_sub(&am.mul_vec(&fc), &v2_scale(&fs, &two_a)));
-        let s = l.mul_vec(&v2_add(&v2_scale(&fc, &two_a), &am.mul_vec(&fs)));
-        let p01 = d.beta_p_beta(0, 1);
-        let p02 = d.beta_p_beta(0, 2);
-        let g = [p02.clone(), -p01.clone()];
-        let cr = v2_cross(&first.uc, &first.us);
-        let drift = vs.clone()
-            * &(-(a.clone() * &half * &cr) + &((p01 * &t2 - &(vs.clone() * &p02 * &t1)) * &half) + &v2_dot(&u0, &g));
-        Some(SecondOrder { first, tau1: (t1, t2), u0, c, s, forcing: [fbar, fc, fs], drift })
-    }
-    /// τ⁽¹⁾(φ), corrected.
-    pub fn tau1_at(&self, phi: &R) -> R {
-        self.tau1.0.clone() * &phi.cos() + &(self.tau1.1.clone() * &phi.sin())
-    }
-    /// u⁽²⁾(φ).
-    pub fn u2(&self, phi: &R) -> V2<R> {
-        let two = phi.like(2.0) * phi;
-        v2_add(&self.u0, &v2_add(&v2_scale(&self.c, &two.cos()), &v2_scale(&self.s, &two.sin())))
-    }
-    /// The forcing f(φ) = τ⁽¹⁾ A v(φ) − ς τ̇⁽¹⁾ [u₂⁽¹⁾, −u₁⁽¹⁾] (for tests).
-    pub fn forcing_at(&self, d: &Derived<R>, phi: &R) -> V2<R> {
-        let fo = &self.first;
-        let v = [fo.vs.clone() * &phi.cos(), phi.sin()];
-        let t1 = self.tau1_at(phi);
-        let t1dot = fo.a.clone() * &(self.tau1.1.clone() * &phi.cos() - &(self.tau1.0.clone() * &phi.sin()));
-        let u = fo.u(phi);
-        v2_sub(&v2_scale(&d.a_matrix.mul_vec(&v), &t1), &v2_scale(&v2_j(&u), &(fo.vs.clone() * &t1dot)))
-    }
-}
-
-/// R₃ᵀ(θ) x.
-fn rot3_t<R: Real>(theta: &R, x: &Vec3<R>) -> Vec3<R> {
-    let (s, c) = (theta.sin(), theta.cos());
-    let [x0, x1, x2] = &x.0;
-    let mut y0 = c.clone() * x0;
-    y0.add_mul(&s, x1);
-    let mut y1 = c * x1;
-    y1.sub_mul(&s, x0);
-    Vec3([y0, y1, x2.clone()])
-}
-
-/// Qᵀm of (smallpsi-m mag) to first order: R₃ᵀ(φ)([0, 0, ς] + ε[−u₂, ςu₁, 0]).
-pub fn m_first<R: Real>(fo: &FirstOrder<R>, phi: &R, eps: &R) -> Vec3<R> {
-    let u = fo.u(phi);
-    let v = Vec3([-(eps.clone() * &u[1]), eps.clone() * &fo.vs * &u[0], fo.vs.clone()]);
-    rot3_t(phi, &v)
-}
-
-/// Qᵀm to second order. `full_phase = false`: (smallpsi-m mag) as printed,
-/// R₃ᵀ(a t + τ⁽⁰⁾)(…); `true`: R₃ᵀ(a t + τ⁽⁰⁾ + ετ⁽¹⁾)(…), the rotation at
-/// the full phase τ = τ⁽⁰⁾ + ετ⁽¹⁾ (derivations/small-psi.md). Inside:
-/// [0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] + ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2].
-pub fn m_second<R: Real>(so: &SecondOrder<R>, phi: &R, eps: &R, full_phase: bool) -> Vec3<R> {
-    let fo = &so.first;
-    let vs = &fo.vs;
-    let u1 = fo.u(phi);
-    let u2 = so.u2(phi);
-    let e2 = eps.clone() * eps;
-    let half = eps.like(0.5);
-    let v = Vec3([
-        -(eps.clone() * &u1[1]) - &(e2.clone() * &u2[1]),
-        vs.clone() * &(eps.clone() * &u1[0] + &(e2.clone() * &u2[0])),
-        vs.clone() - &(vs.clone() * &e2 * &v2_dot(&u1, &u1) * &half),
-    ]);
-    let theta = if full_phase { phi.clone() + &(eps.clone() * &so.tau1_at(phi)) } else { phi.clone() };
-    rot3_t(&theta, &v)
-}
-
-/// det(a²I + A²), computed directly, and the printed right side
-/// (σ₁σ₂ cos ι)² + a² tr(A²) + a⁴.
-pub fn det_identity_sides<R: Real>(d: &Derived<R>, a: &R) -> (R, R) {
-    let am = &d.a_matrix;
-    let a2 = am.mul_mat(am);
-    let lhs = a2.add_identity(&(a.clone() * a)).det();
-    let s = d.sigma1.clone() * &d.sigma2 * &d.cos_iota;
-    let aa = a.clone() * a;
-    let rhs = s.sqr() + &(aa.clone() * &a2.trace()) + &aa.sqr();
-    (lhs, rhs)
-}
-
-/// β₁·PPᵀβ₁ + β₂·PPᵀβ₂ (= tr A²).
-fn ppt_sum<R: Real>(d: &Derived<R>) -> R {
-    let pt = d.p.transpose();
-    let q1 = pt.mul_vec(&d.beta[1]);
-    let q2 = pt.mul_vec(&d.beta[2]);
-    q1.dot(&q1) + &q2.dot(&q2)
-}
-
-/// The (x, y) of the circle's centre m₀. Printed:
-/// ε/(2 det(a²I+A²)) [2(σ₁σ₂cos ι)² − a²(β₁·PPᵀβ₁ + β₂·PPᵀβ₂),
-///                   a(a² + σ₁σ₂cos ι)(β₂·Pβ₁ − β₁·Pβ₂)];
-/// corrected: the same with +a² in x and −a(…) in y
-/// (= ½ tr((a²+A²)⁻¹A²), −½ a tr((a²+A²)⁻¹A), times ε).
-pub fn centre<R: Real>(d: &Derived<R>, a: &R, eps: &R, corrected: bool) -> V2<R> {
-    let am = &d.a_matrix;
-    let det = am.mul_mat(am).add_identity(&(a.clone() * a)).det();
-    let s = d.sigma1.clone() * &d.sigma2 * &d.cos_iota;
-    let aa = a.clone() * a;
-    let sign = a.like(if corrected { 1.0 } else { -1.0 });
-    let x = a.like(2.0) * &s.sqr() + &(sign.clone() * &aa * &ppt_sum(d));
-    let y = a.clone() * &(aa + &s) * &(d.beta_p_beta(2, 1) - &d.beta_p_beta(1, 2));
-    let y = if corrected { -y } else { y };
-    let f = eps.clone() / &(a.like(2.0) * &det);
-    [x * &f, y * &f]
-}
-
-/// The coefficients c₀ … c₄ of the printed radius, with "Pβᵢ·β₀²" read as
-/// (Pβᵢ·β₀)².
-pub fn radius_coefficients<R: Real>(d: &Derived<R>, vs: &R) -> [R; 5] {
-    let p = |i: usize, j: usize| d.beta[j].dot(&d.p.mul_vec(&d.beta[i])); // Pβᵢ·βⱼ
-    let s = d.sigma1.clone() * &d.sigma2 * &d.cos_iota;
-    let d1 = p(1, 1) - &p(2, 2);
-    let d2 = p(1, 2) + &p(2, 1);
-    let sq = d.sigma1.sqr() + &d.sigma2.sqr() - &p(1, 0).sqr() - &p(2, 0).sqr();
-    let b = p(1, 0) * &p(2, 0);
-    let two = s.like(2.0);
-    let four = s.like(4.0);
-    let c4 = d1.sqr() + &d2.sqr();
-    let c0 = s.sqr() * &c4;
-    let c1 = two.clone() * &s * &(-(vs.clone() * &d1 * &sq) - &(four.clone() * &d2 * &b));
-    let c2 = -(two.clone() * &s * &c4) + &sq.sqr() + &(four.clone() * &b.sqr());
-    let c3 = two * vs * &sq * &d1 + &(four * &b * &d2);
-    [c0, c1, c2, c3, c4]
-}
-
-/// The circle's radius. Printed: ε a √(c₀ + c₁a + c₂a² + c₃a³ + c₄a⁴) / (2 det(a²I+A²));
-/// corrected: ε a √c₄ / (2 √det(a²I+A²)), i.e. c₁ = c₃ = 0 and
-/// c₂ = c₄ (β₁·PPᵀβ₁ + β₂·PPᵀβ₂) (c₀ and c₄ as printed).
-pub fn radius<R: Real>(d: &Derived<R>, a: &R, vs: &R, eps: &R, corrected: bool) -> R {
-    let am = &d.a_matrix;
-    let det = am.mul_mat(am).add_identity(&(a.clone() * a)).det();
-    let c = radius_coefficients(d, vs);
-    let two = a.like(2.0);
-    if corrected {
-        return eps.clone() * a * &c[4].sqrt() / &(two * &det.sqrt());
-    }
-    let mut poly = c[4].clone();
-    for k in (0..4).rev() {
-        poly = poly * a + &c[k];
-    }
-    eps.clone() * a * &poly.sqrt() / &(two * &det)
-}
-
 // ---------------------------------------------------------- the orbit
-
-/// A sampled orbit after its transient (module docs).
-#[derive(Clone, Debug)]
-pub struct Orbit<R> {
-    /// a.
-    pub a: R,
-    /// ε = sin ψ.
-    pub eps: R,
-    /// ς.
-    pub vs: R,
-    /// Sample times.
-    pub times: Vec<R>,
-    /// Q at the samples.
-    pub q: Vec<Mat3<R>>,
-    /// Measured phase τ (unwrapped).
-    pub tau: Vec<R>,
-    /// τ⁽⁰⁾ at the samples (constant + linear part of the fit).
-    pub tau0: Vec<R>,
-    /// Fitted drift dτ⁽⁰⁾/dt.
-    pub drift: f64,
-}
-
-impl<R: Real> Orbit<R> {
-    /// φ = a t + τ⁽⁰⁾ at sample k.
-    pub fn phi(&self, k: usize) -> R {
-        self.a.clone() * &self.times[k] + &self.tau0[k]
-    }
-    /// u⁽¹⁾ measured at sample k: (−ς e₃·β₂, ς e₃·β₁)/ε.
-    pub fn u(&self, d: &Derived<R>, k: usize) -> V2<R> {
-        let e3 = self.q[k].col(2);
-        let f = self.vs.clone() / &self.eps;
-        [-(e3.dot(&d.beta[2]) * &f), e3.dot(&d.beta[1]) * &f]
-    }
-    /// Qᵀm at sample k.
-    pub fn m(&self, d: &Derived<R>, k: usize) -> Vec3<R> {
-        moment_in_magnetic_frame(&self.q[k], &d.beta[0])
-    }
-}
-
-/// The transient discarded before sampling (module docs).
-pub fn transient<R: Real>(d: &Derived<R>, eps: f64) -> f64 {
-    ((1.0 / eps).ln() + SMALL_PSI_TRANSIENT_DECADES * LN_10) / d.relaxation_rate().to_f64()
-}
-
-/// The state on the first-order solution at t = 0, τ⁽⁰⁾ = 0:
-/// E = exp(ε[u⁽¹⁾(0)×]) E⁽⁰⁾(0), Q(0) = E(0).
-fn first_order_start<R: Real>(d: &Derived<R>, fo: &FirstOrder<R>, eps: &R) -> Mat3<R> {
-    let vs = &fo.vs;
-    let e0 = Mat3::from_cols(&d.beta[1], &d.beta[2].scale(vs), &d.beta[0].scale(vs));
-    let u = fo.u(&eps.zero_like());
-    let uv = d.beta[1].scale(&(eps.clone() * &u[0])).axpy(&(eps.clone() * &u[1]), &d.beta[2]);
-    Mat3::exp_so3(&uv).mul_mat(&e0)
-}
-
-fn nearest<R: Real>(x: R, y: &R) -> R {
-    let k = ((x.clone() - y).to_f64() / TAU).round();
-    x - &(R::pi(y.prec()) * &y.like(2.0 * k))
-}
-
-/// Q at each of the increasing `times`, integrating to each in turn (the
-/// steps land on the sample times: no dense-output interpolation, whose
-/// error exceeds DOP853's tolerance when the steps are long, at small a).
-pub fn sample_exact<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0: &R, times: &[R]) -> Result<Vec<Mat3<R>>, ClaimError> {
-    let mut out = Vec::with_capacity(times.len());
-    let (mut q, mut t) = (q0.clone(), t0.clone());
-    for tk in times {
-        if *tk > t {
-            q = sim.run(model, &q, &t, tk, |_, _| {})?;
-            t = tk.clone();
-        }
-        out.push(q.clone());
-    }
-    Ok(out)
-}
-
-/// Integrates and samples the orbit at (a, ψ) (module docs).
-pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orbit<R>, ClaimError> {
-    let model: Model<R> = sim.model(a, psi)?;
-    let d = &sim.d;
-    let pr: &Params<R> = &model.params;
-    let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
-    let fo = FirstOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::NotApplicable {
-        claim: "small-psi".into(),
-        reason: "a²I + A² is singular".into(),
-    })?;
-    let q0 = first_order_start(d, &fo, &eps);
-    let t_tr = sim.num(transient(d, eps.to_f64()));
-    let q_tr = sim.run(&model, &q0, &sim.num(0.0), &t_tr, |_, _| {})?;
-    let phase = |qk: &Mat3<R>, t: &R| {
-        let e1 = lab_frame(qk, &av, t).col(0);
-        (vs.clone() * &e1.dot(&d.beta[2])).atan2(&e1.dot(&d.beta[1]))
-    };
-    // lock the samples to the orbit's own phase (module docs): φ ≈ 0 at the
-    // first sample, with τ⁽⁰⁾ ≈ τ − ετ⁽¹⁾ at the end of the transient
-    let tau_tr = phase(&q_tr, &t_tr);
-    let (t1, t2) = tau_tilde(d, &fo, true);
-    let phi_tr = av.clone() * &t_tr + &tau_tr;
-    let tau0_tr = tau_tr - &(eps.clone() * &(t1 * &phi_tr.cos() + &(t2 * &phi_tr.sin())));
-    let two_pi = R::pi(sim.prec()) * &av.like(2.0);
-    let phi0 = av.clone() * &t_tr + &tau0_tr;
-    let turns = (phi0.to_f64() / TAU).ceil();
-    let delay = (two_pi.clone() * &av.like(turns) - &phi0) / &av;
-    let t_start = t_tr.clone() + &delay;
-    let period = two_pi / &av;
-    let times: Vec<R> = (0..n).map(|k| t_start.clone() + &(period.clone() * &av.like(k as f64 / n as f64))).collect();
-    let q = sample_exact(sim, &model, &q_tr, &t_tr, &times)?;
-    let mut tau: Vec<R> = Vec::with_capacity(n);
-    for (k, qk) in q.iter().enumerate() {
-        let t = phase(qk, &times[k]);
-        let t = match tau.last() {
-            Some(prev) => nearest(t, prev),
-            None => t,
-        };
-        tau.push(t);
-    }
-    // τ ≈ c₀ + c₁ s + Σ_{k≤3} (α_k cos kas + β_k sin kas), s = t − t₀
-    let s: Vec<f64> = times.iter().map(|t| (t.clone() - &times[0]).to_f64()).collect();
-    let cols = 8;
-    let x = nalgebra::DMatrix::from_fn(n, cols, |i, j| match j {
-        0 => 1.0,
-        1 => s[i],
-        _ => {
-            let k = ((j - 2) / 2 + 1) as f64;
-            if j % 2 == 0 { (k * a * s[i]).cos() } else { (k * a * s[i]).sin() }
-        }
-    });
-    let y = nalgebra::DVector::from_fn(n, |i, _| (tau[i].clone() - &tau[0]).to_f64());
-    let c = x.svd(true, true).solve(&y, 1e-14).map_err(|e| ClaimError::NotApplicable {
-        claim: "small-psi".into(),
-        reason: format!("the fit of τ failed: {e}"),
-    })?;
-    let tau0: Vec<R> = (0..n).map(|i| tau[0].clone() + &sim.num(c[0] + c[1] * s[i])).collect();
-    Ok(Orbit { a: av, eps, vs, times, q, tau, tau0, drift: c[1] })
-}
-
-/// One memoised orbit: computed once; `None` when its computation failed
-/// (the caller then recomputes it, uncached, to report the error).
-type Cell = Arc<OnceLock<Option<Arc<dyn Any + Send + Sync>>>>;
-type Cache = Mutex<HashMap<String, Cell>>;
-
-fn cache() -> &'static Cache {
-    static C: OnceLock<Cache> = OnceLock::new();
-    C.get_or_init(|| Mutex::new(HashMap::new()))
-}
-
-/// [`orbit`], memoised per process: the numerical claims of the section
-/// share their orbits (key: P, accuracy, a, ψ, samples). Claims running in
-/// parallel that ask for the same orbit wait for the one computation.
-pub fn cached_orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Arc<Orbit<R>>, ClaimError> {
-    let key = format!("{:?}|{}|{a:?}|{psi:?}|{n}", sim.d.p.to_f64(), sim.acc.label());
-    let cell: Option<Cell> = cache().lock().ok().map(|mut c| c.entry(key).or_default().clone());
-    let Some(cell) = cell else {
-        return Ok(Arc::new(orbit(sim, a, psi, n)?));
-    };
-    let v = cell.get_or_init(|| orbit(sim, a, psi, n).ok().map(|o| Arc::new(o) as Arc<dyn Any + Send + Sync>));
-    match v.clone().map(|v| v.downcast::<Orbit<R>>()) {
-        Some(Ok(o)) => Ok(o),
-        _ => Ok(Arc::new(orbit(sim, a, psi, n)?)),
-    }
-}
 
 // -------------------------------------------------------- regime, points
 
@@ -947,11 +480,8 @@ impl Claim for OrbitClaim {
     fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
         sweep_local(pt)
     }
-    fn first_rung(&self) -> usize {
-        1
-    }
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
     }
 }
 
@@ -1040,11 +570,8 @@ impl Claim for Limits {
             })
             .collect()
     }
-    fn first_rung(&self) -> usize {
-        1
-    }
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
     }
 }
 
@@ -1095,7 +622,7 @@ impl Measure for PhaseDrift {
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;
                 let q0 = first_order_start(d, &so.first, &eps);
-                let t_tr = transient(d, eps.to_f64());
+                let t_tr = transient::small_psi(d, eps.to_f64());
                 let opts = crate::period::PeriodOptions { transient: t_tr, periods: 2, max_time: 3.0 * TAU / a + 100.0 };
                 let r = sim.period(&model, &q0, &opts)?;
                 let e2 = eps.clone() * &eps;
@@ -1139,11 +666,8 @@ impl Claim for PhaseDrift {
     fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
         sweep_local(pt)
     }
-    fn first_rung(&self) -> usize {
-        1
-    }
-    fn last_rung(&self) -> usize {
-        2
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
     }
 }
 
@@ -1248,8 +772,8 @@ impl Claim for DetIdentity {
     fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
         [1e-3, 1.0, 1e2].iter().map(|&a| Point::new(a, 0.1)).collect()
     }
-    fn first_rung(&self) -> usize {
-        crate::sim::LADDER.len() - 1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
     }
 }
 
@@ -1286,8 +810,8 @@ macro_rules! eps_boilerplate {
             let e = eps_of(pt);
             LOCAL_EPS_FACTORS.iter().map(|f| Point::with_eps(pt.a, (e * f).asin(), e * f)).collect()
         }
-        fn first_rung(&self) -> usize {
-            crate::sim::LADDER.len() - 1
+        fn rungs(&self) -> $crate::sim::Rungs {
+            $crate::sim::Rungs::new($crate::sim::Rung::Mpfr256, $crate::sim::Rung::Mpfr256)
         }
     };
 }
@@ -1354,15 +878,6 @@ impl Measure for RhsExpansion {
 
 impl Claim for RhsExpansion {
     eps_boilerplate!(&RHSC_INFO, &RHS_INFO);
-}
-
-/// The stable-family element e⁽⁰⁾(τ) = E₀(τ): columns
-/// cos τ β₁ + ς sin τ β₂, −sin τ β₁ + ς cos τ β₂, ςβ₀.
-pub fn e0_frame<R: Real>(d: &Derived<R>, tau: &R, vs: &R) -> Mat3<R> {
-    let (s, c) = (tau.sin(), tau.cos());
-    let e1 = d.beta[1].scale(&c).axpy(&(vs.clone() * &s), &d.beta[2]);
-    let e2 = d.beta[1].scale(&(-s)).axpy(&(vs.clone() * &c), &d.beta[2]);
-    Mat3::from_cols(&e1, &e2, &d.beta[0].scale(vs))
 }
 
 /// `small-psi/zeroth-sol` (smallpsi-zeroth-sol): with τ = τ⁽⁰⁾ + ετ⁽¹⁾, the

@@ -28,9 +28,10 @@
 
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::error::ClaimError;
+pub use crate::paper::so3::Variant;
 use crate::linalg::{Mat3, Vec3};
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
+use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
 use crate::swimmer::random::SplitMix64;
 
@@ -57,19 +58,6 @@ pub struct Curve<R> {
     pub factors: Vec<Factor<R>>,
     /// R₀ = R(0).
     pub r0: Mat3<R>,
-}
-
-/// Which form of the expansion is compared with R(ε).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variant {
-    /// The frame form as printed (app-exp SO3):
-    /// eᵢ⁽⁰⁾ + ε u⁽¹⁾×eᵢ⁽⁰⁾ + ε²(u⁽²⁾×eᵢ⁽⁰⁾ + ½u⁽¹⁾×(u⁽¹⁾×eᵢ⁽⁰⁾)).
-    FrameForm,
-    /// The matrix form as printed: R⁽⁰⁾ + ε\[u⁽¹⁾×\]R⁽⁰⁾ + ε²\[u⁽²⁾×\]R⁽⁰⁾.
-    MatrixFormPrinted,
-    /// The matrix form with the dropped term:
-    /// R⁽⁰⁾ + ε\[u⁽¹⁾×\]R⁽⁰⁾ + ε²(\[u⁽²⁾×\] + ½\[u⁽¹⁾×\]²)R⁽⁰⁾.
-    MatrixFormCorrected,
 }
 
 /// vee of the skew part: S ↦ ½(S₃₂ − S₂₃, S₁₃ − S₃₁, S₂₁ − S₁₂), so that
@@ -159,31 +147,10 @@ impl<R: Real> Curve<R> {
         (vee(&s1), vee(&s2).scale(&two.like(0.5)), defect)
     }
 
-    /// The expansion of `variant` at ε.
+    /// The expansion of `variant` at ε ([`crate::paper::so3::expansion`]).
     pub fn expansion(&self, variant: Variant, eps: &R) -> Mat3<R> {
         let (u1, u2, _) = self.u1_u2();
-        let r0 = &self.r0;
-        let e2 = eps.sqr();
-        let half = eps.like(0.5);
-        match variant {
-            Variant::FrameForm => {
-                let col = |i: usize| {
-                    let e = r0.col(i);
-                    let first = u1.cross(&e);
-                    let second = u2.cross(&e).add(&u1.cross(&first).scale(&half));
-                    e.add(&first.scale(eps)).add(&second.scale(&e2))
-                };
-                Mat3::from_cols(&col(0), &col(1), &col(2))
-            }
-            Variant::MatrixFormPrinted | Variant::MatrixFormCorrected => {
-                let k1 = u1.cross_matrix();
-                let mut k2 = u2.cross_matrix();
-                if variant == Variant::MatrixFormCorrected {
-                    k2 = k2.add(&k1.mul_mat(&k1).scale(&half));
-                }
-                r0.add(&k1.mul_mat(r0).scale(eps)).add(&k2.mul_mat(r0).scale(&e2))
-            }
-        }
+        crate::paper::so3::expansion(variant, &self.r0, &u1, &u2, eps)
     }
 
     /// ‖R(ε) − expansion‖ (largest entry).
@@ -289,8 +256,8 @@ impl Claim for Expansion {
         [1.0, 0.1, 0.01, 1e-3, 1e-4].iter().map(|f| Point::with_eps(pt.a, pt.psi, e * f)).collect()
     }
     /// 256 bits only: the residual at ε = 10⁻¹⁰ is 10⁻³⁰, out of reach of f64.
-    fn first_rung(&self) -> usize {
-        crate::sim::LADDER.len() - 1
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
     }
 }
 

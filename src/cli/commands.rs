@@ -3,7 +3,8 @@
 use anyhow::{Context, bail};
 use serde_json::json;
 
-use magswim::claims::engine::{StartingAt, Verdict, check};
+use magswim::claims::engine::{Verdict, check, check_from};
+use magswim::sim::Rung;
 use magswim::claims::{Point, registry};
 use magswim::dynamics::{Model, Params, rotation_to_quat};
 use magswim::integrate::Limits;
@@ -168,7 +169,7 @@ fn period_at<R: SimReal>(
     let params = parse_params::<R>(a, psi, acc.bits())?;
     let af = params.a.to_f64();
     let model = Model::new(sim.d.p.clone(), params);
-    let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&sim.d, acc.bits()));
+    let tr = transient.unwrap_or_else(|| magswim::measure::transient::inner_layer(&sim.d, acc.bits()));
     let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
     let r = sim.period(&model, &Mat3::identity(acc.bits()), &PeriodOptions { transient: tr, periods: 2, max_time: mt })?;
     Ok((r.period, r.error_estimate, r.stats))
@@ -199,7 +200,7 @@ fn period(
         Some(bits) => {
             let acc = Accuracy::Mpfr { bits };
             let probe = Sim::<Mpfr>::new(&sw, acc)?;
-            let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&probe.d, bits));
+            let tr = transient.unwrap_or_else(|| magswim::measure::transient::inner_layer(&probe.d, bits));
             let af: f64 = a.parse().unwrap_or(1.0);
             let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
             let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
@@ -401,10 +402,10 @@ fn check_cmd(claim: &str, a: f64, psi: f64, eps: Option<f64>, sw: &str, precisio
     let r = match check_precision(precision)? {
         None => check(c.as_ref(), &sw, &pt)?,
         Some(bits) => {
-            let rung = StartingAt::rung_of_bits(bits).ok_or_else(|| {
+            let rung = Rung::of_bits(bits).ok_or_else(|| {
                 anyhow::anyhow!("check --precision takes 53 … 256 bits (the accuracy ladder's MPFR rungs are 128, 192 and 256), got {bits}")
             })?;
-            check(&StartingAt { claim: c.as_ref(), rung }, &sw, &pt)?
+            check_from(c.as_ref(), &sw, &pt, Some(rung))?
         }
     };
     pb.finish_and_clear();
@@ -590,7 +591,7 @@ fn equilibria(a: f64, psi: f64, sw: &str, format: Format) -> anyhow::Result<i32>
             println!("{} relative equilibria at a = {a}, ψ = {psi} ({} stable)", all.len(), all.iter().filter(|e| e.stable).count());
             for (k, e) in all.iter().enumerate() {
                 let q = magswim::linalg::Mat3(e.q);
-                let lam = magswim::claims::low_a::lambda_of(&sw.d, &q);
+                let lam = magswim::paper::low_a::lambda_of(&sw.d, &q);
                 println!(
                     "  #{k}: {} |w| = {:.1e}, λ = {lam:.6}, eigenvalues {}",
                     if e.stable { "stable  " } else { "unstable" },

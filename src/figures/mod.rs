@@ -20,7 +20,9 @@ pub use render::{Format, render};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 use crate::claims::engine::ClaimResult;
-use crate::claims::low_a::{measured_period, period_formula, transient};
+use crate::measure::period::measured_period;
+use crate::measure::transient::inner_layer as transient;
+use crate::paper::low_a::period_formula;
 use crate::dynamics::{Model, Params};
 use crate::equilibria::all_equilibria;
 use crate::error::ClaimError;
@@ -327,7 +329,7 @@ pub fn convergence(results: &[ClaimResult]) -> Figure {
 /// depend on τ), g⁽²⁾ and x as printed, u⁽¹⁾(T) as printed,
 /// eᵢ = fᵢ + (x + u⁽¹⁾(T)) × fᵢ / a and Qᵀm = R₃ᵀ(T)(eᵢ·m)ᵢ, projected ⊥ e₃.
 pub fn large_a_prediction(sw: &Swimmer, a: f64, psi: f64, samples: usize) -> Result<Vec<(f64, f64)>, ClaimError> {
-    use crate::claims::high_a::{f_frame, g2_fasbetas_printed, u1_printed, x_printed};
+    use crate::paper::high_a::{f_frame, g2_fasbetas_printed, u1_printed, x_printed};
     let d = &sw.d;
     let p = Params::new(a, psi)?;
     let f = f_frame(d, &0.0, &p.varsigma());
@@ -364,7 +366,7 @@ pub fn large_a_comp(sw: &Swimmer, a: f64, psis: &[f64], samples: usize) -> Resul
 /// (smallpsi-m mag) and second order with the corrections of
 /// derivations/small-psi.md (u⁽²⁾ derived there, full phase τ⁽⁰⁾ + ετ⁽¹⁾).
 pub fn small_psi_prediction(sw: &Swimmer, a: f64, psi: f64, second: bool, samples: usize) -> Option<Vec<(f64, f64)>> {
-    use crate::claims::small_psi::{FirstOrder, SecondOrder, m_first, m_second};
+    use crate::paper::small_psi::{FirstOrder, SecondOrder, m_first, m_second};
     let d = &sw.d;
     let vs = psi.cos().signum();
     let eps = psi.sin();

@@ -29,7 +29,8 @@ use super::shooting::{Cycle, NewtonOptions, difference, displace, suggested_segm
 use super::so3::SwimmerCycles;
 use super::start::partner;
 use crate::claims::engine::Verdict;
-use crate::claims::low_a::{PAPER_BOUNDS, period_formula};
+use crate::paper::low_a::period_formula;
+use crate::paper::numerics::PAPER_BOUNDS;
 use crate::dynamics::Params;
 use crate::fit::{PowerFit, line, power_law};
 use crate::linalg::Mat3;

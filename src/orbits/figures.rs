@@ -18,7 +18,7 @@ use plotters::prelude::*;
 use super::branch::{BranchSpec, SpecialRow, StartFrom, SwimmerBranch, continue_swimmer};
 use super::continuation::{SpecialKind, Termination};
 use super::error::OrbitError;
-use crate::claims::low_a::period_formula;
+use crate::paper::low_a::period_formula;
 use crate::dynamics::Params;
 use crate::swimmer::Swimmer;
 

@@ -13,7 +13,8 @@
 use super::error::OrbitError;
 use super::shooting::{Cycle, cycle_from_trajectory};
 use super::so3::SwimmerCycles;
-use crate::claims::low_a::{period_formula, transient};
+use crate::measure::transient::inner_layer as transient;
+use crate::paper::low_a::period_formula;
 use crate::dynamics::{Params, q_from_e3_b, time_reversal_partner};
 use crate::linalg::Mat3;
 use crate::period::PeriodOptions;

@@ -4,7 +4,7 @@
 //! [`crate::exact::swimmer`], and hands the expressions that must vanish to
 //! a [`Checker`].
 
-use crate::claims::{high_a, small_psi};
+use crate::paper::{high_a, small_psi};
 use crate::dynamics::Params;
 use crate::exact::swimmer::{self, cayley, generic, generic_frame, params};
 use crate::exact::poly::{c_entry, p_entry, second_order_symbol};

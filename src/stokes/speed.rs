@@ -139,7 +139,7 @@ pub fn speed(sw: &Swimmer, a: f64, psi: f64) -> Result<Speed, SpeedError> {
     let m12 = m12(sw)?;
     let sim = Sim::f64(sw, Accuracy::Dop853 { tol: 1e-12 });
     let model = sim.model(a, psi)?;
-    let settle = crate::claims::low_a::transient(&sim.d, 53);
+    let settle = crate::measure::transient::inner_layer(&sim.d, 53);
     let search = 200.0 * std::f64::consts::PI / a.min(1.0) + 1e4;
     let q0 = Mat3::identity(53);
     let transverse_of = |g: &Vec3<f64>| [g.0[0], g.0[1]];

@@ -1,0 +1,422 @@
+//! The slow drift of the phase τ at large a (tau eq): τ measured in the lab
+//! ([`tau_lab`]), sampled once per field period on a Poincaré section, and
+//! its rate fitted over a window ([`drift_fit`]) or along a closed orbit of
+//! the stroboscopic map ([`orbit_drift`]).
+
+use std::f64::consts::TAU;
+
+use super::transient;
+use crate::dynamics::{Model, Params, lab_frame};
+use crate::measure::averaging::mean;
+use crate::paper::high_a::f_frame;
+use crate::error::ClaimError;
+use crate::fit::line;
+use crate::integrate::events::EventFn;
+use crate::integrate::Stepper;
+use crate::linalg::{Mat3, Vec3};
+use crate::period::rotation_distance;
+use crate::real::Real;
+use crate::sim::{Sim, SimReal};
+use crate::swimmer::Derived;
+use crate::tolerances::{DRIFT_WINDOW, PERIOD_CLOSURE_ANGLE};
+
+/// The section g(Q) = ⟨Q − Q_ref, Q̇_ref⟩_F of the motion relative to the
+/// field (the state of (sysQ)), on the columns form.
+struct QSection<R: Real> {
+    form: crate::dynamics::QColumns<R>,
+    q_ref: Mat3<R>,
+    normal: Mat3<R>,
+}
+
+fn frob<R: Real>(a: &Mat3<R>, b: &Mat3<R>) -> R {
+    let mut s = a.0[0][0].zero_like();
+    for i in 0..3 {
+        for j in 0..3 {
+            s.add_mul(&a.0[i][j], &b.0[i][j]);
+        }
+    }
+    s
+}
+
+impl<R: Real> EventFn<R> for QSection<R> {
+    fn value(&self, t: &R, y: &[R]) -> R {
+        use crate::dynamics::Form;
+        frob(&self.form.rotation(t, y).sub(&self.q_ref), &self.normal)
+    }
+    fn derivative(&self, t: &R, y: &[R], _dy: &[R]) -> R {
+        use crate::dynamics::Form;
+        frob(&self.form.0.q_dot(&self.form.rotation(t, y)), &self.normal)
+    }
+}
+
+/// Sub-intervals per step in which the section function is sampled: a
+/// high-order Taylor step at 128–256 bits can span more than half a field
+/// turn, and a rising and a falling zero inside one step would cancel in the
+/// signs at its ends; 8 samples per step leave at most 1/8 of a step between
+/// samples, far less than the half turn between the zeros.
+const SECTION_SUBSTEPS: usize = 8;
+
+/// The rising zeros of the section function inside the last accepted step,
+/// located on the dense output by the Illinois (modified regula falsi)
+/// method to a few units of the working precision in time.
+fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, Vec<R>)> {
+    let (t0, t1) = (st.t_prev().clone(), st.t().clone());
+    let n = st.y().len();
+    let zero = t0.zero_like();
+    let mut y = vec![zero.clone(); n];
+    let g_at = |t: &R, y: &mut Vec<R>| {
+        st.dense(t, y);
+        ev.value(t, y)
+    };
+    let width = t1.clone() - &t0;
+    let tol_t = t1.abs().max_of(width.abs()) * &R::epsilon(zero.prec()) * &zero.like(4.0);
+    let mut out = Vec::new();
+    let mut ta = t0.clone();
+    let mut ga = g_at(&ta, &mut y);
+    for k in 1..=SECTION_SUBSTEPS {
+        let tb = if k == SECTION_SUBSTEPS {
+            t1.clone()
+        } else {
+            t0.clone() + &(width.clone() * &zero.like(k as f64) / &zero.like(SECTION_SUBSTEPS as f64))
+        };
+        let gb = g_at(&tb, &mut y);
+        if ga < zero && gb >= zero {
+            let (mut lo, mut hi, mut glo, mut ghi) = (ta.clone(), tb.clone(), ga.clone(), gb.clone());
+            let mut side = 0i8;
+            for _ in 0..200 {
+                if (hi.clone() - &lo).abs() <= tol_t || ghi == zero {
+                    break;
+                }
+                let mut t = (lo.clone() * &ghi - hi.clone() * &glo) / &(ghi.clone() - &glo);
+                if !(t > lo && t < hi) {
+                    t = (lo.clone() + &hi) / &zero.like(2.0);
+                }
+                let g = g_at(&t, &mut y);
+                if g < zero {
+                    lo = t.clone();
+                    glo = g;
+                    if side == -1 {
+                        ghi /= &zero.like(2.0);
+                    }
+                    side = -1;
+                } else {
+                    hi = t.clone();
+                    ghi = g;
+                    if side == 1 {
+                        glo /= &zero.like(2.0);
+                    }
+                    side = 1;
+                }
+            }
+            st.dense(&hi, &mut y);
+            out.push((hi, y.clone()));
+        }
+        ta = tb;
+        ga = gb;
+    }
+    out
+}
+
+/// τ as the rotation of the body about the lab axis e₃ seen from the lab:
+/// τ = −ς atan2(e₂·β₁, e₁·β₁), the azimuth of the body vector β₁ in the lab
+/// (e₁, e₂) plane up to the sign ς. On (fasbetas) e₁·β₁ = cos τ and
+/// e₂·β₁ = −ς sin τ, so this is the paper's τ up to O(1/a); unlike
+/// atan2(e₁·β₂, e₁·β₁) it advances by exactly α when the body turns by α
+/// about e₃ (E ↦ E R₃(−α)), whatever the tilt of e₃.
+pub fn tau_lab<R: Real>(d: &Derived<R>, e: &Mat3<R>, varsigma: &R) -> R {
+    let (x, y) = (e.col(0).dot(&d.beta[1]), e.col(1).dot(&d.beta[1]));
+    -(varsigma.clone() * &y.atan2(&x))
+}
+
+/// What a drift-rate measurement found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriftFit {
+    /// Fitted slope dτ/dt.
+    pub slope: f64,
+    /// Its standard error.
+    pub slope_stderr: f64,
+    /// RMS residual of the line (rad).
+    pub residual: f64,
+    /// Samples (section crossings) fitted.
+    pub samples: usize,
+    /// Start of the fit window (end of the transient).
+    pub t_start: f64,
+    /// Length of the window.
+    pub window: f64,
+}
+
+/// How the fast oscillation is removed from the τ samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sampling {
+    /// At the crossings of a Poincaré section of (sysQ): once per period of
+    /// the motion relative to the field, at the same point of that period.
+    Section,
+    /// Stroboscopically at t₀ + k·2π/a (the field's period).
+    Stroboscopic,
+    /// Averages of e₁, e₂ over each field period ([`PERIOD_SAMPLES`] nodes).
+    PeriodAverage,
+}
+
+/// Fits τ(t) by a line over `window` after the transient, from the family
+/// frame at τ = 0 (see [`DriftRate`] for why the section sampling is used).
+pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampling: Sampling) -> Result<DriftFit, ClaimError> {
+    let d = &sim.d;
+    let p = &model.params;
+    let vs = p.varsigma();
+    let psi = p.psi.to_f64();
+    let q0 = q_on_family(d, p);
+    let t_tr = transient::high_a(d, psi, &Vec3(q0.col(2).to_f64()));
+    let a = p.a.to_f64();
+    let (mut ts, mut taus) = (Vec::new(), Vec::new());
+    match sampling {
+        Sampling::Section => {
+            let q_ref = sim.run(model, &q0, &sim.num(0.0), &sim.num(t_tr), |_, _| {})?;
+            let form = crate::dynamics::QColumns(model.clone());
+            let normal = model.q_dot(&q_ref);
+            let sec = QSection { form, q_ref: q_ref.clone(), normal };
+            let closure = sim.num(PERIOD_CLOSURE_ANGLE);
+            let t0 = sim.num(t_tr);
+            let t1 = sim.num(t_tr + window);
+            sim.run(model, &q_ref, &t0, &t1, |st, form| {
+                use crate::dynamics::Form;
+                for (t, y) in rising_crossings(st, &sec) {
+                    let q = form.rotation(&t, &y);
+                    if rotation_distance(&q, &q_ref) < closure {
+                        let e = lab_frame(&q, &p.a, &t);
+                        ts.push(t.to_f64() - t_tr);
+                        taus.push(tau_lab(d, &e, &vs).to_f64());
+                    }
+                }
+            })?;
+        }
+        Sampling::Stroboscopic | Sampling::PeriodAverage => {
+            let per = TAU / a;
+            let k_max = (window / per).floor() as usize;
+            let n = if sampling == Sampling::Stroboscopic { 1 } else { PERIOD_SAMPLES };
+            let times: Vec<R> = (0..k_max * n)
+                .map(|j| sim.num(t_tr) + &(R::pi(sim.prec()) * &p.a.like(2.0) * &p.a.like(j as f64 / n as f64) / &p.a))
+                .collect();
+            let qs = sim.sample(model, &q0, &sim.num(0.0), &times)?;
+            for k in 0..k_max {
+                let es: Vec<Mat3<R>> = (0..n).map(|j| lab_frame(&qs[k * n + j], &p.a, &times[k * n + j])).collect();
+                let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
+                let e2 = mean(&es.iter().map(|e| e.col(1)).collect::<Vec<_>>());
+                let e = Mat3::from_cols(&e1, &e2, &e1.cross(&e2));
+                ts.push(times[k * n].to_f64() - t_tr + per * (n as f64 - 1.0) / (2.0 * n as f64));
+                taus.push(tau_lab(d, &e, &vs).to_f64());
+            }
+        }
+    }
+    // unwrap
+    for k in 1..taus.len() {
+        let dlt = taus[k] - taus[k - 1];
+        taus[k] -= TAU * (dlt / TAU).round();
+    }
+    let fit = line(&ts, &taus).ok_or_else(|| ClaimError::NotApplicable {
+        claim: "high-a/drift-rate".into(),
+        reason: format!("only {} samples of τ in the window of length {window:.1}", ts.len()),
+    })?;
+    Ok(DriftFit {
+        slope: fit.slope,
+        slope_stderr: fit.slope_stderr,
+        residual: fit.residual,
+        samples: ts.len(),
+        t_start: t_tr,
+        window,
+    })
+}
+
+/// The periodic orbit of (sysQ) after the transient, found by Newton's
+/// method on the return map of the section through `q_star` (a state near
+/// the orbit), and the line fitted to τ at `periods` further crossings, all at
+/// the working precision. The section is the hyperplane
+/// ⟨Q − Q*, Q̇(Q*)⟩_F = 0; its points are charted by v ⊥ w* (w* the angular
+/// velocity of the flow at Q*): Q(v) = exp(\[(v + s ŵ*)×\]) Q* with s solving
+/// the section equation, and log(Q Q*ᵀ) projected on the plane ⊥ w* inverts
+/// the chart. The Jacobian of the return map is taken by forward
+/// differences with step 2^(−bits/2). Each Newton step costs three
+/// integrations over one period, whatever a is: this is what makes the MPFR
+/// rungs cheap at large a, where waiting out the transient would cost
+/// ~10⁴–10⁵ field turns.
+pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, periods: usize) -> Result<OrbitDrift<R>, ClaimError> {
+    let d = &sim.d;
+    let p = &model.params;
+    let prec = sim.prec();
+    let zero = sim.num(0.0);
+    let normal = model.q_dot(q_star);
+    let w = model.w(&q_star.col(0), &q_star.col(2));
+    let what = w.normalize();
+    // an orthonormal basis of the plane ⊥ w*
+    let trial = if what.0[0].abs() < zero.like(0.6) { Vec3::basis(0, prec) } else { Vec3::basis(1, prec) };
+    let n1 = trial.axpy(&(-trial.dot(&what)), &what).normalize();
+    let n2 = what.cross(&n1);
+    let eps = R::epsilon(prec);
+    let g = |q: &Mat3<R>| frob(&q.sub(q_star), &normal);
+    let sec = QSection { form: crate::dynamics::QColumns(model.clone()), q_ref: q_star.clone(), normal: normal.clone() };
+    let on_section = |v: &[R; 2]| -> Mat3<R> {
+        let u = n1.scale(&v[0]).axpy(&v[1], &n2);
+        let mut s = zero.clone();
+        for _ in 0..60 {
+            let q = Mat3::exp_so3(&u.axpy(&s, &what)).mul_mat(q_star);
+            let gv = g(&q);
+            let dg = frob(&what.cross_matrix().mul_mat(&q), &normal);
+            let ds = gv / &dg;
+            s -= &ds;
+            if ds.abs() <= eps.clone() * &zero.like(16.0) {
+                break;
+            }
+        }
+        Mat3::exp_so3(&u.axpy(&s, &what)).mul_mat(q_star)
+    };
+    let chart = |q: &Mat3<R>| -> [R; 2] {
+        let u = q.mul_mat(&q_star.transpose()).log_so3();
+        [u.dot(&n1), u.dot(&n2)]
+    };
+    let t_guess = TAU / p.a.to_f64();
+    // first rising crossing after half a turn
+    let ret = |q0: &Mat3<R>| -> Result<(R, Mat3<R>), ClaimError> {
+        let half = sim.num(0.5 * t_guess);
+        let mut found: Option<(R, Mat3<R>)> = None;
+        sim.run(model, q0, &zero, &sim.num(1.5 * t_guess), |st, form| {
+            use crate::dynamics::Form;
+            for (t, y) in rising_crossings(st, &sec) {
+                if found.is_none() && t > half {
+                    let q = form.rotation(&t, &y);
+                    found = Some((t, q));
+                }
+            }
+        })?;
+        found.ok_or_else(|| ClaimError::NotApplicable {
+            claim: "high-a/drift-rate".into(),
+            reason: "the motion did not return to its section within 1.5 field turns".into(),
+        })
+    };
+    let residual = |v: &[R; 2]| -> Result<([R; 2], R, Mat3<R>), ClaimError> {
+        let q0 = on_section(v);
+        let (t, q1) = ret(&q0)?;
+        let u = chart(&q1);
+        Ok(([u[0].clone() - &v[0], u[1].clone() - &v[1]], t, q0))
+    };
+    let mut v = [zero.clone(), zero.clone()];
+    let h = R::from_f64(2f64.powf(-(f64::from(prec)) / 2.0), prec);
+    let tol = eps.clone() * &zero.like(1024.0);
+    let mut iterations = 0usize;
+    let (mut r, _, _) = residual(&v)?;
+    let r_start = r[0].abs().max_of(r[1].abs()).to_f64();
+    while r[0].abs().max_of(r[1].abs()) > tol && iterations < 12 {
+        iterations += 1;
+        let mut jac = [[zero.clone(), zero.clone()], [zero.clone(), zero.clone()]];
+        for k in 0..2 {
+            let mut vk = v.clone();
+            vk[k] += &h;
+            let (rk, _, _) = residual(&vk)?;
+            for i in 0..2 {
+                jac[i][k] = (rk[i].clone() - &r[i]) / &h;
+            }
+        }
+        let mut det = zero.clone();
+        det.set_mul_sub_mul(&jac[0][0], &jac[1][1], &jac[0][1], &jac[1][0]);
+        let mut d0 = zero.clone();
+        d0.set_mul_sub_mul(&r[0], &jac[1][1], &jac[0][1], &r[1]);
+        let mut d1 = zero.clone();
+        d1.set_mul_sub_mul(&jac[0][0], &r[1], &r[0], &jac[1][0]);
+        v[0] -= &(d0 / &det);
+        v[1] -= &(d1 / &det);
+        r = residual(&v)?.0;
+    }
+    let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
+    if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
+        return Err(ClaimError::NotApplicable {
+            claim: "high-a/drift-rate".into(),
+            reason: format!("Newton's method on the return map did not converge: residual {r_start:.1e} → {r_end:.1e} after {iterations} steps"),
+        });
+    }
+    // τ at the next crossings of the converged orbit
+    let q0 = on_section(&v);
+    let vs = p.varsigma();
+    let half = sim.num(0.5 * t_guess);
+    let mut ts = vec![zero.clone()];
+    let mut taus = vec![tau_lab(d, &q0, &vs)];
+    sim.run(model, &q0, &zero, &sim.num((periods as f64 + 0.5) * t_guess), |st, form| {
+        use crate::dynamics::Form;
+        for (t, y) in rising_crossings(st, &sec) {
+            if t > ts.last().cloned().unwrap_or_else(|| zero.clone()) + &half {
+                let q = form.rotation(&t, &y);
+                taus.push(tau_lab(d, &lab_frame(&q, &p.a, &t), &vs));
+                ts.push(t);
+            }
+        }
+    })?;
+    let two_pi = R::pi(prec) * &zero.like(2.0);
+    for k in 1..taus.len() {
+        let dl = (taus[k].clone() - &taus[k - 1]) / &two_pi;
+        let n = dl.to_f64().round();
+        taus[k] -= &(two_pi.clone() * &zero.like(n));
+    }
+    let (slope, stderr) = line_r(&ts, &taus);
+    let period = ts.get(1).cloned().unwrap_or_else(|| zero.clone());
+    Ok(OrbitDrift { slope, slope_stderr: stderr, period, iterations, residual: r_end, crossings: ts.len() })
+}
+
+/// What [`orbit_drift`] found.
+#[derive(Clone, Debug)]
+pub struct OrbitDrift<R> {
+    /// Fitted slope dτ/dt.
+    pub slope: R,
+    /// Its standard error.
+    pub slope_stderr: f64,
+    /// The orbit's period T_Q.
+    pub period: R,
+    /// Newton steps.
+    pub iterations: usize,
+    /// Final residual of the return map.
+    pub residual: f64,
+    /// Crossings fitted.
+    pub crossings: usize,
+}
+
+/// Least-squares line y ≈ c + s x at the working precision: (s, standard error of s).
+fn line_r<R: Real>(x: &[R], y: &[R]) -> (R, f64) {
+    let n = x.len().min(y.len());
+    let zero = x.first().map(|v| v.zero_like()).unwrap_or_else(|| R::from_f64(0.0, 53));
+    if n < 2 {
+        return (zero, f64::INFINITY);
+    }
+    let nf = zero.like(n as f64);
+    let mx = x[..n].iter().fold(zero.clone(), |s, v| s + v) / &nf;
+    let my = y[..n].iter().fold(zero.clone(), |s, v| s + v) / &nf;
+    let (mut sxx, mut sxy) = (zero.clone(), zero.clone());
+    for (a, b) in x[..n].iter().zip(&y[..n]) {
+        let dx = a.clone() - &mx;
+        sxx.add_mul(&dx, &dx);
+        sxy.add_mul(&dx, &(b.clone() - &my));
+    }
+    let s = sxy / &sxx;
+    let c = my - &(s.clone() * &mx);
+    let mut ss = zero.clone();
+    for (a, b) in x[..n].iter().zip(&y[..n]) {
+        let r = b.clone() - &c - &(s.clone() * a);
+        ss.add_mul(&r, &r);
+    }
+    let se = if n > 2 { (ss / &zero.like((n - 2) as f64) / &sxx).sqrt().to_f64() } else { 0.0 };
+    (s, se)
+}
+
+/// The fit window: the time over which the predicted drift turns τ by
+/// [`DRIFT_WINDOW`] rad, |τ̇|⁻¹·DRIFT_WINDOW = DRIFT_WINDOW·2a cos ι/(σ₁σ₂ sin²ψ).
+pub fn drift_window<R: Real>(d: &Derived<R>, a: f64, psi: f64) -> f64 {
+    DRIFT_WINDOW * 2.0 * a * d.cos_iota.to_f64() / (d.sigma1.to_f64() * d.sigma2.to_f64() * psi.sin().powi(2))
+}
+
+/// Q(0) = E(0) = \[f₁ f₂ f₃\] at τ = 0: a start on the stable family of
+/// (fasbetas), which leaves only an O(1/a) transient.
+pub fn q_on_family<R: Real>(d: &Derived<R>, p: &Params<R>) -> Mat3<R> {
+    let f = f_frame(d, &p.a.zero_like(), &p.varsigma());
+    Mat3::from_cols(&f[0], &f[1], &f[2])
+}
+
+/// Samples per field period for the period averages and maxima: the motion
+/// is smooth and periodic on the field's period up to an O(1/a³) slip, so the
+/// uniform rule converges geometrically; 32 nodes put its error far below
+/// the O(1/a²) terms the averages are compared with.
+pub const PERIOD_SAMPLES: usize = 32;

@@ -1,0 +1,188 @@
+//! The orbit near the stable family at small ε = sin ψ, sampled over one
+//! fast period, shared by the claims of section 5.
+//!
+//! [`orbit`] starts (sysQ) on the first-order solution (smallpsi-u1),
+//! discards the transient of [`super::transient::small_psi`], and samples Q
+//! at equispaced times over one fast period 2π/a, integrating to each sample
+//! time ([`sample_exact`]). The grid is locked to the orbit's own phase
+//! (φ ≈ 0 at the first sample, from the phase measured at the end of the
+//! transient): the phase is a neutral direction, so integration errors shift
+//! it without decay, and without the lock the engine's rung-to-rung
+//! difference would measure the phase error instead of the error of the
+//! quantity. From each sample: the lab frame E = Q R₃(−at); the phase
+//! τ = atan2(ς e₁·β₂, e₁·β₁), which is τ⁽⁰⁾ + ετ⁽¹⁾ + O(ε²); τ⁽⁰⁾ as the
+//! constant and linear part of a least-squares fit of τ by 1, t, cos kat,
+//! sin kat (k = 1, 2, 3), the linear term absorbing the O(ε²) drift of the
+//! phase; u⁽¹⁾ = (−ς e₃·β₂, ς e₃·β₁)/ε; and Qᵀm. Orbits are memoised per
+//! process ([`cached_orbit`]) and shared by the claims.
+
+use std::any::Any;
+use std::collections::HashMap;
+use std::f64::consts::TAU;
+use std::sync::{Arc, Mutex, OnceLock};
+
+use super::transient;
+use crate::dynamics::{Model, lab_frame, moment_in_magnetic_frame};
+use crate::error::ClaimError;
+use crate::linalg::{Mat3, Vec3};
+use crate::dynamics::Params;
+use crate::paper::small_psi::{FirstOrder, V2, tau_tilde};
+use crate::real::Real;
+use crate::sim::{Sim, SimReal};
+use crate::swimmer::Derived;
+
+/// A sampled orbit after its transient (module docs).
+#[derive(Clone, Debug)]
+pub struct Orbit<R> {
+    /// a.
+    pub a: R,
+    /// ε = sin ψ.
+    pub eps: R,
+    /// ς.
+    pub vs: R,
+    /// Sample times.
+    pub times: Vec<R>,
+    /// Q at the samples.
+    pub q: Vec<Mat3<R>>,
+    /// Measured phase τ (unwrapped).
+    pub tau: Vec<R>,
+    /// τ⁽⁰⁾ at the samples (constant + linear part of the fit).
+    pub tau0: Vec<R>,
+    /// Fitted drift dτ⁽⁰⁾/dt.
+    pub drift: f64,
+}
+
+impl<R: Real> Orbit<R> {
+    /// φ = a t + τ⁽⁰⁾ at sample k.
+    pub fn phi(&self, k: usize) -> R {
+        self.a.clone() * &self.times[k] + &self.tau0[k]
+    }
+    /// u⁽¹⁾ measured at sample k: (−ς e₃·β₂, ς e₃·β₁)/ε.
+    pub fn u(&self, d: &Derived<R>, k: usize) -> V2<R> {
+        let e3 = self.q[k].col(2);
+        let f = self.vs.clone() / &self.eps;
+        [-(e3.dot(&d.beta[2]) * &f), e3.dot(&d.beta[1]) * &f]
+    }
+    /// Qᵀm at sample k.
+    pub fn m(&self, d: &Derived<R>, k: usize) -> Vec3<R> {
+        moment_in_magnetic_frame(&self.q[k], &d.beta[0])
+    }
+}
+
+/// The state on the first-order solution at t = 0, τ⁽⁰⁾ = 0:
+/// E = exp(ε[u⁽¹⁾(0)×]) E⁽⁰⁾(0), Q(0) = E(0).
+pub fn first_order_start<R: Real>(d: &Derived<R>, fo: &FirstOrder<R>, eps: &R) -> Mat3<R> {
+    let vs = &fo.vs;
+    let e0 = Mat3::from_cols(&d.beta[1], &d.beta[2].scale(vs), &d.beta[0].scale(vs));
+    let u = fo.u(&eps.zero_like());
+    let uv = d.beta[1].scale(&(eps.clone() * &u[0])).axpy(&(eps.clone() * &u[1]), &d.beta[2]);
+    Mat3::exp_so3(&uv).mul_mat(&e0)
+}
+
+fn nearest<R: Real>(x: R, y: &R) -> R {
+    let k = ((x.clone() - y).to_f64() / TAU).round();
+    x - &(R::pi(y.prec()) * &y.like(2.0 * k))
+}
+
+/// Q at each of the increasing `times`, integrating to each in turn (the
+/// steps land on the sample times: no dense-output interpolation, whose
+/// error exceeds DOP853's tolerance when the steps are long, at small a).
+pub fn sample_exact<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0: &R, times: &[R]) -> Result<Vec<Mat3<R>>, ClaimError> {
+    let mut out = Vec::with_capacity(times.len());
+    let (mut q, mut t) = (q0.clone(), t0.clone());
+    for tk in times {
+        if *tk > t {
+            q = sim.run(model, &q, &t, tk, |_, _| {})?;
+            t = tk.clone();
+        }
+        out.push(q.clone());
+    }
+    Ok(out)
+}
+
+/// Integrates and samples the orbit at (a, ψ) (module docs).
+pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orbit<R>, ClaimError> {
+    let model: Model<R> = sim.model(a, psi)?;
+    let d = &sim.d;
+    let pr: &Params<R> = &model.params;
+    let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
+    let fo = FirstOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::NotApplicable {
+        claim: "small-psi".into(),
+        reason: "a²I + A² is singular".into(),
+    })?;
+    let q0 = first_order_start(d, &fo, &eps);
+    let t_tr = sim.num(transient::small_psi(d, eps.to_f64()));
+    let q_tr = sim.run(&model, &q0, &sim.num(0.0), &t_tr, |_, _| {})?;
+    let phase = |qk: &Mat3<R>, t: &R| {
+        let e1 = lab_frame(qk, &av, t).col(0);
+        (vs.clone() * &e1.dot(&d.beta[2])).atan2(&e1.dot(&d.beta[1]))
+    };
+    // lock the samples to the orbit's own phase (module docs): φ ≈ 0 at the
+    // first sample, with τ⁽⁰⁾ ≈ τ − ετ⁽¹⁾ at the end of the transient
+    let tau_tr = phase(&q_tr, &t_tr);
+    let (t1, t2) = tau_tilde(d, &fo, true);
+    let phi_tr = av.clone() * &t_tr + &tau_tr;
+    let tau0_tr = tau_tr - &(eps.clone() * &(t1 * &phi_tr.cos() + &(t2 * &phi_tr.sin())));
+    let two_pi = R::pi(sim.prec()) * &av.like(2.0);
+    let phi0 = av.clone() * &t_tr + &tau0_tr;
+    let turns = (phi0.to_f64() / TAU).ceil();
+    let delay = (two_pi.clone() * &av.like(turns) - &phi0) / &av;
+    let t_start = t_tr.clone() + &delay;
+    let period = two_pi / &av;
+    let times: Vec<R> = (0..n).map(|k| t_start.clone() + &(period.clone() * &av.like(k as f64 / n as f64))).collect();
+    let q = sample_exact(sim, &model, &q_tr, &t_tr, &times)?;
+    let mut tau: Vec<R> = Vec::with_capacity(n);
+    for (k, qk) in q.iter().enumerate() {
+        let t = phase(qk, &times[k]);
+        let t = match tau.last() {
+            Some(prev) => nearest(t, prev),
+            None => t,
+        };
+        tau.push(t);
+    }
+    // τ ≈ c₀ + c₁ s + Σ_{k≤3} (α_k cos kas + β_k sin kas), s = t − t₀
+    let s: Vec<f64> = times.iter().map(|t| (t.clone() - &times[0]).to_f64()).collect();
+    let cols = 8;
+    let x = nalgebra::DMatrix::from_fn(n, cols, |i, j| match j {
+        0 => 1.0,
+        1 => s[i],
+        _ => {
+            let k = ((j - 2) / 2 + 1) as f64;
+            if j % 2 == 0 { (k * a * s[i]).cos() } else { (k * a * s[i]).sin() }
+        }
+    });
+    let y = nalgebra::DVector::from_fn(n, |i, _| (tau[i].clone() - &tau[0]).to_f64());
+    let c = x.svd(true, true).solve(&y, 1e-14).map_err(|e| ClaimError::NotApplicable {
+        claim: "small-psi".into(),
+        reason: format!("the fit of τ failed: {e}"),
+    })?;
+    let tau0: Vec<R> = (0..n).map(|i| tau[0].clone() + &sim.num(c[0] + c[1] * s[i])).collect();
+    Ok(Orbit { a: av, eps, vs, times, q, tau, tau0, drift: c[1] })
+}
+
+/// One memoised orbit: computed once; `None` when its computation failed
+/// (the caller then recomputes it, uncached, to report the error).
+type Cell = Arc<OnceLock<Option<Arc<dyn Any + Send + Sync>>>>;
+
+type Cache = Mutex<HashMap<String, Cell>>;
+
+fn cache() -> &'static Cache {
+    static C: OnceLock<Cache> = OnceLock::new();
+    C.get_or_init(|| Mutex::new(HashMap::new()))
+}
+
+/// [`orbit`], memoised per process: the numerical claims of the section
+/// share their orbits (key: P, accuracy, a, ψ, samples). Claims running in
+/// parallel that ask for the same orbit wait for the one computation.
+pub fn cached_orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Arc<Orbit<R>>, ClaimError> {
+    let key = format!("{:?}|{}|{a:?}|{psi:?}|{n}", sim.d.p.to_f64(), sim.acc.label());
+    let cell: Option<Cell> = cache().lock().ok().map(|mut c| c.entry(key).or_default().clone());
+    let Some(cell) = cell else {
+        return Ok(Arc::new(orbit(sim, a, psi, n)?));
+    };
+    let v = cell.get_or_init(|| orbit(sim, a, psi, n).ok().map(|o| Arc::new(o) as Arc<dyn Any + Send + Sync>));
+    match v.clone().map(|v| v.downcast::<Orbit<R>>()) {
+        Some(Ok(o)) => Ok(o),
+        _ => Ok(Arc::new(orbit(sim, a, psi, n)?)),
+    }
+}
