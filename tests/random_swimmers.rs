@@ -13,10 +13,10 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use magswim::claims::engine::{Verdict, run_points, study};
-use magswim::claims::low_a::{Period, PeriodIntegral, period_integral};
+use magswim::claims::low_a::{PeriodIntegral, period_integral};
 use magswim::paper::low_a::period_formula;
-use magswim::claims::model::{IotaZeta, SvdFrames, iota_zeta_residuals, svd_residuals};
-use magswim::claims::{Claim, Point};
+use magswim::claims::model::{iota_zeta_residuals, svd_residuals};
+use magswim::claims::{Claim, Point, registry};
 use magswim::dynamics::Params;
 use magswim::linalg::{Mat3, Vec3};
 use magswim::real::{Mpfr, Real};
@@ -164,8 +164,9 @@ proptest! {
     /// (their studies, their verdicts) confirm on random swimmers over all ι.
     #[test]
     fn the_frame_claims_confirm_over_all_iota(sw in common::swimmer_wide()) {
-        for c in [&SvdFrames as &dyn Claim, &IotaZeta] {
-            let r = study(c, &sw, true).unwrap();
+        for id in ["swimmer/svd-frames", "swimmer/iota-zeta"] {
+            let c = registry::find(id).unwrap();
+            let r = study(c.as_ref(), &sw, true).unwrap();
             prop_assert_eq!(r.verdict, Verdict::Confirmed, "{}: {} for {:?}", r.claim, r.reason, sw);
         }
     }
@@ -253,12 +254,12 @@ proptest! {
     ) {
         let psi = periodic_psi(sw.d.iota, f64::from(u) / 1000.0, upper);
         let seq = |n: i32| -> Vec<Point> { (0..n).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect() };
-        let mut r = run_points(&Period, &sw, &seq(9)).unwrap();
+        let mut r = run_points(period_claim().as_ref(), &sw, &seq(9)).unwrap();
         // a sign change of the error deep in the sequence (the O(1) term of
         // the period nearly cancels on some bodies at ψ > π/2) leaves too few
         // points beyond it: three halvings more, and then it must confirm
         if r.verdict == Verdict::Inconclusive && r.reason.contains("changes sign") {
-            r = run_points(&Period, &sw, &seq(12)).unwrap();
+            r = run_points(period_claim().as_ref(), &sw, &seq(12)).unwrap();
         }
         prop_assert_eq!(r.verdict, Verdict::Confirmed, "ψ = {}: {} for {:?}", psi, r.reason, sw);
     }
@@ -295,10 +296,15 @@ fn period_error_changes_sign_on_some_swimmers() {
         .unwrap();
     let psi = 2.86623430653209;
     let pts: Vec<Point> = (0..9).map(|k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)).collect();
-    let r = run_points(&Period, &sw, &pts).unwrap();
+    let r = run_points(period_claim().as_ref(), &sw, &pts).unwrap();
     let signed: Vec<f64> = r.points.iter().map(|p| p.predicted[0] - p.measured[0]).collect();
     assert!(signed[0] > 1.0 && signed[2] < -0.3, "{signed:?}");
     assert!((signed[5] + 1.3).abs() < 0.1, "{signed:?}");
     assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
     assert!(r.reason.contains("changes sign"), "{}", r.reason);
+}
+
+/// The registered `low-a/period`.
+fn period_claim() -> Box<dyn Claim> {
+    registry::find("low-a/period").unwrap()
 }

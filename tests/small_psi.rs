@@ -9,9 +9,7 @@ mod common;
 use std::f64::consts::PI;
 
 use magswim::claims::engine::{Verdict, check, study};
-use magswim::claims::small_psi::{
-    self, DetIdentity, FieldInMagneticFrame, FirstOrderEq, OrbitClaim, RhsExpansion, SecondOrderEq, What, ZerothSol,
-};
+use magswim::claims::small_psi::{self, DetIdentity, OrbitClaim, What};
 use magswim::paper::small_psi::{FirstOrder, SecondOrder, centre, m_first, radius};
 use magswim::claims::{Claim, Point};
 use magswim::fit;
@@ -53,9 +51,9 @@ fn every_small_psi_claim_on_the_paper_helix() {
 fn printed_formulas_fail_by_whole_orders() {
     let sw = Swimmer::paper_helix();
     for (claim, order_at_most) in [
-        (Box::new(RhsExpansion { corrected: false }) as Box<dyn Claim>, 2.1),
-        (Box::new(ZerothSol { corrected: false }), 1.1),
-        (Box::new(FieldInMagneticFrame { corrected: false }), 2.1),
+        (claim("small-psi/rhs-expansion"), 2.1),
+        (claim("small-psi/zeroth-sol"), 1.1),
+        (claim("small-psi/field-magnetic-frame"), 2.1),
         (Box::new(OrbitClaim { what: What::Centre { corrected: false } }), 1.1),
         (Box::new(OrbitClaim { what: What::Radius { corrected: false } }), 1.1),
         (Box::new(OrbitClaim { what: What::SecondOrder { corrected: false } }), 2.1),
@@ -137,11 +135,11 @@ proptest! {
         prop_assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
         let pt = Point::with_eps(a, 0.01f64.asin(), 0.01);
         let pairs: [(Box<dyn Claim>, Box<dyn Claim>); 5] = [
-            (Box::new(RhsExpansion { corrected: false }), Box::new(RhsExpansion { corrected: true })),
-            (Box::new(ZerothSol { corrected: false }), Box::new(ZerothSol { corrected: true })),
-            (Box::new(FirstOrderEq { corrected: false }), Box::new(FirstOrderEq { corrected: true })),
-            (Box::new(SecondOrderEq { corrected: false }), Box::new(SecondOrderEq { corrected: true })),
-            (Box::new(FieldInMagneticFrame { corrected: false }), Box::new(FieldInMagneticFrame { corrected: true })),
+            (claim("small-psi/rhs-expansion"), claim("small-psi/rhs-expansion/corrected")),
+            (claim("small-psi/zeroth-sol"), claim("small-psi/zeroth-sol/corrected")),
+            (claim("small-psi/first-order-eq"), claim("small-psi/first-order-eq/corrected")),
+            (claim("small-psi/second-order-eq"), claim("small-psi/second-order-eq/corrected")),
+            (claim("small-psi/field-magnetic-frame"), claim("small-psi/field-magnetic-frame/corrected")),
         ];
         for (printed, corrected) in &pairs {
             let r = check(printed.as_ref(), &sw, &pt).unwrap();
@@ -196,4 +194,9 @@ proptest! {
             }
         }
     }
+}
+
+/// The registered claim `id`.
+fn claim(id: &str) -> Box<dyn Claim> {
+    magswim::claims::registry::find(id).unwrap()
 }

@@ -968,7 +968,7 @@ mod tests {
         fn info(&self) -> &ClaimInfo {
             &self.info
         }
-        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), crate::claims::OutOfRegime> {
             Ok(())
         }
         fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {

@@ -6,6 +6,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use super::regime::OutOfRegime;
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{Model, Params};
 use crate::equilibria::{all_equilibria, newton};
@@ -65,7 +66,7 @@ impl Claim for Zeros {
     fn info(&self) -> &ClaimInfo {
         &ZEROS_INFO
     }
-    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
         Ok(())
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -160,7 +161,7 @@ impl Claim for CountChanges {
     fn info(&self) -> &ClaimInfo {
         &CC_INFO
     }
-    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
         Ok(())
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -217,12 +218,12 @@ impl Claim for LowAMatch {
     fn info(&self) -> &ClaimInfo {
         &LM_INFO
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         if pt.a > crate::tolerances::REGIME_FACTOR * sw.d.sigma2 {
-            return Err("a is not small".into());
+            return Err(OutOfRegime::ANotSmallPlain);
         }
         if sw.d.iota - (pt.psi - FRAC_PI_2).abs() < crate::tolerances::BOUNDARY_MARGIN {
-            return Err("ψ must be inside (π/2 − ι, π/2 + ι)".into());
+            return Err(OutOfRegime::NotEquilibriumPlain);
         }
         Ok(())
     }

@@ -49,6 +49,9 @@
 
 use std::f64::consts::{PI, TAU};
 
+use super::regime::{self, OutOfRegime};
+use super::regime::Regime;
+use super::table::{Design, Param, Row};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{Model, Params, lab_frame};
 use crate::error::ClaimError;
@@ -65,33 +68,65 @@ use crate::real::Real;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
 use crate::tolerances::{
-    GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN, HIGH_A_MIN_COS_PSI,
-    REGIME_FACTOR,
+    GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN,
 };
 
 /// All claims of section 4.
 pub fn claims() -> Vec<Box<dyn Claim>> {
     vec![
-        Box::new(G1),
-        Box::new(U1),
-        Box::new(G2),
-        Box::new(GuidingSystem),
-        Box::new(Alignment),
-        Box::new(XEquilibrium),
-        Box::new(Mismatch),
-        Box::new(Tau1),
-        Box::new(DriftRate),
+        Row::identity(&G1_INFO, G1).boxed(),
+        Row::identity(&U1_INFO, U1).boxed(),
+        Row::identity(&G2_INFO, G2).boxed(),
+        Row::new(
+            &GUIDE_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| study_grid(sw, quick, GUIDE_PSI)),
+            Rungs::new(Rung::Dop853Coarse, Rung::Dop853Fine),
+            GuidingSystem,
+        )
+        .boxed(),
+        // up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
+        // error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
+        // 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a
+        Row::new(
+            &ALIGN_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 })),
+            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64),
+            Alignment,
+        )
+        .boxed(),
+        Row::identity(&XEQ_INFO, XEquilibrium).boxed(),
+        Row::new(
+            &MISMATCH_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 })),
+            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64),
+            Mismatch,
+        )
+        .boxed(),
+        Row::identity(&TAU1_INFO, Tau1).boxed(),
+        // both signs of cos ψ in the quick study too: ς enters the drift rate
+        Row::new(
+            &DRIFT_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| {
+                DRIFT_PSIS
+                    .iter()
+                    .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
+                    .collect()
+            }),
+            Rungs::new(Rung::Dop853Fine, Rung::Mpfr192),
+            DriftRate,
+        )
+        .boxed(),
     ]
 }
 
-macro_rules! identity_boilerplate {
-    ($info:expr) => {
-        fn info(&self) -> &ClaimInfo {
-            &$info
-        }
-        identity_claim_boilerplate!();
-    };
-}
 
 // ---------------------------------------------------------------------- g1
 
@@ -125,9 +160,6 @@ impl Measure for G1 {
     }
 }
 
-impl Claim for G1 {
-    identity_boilerplate!(G1_INFO);
-}
 
 // ---------------------------------------------------------------------- u1
 
@@ -178,9 +210,6 @@ impl Measure for U1 {
     }
 }
 
-impl Claim for U1 {
-    identity_boilerplate!(U1_INFO);
-}
 
 // ---------------------------------------------------------------------- g2
 
@@ -220,9 +249,6 @@ impl Measure for G2 {
     }
 }
 
-impl Claim for G2 {
-    identity_boilerplate!(G2_INFO);
-}
 
 // ------------------------------------------------------------ x equilibrium
 
@@ -268,9 +294,6 @@ impl Measure for XEquilibrium {
     }
 }
 
-impl Claim for XEquilibrium {
-    identity_boilerplate!(XEQ_INFO);
-}
 
 // -------------------------------------------------------------------- τ̇⁽¹⁾
 
@@ -303,27 +326,12 @@ impl Measure for Tau1 {
     }
 }
 
-impl Claim for Tau1 {
-    identity_boilerplate!(TAU1_INFO);
-}
 
 // ------------------------------------------------------- the dynamic claims
 
-/// The large-a regime of the dynamic claims: |cos ψ| ≥ [`HIGH_A_MIN_COS_PSI`]
-/// and 1/a ≤ [`REGIME_FACTOR`]·|cos ψ|/σ₁.
-pub fn high_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), String> {
-    let c = pt.psi.cos().abs();
-    if c.is_nan() || c < HIGH_A_MIN_COS_PSI {
-        return Err(format!(
-            "|cos ψ| = {c:.3} < {HIGH_A_MIN_COS_PSI}: near ψ = π/2 the relaxation rate |cos ψ|·λ_min(A) and the first-order dynamics vanish"
-        ));
-    }
-    let lim = sw.d.sigma1 / (REGIME_FACTOR * c);
-    if pt.a >= lim {
-        Ok(())
-    } else {
-        Err(format!("a = {} is not ≫ σ₁/|cos ψ|; the large-a regime is taken as a ≥ σ₁/({REGIME_FACTOR}·|cos ψ|) = {lim:.4}", pt.a))
-    }
+/// The large-a regime of the dynamic claims ([`regime::large_a`]).
+pub fn high_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    regime::large_a(sw, pt)
 }
 
 /// a₀ = 25σ₁ rounded to one significant digit: the first a of the studies
@@ -373,19 +381,6 @@ fn angle<R: Real>(u: &Vec3<R>, v: &Vec3<R>) -> R {
     u.cross(v).norm().atan2(&u.dot(v))
 }
 
-macro_rules! dynamic_boilerplate {
-    ($info:expr) => {
-        fn info(&self) -> &ClaimInfo {
-            &$info
-        }
-        fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
-            high_a_regime(sw, pt)
-        }
-        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-            1.0 / pt.a
-        }
-    };
-}
 
 // ---------------------------------------------------------- guiding system
 
@@ -463,15 +458,6 @@ impl Measure for GuidingSystem {
     }
 }
 
-impl Claim for GuidingSystem {
-    dynamic_boilerplate!(GUIDE_INFO);
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_grid(sw, quick, GUIDE_PSI)
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Coarse, Rung::Dop853Fine)
-    }
-}
 
 /// ψ of the guiding-system study: sin²ψ = 0.71 makes the drift (∝ sin²ψ)
 /// turn the frame by ~0.8 rad over the horizon on the paper's helix.
@@ -515,18 +501,6 @@ impl Measure for Alignment {
     }
 }
 
-impl Claim for Alignment {
-    dynamic_boilerplate!(ALIGN_INFO);
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 })
-    }
-    /// Up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
-    /// error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
-    /// 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a.
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
-    }
-}
 
 // ----------------------------------------------------------------- mismatch
 
@@ -579,18 +553,6 @@ impl Measure for Mismatch {
     }
 }
 
-impl Claim for Mismatch {
-    dynamic_boilerplate!(MISMATCH_INFO);
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 })
-    }
-    /// Up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
-    /// error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
-    /// 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a.
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
-    }
-}
 
 // --------------------------------------------------------------- drift rate
 
@@ -695,19 +657,6 @@ impl Measure for DriftRate {
     }
 }
 
-impl Claim for DriftRate {
-    dynamic_boilerplate!(DRIFT_INFO);
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        // both signs of cos ψ in the quick study too: ς enters the drift rate
-        DRIFT_PSIS
-            .iter()
-            .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
-            .collect()
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::Mpfr192)
-    }
-}
 
 #[cfg(test)]
 mod tests {

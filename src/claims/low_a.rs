@@ -21,6 +21,9 @@
 
 use std::f64::consts::{FRAC_PI_2, LN_2, PI};
 
+use super::regime::{OutOfRegime, equilibrium_side, small_a};
+use super::regime::{Regime, Side};
+use super::table::{Design, Param, Row};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::classify::classify;
 use crate::dynamics::{Model, q_from_e3_b};
@@ -34,18 +37,18 @@ use crate::paper::numerics::PAPER_BOUNDS;
 use crate::real::Real;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::{Derived, Swimmer};
-use crate::tolerances::{BOUNDARY_MARGIN, MIN_IOTA_INFINITE_PERIOD, REGIME_FACTOR};
+use crate::tolerances::{BOUNDARY_MARGIN, MIN_IOTA_INFINITE_PERIOD};
 
 /// All claims of section 3.
 pub fn claims() -> Vec<Box<dyn Claim>> {
     vec![
-        Box::new(InnerAlignment),
-        Box::new(Pb1),
-        Box::new(LambdaOde),
+        low_a_row(&INNER_INFO, InnerAlignment),
+        low_a_row(&PB1_INFO, Pb1),
+        low_a_row(&LAMBDA_INFO, LambdaOde),
         Box::new(RegimeBoundary { closing_sentence: false }),
         Box::new(RegimeBoundary { closing_sentence: true }),
         Box::new(Equilibrium),
-        Box::new(Period),
+        low_a_row(&PERIOD_INFO, Period),
         Box::new(PeriodIntegral { corrected: false }),
         Box::new(PeriodIntegral { corrected: true }),
         Box::new(InfinitePeriod),
@@ -55,42 +58,11 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
 
 // ------------------------------------------------------- shared pieces
 
-/// The small-a regime: a ≤ [`REGIME_FACTOR`]·min(σ₁, σ₂) (the paper: "a ≪ min{σ₁, σ₂}").
-fn small_a(sw: &Swimmer, pt: &Point) -> Result<(), String> {
-    let lim = REGIME_FACTOR * sw.d.sigma2.min(sw.d.sigma1);
-    if pt.a <= lim {
-        Ok(())
-    } else {
-        Err(format!("a = {} is not ≪ min(σ₁, σ₂) = {:.4}; the small-a regime is taken as a ≤ {lim:.4}", pt.a, sw.d.sigma2))
-    }
-}
-
-/// ψ at least [`BOUNDARY_MARGIN`] outside \[π/2 − ι, π/2 + ι\] (periodic side).
-fn periodic_side(sw: &Swimmer, psi: f64) -> Result<(), String> {
-    let dist = (psi - FRAC_PI_2).abs() - sw.d.iota;
-    if dist >= BOUNDARY_MARGIN {
-        Ok(())
-    } else {
-        Err(format!(
-            "ψ = {psi} is within {BOUNDARY_MARGIN} of, or inside, [π/2 − ι, π/2 + ι] = [{:.4}, {:.4}] where the motion is not periodic",
-            FRAC_PI_2 - sw.d.iota,
-            FRAC_PI_2 + sw.d.iota
-        ))
-    }
-}
-
-/// ψ at least [`BOUNDARY_MARGIN`] inside (π/2 − ι, π/2 + ι) (equilibrium side).
-fn equilibrium_side(sw: &Swimmer, psi: f64) -> Result<(), String> {
-    let dist = sw.d.iota - (psi - FRAC_PI_2).abs();
-    if dist >= BOUNDARY_MARGIN {
-        Ok(())
-    } else {
-        Err(format!(
-            "ψ = {psi} is not {BOUNDARY_MARGIN} inside (π/2 − ι, π/2 + ι) = ({:.4}, {:.4}) where the relative equilibria are",
-            FRAC_PI_2 - sw.d.iota,
-            FRAC_PI_2 + sw.d.iota
-        ))
-    }
+/// A claim of the periodic side at small a: measured over [`study_grid`] at
+/// the two ψ of [`study_psis`], on the rungs up to 128 bits.
+fn low_a_row<M: Measure + 'static>(info: &'static ClaimInfo, measure: M) -> Box<dyn Claim> {
+    let design = Design::study(|sw, quick| study_grid(sw, quick, &study_psis(sw)));
+    Row::new(info, Regime::SmallA(Side::Periodic), Param::A, design, Rungs::new(Rung::Dop853Coarse, Rung::Mpfr128), measure).boxed()
 }
 
 /// The ψ of the studies on the periodic side: the middle of (0, π/2 − ι)
@@ -123,26 +95,6 @@ fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: 
     Ok(times.into_iter().zip(qs).collect())
 }
 
-macro_rules! low_a_boilerplate {
-    ($info:expr) => {
-        fn info(&self) -> &ClaimInfo {
-            &$info
-        }
-        fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
-            small_a(sw, pt)?;
-            periodic_side(sw, pt.psi)
-        }
-        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-            pt.a
-        }
-        fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-            study_grid(sw, quick, &study_psis(sw))
-        }
-        fn rungs(&self) -> $crate::sim::Rungs {
-            $crate::sim::Rungs::new($crate::sim::Rung::Dop853Coarse, $crate::sim::Rung::Mpfr128)
-        }
-    };
-}
 
 // ------------------------------------------------------- inner alignment
 
@@ -198,9 +150,6 @@ impl Measure for InnerAlignment {
     }
 }
 
-impl Claim for InnerAlignment {
-    low_a_boilerplate!(INNER_INFO);
-}
 
 // ------------------------------------------------------------------- P B¹
 
@@ -238,9 +187,6 @@ impl Measure for Pb1 {
     }
 }
 
-impl Claim for Pb1 {
-    low_a_boilerplate!(PB1_INFO);
-}
 
 // -------------------------------------------------------------- λ equation
 
@@ -285,9 +231,6 @@ impl Measure for LambdaOde {
     }
 }
 
-impl Claim for LambdaOde {
-    low_a_boilerplate!(LAMBDA_INFO);
-}
 
 // --------------------------------------------------------- regime boundary
 
@@ -360,12 +303,12 @@ impl Claim for RegimeBoundary {
     fn info(&self) -> &ClaimInfo {
         if self.closing_sentence { &RB2_INFO } else { &RB_INFO }
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         small_a(sw, pt)?;
         let iota = sw.d.iota;
         let near = |b: f64| (pt.psi - b).abs() < BOUNDARY_MARGIN;
         if near(FRAC_PI_2 - iota) || near(FRAC_PI_2 + iota) || near(iota) || near(PI - iota) {
-            return Err(format!("ψ = {} is within {BOUNDARY_MARGIN} of a boundary (π/2 ± ι or ι, π − ι)", pt.psi));
+            return Err(OutOfRegime::NearBoundary { psi: pt.psi });
         }
         Ok(())
     }
@@ -449,7 +392,7 @@ impl Claim for Equilibrium {
     fn info(&self) -> &ClaimInfo {
         &EQ_INFO
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         small_a(sw, pt)?;
         equilibrium_side(sw, pt.psi)
     }
@@ -488,9 +431,6 @@ impl Measure for Period {
     }
 }
 
-impl Claim for Period {
-    low_a_boilerplate!(PERIOD_INFO);
-}
 
 // ---------------------------------------------------------- period integral
 
@@ -558,11 +498,11 @@ impl Claim for PeriodIntegral {
     fn info(&self) -> &ClaimInfo {
         if self.corrected { &PIC_INFO } else { &PI_INFO }
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         if (pt.psi - FRAC_PI_2).abs() > sw.d.iota {
             Ok(())
         } else {
-            Err("inside [π/2 − ι, π/2 + ι] the integrand has poles on the real axis".into())
+            Err(OutOfRegime::PolesOnAxis)
         }
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -611,15 +551,12 @@ impl Claim for InfinitePeriod {
     fn info(&self) -> &ClaimInfo {
         &INF_INFO
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         small_a(sw, pt)?;
         if sw.d.iota < MIN_IOTA_INFINITE_PERIOD {
-            return Err(format!(
-                "ι = {:.4} < {MIN_IOTA_INFINITE_PERIOD}: the δψ^(−1/2) law needs δψ ≪ ι (for δψ ≫ 2ι even (periodlowa) gives δψ^(−1)), out of reach at affordable a for so narrow a band",
-                sw.d.iota
-            ));
+            return Err(OutOfRegime::NarrowBand { iota: sw.d.iota });
         }
-        if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err("ψ must be on the periodic side".into()) }
+        if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err(OutOfRegime::NotPeriodic) }
     }
     fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64 {
         (pt.psi - FRAC_PI_2).abs() - sw.d.iota
@@ -677,15 +614,15 @@ impl Claim for PaperErrorBounds {
     fn info(&self) -> &ClaimInfo {
         &PEB_INFO
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         if sw.name != "paper-helix" {
-            return Err("the bounds are the paper's, for its helix".into());
+            return Err(OutOfRegime::NotPaperHelix { what: "the bounds are the paper's, for its helix" });
         }
         let Some(b) = PAPER_BOUNDS.iter().find(|b| (b.0 - pt.a).abs() < 1e-12) else {
-            return Err("a must be one of 10⁻³, 0.0159, 0.0208".into());
+            return Err(OutOfRegime::NotListed { what: "a must be one of 10⁻³, 0.0159, 0.0208" });
         };
         let (lo, hi) = (FRAC_PI_2 - sw.d.iota - b.2, FRAC_PI_2 + sw.d.iota + b.3);
-        if pt.psi < lo || pt.psi > hi { Ok(()) } else { Err(format!("ψ must lie outside [{lo:.4}, {hi:.4}]")) }
+        if pt.psi < lo || pt.psi > hi { Ok(()) } else { Err(OutOfRegime::InsideExcluded { lo, hi }) }
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
         pt.psi

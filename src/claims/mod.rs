@@ -20,25 +20,6 @@
 /// A generic point for the algebraic claims (they do not depend on a or ψ).
 pub(crate) const ANY: Point = Point { a: 1.0, psi: 1.0, eps: None };
 
-/// The [`Claim`] methods every identity claim shares: it applies everywhere,
-/// has no asymptotic parameter, is checked once at [`ANY`], at the top rung
-/// (256 bits). Defined before the modules so that all of them can use it.
-macro_rules! identity_claim_boilerplate {
-    () => {
-        fn applies(&self, _sw: &$crate::swimmer::Swimmer, _pt: &$crate::claims::Point) -> Result<(), String> {
-            Ok(())
-        }
-        fn param_value(&self, _sw: &$crate::swimmer::Swimmer, _pt: &$crate::claims::Point) -> f64 {
-            f64::NAN
-        }
-        fn study_points(&self, _sw: &$crate::swimmer::Swimmer, _quick: bool) -> Vec<$crate::claims::Point> {
-            vec![$crate::claims::ANY]
-        }
-        fn rungs(&self) -> $crate::sim::Rungs {
-            $crate::sim::Rungs::new($crate::sim::Rung::TOP, $crate::sim::Rung::TOP)
-        }
-    };
-}
 
 pub mod engine;
 pub mod equilibria;
@@ -47,11 +28,14 @@ pub mod low_a;
 pub mod model;
 pub mod numerics;
 pub mod power;
+pub mod regime;
+pub mod table;
 pub mod registry;
 pub mod small_psi;
 pub mod so3;
 
 use crate::error::ClaimError;
+pub use regime::OutOfRegime;
 use crate::real::{Mpfr, Real};
 use crate::sim::{Accuracy, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
@@ -344,7 +328,7 @@ pub trait Claim: Measured {
     /// What it says.
     fn info(&self) -> &ClaimInfo;
     /// `Ok` when `pt` lies in the claim's regime, else why not.
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String>;
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime>;
     /// The value of the asymptotic parameter at `pt` (the x of the study).
     fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64;
     /// The points of the convergence study (or of the sweep).

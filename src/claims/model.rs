@@ -1,6 +1,9 @@
 //! Claims of section 2 (the model and its forms) and appendix B (the
 //! example swimmer).
 
+use super::regime::OutOfRegime;
+use super::regime::Regime;
+use super::table::{Design, Param, Row};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{EbForm, Form, LabForm, QForm, QuatForm, time_reversal_partner};
 use crate::error::ClaimError;
@@ -15,17 +18,16 @@ use crate::swimmer::{MatrixKind, Swimmer};
 /// All claims of this module.
 pub fn claims() -> Vec<Box<dyn Claim>> {
     vec![
-        Box::new(SymmetrisedMobility),
-        Box::new(SvdFrames),
-        Box::new(IotaZeta),
+        Row::identity(&SYMM_INFO, SymmetrisedMobility).boxed(),
+        Row::identity(&SVD_INFO, SvdFrames).boxed(),
+        Row::identity(&IZ_INFO, IotaZeta).boxed(),
         Box::new(PaperHelix),
-        Box::new(FormsEquivalence),
-        Box::new(QuaternionCorrection),
-        Box::new(TimeReversal),
+        forms_row(&EQ_INFO, FormsEquivalence),
+        forms_row(&QC_INFO, QuaternionCorrection),
+        Row::identity(&TR_INFO, TimeReversal).boxed(),
     ]
 }
 
-/// A generic point for the algebraic claims (they do not depend on a, ψ).
 /// `swimmer/symmetrised-mobility` (app-swimmer).
 ///
 /// M = ½D⁻¹ + ½D⁻ᵀ; M₂₂ symmetric positive definite. Checked at 256 bits:
@@ -93,12 +95,6 @@ impl Measure for SymmetrisedMobility {
     }
 }
 
-impl Claim for SymmetrisedMobility {
-    fn info(&self) -> &ClaimInfo {
-        &SYMM_INFO
-    }
-    identity_claim_boilerplate!();
-}
 
 /// `swimmer/svd-frames` (sec-Pmat, singvecttheory).
 ///
@@ -146,12 +142,6 @@ impl Measure for SvdFrames {
     }
 }
 
-impl Claim for SvdFrames {
-    fn info(&self) -> &ClaimInfo {
-        &SVD_INFO
-    }
-    identity_claim_boilerplate!();
-}
 
 /// `swimmer/iota-zeta` (sec-Pmat): η₀ = cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂)
 /// with ι ∈ \[0, π/2), ζ ∈ \[0, 2π). Predicted: the components of the right
@@ -210,12 +200,6 @@ impl Measure for IotaZeta {
     }
 }
 
-impl Claim for IotaZeta {
-    fn info(&self) -> &ClaimInfo {
-        &IZ_INFO
-    }
-    identity_claim_boilerplate!();
-}
 
 /// `swimmer/paper-helix` (app-swimmer): for the example helix the minimal
 /// singular value is σ₂ = 0.0497 — to the 4 digits printed, so
@@ -243,8 +227,8 @@ impl Claim for PaperHelix {
     fn info(&self) -> &ClaimInfo {
         &PH_INFO
     }
-    fn applies(&self, sw: &Swimmer, _pt: &Point) -> Result<(), String> {
-        if sw.name == "paper-helix" { Ok(()) } else { Err("the printed σ₂ is that of the paper's helix".into()) }
+    fn applies(&self, sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
+        if sw.name == "paper-helix" { Ok(()) } else { Err(OutOfRegime::NotPaperHelix { what: "the printed σ₂ is that of the paper's helix" }) }
     }
     fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
         f64::NAN
@@ -269,8 +253,7 @@ impl Claim for PaperHelix {
 const FORMS_A: f64 = 0.5;
 const FORMS_PSI: f64 = 0.7;
 const FORMS_T: f64 = 40.0;
-/// Smallest DOP853 tolerance of the form checks (module text at
-/// `forms_claim_boilerplate`).
+/// Smallest DOP853 tolerance of the form checks (see [`forms_tolerance`]).
 const FORMS_MIN_TOL: f64 = 1e-10;
 
 fn forms_q0<R: Real>(prec: u32) -> Mat3<R> {
@@ -293,26 +276,22 @@ fn max_diff(a: &Mat3<f64>, b: &Mat3<f64>) -> f64 {
     a.sub(b).max_abs()
 }
 
-macro_rules! forms_claim_boilerplate {
-    () => {
-        fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
-            // below 10⁻¹⁰ the rounding error of f64, amplified along the
-            // motion, is no longer small against the tolerance
-            match pt.eps {
-                Some(e) if (FORMS_MIN_TOL..1.0).contains(&e) => Ok(()),
-                _ => Err(format!("give the DOP853 tolerance as --eps in [{FORMS_MIN_TOL:e}, 1)")),
-            }
-        }
-        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-            pt.eps.unwrap_or(f64::NAN)
-        }
-        fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-            forms_points(quick)
-        }
-        fn rungs(&self) -> $crate::sim::Rungs {
-            $crate::sim::Rungs::new($crate::sim::Rung::TaylorF64, $crate::sim::Rung::Mpfr128)
-        }
-    };
+/// The regime of the forms claims: the point's `eps` is the DOP853
+/// tolerance, in [[`FORMS_MIN_TOL`], 1) (below 10⁻¹⁰ the rounding error of
+/// f64, amplified along the motion, is no longer small against the
+/// tolerance).
+fn forms_tolerance(_sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    match pt.eps {
+        Some(e) if (FORMS_MIN_TOL..1.0).contains(&e) => Ok(()),
+        _ => Err(OutOfRegime::ParameterRange { hint: format!("give the DOP853 tolerance as --eps in [{FORMS_MIN_TOL:e}, 1)") }),
+    }
+}
+
+/// A forms claim: studied over the DOP853 tolerance ([`forms_points`]),
+/// measured with the reference from the Taylor rungs.
+fn forms_row<M: Measure + 'static>(info: &'static ClaimInfo, measure: M) -> Box<dyn Claim> {
+    let design = Design::study(|_, quick| forms_points(quick));
+    Row::new(info, Regime::Custom(forms_tolerance), Param::OwnEps, design, Rungs::new(Rung::TaylorF64, Rung::Mpfr128), measure).boxed()
 }
 
 /// `forms/equivalence` (syses, sysQ, syseB, jumptoQ): the lab-frame form, the
@@ -364,12 +343,6 @@ impl Measure for FormsEquivalence {
     }
 }
 
-impl Claim for FormsEquivalence {
-    fn info(&self) -> &ClaimInfo {
-        &EQ_INFO
-    }
-    forms_claim_boilerplate!();
-}
 
 /// `forms/quaternion-correction` (quaternion form corrected): with a unit
 /// initial quaternion the corrected form keeps ‖q‖ = 1 and has the same
@@ -406,12 +379,6 @@ impl Measure for QuaternionCorrection {
     }
 }
 
-impl Claim for QuaternionCorrection {
-    fn info(&self) -> &ClaimInfo {
-        &QC_INFO
-    }
-    forms_claim_boilerplate!();
-}
 
 /// `forms/time-reversal-symmetry` (subsec-numsol): (sysQ) is invariant under
 /// Q(t) ↦ Q(−t) R₂(π). With Q̃(t) = Q(−t)R, R = R₂(π) = diag(−1, 1, −1),
@@ -457,10 +424,4 @@ impl Measure for TimeReversal {
     }
 }
 
-impl Claim for TimeReversal {
-    fn info(&self) -> &ClaimInfo {
-        &TR_INFO
-    }
-    identity_claim_boilerplate!();
-}
 

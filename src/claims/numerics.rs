@@ -3,6 +3,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use super::regime::OutOfRegime;
 use super::{Claim, ClaimInfo, ClaimKind, Measure, Point, Raw};
 use crate::campaign::{Budget, EQ_OR_PERIODIC, PointSummary, RegimeData, run_point};
 use crate::error::ClaimError;
@@ -77,7 +78,7 @@ impl Claim for LongTimeBehaviour {
     fn info(&self) -> &ClaimInfo {
         &INFO
     }
-    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), String> {
+    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
         Ok(())
     }
     fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {

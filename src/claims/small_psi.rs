@@ -56,6 +56,9 @@ use std::sync::Arc;
 
 use rayon::prelude::*;
 
+use super::regime::{OutOfRegime, eps_of, small_eps};
+use super::regime::Regime;
+use super::table::{Design, Param, Row};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{Model, Params};
 use crate::error::ClaimError;
@@ -73,19 +76,19 @@ use crate::tolerances::REGIME_FACTOR;
 /// All claims of section 5.
 pub fn claims() -> Vec<Box<dyn Claim>> {
     vec![
-        Box::new(RhsExpansion { corrected: false }),
-        Box::new(RhsExpansion { corrected: true }),
-        Box::new(ZerothSol { corrected: false }),
-        Box::new(ZerothSol { corrected: true }),
-        Box::new(FirstOrderEq { corrected: false }),
-        Box::new(FirstOrderEq { corrected: true }),
+        eps_row(false, (&RHSC_INFO, &RHS_INFO), RhsExpansion { corrected: false }),
+        eps_row(true, (&RHSC_INFO, &RHS_INFO), RhsExpansion { corrected: true }),
+        eps_row(false, (&ZSC_INFO, &ZS_INFO), ZerothSol { corrected: false }),
+        eps_row(true, (&ZSC_INFO, &ZS_INFO), ZerothSol { corrected: true }),
+        eps_row(false, (&FOEC_INFO, &FOE_INFO), FirstOrderEq { corrected: false }),
+        eps_row(true, (&FOEC_INFO, &FOE_INFO), FirstOrderEq { corrected: true }),
         Box::new(OrbitClaim { what: What::U1 }),
         Box::new(OrbitClaim { what: What::Tau1 { corrected: false } }),
         Box::new(OrbitClaim { what: What::Tau1 { corrected: true } }),
         Box::new(Limits { large_a: true }),
         Box::new(Limits { large_a: false }),
-        Box::new(SecondOrderEq { corrected: false }),
-        Box::new(SecondOrderEq { corrected: true }),
+        eps_row(false, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: false }),
+        eps_row(true, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: true }),
         Box::new(OrbitClaim { what: What::MagneticFrame }),
         Box::new(DetIdentity),
         Box::new(OrbitClaim { what: What::Centre { corrected: false } }),
@@ -95,8 +98,8 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Box::new(OrbitClaim { what: What::SecondOrder { corrected: false } }),
         Box::new(OrbitClaim { what: What::SecondOrder { corrected: true } }),
         Box::new(PhaseDrift),
-        Box::new(FieldInMagneticFrame { corrected: false }),
-        Box::new(FieldInMagneticFrame { corrected: true }),
+        eps_row(false, (&FIELDC_INFO, &FIELD_INFO), FieldInMagneticFrame { corrected: false }),
+        eps_row(true, (&FIELDC_INFO, &FIELD_INFO), FieldInMagneticFrame { corrected: true }),
     ]
 }
 
@@ -123,20 +126,6 @@ pub const STUDY_EPS_QUICK: [f64; 6] = [
 // ---------------------------------------------------------- the orbit
 
 // -------------------------------------------------------- regime, points
-
-/// ε of a point: `eps` for a sweep, sin ψ for a block.
-fn eps_of(pt: &Point) -> f64 {
-    pt.eps.unwrap_or_else(|| pt.psi.sin())
-}
-
-fn small_eps(pt: &Point) -> Result<(), String> {
-    let e = eps_of(pt);
-    if e > 0.0 && e <= REGIME_FACTOR {
-        Ok(())
-    } else {
-        Err(format!("ε = sin ψ = {e} is not ≪ 1; the small-sin ψ regime is taken as ε ≤ {REGIME_FACTOR}"))
-    }
-}
 
 /// The blocks (a, ψ) of a point (module docs): for a sweep, the a of the
 /// sweep up to the point's own a.
@@ -463,7 +452,7 @@ impl Claim for OrbitClaim {
             What::SecondOrder { corrected: true } => &SECONDC_INFO,
         }
     }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         small_eps(pt)
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -537,15 +526,15 @@ impl Claim for Limits {
     fn info(&self) -> &ClaimInfo {
         if self.large_a { &LIM_HI_INFO } else { &LIM_LO_INFO }
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         small_eps(pt)?;
         let (s1, s2) = (sw.d.sigma1, sw.d.sigma2);
         if self.large_a {
-            if 1.0 / pt.a <= REGIME_FACTOR / s1 { Ok(()) } else { Err(format!("a = {} is not ≫ σ₁ = {s1:.4}", pt.a)) }
+            if 1.0 / pt.a <= REGIME_FACTOR / s1 { Ok(()) } else { Err(OutOfRegime::ANotLargeSigma1 { a: pt.a, sigma1: s1 }) }
         } else if pt.a <= REGIME_FACTOR * s2 {
             Ok(())
         } else {
-            Err(format!("a = {} is not ≪ σ₂ = {s2:.4}", pt.a))
+            Err(OutOfRegime::ANotSmallSigma2 { a: pt.a, sigma2: s2 })
         }
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -654,7 +643,7 @@ impl Claim for PhaseDrift {
     fn info(&self) -> &ClaimInfo {
         &DRIFT_INFO
     }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         small_eps(pt)
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
@@ -763,8 +752,8 @@ impl Claim for DetIdentity {
     fn info(&self) -> &ClaimInfo {
         &DET_INFO
     }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
-        if pt.a > 0.0 && pt.a.is_finite() { Ok(()) } else { Err("a must be positive".into()) }
+    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+        if pt.a > 0.0 && pt.a.is_finite() { Ok(()) } else { Err(OutOfRegime::ANotPositive) }
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
         pt.a
@@ -789,31 +778,24 @@ fn both_psi(eps: f64) -> [f64; 2] {
     [s, PI - s]
 }
 
-macro_rules! eps_boilerplate {
-    ($corrected:expr, $printed:expr) => {
-        fn info(&self) -> &ClaimInfo {
-            if self.corrected { $corrected } else { $printed }
-        }
-        fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
-            small_eps(pt)
-        }
-        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-            eps_of(pt)
-        }
-        fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-            // evaluations of formulas along the exact motion, cheap: the quick
-            // study is the full one less its last halving
+/// An expansion identity in ε, checked along the exact motion at fixed
+/// states: ε = 0.1 halved 7 times (quick: 6), at a = 1, both signs ς, at the
+/// top rung (256 bits). These are evaluations of formulas, cheap: the quick
+/// study is the full one less its last halving. `corrected` picks the row of
+/// the correction.
+fn eps_row<M: Measure + 'static>(corrected: bool, infos: (&'static ClaimInfo, &'static ClaimInfo), measure: M) -> Box<dyn Claim> {
+    let info = if corrected { infos.0 } else { infos.1 };
+    let design = Design::with_local(
+        |_, quick| {
             let n = if quick { 7 } else { 8 };
             (0..n).map(|k| 0.1 / 2f64.powi(k)).map(|e| Point::with_eps(1.0, e.asin(), e)).collect()
-        }
-        fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
+        },
+        |_, pt| {
             let e = eps_of(pt);
             LOCAL_EPS_FACTORS.iter().map(|f| Point::with_eps(pt.a, (e * f).asin(), e * f)).collect()
-        }
-        fn rungs(&self) -> $crate::sim::Rungs {
-            $crate::sim::Rungs::new($crate::sim::Rung::Mpfr256, $crate::sim::Rung::Mpfr256)
-        }
-    };
+        },
+    );
+    Row::new(info, Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::TOP, Rung::TOP), measure).boxed()
 }
 
 /// `small-psi/rhs-expansion` (sys-smallpsi): the lab-frame equation
@@ -876,9 +858,6 @@ impl Measure for RhsExpansion {
     }
 }
 
-impl Claim for RhsExpansion {
-    eps_boilerplate!(&RHSC_INFO, &RHS_INFO);
-}
 
 /// `small-psi/zeroth-sol` (smallpsi-zeroth-sol): with τ = τ⁽⁰⁾ + ετ⁽¹⁾, the
 /// components of e₁, e₂ on β₁, β₂ (where u⁽¹⁾ × eᵢ⁽⁰⁾ ∥ β₀ contributes
@@ -946,9 +925,6 @@ impl Measure for ZerothSol {
     }
 }
 
-impl Claim for ZerothSol {
-    eps_boilerplate!(&ZSC_INFO, &ZS_INFO);
-}
 
 /// Fixed states (u⁽¹⁾ components, τ⁽¹⁾, t) of the equation claims.
 const STATES: [([f64; 2], f64, f64); 3] = [([0.8, -0.3], 0.6, 0.37), ([-0.2, 1.1], -1.4, 2.1), ([0.5, 0.9], 0.2, 5.3)];
@@ -1030,9 +1006,6 @@ impl Measure for FirstOrderEq {
     }
 }
 
-impl Claim for FirstOrderEq {
-    eps_boilerplate!(&FOEC_INFO, &FOE_INFO);
-}
 
 /// `small-psi/second-order-eq` (sec-smallpsi, second order): as printed,
 /// ςτ̇⁽²⁾β₀ + u̇⁽²⁾ + ςτ⁽¹⁾ u⁽¹⁾×β₀ + ½u⁽¹⁾×u̇⁽¹⁾ =
@@ -1114,9 +1087,6 @@ impl Measure for SecondOrderEq {
     }
 }
 
-impl Claim for SecondOrderEq {
-    eps_boilerplate!(&SOEC_INFO, &SOE_INFO);
-}
 
 /// `small-psi/field-magnetic-frame` (sec-smallpsi, after smallpsi-m mag):
 /// "in the magnetic frame, the magnetic field is [ε, 0, ς(1 + ε²/2)] + O(ε³)".
@@ -1160,9 +1130,6 @@ impl Measure for FieldInMagneticFrame {
     }
 }
 
-impl Claim for FieldInMagneticFrame {
-    eps_boilerplate!(&FIELDC_INFO, &FIELD_INFO);
-}
 
 #[cfg(test)]
 mod tests {

@@ -26,6 +26,7 @@
 //! (R(ε) by Rodrigues' formula), where an O(ε³) residual of 10⁻³⁰ is still
 //! 10⁴⁷ times the rounding error, and its order is fitted by the engine.
 
+use super::regime::OutOfRegime;
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::error::ClaimError;
 pub use crate::paper::so3::Variant;
@@ -237,10 +238,10 @@ impl Claim for Expansion {
             Variant::MatrixFormCorrected => &MATRIX_CORR_INFO,
         }
     }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), String> {
+    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         match pt.eps {
             Some(e) if e > 0.0 && e <= 0.5 => Ok(()),
-            _ => Err("give the expansion parameter as --eps in (0, 0.5]".into()),
+            _ => Err(OutOfRegime::ParameterRange { hint: "give the expansion parameter as --eps in (0, 0.5]".into() }),
         }
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {

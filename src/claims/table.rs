@@ -1,0 +1,131 @@
+//! The declarative form of a claim: a [`Row`] is what the paper says
+//! ([`ClaimInfo`]), where it applies ([`Regime`]), what the asymptotic
+//! parameter is ([`Param`]), where it is measured ([`Design`]), on which
+//! rungs of the accuracy ladder ([`Rungs`]), and the measurement itself (a
+//! [`Measure`]). A section's `claims()` lists its rows; a printed claim and
+//! its correction are two rows of the same measurement with a flag.
+
+use super::regime::{OutOfRegime, Regime, eps_of};
+use super::{Claim, ClaimInfo, Measure, Point, Raw};
+use crate::error::ClaimError;
+use crate::sim::{Rung, Rungs, Sim, SimReal};
+use crate::swimmer::Swimmer;
+
+/// The x of a convergence study, read off a point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    /// No asymptotic parameter (identities, classifications): NaN.
+    None,
+    /// The Mason number a.
+    A,
+    /// 1/a.
+    InvA,
+    /// ε: the point's `eps` for a sweep, sin ψ for a block.
+    Eps,
+    /// The point's own expansion parameter `eps` (NaN when absent).
+    OwnEps,
+    /// The cone angle ψ (sweeps in ψ).
+    Psi,
+}
+
+impl Param {
+    /// The value at `pt`.
+    pub fn value(self, pt: &Point) -> f64 {
+        match self {
+            Param::None => f64::NAN,
+            Param::A => pt.a,
+            Param::InvA => 1.0 / pt.a,
+            Param::Eps => eps_of(pt),
+            Param::OwnEps => pt.eps.unwrap_or(f64::NAN),
+            Param::Psi => pt.psi,
+        }
+    }
+}
+
+/// The points a claim is measured at: its study (quick or full) and,
+/// optionally, its own local study around a point for `check`.
+#[derive(Clone, Copy)]
+pub struct Design {
+    /// The points of the convergence study (`quick`: the shorter one).
+    pub study: fn(&Swimmer, bool) -> Vec<Point>,
+    /// The points of the local study around a point (`None`: the engine's
+    /// default, the parameter doubled and quadrupled).
+    pub local: Option<fn(&Swimmer, &Point) -> Vec<Point>>,
+}
+
+impl Design {
+    /// Measured once, at a generic point (algebraic identities).
+    pub const ONCE: Design = Design { study: |_, _| vec![super::ANY], local: None };
+    /// A study with the engine's default local study.
+    pub const fn study(study: fn(&Swimmer, bool) -> Vec<Point>) -> Design {
+        Design { study, local: None }
+    }
+    /// A study and a local study of its own.
+    pub const fn with_local(study: fn(&Swimmer, bool) -> Vec<Point>, local: fn(&Swimmer, &Point) -> Vec<Point>) -> Design {
+        Design { study, local: Some(local) }
+    }
+}
+
+/// One claim, declared (module docs).
+pub struct Row<M> {
+    /// What the paper says.
+    pub info: &'static ClaimInfo,
+    /// Where it applies.
+    pub regime: Regime,
+    /// The x of its studies.
+    pub param: Param,
+    /// Where it is measured.
+    pub design: Design,
+    /// The rungs of the ladder its measurements use.
+    pub rungs: Rungs,
+    /// The measurement.
+    pub measure: M,
+}
+
+impl<M: Measure> Row<M> {
+    /// An algebraic identity: everywhere, once, at the top rung (256 bits).
+    pub fn identity(info: &'static ClaimInfo, measure: M) -> Self {
+        Row { info, regime: Regime::Everywhere, param: Param::None, design: Design::ONCE, rungs: Rungs::new(Rung::TOP, Rung::TOP), measure }
+    }
+    /// A row with every field given.
+    pub fn new(info: &'static ClaimInfo, regime: Regime, param: Param, design: Design, rungs: Rungs, measure: M) -> Self {
+        Row { info, regime, param, design, rungs, measure }
+    }
+    /// Boxed, for a section's list.
+    pub fn boxed(self) -> Box<dyn Claim>
+    where
+        M: 'static,
+    {
+        Box::new(self)
+    }
+}
+
+impl<M: Measure> Measure for Row<M> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        self.measure.measure(sim, pt)
+    }
+}
+
+impl<M: Measure> Claim for Row<M> {
+    fn info(&self) -> &ClaimInfo {
+        self.info
+    }
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+        self.regime.check(sw, pt)
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        self.param.value(pt)
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        (self.design.study)(sw, quick)
+    }
+    fn local_points(&self, sw: &Swimmer, pt: &Point) -> Vec<Point> {
+        match self.design.local {
+            Some(f) => f(sw, pt),
+            None => vec![*pt],
+        }
+    }
+    fn rungs(&self) -> Rungs {
+        self.rungs
+    }
+}
