@@ -1,0 +1,311 @@
+//! Claims of section 4: asymptotic dynamics at large Mason number a.
+//!
+//! With $T = a t$ and $\varepsilon = 1/a$, (govhigha) is averaged by the
+//! near-identity transformation
+//!
+//! $$e_i = c_i + \varepsilon\\, u^{(1)}\times c_i + \dots \qquad \text{(nearidentity)},$$
+//!
+//! which turns it into the guiding system (guide) for the frame $c_i$:
+//!
+//! $$\frac{dc_i}{dt} = \big(g^{(1)} + \varepsilon\\, g^{(2)}\big)\times c_i, \qquad g^{(1)} = -\cos\psi\\, P c_3 \qquad \text{(g1)},$$
+//!
+//! $$g^{(2)} = \tfrac12 \sin^2\psi\\, \big(P(c_1\times P c_2) + P(P c_1\times c_2) - P c_1\times P c_2\big) \qquad \text{(g2)},$$
+//!
+//! with $u^{(1)} = \sin\psi\\, (-\sin T\\, P c_1 + \cos T\\, P c_2)$ (u1). The guiding
+//! system relaxes to $c_3 = \varsigma \beta_0$ ($\varsigma = \operatorname{sign}\cos\psi$),
+//! where the frame drifts slowly about the average field: $e_3 = \varsigma m + O(1/a)$,
+//! the mismatch $x$ of (govguideo1), and
+//!
+//! $$\dot\tau = -\varsigma\\, \frac{\sigma_1\sigma_2\sin^2\psi}{2 a\cos\iota} \qquad \text{(tau eq)}.$$
+//!
+//! # The claims
+//! | id | kind | what is measured |
+//! |---|---|---|
+//! | `high-a/g1` | identity | ⟨−P B⋆⟩_T by an exact quadrature vs (g1) |
+//! | `high-a/u1` | identity | ∂_T u⁽¹⁾ + P B⋆ + g⁽¹⁾ (spectral derivative), ⟨u⁽¹⁾⟩, periodicity |
+//! | `high-a/g2` | identity | ⟨right side of (highaexp2)⟩_T vs (g2), and vs g⁽²⁾(f) on (fasbetas) |
+//! | `high-a/x-equilibrium` | identity | the printed x vs the equilibrium of the x equations of (govguideo1) |
+//! | `high-a/tau1` | identity | h(f₁)·f₂ at the printed x vs the printed τ̇⁽¹⁾ |
+//! | `high-a/guiding-system` | exponent | max distance between (guide) and (govhigha) on t ≤ a/(σ₁σ₂), ∝ 1/a |
+//! | `high-a/alignment` | asymptotic | angle(e₃, ς m) after the transient, O(1/a) |
+//! | `high-a/mismatch` | asymptotic | a f₃ × (ē₃ − f₃) vs the printed x, absolute O(1/a) |
+//! | `high-a/drift-rate` | asymptotic | fitted slope of τ(t) vs (tau eq), relative O(1/a) |
+//!
+//! The identity claims are algebra and are checked at 256 bits (the last
+//! rung) at fixed-seed random frames, angles ψ and swimmers (the given
+//! swimmer and two random ones); `tests/high_a.rs` adds proptest cases. The
+//! averages over T are of trigonometric polynomials of degree ≤ 2 in T, and
+//! the uniform rule with [`QUAD_NODES`] nodes is exact for degree ≤ 7, so the
+//! quadrature adds nothing but rounding.
+//!
+//! # The regime of the dynamic claims
+//! 1/a ≤ [`REGIME_FACTOR`]·|cos ψ|/σ₁ (the expansion parameter is σ₁/a, and
+//! the first-order mismatch x carries 1/cos ψ) and |cos ψ| ≥
+//! [`HIGH_A_MIN_COS_PSI`]. The studies use a = a₀·2ᵏ with a₀ = 25σ₁ rounded
+//! to one significant digit (5 for the paper's helix): the problem is
+//! invariant under P → λP, a → λa, t → t/λ, so a/σ₁ is what matters, and
+//! the studies cost the same on every swimmer of the same σ₁/σ₂.
+//! Derivation and findings: `derivations/high-a.md`.
+
+use std::f64::consts::{PI, TAU};
+
+use super::regime::{self, OutOfRegime};
+use super::regime::Regime;
+use super::table::{Design, Param, Row};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use crate::dynamics::{Model, Params, lab_frame};
+use crate::error::ClaimError;
+use crate::integrate::dop853::{Dop853, Dop853Options};
+use crate::integrate::{Stepper, integrate_to};
+use crate::linalg::{Mat3, Vec3};
+use crate::measure::averaging::*;
+use crate::measure::cases::*;
+use crate::measure::drift::*;
+use crate::measure::guide::*;
+use crate::measure::transient;
+use crate::paper::high_a::*;
+use crate::real::Real;
+use crate::sim::{Rung, Rungs, Sim, SimReal};
+use crate::swimmer::Swimmer;
+use crate::tolerances::{
+    GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN,
+};
+
+mod algebra;
+pub use algebra::*;
+mod guiding;
+pub use guiding::*;
+mod alignment;
+pub use alignment::*;
+mod drift_rate;
+pub use drift_rate::*;
+
+/// All claims of section 4.
+pub fn claims() -> Vec<Box<dyn Claim>> {
+    vec![
+        Row::identity(&G1_INFO, G1).boxed(),
+        Row::identity(&U1_INFO, U1).boxed(),
+        Row::identity(&G2_INFO, G2).boxed(),
+        Row::new(
+            &GUIDE_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| study_grid(sw, quick, GUIDE_PSI)),
+            Rungs::new(Rung::Dop853Coarse, Rung::Dop853Fine),
+            GuidingSystem,
+        )
+        .boxed(),
+        // up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
+        // error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
+        // 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a
+        Row::new(
+            &ALIGN_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 })),
+            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64),
+            Alignment,
+        )
+        .boxed(),
+        Row::identity(&XEQ_INFO, XEquilibrium).boxed(),
+        Row::new(
+            &MISMATCH_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 })),
+            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64),
+            Mismatch,
+        )
+        .boxed(),
+        Row::identity(&TAU1_INFO, Tau1).boxed(),
+        // both signs of cos ψ in the quick study too: ς enters the drift rate
+        Row::new(
+            &DRIFT_INFO,
+            Regime::LargeA,
+            Param::InvA,
+            Design::study(|sw, quick| {
+                DRIFT_PSIS
+                    .iter()
+                    .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
+                    .collect()
+            }),
+            Rungs::new(Rung::Dop853Fine, Rung::Mpfr192),
+            DriftRate,
+        )
+        .boxed(),
+    ]
+}
+
+// ------------------------------------------------------- the dynamic claims
+
+/// The large-a regime of the dynamic claims ([`regime::large_a`]).
+pub fn high_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    regime::large_a(sw, pt)
+}
+
+/// a₀ = 25σ₁ rounded to one significant digit: the first a of the studies
+/// (5 for the paper's helix, whose σ₁ = 0.199).
+pub fn study_a0(sw: &Swimmer) -> f64 {
+    let x = 25.0 * sw.d.sigma1;
+    let e = 10f64.powf(x.log10().floor());
+    (x / e).round() * e
+}
+
+/// The points of a large-a study at ψ (and π − ψ in the full study, the
+/// other sign of cos ψ): the quick study a₀/2 … 4a₀, the full one a₀ … 8a₀,
+/// four values each (the cost of a point of the drift rate grows like
+/// a^1.7).
+pub fn study_grid(sw: &Swimmer, quick: bool, psi: f64) -> Vec<Point> {
+    study_grid_n(sw, quick, psi, 4)
+}
+
+/// As [`study_grid`] with `n` values of a per ψ, for the claims whose cost
+/// grows only like a (one field period after an a-independent transient):
+/// their O(1/a) error must fall below a wrong constant of 1 %, which takes
+/// a up to 16a₀ (quick) and 64a₀ (full).
+pub fn study_grid_n(sw: &Swimmer, quick: bool, psi: f64, n: usize) -> Vec<Point> {
+    let a0 = study_a0(sw);
+    let (first, psis) = if quick { (0.5 * a0, vec![psi]) } else { (a0, vec![psi, PI - psi]) };
+    psis.into_iter().flat_map(|psi| (0..n).map(move |k| Point::new(first * 2f64.powi(k as i32), psi))).collect()
+}
+
+/// a₀·2ᵏ, k = 0 … n−1.
+pub fn study_as(sw: &Swimmer, n: usize) -> Vec<f64> {
+    let a0 = study_a0(sw);
+    (0..n).map(|k| a0 * 2f64.powi(k as i32)).collect()
+}
+
+/// Q at t₀ + k·(2π/a)/n, k = 0 … n−1 (one field period), from Q(0) = q0.
+fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
+    let a = model.params.a.clone();
+    let two_pi = R::pi(sim.prec()) * &a.like(2.0);
+    let times: Vec<R> =
+        (0..n).map(|k| sim.num(t0) + &(two_pi.clone() * &a.like(k as f64) / &(a.clone() * &a.like(n as f64)))).collect();
+    let qs = sim.sample(model, q0, &sim.num(0.0), &times)?;
+    Ok(times.into_iter().zip(qs).collect())
+}
+
+/// The angle between two vectors, atan2(|u × v|, u·v).
+fn angle<R: Real>(u: &Vec3<R>, v: &Vec3<R>) -> R {
+    u.cross(v).norm().atan2(&u.dot(v))
+}
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::FRAC_PI_2;
+
+    use crate::measure::transient::guide_relaxation_rate;
+    use super::*;
+    use crate::real::Mpfr;
+
+    #[test]
+    fn spectral_derivative_is_exact_up_to_degree_n_over_2_minus_1() {
+        let n = 8;
+        let t = nodes::<f64>(n, 53);
+        let f = |t: f64, k: f64| Vec3([(k * t).sin(), (k * t).cos(), 0.3]);
+        for k in [1.0, 2.0, 3.0] {
+            let v: Vec<Vec3<f64>> = t.iter().map(|&tj| f(tj, k)).collect();
+            for (tj, d) in t.iter().zip(spectral_derivative(&v)) {
+                let exact = Vec3([k * (k * tj).cos(), -k * (k * tj).sin(), 0.0]);
+                assert!(d.sub(&exact).max_abs() < 1e-13, "degree {k}");
+            }
+        }
+        // degree 5 aliases to degree 3 on 8 nodes: the derivative is wrong
+        let v: Vec<Vec3<f64>> = t.iter().map(|&tj| f(tj, 5.0)).collect();
+        let worst = t.iter().zip(spectral_derivative(&v)).map(|(tj, d)| (d.0[0] - 5.0 * (5.0 * tj).cos()).abs()).fold(0.0, f64::max);
+        assert!(worst > 1.0, "{worst}");
+    }
+
+    /// The central difference with step 1 in [`highaexp2_integrand`] equals
+    /// the derivative because the printed u⁽¹⁾ is linear in the cⱼ: compare
+    /// with a step of 10⁻²⁰ at 256 bits.
+    #[test]
+    fn the_directional_derivative_of_u1_is_exact() {
+        let sw = Swimmer::paper_helix();
+        let c = Case::new(sw.derived_at::<Mpfr>(256).unwrap(), 0.8, [0.2, 1.1, -0.4], 0.0).unwrap();
+        let (pm, p) = (&c.d.p, &c.params);
+        let g1 = g1_printed(pm, p, &c.c);
+        let v: Frame<Mpfr> = [g1.cross(&c.c[0]), g1.cross(&c.c[1]), g1.cross(&c.c[2])];
+        let t = Mpfr::from_f64(0.7, 256);
+        let dir = |h: f64| {
+            let h = Mpfr::from_f64(h, 256);
+            let plus: Frame<Mpfr> = [c.c[0].axpy(&h, &v[0]), c.c[1].axpy(&h, &v[1]), c.c[2].axpy(&h, &v[2])];
+            let minus: Frame<Mpfr> = [c.c[0].axpy(&-h.clone(), &v[0]), c.c[1].axpy(&-h.clone(), &v[1]), c.c[2].axpy(&-h.clone(), &v[2])];
+            u1_printed(pm, p, &plus, &t).sub(&u1_printed(pm, p, &minus, &t)).scale(&(Mpfr::from_f64(0.5, 256) / &h))
+        };
+        // rounding in the small step costs ε|u|/h ≈ 10⁻⁷⁷/10⁻²⁰
+        let d = dir(1.0).sub(&dir(1e-20)).max_abs().to_f64();
+        assert!(d < 1e-50, "{d:e}");
+    }
+
+    /// The relaxation rate of the guiding system at c₃ = ςβ₀: the Jacobian of
+    /// ċ₃ = −cos ψ (Pc₃) × c₃ on the plane ⊥ β₀, by central differences, has
+    /// eigenvalues −|cos ψ| eig(A), on both sides of π/2.
+    #[test]
+    fn guide_relaxation_rate_is_cos_psi_times_the_eigenvalues_of_a() {
+        let sw = Swimmer::paper_helix();
+        let d = &sw.d;
+        for psi in [0.5, 2.6] {
+            let cp: f64 = psi.cos();
+            let vs = cp.signum();
+            let f = |c3: &Vec3<f64>| d.p.mul_vec(c3).cross(c3).scale(&(-cp));
+            let base = d.beta[0].scale(&vs);
+            let h = 1e-6;
+            let mut j = [[0.0; 2]; 2];
+            for (l, dir) in d.beta[1..].iter().enumerate() {
+                let fp = f(&base.axpy(&h, dir));
+                let fm = f(&base.axpy(&-h, dir));
+                let df = fp.sub(&fm).scale(&(0.5 / h));
+                for (k, bk) in d.beta[1..].iter().enumerate() {
+                    j[k][l] = df.dot(bk);
+                }
+            }
+            let tr = j[0][0] + j[1][1];
+            let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+            let disc = (tr * tr - 4.0 * det).max(0.0).sqrt();
+            let slowest = -(tr + disc) / 2.0; // the eigenvalue closest to 0, negated
+            let rate = guide_relaxation_rate(d, psi);
+            assert!((slowest - rate).abs() < 1e-8, "ψ {psi}: {slowest} vs {rate}");
+            assert!(tr < 0.0 && det > 0.0, "stable at c₃ = ςβ₀");
+        }
+    }
+
+    /// τ of [`tau_lab`] advances by exactly α when the body turns by α about
+    /// the lab axis, even with e₃ tilted away from β₀.
+    #[test]
+    fn tau_lab_is_exactly_the_rotation_about_the_lab_axis() {
+        let sw = Swimmer::paper_helix();
+        let e = Mat3::exp_so3(&Vec3([0.05, -0.03, 0.9]));
+        let vs = 1.0;
+        let t0 = tau_lab(&sw.d, &e, &vs);
+        for alpha in [0.1, 1.0, -0.7] {
+            let t1 = tau_lab(&sw.d, &e.mul_mat(&Mat3::rot3(&-alpha)), &vs);
+            let dt = (t1 - t0 + PI).rem_euclid(TAU) - PI;
+            assert!((dt + alpha).abs() < 1e-14, "α {alpha}: Δτ = {dt}");
+        }
+    }
+
+    #[test]
+    fn studies_start_at_a_5_for_the_paper_helix_and_respect_the_regime() {
+        let sw = Swimmer::paper_helix();
+        assert!((study_a0(&sw) - 5.0).abs() < 1e-12);
+        assert!(high_a_regime(&sw, &Point::new(5.0, 0.5)).is_ok());
+        assert!(high_a_regime(&sw, &Point::new(0.5, 0.5)).is_err());
+        assert!(high_a_regime(&sw, &Point::new(50.0, FRAC_PI_2 + 0.05)).is_err());
+        assert!(high_a_regime(&sw, &Point::new(50.0, f64::NAN)).is_err());
+    }
+
+    /// The fixed cases are deterministic and cover both signs of cos ψ.
+    #[test]
+    fn fixed_cases_are_deterministic_and_two_sided() {
+        let sw = Swimmer::paper_helix();
+        let sim = Sim::<f64>::new(&sw, crate::sim::Accuracy::Dop853 { tol: 1e-9 }).unwrap();
+        let a = cases(&sim, 0.7, 4, 2).unwrap();
+        let b = cases(&sim, 0.7, 4, 2).unwrap();
+        assert_eq!(a.len(), 8);
+        for (x, y) in a.iter().zip(&b) {
+            assert!(x.c[0].sub(&y.c[0]).max_abs() < 1e-300 && (x.tau - y.tau).abs() < 1e-300);
+        }
+        assert!(a.iter().any(|c| c.params.cos_psi > 0.0) && a.iter().any(|c| c.params.cos_psi < 0.0));
+    }
+}

@@ -1,0 +1,135 @@
+//! Claims of section 3: periodic orbits at small Mason number a.
+//!
+//! After an inner layer of O(1) time in which the field $B$ aligns with the
+//! moment $\beta_0 = m$, the rotation axis $e_3$ moves on the cone
+//!
+//! $$e_3 = \cos\psi\\, \beta_0 + \sin\psi\\, (\cos\lambda\\, \beta_1 + \sin\lambda\\, \beta_2) \qquad \text{(deflambdalowa)}$$
+//!
+//! with
+//!
+//! $$\frac{d\lambda}{dT} = \cos\psi - \sin\psi\\, \tan\iota\\, \sin(\lambda - \zeta), \qquad T = a t \qquad \text{(dTlambda)}.$$
+//!
+//! Outside $\psi \in \[\pi/2 - \iota,\ \pi/2 + \iota\]$ this has no equilibrium and the
+//! motion is periodic with period
+//!
+//! $$T_Q = \frac{2\pi\cos\iota}{a\sqrt{\cos(\iota+\psi)\cos(\iota-\psi)}} \qquad \text{(periodlowa)}.$$
+//!
+//! Section 3 states the regime boundary twice, differently: ψ = π/2 ± ι in
+//! its summary and its analysis, and "stable equilibria for ψ ∈ \[ι, π − ι\]"
+//! in its last sentence. Both are encoded (`low-a/regime-boundary` and
+//! `low-a/equilibrium-interval-iota`) and the numbers decide.
+
+use std::f64::consts::{FRAC_PI_2, LN_2, PI};
+
+use super::regime::{OutOfRegime, equilibrium_side, small_a};
+use super::regime::{Regime, Side};
+use super::table::{Design, Param, Row};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use crate::classify::classify;
+use crate::dynamics::{Model, q_from_e3_b};
+use crate::equilibria::{eigenvalues, linearisation, newton};
+use crate::error::ClaimError;
+use crate::linalg::Mat3;
+use crate::measure::period::measured_period;
+use crate::measure::transient;
+use crate::paper::low_a::*;
+use crate::paper::numerics::PAPER_BOUNDS;
+use crate::real::Real;
+use crate::sim::{Rung, Rungs, Sim, SimReal};
+use crate::swimmer::{Derived, Swimmer};
+use crate::tolerances::{BOUNDARY_MARGIN, MIN_IOTA_INFINITE_PERIOD};
+
+mod inner;
+pub use inner::*;
+mod regime_boundary;
+pub use regime_boundary::*;
+mod period;
+pub use period::*;
+
+/// All claims of section 3.
+pub fn claims() -> Vec<Box<dyn Claim>> {
+    vec![
+        low_a_row(&INNER_INFO, InnerAlignment),
+        low_a_row(&PB1_INFO, Pb1),
+        low_a_row(&LAMBDA_INFO, LambdaOde),
+        Box::new(RegimeBoundary { closing_sentence: false }),
+        Box::new(RegimeBoundary { closing_sentence: true }),
+        Box::new(Equilibrium),
+        low_a_row(&PERIOD_INFO, Period),
+        Box::new(PeriodIntegral { corrected: false }),
+        Box::new(PeriodIntegral { corrected: true }),
+        Box::new(InfinitePeriod),
+        Box::new(PaperErrorBounds),
+    ]
+}
+
+// ------------------------------------------------------- shared pieces
+
+/// A claim of the periodic side at small a: measured over [`study_grid`] at
+/// the two ψ of [`study_psis`], on the rungs up to 128 bits.
+fn low_a_row<M: Measure + 'static>(info: &'static ClaimInfo, measure: M) -> Box<dyn Claim> {
+    let design = Design::study(|sw, quick| study_grid(sw, quick, &study_psis(sw)));
+    Row::new(info, Regime::SmallA(Side::Periodic), Param::A, design, Rungs::new(Rung::Dop853Coarse, Rung::Mpfr128), measure).boxed()
+}
+
+/// The ψ of the studies on the periodic side: the middle of (0, π/2 − ι)
+/// and its mirror image in π − ψ (cos ψ of both signs: every term odd in
+/// cos ψ is exercised).
+fn study_psis(sw: &Swimmer) -> [f64; 2] {
+    let psi = (FRAC_PI_2 - sw.d.iota) / 2.0;
+    [psi, PI - psi]
+}
+
+/// Points of the studies in a: 0.2·σ₂ halved n − 1 times, `n` =
+/// [`LOW_A_QUICK`] or [`LOW_A_FULL`], at each ψ of `psis`. The quick study
+/// reaches the same smallest a as the full one less one halving: a wrong
+/// term or constant shows where the O(a) error has fallen below it, and the
+/// cost of a point grows only like 1/a (its period).
+fn study_grid(sw: &Swimmer, quick: bool, psis: &[f64]) -> Vec<Point> {
+    let n = if quick { LOW_A_QUICK } else { LOW_A_FULL };
+    psis.iter().flat_map(|&psi| (0..n).map(move |k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k as i32), psi))).collect()
+}
+
+/// Points per ψ of the quick studies in a.
+const LOW_A_QUICK: usize = 7;
+/// Points per ψ of the full studies in a.
+const LOW_A_FULL: usize = 8;
+
+/// Q at the times `t_tr + k·span/(n−1)`, k = 0 … n−1, from Q(0) = I.
+fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
+    let times: Vec<R> = (0..n).map(|k| sim.num(t_tr) + &sim.num(span * k as f64 / (n - 1).max(1) as f64)).collect();
+    let qs = sim.sample(model, &Mat3::identity(sim.prec()), &sim.num(0.0), &times)?;
+    Ok(times.into_iter().zip(qs).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lambda_solution_solves_the_scalar_ode() {
+        let (c, k, zeta) = (0.9f64, 0.4f64, 0.7f64);
+        let l0 = 2.5;
+        let h = 1e-5;
+        for dt in [0.0, 0.3, 2.0, 7.5, 20.0] {
+            let l = lambda_solution(&c, &k, &zeta, &l0, &dt);
+            let lp = lambda_solution(&c, &k, &zeta, &l0, &(dt + h));
+            let lm = lambda_solution(&c, &k, &zeta, &l0, &(dt - h));
+            let deriv = (lp - lm) / (2.0 * h);
+            assert!((deriv - (c - k * (l - zeta).sin())).abs() < 1e-7, "dt {dt}");
+        }
+        assert!((lambda_solution(&c, &k, &zeta, &l0, &0.0) - l0).abs() < 1e-14);
+        // decreasing for c < 0
+        let l = lambda_solution(&-0.9, &0.4, &zeta, &l0, &10.0);
+        assert!(l < l0 - 5.0);
+    }
+
+    #[test]
+    fn period_integral_matches_the_period_at_low_psi() {
+        let sw = Swimmer::paper_helix();
+        let p = crate::dynamics::Params::new(1.0, 0.2).unwrap();
+        let i = period_integral(&sw.d, &p);
+        let f = period_formula(&sw.d, &p);
+        assert!((i - f).abs() < 1e-12 * f);
+    }
+}

@@ -1,0 +1,172 @@
+//! Where the motion at small a is periodic and where it has relative equilibria: the boundary ψ = π/2 ± ι (both statements of section 3) and the equilibria λ±.
+
+use super::*;
+
+/// `low-a/regime-boundary` (sec-lowa): relative equilibrium for
+/// ψ ∈ (π/2 − ι, π/2 + ι), periodic motion outside. With
+/// `closing_sentence`, the claim `low-a/equilibrium-interval-iota` of the
+/// section's last sentence: "stable equilibria for ψ ∈ \[ι, π − ι\] and
+/// periodic orbit when ψ ∉ \[ι, π − ι\]". Classified at a = 0.05 σ₂ on ψ
+/// points at least [`BOUNDARY_MARGIN`] from both boundaries, including
+/// ψ = π/4 and 3π/4, where the two statements always disagree (ι ≠ π/4).
+pub struct RegimeBoundary {
+    /// Encode the closing sentence's interval \[ι, π − ι\] instead.
+    pub closing_sentence: bool,
+}
+
+pub(super) static RB_INFO: ClaimInfo = ClaimInfo {
+    id: "low-a/regime-boundary",
+    label: "sec-lowa",
+    section: "3",
+    statement: "relative equilibrium for ψ ∈ (π/2 − ι, π/2 + ι), periodic motion outside",
+    kind: ClaimKind::Classification,
+    corrects: None,
+};
+
+pub(super) static RB2_INFO: ClaimInfo = ClaimInfo {
+    id: "low-a/equilibrium-interval-iota",
+    label: "sec-lowa",
+    section: "3 (last sentence)",
+    statement: "the bifurcation is between stable equilibria for ψ ∈ [ι, π − ι] and periodic orbits for ψ ∉ [ι, π − ι]",
+    kind: ClaimKind::Classification,
+    corrects: None,
+};
+
+impl RegimeBoundary {
+    fn predicted(&self, iota: f64, psi: f64) -> &'static str {
+        let inside = if self.closing_sentence {
+            psi >= iota && psi <= PI - iota
+        } else {
+            (psi - FRAC_PI_2).abs() < iota
+        };
+        if inside { "equilibrium" } else { "periodic" }
+    }
+}
+
+impl Measure for RegimeBoundary {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let model = sim.model(pt.a, pt.psi)?;
+        let d = &sim.d;
+        let iota = d.iota.to_f64();
+        let (c, k) = (pt.psi.cos(), pt.psi.sin() * iota.tan());
+        // slow relaxation onto the λ-equilibrium: rate a √(k² − c²)
+        let slow = pt.a * (k * k - c * c).abs().sqrt().max(1e-3);
+        let t_settle = transient::inner_layer(d, 53) + 40.0 / slow;
+        let t_search = 3.0 * 2.0 * PI / (pt.a * (c * c - k * k).abs().sqrt().max(1e-3));
+        let b = classify(sim, &model, &Mat3::identity(sim.prec()), t_settle, t_search)?;
+        let pred = self.predicted(iota, pt.psi);
+        let zero = sim.num(0.0);
+        let mut raw = Raw::scalar(zero.clone(), zero);
+        raw.labels = Some((pred.to_string(), b.label().to_string()));
+        raw.note = Some(match &b {
+            crate::classify::Behaviour::Periodic { period, .. } => format!("period {period:.6e}"),
+            crate::classify::Behaviour::Equilibrium { speed, .. } => format!("|dQ/dt| = {speed:.1e}"),
+            crate::classify::Behaviour::Unresolved { reason } => reason.clone(),
+        });
+        Ok(raw)
+    }
+}
+
+impl Claim for RegimeBoundary {
+    fn info(&self) -> &ClaimInfo {
+        if self.closing_sentence { &RB2_INFO } else { &RB_INFO }
+    }
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+        small_a(sw, pt)?;
+        let iota = sw.d.iota;
+        let near = |b: f64| (pt.psi - b).abs() < BOUNDARY_MARGIN;
+        if near(FRAC_PI_2 - iota) || near(FRAC_PI_2 + iota) || near(iota) || near(PI - iota) {
+            return Err(OutOfRegime::NearBoundary { psi: pt.psi });
+        }
+        Ok(())
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        pt.psi
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        let a = 0.05 * sw.d.sigma2;
+        let iota = sw.d.iota;
+        let mut psis = vec![PI / 4.0, 3.0 * PI / 4.0];
+        if !quick {
+            psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2 - iota + 0.15, FRAC_PI_2, FRAC_PI_2 + iota - 0.15, FRAC_PI_2 + iota + 0.15]);
+        } else {
+            psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2]);
+        }
+        psis.sort_by(f64::total_cmp);
+        psis.into_iter()
+            .filter(|&p| p > 0.02 && p < PI - 0.02)
+            .map(|p| Point::new(a, p))
+            .filter(|q| self.applies(sw, q).is_ok())
+            .collect()
+    }
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
+    }
+}
+
+/// `low-a/equilibrium` (sec-lowa): inside (π/2 − ι, π/2 + ι) the λ equation
+/// has equilibria λ = ζ + π/2 ± arccos(cos ψ cos ι/(sin ψ sin ι)), the minus
+/// sign stable, the plus sign unstable. Both relative equilibria of (sysQ)
+/// are found by Newton's method from the predicted λ (with B = β₀), and their
+/// stability from the eigenvalues of the linearised flow. Compared:
+/// (λ₋, λ₊, sign max Re μ₋, sign max Re μ₊) against (λ₋, λ₊, −1, +1); a
+/// stability mismatch is an O(1) error, so it cannot hide. Error O(a).
+pub struct Equilibrium;
+
+pub(super) static EQ_INFO: ClaimInfo = ClaimInfo {
+    id: "low-a/equilibrium",
+    label: "sec-lowa",
+    section: "3",
+    statement: "λ = ζ + π/2 ± arccos(cos ψ cos ι / (sin ψ sin ι)); minus sign stable, plus unstable",
+    kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Absolute },
+    corrects: None,
+};
+
+impl Measure for Equilibrium {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let model = sim.model(pt.a, pt.psi)?;
+        let d = &sim.d;
+        let pr = &model.params;
+        let (lm, lp) = equilibrium_lambdas(d, pr);
+        let mut pred = Vec::new();
+        let mut meas = Vec::new();
+        let mut notes = Vec::new();
+        for (lam, sign) in [(lm, -1.0), (lp, 1.0)] {
+            let e3 = d.beta[0]
+                .scale(&pr.cos_psi)
+                .add(&d.beta[1].scale(&(pr.sin_psi.clone() * &lam.cos())))
+                .add(&d.beta[2].scale(&(pr.sin_psi.clone() * &lam.sin())));
+            let guess = q_from_e3_b(&e3, &d.beta[0], pr);
+            let eq = newton(&model, &guess, 60).ok_or_else(|| ClaimError::NotApplicable {
+                claim: EQ_INFO.id.into(),
+                reason: "Newton's method did not converge from the predicted equilibrium".into(),
+            })?;
+            let lam_meas = nearest_branch(&lambda_of(d, &eq.q), &lam);
+            let ev = eigenvalues(&linearisation(&model, &eq.q));
+            let max_re = ev.iter().map(|e| e.0).fold(f64::NEG_INFINITY, f64::max);
+            notes.push(format!("eigenvalues {:?}", ev.iter().map(|e| format!("{:.3e}{:+.3e}i", e.0, e.1)).collect::<Vec<_>>()));
+            pred.push(lam);
+            meas.push(lam_meas);
+            pred.push(sim.num(sign));
+            meas.push(sim.num(if max_re < 0.0 { -1.0 } else { 1.0 }));
+        }
+        Ok(Raw::vector(pred, meas).with_stride(2).with_note(notes.join("; ")))
+    }
+}
+
+impl Claim for Equilibrium {
+    fn info(&self) -> &ClaimInfo {
+        &EQ_INFO
+    }
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+        small_a(sw, pt)?;
+        equilibrium_side(sw, pt.psi)
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        pt.a
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        let psi = FRAC_PI_2 - sw.d.iota / 2.0;
+        study_grid(sw, quick, &[psi, PI - psi])
+    }
+}

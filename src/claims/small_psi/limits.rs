@@ -1,0 +1,92 @@
+//! The limits of the small-ψ solution at small and at large a (sec-smallpsi).
+
+use super::*;
+
+/// `small-psi/limits` (smallpsi-a small): ‖u⁽¹⁾‖ ~ 1/a as a → ∞, and
+/// `small-psi/limits-low-a` (smallpsi-a large): ‖u⁽¹⁾‖ ~ 1 as a → 0 (the
+/// paper's two labels are attached to the opposite limits). Measured: the
+/// RMS over a fast period of the measured u⁽¹⁾ at ε = 10⁻², ψ = asin ε; its
+/// growth law in 1/a (resp. a) is fitted.
+pub struct Limits {
+    /// a → ∞ (else a → 0).
+    pub large_a: bool,
+}
+
+pub(super) static LIM_HI_INFO: ClaimInfo = ClaimInfo {
+    id: "small-psi/limits",
+    label: "smallpsi-a small",
+    section: "5.1",
+    statement: "‖u⁽¹⁾‖ ~ 1/a as a → ∞ (fitted exponent in 1/a: 1)",
+    kind: ClaimKind::Exponent { param: AsymptoticParam::InvA, exponent: 1.0 },
+    corrects: None,
+};
+
+pub(super) static LIM_LO_INFO: ClaimInfo = ClaimInfo {
+    id: "small-psi/limits-low-a",
+    label: "smallpsi-a large",
+    section: "5.1",
+    statement: "‖u⁽¹⁾‖ ~ 1 as a → 0 (fitted exponent in a: 0)",
+    kind: ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 0.0 },
+    corrects: None,
+};
+
+/// ε of the limits studies.
+pub const LIMITS_EPS: f64 = 1e-2;
+
+impl Measure for Limits {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let o = cached_orbit(sim, pt.a, pt.psi, SAMPLES)?;
+        let d = &sim.d;
+        let n = o.q.len();
+        let mut s = o.a.zero_like();
+        for k in 0..n {
+            let u = o.u(d, k);
+            s += &v2_dot(&u, &u);
+        }
+        let rms = (s / &o.a.like(n as f64)).sqrt();
+        let pred = FirstOrder::new(d, &o.a, &o.vs).map(|f| f.rms()).unwrap_or_else(|| o.a.zero_like());
+        Ok(Raw::scalar(pred, rms).with_note("predicted: RMS of the printed u⁽¹⁾; measured: RMS of (−ς e₃·β₂, ς e₃·β₁)/ε"))
+    }
+}
+
+impl Claim for Limits {
+    fn info(&self) -> &ClaimInfo {
+        if self.large_a { &LIM_HI_INFO } else { &LIM_LO_INFO }
+    }
+    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+        small_eps(pt)?;
+        let (s1, s2) = (sw.d.sigma1, sw.d.sigma2);
+        if self.large_a {
+            if 1.0 / pt.a <= REGIME_FACTOR / s1 { Ok(()) } else { Err(OutOfRegime::ANotLargeSigma1 { a: pt.a, sigma1: s1 }) }
+        } else if pt.a <= REGIME_FACTOR * s2 {
+            Ok(())
+        } else {
+            Err(OutOfRegime::ANotSmallSigma2 { a: pt.a, sigma2: s2 })
+        }
+    }
+    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+        if self.large_a { 1.0 / pt.a } else { pt.a }
+    }
+    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
+        // a → 0 is cheap (the motion slows): seven halvings, a factor 128,
+        // so that an exponent 0.3 off (a factor 4 over the range) shows;
+        // a → ∞ costs like a: five doublings in the full study
+        let n = match (self.large_a, quick) {
+            (true, true) => 4,
+            (true, false) => 5,
+            (false, true) => 7,
+            (false, false) => 8,
+        };
+        let psi = LIMITS_EPS.asin();
+        (0..n)
+            .map(|k| {
+                let f = 2f64.powi(k);
+                let a = if self.large_a { 10.0 * sw.d.sigma1.max(1.0) * f } else { 0.1 * sw.d.sigma2 / f };
+                Point::new(a, psi)
+            })
+            .collect()
+    }
+    fn rungs(&self) -> Rungs {
+        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
+    }
+}
