@@ -257,6 +257,15 @@ pub enum ClaimError {
         /// Why.
         reason: String,
     },
+    /// The measurement ran but did not complete (a fit or a Newton
+    /// iteration failed, a matrix was singular, too few samples).
+    #[error("the measurement of {claim} did not complete: {reason}")]
+    Measurement {
+        /// Claim id.
+        claim: String,
+        /// What failed.
+        reason: String,
+    },
     /// Bad parameters.
     #[error(transparent)]
     Param(#[from] ParamError),

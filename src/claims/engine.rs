@@ -729,7 +729,7 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
         match evaluate_on(claim, sw, pt, rungs) {
             Ok(r) => results.push(r),
             Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, format!("integration failed: {e}"))),
-            Err(ClaimError::NotApplicable { reason, .. }) => {
+            Err(ClaimError::NotApplicable { reason, .. } | ClaimError::Measurement { reason, .. }) => {
                 results.push(failed_point(claim, sw, pt, format!("the measurement did not complete: {reason}")))
             }
             Err(e) => return Err(e),

@@ -207,7 +207,7 @@ impl Measure for LowAMatch {
                 l - &(two_pi * &sim.num(k))
             }
             other => {
-                return Err(ClaimError::NotApplicable { claim: LM_INFO.id.into(), reason: format!("{} stable equilibria, not one", other.len()) });
+                return Err(ClaimError::Measurement { claim: LM_INFO.id.into(), reason: format!("{} stable equilibria, not one", other.len()) });
             }
         };
         Ok(Raw::scalar(lm, meas))

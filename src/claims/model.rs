@@ -8,7 +8,7 @@ use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Po
 use crate::dynamics::{EbForm, Form, LabForm, QForm, QuatForm, time_reversal_partner};
 use crate::error::ClaimError;
 use crate::integrate::dop853::{Dop853, Dop853Options};
-use crate::integrate::{Stepper, integrate_to};
+use crate::integrate::{OdeSystem, Stepper, integrate_to};
 use crate::paper::model::iota_zeta_components;
 use crate::linalg::{Mat3, Vec3};
 use crate::real::Real;
@@ -23,7 +23,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Row::identity(&IZ_INFO, IotaZeta).boxed(),
         Box::new(PaperHelix),
         forms_row(&EQ_INFO, FormsEquivalence),
-        forms_row(&QC_INFO, QuaternionCorrection),
+        Row::identity(&QC_INFO, QuaternionCorrection).boxed(),
         Row::identity(&TR_INFO, TimeReversal).boxed(),
     ]
 }
@@ -344,41 +344,73 @@ impl Measure for FormsEquivalence {
 }
 
 
-/// `forms/quaternion-correction` (quaternion form corrected): with a unit
-/// initial quaternion the corrected form keeps ‖q‖ = 1 and has the same
-/// solutions as the uncorrected one. Measured: the largest of
-/// ‖Q_corr − Q_plain‖, ‖Q_corr − Q_ref‖ and |‖q_corr‖ − 1| at T.
+/// `forms/quaternion-correction` (quaternion form corrected): solutions of
+/// the corrected form q̇ = ½Fᵀ(q)u − ½(‖q‖² − 1)q with unit initial
+/// conditions keep ‖q‖ = 1 and are solutions of the uncorrected form
+/// q̇ = ½Fᵀ(q)u. Both follow from two identities of the vector fields, which
+/// are measured at the working precision (256 bits) at fixed quaternions, of
+/// norm 1 and of norms 0.7 and 1.3, at the (a, ψ) of [`TR_POINTS`]:
+/// - q·½Fᵀ(q)u = 0 for every q (the uncorrected field is tangent to the
+///   spheres ‖q‖ = const), so that n = ‖q‖² obeys ṅ = −(n − 1)n under the
+///   corrected one — q·q̇ + ½(n − 1)n = 0, also measured — and n(0) = 1
+///   gives n ≡ 1 by uniqueness;
+/// - on ‖q‖ = 1 the two fields are equal (the correction vanishes), so the
+///   solution through a unit q is the same for both.
+///
+/// (Integrating both forms with DOP853 and comparing them measures the
+/// integrator's tolerance law instead, which is not linear in the tolerance
+/// on fast-relaxing bodies.)
 pub struct QuaternionCorrection;
 
 static QC_INFO: ClaimInfo = ClaimInfo {
     id: "forms/quaternion-correction",
     label: "quaternion form corrected",
     section: "6.1",
-    statement: "the corrected quaternion ODE keeps ‖q‖ = 1 and has the same solutions as the uncorrected one, to the integration tolerance",
-    kind: ClaimKind::Asymptotic { param: AsymptoticParam::Eps, order: 1.0, norm: ErrorNorm::Absolute },
+    statement: "the corrected quaternion ODE keeps ‖q‖ = 1 and has the same solutions as the uncorrected one",
+    kind: ClaimKind::Identity,
     corrects: None,
 };
 
+/// The quaternions of the identities (normalised at the working precision).
+const QC_QUATERNIONS: [[f64; 4]; 3] = [[0.3, -0.5, 0.8, 0.4], [0.9, 0.1, -0.2, 0.35], [-0.15, 0.6, 0.25, -0.7]];
+
 impl Measure for QuaternionCorrection {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
-        let tol = pt.eps.unwrap_or(1e-8);
-        let mref = sim.model(pt.a, pt.psi)?;
-        let q_ref = Mat3(sim.run(&mref, &forms_q0(sim.prec()), &sim.num(0.0), &sim.num(FORMS_T), |_, _| {})?.to_f64());
-        let m = crate::dynamics::Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(pt.a, pt.psi)?);
-        let q0 = forms_q0::<f64>(53);
-        let (qc, yc) = dop853_to(&QuatForm { model: m.clone(), corrected: true }, &q0, FORMS_T, tol)?;
-        let (qp, yp) = dop853_to(&QuatForm { model: m, corrected: false }, &q0, FORMS_T, tol)?;
-        let nc = (yc.iter().map(|x| x * x).sum::<f64>().sqrt() - 1.0).abs();
-        let np = (yp.iter().map(|x| x * x).sum::<f64>().sqrt() - 1.0).abs();
-        let e = max_diff(&qc, &qp).max(max_diff(&qc, &q_ref)).max(nc);
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
         let zero = sim.num(0.0);
-        Ok(Raw::scalar(zero.clone(), zero.like(e)).with_note(format!(
-            "‖q‖−1: corrected {nc:.1e}, uncorrected {np:.1e}; ‖Q_corr − Q_ref‖ {:.1e}",
-            max_diff(&qc, &q_ref)
-        )))
+        let dot = |x: &[R], y: &[R]| x.iter().zip(y).fold(zero.clone(), |mut s, (a, b)| {
+            s.add_mul(a, b);
+            s
+        });
+        let mut res = Vec::new();
+        for &(a, psi) in &TR_POINTS {
+            let model = sim.model(a, psi)?;
+            let plain = QuatForm { model: model.clone(), corrected: false };
+            let corr = QuatForm { model, corrected: true };
+            for q in QC_QUATERNIONS {
+                let q: Vec<R> = q.iter().map(|&x| sim.num(x)).collect();
+                let norm = dot(&q, &q).sqrt();
+                let unit: Vec<R> = q.iter().map(|x| x.clone() / &norm).collect();
+                let (mut dp, mut dc) = (vec![zero.clone(); 4], vec![zero.clone(); 4]);
+                // on the unit sphere: the two fields agree
+                plain.rhs(&zero, &unit, &mut dp);
+                corr.rhs(&zero, &unit, &mut dc);
+                res.extend(dc.iter().zip(&dp).map(|(c, p)| c.clone() - p));
+                for s in [0.7, 1.0, 1.3] {
+                    let qs: Vec<R> = unit.iter().map(|x| x.clone() * &sim.num(s)).collect();
+                    let n = dot(&qs, &qs);
+                    plain.rhs(&zero, &qs, &mut dp);
+                    corr.rhs(&zero, &qs, &mut dc);
+                    // tangency of the uncorrected field, and ṅ = −(n − 1)n
+                    res.push(dot(&qs, &dp));
+                    res.push(dot(&qs, &dc) + &((n.clone() - &sim.num(1.0)) * &n * &sim.num(0.5)));
+                }
+            }
+        }
+        Ok(Raw::vector(vec![zero; res.len()], res).with_note(
+            "corrected − uncorrected field on ‖q‖ = 1, q·q̇ (uncorrected) and q·q̇ + ½(‖q‖² − 1)‖q‖² (corrected) at ‖q‖ = 0.7, 1, 1.3; 3 quaternions × 6 (a, ψ)",
+        ))
     }
 }
-
 
 /// `forms/time-reversal-symmetry` (subsec-numsol): (sysQ) is invariant under
 /// Q(t) ↦ Q(−t) R₂(π). With Q̃(t) = Q(−t)R, R = R₂(π) = diag(−1, 1, −1),

@@ -212,7 +212,7 @@ pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampli
         let dlt = taus[k] - taus[k - 1];
         taus[k] -= TAU * (dlt / TAU).round();
     }
-    let fit = line(&ts, &taus).ok_or_else(|| ClaimError::NotApplicable {
+    let fit = line(&ts, &taus).ok_or_else(|| ClaimError::Measurement {
         claim: "high-a/drift-rate".into(),
         reason: format!("only {} samples of τ in the window of length {window:.1}", ts.len()),
     })?;
@@ -286,7 +286,7 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
                 }
             }
         })?;
-        found.ok_or_else(|| ClaimError::NotApplicable {
+        found.ok_or_else(|| ClaimError::Measurement {
             claim: "high-a/drift-rate".into(),
             reason: "the motion did not return to its section within 1.5 field turns".into(),
         })
@@ -326,7 +326,7 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     }
     let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
     if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
-        return Err(ClaimError::NotApplicable {
+        return Err(ClaimError::Measurement {
             claim: "high-a/drift-rate".into(),
             reason: format!("Newton's method on the return map did not converge: residual {r_start:.1e} → {r_end:.1e} after {iterations} steps"),
         });

@@ -106,7 +106,7 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
     let d = &sim.d;
     let pr: &Params<R> = &model.params;
     let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
-    let fo = FirstOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::NotApplicable {
+    let fo = FirstOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::Measurement {
         claim: "small-psi".into(),
         reason: "a²I + A² is singular".into(),
     })?;
@@ -152,7 +152,7 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
         }
     });
     let y = nalgebra::DVector::from_fn(n, |i, _| (tau[i].clone() - &tau[0]).to_f64());
-    let c = x.svd(true, true).solve(&y, 1e-14).map_err(|e| ClaimError::NotApplicable {
+    let c = x.svd(true, true).solve(&y, 1e-14).map_err(|e| ClaimError::Measurement {
         claim: "small-psi".into(),
         reason: format!("the fit of τ failed: {e}"),
     })?;

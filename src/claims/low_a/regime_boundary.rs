@@ -137,7 +137,7 @@ impl Measure for Equilibrium {
                 .add(&d.beta[1].scale(&(pr.sin_psi.clone() * &lam.cos())))
                 .add(&d.beta[2].scale(&(pr.sin_psi.clone() * &lam.sin())));
             let guess = q_from_e3_b(&e3, &d.beta[0], pr);
-            let eq = newton(&model, &guess, 60).ok_or_else(|| ClaimError::NotApplicable {
+            let eq = newton(&model, &guess, 60).ok_or_else(|| ClaimError::Measurement {
                 claim: EQ_INFO.id.into(),
                 reason: "Newton's method did not converge from the predicted equilibrium".into(),
             })?;

@@ -153,7 +153,7 @@ impl OrbitClaim {
     fn block<R: SimReal>(&self, sim: &Sim<R>, o: &Orbit<R>) -> Result<(Vec<R>, Vec<R>, String), ClaimError> {
         let d = &sim.d;
         let n = o.q.len();
-        let fo = FirstOrder::new(d, &o.a, &o.vs).ok_or_else(|| ClaimError::NotApplicable {
+        let fo = FirstOrder::new(d, &o.a, &o.vs).ok_or_else(|| ClaimError::Measurement {
             claim: self.info().id.into(),
             reason: "a²I + A² is singular".into(),
         })?;
@@ -188,7 +188,7 @@ impl OrbitClaim {
                         (m.0[0].to_f64(), m.0[1].to_f64())
                     })
                     .unzip();
-                let c = fit::circle(&x, &y).ok_or_else(|| ClaimError::NotApplicable {
+                let c = fit::circle(&x, &y).ok_or_else(|| ClaimError::Measurement {
                     claim: self.info().id.into(),
                     reason: "the circle fit failed".into(),
                 })?;
@@ -204,7 +204,7 @@ impl OrbitClaim {
                 }
             }
             What::SecondOrder { corrected } => {
-                let so = SecondOrder::new(d, &o.a, &o.vs).ok_or_else(|| ClaimError::NotApplicable {
+                let so = SecondOrder::new(d, &o.a, &o.vs).ok_or_else(|| ClaimError::Measurement {
                     claim: self.info().id.into(),
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;

@@ -44,7 +44,7 @@ impl Measure for PhaseDrift {
                 let model = sim.model(a, psi)?;
                 let pr = &model.params;
                 let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
-                let so = SecondOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::NotApplicable {
+                let so = SecondOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::Measurement {
                     claim: DRIFT_INFO.id.into(),
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;
