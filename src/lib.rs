@@ -45,3 +45,4 @@ pub mod stokes;
 pub mod survey;
 pub mod swimmer;
 pub mod tolerances;
+pub mod validated;

@@ -289,3 +289,18 @@ pub const BRANCH_DIRECT_CLOSURE: f64 = 1e-7;
 /// segments stretching by at most [`SHOOTING_SEGMENT_GROWTH`], with a
 /// relative accuracy of about 10⁻⁸ each.
 pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;
+
+/// Radius δ of the box of section coordinates (Cayley coordinates of SO(3),
+/// radians at small ξ) in which a proved periodic orbit is proved unique
+/// (`magswim prove-orbit`). The candidate from DOP853 at 10⁻¹³ and one
+/// validated return lie within ~10⁻¹² of the fixed point; 10⁻⁷ leaves that
+/// margin many times over while keeping the second-order terms of the
+/// set's enclosure (∝ δ²) far below δ, so the Krawczyk operator contracts.
+pub const PROOF_BOX_RADIUS: f64 = 1e-7;
+
+/// P = M₂₂\[m×\] enters a proof with a relative margin of 2^−(bits + this)
+/// on each entry: P is computed by MPFR at bits + 64 bits from the
+/// swimmer's decimals (a 6×6 inverse and a normalisation), whose error is a
+/// few units of 2^−(bits+64) times the condition number (below 10⁴ = 2¹³
+/// for the shipped swimmers); the margin is 2¹⁹ times larger.
+pub const PROOF_P_MARGIN_BITS: u32 = 32;

@@ -44,6 +44,7 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
         }
         Command::Equilibria { a, psi, swimmer, format } => equilibria(a, psi, &swimmer, format),
         Command::Campaign(args) => super::campaign_cmd::run(args),
+        Command::ProveOrbit(args) => super::prove_orbit_cmd::run(args),
         Command::Survey(args) => super::survey_cmd::run(args),
         Command::Prove { claim, format } => super::proofs_cmd::prove(claim.as_deref().unwrap_or(""), format),
         Command::Errata { format, swimmer, quick, out } => super::proofs_cmd::errata(format, &swimmer, quick, out.as_deref()),

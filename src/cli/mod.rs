@@ -7,6 +7,7 @@ mod orbits;
 mod survey_cmd;
 mod progress;
 mod proofs_cmd;
+mod prove_orbit_cmd;
 mod swimmers_new;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -206,6 +207,8 @@ pub enum Command {
     },
     /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
     Campaign(campaign_cmd::CampaignArgs),
+    /// Prove the periodic orbit at (a, ψ): existence, uniqueness in a box of a section, enclosures of its period and Floquet multipliers.
+    ProveOrbit(prove_orbit_cmd::ProveOrbitArgs),
     /// The claims over a population of random swimmers, sharded; `survey merge`, `survey report`.
     Survey(survey_cmd::SurveyArgs),
     /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).

@@ -1,0 +1,96 @@
+//! `magswim prove-orbit`: a computer-assisted proof of the periodic orbit at
+//! (a, ψ): existence, uniqueness in a box of a section, an enclosure of the
+//! minimal period and of the Floquet multipliers.
+
+use clap::{Args, ValueEnum};
+use serde_json::json;
+
+use magswim::swimmer::file;
+use magswim::validated::{ProveOptions, certify_period_str};
+
+/// Output format of `prove-orbit`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ProveFormat {
+    /// Human-readable.
+    Table,
+    /// JSON.
+    Json,
+}
+
+/// Arguments of `prove-orbit`.
+#[derive(Args, Debug)]
+pub struct ProveOrbitArgs {
+    /// Mason number a > 0 (a decimal: the proof is for this exact number).
+    #[arg(long, allow_hyphen_values = true)]
+    pub a: String,
+    /// Cone angle ψ ∈ (0, π), radians (a decimal, taken exactly).
+    #[arg(long, allow_hyphen_values = true)]
+    pub psi: String,
+    /// Shipped swimmer name or path to a swimmer file.
+    #[arg(long, default_value = "paper-helix")]
+    pub swimmer: String,
+    /// Working precision in bits of the tight enclosure (53: f64 balls only).
+    #[arg(long, default_value_t = 53)]
+    pub precision: u32,
+    /// Radius of the box of section coordinates in which uniqueness is proved.
+    #[arg(long, allow_hyphen_values = true)]
+    pub box_radius: Option<f64>,
+    /// Step budget of each validated integration.
+    #[arg(long)]
+    pub max_steps: Option<usize>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: ProveFormat,
+}
+
+/// Runs the command; exit status 0 for a proof, 1 for a failed proof.
+pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
+    let sw = file::resolve(&args.swimmer)?;
+    let mut opts = ProveOptions::at(args.precision);
+    if let Some(r) = args.box_radius {
+        opts.box_radius = r;
+    }
+    if let Some(m) = args.max_steps {
+        opts.max_steps = m;
+    }
+    let start = std::time::Instant::now();
+    match certify_period_str(&sw, &args.a, &args.psi, &opts) {
+        Ok(c) => {
+            match args.format {
+                ProveFormat::Json => println!("{}", serde_json::to_string_pretty(&c)?),
+                ProveFormat::Table => {
+                    println!("periodic orbit at a = {}, ψ = {} ({}): proved", c.a, c.psi, c.swimmer);
+                    println!("  minimal period T ∈ [{}, {}]", c.period_lo, c.period_hi);
+                    println!("  width ≤ {:.3e} (relative {:.3e}), {} bits", c.width, c.relative_width, c.bits);
+                    println!("  unique in a box of radius {:.1e} of the section", c.uniqueness_radius);
+                    println!("  non-trivial multipliers: {}", serde_json::to_string(&c.multipliers)?);
+                    println!(
+                        "  stable: {}",
+                        match c.stable {
+                            Some(true) => "proved",
+                            Some(false) => "unstable (proved)",
+                            None => "not proved",
+                        }
+                    );
+                    println!("  candidate period (DOP853, f64): {:.15}", c.candidate_period);
+                    println!("  {} validated steps, {:.2} s", c.steps, c.seconds);
+                }
+            }
+            Ok(0)
+        }
+        Err(e) => {
+            match args.format {
+                ProveFormat::Json => println!(
+                    "{}",
+                    serde_json::to_string_pretty(&json!({
+                        "a": args.a, "psi": args.psi, "swimmer": args.swimmer, "bits": args.precision,
+                        "proved": false, "reason": e.to_string(), "stable": null,
+                        "seconds": start.elapsed().as_secs_f64(),
+                    }))?
+                ),
+                ProveFormat::Table => println!("periodic orbit at a = {}, ψ = {}: NOT proved: {e}", args.a, args.psi),
+            }
+            Ok(1)
+        }
+    }
+}

@@ -1,0 +1,341 @@
+//! The proof of one periodic orbit at (a, ψ): [`certify_period`].
+//!
+//! 1. *Candidate* (not rigorous): DOP853 in f64 from Q = I over the
+//!    relaxation transient and two periods ([`crate::period`]) gives a
+//!    rotation on the orbit and the period T̂. The chart is centred there.
+//! 2. *Refinement* (rigorous, f64 balls): one return from u = 0 gives û
+//!    = mid P(0).
+//! 3. *C¹ proof over the box* X = û ± δ (f64 balls, with the variational
+//!    part): enclosures of DP(X), Dτ(X), the crossing window, and the checks
+//!    that exclude an earlier return; then P(û) from the point û and the
+//!    Krawczyk test K(X) ⊂ int X: a unique fixed point u* in X, hence a
+//!    periodic orbit whose minimal period is τ(u*).
+//! 4. *Tight enclosure* at the working precision (MPFR balls, when
+//!    `bits` > 53): P(û) → x̂₂ = mid P(û), then P(x̂₂) and the Krawczyk test on
+//!    the small box X₂ = x̂₂ ± ρ₂ ⊂ X with the same \[DP(X)\]:
+//!    u* ∈ K(X₂).
+//! 5. *Period*: τ(u*) ∈ τ(x̂) + Dτ(X)(K − x̂) (mean value theorem).
+//!
+//! The model data are enclosed as follows: a and ψ are the decimals given,
+//! enclosed at the working precision; sin ψ, cos ψ correctly rounded (MPFR);
+//! P = M₂₂\[m×\] is computed from the swimmer's decimals by MPFR linear
+//! algebra at `bits` + 64 bits (not rigorous) and enclosed with a relative
+//! margin of 2^−(bits+32) on each entry, far above that computation's error
+//! for the well-conditioned matrices of the shipped swimmers.
+
+use std::time::Instant;
+
+use rug::Float;
+
+use super::ProofError;
+use super::interval::{B64, BMp, Ball, Mid, add_up, mul_up};
+use super::krawczyk::{Multiplier, krawczyk, multipliers};
+use super::poincare::{Chart, Return, ReturnOptions, first_return, initial_set};
+use super::taylor::{Field, StepOptions};
+use crate::dynamics::{Model, Params};
+use crate::linalg::Mat3;
+use crate::period::PeriodOptions;
+use crate::real::Mpfr;
+use crate::sim::{Accuracy, Sim};
+use crate::swimmer::Swimmer;
+use crate::tolerances::{PROOF_BOX_RADIUS, PROOF_P_MARGIN_BITS};
+
+/// Options of a proof.
+#[derive(Clone, Debug)]
+pub struct ProveOptions {
+    /// Working precision of the tight enclosure (53: `f64` balls only).
+    pub bits: u32,
+    /// Radius δ of the box X of section coordinates in which uniqueness is
+    /// proved.
+    pub box_radius: f64,
+    /// Step budget of each validated integration.
+    pub max_steps: usize,
+}
+
+impl ProveOptions {
+    /// Defaults at `bits`.
+    pub fn at(bits: u32) -> Self {
+        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000 }
+    }
+}
+
+/// A proved periodic orbit.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct PeriodCertificate {
+    /// Mason number (decimal as given).
+    pub a: String,
+    /// Cone angle (decimal as given).
+    pub psi: String,
+    /// Swimmer.
+    pub swimmer: String,
+    /// Working precision of the tight enclosure.
+    pub bits: u32,
+    /// Lower bound of the minimal period (decimal, rounded down).
+    pub period_lo: String,
+    /// Upper bound of the minimal period (decimal, rounded up).
+    pub period_hi: String,
+    /// Upper bound of the width of the period enclosure.
+    pub width: f64,
+    /// width / period.
+    pub relative_width: f64,
+    /// The non-rigorous period of the candidate (DOP853, f64).
+    pub candidate_period: f64,
+    /// Radius δ of the box of section coordinates in which the orbit is the
+    /// only one.
+    pub uniqueness_radius: f64,
+    /// Enclosures of the two non-trivial Floquet multipliers.
+    pub multipliers: Vec<Multiplier>,
+    /// Stability proved (true), instability proved (false), neither (null).
+    pub stable: Option<bool>,
+    /// Always true: a certificate exists only for a proof.
+    pub proved: bool,
+    /// Validated steps of all integrations.
+    pub steps: usize,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// The period enclosure at the working precision.
+    #[serde(skip)]
+    pub period: BMp,
+    /// The period enclosure of the f64 stage.
+    #[serde(skip)]
+    pub period_f64: B64,
+}
+
+fn params_balls<M: Mid>(a: &str, psi: &str, prec: u32) -> Result<(Ball<M>, Ball<M>, Ball<M>), ProofError> {
+    let ab = Ball::<M>::parse_decimal(a, prec).ok_or_else(|| ProofError::Input(format!("a = {a:?} is not a decimal number")))?;
+    let pf = Float::parse(psi.trim()).map_err(|_| ProofError::Input(format!("ψ = {psi:?} is not a decimal number")))?;
+    let p = prec.max(53) + 32;
+    let pfl = Float::with_val(p, pf);
+    // sin, cos correctly rounded at p bits, of ψ rounded at p bits:
+    // |error| ≤ ulp(ψ) + ulp(result) (|sin'|, |cos'| ≤ 1)
+    let e_psi = super::interval::mul_up(pfl.to_f64().abs(), 2f64.powi(-(p as i32) + 1));
+    let s = Float::with_val(p, pfl.sin_ref());
+    let c = Float::with_val(p, pfl.cos_ref());
+    let sb = Ball::<M>::from_float(&s, prec).inflate(add_up(e_psi, mul_up(s.to_f64().abs(), 2f64.powi(-(p as i32) + 1))));
+    let cb = Ball::<M>::from_float(&c, prec).inflate(add_up(e_psi, mul_up(c.to_f64().abs(), 2f64.powi(-(p as i32) + 1))));
+    Ok((ab, sb, cb))
+}
+
+fn field_at<M: Mid>(sw: &Swimmer, a: &str, psi: &str, prec: u32) -> Result<Field<M>, ProofError> {
+    let d = sw.derived_at::<Mpfr>(prec.max(53) + 64).map_err(|e| ProofError::Swimmer(e.to_string()))?;
+    let margin = 2f64.powi(-((prec.max(53) + PROOF_P_MARGIN_BITS) as i32));
+    let p: [[Ball<M>; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let x = &d.p.0[i][j].0;
+            Ball::<M>::from_float(x, prec).inflate(mul_up(x.to_f64().abs(), margin))
+        })
+    });
+    let (ab, sb, cb) = params_balls::<M>(a, psi, prec)?;
+    Ok(Field::new(&p, &ab, &sb, &cb))
+}
+
+/// The proper signed permutation nearest Q (largest trace of Q_bᵀ Q).
+fn signed_permutation(q: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+    let mut best = ([[0.0; 3]; 3], f64::NEG_INFINITY);
+    for p in perms {
+        for signs in 0..8u32 {
+            let mut m = [[0.0; 3]; 3];
+            for i in 0..3 {
+                m[i][p[i]] = if signs >> i & 1 == 1 { -1.0 } else { 1.0 };
+            }
+            let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+            if det < 0.0 {
+                continue;
+            }
+            let tr: f64 = (0..3).map(|i| (0..3).map(|j| m[j][i] * q[j][i]).sum::<f64>()).sum();
+            if tr > best.1 {
+                best = (m, tr);
+            }
+        }
+    }
+    best.0
+}
+
+/// The chart at a rotation near `q` (columns: body components), with the
+/// section normal to the fastest component of ξ̇.
+fn chart_at<M: Mid>(field: &Field<M>, q: &[[f64; 3]; 3]) -> Chart {
+    let qb = signed_permutation(q);
+    // η₀ = ξ(Q_bᵀ Q) in f64
+    let m: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| qb[k][i] * q[k][j]).sum()));
+    let den = 1.0 + m[0][0] + m[1][1] + m[2][2];
+    let eta0 = [(m[2][1] - m[1][2]) / den, (m[0][2] - m[2][0]) / den, (m[1][0] - m[0][1]) / den];
+    let mut chart = Chart { qb, eta0, k: 0, uidx: [1, 2], sigma: 1.0 };
+    // ξ̇ at Q₀: ∇ξ · f at the centre
+    let x0 = chart.embed(&[B64::exact(0.0, 53), B64::exact(0.0, 53)]);
+    let gx = chart.grad_xi(&x0);
+    let f = super::taylor::rhs64(field, &x0);
+    let xd: [f64; 3] = std::array::from_fn(|m| (0..6).map(|i| gx[m][i].m * f[i].m).sum());
+    let k = (0..3).max_by(|&i, &j| xd[i].abs().partial_cmp(&xd[j].abs()).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+    chart.k = k;
+    chart.uidx = match k {
+        0 => [1, 2],
+        1 => [0, 2],
+        _ => [0, 1],
+    };
+    chart.sigma = if xd[k] < 0.0 { -1.0 } else { 1.0 };
+    chart
+}
+
+fn point_return<M: Mid>(
+    field: &Field<M>,
+    chart: &Chart,
+    u: &[Ball<M>; 2],
+    t_hat: f64,
+    window: Option<(f64, f64)>,
+    max_steps: usize,
+    prec: u32,
+) -> Result<Return<M>, ProofError> {
+    let set = initial_set(chart, u, false);
+    let ro = ReturnOptions { t_search: 0.75 * t_hat, t_max: 1.25 * t_hat, check_minimal: false, window, max_steps };
+    first_return(field, chart, set, &ro, &StepOptions::for_precision(prec))
+}
+
+/// The candidate: a rotation on the orbit and the period, non-rigorously.
+fn candidate(sw: &Swimmer, a: f64, psi: f64) -> Result<([[f64; 3]; 3], f64), ProofError> {
+    let sim = Sim::<f64>::new(sw, Accuracy::Dop853 { tol: 1e-13 }).map_err(|e| ProofError::Swimmer(e.to_string()))?;
+    let params = Params::<f64>::new(a, psi).map_err(|e| ProofError::Input(e.to_string()))?;
+    let model = Model::new(sim.d.p.clone(), params);
+    let tr = crate::claims::low_a::transient(&sim.d, 53);
+    let mt = 200.0 * std::f64::consts::PI / a.min(1.0) + 1e4;
+    let r = sim
+        .period(&model, &Mat3::identity(53), &PeriodOptions { transient: tr, periods: 2, max_time: mt })
+        .map_err(|e| ProofError::NoCandidate(e.to_string()))?;
+    if r.crossings_per_period != 1 {
+        return Err(ProofError::NoCandidate(format!("the orbit crosses its section {} times per period", r.crossings_per_period)));
+    }
+    Ok((r.q_at_closing.0, r.period))
+}
+
+/// The proof at (a, ψ) given as decimal strings.
+pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions) -> Result<PeriodCertificate, ProofError> {
+    let start = Instant::now();
+    let af: f64 = a.trim().parse().map_err(|_| ProofError::Input(format!("a = {a:?} is not a number")))?;
+    let pf: f64 = psi.trim().parse().map_err(|_| ProofError::Input(format!("ψ = {psi:?} is not a number")))?;
+    if !(af > 0.0 && af.is_finite()) {
+        return Err(ProofError::Input(format!("a = {a} must be a positive number")));
+    }
+    if !(pf > 0.0 && pf < std::f64::consts::PI) {
+        return Err(ProofError::Input(format!("ψ = {psi} must lie in (0, π)")));
+    }
+    if opts.bits < 53 {
+        return Err(ProofError::Input(format!("precision {} bits: at least 53", opts.bits)));
+    }
+    if !(opts.box_radius > 0.0 && opts.box_radius < 0.1) {
+        return Err(ProofError::Input(format!("box radius {} must lie in (0, 0.1)", opts.box_radius)));
+    }
+    let (q, t_hat) = candidate(sw, af, pf)?;
+    let f64f = field_at::<f64>(sw, a, psi, 53)?;
+    let chart = chart_at(&f64f, &q);
+    let zero = [B64::exact(0.0, 53), B64::exact(0.0, 53)];
+    let mut steps = 0;
+    // 2. refinement
+    let r0 = point_return(&f64f, &chart, &zero, t_hat, None, opts.max_steps, 53)?;
+    steps += r0.steps;
+    let uh: [B64; 2] = std::array::from_fn(|i| r0.u[i].point());
+    // 3. C¹ proof over the box
+    let delta = opts.box_radius;
+    let ubox: [B64; 2] = std::array::from_fn(|i| B64::new(uh[i].m, delta));
+    let set = initial_set(&chart, &ubox, true);
+    let ro = ReturnOptions { t_search: 0.75 * t_hat, t_max: 1.25 * t_hat, check_minimal: true, window: None, max_steps: opts.max_steps };
+    let rb = first_return(&f64f, &chart, set, &ro, &StepOptions::for_precision(53))?;
+    steps += rb.steps;
+    let (Some(dp), Some(dtau)) = (rb.dp.clone(), rb.dtau.clone()) else {
+        return Err(ProofError::StepFailed("the derivative of the return map was not computed".into()));
+    };
+    let r1 = point_return(&f64f, &chart, &uh, t_hat, Some(rb.window), opts.max_steps, 53)?;
+    steps += r1.steps;
+    let k1 = krawczyk(&uh, &r1.u, &dp, [delta, delta])?;
+    let period64 = period_from(&r1, &uh, &k1, &dtau);
+    let (mults, stable) = multipliers(&dp);
+    let (period, period_f64) = if opts.bits > 53 {
+        // 4. tight enclosure at the working precision
+        let bits = opts.bits;
+        let mpf = field_at::<Float>(sw, a, psi, bits)?;
+        let uh_mp: [BMp; 2] = std::array::from_fn(|i| BMp::exact(uh[i].m, bits));
+        let m1 = point_return(&mpf, &chart, &uh_mp, t_hat, Some(rb.window), opts.max_steps, bits)?;
+        steps += m1.steps;
+        let x2: [BMp; 2] = std::array::from_fn(|i| m1.u[i].point());
+        // x̂₂ must lie in X for [DP(X)] to apply
+        for i in 0..2 {
+            if !x2[i].to_b64().subset_of(&ubox[i]) {
+                return Err(ProofError::NotContracting("the refined point left the box X".into()));
+            }
+        }
+        let m2 = point_return(&mpf, &chart, &x2, t_hat, Some(rb.window), opts.max_steps, bits)?;
+        steps += m2.steps;
+        // ρ₂: a few times the defect and the width of P(x̂₂)
+        let rho: [f64; 2] = std::array::from_fn(|i| {
+            let d = m2.u[i].sub(&x2[i]);
+            mul_up(add_up(d.mag(), 2f64.powi(-(bits as i32))), 8.0)
+        });
+        for i in 0..2 {
+            let x2box = BMp::new(x2[i].m.clone(), rho[i]);
+            if !x2box.to_b64().subset_of(&ubox[i]) {
+                return Err(ProofError::NotContracting("the small box X₂ is not inside X".into()));
+            }
+        }
+        let k2 = krawczyk(&x2, &m2.u, &dp, rho)?;
+        (period_from(&m2, &x2, &k2, &dtau), period64)
+    } else {
+        (BMp::from_b64(&period64, 64), period64)
+    };
+    let (lo, hi) = period.bounds_decimal(((opts.bits as f64) * 0.30103).ceil() as usize + 2);
+    let width = period.width();
+    Ok(PeriodCertificate {
+        a: a.trim().to_string(),
+        psi: psi.trim().to_string(),
+        swimmer: sw.name.clone(),
+        bits: opts.bits,
+        period_lo: lo,
+        period_hi: hi,
+        width,
+        relative_width: width / period.mid_f64(),
+        candidate_period: t_hat,
+        uniqueness_radius: delta,
+        multipliers: mults,
+        stable,
+        proved: true,
+        steps,
+        seconds: start.elapsed().as_secs_f64(),
+        period,
+        period_f64,
+    })
+}
+
+/// τ(u*) ∈ τ(x̂) + Dτ(X)(K − x̂).
+fn period_from<M: Mid>(r: &Return<M>, xhat: &[Ball<M>; 2], k: &[Ball<M>; 2], dtau: &[B64; 2]) -> Ball<M> {
+    let mut spread = 0.0;
+    for i in 0..2 {
+        let d = k[i].sub(&xhat[i]);
+        spread = add_up(spread, mul_up(dtau[i].mag(), d.mag()));
+    }
+    r.tau.inflate(spread)
+}
+
+/// The proof at (a, ψ) (f64 values written as their shortest decimals).
+pub fn certify_period(sw: &Swimmer, a: f64, psi: f64, bits: u32) -> Result<PeriodCertificate, ProofError> {
+    certify_period_str(sw, &format!("{a:?}"), &format!("{psi:?}"), &ProveOptions::at(bits))
+}
+
+/// The period formula's relative error (T_formula − T)/T, enclosed from a
+/// certificate; the formula (periodlowa) evaluated in MPFR at the
+/// certificate's precision + 64 bits and enclosed with a relative margin of
+/// 2^−(bits+32) (a closed form of a few correctly rounded operations).
+pub fn formula_relative_error(sw: &Swimmer, cert: &PeriodCertificate) -> Result<BMp, ProofError> {
+    let prec = cert.bits.max(53) + 64;
+    let d = sw.derived_at::<Mpfr>(prec).map_err(|e| ProofError::Swimmer(e.to_string()))?;
+    let params = Params::<Mpfr>::new(
+        <Mpfr as crate::real::Real>::parse_decimal(&cert.a, prec).ok_or_else(|| ProofError::Input(cert.a.clone()))?,
+        <Mpfr as crate::real::Real>::parse_decimal(&cert.psi, prec).ok_or_else(|| ProofError::Input(cert.psi.clone()))?,
+    )
+    .map_err(|e| ProofError::Input(e.to_string()))?;
+    let tf = crate::claims::low_a::period_formula(&d, &params);
+    let bits = cert.bits.max(64);
+    let tfb = BMp::from_float(&tf.0, bits).inflate(mul_up(tf.0.to_f64().abs(), 2f64.powi(-((bits + 32) as i32))));
+    let t = BMp::new(cert.period.m.clone(), cert.period.r);
+    let t = BMp::from_float(&t.m, bits).inflate(t.r);
+    Ok(tfb.sub(&t).div(&t))
+}
+

@@ -1,0 +1,570 @@
+//! A validated Taylor integrator for (sysQ) on the columns c₁ = Q e₁,
+//! c₃ = Q e₃, with a Lohner-type representation of the set of states.
+//!
+//! **Coefficients.** With w = W₁ c₁ + W₃ c₃ + a c₃ (W₁ = −sin ψ P,
+//! W₃ = −cos ψ P; the term a c₃ kept apart as in
+//! [`crate::dynamics::taylor_q`]), the normalised Taylor coefficients obey
+//! cⱼ⁽ᵏ⁺¹⁾ = 1/(k+1) Σᵢ w⁽ⁱ⁾ × cⱼ⁽ᵏ⁻ⁱ⁾. The same recurrence runs on balls
+//! ([`Ball`], the point trajectory at the working precision) and on dual
+//! numbers over `f64` balls ([`Dual`], the first variational equation by
+//! forward differentiation: the coefficients of V(t) = ∂x(t)/∂x(0)·V(0)).
+//!
+//! **One step** from a set x ∈ x̂ + C r (x̂ a point, C a point matrix, r a
+//! ball vector) over \[0, h\]:
+//!
+//! 1. *a-priori enclosure*: a box B with \[X\] + \[0, h\] f(B) ⊆ B (first-order
+//!    Picard test), so every solution from \[X\] stays in B on \[0, h\];
+//! 2. *variational a-priori enclosure*: 𝒱 = I + \[−ρ, ρ\], ρ = hL/(1 − hL),
+//!    L ≥ ‖Df(B)‖∞ (Gronwall: ‖V(t) − I‖ ≤ e^{Lt} − 1 ≤ ρ);
+//! 3. *point part*: φ_h(x̂) ∈ Σ_{k≤p} x̂⁽ᵏ⁾ hᵏ + h^{p+1} x⁽ᵖ⁺¹⁾(B) (Lagrange
+//!    remainder, the coefficient evaluated over B);
+//! 4. *derivative*: Dφ_h(\[X\]) ⊆ Σ_{k≤q} V⁽ᵏ⁾(\[X\], I) hᵏ
+//!    + h^{q+1} V⁽q+1⁾(B, 𝒱), in `f64` balls;
+//! 5. *Lohner update* (mean value theorem, φ_h(x) = φ_h(x̂) + Dφ_h(ξ)(x − x̂)):
+//!    with A = \[J\] C, C' the orthonormalised mid(A) (Gram–Schmidt, columns
+//!    sorted by their share of the set), x̂' = mid(φ_h(x̂)), s = φ_h(x̂) − x̂'
+//!    and \[C'⁻¹\] enclosed by a Neumann series,
+//!    r' = (\[C'⁻¹\] A) r + \[C'⁻¹\] s.
+//!
+//! The rotation of the box into the axes of C' keeps the wrapping effect
+//! from growing exponentially; the point part alone runs at the working
+//! precision, the matrices in `f64` balls (their widths multiply r, which is
+//! as small as the rounding of x̂).
+//!
+//! Optionally the set carries the derivative with respect to the section
+//! coordinates, V = V̂ + C R (6×2), updated as V' = \[J\] V̂ + A R: the C¹
+//! part, for the derivative of the Poincaré map.
+
+use super::interval::{Arith, B64, Ball, Dual, Mid, add_up, down, mul_up, up};
+use super::ProofError;
+
+/// (sysQ) on (c₁, c₃) with ball coefficients at precision `M`, and in `f64`
+/// balls for the variational parts.
+#[derive(Clone, Debug)]
+pub struct Field<M> {
+    /// −sin ψ P.
+    pub w1: [[Ball<M>; 3]; 3],
+    /// −cos ψ P.
+    pub w3: [[Ball<M>; 3]; 3],
+    /// a.
+    pub a: Ball<M>,
+    /// The same in `f64` balls.
+    pub w1_64: [[B64; 3]; 3],
+    /// The same in `f64` balls.
+    pub w3_64: [[B64; 3]; 3],
+    /// The same in `f64` balls.
+    pub a_64: B64,
+    /// Working precision.
+    pub prec: u32,
+}
+
+impl<M: Mid> Field<M> {
+    /// From enclosures of P, a, sin ψ, cos ψ.
+    pub fn new(p: &[[Ball<M>; 3]; 3], a: &Ball<M>, sin_psi: &Ball<M>, cos_psi: &Ball<M>) -> Self {
+        let w1: [[Ball<M>; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| p[i][j].mul(sin_psi).neg()));
+        let w3: [[Ball<M>; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| p[i][j].mul(cos_psi).neg()));
+        let to64 = |w: &[[Ball<M>; 3]; 3]| -> [[B64; 3]; 3] { std::array::from_fn(|i| std::array::from_fn(|j| w[i][j].to_b64())) };
+        Field { w1_64: to64(&w1), w3_64: to64(&w3), a_64: a.to_b64(), w1, w3, a: a.clone(), prec: a.prec() }
+    }
+}
+
+fn cross<T: Arith>(u: &[T; 3], v: &[T; 3]) -> [T; 3] {
+    [
+        u[1].a_mul(&v[2]).a_sub(&u[2].a_mul(&v[1])),
+        u[2].a_mul(&v[0]).a_sub(&u[0].a_mul(&v[2])),
+        u[0].a_mul(&v[1]).a_sub(&u[1].a_mul(&v[0])),
+    ]
+}
+
+/// The normalised Taylor coefficients x⁽⁰⁾ … x⁽ᵒʳᵈᵉʳ⁾ of (sysQ) on (c₁, c₃)
+/// from x⁽⁰⁾ = `x0`, for any arithmetic (balls, duals). `w1`, `w3`, `a` are
+/// the constants of [`Field`] in that arithmetic.
+pub fn coefficients<T: Arith>(w1: &[[T; 3]; 3], w3: &[[T; 3]; 3], a: &T, x0: &[T; 6], order: usize) -> Vec<[T; 6]> {
+    let mut c: Vec<[T; 6]> = Vec::with_capacity(order + 1);
+    let mut w: Vec<[T; 3]> = Vec::with_capacity(order + 1);
+    c.push(x0.clone());
+    for k in 0..order {
+        // w⁽ᵏ⁾
+        let ck = &c[k];
+        let wk: [T; 3] = std::array::from_fn(|i| {
+            let mut s = ck[3 + i].a_mul(a);
+            for j in 0..3 {
+                s = s.a_add(&w1[i][j].a_mul(&ck[j])).a_add(&w3[i][j].a_mul(&ck[3 + j]));
+            }
+            s
+        });
+        w.push(wk);
+        let kp1 = x0[0].a_cst((k + 1) as f64);
+        let mut next: [T; 6] = std::array::from_fn(|_| x0[0].a_cst(0.0));
+        for col in 0..2 {
+            let mut acc: [T; 3] = std::array::from_fn(|_| x0[0].a_cst(0.0));
+            for i in 0..=k {
+                let cj: [T; 3] = std::array::from_fn(|m| c[k - i][3 * col + m].clone());
+                let t = cross(&w[i], &cj);
+                for m in 0..3 {
+                    acc[m] = acc[m].a_add(&t[m]);
+                }
+            }
+            for m in 0..3 {
+                next[3 * col + m] = acc[m].a_div(&kp1);
+            }
+        }
+        c.push(next);
+    }
+    c
+}
+
+/// f(x) = (w × c₁, w × c₃) over `f64` balls.
+pub fn rhs64<M: Mid>(field: &Field<M>, x: &[B64; 6]) -> [B64; 6] {
+    coefficients(&field.w1_64, &field.w3_64, &field.a_64, x, 1)[1].clone()
+}
+
+fn duals_of(x: &[B64; 6], seeds: &[[B64; 6]; 6]) -> [Dual; 6] {
+    // seeds[j][i] = ∂x_j/∂(seed i)
+    std::array::from_fn(|j| Dual { v: x[j].clone(), g: seeds[j].clone() })
+}
+
+fn dual_consts<M: Mid>(field: &Field<M>) -> ([[Dual; 3]; 3], [[Dual; 3]; 3], Dual) {
+    let d = |w: &[[B64; 3]; 3]| -> [[Dual; 3]; 3] { std::array::from_fn(|i| std::array::from_fn(|j| Dual::constant(w[i][j].clone()))) };
+    (d(&field.w1_64), d(&field.w3_64), Dual::constant(field.a_64.clone()))
+}
+
+/// The identity as seeds.
+pub fn identity_seeds() -> [[B64; 6]; 6] {
+    std::array::from_fn(|j| std::array::from_fn(|i| B64::exact(if i == j { 1.0 } else { 0.0 }, 53)))
+}
+
+/// Variational coefficients over a box with given seeds, up to `order`.
+pub fn dual_coefficients<M: Mid>(field: &Field<M>, x: &[B64; 6], seeds: &[[B64; 6]; 6], order: usize) -> Vec<[Dual; 6]> {
+    let (w1, w3, a) = dual_consts(field);
+    coefficients(&w1, &w3, &a, &duals_of(x, seeds), order)
+}
+
+/// Df over a box: Df\[j\]\[i\] = ∂f_j/∂x_i.
+pub fn jacobian64<M: Mid>(field: &Field<M>, x: &[B64; 6]) -> [[B64; 6]; 6] {
+    let c = dual_coefficients(field, x, &identity_seeds(), 1);
+    std::array::from_fn(|j| c[1][j].g.clone())
+}
+
+fn horner<M: Mid>(c: &[[Ball<M>; 6]], s: &Ball<M>) -> [Ball<M>; 6] {
+    let n = c.len();
+    let mut acc = c[n - 1].clone();
+    for k in (0..n - 1).rev() {
+        acc = std::array::from_fn(|j| acc[j].mul(s).add(&c[k][j]));
+    }
+    acc
+}
+
+fn powi<M: Mid>(s: &Ball<M>, n: usize) -> Ball<M> {
+    let mut r = s.cst(1.0);
+    let mut b = s.clone();
+    let mut e = n;
+    while e > 0 {
+        if e & 1 == 1 {
+            r = r.mul(&b);
+        }
+        b = b.sqr();
+        e >>= 1;
+    }
+    r
+}
+
+/// 6×6 times 6-vector, balls.
+pub fn matvec(a: &[[B64; 6]; 6], x: &[B64; 6]) -> [B64; 6] {
+    std::array::from_fn(|i| {
+        let mut s = B64::exact(0.0, 53);
+        for j in 0..6 {
+            s = s.add(&a[i][j].mul(&x[j]));
+        }
+        s
+    })
+}
+/// Point matrix times ball vector.
+pub fn pmatvec(a: &[[f64; 6]; 6], x: &[B64; 6]) -> [B64; 6] {
+    std::array::from_fn(|i| {
+        let mut s = B64::exact(0.0, 53);
+        for j in 0..6 {
+            s = s.add(&x[j].mul_f64(a[i][j]));
+        }
+        s
+    })
+}
+/// Ball matrix times point matrix.
+pub fn matpmat(a: &[[B64; 6]; 6], c: &[[f64; 6]; 6]) -> [[B64; 6]; 6] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let mut s = B64::exact(0.0, 53);
+            for k in 0..6 {
+                s = s.add(&a[i][k].mul_f64(c[k][j]));
+            }
+            s
+        })
+    })
+}
+fn matmat<const N: usize>(a: &[[B64; 6]; 6], b: &[[B64; N]; 6]) -> [[B64; N]; 6] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let mut s = B64::exact(0.0, 53);
+            for k in 0..6 {
+                s = s.add(&a[i][k].mul(&b[k][j]));
+            }
+            s
+        })
+    })
+}
+
+/// A set of states x̂ + C r, optionally with V = V̂ + C R.
+#[derive(Clone, Debug)]
+pub struct LohnerSet<M> {
+    /// The reference point x̂ (a point: radius 0).
+    pub x: [Ball<M>; 6],
+    /// The point matrix C.
+    pub c: [[f64; 6]; 6],
+    /// The ball vector r.
+    pub r: [B64; 6],
+    /// The C¹ part.
+    pub v: Option<VarSet>,
+}
+
+/// V = V̂ + C R: the derivative of the state with respect to the two
+/// section coordinates.
+#[derive(Clone, Debug)]
+pub struct VarSet {
+    /// V̂ (6×2).
+    pub vhat: [[f64; 2]; 6],
+    /// R (6×2).
+    pub rr: [[B64; 2]; 6],
+}
+
+impl<M: Mid> LohnerSet<M> {
+    /// A box \[X\] as a set: x̂ = mid, C = I, r = the radii.
+    pub fn from_box(x: &[Ball<M>; 6]) -> Self {
+        let mut c = [[0.0; 6]; 6];
+        for (i, row) in c.iter_mut().enumerate() {
+            row[i] = 1.0;
+        }
+        LohnerSet { x: std::array::from_fn(|i| x[i].point()), c, r: std::array::from_fn(|i| B64::new(0.0, x[i].r)), v: None }
+    }
+    /// The box enclosure in `f64` balls.
+    pub fn hull64(&self) -> [B64; 6] {
+        let cr = pmatvec(&self.c, &self.r);
+        std::array::from_fn(|i| self.x[i].to_b64().add(&cr[i]))
+    }
+    /// The box enclosure at the working precision.
+    pub fn hull(&self) -> [Ball<M>; 6] {
+        let cr = pmatvec(&self.c, &self.r);
+        let p = self.x[0].prec();
+        std::array::from_fn(|i| self.x[i].add(&Ball::from_b64(&cr[i], p)))
+    }
+    /// V = V̂ + C R as a ball matrix.
+    pub fn v_hull(&self) -> Option<[[B64; 2]; 6]> {
+        let v = self.v.as_ref()?;
+        Some(std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                let mut s = B64::exact(v.vhat[i][j], 53);
+                for k in 0..6 {
+                    s = s.add(&v.rr[k][j].mul_f64(self.c[i][k]));
+                }
+                s
+            })
+        }))
+    }
+}
+
+/// Everything one step computed, to evaluate the set at any s ∈ \[0, h\].
+#[derive(Clone, Debug)]
+pub struct StepData<M> {
+    /// Step.
+    pub h: f64,
+    /// Point coefficients x̂⁽⁰⁾ … x̂⁽ᵖ⁾.
+    pub cx: Vec<[Ball<M>; 6]>,
+    /// x⁽ᵖ⁺¹⁾(B).
+    pub remc: [B64; 6],
+    /// ∂x⁽ᵏ⁾/∂x(0) over \[X\], k ≤ q: jc\[k\]\[j\]\[i\].
+    pub jc: Vec<[[B64; 6]; 6]>,
+    /// V⁽q+1⁾(B, 𝒱).
+    pub remv: [[B64; 6]; 6],
+    /// The a-priori enclosure B.
+    pub b: [B64; 6],
+    /// f(B).
+    pub fb: [B64; 6],
+}
+
+impl<M: Mid> StepData<M> {
+    /// An enclosure of φ_s(x̂), s ∈ \[0, h\].
+    pub fn point_at(&self, s: &Ball<M>) -> [Ball<M>; 6] {
+        let p = self.cx.len() - 1;
+        let y = horner(&self.cx, s);
+        let sp = powi(s, p + 1);
+        let prec = s.prec();
+        std::array::from_fn(|j| y[j].add(&sp.mul(&Ball::from_b64(&self.remc[j], prec))))
+    }
+    /// An enclosure of Dφ_s over the set, s ∈ \[0, h\].
+    pub fn jac_at(&self, s: &B64) -> [[B64; 6]; 6] {
+        let q = self.jc.len() - 1;
+        let mut acc = self.jc[q].clone();
+        for k in (0..q).rev() {
+            acc = std::array::from_fn(|j| std::array::from_fn(|i| acc[j][i].mul(s).add(&self.jc[k][j][i])));
+        }
+        let sq = powi(s, q + 1);
+        std::array::from_fn(|j| std::array::from_fn(|i| acc[j][i].add(&sq.mul(&self.remv[j][i]))))
+    }
+    /// An enclosure of the set at time s: φ_s(x̂) + Dφ_s(\[X\]) C r.
+    pub fn set_at(&self, set: &LohnerSet<M>, s: &Ball<M>) -> [Ball<M>; 6] {
+        let y = self.point_at(s);
+        let cr = pmatvec(&set.c, &set.r);
+        let jcr = matvec(&self.jac_at(&s.to_b64()), &cr);
+        let prec = s.prec();
+        std::array::from_fn(|j| y[j].add(&Ball::from_b64(&jcr[j], prec)))
+    }
+}
+
+/// Orders and tolerances of the integrator.
+#[derive(Clone, Debug)]
+pub struct StepOptions {
+    /// Order p of the point part.
+    pub order: usize,
+    /// Order q of the derivative part.
+    pub var_order: usize,
+    /// Local truncation target ε (absolute, for components of size ≤ 1).
+    pub eps: f64,
+    /// Largest step.
+    pub h_max: f64,
+}
+
+impl StepOptions {
+    /// Jorba's order for ε = 2^(−prec): p = ⌈−ln ε / 2⌉ + 1; q from f64.
+    pub fn for_precision(prec: u32) -> Self {
+        let ln_eps = -(prec as f64) * std::f64::consts::LN_2;
+        let order = ((-ln_eps / 2.0).ceil() as usize) + 1;
+        let var_order = order.min(24);
+        StepOptions { order, var_order, eps: (ln_eps).exp().max(1e-300), h_max: 2.0 }
+    }
+}
+
+/// Smallest step: 2⁻²⁴ (steps are multiples of it, so that times add exactly).
+pub const H_QUANTUM: f64 = 1.0 / 16_777_216.0;
+
+fn quantise(h: f64) -> f64 {
+    (h / H_QUANTUM).floor() * H_QUANTUM
+}
+
+/// The step size the point coefficients suggest (Jorba–Zou rule).
+pub fn suggest_step<M: Mid>(cx: &[[Ball<M>; 6]], opts: &StepOptions) -> f64 {
+    let p = cx.len() - 1;
+    let norm = |k: usize| cx[k].iter().map(|b| b.m.to_f64().abs()).fold(0.0, f64::max);
+    let mut h = opts.h_max;
+    for k in [p - 1, p] {
+        let n = norm(k);
+        if n > 0.0 {
+            h = h.min((opts.eps / n).powf(1.0 / k as f64));
+        }
+    }
+    0.9 * h
+}
+
+/// A-priori enclosure: a box B with \[X\] + \[0, h\] f(B) ⊆ B, or `None`.
+pub fn a_priori<M: Mid>(field: &Field<M>, x: &[B64; 6], h: f64) -> Option<[B64; 6]> {
+    let hb = B64::new(0.5 * h, 0.5 * h);
+    let step = |b: &[B64; 6]| -> [B64; 6] {
+        let f = rhs64(field, b);
+        std::array::from_fn(|i| x[i].add(&hb.mul(&f[i])))
+    };
+    let mut b = step(x);
+    for _ in 0..30 {
+        let widened: [B64; 6] = std::array::from_fn(|i| B64::new(b[i].m, add_up(mul_up(b[i].r, 1.5), 1e-300)));
+        let nb = step(&widened);
+        if (0..6).all(|i| nb[i].subset_of(&widened[i])) {
+            return Some(nb);
+        }
+        b = std::array::from_fn(|i| widened[i].hull(&nb[i]));
+    }
+    None
+}
+
+/// One validated step of size ≈ `h_try` (reduced until the enclosures
+/// close and the remainder is within ε). Returns the step data; the set is
+/// advanced by [`advance`].
+pub fn step_data<M: Mid>(
+    field: &Field<M>,
+    set: &LohnerSet<M>,
+    h_try: f64,
+    opts: &StepOptions,
+) -> Result<StepData<M>, ProofError> {
+    let prec = set.x[0].prec();
+    let cx = coefficients(&field.w1, &field.w3, &field.a, &set.x, opts.order);
+    step_data_with(field, set, cx, h_try, opts, prec)
+}
+
+/// As [`step_data`], with the point coefficients already computed.
+pub fn step_data_with<M: Mid>(
+    field: &Field<M>,
+    set: &LohnerSet<M>,
+    cx: Vec<[Ball<M>; 6]>,
+    h_try: f64,
+    opts: &StepOptions,
+    _prec: u32,
+) -> Result<StepData<M>, ProofError> {
+    let x64 = set.hull64();
+    let mut h = quantise(h_try);
+    let p = opts.order;
+    let q = opts.var_order;
+    for _ in 0..40 {
+        if h < H_QUANTUM {
+            break;
+        }
+        let Some(b) = a_priori(field, &x64, h) else {
+            h = quantise(h * 0.5);
+            continue;
+        };
+        // L ≥ ‖Df(B)‖∞
+        let df = jacobian64(field, &b);
+        let l = df.iter().map(|row| row.iter().fold(0.0, |s, e| add_up(s, e.mag()))).fold(0.0, f64::max);
+        let hl = mul_up(h, l);
+        if !(hl < 0.5) {
+            h = quantise(h * 0.5);
+            continue;
+        }
+        let rho = up(hl / down(1.0 - hl));
+        let seeds: [[B64; 6]; 6] = std::array::from_fn(|j| std::array::from_fn(|i| B64::new(if i == j { 1.0 } else { 0.0 }, rho)));
+        let dv = dual_coefficients(field, &b, &seeds, q + 1);
+        let remv: [[B64; 6]; 6] = std::array::from_fn(|j| dv[q + 1][j].g.clone());
+        let remc: [B64; 6] = if p == q {
+            std::array::from_fn(|j| dv[q + 1][j].v.clone())
+        } else {
+            coefficients(&field.w1_64, &field.w3_64, &field.a_64, &b, p + 1)[p + 1].clone()
+        };
+        // the remainder within the target, else a shorter step
+        let hp = B64::exact(h, 53);
+        let hp1 = powi(&hp, p + 1);
+        let rem = remc.iter().map(|c| hp1.mul(c).mag()).fold(0.0, f64::max);
+        let remj = remv.iter().flatten().map(|c| powi(&hp, q + 1).mul(c).mag()).fold(0.0, f64::max);
+        if !(rem <= 16.0 * opts.eps) || !(remj <= 1e-14) {
+            let ratio = if rem > 0.0 && rem.is_finite() { (opts.eps / rem).powf(1.0 / (p + 1) as f64) } else { 0.5 };
+            h = quantise(h * ratio.clamp(0.3, 0.9));
+            continue;
+        }
+        let dx = dual_coefficients(field, &x64, &identity_seeds(), q);
+        let jc: Vec<[[B64; 6]; 6]> = dx.iter().map(|c| std::array::from_fn(|j| c[j].g.clone())).collect();
+        let fb = rhs64(field, &b);
+        return Ok(StepData { h, cx, remc, jc, remv, b, fb });
+    }
+    Err(ProofError::StepFailed(format!(
+        "no step size closes the a-priori enclosure (last tried h = {h:.3e}); the set is too wide or the precision too low"
+    )))
+}
+
+/// Orthonormalises the columns of `a` (modified Gram–Schmidt), in the order
+/// of decreasing `weight`; a degenerate column is replaced by a unit vector.
+fn orthonormal(a: &[[f64; 6]; 6], weight: &[f64; 6]) -> [[f64; 6]; 6] {
+    let mut order: Vec<usize> = (0..6).collect();
+    order.sort_by(|&i, &j| weight[j].partial_cmp(&weight[i]).unwrap_or(std::cmp::Ordering::Equal));
+    let mut q = [[0.0; 6]; 6];
+    let mut cols: Vec<[f64; 6]> = Vec::new();
+    for &j in &order {
+        let mut v: [f64; 6] = std::array::from_fn(|i| a[i][j]);
+        let mut done = false;
+        for attempt in 0..7 {
+            for u in &cols {
+                let d: f64 = (0..6).map(|i| u[i] * v[i]).sum();
+                for i in 0..6 {
+                    v[i] -= d * u[i];
+                }
+            }
+            let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if n > 1e-10 && n.is_finite() {
+                for x in v.iter_mut() {
+                    *x /= n;
+                }
+                // a second pass for orthogonality
+                for u in &cols {
+                    let d: f64 = (0..6).map(|i| u[i] * v[i]).sum();
+                    for i in 0..6 {
+                        v[i] -= d * u[i];
+                    }
+                }
+                let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                for x in v.iter_mut() {
+                    *x /= n;
+                }
+                done = true;
+                break;
+            }
+            v = [0.0; 6];
+            v[(j + attempt) % 6] = 1.0;
+        }
+        if !done {
+            v = [0.0; 6];
+            v[j] = 1.0;
+        }
+        cols.push(v);
+    }
+    for (k, u) in cols.iter().enumerate() {
+        for i in 0..6 {
+            q[i][k] = u[i];
+        }
+    }
+    q
+}
+
+/// An enclosure of C⁻¹ for a nearly orthogonal point matrix C: with
+/// E = I − CᵀC, δ = ‖E‖∞ < 1, C⁻¹ = (CᵀC)⁻¹Cᵀ ∈ Cᵀ ± δ/(1−δ)‖Cᵀ‖∞.
+fn inverse_enclosure(c: &[[f64; 6]; 6]) -> Result<[[B64; 6]; 6], ProofError> {
+    let ct: [[f64; 6]; 6] = std::array::from_fn(|i| std::array::from_fn(|j| c[j][i]));
+    let ctb: [[B64; 6]; 6] = std::array::from_fn(|i| std::array::from_fn(|j| B64::exact(ct[i][j], 53)));
+    let ctc = matpmat(&ctb, c);
+    let mut delta: f64 = 0.0;
+    for i in 0..6 {
+        let mut s = 0.0;
+        for j in 0..6 {
+            let e = B64::exact(if i == j { 1.0 } else { 0.0 }, 53).sub(&ctc[i][j]);
+            s = add_up(s, e.mag());
+        }
+        delta = delta.max(s);
+    }
+    let nct = ct.iter().map(|row| row.iter().fold(0.0, |s, x| add_up(s, x.abs()))).fold(0.0, f64::max);
+    if !(delta < 0.5) {
+        return Err(ProofError::StepFailed(format!("the Lohner basis lost orthogonality (‖I − CᵀC‖ = {delta:.2e})")));
+    }
+    let rad = up(mul_up(delta, nct) / down(1.0 - delta));
+    Ok(std::array::from_fn(|i| std::array::from_fn(|j| B64::new(ct[i][j], rad))))
+}
+
+/// Advances the set by the step: the Lohner update.
+pub fn advance<M: Mid>(set: &LohnerSet<M>, d: &StepData<M>) -> Result<LohnerSet<M>, ProofError> {
+    let prec = set.x[0].prec();
+    let hb = Ball::<M>::exact(d.h, prec);
+    let y = d.point_at(&hb);
+    let j = d.jac_at(&B64::exact(d.h, 53));
+    let a = matpmat(&j, &set.c);
+    let amid: [[f64; 6]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| a[i][k].m));
+    let weight: [f64; 6] = std::array::from_fn(|k| {
+        let n = (0..6).map(|i| amid[i][k] * amid[i][k]).sum::<f64>().sqrt();
+        n * set.r[k].mag()
+    });
+    let c2 = orthonormal(&amid, &weight);
+    let cinv = inverse_enclosure(&c2)?;
+    let s: [B64; 6] = std::array::from_fn(|i| B64::new(0.0, y[i].r));
+    let m = matmat(&cinv, &a);
+    let r1 = matvec(&m, &set.r);
+    let r2 = matvec(&cinv, &s);
+    let r: [B64; 6] = std::array::from_fn(|i| r1[i].add(&r2[i]));
+    let x: [Ball<M>; 6] = std::array::from_fn(|i| y[i].point());
+    let v = match &set.v {
+        None => None,
+        Some(v) => {
+            let vh: [[B64; 2]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| B64::exact(v.vhat[i][k], 53)));
+            let w = matmat(&j, &vh);
+            let vhat: [[f64; 2]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| w[i][k].m));
+            let sv: [[B64; 2]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| B64::new(0.0, w[i][k].r)));
+            let ra = matmat(&m, &v.rr);
+            let rb = matmat(&cinv, &sv);
+            let rr: [[B64; 2]; 6] = std::array::from_fn(|i| std::array::from_fn(|k| ra[i][k].add(&rb[i][k])));
+            Some(VarSet { vhat, rr })
+        }
+    };
+    if !r.iter().all(|b| b.is_finite()) {
+        return Err(ProofError::StepFailed("the enclosure of the set became unbounded".into()));
+    }
+    Ok(LohnerSet { x, c: c2, r, v })
+}
