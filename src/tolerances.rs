@@ -304,3 +304,17 @@ pub const PROOF_BOX_RADIUS: f64 = 1e-7;
 /// few units of 2^−(bits+64) times the condition number (below 10⁴ = 2¹³
 /// for the shipped swimmers); the margin is 2¹⁹ times larger.
 pub const PROOF_P_MARGIN_BITS: u32 = 32;
+
+/// The Lagrange remainder h^{q+1} V⁽q+1⁾(B, 𝒱) of the derivative of a
+/// validated step (`magswim prove-orbit`) stays below this: it widens the
+/// Jacobian that multiplies the set, and the derivative of the Poincaré map
+/// through it; 10⁻¹⁴ is a few ulps of the f64 balls it lives in.
+pub const PROOF_JACOBIAN_REMAINDER: f64 = 1e-14;
+
+/// The radius of the Jacobian enclosure of a validated step stays below this
+/// times its largest entry, plus 10³ times the radius of the set (whose
+/// own spread widens the Jacobian in proportion), else the step is
+/// halved: over long steps the
+/// series of a strongly contracting mode cancels, and its f64 rounding would
+/// widen the derivative of the Poincaré map beyond use.
+pub const PROOF_JACOBIAN_WIDTH: f64 = 1e-9;

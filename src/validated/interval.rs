@@ -92,7 +92,8 @@ pub trait Mid: Clone + Debug + Send + Sync + 'static {
 
 fn round_err(abs_up: f64, prec: u32) -> f64 {
     // half an ulp ≤ 2^(−prec)·|x|, plus an underflow term
-    let scale = if prec <= 1000 { 2f64.powi(-(prec as i32)) } else { 0.0 };
+    // 2^(−prec), built from its exponent bits (exact; 0 beyond the normals)
+    let scale = if prec <= 1000 { f64::from_bits(u64::from(1023 - prec) << 52) } else { 0.0 };
     add_up(mul_up(abs_up, scale), TINY)
 }
 

@@ -210,6 +210,9 @@ pub fn first_return<M: Mid>(
         let h0 = suggest_step(&cx, sopts).min(h_next).min(opts.t_max - t + 1e-9).max(super::taylor::H_QUANTUM);
         let d = super::taylor::step_data_with(field, &set, cx, h0, sopts, prec)?;
         steps += 1;
+        if std::env::var_os("MAGSWIM_PROOF_TRACE").is_some() {
+            eprintln!("step {steps} t = {t:.4} h = {:.4e} (suggested {h0:.4e})", d.h);
+        }
         let in_search = t + d.h >= opts.t_search;
         let gb = chart.g(&d.b);
         if in_search && !gb.is_negative() {
@@ -236,7 +239,7 @@ pub fn first_return<M: Mid>(
                 leaving = leaving && !disjoint0(&approach.b);
                 set = advance(&set, &approach)?;
                 t += approach.h;
-                h_next = sopts.h_max;
+                h_next = 1.25 * approach.h.max(d.h);
                 continue;
             }
             let hc = 2.0 * s_star;
@@ -249,7 +252,7 @@ pub fn first_return<M: Mid>(
         leaving = leaving && !disjoint0(&d.b);
         set = advance(&set, &d)?;
         t += d.h;
-        h_next = sopts.h_max;
+        h_next = 1.25 * d.h;
     }
 }
 

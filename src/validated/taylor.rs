@@ -36,6 +36,8 @@
 //! part, for the derivative of the Poincaré map.
 
 use super::interval::{Arith, B64, Ball, Dual, Mid, add_up, down, mul_up, up};
+#[allow(unused_imports)]
+use super::interval::Arith as _;
 use super::ProofError;
 
 /// (sysQ) on (c₁, c₃) with ball coefficients at precision `M`, and in `f64`
@@ -338,7 +340,7 @@ impl StepOptions {
         let ln_eps = -(prec as f64) * std::f64::consts::LN_2;
         let order = ((-ln_eps / 2.0).ceil() as usize) + 1;
         let var_order = order.min(24);
-        StepOptions { order, var_order, eps: (ln_eps).exp().max(1e-300), h_max: 2.0 }
+        StepOptions { order, var_order, eps: (ln_eps).exp().max(1e-300), h_max: 1e4 }
     }
 }
 
@@ -363,28 +365,79 @@ pub fn suggest_step<M: Mid>(cx: &[[Ball<M>; 6]], opts: &StepOptions) -> f64 {
     0.9 * h
 }
 
-/// A-priori enclosure: a box B with \[X\] + \[0, h\] f(B) ⊆ B, or `None`.
-pub fn a_priori<M: Mid>(field: &Field<M>, x: &[B64; 6], h: f64) -> Option<[B64; 6]> {
-    let hb = B64::new(0.5 * h, 0.5 * h);
-    let step = |b: &[B64; 6]| -> [B64; 6] {
-        let f = rhs64(field, b);
-        std::array::from_fn(|i| x[i].add(&hb.mul(&f[i])))
-    };
-    let mut b = step(x);
-    for _ in 0..30 {
-        let widened: [B64; 6] = std::array::from_fn(|i| B64::new(b[i].m, add_up(mul_up(b[i].r, 1.5), 1e-300)));
-        let nb = step(&widened);
-        if (0..6).all(|i| nb[i].subset_of(&widened[i])) {
-            return Some(nb);
+/// Horner over the interval T = \[0, h\] = ⟨h/2, h/2⟩ of ball polynomials.
+fn horner_interval(c: &[[B64; 6]], t: &B64) -> [B64; 6] {
+    let n = c.len();
+    let mut acc = c[n - 1].clone();
+    for k in (0..n - 1).rev() {
+        acc = std::array::from_fn(|j| acc[j].mul(t).add(&c[k][j]));
+    }
+    acc
+}
+
+/// A-priori enclosure by the high-order enclosure test (Corliss & Rihm
+/// 1996; Nedialkov, Jackson & Corliss 1999): if
+/// Σ_{k≤q} \[X\]⁽ᵏ⁾ T^k + T^{q+1} x⁽q+1⁾(B) ⊆ int B for T = \[0, h\], every
+/// solution from \[X\] stays in B on \[0, h\] (and in the left-hand side).
+/// `xk` are the coefficients over \[X\] up to q.
+pub fn a_priori<M: Mid>(field: &Field<M>, xk: &[[B64; 6]], h: f64) -> Option<[B64; 6]> {
+    let q = xk.len() - 1;
+    let t = B64::new(0.5 * h, 0.5 * h);
+    let poly = horner_interval(xk, &t);
+    let tq = powi(&t, q + 1);
+    let mut b: [B64; 6] = std::array::from_fn(|i| B64::new(poly[i].m, add_up(mul_up(poly[i].r, 1.25), 1e-12 * poly[i].m.abs() + 1e-300)));
+    for _ in 0..12 {
+        let c = coefficients(&field.w1_64, &field.w3_64, &field.a_64, &b, q + 1);
+        let cand: [B64; 6] = std::array::from_fn(|i| poly[i].add(&tq.mul(&c[q + 1][i])));
+        if (0..6).all(|i| cand[i].interior_of(&b[i])) {
+            return Some(cand);
         }
-        b = std::array::from_fn(|i| widened[i].hull(&nb[i]));
+        b = std::array::from_fn(|i| {
+            let hh = b[i].hull(&cand[i]);
+            B64::new(hh.m, add_up(mul_up(hh.r, 1.5), 1e-300))
+        });
+    }
+    None
+}
+
+/// The same test for the variational equation V̇ = Df(x) V, V(0) = I, with
+/// B fixed: returns 𝒱 and V⁽q+1⁾(B, 𝒱).
+fn a_priori_var<M: Mid>(
+    field: &Field<M>,
+    jc: &[[[B64; 6]; 6]],
+    b: &[B64; 6],
+    h: f64,
+) -> Option<[[B64; 6]; 6]> {
+    let q = jc.len() - 1;
+    let t = B64::new(0.5 * h, 0.5 * h);
+    let n = jc.len();
+    let mut poly = jc[n - 1].clone();
+    for k in (0..n - 1).rev() {
+        poly = std::array::from_fn(|j| std::array::from_fn(|i| poly[j][i].mul(&t).add(&jc[k][j][i])));
+    }
+    let tq = powi(&t, q + 1);
+    let mut v: [[B64; 6]; 6] =
+        std::array::from_fn(|j| std::array::from_fn(|i| B64::new(poly[j][i].m, add_up(mul_up(poly[j][i].r, 1.25), 1e-12))));
+    for _ in 0..12 {
+        let d = dual_coefficients(field, b, &v, q + 1);
+        let remv: [[B64; 6]; 6] = std::array::from_fn(|j| d[q + 1][j].g.clone());
+        let cand: [[B64; 6]; 6] = std::array::from_fn(|j| std::array::from_fn(|i| poly[j][i].add(&tq.mul(&remv[j][i]))));
+        if (0..6).all(|j| (0..6).all(|i| cand[j][i].interior_of(&v[j][i]))) {
+            return Some(remv);
+        }
+        v = std::array::from_fn(|j| {
+            std::array::from_fn(|i| {
+                let hh = v[j][i].hull(&cand[j][i]);
+                B64::new(hh.m, add_up(mul_up(hh.r, 1.5), 1e-300))
+            })
+        });
     }
     None
 }
 
 /// One validated step of size ≈ `h_try` (reduced until the enclosures
-/// close and the remainder is within ε). Returns the step data; the set is
-/// advanced by [`advance`].
+/// close and the remainders are within their targets). Returns the step
+/// data; the set is advanced by [`advance`].
 pub fn step_data<M: Mid>(
     field: &Field<M>,
     set: &LohnerSet<M>,
@@ -409,49 +462,74 @@ pub fn step_data_with<M: Mid>(
     let mut h = quantise(h_try);
     let p = opts.order;
     let q = opts.var_order;
+    // coefficients of the set and of V over [X], independent of h
+    let dx = dual_coefficients(field, &x64, &identity_seeds(), q);
+    let xk: Vec<[B64; 6]> = dx.iter().map(|c| std::array::from_fn(|j| c[j].v.clone())).collect();
+    let jc: Vec<[[B64; 6]; 6]> = dx.iter().map(|c| std::array::from_fn(|j| c[j].g.clone())).collect();
+    let mut why = "the a-priori enclosure does not close";
+    let trace = std::env::var_os("MAGSWIM_PROOF_TRACE").is_some();
     for _ in 0..40 {
+        if trace {
+            eprintln!("  try h = {h:.4e} (after: {why})");
+        }
         if h < H_QUANTUM {
             break;
         }
-        let Some(b) = a_priori(field, &x64, h) else {
+        let Some(b) = a_priori(field, &xk, h) else {
+            why = "the a-priori enclosure does not close";
             h = quantise(h * 0.5);
             continue;
         };
-        // L ≥ ‖Df(B)‖∞
-        let df = jacobian64(field, &b);
-        let l = df.iter().map(|row| row.iter().fold(0.0, |s, e| add_up(s, e.mag()))).fold(0.0, f64::max);
-        let hl = mul_up(h, l);
-        if !(hl < 0.5) {
+        let Some(remv) = a_priori_var(field, &jc, &b, h) else {
+            why = "the a-priori enclosure of the variational equation does not close";
             h = quantise(h * 0.5);
             continue;
-        }
-        let rho = up(hl / down(1.0 - hl));
-        let seeds: [[B64; 6]; 6] = std::array::from_fn(|j| std::array::from_fn(|i| B64::new(if i == j { 1.0 } else { 0.0 }, rho)));
-        let dv = dual_coefficients(field, &b, &seeds, q + 1);
-        let remv: [[B64; 6]; 6] = std::array::from_fn(|j| dv[q + 1][j].g.clone());
-        let remc: [B64; 6] = if p == q {
-            std::array::from_fn(|j| dv[q + 1][j].v.clone())
-        } else {
-            coefficients(&field.w1_64, &field.w3_64, &field.a_64, &b, p + 1)[p + 1].clone()
         };
-        // the remainder within the target, else a shorter step
+        let remc: [B64; 6] = coefficients(&field.w1_64, &field.w3_64, &field.a_64, &b, p + 1)[p + 1].clone();
+        // the remainders within their targets, else a shorter step
         let hp = B64::exact(h, 53);
         let hp1 = powi(&hp, p + 1);
         let rem = remc.iter().map(|c| hp1.mul(c).mag()).fold(0.0, f64::max);
-        let remj = remv.iter().flatten().map(|c| powi(&hp, q + 1).mul(c).mag()).fold(0.0, f64::max);
-        if !(rem <= 16.0 * opts.eps) || !(remj <= 1e-14) {
+        let hq1 = powi(&hp, q + 1);
+        let remj = remv.iter().flatten().map(|c| hq1.mul(c).mag()).fold(0.0, f64::max);
+        if !(rem <= 16.0 * opts.eps) || !(remj <= crate::tolerances::PROOF_JACOBIAN_REMAINDER) {
+            why = "the Lagrange remainder is above its target";
             let ratio = if rem > 0.0 && rem.is_finite() { (opts.eps / rem).powf(1.0 / (p + 1) as f64) } else { 0.5 };
             h = quantise(h * ratio.clamp(0.3, 0.9));
             continue;
         }
-        let dx = dual_coefficients(field, &x64, &identity_seeds(), q);
-        let jc: Vec<[[B64; 6]; 6]> = dx.iter().map(|c| std::array::from_fn(|j| c[j].g.clone())).collect();
         let fb = rhs64(field, &b);
-        return Ok(StepData { h, cx, remc, jc, remv, b, fb });
+        let d = StepData { h, cx, remc, jc, remv, b, fb };
+        // the Jacobian's own width (cancellation in its series) bounded
+        let j = d.jac_at(&B64::exact(h, 53));
+        let jw = j.iter().flatten().map(|e| e.r).fold(0.0, f64::max);
+        let jm = j.iter().flatten().map(|e| e.mag()).fold(1.0, f64::max);
+        let set_rad = x64.iter().map(|b| b.r).fold(0.0, f64::max);
+        if !(jw <= (crate::tolerances::PROOF_JACOBIAN_WIDTH + 1e3 * set_rad) * jm) {
+            why = "the enclosure of the Jacobian is too wide";
+            let StepData { cx: cx_back, jc: jc_back, .. } = d;
+            return step_data_retry(field, set, cx_back, jc_back, xk, quantise(h * 0.5), opts, why);
+        }
+        return Ok(d);
     }
-    Err(ProofError::StepFailed(format!(
-        "no step size closes the a-priori enclosure (last tried h = {h:.3e}); the set is too wide or the precision too low"
-    )))
+    Err(ProofError::StepFailed(format!("no step size works (last tried h = {h:.3e}): {why}; the set is too wide or the precision too low")))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn step_data_retry<M: Mid>(
+    field: &Field<M>,
+    set: &LohnerSet<M>,
+    cx: Vec<[Ball<M>; 6]>,
+    _jc: Vec<[[B64; 6]; 6]>,
+    _xk: Vec<[B64; 6]>,
+    h: f64,
+    opts: &StepOptions,
+    why: &str,
+) -> Result<StepData<M>, ProofError> {
+    if h < H_QUANTUM {
+        return Err(ProofError::StepFailed(format!("no step size works: {why}")));
+    }
+    step_data_with(field, set, cx, h, opts, 0)
 }
 
 /// Orthonormalises the columns of `a` (modified Gram–Schmidt), in the order
