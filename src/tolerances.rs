@@ -293,10 +293,12 @@ pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;
 /// Radius δ of the box of section coordinates (Cayley coordinates of SO(3),
 /// radians at small ξ) in which a proved periodic orbit is proved unique
 /// (`magswim prove-orbit`). The candidate from DOP853 at 10⁻¹³ and one
-/// validated return lie within ~10⁻¹² of the fixed point; 10⁻⁷ leaves that
-/// margin many times over while keeping the second-order terms of the
-/// set's enclosure (∝ δ²) far below δ, so the Krawczyk operator contracts.
-pub const PROOF_BOX_RADIUS: f64 = 1e-7;
+/// validated return lie within ~10⁻¹² of the fixed point; 10⁻⁹ leaves that
+/// margin a thousandfold. The enclosure of DP over the box widens in
+/// proportion to δ (about 2·10⁻⁴ at 10⁻⁹ on the paper helix), and that width
+/// is the contraction factor of the Krawczyk operator on the small boxes of
+/// the tight stage.
+pub const PROOF_BOX_RADIUS: f64 = 1e-9;
 
 /// P = M₂₂\[m×\] enters a proof with a relative margin of 2^−(bits + this)
 /// on each entry: P is computed by MPFR at bits + 64 bits from the

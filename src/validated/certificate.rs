@@ -96,9 +96,6 @@ pub struct PeriodCertificate {
     /// The period enclosure at the working precision.
     #[serde(skip)]
     pub period: BMp,
-    /// The period enclosure of the f64 stage.
-    #[serde(skip)]
-    pub period_f64: B64,
 }
 
 fn params_balls<M: Mid>(a: &str, psi: &str, prec: u32) -> Result<(Ball<M>, Ball<M>, Ball<M>), ProofError> {
@@ -244,43 +241,22 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let (Some(dp), Some(dtau)) = (rb.dp.clone(), rb.dtau.clone()) else {
         return Err(ProofError::StepFailed("the derivative of the return map was not computed".into()));
     };
+    // uniqueness in X: P(û) from the point û, the Krawczyk test over X
     let r1 = point_return(&f64f, &chart, &uh, t_hat, Some(rb.window), opts.max_steps, 53)?;
     steps += r1.steps;
-    let k1 = krawczyk(&uh, &r1.u, &dp, [delta, delta])?;
-    let period64 = period_from(&r1, &uh, &k1, &dtau);
+    krawczyk(&uh, &r1.u, &dp, [delta, delta])?;
     let (mults, stable) = multipliers(&dp);
-    let (period, period_f64) = if opts.bits > 53 {
-        // 4. tight enclosure at the working precision
-        let bits = opts.bits;
-        let mpf = field_at::<Float>(sw, a, psi, bits)?;
-        let uh_mp: [BMp; 2] = std::array::from_fn(|i| BMp::exact(uh[i].m, bits));
-        let m1 = point_return(&mpf, &chart, &uh_mp, t_hat, Some(rb.window), opts.max_steps, bits)?;
-        steps += m1.steps;
-        let x2: [BMp; 2] = std::array::from_fn(|i| m1.u[i].point());
-        // x̂₂ must lie in X for [DP(X)] to apply
-        for i in 0..2 {
-            if !x2[i].to_b64().subset_of(&ubox[i]) {
-                return Err(ProofError::NotContracting("the refined point left the box X".into()));
-            }
-        }
-        let m2 = point_return(&mpf, &chart, &x2, t_hat, Some(rb.window), opts.max_steps, bits)?;
-        steps += m2.steps;
-        // ρ₂: a few times the defect and the width of P(x̂₂)
-        let rho: [f64; 2] = std::array::from_fn(|i| {
-            let d = m2.u[i].sub(&x2[i]);
-            mul_up(add_up(d.mag(), 2f64.powi(-(bits as i32))), 8.0)
-        });
-        for i in 0..2 {
-            let x2box = BMp::new(x2[i].m.clone(), rho[i]);
-            if !x2box.to_b64().subset_of(&ubox[i]) {
-                return Err(ProofError::NotContracting("the small box X₂ is not inside X".into()));
-            }
-        }
-        let k2 = krawczyk(&x2, &m2.u, &dp, rho)?;
-        (period_from(&m2, &x2, &k2, &dtau), period64)
+    let start_u: [f64; 2] = std::array::from_fn(|i| r1.u[i].m);
+    let stage = Stage { chart: &chart, t_hat, window: rb.window, dp: &dp, dtau: &dtau, ubox: &ubox, max_steps: opts.max_steps };
+    let (period, s_steps) = if opts.bits > 53 {
+        let mpf = field_at::<Float>(sw, a, psi, opts.bits)?;
+        let (p, n) = stage.tight(&mpf, start_u, 2, opts.bits)?;
+        (p, n)
     } else {
-        (BMp::from_b64(&period64, 64), period64)
+        let (p, n) = stage.tight(&f64f, start_u, 1, 53)?;
+        (BMp::from_b64(&p, 64), n)
     };
+    steps += s_steps;
     let (lo, hi) = period.bounds_decimal(((opts.bits as f64) * 0.30103).ceil() as usize + 2);
     let width = period.width();
     Ok(PeriodCertificate {
@@ -300,8 +276,52 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         steps,
         seconds: start.elapsed().as_secs_f64(),
         period,
-        period_f64,
     })
+}
+
+/// The tight stage: returns from a point at the working precision and the
+/// Krawczyk test on a small box about it.
+struct Stage<'a> {
+    chart: &'a Chart,
+    t_hat: f64,
+    window: (f64, f64),
+    dp: &'a [[B64; 2]; 2],
+    dtau: &'a [B64; 2],
+    ubox: &'a [B64; 2],
+    max_steps: usize,
+}
+
+impl Stage<'_> {
+    /// `passes` returns from `start` (each from the centre of the last
+    /// P), then K(X₂) ⊂ int X₂ on X₂ = x̂ ± ρ₂, ρ₂ = 8(|P(x̂) − x̂| + 2^−bits),
+    /// which must lie in X. Returns the period enclosure and the steps.
+    fn tight<M: Mid>(&self, field: &Field<M>, start: [f64; 2], passes: usize, bits: u32) -> Result<(Ball<M>, usize), ProofError> {
+        let mut x: [Ball<M>; 2] = std::array::from_fn(|i| Ball::<M>::exact(start[i], bits));
+        let mut steps = 0;
+        for pass in 0..passes {
+            for i in 0..2 {
+                if !x[i].to_b64().subset_of(&self.ubox[i]) {
+                    return Err(ProofError::NotContracting("the refined point left the box X".into()));
+                }
+            }
+            let r = point_return(field, self.chart, &x, self.t_hat, Some(self.window), self.max_steps, bits)?;
+            steps += r.steps;
+            if pass + 1 < passes {
+                x = std::array::from_fn(|i| r.u[i].point());
+                continue;
+            }
+            let scale = if bits <= 1000 { f64::from_bits(u64::from(1023 - bits) << 52) } else { 0.0 };
+            let rho: [f64; 2] = std::array::from_fn(|i| mul_up(add_up(r.u[i].sub(&x[i]).mag(), scale), 8.0));
+            for i in 0..2 {
+                if !Ball::<M>::new(x[i].m.clone(), rho[i]).to_b64().subset_of(&self.ubox[i]) {
+                    return Err(ProofError::NotContracting("the small box X₂ is not inside X".into()));
+                }
+            }
+            let k = krawczyk(&x, &r.u, self.dp, rho)?;
+            return Ok((period_from(&r, &x, &k, self.dtau), steps));
+        }
+        Err(ProofError::Input("at least one pass".into()))
+    }
 }
 
 /// τ(u*) ∈ τ(x̂) + Dτ(X)(K − x̂).
