@@ -50,12 +50,15 @@ pub struct ProveOptions {
     pub box_radius: f64,
     /// Step budget of each validated integration.
     pub max_steps: usize,
+    /// A displacement of the box X from the refined point (zero for a
+    /// proof; a test plants a wrong candidate with it).
+    pub shift: [f64; 2],
 }
 
 impl ProveOptions {
     /// Defaults at `bits`.
     pub fn at(bits: u32) -> Self {
-        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000 }
+        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0] }
     }
 }
 
@@ -230,7 +233,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     // 2. refinement
     let r0 = point_return(&f64f, &chart, &zero, t_hat, None, opts.max_steps, 53)?;
     steps += r0.steps;
-    let uh: [B64; 2] = std::array::from_fn(|i| r0.u[i].point());
+    let uh: [B64; 2] = std::array::from_fn(|i| B64::exact(r0.u[i].m + opts.shift[i], 53));
     // 3. C¹ proof over the box
     let delta = opts.box_radius;
     let ubox: [B64; 2] = std::array::from_fn(|i| B64::new(uh[i].m, delta));
