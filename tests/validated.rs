@@ -10,7 +10,7 @@ use magswim::sim::{Accuracy, Sim};
 use magswim::swimmer::Swimmer;
 use magswim::validated::krawczyk::Multiplier;
 use magswim::validated::{ProofError, ProveOptions, certify_period_str};
-use magswim::validated::certificate::formula_relative_error;
+use magswim::validated::certificate::{ProvedVerdict, formula_certificate, formula_relative_error};
 use magswim::validated::interval::BMp;
 
 /// magswim's non-rigorous period at 256 bits (Taylor in MPFR).
@@ -101,8 +101,14 @@ fn the_refutation_of_the_paper_bound_at_0_0159_is_proved() {
     let c = certify_period_str(&sw, "0.0159", "2.80", &ProveOptions::at(53)).unwrap();
     let e = formula_relative_error(&sw, &c).unwrap();
     assert!(e.mig() > 0.0198, "relative error ∈ {:?}", e.bounds_decimal(12));
-    let above = e.mag() + 1e-3;
-    assert!(e.mag() < above);
+    let f = formula_certificate(&sw, &c).unwrap();
+    assert_eq!(f.paper_bound, Some(0.0198));
+    assert_eq!(f.paper_bound_verdict, Some(ProvedVerdict::RefutedProved));
+    assert!(f.relative_error_lo <= e.mid_f64() && e.mid_f64() <= f.relative_error_hi);
+    // the planted claim: the formula's error is within 10⁻³ of the enclosure's
+    // centre, which the certificate proves; 10⁻¹⁰ off is refuted
+    assert!(e.sub(&BMp::exact(e.mid_f64(), 256)).mag() < 1e-3);
+    assert!(e.sub(&BMp::exact(e.mid_f64() + 1e-10, 256)).mig() > 0.0);
 }
 
 #[test]

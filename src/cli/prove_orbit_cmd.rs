@@ -6,6 +6,7 @@ use clap::{Args, ValueEnum};
 use serde_json::json;
 
 use magswim::swimmer::file;
+use magswim::validated::certificate::formula_certificate;
 use magswim::validated::{ProveOptions, certify_period_str};
 
 /// Output format of `prove-orbit`.
@@ -56,8 +57,16 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
     let start = std::time::Instant::now();
     match certify_period_str(&sw, &args.a, &args.psi, &opts) {
         Ok(c) => {
+            let fc = formula_certificate(&sw, &c).ok();
             match args.format {
-                ProveFormat::Json => println!("{}", serde_json::to_string_pretty(&c)?),
+                ProveFormat::Json => {
+                    let mut v = serde_json::to_value(&c)?;
+                    v["seconds"] = json!(start.elapsed().as_secs_f64());
+                    if let Some(f) = &fc {
+                        v["formula"] = serde_json::to_value(f)?;
+                    }
+                    println!("{}", serde_json::to_string_pretty(&v)?)
+                }
                 ProveFormat::Table => {
                     println!("periodic orbit at a = {}, ψ = {} ({}): proved", c.a, c.psi, c.swimmer);
                     println!("  minimal period T ∈ [{}, {}]", c.period_lo, c.period_hi);
@@ -73,6 +82,15 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
                         }
                     );
                     println!("  candidate period (DOP853, f64): {:.15}", c.candidate_period);
+                    if let Some(f) = &fc {
+                        println!(
+                            "  low-a/period: (periodlowa) = {:.12}, relative error (T_formula − T)/T ∈ [{:.6e}, {:.6e}] (proved)",
+                            f.formula_period, f.relative_error_lo, f.relative_error_hi
+                        );
+                        if let (Some(b), Some(v)) = (f.paper_bound, f.paper_bound_verdict) {
+                            println!("  low-a/paper-error-bounds: |error| < {b} at a = {}: {}", c.a, v.label());
+                        }
+                    }
                     println!("  {} validated steps, {:.2} s", c.steps, c.seconds);
                 }
             }

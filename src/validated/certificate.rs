@@ -362,3 +362,78 @@ pub fn formula_relative_error(sw: &Swimmer, cert: &PeriodCertificate) -> Result<
     Ok(tfb.sub(&t).div(&t))
 }
 
+
+/// What a certificate proves about a claim at its point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ProvedVerdict {
+    /// The claim holds at the point: a theorem.
+    Proved,
+    /// The claim fails at the point: a theorem.
+    RefutedProved,
+    /// The enclosure straddles the claim's threshold.
+    Undecided,
+}
+
+impl ProvedVerdict {
+    /// `proved`, `refuted (proved)`, `undecided`.
+    pub fn label(self) -> &'static str {
+        match self {
+            ProvedVerdict::Proved => "proved",
+            ProvedVerdict::RefutedProved => "refuted (proved)",
+            ProvedVerdict::Undecided => "undecided",
+        }
+    }
+}
+
+/// The period formula (periodlowa) against a proved period: the
+/// certificate of `low-a/period` at the point, and of
+/// `low-a/paper-error-bounds` when the point is one of that claim's.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct FormulaCertificate {
+    /// (periodlowa) at (a, ψ).
+    pub formula_period: f64,
+    /// Lower bound of (T_formula − T)/T.
+    pub relative_error_lo: f64,
+    /// Upper bound of (T_formula − T)/T.
+    pub relative_error_hi: f64,
+    /// The paper's bound on |(T_formula − T)/T| at this a, when the point
+    /// is one of `low-a/paper-error-bounds`.
+    pub paper_bound: Option<f64>,
+    /// The verdict on that bound.
+    pub paper_bound_verdict: Option<ProvedVerdict>,
+}
+
+/// The formula's relative error enclosed, and the verdict on the paper's
+/// bound (section 6.3) where it applies.
+pub fn formula_certificate(sw: &Swimmer, cert: &PeriodCertificate) -> Result<FormulaCertificate, ProofError> {
+    use crate::claims::Point;
+    use crate::claims::Claim as _;
+    use crate::claims::low_a::{PAPER_BOUNDS, PaperErrorBounds};
+    let e = formula_relative_error(sw, cert)?;
+    let (lo, hi) = (e.lo().to_f64_round(rug::float::Round::Down), e.hi().to_f64_round(rug::float::Round::Up));
+    let t = cert.period.mid_f64();
+    let af: f64 = cert.a.parse().unwrap_or(f64::NAN);
+    let pf: f64 = cert.psi.parse().unwrap_or(f64::NAN);
+    let bound = PAPER_BOUNDS
+        .iter()
+        .find(|b| (b.0 - af).abs() < 1e-12)
+        .filter(|_| PaperErrorBounds.applies(sw, &Point::new(af, pf)).is_ok())
+        .map(|b| b.1);
+    let verdict = bound.map(|b| {
+        if e.mag() < b {
+            ProvedVerdict::Proved
+        } else if e.mig() > b {
+            ProvedVerdict::RefutedProved
+        } else {
+            ProvedVerdict::Undecided
+        }
+    });
+    Ok(FormulaCertificate {
+        formula_period: t * (1.0 + e.mid_f64()),
+        relative_error_lo: lo,
+        relative_error_hi: hi,
+        paper_bound: bound,
+        paper_bound_verdict: verdict,
+    })
+}
