@@ -320,3 +320,10 @@ pub const PROOF_JACOBIAN_REMAINDER: f64 = 1e-14;
 /// series of a strongly contracting mode cancels, and its f64 rounding would
 /// widen the derivative of the Poincaré map beyond use.
 pub const PROOF_JACOBIAN_WIDTH: f64 = 1e-9;
+
+/// At most this many validated returns at the working precision refine the
+/// point of the tight stage of `magswim prove-orbit` (each pass multiplies
+/// the defect |P(x̂) − x̂| by the contraction of P: ~10⁻¹⁰ at a = 0.0159,
+/// ~10⁻³⁰⁰ at a = 10⁻³ on the paper helix), so that 256 bits are reached
+/// from the f64 point where the orbit is least attracting.
+pub const PROOF_MAX_PASSES: usize = 8;

@@ -38,7 +38,7 @@ use crate::period::PeriodOptions;
 use crate::real::Mpfr;
 use crate::sim::{Accuracy, Sim};
 use crate::swimmer::Swimmer;
-use crate::tolerances::{PROOF_BOX_RADIUS, PROOF_P_MARGIN_BITS};
+use crate::tolerances::{PROOF_BOX_RADIUS, PROOF_MAX_PASSES, PROOF_P_MARGIN_BITS};
 
 /// Options of a proof.
 #[derive(Clone, Debug)]
@@ -253,10 +253,10 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let stage = Stage { chart: &chart, t_hat, window: rb.window, dp: &dp, dtau: &dtau, ubox: &ubox, max_steps: opts.max_steps };
     let (period, s_steps) = if opts.bits > 53 {
         let mpf = field_at::<Float>(sw, a, psi, opts.bits)?;
-        let (p, n) = stage.tight(&mpf, start_u, 2, opts.bits)?;
+        let (p, n) = stage.tight(&mpf, start_u, PROOF_MAX_PASSES, opts.bits)?;
         (p, n)
     } else {
-        let (p, n) = stage.tight(&f64f, start_u, 1, 53)?;
+        let (p, n) = stage.tight(&f64f, start_u, 2, 53)?;
         (BMp::from_b64(&p, 64), n)
     };
     steps += s_steps;
@@ -295,13 +295,16 @@ struct Stage<'a> {
 }
 
 impl Stage<'_> {
-    /// `passes` returns from `start` (each from the centre of the last
-    /// P), then K(X₂) ⊂ int X₂ on X₂ = x̂ ± ρ₂, ρ₂ = 8(|P(x̂) − x̂| + 2^−bits),
+    /// Up to `passes` returns from `start` (each from the centre of the
+    /// last P, while the defect |P(x̂) − x̂| falls by half or more and stays
+    /// above 64·2^−bits), then K(X₂) ⊂ int X₂ on X₂ = x̂ ± ρ₂, ρ₂ = 8(|P(x̂) − x̂| + 2^−bits),
     /// which must lie in X. Returns the period enclosure and the steps.
     fn tight<M: Mid>(&self, field: &Field<M>, start: [f64; 2], passes: usize, bits: u32) -> Result<(Ball<M>, usize), ProofError> {
         let mut x: [Ball<M>; 2] = std::array::from_fn(|i| Ball::<M>::exact(start[i], bits));
         let mut steps = 0;
-        for pass in 0..passes {
+        let scale = if bits <= 1000 { f64::from_bits(u64::from(1023 - bits) << 52) } else { 0.0 };
+        let mut last_defect = f64::INFINITY;
+        for pass in 0..passes.max(1) {
             for i in 0..2 {
                 if !x[i].to_b64().subset_of(&self.ubox[i]) {
                     return Err(ProofError::NotContracting("the refined point left the box X".into()));
@@ -309,11 +312,15 @@ impl Stage<'_> {
             }
             let r = point_return(field, self.chart, &x, self.t_hat, Some(self.window), self.max_steps, bits)?;
             steps += r.steps;
-            if pass + 1 < passes {
+            let defect = (0..2).map(|i| r.u[i].sub(&x[i]).mag()).fold(0.0, f64::max);
+            // iterate P (a strong contraction) while the defect still falls
+            // well above the precision
+            let more = pass + 1 < passes && defect > 64.0 * scale && defect < 0.5 * last_defect;
+            if more {
+                last_defect = defect;
                 x = std::array::from_fn(|i| r.u[i].point());
                 continue;
             }
-            let scale = if bits <= 1000 { f64::from_bits(u64::from(1023 - bits) << 52) } else { 0.0 };
             let rho: [f64; 2] = std::array::from_fn(|i| mul_up(add_up(r.u[i].sub(&x[i]).mag(), scale), 8.0));
             for i in 0..2 {
                 if !Ball::<M>::new(x[i].m.clone(), rho[i]).to_b64().subset_of(&self.ubox[i]) {
