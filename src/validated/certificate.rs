@@ -101,7 +101,10 @@ pub struct PeriodCertificate {
     pub period: BMp,
 }
 
-fn params_balls<M: Mid>(a: &str, psi: &str, prec: u32) -> Result<(Ball<M>, Ball<M>, Ball<M>), ProofError> {
+/// Enclosures of a, sin ψ, cos ψ.
+type ParamBalls<M> = (Ball<M>, Ball<M>, Ball<M>);
+
+fn params_balls<M: Mid>(a: &str, psi: &str, prec: u32) -> Result<ParamBalls<M>, ProofError> {
     let ab = Ball::<M>::parse_decimal(a, prec).ok_or_else(|| ProofError::Input(format!("a = {a:?} is not a decimal number")))?;
     let pf = Float::parse(psi.trim()).map_err(|_| ProofError::Input(format!("ψ = {psi:?} is not a decimal number")))?;
     let p = prec.max(53) + 32;
@@ -260,7 +263,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         (BMp::from_b64(&p, 64), n)
     };
     steps += s_steps;
-    let (lo, hi) = period.bounds_decimal(((opts.bits as f64) * 0.30103).ceil() as usize + 2);
+    let (lo, hi) = period.bounds_decimal((f64::from(opts.bits) * std::f64::consts::LOG10_2).ceil() as usize + 2);
     let width = period.width();
     Ok(PeriodCertificate {
         a: a.trim().to_string(),

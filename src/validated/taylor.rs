@@ -12,10 +12,11 @@
 //! **One step** from a set x ∈ x̂ + C r (x̂ a point, C a point matrix, r a
 //! ball vector) over \[0, h\]:
 //!
-//! 1. *a-priori enclosure*: a box B with \[X\] + \[0, h\] f(B) ⊆ B (first-order
-//!    Picard test), so every solution from \[X\] stays in B on \[0, h\];
-//! 2. *variational a-priori enclosure*: 𝒱 = I + \[−ρ, ρ\], ρ = hL/(1 − hL),
-//!    L ≥ ‖Df(B)‖∞ (Gronwall: ‖V(t) − I‖ ≤ e^{Lt} − 1 ≤ ρ);
+//! 1. *a-priori enclosure* (high-order enclosure test, Corliss & Rihm): a
+//!    box B with Σ_{k≤q} \[X\]⁽ᵏ⁾ Tᵏ + T^{q+1} x⁽q+1⁾(B) ⊆ int B, T = \[0, h\],
+//!    so every solution from \[X\] stays in B on \[0, h\];
+//! 2. *variational a-priori enclosure*: the same test for V̇ = Df(x) V,
+//!    V(0) = I, with B fixed, giving 𝒱 and V⁽q+1⁾(B, 𝒱);
 //! 3. *point part*: φ_h(x̂) ∈ Σ_{k≤p} x̂⁽ᵏ⁾ hᵏ + h^{p+1} x⁽ᵖ⁺¹⁾(B) (Lagrange
 //!    remainder, the coefficient evaluated over B);
 //! 4. *derivative*: Dφ_h(\[X\]) ⊆ Σ_{k≤q} V⁽ᵏ⁾(\[X\], I) hᵏ
@@ -34,10 +35,11 @@
 //! Optionally the set carries the derivative with respect to the section
 //! coordinates, V = V̂ + C R (6×2), updated as V' = \[J\] V̂ + A R: the C¹
 //! part, for the derivative of the Poincaré map.
+//!
+//! With the environment variable `MAGSWIM_PROOF_TRACE` set, every step size
+//! tried and the reason it was shortened go to stderr.
 
 use super::interval::{Arith, B64, Ball, Dual, Mid, add_up, down, mul_up, up};
-#[allow(unused_imports)]
-use super::interval::Arith as _;
 use super::ProofError;
 
 /// (sysQ) on (c₁, c₃) with ball coefficients at precision `M`, and in `f64`
