@@ -123,3 +123,30 @@ fn bad_input_is_a_typed_error() {
     assert!(matches!(e, ProofError::NoCandidate(_)), "{e}");
 }
 
+
+fn run_cli(args: &[&str]) -> (i32, serde_json::Value) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_magswim")).args(args).output().unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code().unwrap_or(-1), v)
+}
+
+/// `magswim prove-orbit --format json`: the documented fields for a proof;
+/// `"proved": false`, a reason and exit status 1 for a point without an
+/// orbit, never a number presented as a proof.
+#[test]
+fn prove_orbit_command_json() {
+    let (code, v) = run_cli(&["prove-orbit", "--a", "0.0208", "--psi", "0.2", "--format", "json"]);
+    assert_eq!(code, 0, "{v}");
+    assert_eq!(v["proved"], true);
+    for k in ["period_lo", "period_hi", "width", "multipliers", "stable", "seconds"] {
+        assert!(!v[k].is_null(), "{k} missing in {v}");
+    }
+    let lo: f64 = v["period_lo"].as_str().unwrap().parse().unwrap();
+    let hi: f64 = v["period_hi"].as_str().unwrap().parse().unwrap();
+    assert!(lo < hi && hi - lo < 1e-8 * hi);
+    let (code, v) = run_cli(&["prove-orbit", "--a", "1e-3", "--psi", "1.5", "--format", "json"]);
+    assert_eq!(code, 1, "{v}");
+    assert_eq!(v["proved"], false);
+    assert!(v["reason"].as_str().unwrap().contains("candidate"), "{v}");
+    assert!(v.get("period_lo").is_none());
+}
