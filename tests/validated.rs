@@ -92,9 +92,9 @@ fn multipliers_hold_the_shooting_values() {
 }
 
 /// `low-a/paper-error-bounds` at a = 0.0159, ψ = 2.80: the formula's
-/// relative error is proved to exceed the paper's bound 0.0198; a bound
-/// above the enclosure (the planted claim "< |error| + 10⁻³") would be
-/// proved to hold.
+/// relative error is proved to exceed the paper's bound 0.0198; at
+/// a = 0.0208 the bound 0.0291 is refuted at ψ = 2.85 and holds at ψ = 0.2,
+/// so the verdict follows the enclosure, not a fixed answer.
 #[test]
 fn the_refutation_of_the_paper_bound_at_0_0159_is_proved() {
     let sw = Swimmer::paper_helix();
@@ -109,6 +109,14 @@ fn the_refutation_of_the_paper_bound_at_0_0159_is_proved() {
     // centre, which the certificate proves; 10⁻¹⁰ off is refuted
     assert!(e.sub(&BMp::exact(e.mid_f64(), 256)).mag() < 1e-3);
     assert!(e.sub(&BMp::exact(e.mid_f64() + 1e-10, 256)).mig() > 0.0);
+    // a = 0.0208: refuted near the right end of its range (ψ = 2.85), proved
+    // to hold on the left (ψ = 0.2)
+    for (psi, want) in [("2.85", ProvedVerdict::RefutedProved), ("0.2", ProvedVerdict::Proved)] {
+        let c = certify_period_str(&sw, "0.0208", psi, &ProveOptions::at(53)).unwrap();
+        let f = formula_certificate(&sw, &c).unwrap();
+        assert_eq!(f.paper_bound, Some(0.0291));
+        assert_eq!(f.paper_bound_verdict, Some(want), "ψ = {psi}: {f:?}");
+    }
 }
 
 #[test]

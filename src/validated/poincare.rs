@@ -239,7 +239,7 @@ pub fn first_return<M: Mid>(
                 leaving = leaving && !disjoint0(&approach.b);
                 set = advance(&set, &approach)?;
                 t += approach.h;
-                h_next = 1.25 * approach.h.max(d.h);
+                h_next = 1.1 * approach.h.max(d.h);
                 continue;
             }
             let hc = 2.0 * s_star;
@@ -252,7 +252,7 @@ pub fn first_return<M: Mid>(
         leaving = leaving && !disjoint0(&d.b);
         set = advance(&set, &d)?;
         t += d.h;
-        h_next = 1.25 * d.h;
+        h_next = 1.1 * d.h;
     }
 }
 

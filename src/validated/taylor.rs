@@ -479,12 +479,12 @@ pub fn step_data_with<M: Mid>(
         }
         let Some(b) = a_priori(field, &xk, h) else {
             why = "the a-priori enclosure does not close";
-            h = quantise(h * 0.5);
+            h = quantise(h * 0.7);
             continue;
         };
         let Some(remv) = a_priori_var(field, &jc, &b, h) else {
             why = "the a-priori enclosure of the variational equation does not close";
-            h = quantise(h * 0.5);
+            h = quantise(h * 0.7);
             continue;
         };
         let remc: [B64; 6] = coefficients(&field.w1_64, &field.w3_64, &field.a_64, &b, p + 1)[p + 1].clone();
