@@ -47,3 +47,4 @@ pub mod stokes;
 pub mod survey;
 pub mod swimmer;
 pub mod tolerances;
+pub mod validated;

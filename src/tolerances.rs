@@ -289,3 +289,41 @@ pub const BRANCH_DIRECT_CLOSURE: f64 = 1e-7;
 /// segments stretching by at most [`SHOOTING_SEGMENT_GROWTH`], with a
 /// relative accuracy of about 10⁻⁸ each.
 pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;
+
+/// Radius δ of the box of section coordinates (Cayley coordinates of SO(3),
+/// radians at small ξ) in which a proved periodic orbit is proved unique
+/// (`magswim prove-orbit`). The candidate from DOP853 at 10⁻¹³ and one
+/// validated return lie within ~10⁻¹² of the fixed point; 10⁻⁹ leaves that
+/// margin a thousandfold. The enclosure of DP over the box widens in
+/// proportion to δ (about 2·10⁻⁴ at 10⁻⁹ on the paper helix), and that width
+/// is the contraction factor of the Krawczyk operator on the small boxes of
+/// the tight stage.
+pub const PROOF_BOX_RADIUS: f64 = 1e-9;
+
+/// P = M₂₂\[m×\] enters a proof with a relative margin of 2^−(bits + this)
+/// on each entry: P is computed by MPFR at bits + 64 bits from the
+/// swimmer's decimals (a 6×6 inverse and a normalisation), whose error is a
+/// few units of 2^−(bits+64) times the condition number (below 10⁴ = 2¹³
+/// for the shipped swimmers); the margin is 2¹⁹ times larger.
+pub const PROOF_P_MARGIN_BITS: u32 = 32;
+
+/// The Lagrange remainder h^{q+1} V⁽q+1⁾(B, 𝒱) of the derivative of a
+/// validated step (`magswim prove-orbit`) stays below this: it widens the
+/// Jacobian that multiplies the set, and the derivative of the Poincaré map
+/// through it; 10⁻¹⁴ is a few ulps of the f64 balls it lives in.
+pub const PROOF_JACOBIAN_REMAINDER: f64 = 1e-14;
+
+/// The radius of the Jacobian enclosure of a validated step stays below this
+/// times its largest entry, plus 10³ times the radius of the set (whose
+/// own spread widens the Jacobian in proportion), else the step is
+/// halved: over long steps the
+/// series of a strongly contracting mode cancels, and its f64 rounding would
+/// widen the derivative of the Poincaré map beyond use.
+pub const PROOF_JACOBIAN_WIDTH: f64 = 1e-9;
+
+/// At most this many validated returns at the working precision refine the
+/// point of the tight stage of `magswim prove-orbit` (each pass multiplies
+/// the defect |P(x̂) − x̂| by the contraction of P: ~10⁻¹⁰ at a = 0.0159,
+/// ~10⁻³⁰⁰ at a = 10⁻³ on the paper helix), so that 256 bits are reached
+/// from the f64 point where the orbit is least attracting.
+pub const PROOF_MAX_PASSES: usize = 8;
