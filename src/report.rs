@@ -176,6 +176,7 @@ pub fn render_table(r: &VerifyReport) -> String {
     for c in r.claims.iter().filter(|c| !matches!(c.verdict, Verdict::Confirmed | Verdict::Proved)) {
         let _ = writeln!(s, "  {} {}: {}", c.verdict.name(), c.claim, c.reason);
     }
+    s.push_str(&render_certificates(r));
     s
 }
 
@@ -230,6 +231,7 @@ pub fn render_markdown(r: &VerifyReport) -> String {
         );
     }
     let _ = writeln!(s, "\n{}.", counts(r));
+    s.push_str(&render_certificates(r));
     s
 }
 
@@ -287,6 +289,25 @@ pub fn render_snapshot(r: &VerifyReport) -> String {
             c.points.len(),
             detects(c)
         );
+    }
+    s
+}
+
+/// The certificates of a report (`verify --certify`), one line each.
+pub fn render_certificates(r: &VerifyReport) -> String {
+    let mut s = String::new();
+    for c in r.claims.iter() {
+        let Some(k) = &c.certificate else { continue };
+        let _ = if k.decision.starts_with("failed") {
+            writeln!(s, "  certificate {} at a = {}, ψ = {}: {}", c.claim, k.a, k.psi, k.decision)
+        } else {
+            let bound = k.bound.map(|b| format!(" against the bound {b}")).unwrap_or_default();
+            writeln!(
+                s,
+                "  certificate {} at a = {}, ψ = {}: T ∈ [{}, {}] ({} bits, validated); relative error of (periodlowa) ∈ [{:.6e}, {:.6e}]{bound}: {}",
+                c.claim, k.a, k.psi, k.period_lo, k.period_hi, k.bits, k.relative_error_lo, k.relative_error_hi, k.decision
+            )
+        };
     }
     s
 }

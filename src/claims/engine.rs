@@ -201,6 +201,10 @@ pub struct ClaimResult {
     pub corrects: Option<String>,
     /// What the study's measurements would refute ([`super::power`]).
     pub power: Option<super::power::Power>,
+    /// A rigorous enclosure at one of the study's points, when asked for
+    /// (`magswim verify --certify`; [`crate::validated`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub certificate: Option<Certificate>,
     /// Wall time in seconds.
     pub seconds: f64,
     /// For an asymptotic claim: `proved` when its predicted formula follows
@@ -323,6 +327,33 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
         note: cur.note,
         physical: cur.physical,
     })
+}
+
+/// A proved statement at one point of a study: the enclosure of the true
+/// period by a validated integration (interval arithmetic, Krawczyk), and
+/// hence of the printed formula's relative error.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Certificate {
+    /// Mason number of the point.
+    pub a: f64,
+    /// Cone angle of the point.
+    pub psi: f64,
+    /// Working precision of the enclosure.
+    pub bits: u32,
+    /// Lower end of the enclosure of the period (decimal).
+    pub period_lo: String,
+    /// Upper end of the enclosure of the period (decimal).
+    pub period_hi: String,
+    /// Lower bound of the formula's relative error (T_formula − T)/T.
+    pub relative_error_lo: f64,
+    /// Upper bound of the formula's relative error.
+    pub relative_error_hi: f64,
+    /// The bound the claim states at this point, if any.
+    pub bound: Option<f64>,
+    /// `proved`, `refuted (proved)`, `undecided` (against the bound), or
+    /// `enclosed` (no bound: the error itself is enclosed); `failed: …` when
+    /// the proof did not succeed, with its reason.
+    pub decision: String,
 }
 
 /// Point-wise verdicts for the kinds that have them.
@@ -766,6 +797,7 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
         points: results,
         corrects: info.corrects.map(String::from),
         power: None,
+        certificate: None,
         seconds: start.elapsed().as_secs_f64(),
         derivation: None,
     };

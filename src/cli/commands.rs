@@ -28,9 +28,9 @@ pub fn dispatch(cmd: Command) -> anyhow::Result<i32> {
             let lim = global_budget(timeout, max_steps)?;
             simulate(&a, &psi, &t, q0.as_deref(), precision, &swimmer, lim, format)
         }
-        Command::Verify { swimmer, format, quick, strict, only, power, timeout, max_steps } => {
+        Command::Verify { swimmer, format, quick, strict, only, power, certify, timeout, max_steps } => {
             global_budget(timeout, max_steps)?;
-            verify(&swimmer, format, quick, strict, only, power)
+            verify(&swimmer, format, quick, strict, only, power, certify)
         }
         Command::Check { claim, a, psi, eps, swimmer, precision, timeout, max_steps, format } => {
             global_budget(timeout, max_steps)?;
@@ -359,7 +359,7 @@ fn fixed<R: Real>(q: &Mat3<R>, places: usize) -> Vec<Vec<String>> {
         .collect()
 }
 
-fn verify(sw: &str, format: Format, quick: bool, strict: bool, only: Option<String>, power: bool) -> anyhow::Result<i32> {
+fn verify(sw: &str, format: Format, quick: bool, strict: bool, only: Option<String>, power: bool, certify: bool) -> anyhow::Result<i32> {
     let sw = load(sw)?;
     let mut claims = registry::all();
     if let Some(prefix) = only {
@@ -383,6 +383,12 @@ fn verify(sw: &str, format: Format, quick: bool, strict: bool, only: Option<Stri
         pb.set_message(run.join(", "));
     })?;
     pb.finish_and_clear();
+    let mut rep = rep;
+    if certify {
+        let pb = super::progress::spinner("validated period enclosures".to_string());
+        magswim::validated::certify_results(&sw, &mut rep.claims, 53);
+        pb.finish_and_clear();
+    }
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds }))?),
         Format::Markdown => print!("{}", report::render_markdown(&rep)),

@@ -125,6 +125,12 @@ pub enum Command {
         /// same measurements refute (JSON always carries it as `power`).
         #[arg(long)]
         power: bool,
+        /// Prove the period claims at the points that decide them: the
+        /// period enclosed by a validated integration (`prove-orbit`) in f64
+        /// balls, hence the printed formula's relative error, shown as
+        /// `proved` / `refuted (proved)` against the bound of section 6.
+        #[arg(long)]
+        certify: bool,
         /// Wall-clock budget in seconds for all integrations of the command;
         /// when it runs out, the remaining points are `inconclusive` (timeout).
         #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]

@@ -448,3 +448,53 @@ pub fn formula_certificate(sw: &Swimmer, cert: &PeriodCertificate) -> Result<For
         paper_bound_verdict: verdict,
     })
 }
+
+/// Certificates for the period claims of a report (`magswim verify
+/// --certify`), at the point where each verdict is decided:
+/// `low-a/paper-error-bounds` at its point of largest error (a refuting
+/// point when the claim is refuted), `low-a/period` at its smallest a, the
+/// end of the study the order is fitted on. Each proof runs at `bits` bits
+/// (53: f64 balls, a few seconds each); a proof that fails is recorded with
+/// its reason, never as a proof.
+pub fn certify_results(sw: &Swimmer, claims: &mut [crate::claims::engine::ClaimResult], bits: u32) {
+    use crate::claims::engine::{Certificate, Verdict};
+    for c in claims.iter_mut() {
+        let measured = c.points.iter().filter(|p| p.rel_error.is_finite() && p.verdict != Verdict::NotApplicable);
+        let point = match c.claim.as_str() {
+            "low-a/paper-error-bounds" => {
+                let refuting: Vec<_> = c.points.iter().filter(|p| p.verdict == Verdict::Refuted).collect();
+                let pool: Vec<_> = if refuting.is_empty() { measured.collect() } else { refuting };
+                pool.into_iter().max_by(|x, y| x.rel_error.total_cmp(&y.rel_error)).map(|p| (p.a, p.psi))
+            }
+            "low-a/period" => measured.min_by(|x, y| x.a.total_cmp(&y.a)).map(|p| (p.a, p.psi)),
+            _ => None,
+        };
+        let Some((a, psi)) = point else { continue };
+        let fail = |why: String| Certificate {
+            a,
+            psi,
+            bits,
+            period_lo: String::new(),
+            period_hi: String::new(),
+            relative_error_lo: f64::NAN,
+            relative_error_hi: f64::NAN,
+            bound: None,
+            decision: format!("failed: {why}"),
+        };
+        let cert = match certify_period(sw, a, psi, bits).and_then(|p| formula_certificate(sw, &p).map(|f| (p, f))) {
+            Ok((p, f)) => Certificate {
+                a,
+                psi,
+                bits,
+                period_lo: p.period_lo.clone(),
+                period_hi: p.period_hi.clone(),
+                relative_error_lo: f.relative_error_lo,
+                relative_error_hi: f.relative_error_hi,
+                bound: f.paper_bound,
+                decision: f.paper_bound_verdict.map_or("enclosed", ProvedVerdict::label).to_string(),
+            },
+            Err(e) => fail(e.to_string()),
+        };
+        c.certificate = Some(cert);
+    }
+}

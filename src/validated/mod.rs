@@ -21,7 +21,7 @@ pub mod krawczyk;
 pub mod poincare;
 pub mod taylor;
 
-pub use certificate::{PeriodCertificate, ProveOptions, certify_period, certify_period_str};
+pub use certificate::{PeriodCertificate, ProveOptions, certify_period, certify_period_str, certify_results};
 
 /// Why a proof failed. A failed proof is never reported as a proof.
 #[derive(Debug, thiserror::Error)]
