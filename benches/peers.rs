@@ -21,8 +21,10 @@
 //! What each integrates: magswim's Taylor integrates (sysQ) on its first and
 //! third columns (6 components, 12 Cauchy products per order, Q e₂ = Q e₃ ×
 //! Q e₁); heyoka and mpmath the full 9-component (sysQ) (18 products per
-//! order), the peers' problem statement. DOP853 integrates the same 6
-//! columns. Error: max-abs over the nine entries of Q(T).
+//! order), the peers' problem statement, and heyoka also the same 6
+//! columns as magswim (rows "…, 6 components": the like-for-like
+//! comparison). DOP853 integrates the same 6 columns. Error: max-abs over
+//! the nine entries of Q(T).
 
 mod common;
 
@@ -284,9 +286,15 @@ fn main() {
     if let Some(r) = take(&mut peer_rows, "heyoka f64") {
         table.push(r);
     }
+    if let Some(r) = take(&mut peer_rows, "heyoka f64, 6 components") {
+        table.push(r);
+    }
     table.extend(rows);
     for bits in [128u32, 256] {
         if let Some(r) = take(&mut peer_rows, &format!("heyoka mpfr {bits}")) {
+            table.push(r);
+        }
+        if let Some(r) = take(&mut peer_rows, &format!("heyoka mpfr {bits}, 6 components")) {
             table.push(r);
         }
         if let Some(r) = mp_rows.remove(&bits) {
@@ -309,8 +317,11 @@ fn main() {
     let mut ratios = Vec::new();
     for (ours, theirs) in [
         ("magswim Taylor f64".to_string(), "heyoka f64".to_string()),
+        ("magswim Taylor f64".into(), "heyoka f64, 6 components".into()),
         ("magswim Taylor 128 bits".into(), "heyoka mpfr 128".into()),
+        ("magswim Taylor 128 bits".into(), "heyoka mpfr 128, 6 components".into()),
         ("magswim Taylor 256 bits".into(), "heyoka mpfr 256".into()),
+        ("magswim Taylor 256 bits".into(), "heyoka mpfr 256, 6 components".into()),
         (format!("magswim Taylor {MPMATH_BITS} bits"), format!("mpmath odefun {MPMATH_DPS} digits")),
     ] {
         if let (Some(a), Some(b)) = (secs(&ours), secs(&theirs)) {

@@ -241,6 +241,26 @@ pub enum IntegrationError {
     /// No period could be found.
     #[error("no period found: {0}")]
     NoPeriod(String),
+    /// A request whose estimated cost exceeds the budget, refused before
+    /// the integration (the estimate is from the step rate measured on a
+    /// short probe run).
+    #[error(
+        "refused: reaching t = {t_end:.3e} would take about {estimated_steps:.2e} steps ({estimated_seconds:.1e} s), beyond the budget ({max_steps} steps, {timeout}); {hint}"
+    )]
+    OutOfReach {
+        /// Time the request needs.
+        t_end: f64,
+        /// Estimated steps.
+        estimated_steps: f64,
+        /// Estimated wall-clock seconds.
+        estimated_seconds: f64,
+        /// The step budget.
+        max_steps: usize,
+        /// The time budget, in words.
+        timeout: String,
+        /// What to do instead.
+        hint: String,
+    },
 }
 
 /// Problems running a claim.

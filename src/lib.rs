@@ -34,6 +34,7 @@ pub mod fit;
 pub mod figures;
 pub mod integrate;
 pub mod linalg;
+pub mod multiscale;
 pub mod orbits;
 pub mod parse;
 pub mod period;

@@ -289,3 +289,44 @@ pub const BRANCH_DIRECT_CLOSURE: f64 = 1e-7;
 /// segments stretching by at most [`SHOOTING_SEGMENT_GROWTH`], with a
 /// relative accuracy of about 10⁻⁸ each.
 pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;
+
+/// Micro-integrator of stroboscopic averaging: Taylor in f64 at 10⁻¹⁵ per
+/// step. The averaged field divides differences of strobes by T = 2π/a,
+/// amplifying their error by Σ|dₖ|·2/T ≈ 0.3 a (stencil n = 3): at a = 10⁴
+/// the field then carries ~3·10⁻¹², far below the macro tolerance.
+pub const STROBOSCOPIC_MICRO: crate::sim::Accuracy = crate::sim::Accuracy::TaylorF64 { tol: 1e-15 };
+
+/// Local tolerance of the macro steps of stroboscopic averaging (max-abs
+/// over Q e₁, Q e₃). Where the averaged state only starts Newton's method on
+/// the orbit (the drift rate), it need only put the start well inside the
+/// basin; 10⁻¹⁰ also makes the averaged state a measurement in its own right
+/// (validated against direct integration in `tests/multiscale.rs`).
+pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
+
+/// From this Mason number on, `high-a/drift-rate` takes the transient by
+/// stroboscopic averaging and the rate from the orbit by Newton at every
+/// rung (`multiscale::drift_rate_multiscale`), at a cost independent of a.
+/// Below it the direct section fit is kept: the averaged field's stencil
+/// error O(T⁶) = O((2π/a)⁶) is then no longer small (0.06 at a = 10), and
+/// direct integration is cheap there (0.3 s at a = 20).
+pub const DRIFT_MULTISCALE_A_MIN: f64 = 100.0;
+
+/// Below this Mason number `period` in f64 integrates with Radau IIA
+/// instead of DOP853: the problem is stiff there (relaxation rate O(1),
+/// motion at rate a) and DOP853's step count grows as 1/a (about 2·10³
+/// steps per period at a = 10⁻⁴).
+pub const STIFF_A_MAX: f64 = 1e-3;
+
+/// Local tolerance of the Radau IIA period measurement (f64). With the
+/// order-5 Hermite dense output the section crossings are located to about
+/// the same relative accuracy, far below the O(a) relative errors of the
+/// low-a period law down to a = 10⁻⁹.
+pub const RADAU_PERIOD_TOL: f64 = 1e-11;
+
+/// Steps of the probe run from which the cost of a request is extrapolated
+/// (the rate is taken over the second half, after the step size has grown
+/// out of the initial transient).
+pub const MULTISCALE_PROBE_STEPS: usize = 4000;
+
+/// Wall-clock cap of the probe run, seconds (MPFR steps take milliseconds).
+pub const MULTISCALE_PROBE_SECONDS: f64 = 0.3;

@@ -134,14 +134,41 @@ def sysq_heyoka(hy):
     return eqs
 
 
-def run_heyoka(prob, t_end, tol, repeat, label):
+def sysq6_heyoka(hy):
+    """(sysQ) on the columns c1 = Q e1, c3 = Q e3 (6 components), as magswim
+    integrates it: w = a c3 - P (sin psi c1 + cos psi c3), cj' = w x cj."""
+    v = hy.make_vars("c1x", "c1y", "c1z", "c3x", "c3y", "c3z")
+    c1, c3 = v[:3], v[3:]
+    a, s, c = hy.par[0], hy.par[1], hy.par[2]
+    P = [[hy.par[3 + 3 * i + j] for j in range(3)] for i in range(3)]
+    qb = [s * c1[i] + c * c3[i] for i in range(3)]  # Q b
+    w = [a * c3[i] - sum(P[i][k] * qb[k] for k in range(3)) for i in range(3)]
+    eqs = []
+    for col in (c1, c3):
+        for i in range(3):
+            y, z = (i + 1) % 3, (i + 2) % 3
+            eqs.append((col[i], w[y] * col[z] - w[z] * col[y]))
+    return eqs
+
+
+def q_from_columns(st):
+    """The 9 entries of Q (row-major) from c1, c3: Q e2 = c3 x c1."""
+    c1, c3 = st[:3], st[3:]
+    c2 = [c3[1] * c1[2] - c3[2] * c1[1], c3[2] * c1[0] - c3[0] * c1[2], c3[0] * c1[1] - c3[1] * c1[0]]
+    return [x for i in range(3) for x in (c1[i], c2[i], c3[i])]
+
+
+def run_heyoka(prob, t_end, tol, repeat, label, columns=False):
     try:
         import heyoka as hy
         import numpy as np
     except ImportError as e:
         return {"name": label, "skipped": f"heyoka not importable ({e})"}
-    eqs = sysq_heyoka(hy)
-    ident = [1.0 if i == j else 0.0 for i in range(3) for j in range(3)]
+    eqs = sysq6_heyoka(hy) if columns else sysq_heyoka(hy)
+    if columns:
+        ident = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0]  # c1 = e1, c3 = e3
+    else:
+        ident = [1.0 if i == j else 0.0 for i in range(3) for j in range(3)]
     if prob.bits == 53:
         kw = dict(tol=tol, compact_mode=False)
         conv = float
@@ -170,7 +197,7 @@ def run_heyoka(prob, t_end, tol, repeat, label):
     outcome, steps = res[0], res[3]
     return {
         "name": label,
-        "integrates": "sysQ, 9 components",
+        "integrates": "sysQ, columns Qe1, Qe3 (6 components)" if columns else "sysQ, 9 components",
         "bits": prob.bits,
         "tol": float(tol),
         "order": int(ta.order),
@@ -179,7 +206,7 @@ def run_heyoka(prob, t_end, tol, repeat, label):
         "compile_seconds": t_compile,
         "outcome": str(outcome),
         "t_end": float(t_end),
-        "q": [to_str(x) for x in ta.state],
+        "q": [to_str(x) for x in (q_from_columns(list(ta.state)) if columns else ta.state)],
     }
 
 
@@ -272,8 +299,10 @@ def main():
         return problems[min(b for b in problems if b >= bits)]
 
     emit(run_heyoka(prob_at(53), t_end, 1e-12, args.repeat, "heyoka f64"))
+    emit(run_heyoka(prob_at(53), t_end, 1e-12, args.repeat, "heyoka f64, 6 components", columns=True))
     for b in bits_list:
         emit(run_heyoka(prob_at(b), t_end, 64.0 * 2.0 ** (-b), args.repeat_mp, f"heyoka mpfr {b}"))
+        emit(run_heyoka(prob_at(b), t_end, 64.0 * 2.0 ** (-b), args.repeat_mp, f"heyoka mpfr {b}, 6 components", columns=True))
     if not args.no_mpmath:
         emit(run_mpmath(prob_at(mp_bits), t_short, args.mpmath_dps, f"mpmath odefun {args.mpmath_dps} digits"))
     if args.ref_bits:

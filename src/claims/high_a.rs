@@ -1444,6 +1444,14 @@ impl Measure for DriftRate {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let pred = tau1_printed(&sim.d, &model.params) / &model.params.a;
+        if pt.a >= crate::tolerances::DRIFT_MULTISCALE_A_MIN {
+            // a-independent cost: the transient by stroboscopic averaging, the orbit by Newton
+            let (o, sam) = crate::multiscale::drift_rate_multiscale(sim, &model, ORBIT_FIT_PERIODS)?;
+            return Ok(Raw::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(
+                "transient to t = {:.1} by stroboscopic averaging ({} macro steps, {} field turns integrated of {}, state error ≤ {:.1e}); periodic orbit by Newton on the return map ({} steps, residual {:.1e}); {} section crossings; slope ± {:.1e} (fit)",
+                sam.t, sam.macro_steps, sam.micro_periods, sam.periods, sam.error_estimate, o.iterations, o.residual, o.crossings, o.slope_stderr
+            )));
+        }
         if let crate::sim::Accuracy::Mpfr { .. } = sim.acc {
             // the transient in f64, then the orbit by Newton at the working precision
             let m64 = Model::new(Mat3(sim.d.p.to_f64()), Params::new(pt.a, pt.psi)?);

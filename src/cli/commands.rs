@@ -170,6 +170,12 @@ fn period_at<R: SimReal>(
     let model = Model::new(sim.d.p.clone(), params);
     let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&sim.d, acc.bits()));
     let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+    if af >= magswim::tolerances::STIFF_A_MAX || acc.bits() > 53 {
+        // refuse at once what the budget cannot reach: the transient and three periods
+        let guess = magswim::claims::low_a::period_formula(&sim.d, &model.params).to_f64();
+        let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };
+        magswim::multiscale::check_sim_reach(&sim, &model, &Mat3::identity(acc.bits()), need.min(tr + mt), "raise --max-steps / --timeout, or use f64 (no --precision), which is stiff-aware below a = 1e-3")?;
+    }
     let r = sim.period(&model, &Mat3::identity(acc.bits()), &PeriodOptions { transient: tr, periods: 2, max_time: mt })?;
     Ok((r.period, r.error_estimate, r.stats))
 }
@@ -194,7 +200,9 @@ fn period(
         None => {
             let acc = Accuracy::Dop853 { tol: 1e-12 };
             let (t, e, stats) = period_at::<f64>(&sw, a, psi, acc, transient, max_time, &lim)?;
-            PeriodOut { period: t, decimal: format!("{t:?}"), error: e, digits: None, stats, method: acc.label() }
+            let stiff = a.parse::<f64>().is_ok_and(|x| x < magswim::tolerances::STIFF_A_MAX);
+            let method = if stiff { "radau5(1e-12)".to_string() } else { acc.label() };
+            PeriodOut { period: t, decimal: format!("{t:?}"), error: e, digits: None, stats, method }
         }
         Some(bits) => {
             let acc = Accuracy::Mpfr { bits };
@@ -203,6 +211,16 @@ fn period(
             let af: f64 = a.parse().unwrap_or(1.0);
             let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
             let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
+            {
+                // refuse at once what the budget cannot reach (measured on a probe run at `bits`)
+                let mut probe = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: bits + 64 })?;
+                probe.limits = lim.clone();
+                let params = parse_params::<Mpfr>(a, psi, bits + 64)?;
+                let model = Model::new(probe.d.p.clone(), params);
+                let guess = magswim::claims::low_a::period_formula(&probe.d, &model.params).to_f64();
+                let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };
+                magswim::multiscale::check_sim_reach(&probe, &model, &Mat3::identity(bits + 64), need.min(tr + mt), "the MPFR Taylor method is explicit: its steps stay O(1) at small a; use f64 (no --precision), whose Radau IIA integrator is stiff-aware below a = 1e-3")?;
+            }
             let c = magswim::sim::confirmed_period(&sw, a, psi, bits, &opts, &lim)?;
             PeriodOut {
                 period: c.value.to_f64(),

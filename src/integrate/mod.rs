@@ -1,11 +1,15 @@
 //! Integrators: adaptive DOP853 in f64 ([`dop853`]), an arbitrary-order
 //! Taylor method generic over [`Real`] ([`taylor`]), and what they share: the
 //! [`OdeSystem`] they integrate, the [`Stepper`] interface with dense output,
-//! event location on the dense output ([`events`]) and statistics.
+//! event location on the dense output ([`events`]) and statistics; for the
+//! two limits of the Mason number, stroboscopic averaging ([`stroboscopic`],
+//! large a) and the implicit Radau IIA method ([`radau`], small a).
 
 pub mod dop853;
 pub mod dop853_tableau;
 pub mod events;
+pub mod radau;
+pub mod stroboscopic;
 pub mod taylor;
 
 use crate::error::IntegrationError;

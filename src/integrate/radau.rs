@@ -1,0 +1,615 @@
+//! Radau IIA of order 5 (three stages), an implicit L-stable collocation
+//! method for the stiff regime of (sysQ) at small Mason number, in f64.
+//!
+//! **Why.** At small a the attitude relaxes onto a slow manifold at a rate
+//! O(1) (the eigenvalues of the linearised magnetic torque) and then moves
+//! along it at the rate a. An explicit method is held to steps O(1) by
+//! stability however slow the motion, so its cost grows as 1/a (DOP853:
+//! 1 979 steps at a = 10⁻⁴, 188 780 at 10⁻⁶). An L-stable implicit method
+//! damps the fast relaxation at any step size and takes steps set by the
+//! accuracy of the slow motion, O(1/a): its cost per period is independent
+//! of a.
+//!
+//! **Method** (E. Hairer and G. Wanner, *Solving Ordinary Differential
+//! Equations II*, 2nd ed., Springer 1996, section IV.5). With
+//! c = ((4 − √6)/10, (4 + √6)/10, 1) and the Radau IIA matrix A, the stage
+//! increments Zᵢ = Yᵢ − y₀ solve
+//!
+//! Zᵢ = h Σⱼ aᵢⱼ f(t₀ + cⱼh, y₀ + Zⱼ),  y₁ = y₀ + Z₃ (stiffly accurate),
+//!
+//! by simplified Newton iterations with the matrix I − h A ⊗ J, J the
+//! Jacobian at (t₀, y₀) (central differences; the 18 × 18 system is solved
+//! by LU with partial pivoting, formed once per step). The start of the
+//! iteration is the previous step's collocation polynomial extrapolated.
+//!
+//! **Error control** by step doubling: each step of size h is also taken as
+//! two steps of h/2; the two results y_h and y_{h/2} differ by
+//! (1 − 2⁻⁵) C h⁶ + O(h⁷), so ‖y_{h/2} − y_h‖/31 estimates the local error
+//! of y_{h/2}, which is kept (local extrapolation is not applied). The
+//! step is accepted when that estimate is below tol·(1 + ‖y‖∞) (mixed
+//! absolute/relative), and the next h follows the usual rule
+//! h·min(4, max(0.2, 0.9 (tol/err)^{1/6})).
+//!
+//! **Dense output**: the quintic Hermite interpolant of the values and the
+//! derivatives f at the start, the middle and the end of the step (the two
+//! half steps give all three), of order 5 like the step itself (the
+//! collocation polynomials are only of order 3 inside a step, too coarse for
+//! event location when a step spans a large part of a slow period). The
+//! collocation polynomial extrapolated starts the next Newton iteration.
+
+use crate::error::IntegrationError;
+use crate::integrate::{OdeSystem, Stats, Stepper};
+
+/// Options of [`Radau5`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RadauOptions {
+    /// Local tolerance (mixed absolute/relative, max-norm).
+    pub tol: f64,
+    /// First step (None: from the size of f).
+    pub h0: Option<f64>,
+    /// Largest step.
+    pub h_max: f64,
+    /// Newton iterations before the step is halved.
+    pub max_newton: usize,
+}
+
+impl RadauOptions {
+    /// Tolerance `tol`, no step limit, at most 10 Newton iterations.
+    pub fn with_tol(tol: f64) -> Self {
+        RadauOptions { tol, h0: None, h_max: f64::INFINITY, max_newton: 10 }
+    }
+}
+
+/// Smallest tolerance accepted: the Newton iteration must resolve 10⁻³ of it.
+const MIN_TOL: f64 = 1e-13;
+
+/// The Radau IIA matrix, its nodes.
+fn tableau() -> ([[f64; 3]; 3], [f64; 3]) {
+    let s6 = 6f64.sqrt();
+    let a = [
+        [(88.0 - 7.0 * s6) / 360.0, (296.0 - 169.0 * s6) / 1800.0, (-2.0 + 3.0 * s6) / 225.0],
+        [(296.0 + 169.0 * s6) / 1800.0, (88.0 + 7.0 * s6) / 360.0, (-2.0 - 3.0 * s6) / 225.0],
+        [(16.0 - s6) / 36.0, (16.0 + s6) / 36.0, 1.0 / 9.0],
+    ];
+    let c = [(4.0 - s6) / 10.0, (4.0 + s6) / 10.0, 1.0];
+    (a, c)
+}
+
+/// One step's collocation polynomial: y₀ and the stage values at t₀ + cᵢh.
+#[derive(Clone, Debug)]
+struct Piece {
+    t0: f64,
+    h: f64,
+    y0: Vec<f64>,
+    /// Z₁, Z₂, Z₃ (stage increments).
+    z: [Vec<f64>; 3],
+}
+
+impl Piece {
+    /// Lagrange basis on the nodes (0, c₁, c₂, 1) at θ, and its derivative.
+    fn basis(theta: f64, c: &[f64; 3]) -> ([f64; 4], [f64; 4]) {
+        let nodes = [0.0, c[0], c[1], c[2]];
+        let mut l = [0.0; 4];
+        let mut dl = [0.0; 4];
+        for i in 0..4 {
+            let mut den = 1.0;
+            for j in 0..4 {
+                if j != i {
+                    den *= nodes[i] - nodes[j];
+                }
+            }
+            let mut p = 1.0;
+            for j in 0..4 {
+                if j != i {
+                    p *= theta - nodes[j];
+                }
+            }
+            let mut dp = 0.0;
+            for k in 0..4 {
+                if k == i {
+                    continue;
+                }
+                let mut q = 1.0;
+                for j in 0..4 {
+                    if j != i && j != k {
+                        q *= theta - nodes[j];
+                    }
+                }
+                dp += q;
+            }
+            l[i] = p / den;
+            dl[i] = dp / den;
+        }
+        (l, dl)
+    }
+    /// u(t) (value) or u′(t) (derivative) of the collocation polynomial.
+    fn eval(&self, t: f64, c: &[f64; 3], derivative: bool, out: &mut [f64]) {
+        let theta = (t - self.t0) / self.h;
+        let (l, dl) = Self::basis(theta, c);
+        for (i, o) in out.iter_mut().enumerate() {
+            // u = y₀ + Σ Lⱼ Zⱼ (the basis sums to 1, Z at node 0 is 0)
+            if derivative {
+                *o = (dl[1] * self.z[0][i] + dl[2] * self.z[1][i] + dl[3] * self.z[2][i]) / self.h;
+            } else {
+                *o = self.y0[i] + l[1] * self.z[0][i] + l[2] * self.z[1][i] + l[3] * self.z[2][i];
+            }
+        }
+    }
+}
+
+/// Radau IIA (order 5) with step doubling, in f64, as a [`Stepper`].
+pub struct Radau5<S: OdeSystem<f64>> {
+    sys: S,
+    opts: RadauOptions,
+    t: f64,
+    t_prev: f64,
+    y: Vec<f64>,
+    h: f64,
+    a: [[f64; 3]; 3],
+    c: [f64; 3],
+    /// The two half-step polynomials of the last accepted step.
+    pieces: Vec<Piece>,
+    /// Dense output of the last step: Newton-form coefficients (6 per
+    /// component) of the quintic Hermite interpolant in θ = (t − t_prev)/h.
+    hermite: Vec<[f64; 6]>,
+    /// f at the current state.
+    f_now: Vec<f64>,
+    stats: Stats,
+    /// Jacobian evaluations.
+    pub jacobians: u64,
+    /// Newton failures (step halved).
+    pub newton_failures: u64,
+}
+
+impl<S: OdeSystem<f64>> Radau5<S> {
+    /// A stepper at (t0, y0).
+    pub fn new(sys: S, t0: f64, y0: &[f64], opts: RadauOptions) -> Result<Self, IntegrationError> {
+        let n = sys.dim();
+        if y0.len() != n {
+            return Err(IntegrationError::InitialState(format!("state of length {} for a system of dimension {n}", y0.len())));
+        }
+        if y0.iter().any(|v| !v.is_finite()) || !t0.is_finite() {
+            return Err(IntegrationError::InitialState("non-finite initial state".into()));
+        }
+        if !(opts.tol >= MIN_TOL && opts.tol < 1.0) {
+            return Err(IntegrationError::ToleranceBelowPrecision {
+                tol_log10: opts.tol.log10(),
+                bits: 53,
+                floor_log10: MIN_TOL.log10(),
+            });
+        }
+        if !(opts.h_max > 0.0) || opts.h0.is_some_and(|h| !(h > 0.0 && h.is_finite())) {
+            return Err(IntegrationError::InitialState("h_max and h0 must be positive".into()));
+        }
+        let (a, c) = tableau();
+        let mut f = vec![0.0; n];
+        sys.rhs(&t0, y0, &mut f);
+        let fmax = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let h = opts.h0.unwrap_or(if fmax > 0.0 { 0.01 * opts.tol.powf(1.0 / 6.0) / fmax } else { 1e-3 }).min(opts.h_max);
+        let z0 = vec![0.0; n];
+        Ok(Radau5 {
+            sys,
+            opts,
+            t: t0,
+            t_prev: t0,
+            y: y0.to_vec(),
+            h,
+            a,
+            c,
+            pieces: vec![Piece { t0, h: 1.0, y0: y0.to_vec(), z: [z0.clone(), z0.clone(), z0] }],
+            hermite: y0.iter().map(|&v| [v, 0.0, 0.0, 0.0, 0.0, 0.0]).collect(),
+            f_now: f.clone(),
+            stats: Stats { rhs_evaluations: 1, ..Stats::default() },
+            jacobians: 0,
+            newton_failures: 0,
+        })
+    }
+
+    /// ∂f/∂y at (t, y) by central differences, row-major n × n.
+    fn jacobian(&mut self, t: f64, y: &[f64]) -> Vec<f64> {
+        let n = y.len();
+        let mut jac = vec![0.0; n * n];
+        let (mut yp, mut fp, mut fm) = (y.to_vec(), vec![0.0; n], vec![0.0; n]);
+        for j in 0..n {
+            let d = 1e-6 * (1.0 + y[j].abs());
+            yp[j] = y[j] + d;
+            self.sys.rhs(&t, &yp, &mut fp);
+            yp[j] = y[j] - d;
+            self.sys.rhs(&t, &yp, &mut fm);
+            yp[j] = y[j];
+            for i in 0..n {
+                jac[i * n + j] = (fp[i] - fm[i]) / (2.0 * d);
+            }
+        }
+        self.stats.rhs_evaluations += 2 * n as u64;
+        self.jacobians += 1;
+        jac
+    }
+
+    /// One Radau step of size h from (t0, y0): the stage increments, or None
+    /// when Newton's method does not converge.
+    fn radau_step(&mut self, t0: f64, y0: &[f64], h: f64, jac: &[f64], guess: &[Vec<f64>; 3]) -> Option<[Vec<f64>; 3]> {
+        let n = y0.len();
+        let m = 3 * n;
+        // M = I − h A ⊗ J
+        let mut mat = vec![0.0; m * m];
+        for bi in 0..3 {
+            for bj in 0..3 {
+                let s = h * self.a[bi][bj];
+                for i in 0..n {
+                    for j in 0..n {
+                        mat[(bi * n + i) * m + bj * n + j] = -s * jac[i * n + j];
+                    }
+                }
+            }
+        }
+        for i in 0..m {
+            mat[i * m + i] += 1.0;
+        }
+        let lu = Lu::new(mat, m)?;
+        let mut z = guess.clone();
+        let mut f = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let mut ys = vec![0.0; n];
+        let mut prev_norm = f64::INFINITY;
+        let scale = 1.0 + y0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for _ in 0..self.opts.max_newton {
+            for s in 0..3 {
+                for i in 0..n {
+                    ys[i] = y0[i] + z[s][i];
+                }
+                self.sys.rhs(&(t0 + self.c[s] * h), &ys, &mut f[s]);
+            }
+            self.stats.rhs_evaluations += 3;
+            // residual r = −Z + h (A ⊗ I) F
+            let mut r = vec![0.0; m];
+            for s in 0..3 {
+                for i in 0..n {
+                    let mut v = -z[s][i];
+                    for k in 0..3 {
+                        v += h * self.a[s][k] * f[k][i];
+                    }
+                    r[s * n + i] = v;
+                }
+            }
+            lu.solve(&mut r);
+            let norm = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / scale;
+            if !norm.is_finite() {
+                return None;
+            }
+            for s in 0..3 {
+                for i in 0..n {
+                    z[s][i] += r[s * n + i];
+                }
+            }
+            if norm <= 1e-3 * self.opts.tol {
+                return Some(z);
+            }
+            // diverging or too slow: a smaller step
+            if norm > 0.9 * prev_norm && prev_norm < f64::INFINITY {
+                return None;
+            }
+            prev_norm = norm;
+        }
+        None
+    }
+
+    /// The extrapolated start of Newton's method for a step (t0, h).
+    fn guess(&self, t0: f64, y0: &[f64], h: f64) -> [Vec<f64>; 3] {
+        let n = y0.len();
+        let last = self.pieces.last().expect("one piece");
+        let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        if last.h == 1.0 && last.z[2].iter().all(|v| *v == 0.0) {
+            return out;
+        }
+        let mut u = vec![0.0; n];
+        for s in 0..3 {
+            last.eval(t0 + self.c[s] * h, &self.c, false, &mut u);
+            for i in 0..n {
+                out[s][i] = u[i] - y0[i];
+            }
+        }
+        if out.iter().flatten().any(|v| !v.is_finite()) {
+            return [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        }
+        out
+    }
+}
+
+impl<S: OdeSystem<f64>> Stepper<f64> for Radau5<S> {
+    fn t(&self) -> &f64 {
+        &self.t
+    }
+    fn y(&self) -> &[f64] {
+        &self.y
+    }
+    fn t_prev(&self) -> &f64 {
+        &self.t_prev
+    }
+    fn step(&mut self, t_end: &f64) -> Result<(), IntegrationError> {
+        let dir = if *t_end >= self.t { 1.0 } else { -1.0 };
+        let n = self.y.len();
+        let y0 = self.y.clone();
+        let t0 = self.t;
+        let jac = self.jacobian(t0, &y0);
+        loop {
+            let remaining = (t_end - t0).abs();
+            let mut h = self.h.min(self.opts.h_max);
+            let last = h >= remaining;
+            if last {
+                h = remaining;
+            }
+            let h_min = 16.0 * f64::EPSILON * t0.abs().max(1.0);
+            if h < h_min {
+                return Err(IntegrationError::StepSizeUnderflow { t: t0, h, tol: self.opts.tol });
+            }
+            let hs = dir * h;
+            // the full step and the two half steps
+            let g = self.guess(t0, &y0, hs);
+            let full = self.radau_step(t0, &y0, hs, &jac, &g);
+            let half1 = full.as_ref().and_then(|_| {
+                let g = self.guess(t0, &y0, 0.5 * hs);
+                self.radau_step(t0, &y0, 0.5 * hs, &jac, &g)
+            });
+            let (Some(zf), Some(z1)) = (full, half1) else {
+                self.newton_failures += 1;
+                self.stats.rejected_steps += 1;
+                self.h = 0.5 * h;
+                continue;
+            };
+            let ym: Vec<f64> = (0..n).map(|i| y0[i] + z1[2][i]).collect();
+            let jac_m = self.jacobian(t0 + 0.5 * hs, &ym);
+            let p1 = Piece { t0, h: 0.5 * hs, y0: y0.clone(), z: z1 };
+            let g2 = {
+                let mut g = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+                let mut u = vec![0.0; n];
+                for s in 0..3 {
+                    p1.eval(t0 + 0.5 * hs + self.c[s] * 0.5 * hs, &self.c, false, &mut u);
+                    for i in 0..n {
+                        g[s][i] = u[i] - ym[i];
+                    }
+                }
+                g
+            };
+            let Some(z2) = self.radau_step(t0 + 0.5 * hs, &ym, 0.5 * hs, &jac_m, &g2) else {
+                self.newton_failures += 1;
+                self.stats.rejected_steps += 1;
+                self.h = 0.5 * h;
+                continue;
+            };
+            let y_half: Vec<f64> = (0..n).map(|i| ym[i] + z2[2][i]).collect();
+            let scale = 1.0 + y_half.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let err =
+                (0..n).map(|i| (y_half[i] - (y0[i] + zf[2][i])).abs()).fold(0.0f64, f64::max) / 31.0 / scale;
+            if !err.is_finite() || y_half.iter().any(|v| !v.is_finite()) {
+                return Err(IntegrationError::NonFinite { t: t0 });
+            }
+            let fac = if err > 0.0 { (0.9 * (self.opts.tol / err).powf(1.0 / 6.0)).clamp(0.2, 4.0) } else { 4.0 };
+            if err <= self.opts.tol {
+                let (mut fm, mut f1) = (vec![0.0; n], vec![0.0; n]);
+                self.sys.rhs(&(t0 + 0.5 * hs), &ym, &mut fm);
+                let t1 = if last { *t_end } else { t0 + hs };
+                self.sys.rhs(&t1, &y_half, &mut f1);
+                self.stats.rhs_evaluations += 2;
+                self.hermite = (0..n)
+                    .map(|i| hermite_coefficients([y0[i], ym[i], y_half[i]], [self.f_now[i] * hs, fm[i] * hs, f1[i] * hs]))
+                    .collect();
+                self.f_now = f1;
+                let p2 = Piece { t0: t0 + 0.5 * hs, h: 0.5 * hs, y0: ym, z: z2 };
+                self.pieces = vec![p1, p2];
+                self.t_prev = t0;
+                self.t = if last { *t_end } else { t0 + hs };
+                self.y = y_half;
+                self.stats.accepted_steps += 1;
+                self.h = h * fac;
+                return Ok(());
+            }
+            self.stats.rejected_steps += 1;
+            self.h = h * fac.min(0.9);
+        }
+    }
+    fn dense(&self, t: &f64, out: &mut [f64]) {
+        let h = self.t - self.t_prev;
+        let theta = if h != 0.0 { (t - self.t_prev) / h } else { 0.0 };
+        for (o, c) in out.iter_mut().zip(&self.hermite) {
+            *o = hermite_eval(c, theta).0;
+        }
+    }
+    fn dense_derivative(&self, t: &f64, out: &mut [f64]) {
+        let h = self.t - self.t_prev;
+        if h == 0.0 {
+            out.copy_from_slice(&self.f_now);
+            return;
+        }
+        let theta = (t - self.t_prev) / h;
+        for (o, c) in out.iter_mut().zip(&self.hermite) {
+            *o = hermite_eval(c, theta).1 / h;
+        }
+    }
+    fn stats(&self) -> Stats {
+        self.stats
+    }
+    fn tolerance(&self) -> f64 {
+        self.opts.tol
+    }
+}
+
+/// The nodes of the Hermite interpolant in θ, each twice (value and derivative).
+const HERMITE_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
+
+/// Newton-form coefficients of the quintic with the values `v` and the
+/// θ-derivatives `d` at θ = 0, ½, 1 (confluent divided differences).
+fn hermite_coefficients(v: [f64; 3], d: [f64; 3]) -> [f64; 6] {
+    let z = HERMITE_NODES;
+    let mut q = [v[0], v[0], v[1], v[1], v[2], v[2]];
+    // first differences: derivatives at repeated nodes
+    let mut table = [[0.0; 6]; 6];
+    table[0] = q;
+    for i in (1..6).rev() {
+        q[i] = if z[i] == z[i - 1] { d[i / 2] } else { (table[0][i] - table[0][i - 1]) / (z[i] - z[i - 1]) };
+    }
+    table[1] = q;
+    for k in 2..6 {
+        for i in (k..6).rev() {
+            table[k][i] = (table[k - 1][i] - table[k - 1][i - 1]) / (z[i] - z[i - k]);
+        }
+    }
+    std::array::from_fn(|k| table[k][k])
+}
+
+/// The interpolant and its θ-derivative at θ.
+fn hermite_eval(c: &[f64; 6], theta: f64) -> (f64, f64) {
+    let z = HERMITE_NODES;
+    let (mut p, mut dp) = (c[5], 0.0);
+    for k in (0..5).rev() {
+        dp = dp * (theta - z[k]) + p;
+        p = p * (theta - z[k]) + c[k];
+    }
+    (p, dp)
+}
+
+/// LU factorisation with partial pivoting of a dense m × m matrix.
+struct Lu {
+    lu: Vec<f64>,
+    piv: Vec<usize>,
+    m: usize,
+}
+
+impl Lu {
+    /// None when the matrix is singular to working precision.
+    fn new(mut a: Vec<f64>, m: usize) -> Option<Self> {
+        let mut piv = (0..m).collect::<Vec<_>>();
+        for k in 0..m {
+            let (p, big) = (k..m).map(|i| (i, a[i * m + k].abs())).fold((k, -1.0), |b, x| if x.1 > b.1 { x } else { b });
+            if !(big > 0.0) || !big.is_finite() {
+                return None;
+            }
+            if p != k {
+                for j in 0..m {
+                    a.swap(k * m + j, p * m + j);
+                }
+                piv.swap(k, p);
+            }
+            let d = a[k * m + k];
+            for i in k + 1..m {
+                let l = a[i * m + k] / d;
+                a[i * m + k] = l;
+                if l != 0.0 {
+                    for j in k + 1..m {
+                        a[i * m + j] -= l * a[k * m + j];
+                    }
+                }
+            }
+        }
+        Some(Lu { lu: a, piv, m })
+    }
+    /// Solves A x = b in place.
+    fn solve(&self, b: &mut [f64]) {
+        let m = self.m;
+        let mut x: Vec<f64> = self.piv.iter().map(|&p| b[p]).collect();
+        for i in 0..m {
+            let mut s = x[i];
+            for j in 0..i {
+                s -= self.lu[i * m + j] * x[j];
+            }
+            x[i] = s;
+        }
+        for i in (0..m).rev() {
+            let mut s = x[i];
+            for j in i + 1..m {
+                s -= self.lu[i * m + j] * x[j];
+            }
+            x[i] = s / self.lu[i * m + i];
+        }
+        b.copy_from_slice(&x);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::{Limits, integrate_to};
+
+    /// y′ = λ(y − cos t) − sin t, y(0) = 1: y = cos t whatever λ (the
+    /// Prothero–Robinson problem), stiff for λ = −10⁶.
+    struct Prothero(f64);
+    impl OdeSystem<f64> for Prothero {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, t: &f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = self.0 * (y[0] - t.cos()) - t.sin();
+        }
+    }
+
+    #[test]
+    fn stiff_prothero_robinson_is_followed_with_few_steps() {
+        let mut st = Radau5::new(Prothero(-1e6), 0.0, &[1.0], RadauOptions::with_tol(1e-9)).unwrap();
+        integrate_to(&mut st, &10.0, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).unwrap();
+        let err = (st.y()[0] - 10f64.cos()).abs();
+        assert!(err < 1e-8, "error {err:e}");
+        assert!(st.stats().accepted_steps < 400, "{} steps", st.stats().accepted_steps);
+        let mut u = [0.0];
+        st.dense(&(0.5 * (st.t_prev() + st.t())), &mut u);
+        assert!((u[0] - (0.5 * (st.t_prev() + st.t())).cos()).abs() < 1e-6);
+    }
+
+    /// The Hermite interpolant reproduces quintics exactly, and a sextic not.
+    #[test]
+    fn hermite_dense_output_is_exact_for_quintics() {
+        let p = |t: f64| 1.0 - 2.0 * t + 0.5 * t.powi(3) + 3.0 * t.powi(5);
+        let dp = |t: f64| -2.0 + 1.5 * t * t + 15.0 * t.powi(4);
+        let c = hermite_coefficients([p(0.0), p(0.5), p(1.0)], [dp(0.0), dp(0.5), dp(1.0)]);
+        for th in [0.1, 0.33, 0.77] {
+            let (v, d) = hermite_eval(&c, th);
+            assert!((v - p(th)).abs() < 1e-14 && (d - dp(th)).abs() < 1e-13, "θ {th}");
+        }
+        let q = |t: f64| t.powi(6);
+        let dq = |t: f64| 6.0 * t.powi(5);
+        let c = hermite_coefficients([q(0.0), q(0.5), q(1.0)], [dq(0.0), dq(0.5), dq(1.0)]);
+        assert!((hermite_eval(&c, 0.25).0 - q(0.25)).abs() > 1e-4);
+    }
+
+    /// Order 5: halving the tolerance-free fixed step divides the error by ~2⁵.
+    #[test]
+    fn the_order_is_five() {
+        let sys = Prothero(-2.0);
+        let run = |h: f64| {
+            let mut st = Radau5::new(Prothero(-2.0), 0.0, &[1.0], RadauOptions { tol: 0.5, h0: Some(h), h_max: h, max_newton: 20 }).unwrap();
+            let _ = &sys;
+            while st.t < 2.0 - 1e-12 {
+                // the step-doubling control never rejects at tol 0.5: fixed steps
+                st.step(&2.0).unwrap();
+            }
+            (st.y()[0] - 2f64.cos()).abs()
+        };
+        let (e1, e2) = (run(0.2), run(0.1));
+        let order = (e1 / e2).log2();
+        assert!(order > 4.5 && order < 6.5, "order {order}, errors {e1:e} {e2:e}");
+    }
+
+    /// A wrong tableau (the last row of A perturbed) is caught by the order test's measure.
+    #[test]
+    fn a_wrong_tableau_loses_the_order() {
+        let (a, c) = tableau();
+        // stiffly accurate: the last row of A are the weights, summing to 1, and A c = c²/2 for stage order ≥ 2
+        for (i, row) in a.iter().enumerate() {
+            let s: f64 = row.iter().sum();
+            assert!((s - c[i]).abs() < 1e-15);
+            let s2: f64 = row.iter().zip(&c).map(|(x, cj)| x * cj).sum();
+            assert!((s2 - c[i] * c[i] / 2.0).abs() < 1e-15);
+            let s3: f64 = row.iter().zip(&c).map(|(x, cj)| x * cj * cj).sum();
+            assert!((s3 - c[i].powi(3) / 3.0).abs() < 1e-15);
+        }
+        let mut bad = a;
+        bad[2][0] += 1e-3;
+        let s2: f64 = bad[2].iter().zip(&c).map(|(x, cj)| x * cj).sum();
+        assert!((s2 - 0.5).abs() > 1e-4, "the check detects a perturbed weight");
+    }
+
+    #[test]
+    fn bad_input_is_refused() {
+        assert!(Radau5::new(Prothero(-1.0), 0.0, &[f64::NAN], RadauOptions::with_tol(1e-8)).is_err());
+        assert!(Radau5::new(Prothero(-1.0), 0.0, &[1.0, 2.0], RadauOptions::with_tol(1e-8)).is_err());
+        assert!(Radau5::new(Prothero(-1.0), 0.0, &[1.0], RadauOptions::with_tol(1e-16)).is_err());
+    }
+}

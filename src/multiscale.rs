@@ -1,0 +1,187 @@
+//! The two ends of the Mason number, at a cost independent of a: what the
+//! claims and the `period` command call.
+//!
+//! * **Large a** ([`stroboscopic_state`], [`drift_rate_multiscale`]): the
+//!   transient onto the slow manifold by stroboscopic averaging of the full
+//!   (sysQ) ([`crate::integrate::stroboscopic`]), then the periodic orbit
+//!   relative to the field by Newton's method on its return map at the
+//!   working precision ([`crate::claims::high_a::orbit_drift`]), a few
+//!   one-period integrations. The averaging error enters only the start of
+//!   Newton's method, which converges to the orbit of the full equation
+//!   whatever that start is inside its basin: the drift rate it gives carries
+//!   the integration error of the working precision alone.
+//! * **Small a** ([`stiff_period`]): the period measured on the dense output
+//!   of the L-stable Radau IIA method ([`crate::integrate::radau`]), whose
+//!   steps follow the slow motion instead of the fast relaxation.
+//! * **Out of reach** ([`check_reach`]): a request whose cost, extrapolated
+//!   from the step rate of a short probe run, exceeds the budget is refused
+//!   at once with that estimate.
+
+use crate::claims::high_a::{OrbitDrift, orbit_drift, q_on_family, transient_time};
+use crate::dynamics::{Form, Model, QColumns};
+use crate::error::{ClaimError, IntegrationError};
+use crate::integrate::radau::{Radau5, RadauOptions};
+use crate::integrate::stroboscopic::{StroboscopicOptions, StroboscopicResult, advance};
+use crate::integrate::{Limits, Stepper};
+use crate::linalg::{Mat3, Vec3};
+use crate::period::{PeriodOptions, PeriodResult, find_period};
+use crate::real::Real;
+use crate::sim::{Accuracy, Sim, SimReal};
+use crate::tolerances::{MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO};
+
+/// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
+/// after `t`, by stroboscopic averaging in f64 (micro-integrator
+/// [`STROBOSCOPIC_MICRO`], macro tolerance [`STROBOSCOPIC_MACRO_TOL`]).
+pub fn stroboscopic_state(
+    model: &Model<f64>,
+    q0: &Mat3<f64>,
+    t: f64,
+    limits: &Limits,
+) -> Result<StroboscopicResult<f64>, IntegrationError> {
+    let period = std::f64::consts::TAU / model.params.a;
+    let n = (t / period).ceil().max(0.0) as u64;
+    advance(model, q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), limits)
+}
+
+/// Q with its columns re-orthonormalised (Gram–Schmidt on columns 1 and 3).
+fn orthonormalised<R: Real>(q: &Mat3<R>) -> Mat3<R> {
+    let c1 = q.col(0).normalize();
+    let c3 = q.col(2);
+    let c3 = c3.axpy(&(-c3.dot(&c1)), &c1).normalize();
+    Mat3::from_cols(&c1, &c3.cross(&c1), &c3)
+}
+
+/// The drift rate of `high-a/drift-rate` at large a, at a cost independent
+/// of a: from the family frame at τ = 0, the transient of
+/// [`transient_time`] by stroboscopic averaging in f64, then the orbit by
+/// Newton at the working precision of `sim` and τ fitted over `periods`
+/// section crossings ([`orbit_drift`]). Returns the orbit's drift and the
+/// averaging run.
+pub fn drift_rate_multiscale<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    periods: usize,
+) -> Result<(OrbitDrift<R>, StroboscopicResult<f64>), ClaimError> {
+    let (a, psi) = (model.params.a.to_f64(), model.params.psi.to_f64());
+    let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(a, psi)?);
+    let q0 = Mat3(q_on_family(&sim.d, &model.params).to_f64());
+    let t_tr = transient_time(&sim.d, psi, &Vec3(q0.col(2).0));
+    let sam = stroboscopic_state(&m64, &q0, t_tr, &sim.limits)?;
+    let q_star = orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec()));
+    let o = orbit_drift(sim, model, &q_star, periods)?;
+    Ok((o, sam))
+}
+
+/// The SO(3) period from Q(0) = q0 by Radau IIA at `tol` (f64), with the
+/// limits of `sim`.
+pub fn stiff_period(
+    sim: &Sim<f64>,
+    model: &Model<f64>,
+    q0: &Mat3<f64>,
+    opts: &PeriodOptions,
+    tol: f64,
+) -> Result<PeriodResult<f64>, IntegrationError> {
+    let form = QColumns(model.clone());
+    let y0 = form.state(&0.0, q0);
+    let mut st = Radau5::new(&form, 0.0, &y0, RadauOptions::with_tol(tol))?;
+    find_period(&mut st, &form, opts, &sim.limits)
+}
+
+/// The Radau IIA stepper that stands for the f64 rung `acc` in the stiff
+/// regime: its tolerance is the rung's, floored at 10⁻¹³ (what Radau's
+/// Newton iteration resolves in f64), so that successive rungs still differ
+/// by their integration error. None for an MPFR rung.
+pub fn radau_for_rung<'a>(
+    form: &'a QColumns<f64>,
+    t0: f64,
+    y0: &[f64],
+    acc: Accuracy,
+) -> Option<Result<Box<dyn Stepper<f64> + 'a>, IntegrationError>> {
+    let tol = match acc {
+        Accuracy::Dop853 { tol } => tol.max(1e-13),
+        // the Taylor rung (10⁻¹⁵) one decade finer than the DOP853(10⁻¹²) rung
+        Accuracy::TaylorF64 { tol } => (tol * 100.0).max(1e-13),
+        Accuracy::Mpfr { .. } => return None,
+    };
+    Some(Radau5::new(form, t0, y0, RadauOptions::with_tol(tol)).map(|s| Box::new(s) as Box<dyn Stepper<f64> + 'a>))
+}
+
+/// The cost of integrating to `t_needed`, extrapolated from a probe run of
+/// the stepper `make` builds: at most [`MULTISCALE_PROBE_STEPS`] steps or
+/// [`MULTISCALE_PROBE_SECONDS`] s, the rate (time advanced and wall clock per
+/// step) measured over the probe's second half, after the initial transient
+/// of the step size. Returns (steps, seconds); (0, 0) when the probe reaches
+/// `t_needed` itself.
+pub fn estimate_cost<'s, R: Real>(
+    mut make: impl FnMut() -> Result<Box<dyn Stepper<R> + 's>, IntegrationError>,
+    t_needed: f64,
+) -> Result<(f64, f64), IntegrationError> {
+    let mut st = make()?;
+    let t_start = st.t().to_f64();
+    let target = R::from_f64(t_start + t_needed, st.y()[0].prec());
+    let clock = std::time::Instant::now();
+    let (mut mid_t, mut mid_clock, mut mid_steps) = (t_start, 0.0, 0usize);
+    let mut steps = 0usize;
+    while steps < MULTISCALE_PROBE_STEPS {
+        if *st.t() >= target {
+            return Ok((0.0, 0.0));
+        }
+        st.step(&target)?;
+        steps += 1;
+        let el = clock.elapsed().as_secs_f64();
+        if steps == MULTISCALE_PROBE_STEPS / 2 || (mid_steps == 0 && el > 0.5 * MULTISCALE_PROBE_SECONDS) {
+            (mid_t, mid_clock, mid_steps) = (st.t().to_f64(), el, steps);
+        }
+        if el > MULTISCALE_PROBE_SECONDS && mid_steps > 0 && steps > mid_steps {
+            break;
+        }
+    }
+    let (dt, dsteps, dclock) =
+        (st.t().to_f64() - mid_t, (steps - mid_steps) as f64, clock.elapsed().as_secs_f64() - mid_clock);
+    if !(dt > 0.0) || dsteps < 1.0 {
+        return Ok((f64::INFINITY, f64::INFINITY));
+    }
+    let remaining = t_start + t_needed - st.t().to_f64();
+    let est_steps = steps as f64 + remaining / dt * dsteps;
+    let est_seconds = clock.elapsed().as_secs_f64() + remaining / dt * dclock;
+    Ok((est_steps, est_seconds))
+}
+
+/// Refuses, with the estimate of [`estimate_cost`], a request to integrate to
+/// `t_needed` that would exceed `limits` (steps or seconds).
+pub fn check_reach<'s, R: Real>(
+    make: impl FnMut() -> Result<Box<dyn Stepper<R> + 's>, IntegrationError>,
+    t_needed: f64,
+    limits: &Limits,
+    hint: &str,
+) -> Result<(), IntegrationError> {
+    let (steps, seconds) = estimate_cost(make, t_needed)?;
+    let over_steps = steps > limits.max_steps as f64;
+    let over_time = limits.timeout_seconds.is_some_and(|s| seconds > s);
+    if over_steps || over_time {
+        return Err(IntegrationError::OutOfReach {
+            t_end: t_needed,
+            estimated_steps: steps,
+            estimated_seconds: seconds,
+            max_steps: limits.max_steps,
+            timeout: limits.timeout_seconds.map_or("no time limit".into(), |s| format!("{s} s")),
+            hint: hint.into(),
+        });
+    }
+    Ok(())
+}
+
+/// [`check_reach`] for the steppers of a [`Sim`] on (sysQ) from Q(0) = q0.
+pub fn check_sim_reach<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    q0: &Mat3<R>,
+    t_needed: f64,
+    hint: &str,
+) -> Result<(), IntegrationError> {
+    let form = QColumns(model.clone());
+    let zero = R::from_f64(0.0, sim.prec());
+    let y0 = form.state(&zero, q0);
+    let acc: Accuracy = sim.acc;
+    check_reach(|| R::stepper(&form, zero.clone(), &y0, acc), t_needed, &sim.limits, hint)
+}

@@ -1,0 +1,171 @@
+//! Multi-scale integration: stroboscopic averaging against direct
+//! integration at large a, Radau IIA against DOP853 at small a, the drift
+//! rate by averaging + Newton against the direct section fit, the refusal of
+//! out-of-reach requests, and the planted errors each comparison catches.
+
+use magswim::claims::high_a::{Sampling, drift_fit, drift_window, q_on_family, tau1_printed};
+use magswim::dynamics::{Model, Params};
+use magswim::error::IntegrationError;
+use magswim::integrate::stroboscopic::{StroboscopicOptions, advance};
+use magswim::integrate::Limits;
+use magswim::linalg::Mat3;
+use magswim::multiscale::{check_sim_reach, drift_rate_multiscale, stiff_period};
+use magswim::period::PeriodOptions;
+use magswim::sim::{Accuracy, Sim};
+use magswim::swimmer::Swimmer;
+use magswim::tolerances::{RADAU_PERIOD_TOL, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO};
+
+/// Q(NT) by direct Taylor f64 integration at 10⁻¹⁵.
+fn direct(model: &Model<f64>, q0: &Mat3<f64>, t_end: f64) -> Mat3<f64> {
+    let sim = Sim::<f64>::f64(&Swimmer::paper_helix(), Accuracy::TaylorF64 { tol: 1e-15 });
+    sim.run(model, q0, &0.0, &t_end, |_, _| {}).unwrap()
+}
+
+fn max_diff(a: &Mat3<f64>, b: &Mat3<f64>) -> f64 {
+    a.sub(b).max_abs()
+}
+
+/// At a = 20 and 50 the averaged state after ~30 time units (the transient
+/// from the family frame) agrees with direct integration within its error
+/// estimate, and the estimate is small.
+#[test]
+fn stroboscopic_averaging_agrees_with_direct_integration() {
+    let sw = Swimmer::paper_helix();
+    for a in [20.0, 50.0] {
+        let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
+        let q0 = q_on_family(&sw.d, &model.params);
+        let period = std::f64::consts::TAU / a;
+        let n = (30.0 / period).ceil() as u64;
+        let r = advance(&model, &q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), &Limits::default())
+            .unwrap();
+        let d = direct(&model, &q0, r.t);
+        let diff = max_diff(&r.q, &d);
+        println!(
+            "a = {a}: N = {n}, macro steps {} (+{} rejected), micro turns {}, |SAM − direct| = {diff:.2e}, estimate {:.2e} (stencil {:.1e})",
+            r.macro_steps, r.rejected, r.micro_periods, r.error_estimate, r.stencil_error
+        );
+        assert!(diff <= r.error_estimate.max(1e-12), "a = {a}: difference {diff:e} above the estimate {:e}", r.error_estimate);
+        assert!(diff < 1e-7, "a = {a}: {diff:e}");
+        // the comparison has power: the direct run at a perturbed by 10⁻⁷ is
+        // told apart (the phase error 10⁻⁷·a·t is far above the estimate)
+        let wrong = Model::new(sw.d.p.clone(), Params::new(a * (1.0 + 1e-7), 0.5).unwrap());
+        let dw = direct(&wrong, &q0, r.t);
+        let diff_w = max_diff(&r.q, &dw);
+        assert!(diff_w > 10.0 * r.error_estimate, "a = {a}: planted error {diff_w:e} not above {:e}", r.error_estimate);
+    }
+}
+
+/// The cost of averaging does not grow with a: the micro turns integrated at
+/// a = 10⁴ are within a factor 3 of those at a = 100 (for 100× more field
+/// turns).
+#[test]
+fn stroboscopic_cost_is_independent_of_a() {
+    let sw = Swimmer::paper_helix();
+    let mut turns = Vec::new();
+    for a in [100.0, 1e4] {
+        let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
+        let q0 = q_on_family(&sw.d, &model.params);
+        let n = (30.0 * a / std::f64::consts::TAU).ceil() as u64;
+        let r = advance(&model, &q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), &Limits::default())
+            .unwrap();
+        println!("a = {a}: {} macro steps, {} micro turns for {n} field turns, estimate {:.1e}", r.macro_steps, r.micro_periods, r.error_estimate);
+        turns.push(r.micro_periods as f64);
+    }
+    assert!(turns[1] < 3.0 * turns[0], "{turns:?}");
+}
+
+/// Averaging + Newton gives the drift rate of the direct section fit at
+/// a = 20 and 50 (f64, DOP853 10⁻¹²) to within the fit's own errors.
+#[test]
+fn multiscale_drift_rate_agrees_with_the_direct_fit() {
+    let sw = Swimmer::paper_helix();
+    for a in [20.0, 50.0] {
+        let sim = Sim::<f64>::new(&sw, Accuracy::Dop853 { tol: 1e-12 }).unwrap();
+        let model = sim.model(a, 0.5).unwrap();
+        let (o, sam) = drift_rate_multiscale(&sim, &model, 4).unwrap();
+        let window = drift_window(&sim.d, a, 0.5);
+        let fit = drift_fit(&sim, &model, window, Sampling::Section).unwrap();
+        let pred = tau1_printed(&sim.d, &model.params) / a;
+        let rel = (o.slope - fit.slope).abs() / fit.slope.abs();
+        println!(
+            "a = {a}: multiscale {:.12e} (Newton {} steps, SAM {} macro steps), direct fit {:.12e} ± {:.1e}; rel. difference {rel:.2e}; printed {pred:.12e}",
+            o.slope, o.iterations, sam.macro_steps, fit.slope, fit.slope_stderr
+        );
+        assert!(rel < 1e-6, "a = {a}: {rel:e}");
+        // and both are far from a drift rate off by 10⁻⁴ (the claims'
+        // smallest relative error at these a is ~10⁻⁵)
+        assert!((o.slope - fit.slope * (1.0 + 1e-4)).abs() > 10.0 * (o.slope - fit.slope).abs());
+    }
+}
+
+/// Radau IIA gives the period of DOP853 at a = 10⁻³ and 10⁻⁴ (relative
+/// 10⁻⁷), and at a = 10⁻⁹ in a few thousand steps (DOP853 would need ~3·10⁸).
+#[test]
+fn stiff_period_agrees_with_dop853_and_its_cost_does_not_grow() {
+    let sw = Swimmer::paper_helix();
+    let psi = 0.2;
+    let mut steps = Vec::new();
+    for a in [1e-3, 1e-4, 1e-9] {
+        let sim = Sim::<f64>::new(&sw, Accuracy::Dop853 { tol: 1e-12 }).unwrap();
+        let model = sim.model(a, psi).unwrap();
+        let guess = magswim::claims::low_a::period_formula(&sim.d, &model.params);
+        let tr = magswim::claims::low_a::transient(&sim.d, 53);
+        let opts = PeriodOptions { transient: tr, periods: 2, max_time: 4.0 * guess + 100.0 };
+        let clock = std::time::Instant::now();
+        let r = stiff_period(&sim, &model, &Mat3::identity(53), &opts, RADAU_PERIOD_TOL).unwrap();
+        let secs = clock.elapsed().as_secs_f64();
+        steps.push(r.stats.accepted_steps);
+        if a >= 1e-4 {
+            let d = sim.period(&model, &Mat3::identity(53), &opts).unwrap();
+            let rel = (r.period - d.period).abs() / d.period;
+            println!(
+                "a = {a:e}: Radau T = {:.12e} ({} steps, {secs:.3} s), DOP853 T = {:.12e} ({} steps); rel {rel:.1e}",
+                r.period, r.stats.accepted_steps, d.period, d.stats.accepted_steps
+            );
+            assert!(rel < 1e-7, "a = {a}: {rel:e}");
+        } else {
+            let rel = (r.period - guess).abs() / guess;
+            println!("a = {a:e}: Radau T = {:.12e} ({} steps, {secs:.3} s); low-a formula {guess:.12e}, rel {rel:.1e}", r.period, r.stats.accepted_steps);
+            assert!(rel < 1e-6, "the O(a) law at a = 10⁻⁹: {rel:e}");
+        }
+    }
+    assert!(steps[2] < 10_000, "{steps:?}");
+}
+
+/// DOP853 at a = 10⁻⁹ is refused at once, with its estimated cost.
+#[test]
+fn out_of_reach_requests_are_refused_at_once() {
+    let sw = Swimmer::paper_helix();
+    let mut sim = Sim::<f64>::new(&sw, Accuracy::Dop853 { tol: 1e-12 }).unwrap();
+    sim.limits = Limits { max_steps: 50_000_000, timeout_seconds: Some(60.0) };
+    let model = sim.model(1e-9, 0.2).unwrap();
+    let guess = magswim::claims::low_a::period_formula(&sim.d, &model.params);
+    let clock = std::time::Instant::now();
+    let e = check_sim_reach(&sim, &model, &Mat3::identity(53), 3.0 * guess, "use the stiff integrator").unwrap_err();
+    let secs = clock.elapsed().as_secs_f64();
+    println!("{e} (after {secs:.2} s)");
+    assert!(matches!(e, IntegrationError::OutOfReach { estimated_steps, .. } if estimated_steps > 1e8));
+    assert!(secs < 2.0, "{secs}");
+    // a request within reach passes
+    let model = sim.model(1e-2, 0.2).unwrap();
+    let guess = magswim::claims::low_a::period_formula(&sim.d, &model.params);
+    check_sim_reach(&sim, &model, &Mat3::identity(53), 3.0 * guess, "").unwrap();
+}
+
+/// The transient of the drift-rate measurement (from the family frame, the
+/// state nearly at rest at first) takes a few dozen macro steps at every a:
+/// the first step is chosen from F and its variation, and a stage far off
+/// SO(3) is rejected before it is integrated (a first step of the whole
+/// span once made the micro-integrations of such stages run for minutes).
+#[test]
+fn drift_transient_takes_few_macro_steps() {
+    let sw = Swimmer::paper_helix();
+    for a in [160.0, 1e3, 1e4] {
+        let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
+        let q0 = q_on_family(&sw.d, &model.params);
+        let t_tr = magswim::claims::high_a::transient_time(&sw.d, 0.5, &magswim::linalg::Vec3(q0.col(2).0));
+        let r = magswim::multiscale::stroboscopic_state(&model, &q0, t_tr, &Limits::default()).unwrap();
+        println!("a = {a}: t = {:.1}, {} macro steps (+{}), {} micro turns of {}, estimate {:.1e}", r.t, r.macro_steps, r.rejected, r.micro_periods, r.periods, r.error_estimate);
+        assert!(r.macro_steps + r.rejected < 150, "a = {a}: {} + {}", r.macro_steps, r.rejected);
+    }
+}
