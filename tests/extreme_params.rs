@@ -99,10 +99,12 @@ fn invalid_parameters_are_one_line_errors() {
 /// Long runs end with the step budget or the wall-clock budget, never run on.
 #[test]
 fn long_runs_are_bounded() {
-    // a = 10⁻⁹: the period is ~10¹⁰ time units, 10⁸ DOP853 steps
-    expect_error("period --a 1e-9 --psi 0.2 --max-steps 100000", "stopped after 100000 steps", 10.0);
-    // a = 10⁶: 10⁶ field turns per unit time
-    expect_error("period --a 1e6 --psi 0.2 --max-steps 100000", "stopped after 100000 steps", 10.0);
+    // a = 10⁻⁹: the period is ~10¹⁰ time units; Radau IIA needs ~2·10⁴ steps
+    expect_error("period --a 1e-9 --psi 0.2 --max-steps 1000", "stopped after 1000 steps", 10.0);
+    // the explicit MPFR Taylor method would need ~10⁸: refused at once with the estimate
+    expect_error("period --a 1e-9 --psi 0.2 --precision 128 --max-steps 100000", "refused: reaching t = 2.128e10", 10.0);
+    // a = 10⁶: 10⁶ field turns per unit time, refused at once with the estimate
+    expect_error("period --a 1e6 --psi 0.2 --max-steps 100000", "refused: reaching", 10.0);
     // 2048 bits: a Taylor step of order ~700 takes seconds; the clock is read every step
     expect_error("simulate --a 0.3 --psi 1.2 --t 10 --precision 2048 --timeout 1", "time budget of 1 s exhausted", 30.0);
     // claims: the point becomes inconclusive with the reason, exit status 0

@@ -174,7 +174,11 @@ fn period_at<R: SimReal>(
         // refuse at once what the budget cannot reach: the transient and three periods
         let guess = magswim::claims::low_a::period_formula(&sim.d, &model.params).to_f64();
         let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };
-        magswim::multiscale::check_sim_reach(&sim, &model, &Mat3::identity(acc.bits()), need.min(tr + mt), "raise --max-steps / --timeout, or use f64 (no --precision), which is stiff-aware below a = 1e-3")?;
+        magswim::multiscale::check_sim_reach(&sim, &model, &Mat3::identity(acc.bits()), need.min(tr + mt), if af >= 1.0 {
+            "raise --max-steps / --timeout: at large a every field turn 2π/a is resolved, so the steps grow like a"
+        } else {
+            "raise --max-steps / --timeout, or use f64 (no --precision), which is stiff-aware below a = 1e-3"
+        })?;
     }
     let r = sim.period(&model, &Mat3::identity(acc.bits()), &PeriodOptions { transient: tr, periods: 2, max_time: mt })?;
     Ok((r.period, r.error_estimate, r.stats))
