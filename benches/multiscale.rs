@@ -19,7 +19,6 @@ use std::time::Instant;
 
 use magswim::claims::high_a::{Sampling, drift_fit, drift_window, q_on_family, tau1_printed, transient_time};
 use magswim::dynamics::{Form, QColumns};
-use magswim::integrate::Stepper;
 use magswim::linalg::{Mat3, Vec3};
 use magswim::multiscale::{drift_rate_multiscale, estimate_cost, stiff_period};
 use magswim::period::{PeriodOptions, find_period};

@@ -311,11 +311,14 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 /// direct integration is cheap there (0.3 s at a = 20).
 pub const DRIFT_MULTISCALE_A_MIN: f64 = 100.0;
 
-/// Below this Mason number `period` in f64 integrates with Radau IIA
-/// instead of DOP853: the problem is stiff there (relaxation rate O(1),
-/// motion at rate a) and DOP853's step count grows as 1/a (about 2·10³
-/// steps per period at a = 10⁻⁴).
-pub const STIFF_A_MAX: f64 = 1e-3;
+/// Below this Mason number `period` in f64 (and the f64 rungs of the period
+/// measurements) integrates with Radau IIA instead of DOP853: the problem is
+/// stiff there (relaxation rate O(1), motion at rate a) and DOP853's step
+/// count grows as 1/a. Measured (`cargo bench --bench multiscale`, ψ = 0.2):
+/// at a = 10⁻⁴ DOP853 takes 10 ms (1 979 steps), Radau 16 ms; at 10⁻⁵
+/// DOP853 153 ms (18 928 steps), Radau 36 ms; the cross-over is near
+/// 3·10⁻⁵.
+pub const STIFF_A_MAX: f64 = 2e-5;
 
 /// Local tolerance of the Radau IIA period measurement (f64). With the
 /// order-5 Hermite dense output the section crossings are located to about

@@ -177,7 +177,7 @@ fn period_at<R: SimReal>(
         magswim::multiscale::check_sim_reach(&sim, &model, &Mat3::identity(acc.bits()), need.min(tr + mt), if af >= 1.0 {
             "raise --max-steps / --timeout: at large a every field turn 2π/a is resolved, so the steps grow like a"
         } else {
-            "raise --max-steps / --timeout, or use f64 (no --precision), which is stiff-aware below a = 1e-3"
+            "raise --max-steps / --timeout, or use f64 (no --precision), which is stiff-aware below a = 2e-5"
         })?;
     }
     let r = sim.period(&model, &Mat3::identity(acc.bits()), &PeriodOptions { transient: tr, periods: 2, max_time: mt })?;
@@ -223,7 +223,7 @@ fn period(
                 let model = Model::new(probe.d.p.clone(), params);
                 let guess = magswim::claims::low_a::period_formula(&probe.d, &model.params).to_f64();
                 let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };
-                magswim::multiscale::check_sim_reach(&probe, &model, &Mat3::identity(bits + 64), need.min(tr + mt), "the MPFR Taylor method is explicit: its steps stay O(1) at small a; use f64 (no --precision), whose Radau IIA integrator is stiff-aware below a = 1e-3")?;
+                magswim::multiscale::check_sim_reach(&probe, &model, &Mat3::identity(bits + 64), need.min(tr + mt), "the MPFR Taylor method is explicit: its steps stay O(1) at small a; use f64 (no --precision), whose Radau IIA integrator is stiff-aware below a = 2e-5")?;
             }
             let c = magswim::sim::confirmed_period(&sw, a, psi, bits, &opts, &lim)?;
             PeriodOut {

@@ -17,7 +17,8 @@
 //!
 //! Zᵢ = h Σⱼ aᵢⱼ f(t₀ + cⱼh, y₀ + Zⱼ),  y₁ = y₀ + Z₃ (stiffly accurate),
 //!
-//! by simplified Newton iterations with the matrix I − h A ⊗ J, J the
+//! by simplified Newton iterations (to 10⁻² of the tolerance, or to the
+//! round-off of Z) with the matrix I − h A ⊗ J, J the
 //! Jacobian at (t₀, y₀) (central differences; the 18 × 18 system is solved
 //! by LU with partial pivoting, formed once per step). The start of the
 //! iteration is the previous step's collocation polynomial extrapolated.
@@ -281,7 +282,12 @@ impl<S: OdeSystem<f64>> Radau5<S> {
                     z[s][i] += r[s * n + i];
                 }
             }
-            if norm <= 1e-3 * self.opts.tol {
+            // converged: the correction below 1 % of the tolerance, or at the
+            // round-off of the stage increments themselves (a long step on
+            // the slow manifold moves the state by O(1), and its residual
+            // cannot fall below ~ε·‖Z‖)
+            let zmax = z.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            if norm <= (1e-2 * self.opts.tol).max(16.0 * f64::EPSILON * (1.0 + zmax) / scale) {
                 return Some(z);
             }
             // diverging or too slow: a smaller step
