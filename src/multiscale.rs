@@ -88,9 +88,12 @@ pub fn stiff_period(
 }
 
 /// The Radau IIA stepper that stands for the f64 rung `acc` in the stiff
-/// regime: its tolerance is the rung's, floored at 10⁻¹³ (what Radau's
-/// Newton iteration resolves in f64), so that successive rungs still differ
-/// by their integration error. None for an MPFR rung.
+/// regime: its tolerance is the rung's, capped at 10⁻¹¹ and floored at
+/// 10⁻¹³ (what Radau's Newton iteration resolves in f64), so that
+/// successive rungs still differ by their integration error. (At 10⁻⁹ the
+/// step-doubling control was measured to hold steps near 200 time units at
+/// a = 10⁻⁹, 10⁵ steps short of a period: not understood, so not used.)
+/// None for an MPFR rung.
 pub fn radau_for_rung<'a>(
     form: &'a QColumns<f64>,
     t0: f64,
@@ -98,7 +101,7 @@ pub fn radau_for_rung<'a>(
     acc: Accuracy,
 ) -> Option<Result<Box<dyn Stepper<f64> + 'a>, IntegrationError>> {
     let tol = match acc {
-        Accuracy::Dop853 { tol } => tol.max(1e-13),
+        Accuracy::Dop853 { tol } => tol.clamp(1e-13, 1e-11),
         // the Taylor rung (10⁻¹⁵) one decade finer than the DOP853(10⁻¹²) rung
         Accuracy::TaylorF64 { tol } => (tol * 100.0).max(1e-13),
         Accuracy::Mpfr { .. } => return None,

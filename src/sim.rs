@@ -80,17 +80,6 @@ pub trait SimReal: Real {
         y0: &[Self],
         acc: Accuracy,
     ) -> Result<Box<dyn Stepper<Self> + 'a>, IntegrationError>;
-    /// The stiff stepper of the small-a regime for `form` at `acc`, if this
-    /// scalar has one (f64: Radau IIA, [`crate::integrate::radau`]; none by
-    /// default). [`Sim::period`] uses it below [`crate::tolerances::STIFF_A_MAX`].
-    fn stiff_stepper<'a>(
-        _form: &'a QColumns<Self>,
-        _t0: Self,
-        _y0: &[Self],
-        _acc: Accuracy,
-    ) -> Option<Result<Box<dyn Stepper<Self> + 'a>, IntegrationError>> {
-        None
-    }
 }
 
 impl SimReal for f64 {
@@ -107,14 +96,6 @@ impl SimReal for f64 {
             }
             Accuracy::Mpfr { .. } => Err(IntegrationError::InitialState("an MPFR accuracy asked of an f64 simulation".into())),
         }
-    }
-    fn stiff_stepper<'a>(
-        form: &'a QColumns<f64>,
-        t0: f64,
-        y0: &[f64],
-        acc: Accuracy,
-    ) -> Option<Result<Box<dyn Stepper<f64> + 'a>, IntegrationError>> {
-        crate::multiscale::radau_for_rung(form, t0, y0, acc)
     }
 }
 
@@ -226,15 +207,7 @@ impl<R: SimReal> Sim<R> {
         let form = QColumns(model.clone());
         let t0 = R::from_f64(0.0, self.prec());
         let y0 = form.state(&t0, q0);
-        let stiff = if model.params.a.to_f64() < crate::tolerances::STIFF_A_MAX {
-            R::stiff_stepper(&form, t0.clone(), &y0, self.acc)
-        } else {
-            None
-        };
-        let mut st = match stiff {
-            Some(st) => st?,
-            None => R::stepper(&form, t0, &y0, self.acc)?,
-        };
+        let mut st = R::stepper(&form, t0, &y0, self.acc)?;
         find_period(&mut *st, &form, opts, &self.limits)
     }
 }

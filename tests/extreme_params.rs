@@ -99,8 +99,8 @@ fn invalid_parameters_are_one_line_errors() {
 /// Long runs end with the step budget or the wall-clock budget, never run on.
 #[test]
 fn long_runs_are_bounded() {
-    // a = 10⁻⁹: the period is ~10¹⁰ time units; Radau IIA needs ~2·10⁴ steps
-    expect_error("period --a 1e-9 --psi 0.2 --max-steps 1000", "stopped after 1000 steps", 10.0);
+    // a = 10⁻⁹: the period is ~10¹⁰ time units; Radau IIA needs ~10³ steps
+    expect_error("period --a 1e-9 --psi 0.2 --max-steps 300", "stopped after 300 steps", 10.0);
     // the explicit MPFR Taylor method would need ~10⁸: refused at once with the estimate
     expect_error("period --a 1e-9 --psi 0.2 --precision 128 --max-steps 100000", "refused: reaching t = 2.128e10", 10.0);
     // a = 10⁶: 10⁶ field turns per unit time, refused at once with the estimate

@@ -184,6 +184,29 @@ fn period_at<R: SimReal>(
     Ok((r.period, r.error_estimate, r.stats))
 }
 
+/// The period in f64 by Radau IIA (the stiff regime, below
+/// [`magswim::tolerances::STIFF_A_MAX`]).
+fn period_stiff(
+    sw: &Swimmer,
+    a: &str,
+    psi: &str,
+    transient: Option<f64>,
+    max_time: Option<f64>,
+    lim: &Limits,
+) -> anyhow::Result<(f64, f64, magswim::integrate::Stats)> {
+    let acc = Accuracy::Dop853 { tol: 1e-12 };
+    let mut sim = Sim::<f64>::new(sw, acc)?;
+    sim.limits = lim.clone();
+    let params = parse_params::<f64>(a, psi, 53)?;
+    let af = params.a;
+    let model = Model::new(sim.d.p.clone(), params);
+    let tr = transient.unwrap_or_else(|| magswim::claims::low_a::transient(&sim.d, 53));
+    let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+    let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
+    let r = magswim::multiscale::stiff_period(&sim, &model, &Mat3::identity(53), &opts, 1e-12)?;
+    Ok((r.period, r.error_estimate, r.stats))
+}
+
 #[allow(clippy::too_many_arguments)]
 fn period(
     a: &str,
@@ -203,8 +226,12 @@ fn period(
     let out = match check_precision(precision)? {
         None => {
             let acc = Accuracy::Dop853 { tol: 1e-12 };
-            let (t, e, stats) = period_at::<f64>(&sw, a, psi, acc, transient, max_time, &lim)?;
             let stiff = a.parse::<f64>().is_ok_and(|x| x < magswim::tolerances::STIFF_A_MAX);
+            let (t, e, stats) = if stiff {
+                period_stiff(&sw, a, psi, transient, max_time, &lim)?
+            } else {
+                period_at::<f64>(&sw, a, psi, acc, transient, max_time, &lim)?
+            };
             let method = if stiff { "radau5(1e-12)".to_string() } else { acc.label() };
             PeriodOut { period: t, decimal: format!("{t:?}"), error: e, digits: None, stats, method }
         }
