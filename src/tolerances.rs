@@ -311,8 +311,8 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 /// direct integration is cheap there (0.3 s at a = 20).
 pub const DRIFT_MULTISCALE_A_MIN: f64 = 100.0;
 
-/// Below this Mason number `period` in f64 (and the f64 rungs of the period
-/// measurements) integrates with Radau IIA instead of DOP853: the problem is
+/// Below this Mason number `magswim period` in f64 integrates with Radau IIA
+/// instead of DOP853: the problem is
 /// stiff there (relaxation rate O(1), motion at rate a) and DOP853's step
 /// count grows as 1/a. Measured (`cargo bench --bench multiscale`, ψ = 0.2):
 /// at a = 10⁻⁴ DOP853 takes 10 ms (1 979 steps), Radau 16 ms; at 10⁻⁵
