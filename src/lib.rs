@@ -35,6 +35,7 @@ pub mod figures;
 pub mod integrate;
 pub mod linalg;
 pub mod measure;
+pub mod multiscale;
 pub mod orbits;
 pub mod paper;
 pub mod parse;

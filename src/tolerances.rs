@@ -327,3 +327,46 @@ pub const PROOF_JACOBIAN_WIDTH: f64 = 1e-9;
 /// ~10⁻³⁰⁰ at a = 10⁻³ on the paper helix), so that 256 bits are reached
 /// from the f64 point where the orbit is least attracting.
 pub const PROOF_MAX_PASSES: usize = 8;
+/// Micro-integrator of stroboscopic averaging: Taylor in f64 at 10⁻¹⁵ per
+/// step. The averaged field divides differences of strobes by T = 2π/a,
+/// amplifying their error by Σ|dₖ|·2/T ≈ 0.3 a (stencil n = 3): at a = 10⁴
+/// the field then carries ~3·10⁻¹², far below the macro tolerance.
+pub const STROBOSCOPIC_MICRO: crate::sim::Accuracy = crate::sim::Accuracy::TaylorF64 { tol: 1e-15 };
+
+/// Local tolerance of the macro steps of stroboscopic averaging (max-abs
+/// over Q e₁, Q e₃). Where the averaged state only starts Newton's method on
+/// the orbit (the drift rate), it need only put the start well inside the
+/// basin; 10⁻¹⁰ also makes the averaged state a measurement in its own right
+/// (validated against direct integration in `tests/multiscale.rs`).
+pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
+
+/// From this Mason number on, `high-a/drift-rate` takes the transient by
+/// stroboscopic averaging and the rate from the orbit by Newton at every
+/// rung (`multiscale::drift_rate_multiscale`), at a cost independent of a.
+/// Below it the direct section fit is kept: the averaged field's stencil
+/// error O(T⁶) = O((2π/a)⁶) is then no longer small (0.06 at a = 10), and
+/// direct integration is cheap there (0.3 s at a = 20).
+pub const DRIFT_MULTISCALE_A_MIN: f64 = 100.0;
+
+/// Below this Mason number `magswim period` in f64 integrates with Radau IIA
+/// instead of DOP853: the problem is
+/// stiff there (relaxation rate O(1), motion at rate a) and DOP853's step
+/// count grows as 1/a. Measured (`cargo bench --bench multiscale`, ψ = 0.2):
+/// at a = 10⁻⁴ DOP853 takes 10 ms (1 979 steps), Radau 16 ms; at 10⁻⁵
+/// DOP853 153 ms (18 928 steps), Radau 36 ms; the cross-over is near
+/// 3·10⁻⁵.
+pub const STIFF_A_MAX: f64 = 2e-5;
+
+/// Local tolerance of the Radau IIA period measurement (f64). With the
+/// order-5 Hermite dense output the section crossings are located to about
+/// the same relative accuracy, far below the O(a) relative errors of the
+/// low-a period law down to a = 10⁻⁹.
+pub const RADAU_PERIOD_TOL: f64 = 1e-11;
+
+/// Steps of the probe run from which the cost of a request is extrapolated
+/// (the rate is taken over the second half, after the step size has grown
+/// out of the initial transient).
+pub const MULTISCALE_PROBE_STEPS: usize = 4000;
+
+/// Wall-clock cap of the probe run, seconds (MPFR steps take milliseconds).
+pub const MULTISCALE_PROBE_SECONDS: f64 = 0.3;

@@ -172,7 +172,40 @@ fn period_at<R: SimReal>(
     let model = Model::new(sim.d.p.clone(), params);
     let tr = transient.unwrap_or_else(|| magswim::measure::transient::inner_layer(&sim.d, acc.bits()));
     let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+    if af >= magswim::tolerances::STIFF_A_MAX || acc.bits() > 53 {
+        // refuse at once what the budget cannot reach: the transient and three periods
+        let guess = magswim::paper::low_a::period_formula(&sim.d, &model.params).to_f64();
+        let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };
+        magswim::multiscale::check_sim_reach(&sim, &model, &Mat3::identity(acc.bits()), need.min(tr + mt), if af >= 1.0 {
+            "raise --max-steps / --timeout: at large a every field turn 2π/a is resolved, so the steps grow like a"
+        } else {
+            "raise --max-steps / --timeout, or use f64 (no --precision), which is stiff-aware below a = 2e-5"
+        })?;
+    }
     let r = sim.period(&model, &Mat3::identity(acc.bits()), &PeriodOptions { transient: tr, periods: 2, max_time: mt })?;
+    Ok((r.period, r.error_estimate, r.stats))
+}
+
+/// The period in f64 by Radau IIA (the stiff regime, below
+/// [`magswim::tolerances::STIFF_A_MAX`]).
+fn period_stiff(
+    sw: &Swimmer,
+    a: &str,
+    psi: &str,
+    transient: Option<f64>,
+    max_time: Option<f64>,
+    lim: &Limits,
+) -> anyhow::Result<(f64, f64, magswim::integrate::Stats)> {
+    let acc = Accuracy::Dop853 { tol: 1e-12 };
+    let mut sim = Sim::<f64>::new(sw, acc)?;
+    sim.limits = lim.clone();
+    let params = parse_params::<f64>(a, psi, 53)?;
+    let af = params.a;
+    let model = Model::new(sim.d.p.clone(), params);
+    let tr = transient.unwrap_or_else(|| magswim::measure::transient::inner_layer(&sim.d, 53));
+    let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
+    let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
+    let r = magswim::multiscale::stiff_period(&sim, &model, &Mat3::identity(53), &opts, 1e-12)?;
     Ok((r.period, r.error_estimate, r.stats))
 }
 
@@ -195,8 +228,14 @@ fn period(
     let out = match check_precision(precision)? {
         None => {
             let acc = Accuracy::Dop853 { tol: 1e-12 };
-            let (t, e, stats) = period_at::<f64>(&sw, a, psi, acc, transient, max_time, &lim)?;
-            PeriodOut { period: t, decimal: format!("{t:?}"), error: e, digits: None, stats, method: acc.label() }
+            let stiff = a.parse::<f64>().is_ok_and(|x| x < magswim::tolerances::STIFF_A_MAX);
+            let (t, e, stats) = if stiff {
+                period_stiff(&sw, a, psi, transient, max_time, &lim)?
+            } else {
+                period_at::<f64>(&sw, a, psi, acc, transient, max_time, &lim)?
+            };
+            let method = if stiff { "radau5(1e-12)".to_string() } else { acc.label() };
+            PeriodOut { period: t, decimal: format!("{t:?}"), error: e, digits: None, stats, method }
         }
         Some(bits) => {
             let acc = Accuracy::Mpfr { bits };
@@ -205,6 +244,16 @@ fn period(
             let af: f64 = a.parse().unwrap_or(1.0);
             let mt = max_time.unwrap_or(200.0 * std::f64::consts::PI / af.min(1.0) + 1e4);
             let opts = PeriodOptions { transient: tr, periods: 2, max_time: mt };
+            {
+                // refuse at once what the budget cannot reach (measured on a probe run at `bits`)
+                let mut probe = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: bits + 64 })?;
+                probe.limits = lim.clone();
+                let params = parse_params::<Mpfr>(a, psi, bits + 64)?;
+                let model = Model::new(probe.d.p.clone(), params);
+                let guess = magswim::paper::low_a::period_formula(&probe.d, &model.params).to_f64();
+                let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };
+                magswim::multiscale::check_sim_reach(&probe, &model, &Mat3::identity(bits + 64), need.min(tr + mt), "the MPFR Taylor method is explicit: its steps stay O(1) at small a; use f64 (no --precision), whose Radau IIA integrator is stiff-aware below a = 2e-5")?;
+            }
             let c = magswim::sim::confirmed_period(&sw, a, psi, bits, &opts, &lim)?;
             PeriodOut {
                 period: c.value.to_f64(),
