@@ -158,3 +158,22 @@ fn prove_orbit_command_json() {
     assert!(v["reason"].as_str().unwrap().contains("candidate"), "{v}");
     assert!(v.get("period_lo").is_none());
 }
+
+/// `verify --certify`: the refutation of the paper's bound carries a proof at
+/// its refuting point, and the period claim an enclosure of its error.
+#[test]
+fn verify_certify_proves_the_refutation() {
+    let (code, v) = run_cli(&["verify", "--quick", "--only", "low-a/pa", "--certify", "--format", "json"]);
+    assert_eq!(code, 0);
+    let c = v["claims"].as_array().unwrap().iter().find(|c| c["claim"] == "low-a/paper-error-bounds").unwrap();
+    assert_eq!(c["verdict"], "refuted");
+    let k = &c["certificate"];
+    assert_eq!(k["decision"], "refuted (proved)", "{k}");
+    assert!(k["relative_error_lo"].as_f64().unwrap() > k["bound"].as_f64().unwrap());
+    // the measured error at the point (the bound claim's measurement is the
+    // relative error itself) lies inside the proved enclosure
+    let p = c["points"].as_array().unwrap().iter().find(|p| p["a"] == k["a"] && p["psi"] == k["psi"]).unwrap();
+    let e = p["measured"][0].as_f64().unwrap();
+    let (lo, hi) = (k["relative_error_lo"].as_f64().unwrap(), k["relative_error_hi"].as_f64().unwrap());
+    assert!(lo.abs().min(hi.abs()) <= e * (1.0 + 1e-6) && e <= lo.abs().max(hi.abs()) * (1.0 + 1e-6), "{e} vs [{lo}, {hi}]");
+}
