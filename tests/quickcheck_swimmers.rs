@@ -23,7 +23,7 @@ fn example_the_printed_period_is_the_period_integral_over_a() {
         let integral = period_integral(&c.swimmer.d, &p);
         TestResult::from_bool((integral.abs() / c.a - t).abs() <= 1e-9 * t)
     }
-    QuickCheck::new().r#gen(common::quickcheck_gen("period-integral")).tests(100).quickcheck(prop as fn(LowA) -> TestResult);
+    QuickCheck::new().rng(common::quickcheck_gen("period-integral")).tests(100).quickcheck(prop as fn(LowA) -> TestResult);
 }
 
 /// The printed equilibria of section 3 are zeros of the printed λ equation
@@ -47,7 +47,7 @@ fn the_printed_equilibria_are_zeros_of_the_lambda_equation() {
         TestResult::from_bool(rate(lm).abs() <= 1e-9 && rate(lp).abs() <= 1e-9)
     }
     QuickCheck::new()
-        .r#gen(common::quickcheck_gen("equilibria-zeros"))
+        .rng(common::quickcheck_gen("equilibria-zeros"))
         .tests(200)
         .quickcheck(prop as fn(RandomSwimmer, u16) -> TestResult);
 }
@@ -64,7 +64,7 @@ fn regime_cases_are_valid_parameters() {
     fn ordered(s: RandomSwimmer) -> bool {
         s.d.sigma2 <= s.d.sigma1
     }
-    QuickCheck::new().r#gen(common::quickcheck_gen("regimes-high")).tests(100).quickcheck(high as fn(HighA) -> bool);
-    QuickCheck::new().r#gen(common::quickcheck_gen("regimes-small")).tests(100).quickcheck(small as fn(SmallPsi) -> bool);
-    QuickCheck::new().r#gen(common::quickcheck_gen("regimes-ordered")).tests(100).quickcheck(ordered as fn(RandomSwimmer) -> bool);
+    QuickCheck::new().rng(common::quickcheck_gen("regimes-high")).tests(100).quickcheck(high as fn(HighA) -> bool);
+    QuickCheck::new().rng(common::quickcheck_gen("regimes-small")).tests(100).quickcheck(small as fn(SmallPsi) -> bool);
+    QuickCheck::new().rng(common::quickcheck_gen("regimes-ordered")).tests(100).quickcheck(ordered as fn(RandomSwimmer) -> bool);
 }
