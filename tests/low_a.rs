@@ -47,7 +47,7 @@ fn regime_boundary_is_pi_over_two_plus_minus_iota() {
 fn the_closing_sentence_interval_is_refuted() {
     let r = assert_verdict("low-a/equilibrium-interval-iota", Verdict::Refuted);
     let p = r.points.iter().find(|p| (p.psi - std::f64::consts::FRAC_PI_4).abs() < 1e-12).unwrap();
-    assert_eq!(p.labels.as_ref().unwrap(), &("periodic".to_string(), "equilibrium".to_string()));
+    assert_eq!(p.labels.as_ref().unwrap(), &magswim::claims::Labels::new("periodic", magswim::claims::Observed::Label("equilibrium".into())));
 }
 
 #[test]

@@ -154,7 +154,7 @@ pub struct PointResult {
     pub reason: String,
     /// Labels, for classifications.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub labels: Option<(String, String)>,
+    pub labels: Option<super::Labels>,
     /// Remark.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
@@ -388,16 +388,16 @@ fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
                 p.reason = format!("{m:.4e} is within the integration error {ie:.1e} of the bound {b:.4e}");
             }
         }
-        ClaimKind::Classification => match &p.labels {
-            Some((pred, meas)) if meas == "unresolved" => {
+        ClaimKind::Classification => match p.labels.as_ref().map(|l| (&l.predicted, &l.observed)) {
+            Some((pred, super::Observed::Unresolved)) => {
                 p.verdict = Verdict::Inconclusive;
                 p.reason = format!("predicted {pred}, the long-time behaviour is unresolved");
             }
-            Some((pred, meas)) if pred == meas => {
+            Some((pred, super::Observed::Label(meas))) if pred == meas => {
                 p.verdict = Verdict::Confirmed;
                 p.reason = format!("{meas}, as predicted");
             }
-            Some((pred, meas)) => {
+            Some((pred, super::Observed::Label(meas))) => {
                 p.verdict = Verdict::Refuted;
                 p.reason = format!("predicted {pred}, measured {meas}");
             }

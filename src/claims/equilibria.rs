@@ -7,7 +7,7 @@
 use std::f64::consts::FRAC_PI_2;
 
 use super::regime::OutOfRegime;
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use super::{Labels, Observed, AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{Model, Params};
 use crate::equilibria::{all_equilibria, newton};
 use crate::error::ClaimError;
@@ -152,7 +152,7 @@ impl Measure for CountChanges {
         let meas = if bad.is_empty() { pred.clone() } else { format!("change without a zero eigenvalue ({})", bad.join("; ")) };
         let zero = sim.num(0.0);
         let mut raw = Raw::scalar(zero.clone(), zero).with_note(format!("{changes} changes of the counts along ψ"));
-        raw.labels = Some((pred, meas));
+        raw.labels = Some(Labels::new(pred, Observed::Label(meas)));
         Ok(raw)
     }
 }

@@ -175,8 +175,8 @@ pub struct Raw<R> {
     /// measured quantity), beyond the integration error the engine estimates
     /// by climbing the accuracy ladder.
     pub own_error: f64,
-    /// For classifications: (predicted, measured) labels.
-    pub labels: Option<(String, String)>,
+    /// For classifications: the predicted and the observed label.
+    pub labels: Option<Labels>,
     /// Free remark shown in the report.
     pub note: Option<String>,
     /// The quantity itself, when the study judges a normalised version of
@@ -187,6 +187,54 @@ pub struct Raw<R> {
     /// sample is the same component of the quantity. 0: the components are
     /// unrelated. The power of a study flips a component of every sample.
     pub stride: usize,
+}
+
+/// What a classification observed: a label, or nothing decided within the
+/// integration budget.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Observed {
+    /// The observed label (`equilibrium`, `periodic`, …).
+    Label(String),
+    /// The long-time behaviour was not resolved.
+    Unresolved,
+}
+
+impl Observed {
+    /// From a label, `unresolved` being the undecided outcome of
+    /// [`crate::classify::Behaviour::label`] and the campaign's summaries.
+    pub fn from_label(label: &str) -> Self {
+        if label == "unresolved" { Observed::Unresolved } else { Observed::Label(label.to_string()) }
+    }
+    /// The label as text (`unresolved` when undecided).
+    pub fn as_str(&self) -> &str {
+        match self {
+            Observed::Label(l) => l,
+            Observed::Unresolved => "unresolved",
+        }
+    }
+}
+
+/// The labels of a classification claim: what the paper predicts and what
+/// the dynamics did. Serialised as the pair `[predicted, observed]`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Labels {
+    /// The predicted label.
+    pub predicted: String,
+    /// The observed one.
+    pub observed: Observed,
+}
+
+impl Labels {
+    /// Predicted and observed labels.
+    pub fn new(predicted: impl Into<String>, observed: Observed) -> Self {
+        Labels { predicted: predicted.into(), observed }
+    }
+}
+
+impl serde::Serialize for Labels {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        (&self.predicted, self.observed.as_str()).serialize(s)
+    }
 }
 
 /// A prediction and a measurement in the paper's units, beside the
@@ -249,7 +297,7 @@ pub struct RawF {
     /// Own error estimate.
     pub own_error: f64,
     /// Labels, for classifications.
-    pub labels: Option<(String, String)>,
+    pub labels: Option<Labels>,
     /// Note.
     pub note: Option<String>,
     /// The quantity itself, when the study judges a normalised version.

@@ -4,7 +4,7 @@
 use std::f64::consts::FRAC_PI_2;
 
 use super::regime::OutOfRegime;
-use super::{Claim, ClaimInfo, ClaimKind, Measure, Point, Raw};
+use super::{Labels, Observed, Claim, ClaimInfo, ClaimKind, Measure, Point, Raw};
 use crate::campaign::{Budget, EQ_OR_PERIODIC, PointSummary, RegimeData, run_point};
 use crate::error::ClaimError;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
@@ -58,7 +58,7 @@ impl Measure for LongTimeBehaviour {
         let s = PointSummary::of(&RegimeData::of(&sim.d), pt.a, pt.psi, &samples);
         let zero = sim.num(0.0);
         let mut raw = Raw::vector(vec![zero.clone()], vec![zero]);
-        raw.labels = Some((EQ_OR_PERIODIC.to_string(), s.label().to_string()));
+        raw.labels = Some(Labels::new(EQ_OR_PERIODIC, Observed::from_label(s.label())));
         raw.note = Some(format!(
             "{} samples: {} equilibrium ({} distinct), {} periodic (periods {}), {} unresolved, {} unstable equilibrium{}",
             s.samples,

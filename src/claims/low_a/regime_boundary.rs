@@ -1,6 +1,7 @@
 //! Where the motion at small a is periodic and where it has relative equilibria: the boundary ψ = π/2 ± ι (both statements of section 3) and the equilibria λ±.
 
 use super::*;
+use crate::claims::{Labels, Observed};
 
 /// `low-a/regime-boundary` (sec-lowa): relative equilibrium for
 /// ψ ∈ (π/2 − ι, π/2 + ι), periodic motion outside. With
@@ -57,7 +58,7 @@ impl Measure for RegimeBoundary {
         let pred = self.predicted(iota, pt.psi);
         let zero = sim.num(0.0);
         let mut raw = Raw::scalar(zero.clone(), zero);
-        raw.labels = Some((pred.to_string(), b.label().to_string()));
+        raw.labels = Some(Labels::new(pred, Observed::from_label(b.label())));
         raw.note = Some(match &b {
             crate::classify::Behaviour::Periodic { period, .. } => format!("period {period:.6e}"),
             crate::classify::Behaviour::Equilibrium { speed, .. } => format!("|dQ/dt| = {speed:.1e}"),
