@@ -376,39 +376,68 @@ const QC_QUATERNIONS: [[f64; 4]; 3] = [[0.3, -0.5, 0.8, 0.4], [0.9, 0.1, -0.2, 0
 
 impl Measure for QuaternionCorrection {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+        let res = quaternion_residuals(sim, true)?;
         let zero = sim.num(0.0);
-        let dot = |x: &[R], y: &[R]| x.iter().zip(y).fold(zero.clone(), |mut s, (a, b)| {
-            s.add_mul(a, b);
-            s
-        });
-        let mut res = Vec::new();
-        for &(a, psi) in &TR_POINTS {
-            let model = sim.model(a, psi)?;
-            let plain = QuatForm { model: model.clone(), corrected: false };
-            let corr = QuatForm { model, corrected: true };
-            for q in QC_QUATERNIONS {
-                let q: Vec<R> = q.iter().map(|&x| sim.num(x)).collect();
-                let norm = dot(&q, &q).sqrt();
-                let unit: Vec<R> = q.iter().map(|x| x.clone() / &norm).collect();
-                let (mut dp, mut dc) = (vec![zero.clone(); 4], vec![zero.clone(); 4]);
-                // on the unit sphere: the two fields agree
-                plain.rhs(&zero, &unit, &mut dp);
-                corr.rhs(&zero, &unit, &mut dc);
-                res.extend(dc.iter().zip(&dp).map(|(c, p)| c.clone() - p));
-                for s in [0.7, 1.0, 1.3] {
-                    let qs: Vec<R> = unit.iter().map(|x| x.clone() * &sim.num(s)).collect();
-                    let n = dot(&qs, &qs);
-                    plain.rhs(&zero, &qs, &mut dp);
-                    corr.rhs(&zero, &qs, &mut dc);
-                    // tangency of the uncorrected field, and ṅ = −(n − 1)n
-                    res.push(dot(&qs, &dp));
-                    res.push(dot(&qs, &dc) + &((n.clone() - &sim.num(1.0)) * &n * &sim.num(0.5)));
-                }
-            }
-        }
         Ok(Raw::vector(vec![zero; res.len()], res).with_note(
             "corrected − uncorrected field on ‖q‖ = 1, q·q̇ (uncorrected) and q·q̇ + ½(‖q‖² − 1)‖q‖² (corrected) at ‖q‖ = 0.7, 1, 1.3; 3 quaternions × 6 (a, ψ)",
         ))
+    }
+}
+
+/// The residuals of `forms/quaternion-correction`, with the form under test
+/// built with `corrected` (false plants the error of a missing correction,
+/// which the tests show is refuted).
+fn quaternion_residuals<R: SimReal>(sim: &Sim<R>, corrected: bool) -> Result<Vec<R>, ClaimError> {
+    let zero = sim.num(0.0);
+    let dot = |x: &[R], y: &[R]| {
+        x.iter().zip(y).fold(zero.clone(), |mut s, (a, b)| {
+            s.add_mul(a, b);
+            s
+        })
+    };
+    let mut res = Vec::new();
+    for &(a, psi) in &TR_POINTS {
+        let model = sim.model(a, psi)?;
+        let plain = QuatForm { model: model.clone(), corrected: false };
+        let corr = QuatForm { model, corrected };
+        for q in QC_QUATERNIONS {
+            let q: Vec<R> = q.iter().map(|&x| sim.num(x)).collect();
+            let norm = dot(&q, &q).sqrt();
+            let unit: Vec<R> = q.iter().map(|x| x.clone() / &norm).collect();
+            let (mut dp, mut dc) = (vec![zero.clone(); 4], vec![zero.clone(); 4]);
+            // on the unit sphere: the two fields agree
+            plain.rhs(&zero, &unit, &mut dp);
+            corr.rhs(&zero, &unit, &mut dc);
+            res.extend(dc.iter().zip(&dp).map(|(c, p)| c.clone() - p));
+            for s in [0.7, 1.0, 1.3] {
+                let qs: Vec<R> = unit.iter().map(|x| x.clone() * &sim.num(s)).collect();
+                let n = dot(&qs, &qs);
+                plain.rhs(&zero, &qs, &mut dp);
+                corr.rhs(&zero, &qs, &mut dc);
+                // tangency of the uncorrected field, and ṅ = −(n − 1)n
+                res.push(dot(&qs, &dp));
+                res.push(dot(&qs, &dc) + &((n.clone() - &sim.num(1.0)) * &n * &sim.num(0.5)));
+            }
+        }
+    }
+    Ok(res)
+}
+
+#[cfg(test)]
+mod quaternion_tests {
+    use super::*;
+    use crate::real::Mpfr;
+    use crate::sim::Accuracy;
+
+    /// The identities hold to 256 bits; a form without the correction (the
+    /// planted error) leaves ½(‖q‖² − 1)‖q‖² ≈ 0.2 at ‖q‖ = 0.7 and 1.3.
+    #[test]
+    fn the_quaternion_identities_hold_and_catch_a_missing_correction() {
+        let sw = Swimmer::paper_helix();
+        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 256 }).unwrap();
+        let max = |v: Vec<Mpfr>| v.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max);
+        assert!(max(quaternion_residuals(&sim, true).unwrap()) < 1e-70);
+        assert!(max(quaternion_residuals(&sim, false).unwrap()) > 0.1);
     }
 }
 
