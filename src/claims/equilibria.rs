@@ -6,7 +6,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use super::regime::OutOfRegime;
+use super::regime::{OutOfRegime, Regime, Side};
 use super::{Labels, Observed, AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
 use crate::dynamics::{Model, Params};
 use crate::equilibria::{all_equilibria, newton};
@@ -219,13 +219,7 @@ impl Claim for LowAMatch {
         &LM_INFO
     }
     fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        if pt.a > crate::tolerances::REGIME_FACTOR * sw.d.sigma2 {
-            return Err(OutOfRegime::ANotSmallPlain);
-        }
-        if sw.d.iota - (pt.psi - FRAC_PI_2).abs() < crate::tolerances::BOUNDARY_MARGIN {
-            return Err(OutOfRegime::NotEquilibriumPlain);
-        }
-        Ok(())
+        Regime::SmallA(Side::Equilibrium).check(sw, pt)
     }
     fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
         pt.a

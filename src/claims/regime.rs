@@ -23,8 +23,6 @@ pub enum OutOfRegime {
         /// The largest a taken as small.
         limit: f64,
     },
-    /// a is not ≪ min(σ₁, σ₂) (the plain statement, without the limit).
-    ANotSmallPlain,
     /// a is not ≫ σ₁/|cos ψ|.
     ANotLarge {
         /// The Mason number.
@@ -73,8 +71,6 @@ pub enum OutOfRegime {
         /// π/2 + ι.
         hi: f64,
     },
-    /// ψ is not inside (π/2 − ι, π/2 + ι) (the plain statement).
-    NotEquilibriumPlain,
     /// ψ is within the margin of a boundary of either statement of section 3.
     NearBoundary {
         /// The cone angle.
@@ -122,7 +118,6 @@ impl fmt::Display for OutOfRegime {
             OutOfRegime::ANotSmall { a, sigma_min, limit } => {
                 write!(f, "a = {a} is not ≪ min(σ₁, σ₂) = {sigma_min:.4}; the small-a regime is taken as a ≤ {limit:.4}")
             }
-            OutOfRegime::ANotSmallPlain => write!(f, "a is not small"),
             OutOfRegime::ANotLarge { a, limit } => write!(
                 f,
                 "a = {a} is not ≫ σ₁/|cos ψ|; the large-a regime is taken as a ≥ σ₁/({REGIME_FACTOR}·|cos ψ|) = {limit:.4}"
@@ -143,7 +138,6 @@ impl fmt::Display for OutOfRegime {
                 f,
                 "ψ = {psi} is not {BOUNDARY_MARGIN} inside (π/2 − ι, π/2 + ι) = ({lo:.4}, {hi:.4}) where the relative equilibria are"
             ),
-            OutOfRegime::NotEquilibriumPlain => write!(f, "ψ must be inside (π/2 − ι, π/2 + ι)"),
             OutOfRegime::NearBoundary { psi } => {
                 write!(f, "ψ = {psi} is within {BOUNDARY_MARGIN} of a boundary (π/2 ± ι or ι, π − ι)")
             }
@@ -211,8 +205,9 @@ impl Regime {
 
 /// The small-a regime: a ≤ [`REGIME_FACTOR`]·min(σ₁, σ₂) (the paper: "a ≪ min{σ₁, σ₂}").
 pub fn small_a(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-    let lim = REGIME_FACTOR * sw.d.sigma2.min(sw.d.sigma1);
-    if pt.a <= lim { Ok(()) } else { Err(OutOfRegime::ANotSmall { a: pt.a, sigma_min: sw.d.sigma2.min(sw.d.sigma1), limit: lim }) }
+    let sigma_min = sw.d.sigma2.min(sw.d.sigma1);
+    let limit = REGIME_FACTOR * sigma_min;
+    if pt.a <= limit { Ok(()) } else { Err(OutOfRegime::ANotSmall { a: pt.a, sigma_min, limit }) }
 }
 
 /// ψ at least [`BOUNDARY_MARGIN`] outside \[π/2 − ι, π/2 + ι\] (periodic side).

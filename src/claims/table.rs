@@ -24,8 +24,6 @@ pub enum Param {
     Eps,
     /// The point's own expansion parameter `eps` (NaN when absent).
     OwnEps,
-    /// The cone angle ψ (sweeps in ψ).
-    Psi,
 }
 
 impl Param {
@@ -37,7 +35,6 @@ impl Param {
             Param::InvA => 1.0 / pt.a,
             Param::Eps => eps_of(pt),
             Param::OwnEps => pt.eps.unwrap_or(f64::NAN),
-            Param::Psi => pt.psi,
         }
     }
 }

@@ -420,7 +420,7 @@ fn verify(sw: &str, format: Format, quick: bool, strict: bool, only: Option<Stri
     // the bar names the claims being studied (up to one per thread)
     let pb = super::progress::bar(claims.len() as u64, "claims");
     let running = std::sync::Mutex::new(Vec::<String>::new());
-    let rep = report::verify_claims(&sw, quick, &claims, &|event| {
+    let mut rep = report::verify_claims(&sw, quick, &claims, &|event| {
         let Ok(mut run) = running.lock() else { return };
         match event {
             report::Progress::Started(id) => run.push(id.to_string()),
@@ -432,7 +432,6 @@ fn verify(sw: &str, format: Format, quick: bool, strict: bool, only: Option<Stri
         pb.set_message(run.join(", "));
     })?;
     pb.finish_and_clear();
-    let mut rep = rep;
     if certify {
         let pb = super::progress::spinner("validated period enclosures".to_string());
         magswim::validated::certify_results(&sw, &mut rep.claims, 53);

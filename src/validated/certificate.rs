@@ -470,17 +470,6 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [crate::claims::engine::ClaimR
             _ => None,
         };
         let Some((a, psi)) = point else { continue };
-        let fail = |why: String| Certificate {
-            a,
-            psi,
-            bits,
-            period_lo: String::new(),
-            period_hi: String::new(),
-            relative_error_lo: f64::NAN,
-            relative_error_hi: f64::NAN,
-            bound: None,
-            decision: format!("failed: {why}"),
-        };
         let cert = match certify_period(sw, a, psi, bits).and_then(|p| formula_certificate(sw, &p).map(|f| (p, f))) {
             Ok((p, f)) => Certificate {
                 a,
@@ -493,7 +482,17 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [crate::claims::engine::ClaimR
                 bound: f.paper_bound,
                 decision: f.paper_bound_verdict.map_or("enclosed", ProvedVerdict::label).to_string(),
             },
-            Err(e) => fail(e.to_string()),
+            Err(e) => Certificate {
+                a,
+                psi,
+                bits,
+                period_lo: String::new(),
+                period_hi: String::new(),
+                relative_error_lo: f64::NAN,
+                relative_error_hi: f64::NAN,
+                bound: None,
+                decision: format!("failed: {e}"),
+            },
         };
         c.certificate = Some(cert);
     }

@@ -49,7 +49,6 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::regime::{self, OutOfRegime};
 use super::regime::Regime;
 use super::table::{Design, Param, Row};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
@@ -137,11 +136,6 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
 }
 
 // ------------------------------------------------------- the dynamic claims
-
-/// The large-a regime of the dynamic claims ([`regime::large_a`]).
-pub fn high_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-    regime::large_a(sw, pt)
-}
 
 /// a₀ = 25σ₁ rounded to one significant digit: the first a of the studies
 /// (5 for the paper's helix, whose σ₁ = 0.199).
@@ -289,10 +283,10 @@ mod tests {
     fn studies_start_at_a_5_for_the_paper_helix_and_respect_the_regime() {
         let sw = Swimmer::paper_helix();
         assert!((study_a0(&sw) - 5.0).abs() < 1e-12);
-        assert!(high_a_regime(&sw, &Point::new(5.0, 0.5)).is_ok());
-        assert!(high_a_regime(&sw, &Point::new(0.5, 0.5)).is_err());
-        assert!(high_a_regime(&sw, &Point::new(50.0, FRAC_PI_2 + 0.05)).is_err());
-        assert!(high_a_regime(&sw, &Point::new(50.0, f64::NAN)).is_err());
+        assert!(crate::claims::regime::large_a(&sw, &Point::new(5.0, 0.5)).is_ok());
+        assert!(crate::claims::regime::large_a(&sw, &Point::new(0.5, 0.5)).is_err());
+        assert!(crate::claims::regime::large_a(&sw, &Point::new(50.0, FRAC_PI_2 + 0.05)).is_err());
+        assert!(crate::claims::regime::large_a(&sw, &Point::new(50.0, f64::NAN)).is_err());
     }
 
     /// The fixed cases are deterministic and cover both signs of cos ψ.
