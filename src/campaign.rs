@@ -24,7 +24,7 @@
 //!   wall-clock budget of one classification is unresolved with that reason.
 //! * **Stability**: an equilibrium is reached from a random start, so it
 //!   attracts; it is nonetheless polished by Newton's method and its
-//!   linearisation's eigenvalues computed ([`crate::equilibria`]): one with
+//!   linearisation's eigenvalues computed ([`crate::fixed_points`]): one with
 //!   an eigenvalue of non-negative real part is counted as
 //!   `unstable_equilibrium` (a slow passage near a saddle misread), which
 //!   contradicts the claim. A periodic orbit closed twice on SO(3) from a
@@ -42,7 +42,7 @@ use rayon::prelude::*;
 
 use crate::classify::{Behaviour, classify};
 use crate::dynamics::Model;
-use crate::equilibria::{eigenvalues, linearisation, newton};
+use crate::fixed_points::{eigenvalues, linearisation, newton};
 use crate::error::{ClaimError, IntegrationError};
 use crate::linalg::Mat3;
 use crate::period::rotation_distance;

@@ -27,7 +27,7 @@ pub mod campaign;
 pub mod claims;
 pub mod classify;
 pub mod dynamics;
-pub mod equilibria;
+pub mod fixed_points;
 pub mod exact;
 pub mod error;
 pub mod fit;

@@ -204,14 +204,14 @@ fn figures_are_written() {
     let sw = Swimmer::paper_helix();
     let dir = std::env::temp_dir().join(format!("magswim-orbits-{}", std::process::id()));
     let p1 = dir.join("small-a-comp-right.svg");
-    let d = magswim::orbits::figures::small_a_comp_right(&sw, &p1).unwrap();
+    let d = magswim::orbits::branch_figures::small_a_comp_right(&sw, &p1).unwrap();
     assert_eq!(d.curves.len(), 2);
     for (a, num, _) in &d.curves {
         // the continued periods start at 2π/a-ish near ψ = 0 and π
         let t0 = num.iter().filter(|p| p.0.is_finite()).map(|p| p.1).fold(f64::INFINITY, f64::min);
         assert!((t0 * a / (2.0 * PI) - 1.0).abs() < 0.05, "a = {a}: {t0}");
     }
-    let fig = magswim::orbits::figures::small_a_comp_right_figure(&sw).unwrap();
+    let fig = magswim::orbits::branch_figures::small_a_comp_right_figure(&sw).unwrap();
     // one panel per periodic range, each on its own side of cos ψ = 0
     assert_eq!(fig.panels.len(), 2);
     for (k, p) in fig.panels.iter().enumerate() {
@@ -222,14 +222,14 @@ fn figures_are_written() {
     let svg = std::fs::read_to_string(&p1).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("cos ψ") && svg.contains("a = 0.0159"));
     let p2 = dir.join("families.svg");
-    let opts = magswim::orbits::figures::FamiliesOptions { a_levels: vec![0.3, 1.0], max_period: 1e3, psi_margin: 0.05 };
-    let f = magswim::orbits::figures::families(&sw, &p2, &opts).unwrap();
+    let opts = magswim::orbits::branch_figures::FamiliesOptions { a_levels: vec![0.3, 1.0], max_period: 1e3, psi_margin: 0.05 };
+    let f = magswim::orbits::branch_figures::families(&sw, &p2, &opts).unwrap();
     assert!(f.failures.is_empty(), "{:?}", f.failures);
     assert_eq!(f.special.iter().filter(|s| s.kind == SpecialKind::NeimarkSacker).count(), 2, "{:?}", f.special);
     assert!(f.points.iter().any(|p| p.stable_a()) && f.points.iter().any(|p| p.stable_b()));
     assert!(std::fs::read_to_string(&p2).unwrap().contains("family B"));
     // the same as data for the shared renderer of `magswim figures`
-    let fig = magswim::orbits::figures::families_figure(&f);
+    let fig = magswim::orbits::branch_figures::families_figure(&f);
     assert!(fig.panels.iter().all(|p| p.is_well_formed()));
     let svg = magswim::figures::render(&fig, &dir, magswim::figures::Format::Svg).unwrap();
     assert!(std::fs::metadata(svg).unwrap().len() > 1000);

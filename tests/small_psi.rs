@@ -9,7 +9,7 @@ mod common;
 use std::f64::consts::PI;
 
 use magswim::claims::engine::{Verdict, check, study};
-use magswim::claims::small_psi::{self, DetIdentity, OrbitClaim, What};
+use magswim::claims::small_psi::{self, DetIdentity, OrbitClaim, OrbitQuantity};
 use magswim::paper::small_psi::{FirstOrder, SecondOrder, centre, m_first, radius};
 use magswim::claims::{Claim, Point};
 use magswim::fit;
@@ -54,9 +54,9 @@ fn printed_formulas_fail_by_whole_orders() {
         (claim("small-psi/rhs-expansion"), 2.1),
         (claim("small-psi/zeroth-sol"), 1.1),
         (claim("small-psi/field-magnetic-frame"), 2.1),
-        (Box::new(OrbitClaim { what: What::Centre { corrected: false } }), 1.1),
-        (Box::new(OrbitClaim { what: What::Radius { corrected: false } }), 1.1),
-        (Box::new(OrbitClaim { what: What::SecondOrder { corrected: false } }), 2.1),
+        (Box::new(OrbitClaim { quantity: OrbitQuantity::Centre { corrected: false } }), 1.1),
+        (Box::new(OrbitClaim { quantity: OrbitQuantity::Radius { corrected: false } }), 1.1),
+        (Box::new(OrbitClaim { quantity: OrbitQuantity::SecondOrder { corrected: false } }), 2.1),
     ] {
         let r = study(claim.as_ref(), &sw, true).unwrap();
         let q = r.measured_order.unwrap();
@@ -76,18 +76,18 @@ fn orbit_claims_on_a_random_swimmer() {
     let pt = Point::new(0.3, (0.02f64).asin());
     let pt_minus = Point::new(2.0, PI - (0.02f64).asin());
     for (what, verdict) in [
-        (What::U1, Verdict::Confirmed),
-        (What::Tau1 { corrected: false }, Verdict::Refuted),
-        (What::Tau1 { corrected: true }, Verdict::Confirmed),
-        (What::MagneticFrame, Verdict::Confirmed),
-        (What::Centre { corrected: false }, Verdict::Refuted),
-        (What::Centre { corrected: true }, Verdict::Confirmed),
-        (What::Radius { corrected: false }, Verdict::Refuted),
-        (What::Radius { corrected: true }, Verdict::Confirmed),
-        (What::SecondOrder { corrected: false }, Verdict::Refuted),
-        (What::SecondOrder { corrected: true }, Verdict::Confirmed),
+        (OrbitQuantity::U1, Verdict::Confirmed),
+        (OrbitQuantity::Tau1 { corrected: false }, Verdict::Refuted),
+        (OrbitQuantity::Tau1 { corrected: true }, Verdict::Confirmed),
+        (OrbitQuantity::MagneticFrame, Verdict::Confirmed),
+        (OrbitQuantity::Centre { corrected: false }, Verdict::Refuted),
+        (OrbitQuantity::Centre { corrected: true }, Verdict::Confirmed),
+        (OrbitQuantity::Radius { corrected: false }, Verdict::Refuted),
+        (OrbitQuantity::Radius { corrected: true }, Verdict::Confirmed),
+        (OrbitQuantity::SecondOrder { corrected: false }, Verdict::Refuted),
+        (OrbitQuantity::SecondOrder { corrected: true }, Verdict::Confirmed),
     ] {
-        let c = OrbitClaim { what };
+        let c = OrbitClaim { quantity: what };
         for p in [pt, pt_minus] {
             let r = check(&c, &sw, &p).unwrap();
             assert_eq!(r.verdict, verdict, "{} at a = {}, ψ = {}: {}", c.info().id, p.a, p.psi, r.reason);

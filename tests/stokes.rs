@@ -188,7 +188,7 @@ fn speed_on_a_relative_equilibrium_is_a_m12_m22_inverse_e3() {
     // the equilibrium again, from the classifier's route
     let settle = magswim::measure::transient::inner_layer(&sim.d, 53);
     let q = sim.run(&model, &magswim::linalg::Mat3::identity(53), &0.0, &settle, |_, _| {}).unwrap();
-    let q = magswim::equilibria::newton(&model, &q, 50).unwrap().q;
+    let q = magswim::fixed_points::newton(&model, &q, 50).unwrap().q;
     let e3 = nalgebra::Vector3::new(q.0[0][2], q.0[1][2], q.0[2][2]);
     let v = m12n * m22.try_inverse().unwrap() * e3 * 0.05;
     let g = field_frame_velocity(&m12, &sim.d.moment, &model, &q);

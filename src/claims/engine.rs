@@ -70,7 +70,7 @@
 
 use std::time::Instant;
 
-use super::{AsymptoticParam, Claim, ClaimKind, ErrorNorm, Point, RawF};
+use super::{AsymptoticParam, Claim, ClaimKind, ErrorNorm, Point, Compared};
 use crate::error::ClaimError;
 use crate::fit::{PowerFit, power_law};
 use crate::real::{Mpfr, Real};
@@ -228,7 +228,7 @@ fn diff_norm(a: &[String], b: &[String]) -> f64 {
 }
 
 /// The error quantity the integration error must be small against.
-fn target(kind: &ClaimKind, r: &RawF) -> f64 {
+fn target(kind: &ClaimKind, r: &Compared) -> f64 {
     match kind {
         ClaimKind::Asymptotic { norm: ErrorNorm::Relative, .. } => r.rel_error,
         ClaimKind::Asymptotic { norm: ErrorNorm::Absolute, .. } => r.abs_error,
@@ -238,7 +238,7 @@ fn target(kind: &ClaimKind, r: &RawF) -> f64 {
     }
 }
 
-fn in_norm(kind: &ClaimKind, r: &RawF, abs_err: f64) -> f64 {
+fn in_norm(kind: &ClaimKind, r: &Compared, abs_err: f64) -> f64 {
     match kind {
         ClaimKind::Asymptotic { norm: ErrorNorm::Relative, .. } if r.measured_norm > 0.0 => abs_err / r.measured_norm,
         _ => abs_err,
@@ -956,7 +956,7 @@ pub fn check_from(claim: &dyn Claim, sw: &Swimmer, pt: &Point, start: Option<Run
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::claims::{ClaimInfo, Measure, Raw};
+    use crate::claims::{ClaimInfo, Measure, Comparison};
     use crate::sim::{Sim, SimReal};
 
     /// A synthetic claim: prediction 1 + a, measurement e^a − a²/2·(1 − k)…:
@@ -967,7 +967,7 @@ mod tests {
         mode: u8,
     }
     impl Measure for Synthetic {
-        fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+        fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
             let a = sim.num(pt.a);
             let one = a.like(1.0);
             let exact = a.exp();
@@ -993,7 +993,7 @@ mod tests {
             } else {
                 exact
             };
-            Ok(Raw::scalar(pred, meas))
+            Ok(Comparison::scalar(pred, meas))
         }
     }
     impl Claim for Synthetic {

@@ -7,9 +7,9 @@
 use std::f64::consts::FRAC_PI_2;
 
 use super::regime::{OutOfRegime, Regime, Side};
-use super::{Labels, Observed, AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use super::{Labels, Observed, AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
 use crate::dynamics::{Model, Params};
-use crate::equilibria::{all_equilibria, newton};
+use crate::fixed_points::{all_equilibria, newton};
 use crate::error::ClaimError;
 use crate::linalg::Mat3;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
@@ -37,7 +37,7 @@ static ZEROS_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Zeros {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let m64 = Model::new(sim.d64.p.clone(), Params::new(pt.a, pt.psi)?);
         let found = all_equilibria(&m64, &sim.d64);
         if found.is_empty() {
@@ -58,7 +58,7 @@ impl Measure for Zeros {
             res.push(r);
         }
         let zero = sim.num(0.0);
-        Ok(Raw::vector(vec![zero; res.len()], res).with_note(format!("{} equilibria", found.len())))
+        Ok(Comparison::vector(vec![zero; res.len()], res).with_note(format!("{} equilibria", found.len())))
     }
 }
 
@@ -112,7 +112,7 @@ fn counts(sw_p: &Mat3<f64>, d: &crate::swimmer::Derived<f64>, a: f64, psi: f64) 
 }
 
 impl Measure for CountChanges {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let d = &sim.d64;
         let p = d.p.clone();
         let n = 96;
@@ -151,7 +151,7 @@ impl Measure for CountChanges {
         let pred = "changes at zero eigenvalues".to_string();
         let meas = if bad.is_empty() { pred.clone() } else { format!("change without a zero eigenvalue ({})", bad.join("; ")) };
         let zero = sim.num(0.0);
-        let mut raw = Raw::scalar(zero.clone(), zero).with_note(format!("{changes} changes of the counts along ψ"));
+        let mut raw = Comparison::scalar(zero.clone(), zero).with_note(format!("{changes} changes of the counts along ψ"));
         raw.labels = Some(Labels::new(pred, Observed::Label(meas)));
         Ok(raw)
     }
@@ -193,7 +193,7 @@ static LM_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for LowAMatch {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let m64 = Model::new(sim.d64.p.clone(), Params::new(pt.a, pt.psi)?);
         let stable: Vec<_> = all_equilibria(&m64, &sim.d64).into_iter().filter(|e| e.stable).collect();
         let model = sim.model(pt.a, pt.psi)?;
@@ -210,7 +210,7 @@ impl Measure for LowAMatch {
                 return Err(ClaimError::Measurement { claim: LM_INFO.id.into(), reason: format!("{} stable equilibria, not one", other.len()) });
             }
         };
-        Ok(Raw::scalar(lm, meas))
+        Ok(Comparison::scalar(lm, meas))
     }
 }
 

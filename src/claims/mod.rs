@@ -166,7 +166,7 @@ impl Point {
 /// same quantity measured, and error estimates the claim computes itself
 /// (the spread of a period, the standard error of a fitted slope).
 #[derive(Clone, Debug)]
-pub struct Raw<R> {
+pub struct Comparison<R> {
     /// Prediction.
     pub predicted: Vec<R>,
     /// Measurement.
@@ -249,21 +249,21 @@ pub struct Physical {
     pub normalisation: String,
 }
 
-impl<R: Real> Raw<R> {
+impl<R: Real> Comparison<R> {
     /// Scalar prediction and measurement.
     pub fn scalar(predicted: R, measured: R) -> Self {
-        Raw { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
+        Comparison { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
     }
     /// Vector prediction and measurement.
     pub fn vector(predicted: Vec<R>, measured: Vec<R>) -> Self {
-        Raw { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
+        Comparison { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
     }
     /// With the measurement's own error estimate.
     pub fn with_own_error(mut self, e: f64) -> Self {
         self.own_error = e;
         self
     }
-    /// With the number of components of one sample (see [`Raw::stride`]).
+    /// With the number of components of one sample (see [`Comparison::stride`]).
     pub fn with_stride(mut self, n: usize) -> Self {
         self.stride = n;
         self
@@ -278,7 +278,7 @@ impl<R: Real> Raw<R> {
 /// A measurement brought to f64 for the report, with the errors computed at
 /// the working precision (an error of 10⁻⁴⁰ survives).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct RawF {
+pub struct Compared {
     /// Prediction.
     pub predicted: Vec<f64>,
     /// Measurement.
@@ -302,14 +302,14 @@ pub struct RawF {
     pub note: Option<String>,
     /// The quantity itself, when the study judges a normalised version.
     pub physical: Option<Physical>,
-    /// Components per sample ([`Raw::stride`]).
+    /// Components per sample ([`Comparison::stride`]).
     pub stride: usize,
     /// Working precision.
     pub bits: u32,
 }
 
-impl<R: Real> From<Raw<R>> for RawF {
-    fn from(r: Raw<R>) -> Self {
+impl<R: Real> From<Comparison<R>> for Compared {
+    fn from(r: Comparison<R>) -> Self {
         let zero = r.measured.first().or(r.predicted.first()).map(|x| x.zero_like()).unwrap_or_else(|| R::from_f64(0.0, 53));
         let mut d2 = zero.clone();
         let mut m2 = zero.clone();
@@ -324,7 +324,7 @@ impl<R: Real> From<Raw<R>> for RawF {
         let mn = m2.sqrt();
         let rel = if mn > zero { abs.clone() / &mn } else { abs.clone() };
         let digits = zero.decimal_digits() + 2;
-        RawF {
+        Compared {
             predicted: r.predicted.iter().map(Real::to_f64).collect(),
             measured: r.measured.iter().map(Real::to_f64).collect(),
             measured_decimal: r.measured.iter().map(|x| x.to_decimal(digits)).collect(),
@@ -347,17 +347,17 @@ impl<R: Real> From<Raw<R>> for RawF {
 pub trait Measure: Sync + Send {
     /// Prediction and measurement at `pt`, with `sim` at the accuracy chosen
     /// by the engine.
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError>;
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError>;
 }
 
 /// Object-safe measurement at an accuracy.
 pub trait Measured: Sync + Send {
     /// Runs the measurement at `acc`.
-    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: Accuracy) -> Result<RawF, ClaimError>;
+    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: Accuracy) -> Result<Compared, ClaimError>;
 }
 
 impl<M: Measure> Measured for M {
-    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: Accuracy) -> Result<RawF, ClaimError> {
+    fn measure_at(&self, sw: &Swimmer, pt: &Point, acc: Accuracy) -> Result<Compared, ClaimError> {
         match acc {
             Accuracy::Mpfr { .. } => {
                 let sim = Sim::<Mpfr>::new(sw, acc)?;

@@ -4,7 +4,7 @@
 use super::regime::OutOfRegime;
 use super::regime::Regime;
 use super::table::{Design, Param, Row};
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
 use crate::dynamics::{EbForm, Form, LabForm, QForm, QuatForm, time_reversal_partner};
 use crate::error::ClaimError;
 use crate::integrate::dop853::{Dop853, Dop853Options};
@@ -47,7 +47,7 @@ static SYMM_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for SymmetrisedMobility {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let d = &sim.d;
         let zero = d.sigma1.zero_like();
         let mut residuals = Vec::new();
@@ -89,7 +89,7 @@ impl Measure for SymmetrisedMobility {
         let pd = m.0[0][0] > zero && m2 > zero && m.det() > zero;
         residuals.push(if pd { zero.clone() } else { zero.like(1.0) });
         let n = residuals.len();
-        Ok(Raw::vector(vec![zero; n], residuals).with_note(
+        Ok(Comparison::vector(vec![zero; n], residuals).with_note(
             "residuals: D M Dᵀ − (D + Dᵀ)/2 (drag input), asymmetry of M and of M₂₂, 1 − [M₂₂ positive definite]",
         ))
     }
@@ -135,10 +135,10 @@ pub fn svd_residuals<R: Real>(d: &crate::swimmer::Derived<R>) -> Vec<R> {
 }
 
 impl Measure for SvdFrames {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let r = svd_residuals(&sim.d);
         let zero = sim.d.sigma1.zero_like();
-        Ok(Raw::vector(vec![zero; r.len()], r))
+        Ok(Comparison::vector(vec![zero; r.len()], r))
     }
 }
 
@@ -194,9 +194,9 @@ pub fn iota_zeta_residuals<R: Real>(d: &crate::swimmer::Derived<R>) -> (Vec<R>, 
 }
 
 impl Measure for IotaZeta {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let (pred, meas) = iota_zeta_residuals(&sim.d);
-        Ok(Raw::vector(pred, meas))
+        Ok(Comparison::vector(pred, meas))
     }
 }
 
@@ -216,10 +216,10 @@ static PH_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for PaperHelix {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let s2 = sim.d.sigma2.clone();
         let dev = (s2.clone() - &sim.num(0.0497)).abs();
-        Ok(Raw::scalar(sim.num(5e-5), dev).with_note(format!("σ₂ = {}", s2.to_decimal(12))))
+        Ok(Comparison::scalar(sim.num(5e-5), dev).with_note(format!("σ₂ = {}", s2.to_decimal(12))))
     }
 }
 
@@ -310,7 +310,7 @@ static EQ_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for FormsEquivalence {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let tol = pt.eps.unwrap_or(1e-8);
         let mref = sim.model(pt.a, pt.psi)?;
         let q_ref = sim.run(&mref, &forms_q0(sim.prec()), &sim.num(0.0), &sim.num(FORMS_T), |_, _| {})?;
@@ -339,7 +339,7 @@ impl Measure for FormsEquivalence {
         names.push(format!("constraints {c:.1e}"));
         worst = worst.max(c);
         let zero = sim.num(0.0);
-        Ok(Raw::scalar(zero.clone(), zero.like(worst)).with_note(names.join(", ")))
+        Ok(Comparison::scalar(zero.clone(), zero.like(worst)).with_note(names.join(", ")))
     }
 }
 
@@ -375,10 +375,10 @@ static QC_INFO: ClaimInfo = ClaimInfo {
 const QC_QUATERNIONS: [[f64; 4]; 3] = [[0.3, -0.5, 0.8, 0.4], [0.9, 0.1, -0.2, 0.35], [-0.15, 0.6, 0.25, -0.7]];
 
 impl Measure for QuaternionCorrection {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let res = quaternion_residuals(sim, true)?;
         let zero = sim.num(0.0);
-        Ok(Raw::vector(vec![zero; res.len()], res).with_note(
+        Ok(Comparison::vector(vec![zero; res.len()], res).with_note(
             "corrected − uncorrected field on ‖q‖ = 1, q·q̇ (uncorrected) and q·q̇ + ½(‖q‖² − 1)‖q‖² (corrected) at ‖q‖ = 0.7, 1, 1.3; 3 quaternions × 6 (a, ψ)",
         ))
     }
@@ -467,7 +467,7 @@ static TR_INFO: ClaimInfo = ClaimInfo {
 const TR_POINTS: [(f64, f64); 6] = [(1e-3, 0.3), (1e-3, 2.6), (0.5, 0.7), (0.5, 2.2), (50.0, 1.1), (50.0, 2.9)];
 
 impl Measure for TimeReversal {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, _pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let prec = sim.prec();
         let mut res = Vec::new();
         for &(a, psi) in &TR_POINTS {
@@ -481,7 +481,7 @@ impl Measure for TimeReversal {
             }
         }
         let zero = sim.num(0.0);
-        Ok(Raw::vector(vec![zero; res.len()], res).with_note("w(QR₂(π)) + w(Q) at 3 rotations × 6 (a, ψ)"))
+        Ok(Comparison::vector(vec![zero; res.len()], res).with_note("w(QR₂(π)) + w(Q) at 3 rotations × 6 (a, ψ)"))
     }
 }
 

@@ -4,7 +4,7 @@
 use std::f64::consts::FRAC_PI_2;
 
 use super::regime::OutOfRegime;
-use super::{Labels, Observed, Claim, ClaimInfo, ClaimKind, Measure, Point, Raw};
+use super::{Labels, Observed, Claim, ClaimInfo, ClaimKind, Measure, Point, Comparison};
 use crate::campaign::{Budget, EQ_OR_PERIODIC, PointSummary, RegimeData, run_point};
 use crate::error::ClaimError;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
@@ -50,14 +50,14 @@ static INFO: ClaimInfo = ClaimInfo {
 pub const SEED: u64 = 6_2;
 
 impl Measure for LongTimeBehaviour {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let n = pt.eps.map(|e| e as usize).filter(|&n| n > 0).unwrap_or(4);
         // a stream index from the point, so that each point has its own draws
         let index = (pt.a.to_bits() ^ pt.psi.to_bits().rotate_left(17)) as usize;
         let samples = run_point(sim, index, pt.a, pt.psi, n, SEED, &Budget::default())?;
         let s = PointSummary::of(&RegimeData::of(&sim.d), pt.a, pt.psi, &samples);
         let zero = sim.num(0.0);
-        let mut raw = Raw::vector(vec![zero.clone()], vec![zero]);
+        let mut raw = Comparison::vector(vec![zero.clone()], vec![zero]);
         raw.labels = Some(Labels::new(EQ_OR_PERIODIC, Observed::from_label(s.label())));
         raw.note = Some(format!(
             "{} samples: {} equilibrium ({} distinct), {} periodic (periods {}), {} unresolved, {} unstable equilibrium{}",

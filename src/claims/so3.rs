@@ -27,7 +27,7 @@
 //! 10⁴⁷ times the rounding error, and its order is fitted by the engine.
 
 use super::regime::OutOfRegime;
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
 use crate::error::ClaimError;
 pub use crate::paper::so3::Variant;
 use crate::linalg::{Mat3, Vec3};
@@ -209,7 +209,7 @@ static MATRIX_CORR_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Expansion {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let eps = sim.num(pt.eps.unwrap_or(1e-3));
         let mut pred = Vec::new();
         let mut meas = Vec::new();
@@ -223,7 +223,7 @@ impl Measure for Expansion {
                 meas.extend(r.0[i].iter().cloned());
             }
         }
-        Ok(Raw::vector(pred, meas).with_note(format!(
+        Ok(Comparison::vector(pred, meas).with_note(format!(
             "4 random curves (1, 1, 2, 3 factors); symmetric part of R′Rᵀ and its derivative at 0: {:.1e}",
             defect.to_f64()
         )))

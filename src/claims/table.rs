@@ -6,7 +6,7 @@
 //! its correction are two rows of the same measurement with a flag.
 
 use super::regime::{OutOfRegime, Regime, eps_of};
-use super::{Claim, ClaimInfo, Measure, Point, Raw};
+use super::{Claim, ClaimInfo, Measure, Point, Comparison};
 use crate::error::ClaimError;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
@@ -98,7 +98,7 @@ impl<M: Measure> Row<M> {
 }
 
 impl<M: Measure> Measure for Row<M> {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         self.measure.measure(sim, pt)
     }
 }

@@ -564,7 +564,7 @@ fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, o
     let marks = &marks;
     let jobs: Vec<Job> = vec![
         ("small-a-comp", Box::new(move || Ok(fg::small_a_comp(sw, n)?))),
-        ("small-a-comp-right", Box::new(move || Ok(magswim::orbits::figures::small_a_comp_right_figure(sw).map_err(|e| anyhow::anyhow!("{e}"))?))),
+        ("small-a-comp-right", Box::new(move || Ok(magswim::orbits::branch_figures::small_a_comp_right_figure(sw).map_err(|e| anyhow::anyhow!("{e}"))?))),
         ("large-a-comp", Box::new(move || Ok(fg::large_a_comp(sw, 100.0, &[0.3, 0.8, 2.3, 2.9], samples)?))),
         ("a-2", Box::new(move || Ok(fg::magnetic_frame(sw, "a-2", "Moment in the magnetic frame, a = 2 (fig. a=2)", &fg::a2_points(), samples)?))),
         ("small-psi-comp", Box::new(move || Ok(fg::small_psi_comp(sw, 0.1, &[0.01, 0.05, 0.2, 1.0], samples)?))),
@@ -582,14 +582,14 @@ fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, o
             Ok(fg::param_regimes(sw, na, np, marks, &periodic)?)
         })),
         ("families", Box::new(move || {
-            let mut opts = magswim::orbits::figures::FamiliesOptions::default();
+            let mut opts = magswim::orbits::branch_figures::FamiliesOptions::default();
             if quick {
                 opts.a_levels = vec![0.0159, 0.2, 2.0];
             }
             let tmp = std::env::temp_dir().join(format!("magswim-families-{}.svg", std::process::id()));
-            let data = magswim::orbits::figures::families(sw, &tmp, &opts).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let data = magswim::orbits::branch_figures::families(sw, &tmp, &opts).map_err(|e| anyhow::anyhow!("{e}"))?;
             let _ = std::fs::remove_file(&tmp);
-            Ok(magswim::orbits::figures::families_figure(&data))
+            Ok(magswim::orbits::branch_figures::families_figure(&data))
         })),
         ("step-out", Box::new(move || {
             let a_values: Vec<f64> = (0..if quick { 6 } else { 24 }).map(|k| 0.01 * 10f64.powf(k as f64 * if quick { 0.5 } else { 0.125 })).collect();
@@ -639,7 +639,7 @@ fn figures(out: &std::path::Path, sw: &str, format: FigureFormat, quick: bool, o
 fn equilibria(a: f64, psi: f64, sw: &str, format: Format) -> anyhow::Result<i32> {
     let sw = load(sw)?;
     let model = Model::new(sw.d.p.clone(), Params::new(a, psi)?);
-    let all = magswim::equilibria::all_equilibria(&model, &sw.d);
+    let all = magswim::fixed_points::all_equilibria(&model, &sw.d);
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "a": a, "psi": psi, "swimmer": sw.name, "equilibria": all }))?),
         _ => {

@@ -24,7 +24,7 @@ use crate::measure::period::measured_period;
 use crate::measure::transient::inner_layer as transient;
 use crate::paper::low_a::period_formula;
 use crate::dynamics::{Model, Params};
-use crate::equilibria::all_equilibria;
+use crate::fixed_points::all_equilibria;
 use crate::error::ClaimError;
 use crate::linalg::Mat3;
 use crate::period::PeriodOptions;

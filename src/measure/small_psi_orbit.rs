@@ -39,7 +39,7 @@ pub struct Orbit<R> {
     /// ε = sin ψ.
     pub eps: R,
     /// ς.
-    pub vs: R,
+    pub varsigma: R,
     /// Sample times.
     pub times: Vec<R>,
     /// Q at the samples.
@@ -60,7 +60,7 @@ impl<R: Real> Orbit<R> {
     /// u⁽¹⁾ measured at sample k: (−ς e₃·β₂, ς e₃·β₁)/ε.
     pub fn u(&self, d: &Derived<R>, k: usize) -> V2<R> {
         let e3 = self.q[k].col(2);
-        let f = self.vs.clone() / &self.eps;
+        let f = self.varsigma.clone() / &self.eps;
         [-(e3.dot(&d.beta[2]) * &f), e3.dot(&d.beta[1]) * &f]
     }
     /// Qᵀm at sample k.
@@ -72,8 +72,8 @@ impl<R: Real> Orbit<R> {
 /// The state on the first-order solution at t = 0, τ⁽⁰⁾ = 0:
 /// E = exp(ε[u⁽¹⁾(0)×]) E⁽⁰⁾(0), Q(0) = E(0).
 pub fn first_order_start<R: Real>(d: &Derived<R>, fo: &FirstOrder<R>, eps: &R) -> Mat3<R> {
-    let vs = &fo.vs;
-    let e0 = Mat3::from_cols(&d.beta[1], &d.beta[2].scale(vs), &d.beta[0].scale(vs));
+    let varsigma = &fo.varsigma;
+    let e0 = Mat3::from_cols(&d.beta[1], &d.beta[2].scale(varsigma), &d.beta[0].scale(varsigma));
     let u = fo.u(&eps.zero_like());
     let uv = d.beta[1].scale(&(eps.clone() * &u[0])).axpy(&(eps.clone() * &u[1]), &d.beta[2]);
     Mat3::exp_so3(&uv).mul_mat(&e0)
@@ -105,8 +105,8 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
     let model: Model<R> = sim.model(a, psi)?;
     let d = &sim.d;
     let pr: &Params<R> = &model.params;
-    let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
-    let fo = FirstOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::Measurement {
+    let (av, eps, varsigma) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
+    let fo = FirstOrder::new(d, &av, &varsigma).ok_or_else(|| ClaimError::Measurement {
         claim: "small-psi".into(),
         reason: "a²I + A² is singular".into(),
     })?;
@@ -115,7 +115,7 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
     let q_tr = sim.run(&model, &q0, &sim.num(0.0), &t_tr, |_, _| {})?;
     let phase = |qk: &Mat3<R>, t: &R| {
         let e1 = lab_frame(qk, &av, t).col(0);
-        (vs.clone() * &e1.dot(&d.beta[2])).atan2(&e1.dot(&d.beta[1]))
+        (varsigma.clone() * &e1.dot(&d.beta[2])).atan2(&e1.dot(&d.beta[1]))
     };
     // lock the samples to the orbit's own phase (module docs): φ ≈ 0 at the
     // first sample, with τ⁽⁰⁾ ≈ τ − ετ⁽¹⁾ at the end of the transient
@@ -157,7 +157,7 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
         reason: format!("the fit of τ failed: {e}"),
     })?;
     let tau0: Vec<R> = (0..n).map(|i| tau[0].clone() + &sim.num(c[0] + c[1] * s[i])).collect();
-    Ok(Orbit { a: av, eps, vs, times, q, tau, tau0, drift: c[1] })
+    Ok(Orbit { a: av, eps, varsigma, times, q, tau, tau0, drift: c[1] })
 }
 
 /// One memoised orbit: computed once; `None` when its computation failed

@@ -7,7 +7,7 @@ use super::continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind,
 use super::error::OrbitError;
 use super::problem::CycleProblem;
 use super::shooting::{Cycle, cycle_from_trajectory};
-use super::so3::{SwimmerCycles, SwimmerParam};
+use super::swimmer_cycles::{SwimmerCycles, SwimmerParam};
 use super::start::{from_direct_integration, from_low_a_formula};
 use crate::linalg::Mat3;
 use crate::swimmer::Swimmer;

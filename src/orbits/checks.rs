@@ -26,7 +26,7 @@ use super::continuation::{BranchPoint, correct_cycle};
 use super::error::OrbitError;
 use super::problem::CycleProblem;
 use super::shooting::{Cycle, NewtonOptions, difference, displace, suggested_segments};
-use super::so3::SwimmerCycles;
+use super::swimmer_cycles::SwimmerCycles;
 use super::start::partner;
 use crate::claims::engine::Verdict;
 use crate::paper::low_a::period_formula;
@@ -858,7 +858,7 @@ pub fn mirror_check(sw: &Swimmer, b: &SwimmerBranch, n: usize) -> Result<MirrorC
             verdict: Verdict::Inconclusive,
         });
     };
-    if b.problem.param != super::so3::SwimmerParam::Psi {
+    if b.problem.param != super::swimmer_cycles::SwimmerParam::Psi {
         return Err(OrbitError::Options("the mirror check needs a ψ-branch".into()));
     }
     let s = {

@@ -7,8 +7,8 @@
 //!
 //! * The problem ([`problem`]): a [`problem::CycleProblem`] is a
 //!   one-parameter family of flows on a manifold with charts, whose flow
-//!   comes with its variational data. [`so3::SwimmerCycles`] is (sysQ)
-//!   (its variational equation is derived in [`so3`]);
+//!   comes with its variational data. [`swimmer_cycles::SwimmerCycles`] is (sysQ)
+//!   (its variational equation is derived in [`swimmer_cycles`]);
 //!   [`euclid::EuclideanCycles`] is any vector field on ℝⁿ, with
 //!   [`euclid::FoldOfCycles`], a planar field with a known fold of cycles.
 //! * The methods: multiple shooting with Newton ([`shooting`]),
@@ -23,15 +23,15 @@ pub mod checks;
 pub mod continuation;
 pub mod error;
 pub mod euclid;
-pub mod figures;
+pub mod branch_figures;
 pub mod floquet;
 pub mod problem;
 pub mod shooting;
-pub mod so3;
+pub mod swimmer_cycles;
 pub mod start;
 
 pub use continuation::{Branch, BranchPoint, ContinuationOptions, SpecialKind, SpecialPoint, Termination, continue_branch, continue_branch_observed, correct_cycle};
 pub use error::OrbitError;
 pub use problem::{CycleProblem, Flow};
 pub use shooting::{Cycle, NewtonOptions};
-pub use so3::{SwimmerCycles, SwimmerParam};
+pub use swimmer_cycles::{SwimmerCycles, SwimmerParam};

@@ -12,7 +12,7 @@
 
 use super::error::OrbitError;
 use super::shooting::{Cycle, cycle_from_trajectory};
-use super::so3::SwimmerCycles;
+use super::swimmer_cycles::SwimmerCycles;
 use crate::measure::transient::inner_layer as transient;
 use crate::paper::low_a::period_formula;
 use crate::dynamics::{Params, q_from_e3_b, time_reversal_partner};

@@ -67,7 +67,7 @@ pub struct FirstOrder<R> {
     /// a.
     pub a: R,
     /// ς.
-    pub vs: R,
+    pub varsigma: R,
     /// M₁ = −a(a²I + A²)⁻¹A.
     pub m1: Mat2<R>,
     /// M₂ = −(a²I + A²)⁻¹A².
@@ -82,15 +82,15 @@ pub struct FirstOrder<R> {
 
 impl<R: Real> FirstOrder<R> {
     /// From the swimmer's A at Mason number a and sign ς.
-    pub fn new(d: &Derived<R>, a: &R, vs: &R) -> Option<Self> {
+    pub fn new(d: &Derived<R>, a: &R, varsigma: &R) -> Option<Self> {
         let am = &d.a_matrix;
         let a2 = am.mul_mat(am);
         let k = a2.add_identity(&(a.clone() * a)).inverse()?;
         let m1 = k.mul_mat(am).scale(&(-a.clone()));
         let m2 = k.mul_mat(&a2).scale(&a.like(-1.0));
-        let uc = v2_add(&v2_scale(&col(&m1, 0), vs), &col(&m2, 1));
-        let us = v2_sub(&col(&m1, 1), &v2_scale(&col(&m2, 0), vs));
-        Some(FirstOrder { a: a.clone(), vs: vs.clone(), m1, m2, uc, us, k })
+        let uc = v2_add(&v2_scale(&col(&m1, 0), varsigma), &col(&m2, 1));
+        let us = v2_sub(&col(&m1, 1), &v2_scale(&col(&m2, 0), varsigma));
+        Some(FirstOrder { a: a.clone(), varsigma: varsigma.clone(), m1, m2, uc, us, k })
     }
     /// [u₁, u₂] at φ.
     pub fn u(&self, phi: &R) -> V2<R> {
@@ -116,22 +116,22 @@ impl<R: Real> FirstOrder<R> {
 /// τ̃₁ = (Pβ₂·β₀ − ς g·U_s)/a, τ̃₂ = ς(g·U_c − Pβ₁·β₀)/a, g = [Pβ₂·β₀, −Pβ₁·β₀]
 /// (the negatives of the printed ones).
 pub fn tau_tilde<R: Real>(d: &Derived<R>, fo: &FirstOrder<R>, corrected: bool) -> (R, R) {
-    let (a, vs) = (&fo.a, &fo.vs);
+    let (a, varsigma) = (&fo.a, &fo.varsigma);
     let p01 = d.beta_p_beta(0, 1);
     let p02 = d.beta_p_beta(0, 2);
     let g = [p02.clone(), -p01.clone()];
     if corrected {
-        let t1 = (p02 - &(vs.clone() * &v2_dot(&g, &fo.us))) / a;
-        let t2 = vs.clone() * &(v2_dot(&g, &fo.uc) - &p01) / a;
+        let t1 = (p02 - &(varsigma.clone() * &v2_dot(&g, &fo.us))) / a;
+        let t2 = varsigma.clone() * &(v2_dot(&g, &fo.uc) - &p01) / a;
         return (t1, t2);
     }
     let am = &d.a_matrix;
     let ka = fo.k.mul_mat(am);
     let ka2 = fo.k.mul_mat(&am.mul_mat(am));
-    let inner1 = v2_add(&v2_scale(&col(&ka, 1), &(-a.clone())), &v2_scale(&col(&ka2, 0), vs));
-    let inner2 = v2_add(&v2_scale(&col(&ka, 0), &(vs.clone() * a)), &col(&ka2, 1));
-    let t1 = vs.clone() / a * &v2_dot(&g, &inner1) - &(p02 / a);
-    let t2 = vs.clone() / a * &v2_dot(&g, &inner2) + &(vs.clone() / a * &p01);
+    let inner1 = v2_add(&v2_scale(&col(&ka, 1), &(-a.clone())), &v2_scale(&col(&ka2, 0), varsigma));
+    let inner2 = v2_add(&v2_scale(&col(&ka, 0), &(varsigma.clone() * a)), &col(&ka2, 1));
+    let t1 = varsigma.clone() / a * &v2_dot(&g, &inner1) - &(p02 / a);
+    let t2 = varsigma.clone() / a * &v2_dot(&g, &inner2) + &(varsigma.clone() / a * &p01);
     (t1, t2)
 }
 
@@ -161,17 +161,17 @@ pub struct SecondOrder<R> {
 
 impl<R: Real> SecondOrder<R> {
     /// From the swimmer at Mason number a and sign ς.
-    pub fn new(d: &Derived<R>, a: &R, vs: &R) -> Option<Self> {
-        let first = FirstOrder::new(d, a, vs)?;
+    pub fn new(d: &Derived<R>, a: &R, varsigma: &R) -> Option<Self> {
+        let first = FirstOrder::new(d, a, varsigma)?;
         let (t1, t2) = tau_tilde(d, &first, true);
         let am = &d.a_matrix;
         let half = a.like(0.5);
         let e1 = [a.like(1.0), a.zero_like()];
         let e2 = [a.zero_like(), a.like(1.0)];
-        let vsa2 = vs.clone() * a * &half;
+        let vsa2 = varsigma.clone() * a * &half;
         let (juc, jus) = (v2_j(&first.uc), v2_j(&first.us));
-        let vt1 = vs.clone() * &t1;
-        let vt2 = vs.clone() * &t2;
+        let vt1 = varsigma.clone() * &t1;
+        let vt2 = varsigma.clone() * &t2;
         // ½A(ςT₁e₁ + T₂e₂) − (ςa/2)(T₂ J U_c − T₁ J U_s)
         let fbar = v2_sub(
             &v2_scale(&am.mul_vec(&v2_add(&v2_scale(&e1, &vt1), &v2_scale(&e2, &t2))), &half),
@@ -196,8 +196,8 @@ impl<R: Real> SecondOrder<R> {
         let p02 = d.beta_p_beta(0, 2);
         let g = [p02.clone(), -p01.clone()];
         let cr = v2_cross(&first.uc, &first.us);
-        let drift = vs.clone()
-            * &(-(a.clone() * &half * &cr) + &((p01 * &t2 - &(vs.clone() * &p02 * &t1)) * &half) + &v2_dot(&u0, &g));
+        let drift = varsigma.clone()
+            * &(-(a.clone() * &half * &cr) + &((p01 * &t2 - &(varsigma.clone() * &p02 * &t1)) * &half) + &v2_dot(&u0, &g));
         Some(SecondOrder { first, tau1: (t1, t2), u0, c, s, forcing: [fbar, fc, fs], drift })
     }
     /// τ⁽¹⁾(φ), corrected.
@@ -212,11 +212,11 @@ impl<R: Real> SecondOrder<R> {
     /// The forcing f(φ) = τ⁽¹⁾ A v(φ) − ς τ̇⁽¹⁾ [u₂⁽¹⁾, −u₁⁽¹⁾] (for tests).
     pub fn forcing_at(&self, d: &Derived<R>, phi: &R) -> V2<R> {
         let fo = &self.first;
-        let v = [fo.vs.clone() * &phi.cos(), phi.sin()];
+        let v = [fo.varsigma.clone() * &phi.cos(), phi.sin()];
         let t1 = self.tau1_at(phi);
         let t1dot = fo.a.clone() * &(self.tau1.1.clone() * &phi.cos() - &(self.tau1.0.clone() * &phi.sin()));
         let u = fo.u(phi);
-        v2_sub(&v2_scale(&d.a_matrix.mul_vec(&v), &t1), &v2_scale(&v2_j(&u), &(fo.vs.clone() * &t1dot)))
+        v2_sub(&v2_scale(&d.a_matrix.mul_vec(&v), &t1), &v2_scale(&v2_j(&u), &(fo.varsigma.clone() * &t1dot)))
     }
 }
 
@@ -234,7 +234,7 @@ pub fn rot3_t<R: Real>(theta: &R, x: &Vec3<R>) -> Vec3<R> {
 /// Qᵀm of (smallpsi-m mag) to first order: R₃ᵀ(φ)([0, 0, ς] + ε[−u₂, ςu₁, 0]).
 pub fn m_first<R: Real>(fo: &FirstOrder<R>, phi: &R, eps: &R) -> Vec3<R> {
     let u = fo.u(phi);
-    let v = Vec3([-(eps.clone() * &u[1]), eps.clone() * &fo.vs * &u[0], fo.vs.clone()]);
+    let v = Vec3([-(eps.clone() * &u[1]), eps.clone() * &fo.varsigma * &u[0], fo.varsigma.clone()]);
     rot3_t(phi, &v)
 }
 
@@ -244,15 +244,15 @@ pub fn m_first<R: Real>(fo: &FirstOrder<R>, phi: &R, eps: &R) -> Vec3<R> {
 /// [0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] + ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2].
 pub fn m_second<R: Real>(so: &SecondOrder<R>, phi: &R, eps: &R, full_phase: bool) -> Vec3<R> {
     let fo = &so.first;
-    let vs = &fo.vs;
+    let varsigma = &fo.varsigma;
     let u1 = fo.u(phi);
     let u2 = so.u2(phi);
     let e2 = eps.clone() * eps;
     let half = eps.like(0.5);
     let v = Vec3([
         -(eps.clone() * &u1[1]) - &(e2.clone() * &u2[1]),
-        vs.clone() * &(eps.clone() * &u1[0] + &(e2.clone() * &u2[0])),
-        vs.clone() - &(vs.clone() * &e2 * &v2_dot(&u1, &u1) * &half),
+        varsigma.clone() * &(eps.clone() * &u1[0] + &(e2.clone() * &u2[0])),
+        varsigma.clone() - &(varsigma.clone() * &e2 * &v2_dot(&u1, &u1) * &half),
     ]);
     let theta = if full_phase { phi.clone() + &(eps.clone() * &so.tau1_at(phi)) } else { phi.clone() };
     rot3_t(&theta, &v)
@@ -298,7 +298,7 @@ pub fn centre<R: Real>(d: &Derived<R>, a: &R, eps: &R, corrected: bool) -> V2<R>
 
 /// The coefficients c₀ … c₄ of the printed radius, with "Pβᵢ·β₀²" read as
 /// (Pβᵢ·β₀)².
-pub fn radius_coefficients<R: Real>(d: &Derived<R>, vs: &R) -> [R; 5] {
+pub fn radius_coefficients<R: Real>(d: &Derived<R>, varsigma: &R) -> [R; 5] {
     let p = |i: usize, j: usize| d.beta[j].dot(&d.p.mul_vec(&d.beta[i])); // Pβᵢ·βⱼ
     let s = d.sigma1.clone() * &d.sigma2 * &d.cos_iota;
     let d1 = p(1, 1) - &p(2, 2);
@@ -309,19 +309,19 @@ pub fn radius_coefficients<R: Real>(d: &Derived<R>, vs: &R) -> [R; 5] {
     let four = s.like(4.0);
     let c4 = d1.sqr() + &d2.sqr();
     let c0 = s.sqr() * &c4;
-    let c1 = two.clone() * &s * &(-(vs.clone() * &d1 * &sq) - &(four.clone() * &d2 * &b));
+    let c1 = two.clone() * &s * &(-(varsigma.clone() * &d1 * &sq) - &(four.clone() * &d2 * &b));
     let c2 = -(two.clone() * &s * &c4) + &sq.sqr() + &(four.clone() * &b.sqr());
-    let c3 = two * vs * &sq * &d1 + &(four * &b * &d2);
+    let c3 = two * varsigma * &sq * &d1 + &(four * &b * &d2);
     [c0, c1, c2, c3, c4]
 }
 
 /// The circle's radius. Printed: ε a √(c₀ + c₁a + c₂a² + c₃a³ + c₄a⁴) / (2 det(a²I+A²));
 /// corrected: ε a √c₄ / (2 √det(a²I+A²)), i.e. c₁ = c₃ = 0 and
 /// c₂ = c₄ (β₁·PPᵀβ₁ + β₂·PPᵀβ₂) (c₀ and c₄ as printed).
-pub fn radius<R: Real>(d: &Derived<R>, a: &R, vs: &R, eps: &R, corrected: bool) -> R {
+pub fn radius<R: Real>(d: &Derived<R>, a: &R, varsigma: &R, eps: &R, corrected: bool) -> R {
     let am = &d.a_matrix;
     let det = am.mul_mat(am).add_identity(&(a.clone() * a)).det();
-    let c = radius_coefficients(d, vs);
+    let c = radius_coefficients(d, varsigma);
     let two = a.like(2.0);
     if corrected {
         return eps.clone() * a * &c[4].sqrt() / &(two * &det.sqrt());
@@ -335,9 +335,9 @@ pub fn radius<R: Real>(d: &Derived<R>, a: &R, vs: &R, eps: &R, corrected: bool) 
 
 /// The stable-family element e⁽⁰⁾(τ) = E₀(τ): columns
 /// cos τ β₁ + ς sin τ β₂, −sin τ β₁ + ς cos τ β₂, ςβ₀.
-pub fn e0_frame<R: Real>(d: &Derived<R>, tau: &R, vs: &R) -> Mat3<R> {
+pub fn e0_frame<R: Real>(d: &Derived<R>, tau: &R, varsigma: &R) -> Mat3<R> {
     let (s, c) = (tau.sin(), tau.cos());
-    let e1 = d.beta[1].scale(&c).axpy(&(vs.clone() * &s), &d.beta[2]);
-    let e2 = d.beta[1].scale(&(-s)).axpy(&(vs.clone() * &c), &d.beta[2]);
-    Mat3::from_cols(&e1, &e2, &d.beta[0].scale(vs))
+    let e1 = d.beta[1].scale(&c).axpy(&(varsigma.clone() * &s), &d.beta[2]);
+    let e2 = d.beta[1].scale(&(-s)).axpy(&(varsigma.clone() * &c), &d.beta[2]);
+    Mat3::from_cols(&e1, &e2, &d.beta[0].scale(varsigma))
 }

@@ -233,19 +233,19 @@ pub fn rhs_expansion(plus: bool) -> Outcome {
     // linear in P and in the frame: any matrix and any three vectors
     let pm = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| v(p_entry(i, j)))));
     let es: [Vec3<Sym>; 3] = std::array::from_fn(|j| Vec3(std::array::from_fn(|k| v(c_entry(j, k)))));
-    let (e, vs, cpsi) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::C_PSI));
+    let (e, varsigma, cpsi) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::C_PSI));
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
     let b = es[0].scale(&(e.clone() * &ct)).axpy(&(e.clone() * &st), &es[1]).axpy(&cpsi, &es[2]);
     let omega = pm.mul_vec(&b);
     let half_e2 = e.clone() * &e * &Sym::frac(1, 2);
-    let c2 = if plus { -(vs.clone() * &half_e2) } else { vs.clone() * &half_e2 };
+    let c2 = if plus { -(varsigma.clone() * &half_e2) } else { varsigma.clone() * &half_e2 };
     let r = es[0].scale(&ct).axpy(&st, &es[1]);
     let (pe3, pr1) = (pm.mul_vec(&es[2]), pm.mul_vec(&r));
-    let coef = cpsi.clone() - &(vs.clone() - &c2);
+    let coef = cpsi.clone() - &(varsigma.clone() - &c2);
     let mut rem = Vec::new();
     for ei in &es {
         let exact = ei.cross(&omega);
-        let pred = pe3.cross(ei).scale(&(-vs.clone())).axpy(&(-e.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei));
+        let pred = pe3.cross(ei).scale(&(-varsigma.clone())).axpy(&(-e.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei));
         rem.extend(exact.sub(&pred).sub(&pe3.cross(ei).scale(&(-coef.clone()))).0);
     }
     c.zero("exact − expanded + (cos ψ − ς(1 ∓ ε²/2))(Pe₃)×eᵢ", &rem);
@@ -270,8 +270,8 @@ pub fn field_magnetic_frame(plus: bool) -> Outcome {
 pub fn zeroth_sol(corrected: bool) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
-    let (e, vs, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
-    let base = small_psi::e0_frame(&d, &phi(), &vs);
+    let (e, varsigma, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
+    let base = small_psi::e0_frame(&d, &phi(), &varsigma);
     let dbase = Mat3(base.0.clone().map(|row| row.map(|x| x.derive(&d_phi(&int(1))))));
     let exact = base.add(&dbase.scale(&(e.clone() * &t1)));
     let (s1, c1) = if corrected {
@@ -279,8 +279,8 @@ pub fn zeroth_sol(corrected: bool) -> Outcome {
     } else {
         (v(Var::THETA).sin(), v(Var::THETA).cos())
     };
-    let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(vs.clone() * &c1), &d.beta[2]);
-    let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(vs.clone() * &s1)), &d.beta[2]);
+    let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(varsigma.clone() * &c1), &d.beta[2]);
+    let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(varsigma.clone() * &s1)), &d.beta[2]);
     let mut rem = Vec::new();
     for (j, dj) in [(0usize, d1), (1, d2)] {
         let p = base.col(j).axpy(&e, &dj);
@@ -302,23 +302,23 @@ pub fn zeroth_sol(corrected: bool) -> Outcome {
 pub fn first_order_eq(corrected: bool) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
-    let (e, vs, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
-    let e0 = small_psi::e0_frame(&d, &phi(), &vs);
+    let (e, varsigma, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
+    let e0 = small_psi::e0_frame(&d, &phi(), &varsigma);
     let de0 = Mat3(e0.0.clone().map(|row| row.map(|x| x.derive(&d_phi(&int(1))))));
-    c.zero("∂_τE₀ E₀ᵀ − [ςβ₀×]", &mat_diff(&de0.mul_mat(&e0.transpose()), &d.beta[0].scale(&vs).cross_matrix()));
+    c.zero("∂_τE₀ E₀ᵀ − [ςβ₀×]", &mat_diff(&de0.mul_mat(&e0.transpose()), &d.beta[0].scale(&varsigma).cross_matrix()));
     let u = d.beta[1].scale(&v(Var::U1)).axpy(&v(Var::U2), &d.beta[2]);
     let frame = e0.add(&u.cross_matrix().mul_mat(&e0).add(&de0.scale(&t1)).scale(&e));
     let es = cols(&frame);
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
-    let cpsi = vs.clone() * &(int(1) - &(e.clone() * &e * &Sym::frac(1, 2)));
+    let cpsi = varsigma.clone() * &(int(1) - &(e.clone() * &e * &Sym::frac(1, 2)));
     let b = es[0].scale(&(e.clone() * &ct)).axpy(&(e.clone() * &st), &es[1]).axpy(&cpsi, &es[2]);
     let xi = d.p.mul_vec(&b).neg();
     // φ = θ + τ⁽⁰⁾: cos φ, sin φ by the addition theorem
     let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
     let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
     let sin_phi = st * &cp + &(ct * &sp);
-    let n = d.beta[1].scale(&cos_phi).axpy(&(vs.clone() * &sin_phi), &d.beta[2]);
-    let f = if corrected { int(-1) } else { -vs.clone() };
+    let n = d.beta[1].scale(&cos_phi).axpy(&(varsigma.clone() * &sin_phi), &d.beta[2]);
+    let f = if corrected { int(-1) } else { -varsigma.clone() };
     let rhs = d.p.mul_vec(&u.cross(&d.beta[0])).scale(&f).sub(&d.p.mul_vec(&n));
     let xi1: Vec<Sym> = xi.0.iter().map(|x| x.coeff(Var::EPS, 1).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))).collect();
     let xi0: Vec<Sym> = xi.0.iter().map(|x| x.coeff(Var::EPS, 0).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))).collect();
@@ -367,8 +367,8 @@ type FirstOrderResidual = (Vec<Sym>, Sym, (Sym, Sym));
 
 fn first_order_residual(corrected_tau: bool) -> Result<FirstOrderResidual, String> {
     let d = a_level();
-    let (a, vs) = (v(Var::A), v(Var::VARSIGMA));
-    let fo = small_psi::FirstOrder::new(&d, &a, &vs).ok_or("a²I + A² singular")?;
+    let (a, varsigma) = (v(Var::A), v(Var::VARSIGMA));
+    let fo = small_psi::FirstOrder::new(&d, &a, &varsigma).ok_or("a²I + A² singular")?;
     let uu = fo.u(&phi());
     let u = d.beta[1].scale(&uu[0]).axpy(&uu[1], &d.beta[2]);
     let dt = d_phi(&a);
@@ -376,8 +376,8 @@ fn first_order_residual(corrected_tau: bool) -> Result<FirstOrderResidual, Strin
     let (t1, t2) = small_psi::tau_tilde(&d, &fo, corrected_tau);
     let tau1 = t1.clone() * &phi().cos() + &(t2.clone() * &phi().sin());
     let dtau = tau1.derive(&dt);
-    let n = d.beta[1].scale(&phi().cos()).axpy(&(vs.clone() * &phi().sin()), &d.beta[2]);
-    let lhs = d.beta[0].scale(&(vs.clone() * &dtau)).add(&du);
+    let n = d.beta[1].scale(&phi().cos()).axpy(&(varsigma.clone() * &phi().sin()), &d.beta[2]);
+    let lhs = d.beta[0].scale(&(varsigma.clone() * &dtau)).add(&du);
     let rhs = d.p.mul_vec(&u.cross(&d.beta[0])).neg().sub(&d.p.mul_vec(&n));
     let r = lhs.sub(&rhs);
     Ok((vec![r.0[1].clone(), r.0[2].clone()], r.0[0].clone(), (t1, t2)))
@@ -480,8 +480,8 @@ pub fn circle(centre_claim: bool, corrected: bool) -> Outcome {
     circle_lemmas(&mut c);
     c.set_a_level();
     let d = a_symmetric();
-    let (a, vs, e) = (v(Var::A), v(Var::VARSIGMA), v(Var::EPS));
-    let Some(fo) = small_psi::FirstOrder::new(&d, &a, &vs) else {
+    let (a, varsigma, e) = (v(Var::A), v(Var::VARSIGMA), v(Var::EPS));
+    let Some(fo) = small_psi::FirstOrder::new(&d, &a, &varsigma) else {
         return Outcome { failure: Some("a²I + A² singular".into()), ..Default::default() };
     };
     let m = small_psi::m_first(&fo, &phi(), &e);
@@ -494,7 +494,7 @@ pub fn circle(centre_claim: bool, corrected: bool) -> Outcome {
         let [cx, cy] = small_psi::centre(&d, &a, &e, corrected);
         c.order("centre − ⟨Qᵀm⊥⟩_φ", &[cx - &x0, cy - &y0], Var::EPS, 2);
     } else {
-        let r = small_psi::radius(&d, &a, &vs, &e, corrected);
+        let r = small_psi::radius(&d, &a, &varsigma, &e, corrected);
         if corrected {
             c.zero("|Qᵀm⊥ − ⟨Qᵀm⊥⟩|² − r² (every φ)", &[true_r2 - &r.sqr()]);
         } else {
@@ -626,7 +626,7 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     d.p = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| if j == 0 { z.clone() } else { v(c_entry(j, i)) })));
     // (c₂ᵢ, c₃ᵢ) are the columns Pβ₁, Pβ₂
     let tr = |m: Mat3<Sym>| Mat3(m.0.map(|row| row.map(|x| x.truncate(Var::EPS, 2))));
-    let (e, vs) = (v(Var::EPS), v(Var::VARSIGMA));
+    let (e, varsigma) = (v(Var::EPS), v(Var::VARSIGMA));
     let inplane = |x: Var, y: Var| d.beta[1].scale(&v(x)).axpy(&v(y), &d.beta[2]);
     let (u1, u2) = (inplane(Var::U1, Var::U2), inplane(Var::V1, Var::V2));
     let k = second_order_symbol;
@@ -636,7 +636,7 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     let half = Sym::frac(1, 2);
     let dd = d_phi(&int(1));
     let dm = |m: &Mat3<Sym>| Mat3(m.0.clone().map(|row| row.map(|x| x.derive(&dd))));
-    let e0 = small_psi::e0_frame(&d, &phi(), &vs);
+    let e0 = small_psi::e0_frame(&d, &phi(), &varsigma);
     let (e0p, e0pp) = (dm(&e0), dm(&dm(&e0)));
     let delta = e.clone() * &t1 + &(e2.clone() * &t2);
     let ddelta = e.clone() * &dt1 + &(e2.clone() * &dt2);
@@ -652,26 +652,26 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     let xi = axial(&tr(dframe.mul_mat(&frame.transpose())));
     let xi2 = coeff_vec(&xi, 2);
     let b0 = &d.beta[0];
-    let lhs_true = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(vs.clone() * &dt2))).add(&u1.cross(b0).scale(&(vs.clone() * &dt1)));
+    let lhs_true = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(varsigma.clone() * &dt2))).add(&u1.cross(b0).scale(&(varsigma.clone() * &dt1)));
     // −P B at O(ε²)
     let es = cols(&frame);
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
-    let cpsi = vs.clone() * &(int(1) - &(e2.clone() * &half));
+    let cpsi = varsigma.clone() * &(int(1) - &(e2.clone() * &half));
     let b = es[0].scale(&(e.clone() * &ct)).axpy(&(e.clone() * &st), &es[1]).axpy(&cpsi, &es[2]);
     let pb2 = coeff_vec(&d.p.mul_vec(&b).neg(), 2);
     let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
     let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
     let sin_phi = st * &cp + &(ct * &sp);
-    let nprime = d.beta[1].scale(&(-sin_phi.clone())).axpy(&(vs.clone() * &cos_phi), &d.beta[2]);
+    let nprime = d.beta[1].scale(&(-sin_phi.clone())).axpy(&(varsigma.clone() * &cos_phi), &d.beta[2]);
     let rhs_true = d.p.mul_vec(&nprime).scale(&(-t1.clone())).sub(&d.p.mul_vec(&u2.cross(b0)));
     if corrected {
         c.zero("O(ε²) angular velocity − (u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀)", &diff(&xi2, &lhs_true));
         c.zero("O(ε²) part of −P B − (−τ⁽¹⁾P n′(φ) − P(u⁽²⁾×β₀))", &diff(&pb2, &rhs_true));
         second_order_solution(&mut c);
     } else {
-        let lhs_p = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(vs.clone() * &dt2))).add(&u1.cross(b0).scale(&(vs.clone() * &t1)));
+        let lhs_p = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(varsigma.clone() * &dt2))).add(&u1.cross(b0).scale(&(varsigma.clone() * &t1)));
         let inner = u2.cross(b0).add(&u1.cross(&u1.cross(b0)).scale(&half));
-        let rhs_p = d.p.mul_vec(&inner).scale(&(-vs.clone())).sub(&d.p.mul_vec(&u1.cross(&d.beta[1]).scale(&cos_phi).add(&u1.cross(&d.beta[2]).scale(&(vs.clone() * &sin_phi)))));
+        let rhs_p = d.p.mul_vec(&inner).scale(&(-varsigma.clone())).sub(&d.p.mul_vec(&u1.cross(&d.beta[1]).scale(&cos_phi).add(&u1.cross(&d.beta[2]).scale(&(varsigma.clone() * &sin_phi)))));
         let printed = lhs_p.sub(&rhs_p);
         let truth = xi2.sub(&pb2);
         c.zero("(left − right)(printed) − (O(ε²) angular velocity − O(ε²) part of −P B)", &diff(&printed, &truth));
@@ -689,7 +689,7 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
 pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
-    let (e, vs) = (v(Var::EPS), v(Var::VARSIGMA));
+    let (e, varsigma) = (v(Var::EPS), v(Var::VARSIGMA));
     let inplane = |x: Var, y: Var| d.beta[1].scale(&v(x)).axpy(&v(y), &d.beta[2]);
     let (u1, u2) = (inplane(Var::U1, Var::U2), inplane(Var::V1, Var::V2));
     let (t1, t2) = (v(Var::TAU1), v(second_order_symbol(5)));
@@ -697,7 +697,7 @@ pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
     let half = Sym::frac(1, 2);
     let dd = d_phi(&int(1));
     let dm = |m: &Mat3<Sym>| Mat3(m.0.clone().map(|row| row.map(|x| x.derive(&dd))));
-    let e0 = small_psi::e0_frame(&d, &phi(), &vs);
+    let e0 = small_psi::e0_frame(&d, &phi(), &varsigma);
     let (e0p, e0pp) = (dm(&e0), dm(&dm(&e0)));
     let delta = e.clone() * &t1 + &(e2.clone() * &t2);
     let h = u1.scale(&e).add(&u2.scale(&e2)).cross_matrix();
@@ -718,10 +718,10 @@ pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
     let cth = cc.clone() - &(dl.clone() * &ss) - &(dl2.clone() * &cc);
     let sth = ss.clone() + &(dl * &cc) - &(dl2 * &ss);
     let (a1, a2, b1, b2) = (v(Var::U1), v(Var::U2), v(Var::V1), v(Var::V2));
-    let mut vec = Vec3([-(e.clone() * &a2), vs.clone() * &e * &a1, vs.clone()]);
+    let mut vec = Vec3([-(e.clone() * &a2), varsigma.clone() * &e * &a1, varsigma.clone()]);
     if order > 2 {
         let sq = (a1.clone() * &a1 + &(a2.clone() * &a2)) * &half;
-        vec = vec.add(&Vec3([-(e2.clone() * &b2), vs.clone() * &e2 * &b1, -(vs.clone() * &e2 * &sq)]));
+        vec = vec.add(&Vec3([-(e2.clone() * &b2), varsigma.clone() * &e2 * &b1, -(varsigma.clone() * &e2 * &sq)]));
     }
     let pred = rot(&cth, &sth, &vec);
     c.order("Qᵀm(formula) − R₃ᵀ(at)Eᵀβ₀", &diff(&pred, &exact), Var::EPS, order);
@@ -739,8 +739,8 @@ fn second_order_solution(c: &mut Checker) {
     let mut d = a_level();
     d.a_matrix.0[1][0] = d.a_matrix.0[0][1].clone();
     d.p.0[2][2] = -d.a_matrix.0[1][0].clone();
-    let (a, vs) = (v(Var::A), v(Var::VARSIGMA));
-    let Some(so) = small_psi::SecondOrder::new(&d, &a, &vs) else {
+    let (a, varsigma) = (v(Var::A), v(Var::VARSIGMA));
+    let Some(so) = small_psi::SecondOrder::new(&d, &a, &varsigma) else {
         c.zero("SecondOrder::new (A or A² + 4a² singular)", &[Sym::poisoned("singular")]);
         return;
     };
@@ -755,18 +755,18 @@ fn second_order_solution(c: &mut Checker) {
     let u2 = emb(&so.u2(&ph));
     let du2 = derive_vec(&u2, &dt);
     let b0 = &d.beta[0];
-    let nprime = d.beta[1].scale(&(-ph.sin())).axpy(&(vs.clone() * &ph.cos()), &d.beta[2]);
+    let nprime = d.beta[1].scale(&(-ph.sin())).axpy(&(varsigma.clone() * &ph.cos()), &d.beta[2]);
     let half = Sym::frac(1, 2);
     // right side minus the left side's terms other than u̇⁽²⁾ and ςτ̇⁽²⁾β₀
     let rest = d.p.mul_vec(&nprime).scale(&(-tau1.clone())).sub(&d.p.mul_vec(&u2.cross(b0)))
         .sub(&u1.cross(&du1).scale(&half))
-        .sub(&u1.cross(b0).scale(&(vs.clone() * &dtau1)));
+        .sub(&u1.cross(b0).scale(&(varsigma.clone() * &dtau1)));
     c.zero("u̇⁽²⁾ − (β₁, β₂ components of the corrected equation)", &[du2.0[1].clone() - &rest.0[1], du2.0[2].clone() - &rest.0[2]]);
     let f = so.forcing_at(&d, &ph);
     let au2 = d.a_matrix.mul_vec(&so.u2(&ph));
     c.zero("forcing_at − (u̇⁽²⁾ + A u⁽²⁾)", &[f[0].clone() - &(du2.0[1].clone() + &au2[0]), f[1].clone() - &(du2.0[2].clone() + &au2[1])]);
     // ςτ̇⁽²⁾ = β₀ component of `rest` (u̇⁽²⁾ ⊥ β₀): d₂ = ⟨τ̇⁽²⁾⟩
-    let dtau2 = vs.clone() * &rest.0[0];
+    let dtau2 = varsigma.clone() * &rest.0[0];
     match dtau2.average(Var::C_PHI, Var::S_PHI) {
         Some(m) => c.zero("d₂ − ⟨τ̇⁽²⁾⟩_φ", &[so.drift.clone() - &m]),
         None => c.zero("⟨τ̇⁽²⁾⟩", &[Sym::poisoned("average")]),

@@ -25,7 +25,7 @@
 use crate::classify::{Behaviour, classify};
 use crate::figures::{Figure, Panel, Series, Style};
 use crate::dynamics::Model;
-use crate::equilibria::newton;
+use crate::fixed_points::newton;
 use crate::error::IntegrationError;
 use crate::linalg::{Mat3, Vec3};
 use crate::period::PeriodOptions;

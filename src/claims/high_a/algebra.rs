@@ -19,13 +19,13 @@ pub(super) static G1_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for G1 {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let (mut pred, mut meas) = (Vec::new(), Vec::new());
         for cs in cases(sim, pt.psi, 4, 2)? {
             pred.extend(g1_printed(&cs.d.p, &cs.params, &cs.c).0);
             meas.extend(g1_quadrature(&cs.d.p, &cs.params, &cs.c, QUAD_NODES).0);
         }
-        Ok(Raw::vector(pred, meas).with_note(format!(
+        Ok(Comparison::vector(pred, meas).with_note(format!(
             "8 frames × 3 components; quadrature with {QUAD_NODES} uniform nodes (exact for degree ≤ {})",
             QUAD_NODES - 1
         )))
@@ -68,13 +68,13 @@ pub fn u1_residuals<R: Real>(cs: &Case<R>, n: usize) -> [R; 3] {
 }
 
 impl Measure for U1 {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let mut meas = Vec::new();
         for cs in cases(sim, pt.psi, 4, 2)? {
             meas.extend(u1_residuals(&cs, QUAD_NODES));
         }
         let zero = sim.num(0.0);
-        Ok(Raw::vector(vec![zero; meas.len()], meas)
+        Ok(Comparison::vector(vec![zero; meas.len()], meas)
             .with_note("per frame: max residual of (highaexp) at the nodes, |⟨u⁽¹⁾⟩|, |u⁽¹⁾(T₀+2π) − u⁽¹⁾(T₀)|"))
     }
 }
@@ -98,7 +98,7 @@ pub(super) static G2_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for G2 {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let (mut pred, mut meas) = (Vec::new(), Vec::new());
         let cs = cases(sim, pt.psi, 4, 2)?;
         for c in &cs {
@@ -109,7 +109,7 @@ impl Measure for G2 {
             pred.extend(g2_fasbetas_printed(&c.d, &c.params).0);
             meas.extend(g2_quadrature(&c.d.p, &c.params, &c.f(), QUAD_NODES).0);
         }
-        Ok(Raw::vector(pred, meas).with_note(format!(
+        Ok(Comparison::vector(pred, meas).with_note(format!(
             "first 24: 8 random frames (closed form vs quadrature); last 24: the frames f(τ) of (fasbetas) (printed value vs quadrature); {QUAD_NODES} nodes"
         )))
     }
@@ -134,7 +134,7 @@ pub(super) static XEQ_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for XEquilibrium {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let (mut pred, mut meas) = (Vec::new(), Vec::new());
         for c in cases(sim, pt.psi, 2, 1)? {
             let f = c.f();
@@ -151,7 +151,7 @@ impl Measure for XEquilibrium {
             pred.extend([x.dot(&f[0]), x.dot(&f[1])]);
             meas.extend(x_components_printed(&c.d, &c.params, &f, &g2));
         }
-        Ok(Raw::vector(pred, meas).with_note(
+        Ok(Comparison::vector(pred, meas).with_note(
             "per case: x solved (3), x by P⁺ (3) vs printed x; ẋ₁, ẋ₂ at printed x vs 0; printed [x₁, x₂] vs printed x·f₁, x·f₂",
         ))
     }
@@ -172,7 +172,7 @@ pub(super) static TAU1_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Tau1 {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let (mut pred, mut meas) = (Vec::new(), Vec::new());
         for c in cases(sim, pt.psi, 4, 2)? {
             let f = c.f();
@@ -182,6 +182,6 @@ impl Measure for Tau1 {
             pred.push(tau1_printed(&c.d, &c.params));
             meas.push(c.params.varsigma() * &v.cross(&f[0]).dot(&f[1]));
         }
-        Ok(Raw::vector(pred, meas).with_note("8 cases (random τ, both signs of cos ψ)"))
+        Ok(Comparison::vector(pred, meas).with_note("8 cases (random τ, both signs of cos ψ)"))
     }
 }

@@ -23,7 +23,7 @@ pub(super) static ALIGN_INFO: ClaimInfo = ClaimInfo {
 pub(super) const ALIGN_PSI: f64 = PI - 0.5;
 
 impl Measure for Alignment {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let q0 = Mat3::identity(sim.prec());
@@ -34,7 +34,7 @@ impl Measure for Alignment {
             worst = worst.max_of(angle(&q.col(2), &target));
         }
         let w = worst.to_f64();
-        Ok(Raw::scalar(sim.num(0.0), worst).with_note(format!("after t = {t_tr:.1}; a·angle = {:.5}", w * pt.a)))
+        Ok(Comparison::scalar(sim.num(0.0), worst).with_note(format!("after t = {t_tr:.1}; a·angle = {:.5}", w * pt.a)))
     }
 }
 
@@ -68,7 +68,7 @@ pub(super) static MISMATCH_INFO: ClaimInfo = ClaimInfo {
 pub(super) const MISMATCH_PSI: f64 = 1.0;
 
 impl Measure for Mismatch {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let p = &model.params;
@@ -83,6 +83,6 @@ impl Measure for Mismatch {
         let x_meas = f[2].cross(&e3.sub(&f[2])).scale(&p.a);
         let g2 = g2_printed(&d.p, p, &f);
         let x = x_printed(d, p, &f, &g2);
-        Ok(Raw::vector(x.0.to_vec(), x_meas.0.to_vec()).with_note(format!("after t = {t_tr:.1}, τ = {:.4}", tau.to_f64())))
+        Ok(Comparison::vector(x.0.to_vec(), x_meas.0.to_vec()).with_note(format!("after t = {t_tr:.1}, τ = {:.4}", tau.to_f64())))
     }
 }

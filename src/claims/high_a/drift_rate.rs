@@ -63,13 +63,13 @@ pub(super) fn orthonormalised<R: Real>(q: &Mat3<R>) -> Mat3<R> {
 }
 
 impl Measure for DriftRate {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let pred = tau1_printed(&sim.d, &model.params) / &model.params.a;
         if pt.a >= crate::tolerances::DRIFT_MULTISCALE_A_MIN {
             // a-independent cost: the transient by stroboscopic averaging, the orbit by Newton
             let (o, sam) = crate::multiscale::drift_rate_multiscale(sim, &model, ORBIT_FIT_PERIODS)?;
-            return Ok(Raw::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(
+            return Ok(Comparison::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(
                 "transient to t = {:.1} by stroboscopic averaging ({} macro steps, {} field turns integrated of {}, state error ≤ {:.1e}); periodic orbit by Newton on the return map ({} steps, residual {:.1e}); {} section crossings; slope ± {:.1e} (fit)",
                 sam.t, sam.macro_steps, sam.micro_periods, sam.periods, sam.error_estimate, o.iterations, o.residual, o.crossings, o.slope_stderr
             )));
@@ -86,7 +86,7 @@ impl Measure for DriftRate {
             let q_tr = crate::dynamics::Form::rotation(&form, &t_tr, st.y());
             let q_star = orthonormalised(&Mat3::from_f64(q_tr.0, sim.prec()));
             let o = orbit_drift(sim, &model, &q_star, ORBIT_FIT_PERIODS)?;
-            return Ok(Raw::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(
+            return Ok(Comparison::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(
                 "periodic orbit by Newton on the return map ({} steps, residual {:.1e}) from the f64 state at t = {t_tr:.1}; {} section crossings; T_Q = {}; slope ± {:.1e} (fit)",
                 o.iterations,
                 o.residual,
@@ -97,7 +97,7 @@ impl Measure for DriftRate {
         }
         let window = drift_window(&sim.d, pt.a, pt.psi);
         let fit = drift_fit(sim, &model, window, Sampling::Section)?;
-        Ok(Raw::scalar(pred, sim.num(0.0) + &R::from_f64(fit.slope, sim.prec()))
+        Ok(Comparison::scalar(pred, sim.num(0.0) + &R::from_f64(fit.slope, sim.prec()))
             .with_own_error(fit.slope_stderr)
             .with_note(format!(
                 "{} section samples on t ∈ [{:.1}, {:.1}]; slope {:.6e} ± {:.1e} (fit), rms residual {:.1e} rad",

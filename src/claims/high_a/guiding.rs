@@ -29,7 +29,7 @@ pub(super) static GUIDE_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for GuidingSystem {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let (s1, s2) = (d.sigma1.to_f64(), d.sigma2.to_f64());
@@ -69,7 +69,7 @@ impl Measure for GuidingSystem {
                 lead = lead.max(u.cross(&c[i]).norm() / pt.a);
             }
         }
-        Ok(Raw::scalar(sim.num(lead), dist_r).with_own_error((dist - dist_coarse).abs()).with_note(format!(
+        Ok(Comparison::scalar(sim.num(lead), dist_r).with_own_error((dist - dist_coarse).abs()).with_note(format!(
             "t ≤ {t_end:.1} ({n} samples), largest distance at t = {t_worst:.2}; a·D = {:.4}",
             dist * pt.a
         )))

@@ -32,7 +32,7 @@ pub(super) fn q0_near_minus_beta0<R: Real>(d: &Derived<R>, model: &Model<R>, off
 }
 
 impl Measure for InnerAlignment {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let q0 = q0_near_minus_beta0(d, &model, 1e-2);
@@ -50,7 +50,7 @@ impl Measure for InnerAlignment {
             let ang = bb.cross(&d.beta[0]).norm().atan2(&bb.dot(&d.beta[0]));
             worst = worst.max_of(ang);
         }
-        Ok(Raw::scalar(sim.num(0.0), worst).with_note(format!("B(0) at {start_angle:.4} rad from β₀ (10⁻² from −β₀)")))
+        Ok(Comparison::scalar(sim.num(0.0), worst).with_note(format!("B(0) at {start_angle:.4} rad from β₀ (10⁻² from −β₀)")))
     }
 }
 
@@ -70,7 +70,7 @@ pub(super) static PB1_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Pb1 {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let t_tr = transient::inner_layer(d, sim.prec());
@@ -84,7 +84,7 @@ impl Measure for Pb1 {
             pred.extend(pb1_formula(d, &model.params, &lam).0);
             meas.extend(m.0);
         }
-        Ok(Raw::vector(pred, meas).with_stride(3))
+        Ok(Comparison::vector(pred, meas).with_stride(3))
     }
 }
 
@@ -105,7 +105,7 @@ pub(super) static LAMBDA_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for LambdaOde {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let (c, k) = c_k(d, &model.params);
@@ -125,6 +125,6 @@ impl Measure for LambdaOde {
             pred.push(model.params.cos_psi.clone());
             meas.push(q.col(2).dot(&d.beta[0]));
         }
-        Ok(Raw::vector(pred, meas).with_stride(2))
+        Ok(Comparison::vector(pred, meas).with_stride(2))
     }
 }

@@ -19,10 +19,10 @@ pub(super) static PERIOD_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Period {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let (t, spread) = measured_period(sim, &model)?;
-        Ok(Raw::scalar(period_formula(&sim.d, &model.params), t).with_own_error(spread))
+        Ok(Comparison::scalar(period_formula(&sim.d, &model.params), t).with_own_error(spread))
     }
 }
 
@@ -76,13 +76,13 @@ pub fn period_integral<R: Real>(d: &Derived<R>, p: &crate::dynamics::Params<R>) 
 }
 
 impl Measure for PeriodIntegral {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let pr = &model.params;
         let d = &sim.d;
         let closed = period_formula(d, pr) * &pr.a;
         let pred = if self.corrected { closed * &pr.cos_psi.signum_like() } else { closed };
-        Ok(Raw::scalar(pred, period_integral(d, pr)))
+        Ok(Comparison::scalar(pred, period_integral(d, pr)))
     }
 }
 
@@ -130,10 +130,10 @@ pub(super) static INF_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for InfinitePeriod {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let (t, spread) = measured_period(sim, &model)?;
-        Ok(Raw::scalar(period_formula(&sim.d, &model.params), t).with_own_error(spread))
+        Ok(Comparison::scalar(period_formula(&sim.d, &model.params), t).with_own_error(spread))
     }
 }
 
@@ -183,7 +183,7 @@ pub(super) static PEB_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for PaperErrorBounds {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let (_, bound, _, _) = PAPER_BOUNDS
             .iter()
             .find(|b| (b.0 - pt.a).abs() < 1e-12)
@@ -194,7 +194,7 @@ impl Measure for PaperErrorBounds {
         let pred = period_formula(&sim.d, &model.params);
         let rel = ((pred - &t) / &t).abs();
         let rel_err = spread / t.to_f64();
-        Ok(Raw::scalar(sim.num(bound), rel).with_own_error(rel_err))
+        Ok(Comparison::scalar(sim.num(bound), rel).with_own_error(rel_err))
     }
 }
 

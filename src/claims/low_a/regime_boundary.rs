@@ -45,7 +45,7 @@ impl RegimeBoundary {
 }
 
 impl Measure for RegimeBoundary {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let iota = d.iota.to_f64();
@@ -57,7 +57,7 @@ impl Measure for RegimeBoundary {
         let b = classify(sim, &model, &Mat3::identity(sim.prec()), t_settle, t_search)?;
         let pred = self.predicted(iota, pt.psi);
         let zero = sim.num(0.0);
-        let mut raw = Raw::scalar(zero.clone(), zero);
+        let mut raw = Comparison::scalar(zero.clone(), zero);
         raw.labels = Some(Labels::new(pred, Observed::from_label(b.label())));
         raw.note = Some(match &b {
             crate::classify::Behaviour::Periodic { period, .. } => format!("period {period:.6e}"),
@@ -124,7 +124,7 @@ pub(super) static EQ_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Equilibrium {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let pr = &model.params;
@@ -151,7 +151,7 @@ impl Measure for Equilibrium {
             pred.push(sim.num(sign));
             meas.push(sim.num(if max_re < 0.0 { -1.0 } else { 1.0 }));
         }
-        Ok(Raw::vector(pred, meas).with_stride(2).with_note(notes.join("; ")))
+        Ok(Comparison::vector(pred, meas).with_stride(2).with_note(notes.join("; ")))
     }
 }
 

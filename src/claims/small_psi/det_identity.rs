@@ -63,7 +63,7 @@ pub fn identity_swimmers() -> Vec<Swimmer> {
 }
 
 impl Measure for DetIdentity {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let prec = sim.prec();
         let mut ds = vec![sim.d.clone()];
         for sw in identity_swimmers() {
@@ -82,7 +82,7 @@ impl Measure for DetIdentity {
             pred.push(d.sigma1.clone() * &d.sigma2 * &d.cos_iota);
             meas.push(am.det());
         }
-        Ok(Raw::vector(pred, meas).with_note(format!(
+        Ok(Comparison::vector(pred, meas).with_note(format!(
             "per swimmer (this one and {IDENTITY_SWIMMERS} random): det(a²I+A²) vs (σ₁σ₂cos ι)² + a² tr A² + a⁴; A₁₂ − A₂₁ vs 0; det A vs σ₁σ₂ cos ι"
         )))
     }

@@ -63,7 +63,7 @@ pub(super) static RHSC_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for RhsExpansion {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let eps = eps_of(pt);
         let d = &sim.d;
         let mut pred = Vec::new();
@@ -71,9 +71,9 @@ impl Measure for RhsExpansion {
         for psi in both_psi(eps) {
             let model = sim.model(pt.a, psi)?;
             let pr = &model.params;
-            let (e, vs) = (pr.sin_psi.clone(), pr.varsigma());
+            let (e, varsigma) = (pr.sin_psi.clone(), pr.varsigma());
             let half_e2 = e.clone() * &e * &e.like(0.5);
-            let c2 = if self.corrected { vs.clone() * &half_e2 } else { -(vs.clone() * &half_e2) };
+            let c2 = if self.corrected { varsigma.clone() * &half_e2 } else { -(varsigma.clone() * &half_e2) };
             for (v, t) in FRAMES.iter().zip(TIMES) {
                 let ef = Mat3::exp_so3(&Vec3::from_f64(*v, sim.prec()));
                 let es = [ef.col(0), ef.col(1), ef.col(2)];
@@ -85,12 +85,12 @@ impl Measure for RhsExpansion {
                 let pr1 = d.p.mul_vec(&r);
                 for ei in &es {
                     meas.extend(ei.cross(&omega).0);
-                    let x = pe3.cross(ei).scale(&(-vs.clone())).axpy(&(-e.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei));
+                    let x = pe3.cross(ei).scale(&(-varsigma.clone())).axpy(&(-e.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei));
                     pred.extend(x.0);
                 }
             }
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Comparison::vector(pred, meas))
     }
 }
 
@@ -129,24 +129,24 @@ pub(super) static ZSC_INFO: ClaimInfo = ClaimInfo {
 pub(super) const TAU_PAIRS: [(f64, f64); 3] = [(0.7, 1.3), (2.9, -0.4), (-1.2, 2.2)];
 
 impl Measure for ZerothSol {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let d = &sim.d;
         let e = sim.num(eps_of(pt));
         let mut pred = Vec::new();
         let mut meas = Vec::new();
-        for vs in [1.0, -1.0] {
-            let vs = sim.num(vs);
+        for varsigma in [1.0, -1.0] {
+            let varsigma = sim.num(varsigma);
             for (t0, t1) in TAU_PAIRS {
                 let (t0, t1) = (sim.num(t0), sim.num(t1));
-                let exact = e0_frame(d, &(t0.clone() + &(e.clone() * &t1)), &vs);
-                let base = e0_frame(d, &t0, &vs);
+                let exact = e0_frame(d, &(t0.clone() + &(e.clone() * &t1)), &varsigma);
+                let base = e0_frame(d, &t0, &varsigma);
                 let (s1, c1) = if self.corrected {
                     (t1.clone() * &t0.sin(), t1.clone() * &t0.cos())
                 } else {
                     (t1.sin(), t1.cos())
                 };
-                let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(vs.clone() * &c1), &d.beta[2]);
-                let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(vs.clone() * &s1)), &d.beta[2]);
+                let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(varsigma.clone() * &c1), &d.beta[2]);
+                let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(varsigma.clone() * &s1)), &d.beta[2]);
                 for (j, dj) in [(0usize, d1), (1, d2)] {
                     let p = base.col(j).axpy(&e, &dj);
                     let x = exact.col(j);
@@ -157,7 +157,7 @@ impl Measure for ZerothSol {
                 }
             }
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Comparison::vector(pred, meas))
     }
 }
 
@@ -171,9 +171,9 @@ pub(super) const STATES2: [([f64; 2], f64); 3] = [([0.4, 0.7], -0.3), ([-1.0, 0.
 /// η = εu⁽¹⁾ + ε²u⁽²⁾, τ = τ⁽⁰⁾ + ετ⁽¹⁾ + ε²τ⁽²⁾ at time t (Ė = [ξ×]E).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn xi_exact<R: Real>(d: &Derived<R>, model: &Model<R>, t: &R, u1: &Vec3<R>, u2: &Vec3<R>, tau: &R, eps: &R) -> Vec3<R> {
-    let vs = model.params.varsigma();
+    let varsigma = model.params.varsigma();
     let eta = u1.scale(eps).axpy(&(eps.clone() * eps), u2);
-    let e = Mat3::exp_so3(&eta).mul_mat(&e0_frame(d, tau, &vs));
+    let e = Mat3::exp_so3(&eta).mul_mat(&e0_frame(d, tau, &varsigma));
     let es = [e.col(0), e.col(1), e.col(2)];
     d.p.mul_vec(&model.field_lab(t, &es)).neg()
 }
@@ -217,14 +217,14 @@ pub(super) static FOEC_INFO: ClaimInfo = ClaimInfo {
 pub(super) const TAU0: f64 = 0.45;
 
 impl Measure for FirstOrderEq {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let d = &sim.d;
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         for psi in both_psi(eps_of(pt)) {
             let model = sim.model(pt.a, psi)?;
             let pr = &model.params;
-            let (e, vs) = (pr.sin_psi.clone(), pr.varsigma());
+            let (e, varsigma) = (pr.sin_psi.clone(), pr.varsigma());
             for (u, t1, t) in STATES {
                 let u1 = in_plane(d, &[sim.num(u[0]), sim.num(u[1])]);
                 let t = sim.num(t);
@@ -233,13 +233,13 @@ impl Measure for FirstOrderEq {
                 let xi = xi_exact(d, &model, &t, &u1, &Vec3::zeros(sim.prec()), &tau, &e);
                 meas.extend(xi.scale(&(e.like(1.0) / &e)).0);
                 let phi = pr.a.clone() * &t + &tau0;
-                let n = d.beta[1].scale(&phi.cos()).axpy(&(vs.clone() * &phi.sin()), &d.beta[2]);
-                let f = if self.corrected { e.like(-1.0) } else { -vs.clone() };
+                let n = d.beta[1].scale(&phi.cos()).axpy(&(varsigma.clone() * &phi.sin()), &d.beta[2]);
+                let f = if self.corrected { e.like(-1.0) } else { -varsigma.clone() };
                 let rhs = d.p.mul_vec(&u1.cross(&d.beta[0])).scale(&f).sub(&d.p.mul_vec(&n));
                 pred.extend(rhs.0);
             }
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Comparison::vector(pred, meas))
     }
 }
 
@@ -279,7 +279,7 @@ pub(super) static SOEC_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for SecondOrderEq {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let d = &sim.d;
         let mut pred = Vec::new();
         let mut meas = Vec::new();
@@ -287,7 +287,7 @@ impl Measure for SecondOrderEq {
         for psi in both_psi(eps_of(pt)) {
             let model = sim.model(pt.a, psi)?;
             let pr = &model.params;
-            let (e, vs) = (pr.sin_psi.clone(), pr.varsigma());
+            let (e, varsigma) = (pr.sin_psi.clone(), pr.varsigma());
             for ((u, t1, t), (w, t2)) in STATES.iter().zip(STATES2) {
                 let u1 = in_plane(d, &[sim.num(u[0]), sim.num(u[1])]);
                 let u2 = in_plane(d, &[sim.num(w[0]), sim.num(w[1])]);
@@ -296,11 +296,11 @@ impl Measure for SecondOrderEq {
                 let tau0 = sim.num(TAU0);
                 let tau = tau0.clone() + &(e.clone() * &t1) + &(e.clone() * &e * &t2);
                 let phi = pr.a.clone() * &t + &tau0;
-                let n = d.beta[1].scale(&phi.cos()).axpy(&(vs.clone() * &phi.sin()), &d.beta[2]);
-                let np = d.beta[1].scale(&(-phi.sin())).axpy(&(vs.clone() * &phi.cos()), &d.beta[2]);
+                let n = d.beta[1].scale(&phi.cos()).axpy(&(varsigma.clone() * &phi.sin()), &d.beta[2]);
+                let np = d.beta[1].scale(&(-phi.sin())).axpy(&(varsigma.clone() * &phi.cos()), &d.beta[2]);
                 // first order (corrected): ςτ̇⁽¹⁾β₀ + u̇⁽¹⁾ = −P(u⁽¹⁾×β₀) − P n
                 let xi1 = d.p.mul_vec(&u1.cross(&d.beta[0])).add(&d.p.mul_vec(&n)).neg();
-                let t1dot = vs.clone() * &xi1.dot(&d.beta[0]);
+                let t1dot = varsigma.clone() * &xi1.dot(&d.beta[0]);
                 let u1xb0 = u1.cross(&d.beta[0]);
                 let xi2 = if self.corrected {
                     d.p.mul_vec(&np).scale(&(-t1.clone())).sub(&d.p.mul_vec(&u2.cross(&d.beta[0])))
@@ -309,9 +309,9 @@ impl Measure for SecondOrderEq {
                     // plus the ½u×u̇ and ςτ̇⁽¹⁾u×β₀ of the frame's angular velocity
                     let inner = u2.cross(&d.beta[0]).axpy(&half, &u1.cross(&u1xb0));
                     let b1 = u1.cross(&d.beta[1]).scale(&phi.cos());
-                    let b2 = u1.cross(&d.beta[2]).scale(&(vs.clone() * &phi.sin()));
-                    let rhs = d.p.mul_vec(&inner).scale(&(-vs.clone())).sub(&d.p.mul_vec(&b1.add(&b2)));
-                    rhs.axpy(&(-(vs.clone() * &t1)), &u1xb0).axpy(&(vs.clone() * &t1dot), &u1xb0)
+                    let b2 = u1.cross(&d.beta[2]).scale(&(varsigma.clone() * &phi.sin()));
+                    let rhs = d.p.mul_vec(&inner).scale(&(-varsigma.clone())).sub(&d.p.mul_vec(&b1.add(&b2)));
+                    rhs.axpy(&(-(varsigma.clone() * &t1)), &u1xb0).axpy(&(varsigma.clone() * &t1dot), &u1xb0)
                 };
                 // corrected: ξ₂ = u̇⁽²⁾ + ½u×u̇ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u×β₀ is the right side itself
                 pred.extend(xi2.0);
@@ -320,7 +320,7 @@ impl Measure for SecondOrderEq {
                 meas.extend(m.0);
             }
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Comparison::vector(pred, meas))
     }
 }
 
@@ -352,17 +352,17 @@ pub(super) static FIELDC_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for FieldInMagneticFrame {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         for psi in both_psi(eps_of(pt)) {
             let pr = Params::<R>::from_f64(pt.a, psi, sim.prec())?;
-            let (e, vs) = (pr.sin_psi.clone(), pr.varsigma());
+            let (e, varsigma) = (pr.sin_psi.clone(), pr.varsigma());
             let h = e.clone() * &e * &e.like(0.5);
-            let z = if self.corrected { vs.clone() - &(vs.clone() * &h) } else { vs.clone() + &(vs.clone() * &h) };
+            let z = if self.corrected { varsigma.clone() - &(varsigma.clone() * &h) } else { varsigma.clone() + &(varsigma.clone() * &h) };
             pred.extend([e.clone(), e.zero_like(), z]);
             meas.extend(pr.b().0);
         }
-        Ok(Raw::vector(pred, meas))
+        Ok(Comparison::vector(pred, meas))
     }
 }

@@ -34,7 +34,7 @@ pub(super) static LIM_LO_INFO: ClaimInfo = ClaimInfo {
 pub const LIMITS_EPS: f64 = 1e-2;
 
 impl Measure for Limits {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let o = cached_orbit(sim, pt.a, pt.psi, SAMPLES)?;
         let d = &sim.d;
         let n = o.q.len();
@@ -44,8 +44,8 @@ impl Measure for Limits {
             s += &v2_dot(&u, &u);
         }
         let rms = (s / &o.a.like(n as f64)).sqrt();
-        let pred = FirstOrder::new(d, &o.a, &o.vs).map(|f| f.rms()).unwrap_or_else(|| o.a.zero_like());
-        Ok(Raw::scalar(pred, rms).with_note("predicted: RMS of the printed u⁽¹⁾; measured: RMS of (−ς e₃·β₂, ς e₃·β₁)/ε"))
+        let pred = FirstOrder::new(d, &o.a, &o.varsigma).map(|f| f.rms()).unwrap_or_else(|| o.a.zero_like());
+        Ok(Comparison::scalar(pred, rms).with_note("predicted: RMS of the printed u⁽¹⁾; measured: RMS of (−ς e₃·β₂, ς e₃·β₁)/ε"))
     }
 }
 

@@ -59,7 +59,7 @@ use rayon::prelude::*;
 use super::regime::{OutOfRegime, eps_of, small_eps};
 use super::regime::Regime;
 use super::table::{Design, Param, Row};
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Raw};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
 use crate::dynamics::{Model, Params};
 use crate::error::ClaimError;
 use crate::fit;
@@ -93,21 +93,21 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         eps_row(true, (&ZSC_INFO, &ZS_INFO), ZerothSol { corrected: true }),
         eps_row(false, (&FOEC_INFO, &FOE_INFO), FirstOrderEq { corrected: false }),
         eps_row(true, (&FOEC_INFO, &FOE_INFO), FirstOrderEq { corrected: true }),
-        Box::new(OrbitClaim { what: What::U1 }),
-        Box::new(OrbitClaim { what: What::Tau1 { corrected: false } }),
-        Box::new(OrbitClaim { what: What::Tau1 { corrected: true } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::U1 }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::Tau1 { corrected: false } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::Tau1 { corrected: true } }),
         Box::new(Limits { large_a: true }),
         Box::new(Limits { large_a: false }),
         eps_row(false, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: false }),
         eps_row(true, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: true }),
-        Box::new(OrbitClaim { what: What::MagneticFrame }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::MagneticFrame }),
         Box::new(DetIdentity),
-        Box::new(OrbitClaim { what: What::Centre { corrected: false } }),
-        Box::new(OrbitClaim { what: What::Centre { corrected: true } }),
-        Box::new(OrbitClaim { what: What::Radius { corrected: false } }),
-        Box::new(OrbitClaim { what: What::Radius { corrected: true } }),
-        Box::new(OrbitClaim { what: What::SecondOrder { corrected: false } }),
-        Box::new(OrbitClaim { what: What::SecondOrder { corrected: true } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::Centre { corrected: false } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::Centre { corrected: true } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::Radius { corrected: false } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::Radius { corrected: true } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::SecondOrder { corrected: false } }),
+        Box::new(OrbitClaim { quantity: OrbitQuantity::SecondOrder { corrected: true } }),
         Box::new(PhaseDrift),
         eps_row(false, (&FIELDC_INFO, &FIELD_INFO), FieldInMagneticFrame { corrected: false }),
         eps_row(true, (&FIELDC_INFO, &FIELD_INFO), FieldInMagneticFrame { corrected: true }),
@@ -176,8 +176,8 @@ mod tests {
     #[test]
     fn second_order_harmonics_match_a_discrete_fourier_transform_of_the_forcing() {
         for sw in std::iter::once(Swimmer::paper_helix()).chain(identity_swimmers()) {
-            for (a, vs) in [(0.03, 1.0), (0.7, -1.0), (12.0, 1.0)] {
-                let so = SecondOrder::new(&sw.d, &a, &vs).unwrap();
+            for (a, varsigma) in [(0.03, 1.0), (0.7, -1.0), (12.0, 1.0)] {
+                let so = SecondOrder::new(&sw.d, &a, &varsigma).unwrap();
                 let n = 8;
                 let mut f = [[0.0; 2]; 3];
                 for j in 0..n {
@@ -213,14 +213,14 @@ mod tests {
     #[test]
     fn first_order_solves_its_equation() {
         let sw = Swimmer::paper_helix();
-        for (a, vs) in [(0.01, 1.0), (3.0, -1.0)] {
-            let fo = FirstOrder::new(&sw.d, &a, &vs).unwrap();
+        for (a, varsigma) in [(0.01, 1.0), (3.0, -1.0)] {
+            let fo = FirstOrder::new(&sw.d, &a, &varsigma).unwrap();
             let h = 1e-5;
             for phi in [0.2, 2.5] {
                 let up = fo.u(&(phi + h));
                 let um = fo.u(&(phi - h));
                 let du = fo.u_dot(&phi);
-                let w = [-vs * f64::sin(phi), phi.cos()];
+                let w = [-varsigma * f64::sin(phi), phi.cos()];
                 let r = sw.d.a_matrix.mul_vec(&v2_add(&fo.u(&phi), &w));
                 for i in 0..2 {
                     assert!(((up[i] - um[i]) / (2.0 * h) * a - du[i]).abs() < 1e-7);
@@ -239,13 +239,13 @@ mod tests {
         for sw in std::iter::once(Swimmer::paper_helix()).chain(identity_swimmers()) {
             let d = &sw.d;
             let c = d.cos_iota;
-            for vs in [1.0, -1.0] {
+            for varsigma in [1.0, -1.0] {
                 let a = 1e-4 * d.sigma2;
-                let so = SecondOrder::new(d, &a, &vs).unwrap();
+                let so = SecondOrder::new(d, &a, &varsigma).unwrap();
                 let low = -a / (2.0 * c * c);
                 assert!((so.drift - low).abs() < 1e-3 * low.abs(), "a → 0: {} vs {low}", so.drift);
                 let a = 1e4 * d.sigma1;
-                let so = SecondOrder::new(d, &a, &vs).unwrap();
+                let so = SecondOrder::new(d, &a, &varsigma).unwrap();
                 let high = -d.sigma1 * d.sigma2 / (2.0 * a * c);
                 assert!((so.drift - high).abs() < 1e-3 * high.abs(), "a → ∞: {} vs {high}", so.drift);
             }

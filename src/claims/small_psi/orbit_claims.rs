@@ -4,7 +4,7 @@ use super::*;
 
 /// Which quantity an [`OrbitClaim`] compares.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum What {
+pub enum OrbitQuantity {
     /// `small-psi/u1`.
     U1,
     /// `small-psi/tau1` (and `/corrected`).
@@ -34,7 +34,7 @@ pub enum What {
 /// A claim measured on sampled orbits (module docs).
 pub struct OrbitClaim {
     /// What it compares.
-    pub what: What,
+    pub quantity: OrbitQuantity,
 }
 
 pub(super) static U1_INFO: ClaimInfo = ClaimInfo {
@@ -140,34 +140,34 @@ pub const SECOND_EPS_QUICK: [f64; 4] = SECOND_EPS;
 
 impl OrbitClaim {
     fn second(&self) -> bool {
-        matches!(self.what, What::SecondOrder { .. })
+        matches!(self.quantity, OrbitQuantity::SecondOrder { .. })
     }
     fn sweep(&self) -> &'static [f64] {
         if self.second() { &SECOND_A } else { &SWEEP_A }
     }
     fn relative(&self) -> bool {
-        matches!(self.what, What::U1 | What::Tau1 { .. })
+        matches!(self.quantity, OrbitQuantity::U1 | OrbitQuantity::Tau1 { .. })
     }
 
     /// One block: (predicted, measured, note).
     fn block<R: SimReal>(&self, sim: &Sim<R>, o: &Orbit<R>) -> Result<(Vec<R>, Vec<R>, String), ClaimError> {
         let d = &sim.d;
         let n = o.q.len();
-        let fo = FirstOrder::new(d, &o.a, &o.vs).ok_or_else(|| ClaimError::Measurement {
+        let fo = FirstOrder::new(d, &o.a, &o.varsigma).ok_or_else(|| ClaimError::Measurement {
             claim: self.info().id.into(),
             reason: "a²I + A² is singular".into(),
         })?;
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         let mut note = String::new();
-        match self.what {
-            What::U1 => {
+        match self.quantity {
+            OrbitQuantity::U1 => {
                 for k in 0..n {
                     pred.extend(fo.u(&o.phi(k)));
                     meas.extend(o.u(d, k));
                 }
             }
-            What::Tau1 { corrected } => {
+            OrbitQuantity::Tau1 { corrected } => {
                 let (t1, t2) = tau_tilde(d, &fo, corrected);
                 for k in 0..n {
                     let phi = o.phi(k);
@@ -175,13 +175,13 @@ impl OrbitClaim {
                     meas.push((o.tau[k].clone() - &o.tau0[k]) / &o.eps);
                 }
             }
-            What::MagneticFrame => {
+            OrbitQuantity::MagneticFrame => {
                 for k in 0..n {
                     pred.extend(m_first(&fo, &o.phi(k), &o.eps).0);
                     meas.extend(o.m(d, k).0);
                 }
             }
-            What::Centre { .. } | What::Radius { .. } => {
+            OrbitQuantity::Centre { .. } | OrbitQuantity::Radius { .. } => {
                 let (x, y): (Vec<f64>, Vec<f64>) = (0..n)
                     .map(|k| {
                         let m = o.m(d, k);
@@ -193,18 +193,18 @@ impl OrbitClaim {
                     reason: "the circle fit failed".into(),
                 })?;
                 note = format!("Kåsa fit: centre ({:.6e}, {:.6e}), r {:.6e}, geometric RMS residual {:.2e}", c.cx, c.cy, c.r, c.residual);
-                if let What::Centre { corrected } = self.what {
+                if let OrbitQuantity::Centre { corrected } = self.quantity {
                     pred.extend(centre(d, &o.a, &o.eps, corrected));
                     meas.push(sim.num(c.cx));
                     meas.push(sim.num(c.cy));
                 }
-                if let What::Radius { corrected } = self.what {
-                    pred.push(radius(d, &o.a, &o.vs, &o.eps, corrected));
+                if let OrbitQuantity::Radius { corrected } = self.quantity {
+                    pred.push(radius(d, &o.a, &o.varsigma, &o.eps, corrected));
                     meas.push(sim.num(c.r));
                 }
             }
-            What::SecondOrder { corrected } => {
-                let so = SecondOrder::new(d, &o.a, &o.vs).ok_or_else(|| ClaimError::Measurement {
+            OrbitQuantity::SecondOrder { corrected } => {
+                let so = SecondOrder::new(d, &o.a, &o.varsigma).ok_or_else(|| ClaimError::Measurement {
                     claim: self.info().id.into(),
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;
@@ -227,7 +227,7 @@ pub(super) fn norm<R: Real>(v: &[R]) -> R {
 }
 
 impl Measure for OrbitClaim {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let bl = blocks(pt, self.sweep());
         let orbits: Vec<Arc<Orbit<R>>> =
             bl.par_iter().map(|&(a, psi)| cached_orbit(sim, a, psi, SAMPLES)).collect::<Result<_, _>>()?;
@@ -244,7 +244,7 @@ impl Measure for OrbitClaim {
             let scale = if self.relative() {
                 norm(&m)
             } else {
-                FirstOrder::new(&sim.d, &o.a, &o.vs).map(|f| f.rms()).unwrap_or_else(|| o.a.like(1.0))
+                FirstOrder::new(&sim.d, &o.a, &o.varsigma).map(|f| f.rms()).unwrap_or_else(|| o.a.like(1.0))
             };
             let err = {
                 let dv: Vec<R> = p.iter().zip(&m).map(|(x, y)| x.clone() - y).collect();
@@ -253,7 +253,7 @@ impl Measure for OrbitClaim {
             notes.push(format!(
                 "a={:.0e} ς={:+}: {} {:.3e}{}",
                 o.a.to_f64(),
-                o.vs.to_f64(),
+                o.varsigma.to_f64(),
                 if self.relative() { "rel" } else { "abs" },
                 err,
                 if note.is_empty() { String::new() } else { format!(" ({note})") }
@@ -268,12 +268,12 @@ impl Measure for OrbitClaim {
         } else {
             "one block".to_string()
         };
-        let stride = match self.what {
-            What::U1 | What::Centre { .. } => 2,
-            What::Tau1 { .. } | What::Radius { .. } => 1,
-            What::MagneticFrame | What::SecondOrder { .. } => 3,
+        let stride = match self.quantity {
+            OrbitQuantity::U1 | OrbitQuantity::Centre { .. } => 2,
+            OrbitQuantity::Tau1 { .. } | OrbitQuantity::Radius { .. } => 1,
+            OrbitQuantity::MagneticFrame | OrbitQuantity::SecondOrder { .. } => 3,
         };
-        let mut raw = Raw::vector(pred, meas).with_stride(stride).with_note(format!("{head}: {}", notes.join("; ")));
+        let mut raw = Comparison::vector(pred, meas).with_stride(stride).with_note(format!("{head}: {}", notes.join("; ")));
         raw.physical = Some(crate::claims::Physical {
             predicted: phys_pred,
             measured: phys_meas,
@@ -290,17 +290,17 @@ impl Measure for OrbitClaim {
 
 impl Claim for OrbitClaim {
     fn info(&self) -> &ClaimInfo {
-        match self.what {
-            What::U1 => &U1_INFO,
-            What::Tau1 { corrected: false } => &TAU1_INFO,
-            What::Tau1 { corrected: true } => &TAU1C_INFO,
-            What::MagneticFrame => &MAG_INFO,
-            What::Centre { corrected: false } => &CENTRE_INFO,
-            What::Centre { corrected: true } => &CENTREC_INFO,
-            What::Radius { corrected: false } => &RADIUS_INFO,
-            What::Radius { corrected: true } => &RADIUSC_INFO,
-            What::SecondOrder { corrected: false } => &SECOND_INFO,
-            What::SecondOrder { corrected: true } => &SECONDC_INFO,
+        match self.quantity {
+            OrbitQuantity::U1 => &U1_INFO,
+            OrbitQuantity::Tau1 { corrected: false } => &TAU1_INFO,
+            OrbitQuantity::Tau1 { corrected: true } => &TAU1C_INFO,
+            OrbitQuantity::MagneticFrame => &MAG_INFO,
+            OrbitQuantity::Centre { corrected: false } => &CENTRE_INFO,
+            OrbitQuantity::Centre { corrected: true } => &CENTREC_INFO,
+            OrbitQuantity::Radius { corrected: false } => &RADIUS_INFO,
+            OrbitQuantity::Radius { corrected: true } => &RADIUSC_INFO,
+            OrbitQuantity::SecondOrder { corrected: false } => &SECOND_INFO,
+            OrbitQuantity::SecondOrder { corrected: true } => &SECONDC_INFO,
         }
     }
     fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {

@@ -35,7 +35,7 @@ pub const DRIFT_EPS: [f64; 5] = [0.16, 0.08, 0.04, 0.02, 0.01];
 pub const DRIFT_EPS_QUICK: [f64; 6] = [0.16, 0.113_137_084_989_847_6, 0.08, 0.056_568_542_494_923_8, 0.04, 0.028_284_271_247_461_9];
 
 impl Measure for PhaseDrift {
-    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Raw<R>, ClaimError> {
+    fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let bl = blocks(pt, &DRIFT_A);
         let d = &sim.d;
         let res: Vec<(R, R, f64, String)> = bl
@@ -43,8 +43,8 @@ impl Measure for PhaseDrift {
             .map(|&(a, psi)| -> Result<(R, R, f64, String), ClaimError> {
                 let model = sim.model(a, psi)?;
                 let pr = &model.params;
-                let (av, eps, vs) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
-                let so = SecondOrder::new(d, &av, &vs).ok_or_else(|| ClaimError::Measurement {
+                let (av, eps, varsigma) = (pr.a.clone(), pr.sin_psi.clone(), pr.varsigma());
+                let so = SecondOrder::new(d, &av, &varsigma).ok_or_else(|| ClaimError::Measurement {
                     claim: DRIFT_INFO.id.into(),
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;
@@ -58,7 +58,7 @@ impl Measure for PhaseDrift {
                 // δ(2π/T)/ε² = 2π δT/(T² ε²)
                 let own = (two_pi / &(r.period.clone() * &r.period * &e2)).to_f64() * r.error_estimate.to_f64();
                 let rel = ((so.drift.clone() - &meas) / &meas).abs().to_f64();
-                let note = format!("a={a:.0e} ς={:+}: d₂ {:.6e} measured {:.6e} rel {rel:.2e}", vs.to_f64(), so.drift.to_f64(), meas.to_f64());
+                let note = format!("a={a:.0e} ς={:+}: d₂ {:.6e} measured {:.6e} rel {rel:.2e}", varsigma.to_f64(), so.drift.to_f64(), meas.to_f64());
                 Ok((so.drift, meas, own, note))
             })
             .collect::<Result<_, _>>()?;
@@ -73,7 +73,7 @@ impl Measure for PhaseDrift {
             meas.push(m * &inv);
             notes.push(note);
         }
-        Ok(Raw::vector(pred, meas).with_stride(1).with_own_error(own).with_note(format!("blocks weighted by 1/|measured|: {}", notes.join("; "))))
+        Ok(Comparison::vector(pred, meas).with_stride(1).with_own_error(own).with_note(format!("blocks weighted by 1/|measured|: {}", notes.join("; "))))
     }
 }
 

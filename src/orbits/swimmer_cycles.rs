@@ -5,7 +5,7 @@
 //! (sysQ) is Q̇ = \[w(Q)×\] Q with w(Q) = a Q e₃ − P Q b, b = (sin ψ, 0, cos ψ).
 //! Perturb a solution in the right chart, Q(t) exp(\[v(t)×\]), v small. To
 //! first order w(Q(I + \[v×\])) = w + a Q \[v×\] e₃ − P Q \[v×\] b = w + J v with
-//! J = −a Q \[e₃×\] + P Q \[b×\] (the Jacobian of [`crate::equilibria`]).
+//! J = −a Q \[e₃×\] + P Q \[b×\] (the Jacobian of [`crate::fixed_points`]).
 //! Differentiating, Q̇(I + \[v×\]) + Q \[v̇×\] = \[(w + Jv)×\] Q (I + \[v×\]);
 //! the zeroth order cancels, \[w×\]Q\[v×\] appears on both sides, and
 //! what remains is Q \[v̇×\] = \[(Jv)×\] Q, i.e. \[v̇×\] = Qᵀ\[(Jv)×\]Q = \[(QᵀJv)×\]:
