@@ -70,7 +70,7 @@
 
 use std::time::Instant;
 
-use super::{AsymptoticParam, Claim, ClaimKind, ErrorNorm, Point, Compared};
+use super::{AsymptoticParam, Claim, ClaimKind, Compared, ErrorNorm, Point, PointReason};
 use crate::error::ClaimError;
 use crate::fit::{PowerFit, power_law};
 use crate::real::{Mpfr, Real};
@@ -150,8 +150,8 @@ pub struct PointResult {
     pub resolved: bool,
     /// This point's verdict (for point-wise kinds) or its status.
     pub verdict: Verdict,
-    /// Why.
-    pub reason: String,
+    /// Why, with the numbers that decided it.
+    pub reason: PointReason,
     /// Labels, for classifications.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub labels: Option<super::Labels>,
@@ -272,7 +272,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
             accuracy: String::new(),
             resolved: false,
             verdict: Verdict::NotApplicable,
-            reason: format!("outside the claim's regime: {why}"),
+            reason: PointReason::OutOfRegime(why),
             labels: None,
             note: None,
             physical: None,
@@ -298,13 +298,9 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
     }
     let resolved = target(&info.kind, &cur) >= INTEGRATION_MARGIN * ie;
     let reason = if resolved || single {
-        String::new()
+        PointReason::None
     } else {
-        format!(
-            "integration error {ie:.2e} is not {INTEGRATION_MARGIN:.0e}× below the error {:.2e}, even at {}",
-            target(&info.kind, &cur),
-            rung.accuracy().label()
-        )
+        PointReason::Unresolved { integration_error: ie, error: target(&info.kind, &cur), rung: rung.accuracy().label() }
     };
     Ok(PointResult {
         a: pt.a,
@@ -358,7 +354,7 @@ pub struct Certificate {
 
 /// Point-wise verdicts for the kinds that have them.
 fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
-    if p.verdict == Verdict::NotApplicable || (!p.reason.is_empty() && p.predicted.is_empty()) {
+    if p.verdict == Verdict::NotApplicable || p.reason.is_failure() {
         return; // outside the regime, or the measurement failed
     }
     match kind {
@@ -366,52 +362,48 @@ fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
             let eps = 2f64.powi(1 - bits as i32);
             let scale = p.measured.iter().chain(&p.predicted).fold(1.0f64, |m, x| m.max(x.abs()));
             let tol = IDENTITY_ULPS * eps * scale;
-            if p.abs_error <= tol {
-                p.verdict = Verdict::Confirmed;
-                p.reason = format!("residual {:.2e} ≤ {tol:.1e} ({IDENTITY_ULPS:.0e} ulps at {bits} bits)", p.abs_error);
-            } else {
-                p.verdict = Verdict::Refuted;
-                p.reason = format!("residual {:.3e} exceeds {tol:.1e} ({IDENTITY_ULPS:.0e} ulps at {bits} bits)", p.abs_error);
-            }
+            p.verdict = if p.abs_error <= tol { Verdict::Confirmed } else { Verdict::Refuted };
+            p.reason = PointReason::Residual { residual: p.abs_error, tolerance: tol, bits };
         }
         ClaimKind::Bound => {
             let (b, m) = (p.predicted[0], p.measured[0]);
             let ie = p.integration_error;
-            if m + ie <= b {
-                p.verdict = Verdict::Confirmed;
-                p.reason = format!("{m:.4e} ≤ bound {b:.4e}");
-            } else if m - ie > b {
-                p.verdict = Verdict::Refuted;
-                p.reason = format!("{m:.4e} exceeds the bound {b:.4e}");
-            } else {
-                p.verdict = Verdict::Inconclusive;
-                p.reason = format!("{m:.4e} is within the integration error {ie:.1e} of the bound {b:.4e}");
-            }
+            p.verdict = bound_verdict(m, ie, b);
+            p.reason = PointReason::Bound { measured: m, bound: b, integration_error: ie, verdict: p.verdict };
         }
-        ClaimKind::Classification => match p.labels.as_ref().map(|l| (&l.predicted, &l.observed)) {
-            Some((pred, super::Observed::Unresolved)) => {
-                p.verdict = Verdict::Inconclusive;
-                p.reason = format!("predicted {pred}, the long-time behaviour is unresolved");
-            }
-            Some((pred, super::Observed::Label(meas))) if pred == meas => {
-                p.verdict = Verdict::Confirmed;
-                p.reason = format!("{meas}, as predicted");
-            }
-            Some((pred, super::Observed::Label(meas))) => {
-                p.verdict = Verdict::Refuted;
-                p.reason = format!("predicted {pred}, measured {meas}");
+        ClaimKind::Classification => match &p.labels {
+            Some(l) => {
+                p.verdict = match &l.observed {
+                    super::Observed::Unresolved => Verdict::Inconclusive,
+                    super::Observed::Label(meas) if *meas == l.predicted => Verdict::Confirmed,
+                    super::Observed::Label(_) => Verdict::Refuted,
+                };
+                p.reason = PointReason::Labels { predicted: l.predicted.clone(), observed: l.observed.clone() };
             }
             None => {
                 p.verdict = Verdict::Inconclusive;
-                p.reason = "no labels".into();
+                p.reason = PointReason::NoLabels;
             }
         },
         ClaimKind::Asymptotic { .. } | ClaimKind::Exponent { .. } => {
             p.verdict = if p.resolved { Verdict::Confirmed } else { Verdict::Inconclusive };
             if p.resolved && p.reason.is_empty() {
-                p.reason = "error resolved".into();
+                p.reason = PointReason::Resolved;
             }
         }
+    }
+}
+
+/// The verdict on a bound: confirmed when the measured quantity plus its
+/// integration error is within the bound, refuted when the measured quantity
+/// minus its integration error exceeds it, inconclusive in between.
+pub fn bound_verdict(measured: f64, integration_error: f64, bound: f64) -> Verdict {
+    if measured + integration_error <= bound {
+        Verdict::Confirmed
+    } else if measured - integration_error > bound {
+        Verdict::Refuted
+    } else {
+        Verdict::Inconclusive
     }
 }
 
@@ -424,7 +416,7 @@ pub(crate) fn combine(kind: &ClaimKind, points: &mut [PointResult]) -> (Verdict,
     }
     let applicable = points.iter().filter(|p| p.verdict != Verdict::NotApplicable).count();
     if applicable == 0 {
-        let why = points.first().map(|p| p.reason.clone()).unwrap_or_else(|| "no points".into());
+        let why = points.first().map(|p| p.reason.to_string()).unwrap_or_else(|| "no points".into());
         return (Verdict::NotApplicable, format!("no point of the study is in the claim's domain: {why}"), None);
     }
     match kind {
@@ -572,7 +564,7 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
     distinct.dedup();
     let crossing_text = crossing.map(|c| format!("the error changes sign near p = {c:.3e}; ")).unwrap_or_default();
     if distinct.len() < MIN_STUDY_POINTS {
-        let why = points.iter().find(|p| !p.reason.is_empty() && !p.resolved).map(|p| p.reason.clone()).unwrap_or_default();
+        let why = points.iter().find(|p| !p.reason.is_empty() && !p.resolved).map(|p| p.reason.to_string()).unwrap_or_default();
         return (
             Verdict::Inconclusive,
             format!(
@@ -759,9 +751,9 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
     for pt in points {
         match evaluate_on(claim, sw, pt, rungs) {
             Ok(r) => results.push(r),
-            Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, format!("integration failed: {e}"))),
+            Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, PointReason::IntegrationFailed(e.to_string()))),
             Err(ClaimError::NotApplicable { reason, .. } | ClaimError::Measurement { reason, .. }) => {
-                results.push(failed_point(claim, sw, pt, format!("the measurement did not complete: {reason}")))
+                results.push(failed_point(claim, sw, pt, PointReason::MeasurementFailed(reason)))
             }
             Err(e) => return Err(e),
         }
@@ -805,7 +797,7 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
     Ok(result)
 }
 
-fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: String) -> PointResult {
+fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason) -> PointResult {
     PointResult {
         a: pt.a,
         psi: pt.psi,

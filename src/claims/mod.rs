@@ -27,6 +27,7 @@ pub mod high_a;
 pub mod low_a;
 pub mod model;
 pub mod numerics;
+pub mod point_reason;
 pub mod power;
 pub mod regime;
 pub mod table;
@@ -35,6 +36,7 @@ pub mod small_psi;
 pub mod so3;
 
 use crate::error::ClaimError;
+pub use point_reason::PointReason;
 pub use regime::OutOfRegime;
 use crate::real::{Mpfr, Real};
 use crate::sim::{Accuracy, Rungs, Sim, SimReal};

@@ -96,7 +96,7 @@ fn perturbed(kind: &ClaimKind, p: &PointResult, f: &dyn Fn(usize, f64) -> f64) -
         q.resolved = target >= INTEGRATION_MARGIN * p.integration_error;
     }
     q.verdict = Verdict::Inconclusive;
-    q.reason.clear();
+    q.reason = super::PointReason::None;
     q
 }
 
