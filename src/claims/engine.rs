@@ -394,6 +394,79 @@ fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
     }
 }
 
+/// A measurement made outside the accuracy ladder, for the engine to judge
+/// by the rules of a study: along a continuation branch, where the cycle is
+/// corrected by Newton's method and its integration error comes from the
+/// same cycle recomputed at a tighter tolerance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExternalMeasurement {
+    /// a.
+    pub a: f64,
+    /// ψ.
+    pub psi: f64,
+    /// The value of the claim's asymptotic parameter.
+    pub param: f64,
+    /// Prediction.
+    pub predicted: Vec<f64>,
+    /// Measurement.
+    pub measured: Vec<f64>,
+    /// Integration error, in the claim's norm (relative for a relative
+    /// claim, in the units of the measured quantity otherwise).
+    pub integration_error: f64,
+    /// Where the measurement comes from, shown as the point's accuracy.
+    pub source: &'static str,
+}
+
+impl ExternalMeasurement {
+    fn point(&self, kind: &ClaimKind) -> PointResult {
+        let difference: Vec<f64> = self.predicted.iter().zip(&self.measured).map(|(p, m)| p - m).collect();
+        let abs_error = vec_norm(&difference);
+        let measured_norm = vec_norm(&self.measured);
+        let rel_error = if measured_norm > 0.0 { abs_error / measured_norm } else { abs_error };
+        let target = match kind {
+            ClaimKind::Asymptotic { norm: ErrorNorm::Relative, .. } => rel_error,
+            ClaimKind::Asymptotic { norm: ErrorNorm::Absolute, .. } | ClaimKind::Bound => abs_error,
+            ClaimKind::Exponent { .. } => measured_norm,
+            ClaimKind::Identity | ClaimKind::Classification => f64::INFINITY,
+        };
+        let resolved = target >= INTEGRATION_MARGIN * self.integration_error;
+        PointResult {
+            a: self.a,
+            psi: self.psi,
+            eps: None,
+            param: self.param,
+            predicted: self.predicted.clone(),
+            measured: self.measured.clone(),
+            measured_decimal: self.measured.iter().map(|x| format!("{x:e}")).collect(),
+            difference,
+            stride: 0,
+            abs_error,
+            rel_error,
+            integration_error: self.integration_error,
+            accuracy: self.source.into(),
+            resolved,
+            verdict: Verdict::Inconclusive,
+            reason: if resolved {
+                PointReason::None
+            } else {
+                PointReason::Unresolved { integration_error: self.integration_error, error: target, rung: self.source.into() }
+            },
+            labels: None,
+            note: None,
+            physical: None,
+        }
+    }
+}
+
+/// The engine's verdict on measurements made outside it: each becomes a
+/// point of a study of a claim of kind `kind`, judged by [`combine`] (the
+/// tail fit, the order slack, the size ceiling, the sign-change rule, as for
+/// every study). Returns the verdict, its reason and the fit.
+pub fn judge_measurements(kind: &ClaimKind, measurements: &[ExternalMeasurement]) -> (Verdict, String, Option<PowerFit>) {
+    let mut points: Vec<PointResult> = measurements.iter().map(|m| m.point(kind)).collect();
+    combine(kind, &mut points)
+}
+
 /// The verdict on a bound: confirmed when the measured quantity plus its
 /// integration error is within the bound, refuted when the measured quantity
 /// minus its integration error exceeds it, inconclusive in between.

@@ -16,7 +16,13 @@
 //! * [`symmetry_check`]: the time-reversal partner of every point of a
 //!   branch is a cycle of the other family, with inverted multipliers.
 //!
-//! Each result carries its numbers and a verdict; the thresholds are in
+//! Each result carries its numbers and a verdict. The claims' verdicts (the
+//! order of (periodlowa), the exponent of T, the paper's bound) are the
+//! engine's: the branch's measurements are handed to
+//! [`crate::claims::engine::judge_measurements`] and
+//! [`crate::claims::engine::bound_verdict`], the rules every study of
+//! `magswim verify` is judged by. Closure, direct integration and symmetry
+//! are checks of the continuation itself, against the thresholds in
 //! [`crate::tolerances`].
 
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -28,16 +34,17 @@ use super::problem::CycleProblem;
 use super::shooting::{Cycle, NewtonOptions, difference, displace, suggested_segments};
 use super::swimmer_cycles::SwimmerCycles;
 use super::start::partner;
-use crate::claims::engine::Verdict;
+use crate::claims::engine::{ExternalMeasurement, Verdict, bound_verdict, judge_measurements};
+use crate::claims::low_a::{INF_INFO, PERIOD_INFO};
 use crate::paper::low_a::period_formula;
 use crate::paper::numerics::PAPER_BOUNDS;
 use crate::dynamics::Params;
-use crate::fit::{PowerFit, line, power_law};
+use crate::fit::{PowerFit, line};
 use crate::linalg::Mat3;
 use crate::period::rotation_distance;
 use crate::swimmer::Swimmer;
 use crate::tolerances::{
-    BRANCH_DIRECT_CLOSURE, BRANCH_DIRECT_PERIOD_REL, CYCLE_CLOSURE_TOL, FLOQUET_TRIVIAL_GATE, ORDER_SLACK, SHOOTING_SEGMENT_GROWTH,
+    BRANCH_DIRECT_CLOSURE, BRANCH_DIRECT_PERIOD_REL, CYCLE_CLOSURE_TOL, FLOQUET_TRIVIAL_GATE, SHOOTING_SEGMENT_GROWTH,
     SYMMETRY_LN_MULTIPLIER_TOL,
 };
 
@@ -288,13 +295,7 @@ fn bound_side(sw: &Swimmer, a: f64, bound: f64, margin: f64, left: bool, seconds
             }
         }
     }
-    let verdict = if max_e + int_err < bound {
-        Verdict::Confirmed
-    } else if max_e - int_err > bound {
-        Verdict::Refuted
-    } else {
-        Verdict::Inconclusive
-    };
+    let verdict = bound_verdict(max_e, int_err, bound);
     let range = if left { [outer, edge] } else { [edge, outer] };
     Ok(BoundSide {
         side: if left { "left" } else { "right" },
@@ -351,8 +352,11 @@ pub struct OrderCheck {
     pub a_max_fit: f64,
     /// Claimed order.
     pub claimed: f64,
-    /// Verdict.
+    /// Verdict, by the engine's rule for the asymptotic study of
+    /// `low-a/period` ([`crate::claims::engine::judge_measurements`]).
     pub verdict: Verdict,
+    /// Why, with the fitted orders.
+    pub reason: String,
 }
 
 /// The relative error of (periodlowa) along an a-branch at ψ from
@@ -370,24 +374,27 @@ pub fn period_order_check(sw: &Swimmer, psi: f64, a_from: f64, a_to: f64, a_max_
             [a, formula_error(sw, a, psi, p.cycle.period)]
         })
         .collect();
-    let sel: Vec<&[f64; 2]> = errors.iter().filter(|e| e[0] <= a_max_fit * (1.0 + 1e-12)).collect();
-    let xs: Vec<f64> = sel.iter().map(|e| e[0]).collect();
-    let ys: Vec<f64> = sel.iter().map(|e| e[1]).collect();
-    let fit = power_law(&xs, &ys);
-    let claimed = 1.0;
-    let verdict = match (&fit, xs.len()) {
-        (Some(f), n) if n >= 3 => {
-            if f.order >= claimed - ORDER_SLACK - 3.0 * f.order_stderr {
-                Verdict::Confirmed
-            } else {
-                Verdict::Refuted
-            }
-        }
-        _ => Verdict::Inconclusive,
-    };
-    let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    Ok(OrderCheck { psi, a_range: [lo, hi], points: xs.len(), errors, fit, a_max_fit, claimed, verdict })
+    let kind = PERIOD_INFO.kind;
+    let mut measurements = Vec::new();
+    for p in b.branch.points.iter().filter(|p| p.cycle.param.exp() <= a_max_fit * (1.0 + 1e-12)) {
+        let a = p.cycle.param.exp();
+        let period = Params::<f64>::new(a, psi).map(|pr| period_formula(&sw.d, &pr)).map_err(|e| OrbitError::Options(e.to_string()))?;
+        let (_, integration_error) = error_with_integration_error(sw, &b, p)?;
+        measurements.push(ExternalMeasurement {
+            a,
+            psi,
+            param: a,
+            predicted: vec![period],
+            measured: vec![p.cycle.period],
+            integration_error,
+            source: "continuation",
+        });
+    }
+    let (verdict, reason, fit) = judge_measurements(&kind, &measurements);
+    let claimed = kind.claimed_order().unwrap_or(f64::NAN);
+    let lo = measurements.iter().map(|m| m.a).fold(f64::INFINITY, f64::min);
+    let hi = measurements.iter().map(|m| m.a).fold(f64::NEG_INFINITY, f64::max);
+    Ok(OrderCheck { psi, a_range: [lo, hi], points: measurements.len(), errors, fit, a_max_fit, claimed, verdict, reason })
 }
 
 // ------------------------------------------------------ infinite period
@@ -419,8 +426,12 @@ pub struct ExponentCheck {
     pub delta_range: [f64; 2],
     /// Claimed exponent.
     pub claimed: f64,
-    /// Verdict.
+    /// Verdict, by the engine's rule for the exponent study of
+    /// `low-a/infinite-period` on T against |ψ − ψ_c|
+    /// ([`crate::claims::engine::judge_measurements`]).
     pub verdict: Verdict,
+    /// Why, with the fitted exponents.
+    pub reason: String,
 }
 
 /// Fits ln T = c + γ ln |ψ − ψ_c| with ψ_c chosen (golden section) to
@@ -487,8 +498,9 @@ pub fn infinite_period_check(
     let pts: Vec<(f64, f64)> =
         b.branch.points.iter().filter(|p| p.cycle.period >= t_min).map(|p| (p.cycle.param, p.cycle.period)).collect();
     let t_max = b.branch.points.iter().map(|p| p.cycle.period).fold(0.0, f64::max);
-    let claimed = -0.5;
-    let mk = |verdict, psi_c: f64, exponent, stderr, residual, dr| ExponentCheck {
+    let kind = INF_INFO.kind;
+    let claimed = kind.claimed_order().unwrap_or(f64::NAN);
+    let mk = |verdict, reason: String, psi_c: f64, exponent, stderr, residual, dr| ExponentCheck {
         a,
         boundary_formula: boundary,
         psi_c,
@@ -502,20 +514,40 @@ pub fn infinite_period_check(
         delta_range: dr,
         claimed,
         verdict,
+        reason,
     };
     if pts.len() < 4 {
-        return Ok(mk(Verdict::Inconclusive, f64::NAN, f64::NAN, f64::NAN, f64::NAN, [f64::NAN; 2]));
+        let why = format!("only {} points with T ≥ {t_min:.3e}, at least 4 needed", pts.len());
+        return Ok(mk(Verdict::Inconclusive, why, f64::NAN, f64::NAN, f64::NAN, f64::NAN, [f64::NAN; 2]));
     }
     let psis: Vec<f64> = pts.iter().map(|p| p.0).collect();
     let ts: Vec<f64> = pts.iter().map(|p| p.1).collect();
     let dir = if left { 1.0 } else { -1.0 };
     let Some((pc, fit)) = fit_with_unknown_end(&psis, &ts, dir) else {
-        return Ok(mk(Verdict::Inconclusive, f64::NAN, f64::NAN, f64::NAN, f64::NAN, [f64::NAN; 2]));
+        let why = "the fit of ln T against ln |ψ − ψ_c| failed".to_string();
+        return Ok(mk(Verdict::Inconclusive, why, f64::NAN, f64::NAN, f64::NAN, f64::NAN, [f64::NAN; 2]));
     };
     let ds: Vec<f64> = psis.iter().map(|p| (p - pc).abs()).collect();
     let dr = [ds.iter().copied().fold(f64::INFINITY, f64::min), ds.iter().copied().fold(0.0, f64::max)];
-    let ok = (fit.slope - claimed).abs() <= ORDER_SLACK + 3.0 * fit.slope_stderr;
-    Ok(mk(if ok { Verdict::Confirmed } else { Verdict::Refuted }, pc, fit.slope, fit.slope_stderr, fit.residual, dr))
+    // T against the distance to the located end, judged by the engine; the
+    // prediction beside each T is (periodlowa) at its ψ, as in the claim's
+    // own study, and the integration error of T the cycle's closure
+    // tolerance relative to it (its period is corrected by Newton's method)
+    let measurements: Vec<ExternalMeasurement> = pts
+        .iter()
+        .zip(&ds)
+        .map(|(&(psi, t), &d)| ExternalMeasurement {
+            a,
+            psi,
+            param: d,
+            predicted: vec![Params::<f64>::new(a, psi).map(|pr| period_formula(&sw.d, &pr)).unwrap_or(f64::NAN)],
+            measured: vec![t],
+            integration_error: CYCLE_CLOSURE_TOL * t,
+            source: "continuation",
+        })
+        .collect();
+    let (verdict, reason, _) = judge_measurements(&kind, &measurements);
+    Ok(mk(verdict, reason, pc, fit.slope, fit.slope_stderr, fit.residual, dr))
 }
 
 // --------------------------------------------------------------- symmetry

@@ -341,3 +341,83 @@ pub fn e0_frame<R: Real>(d: &Derived<R>, tau: &R, varsigma: &R) -> Mat3<R> {
     let e2 = d.beta[1].scale(&(-s)).axpy(&(varsigma.clone() * &c), &d.beta[2]);
     Mat3::from_cols(&e1, &e2, &d.beta[0].scale(varsigma))
 }
+
+/// The components of a field-direction rotation: R₃(at)e₁ = cos(at) e₁ +
+/// sin(at) e₂ for a frame (e₁, e₂, e₃).
+fn rotating_direction<R: Real>(es: &[Vec3<R>; 3], cos_at: &R, sin_at: &R) -> Vec3<R> {
+    es[0].scale(cos_at).axpy(sin_at, &es[1])
+}
+
+/// (sys-smallpsi): the expanded right side of ėᵢ = −(P B) × eᵢ at ε = sin ψ
+/// for the frame `es`, as printed,
+/// ėᵢ = −ς(P e₃) × eᵢ − ε(P R₃(at)e₁) × eᵢ − ς(ε²/2)(P e₃) × eᵢ + O(ε³);
+/// `corrected`: + ς(ε²/2)(P e₃) × eᵢ, from cos ψ = ς(1 − ε²/2 + O(ε⁴)).
+/// Returns the three ėᵢ.
+pub fn rhs_expansion<R: Real>(p: &Mat3<R>, es: &[Vec3<R>; 3], eps: &R, varsigma: &R, cos_at: &R, sin_at: &R, corrected: bool) -> [Vec3<R>; 3] {
+    let half_e2 = eps.clone() * eps * &eps.like(0.5);
+    let c2 = if corrected { varsigma.clone() * &half_e2 } else { -(varsigma.clone() * &half_e2) };
+    let pe3 = p.mul_vec(&es[2]);
+    let pr1 = p.mul_vec(&rotating_direction(es, cos_at, sin_at));
+    std::array::from_fn(|i| {
+        let ei = &es[i];
+        pe3.cross(ei).scale(&(-varsigma.clone())).axpy(&(-eps.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei))
+    })
+}
+
+/// (smallpsi-zeroth-sol): e₁, e₂ to first order in ε with τ = τ⁽⁰⁾ + ετ⁽¹⁾,
+/// as printed,
+/// e₁ = cos τ⁽⁰⁾β₁ + ς sin τ⁽⁰⁾β₂ + ε(−sin τ⁽¹⁾β₁ + ς cos τ⁽¹⁾β₂) + O(ε²),
+/// e₂ = −sin τ⁽⁰⁾β₁ + ς cos τ⁽⁰⁾β₂ − ε(cos τ⁽¹⁾β₁ + ς sin τ⁽¹⁾β₂) + O(ε²)
+/// (their components on β₁, β₂; u⁽¹⁾ × eᵢ⁽⁰⁾ ∥ β₀ adds nothing there).
+/// `corrected`: the ε terms are τ⁽¹⁾(−sin τ⁽⁰⁾β₁ + ς cos τ⁽⁰⁾β₂) and
+/// −τ⁽¹⁾(cos τ⁽⁰⁾β₁ + ς sin τ⁽⁰⁾β₂), τ⁽¹⁾ times the τ-derivative of e⁽⁰⁾.
+pub fn zeroth_sol<R: Real>(d: &Derived<R>, tau0: &R, tau1: &R, eps: &R, varsigma: &R, corrected: bool) -> [Vec3<R>; 2] {
+    let base = e0_frame(d, tau0, varsigma);
+    let (s1, c1) = if corrected { (tau1.clone() * &tau0.sin(), tau1.clone() * &tau0.cos()) } else { (tau1.sin(), tau1.cos()) };
+    let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(varsigma.clone() * &c1), &d.beta[2]);
+    let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(varsigma.clone() * &s1)), &d.beta[2]);
+    [base.col(0).axpy(eps, &d1), base.col(1).axpy(eps, &d2)]
+}
+
+/// n(φ) = cos φ β₁ + ς sin φ β₂, the in-plane direction of the forcing at
+/// phase φ = at + τ⁽⁰⁾.
+pub fn forcing_direction<R: Real>(d: &Derived<R>, cos_phi: &R, sin_phi: &R, varsigma: &R) -> Vec3<R> {
+    d.beta[1].scale(cos_phi).axpy(&(varsigma.clone() * sin_phi), &d.beta[2])
+}
+
+/// (smallpsi-first): the right side of the O(ε) equation
+/// ςτ̇⁽¹⁾β₀ + u̇⁽¹⁾ = −ςP(u⁽¹⁾ × β₀) − P(cos φ β₁ + ς sin φ β₂), as printed;
+/// `corrected`: −P(u⁽¹⁾ × β₀) − P(cos φ β₁ + ς sin φ β₂), without the ς.
+pub fn first_order_rhs<R: Real>(d: &Derived<R>, u1: &Vec3<R>, cos_phi: &R, sin_phi: &R, varsigma: &R, corrected: bool) -> Vec3<R> {
+    let f = if corrected { varsigma.like(-1.0) } else { -varsigma.clone() };
+    d.p.mul_vec(&u1.cross(&d.beta[0])).scale(&f).sub(&d.p.mul_vec(&forcing_direction(d, cos_phi, sin_phi, varsigma)))
+}
+
+/// (sec-smallpsi, second order), the right side as printed:
+/// −ςP(u⁽²⁾×β₀ + ½u⁽¹⁾×(u⁽¹⁾×β₀)) − P(cos φ u⁽¹⁾×β₁ + ς sin φ u⁽¹⁾×β₂), of the
+/// printed equation ςτ̇⁽²⁾β₀ + u̇⁽²⁾ + ςτ⁽¹⁾u⁽¹⁾×β₀ + ½u⁽¹⁾×u̇⁽¹⁾ = ….
+pub fn second_order_rhs_printed<R: Real>(d: &Derived<R>, u1: &Vec3<R>, u2: &Vec3<R>, cos_phi: &R, sin_phi: &R, varsigma: &R) -> Vec3<R> {
+    let half = varsigma.like(0.5);
+    let b0 = &d.beta[0];
+    let inner = u2.cross(b0).axpy(&half, &u1.cross(&u1.cross(b0)));
+    let b1 = u1.cross(&d.beta[1]).scale(cos_phi);
+    let b2 = u1.cross(&d.beta[2]).scale(&(varsigma.clone() * sin_phi));
+    d.p.mul_vec(&inner).scale(&(-varsigma.clone())).sub(&d.p.mul_vec(&b1.add(&b2)))
+}
+
+/// (sec-smallpsi, second order), the right side as derived
+/// (derivations/small-psi.md): −τ⁽¹⁾P(−sin φ β₁ + ς cos φ β₂) − P(u⁽²⁾×β₀), of
+/// ςτ̇⁽²⁾β₀ + u̇⁽²⁾ + ςτ̇⁽¹⁾u⁽¹⁾×β₀ + ½u⁽¹⁾×u̇⁽¹⁾ = ….
+pub fn second_order_rhs_corrected<R: Real>(d: &Derived<R>, u2: &Vec3<R>, tau1: &R, cos_phi: &R, sin_phi: &R, varsigma: &R) -> Vec3<R> {
+    let nprime = d.beta[1].scale(&(-sin_phi.clone())).axpy(&(varsigma.clone() * cos_phi), &d.beta[2]);
+    d.p.mul_vec(&nprime).scale(&(-tau1.clone())).sub(&d.p.mul_vec(&u2.cross(&d.beta[0])))
+}
+
+/// (sec-smallpsi, after smallpsi-m mag): the field in the magnetic frame,
+/// as printed [ε, 0, ς(1 + ε²/2)] + O(ε³); `corrected`: [ε, 0, ς(1 − ε²/2)]
+/// (in fact + O(ε⁴)).
+pub fn field_in_magnetic_frame<R: Real>(eps: &R, varsigma: &R, corrected: bool) -> [R; 3] {
+    let h = eps.clone() * eps * &eps.like(0.5);
+    let z = if corrected { varsigma.clone() - &(varsigma.clone() * &h) } else { varsigma.clone() + &(varsigma.clone() * &h) };
+    [eps.clone(), eps.zero_like(), z]
+}

@@ -239,14 +239,13 @@ pub fn rhs_expansion(plus: bool) -> Outcome {
     let omega = pm.mul_vec(&b);
     let half_e2 = e.clone() * &e * &Sym::frac(1, 2);
     let c2 = if plus { -(varsigma.clone() * &half_e2) } else { varsigma.clone() * &half_e2 };
-    let r = es[0].scale(&ct).axpy(&st, &es[1]);
-    let (pe3, pr1) = (pm.mul_vec(&es[2]), pm.mul_vec(&r));
+    let pe3 = pm.mul_vec(&es[2]);
     let coef = cpsi.clone() - &(varsigma.clone() - &c2);
+    let expanded = small_psi::rhs_expansion(&pm, &es, &e, &varsigma, &ct, &st, !plus);
     let mut rem = Vec::new();
-    for ei in &es {
+    for (ei, pred) in es.iter().zip(&expanded) {
         let exact = ei.cross(&omega);
-        let pred = pe3.cross(ei).scale(&(-varsigma.clone())).axpy(&(-e.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei));
-        rem.extend(exact.sub(&pred).sub(&pe3.cross(ei).scale(&(-coef.clone()))).0);
+        rem.extend(exact.sub(pred).sub(&pe3.cross(ei).scale(&(-coef.clone()))).0);
     }
     c.zero("exact − expanded + (cos ψ − ς(1 ∓ ε²/2))(Pe₃)×eᵢ", &rem);
     cos_psi_expansion(&mut c, plus);
@@ -274,16 +273,10 @@ pub fn zeroth_sol(corrected: bool) -> Outcome {
     let base = small_psi::e0_frame(&d, &phi(), &varsigma);
     let dbase = Mat3(base.0.clone().map(|row| row.map(|x| x.derive(&d_phi(&int(1))))));
     let exact = base.add(&dbase.scale(&(e.clone() * &t1)));
-    let (s1, c1) = if corrected {
-        (t1.clone() * &phi().sin(), t1.clone() * &phi().cos())
-    } else {
-        (v(Var::THETA).sin(), v(Var::THETA).cos())
-    };
-    let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(varsigma.clone() * &c1), &d.beta[2]);
-    let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(varsigma.clone() * &s1)), &d.beta[2]);
+    // the printed ε terms are sin, cos of τ⁽¹⁾ alone: the angle θ stands for it there
+    let tau1 = if corrected { t1.clone() } else { v(Var::THETA) };
     let mut rem = Vec::new();
-    for (j, dj) in [(0usize, d1), (1, d2)] {
-        let p = base.col(j).axpy(&e, &dj);
+    for (j, p) in small_psi::zeroth_sol(&d, &phi(), &tau1, &e, &varsigma, corrected).into_iter().enumerate() {
         let x = exact.col(j);
         for b in [1usize, 2] {
             rem.push(p.dot(&d.beta[b]) - &x.dot(&d.beta[b]));
@@ -317,9 +310,7 @@ pub fn first_order_eq(corrected: bool) -> Outcome {
     let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
     let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
     let sin_phi = st * &cp + &(ct * &sp);
-    let n = d.beta[1].scale(&cos_phi).axpy(&(varsigma.clone() * &sin_phi), &d.beta[2]);
-    let f = if corrected { int(-1) } else { -varsigma.clone() };
-    let rhs = d.p.mul_vec(&u.cross(&d.beta[0])).scale(&f).sub(&d.p.mul_vec(&n));
+    let rhs = small_psi::first_order_rhs(&d, &u, &cos_phi, &sin_phi, &varsigma, corrected);
     let xi1: Vec<Sym> = xi.0.iter().map(|x| x.coeff(Var::EPS, 1).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))).collect();
     let xi0: Vec<Sym> = xi.0.iter().map(|x| x.coeff(Var::EPS, 0).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))).collect();
     c.zero("O(1) part of −P B on the family", &xi0);
@@ -662,16 +653,14 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
     let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
     let sin_phi = st * &cp + &(ct * &sp);
-    let nprime = d.beta[1].scale(&(-sin_phi.clone())).axpy(&(varsigma.clone() * &cos_phi), &d.beta[2]);
-    let rhs_true = d.p.mul_vec(&nprime).scale(&(-t1.clone())).sub(&d.p.mul_vec(&u2.cross(b0)));
+    let rhs_true = small_psi::second_order_rhs_corrected(&d, &u2, &t1, &cos_phi, &sin_phi, &varsigma);
     if corrected {
         c.zero("O(ε²) angular velocity − (u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀)", &diff(&xi2, &lhs_true));
         c.zero("O(ε²) part of −P B − (−τ⁽¹⁾P n′(φ) − P(u⁽²⁾×β₀))", &diff(&pb2, &rhs_true));
         second_order_solution(&mut c);
     } else {
         let lhs_p = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(varsigma.clone() * &dt2))).add(&u1.cross(b0).scale(&(varsigma.clone() * &t1)));
-        let inner = u2.cross(b0).add(&u1.cross(&u1.cross(b0)).scale(&half));
-        let rhs_p = d.p.mul_vec(&inner).scale(&(-varsigma.clone())).sub(&d.p.mul_vec(&u1.cross(&d.beta[1]).scale(&cos_phi).add(&u1.cross(&d.beta[2]).scale(&(varsigma.clone() * &sin_phi)))));
+        let rhs_p = small_psi::second_order_rhs_printed(&d, &u1, &u2, &cos_phi, &sin_phi, &varsigma);
         let printed = lhs_p.sub(&rhs_p);
         let truth = xi2.sub(&pb2);
         c.zero("(left − right)(printed) − (O(ε²) angular velocity − O(ε²) part of −P B)", &diff(&printed, &truth));

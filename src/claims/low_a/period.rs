@@ -9,7 +9,8 @@ use super::*;
 /// error.
 pub struct Period;
 
-pub(super) static PERIOD_INFO: ClaimInfo = ClaimInfo {
+/// `low-a/period`: its id, label, statement and kind (also used by the branch checks of [`crate::orbits::checks`]).
+pub static PERIOD_INFO: ClaimInfo = ClaimInfo {
     id: "low-a/period",
     label: "periodlowa",
     section: "3",
@@ -120,7 +121,8 @@ impl Claim for PeriodIntegral {
 /// has, gives T ∝ δ^{−1/2}, which the formula (periodlowa) also has.
 pub struct InfinitePeriod;
 
-pub(super) static INF_INFO: ClaimInfo = ClaimInfo {
+/// `low-a/infinite-period`: its id, label, statement and kind (also used by the branch checks of [`crate::orbits::checks`]).
+pub static INF_INFO: ClaimInfo = ClaimInfo {
     id: "low-a/infinite-period",
     label: "sec-lowa",
     section: "3",

@@ -72,20 +72,15 @@ impl Measure for RhsExpansion {
             let model = sim.model(pt.a, psi)?;
             let pr = &model.params;
             let (e, varsigma) = (pr.sin_psi.clone(), pr.varsigma());
-            let half_e2 = e.clone() * &e * &e.like(0.5);
-            let c2 = if self.corrected { varsigma.clone() * &half_e2 } else { -(varsigma.clone() * &half_e2) };
             for (v, t) in FRAMES.iter().zip(TIMES) {
                 let ef = Mat3::exp_so3(&Vec3::from_f64(*v, sim.prec()));
                 let es = [ef.col(0), ef.col(1), ef.col(2)];
                 let t = sim.num(t);
                 let omega = d.p.mul_vec(&model.field_lab(&t, &es));
                 let at = pr.a.clone() * &t;
-                let r = es[0].scale(&at.cos()).axpy(&at.sin(), &es[1]);
-                let pe3 = d.p.mul_vec(&es[2]);
-                let pr1 = d.p.mul_vec(&r);
-                for ei in &es {
+                let expanded = rhs_expansion(&d.p, &es, &e, &varsigma, &at.cos(), &at.sin(), self.corrected);
+                for (ei, x) in es.iter().zip(expanded) {
                     meas.extend(ei.cross(&omega).0);
-                    let x = pe3.cross(ei).scale(&(-varsigma.clone())).axpy(&(-e.clone()), &pr1.cross(ei)).axpy(&c2, &pe3.cross(ei));
                     pred.extend(x.0);
                 }
             }
@@ -139,16 +134,7 @@ impl Measure for ZerothSol {
             for (t0, t1) in TAU_PAIRS {
                 let (t0, t1) = (sim.num(t0), sim.num(t1));
                 let exact = e0_frame(d, &(t0.clone() + &(e.clone() * &t1)), &varsigma);
-                let base = e0_frame(d, &t0, &varsigma);
-                let (s1, c1) = if self.corrected {
-                    (t1.clone() * &t0.sin(), t1.clone() * &t0.cos())
-                } else {
-                    (t1.sin(), t1.cos())
-                };
-                let d1 = d.beta[1].scale(&(-s1.clone())).axpy(&(varsigma.clone() * &c1), &d.beta[2]);
-                let d2 = d.beta[1].scale(&(-c1)).axpy(&(-(varsigma.clone() * &s1)), &d.beta[2]);
-                for (j, dj) in [(0usize, d1), (1, d2)] {
-                    let p = base.col(j).axpy(&e, &dj);
+                for (j, p) in zeroth_sol(d, &t0, &t1, &e, &varsigma, self.corrected).into_iter().enumerate() {
                     let x = exact.col(j);
                     for b in [1usize, 2] {
                         pred.push(p.dot(&d.beta[b]));
@@ -233,10 +219,7 @@ impl Measure for FirstOrderEq {
                 let xi = xi_exact(d, &model, &t, &u1, &Vec3::zeros(sim.prec()), &tau, &e);
                 meas.extend(xi.scale(&(e.like(1.0) / &e)).0);
                 let phi = pr.a.clone() * &t + &tau0;
-                let n = d.beta[1].scale(&phi.cos()).axpy(&(varsigma.clone() * &phi.sin()), &d.beta[2]);
-                let f = if self.corrected { e.like(-1.0) } else { -varsigma.clone() };
-                let rhs = d.p.mul_vec(&u1.cross(&d.beta[0])).scale(&f).sub(&d.p.mul_vec(&n));
-                pred.extend(rhs.0);
+                pred.extend(first_order_rhs(d, &u1, &phi.cos(), &phi.sin(), &varsigma, self.corrected).0);
             }
         }
         Ok(Comparison::vector(pred, meas))
@@ -283,7 +266,6 @@ impl Measure for SecondOrderEq {
         let d = &sim.d;
         let mut pred = Vec::new();
         let mut meas = Vec::new();
-        let half = sim.num(0.5);
         for psi in both_psi(eps_of(pt)) {
             let model = sim.model(pt.a, psi)?;
             let pr = &model.params;
@@ -296,21 +278,18 @@ impl Measure for SecondOrderEq {
                 let tau0 = sim.num(TAU0);
                 let tau = tau0.clone() + &(e.clone() * &t1) + &(e.clone() * &e * &t2);
                 let phi = pr.a.clone() * &t + &tau0;
-                let n = d.beta[1].scale(&phi.cos()).axpy(&(varsigma.clone() * &phi.sin()), &d.beta[2]);
-                let np = d.beta[1].scale(&(-phi.sin())).axpy(&(varsigma.clone() * &phi.cos()), &d.beta[2]);
+                let (cos_phi, sin_phi) = (phi.cos(), phi.sin());
                 // first order (corrected): ςτ̇⁽¹⁾β₀ + u̇⁽¹⁾ = −P(u⁽¹⁾×β₀) − P n
-                let xi1 = d.p.mul_vec(&u1.cross(&d.beta[0])).add(&d.p.mul_vec(&n)).neg();
+                let xi1 = first_order_rhs(d, &u1, &cos_phi, &sin_phi, &varsigma, true);
                 let t1dot = varsigma.clone() * &xi1.dot(&d.beta[0]);
                 let u1xb0 = u1.cross(&d.beta[0]);
                 let xi2 = if self.corrected {
-                    d.p.mul_vec(&np).scale(&(-t1.clone())).sub(&d.p.mul_vec(&u2.cross(&d.beta[0])))
+                    second_order_rhs_corrected(d, &u2, &t1, &cos_phi, &sin_phi, &varsigma)
                 } else {
-                    // printed right side, minus the printed ςτ⁽¹⁾u×β₀ and ½u×u̇ moved over,
-                    // plus the ½u×u̇ and ςτ̇⁽¹⁾u×β₀ of the frame's angular velocity
-                    let inner = u2.cross(&d.beta[0]).axpy(&half, &u1.cross(&u1xb0));
-                    let b1 = u1.cross(&d.beta[1]).scale(&phi.cos());
-                    let b2 = u1.cross(&d.beta[2]).scale(&(varsigma.clone() * &phi.sin()));
-                    let rhs = d.p.mul_vec(&inner).scale(&(-varsigma.clone())).sub(&d.p.mul_vec(&b1.add(&b2)));
+                    // printed right side, minus the printed ςτ⁽¹⁾u×β₀ moved over,
+                    // plus the ςτ̇⁽¹⁾u×β₀ of the frame's angular velocity (the
+                    // ½u×u̇ is on both sides)
+                    let rhs = second_order_rhs_printed(d, &u1, &u2, &cos_phi, &sin_phi, &varsigma);
                     rhs.axpy(&(-(varsigma.clone() * &t1)), &u1xb0).axpy(&(varsigma.clone() * &t1dot), &u1xb0)
                 };
                 // corrected: ξ₂ = u̇⁽²⁾ + ½u×u̇ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u×β₀ is the right side itself
@@ -358,9 +337,7 @@ impl Measure for FieldInMagneticFrame {
         for psi in both_psi(eps_of(pt)) {
             let pr = Params::<R>::from_f64(pt.a, psi, sim.prec())?;
             let (e, varsigma) = (pr.sin_psi.clone(), pr.varsigma());
-            let h = e.clone() * &e * &e.like(0.5);
-            let z = if self.corrected { varsigma.clone() - &(varsigma.clone() * &h) } else { varsigma.clone() + &(varsigma.clone() * &h) };
-            pred.extend([e.clone(), e.zero_like(), z]);
+            pred.extend(field_in_magnetic_frame(&e, &varsigma, self.corrected));
             meas.extend(pr.b().0);
         }
         Ok(Comparison::vector(pred, meas))
