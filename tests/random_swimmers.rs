@@ -220,11 +220,11 @@ proptest! {
         let u = f64::from(u) / 1000.0;
         let below = Point::new(1.0, periodic_psi(sw.d.iota, u, false));
         let above = Point::new(1.0, periodic_psi(sw.d.iota, u, true));
-        let printed = PeriodIntegral { corrected: false };
-        let corrected = PeriodIntegral { corrected: true };
-        prop_assert_eq!(run_points(&printed, &sw, &[below]).unwrap().verdict, Verdict::Confirmed, "{:?}", sw);
-        prop_assert_eq!(run_points(&printed, &sw, &[above]).unwrap().verdict, Verdict::Refuted, "{:?}", sw);
-        prop_assert_eq!(run_points(&corrected, &sw, &[below, above]).unwrap().verdict, Verdict::Confirmed, "{:?}", sw);
+        let printed = PeriodIntegral { corrected: false }.row();
+        let corrected = PeriodIntegral { corrected: true }.row();
+        prop_assert_eq!(run_points(printed.as_ref(), &sw, &[below]).unwrap().verdict, Verdict::Confirmed, "{:?}", sw);
+        prop_assert_eq!(run_points(printed.as_ref(), &sw, &[above]).unwrap().verdict, Verdict::Refuted, "{:?}", sw);
+        prop_assert_eq!(run_points(corrected.as_ref(), &sw, &[below, above]).unwrap().verdict, Verdict::Confirmed, "{:?}", sw);
     }
 }
 

@@ -9,7 +9,7 @@ mod common;
 use std::f64::consts::PI;
 
 use magswim::claims::engine::{Verdict, check, study};
-use magswim::claims::small_psi::{self, DetIdentity, OrbitClaim, OrbitQuantity};
+use magswim::claims::small_psi::{self, DetIdentity, OrbitQuantity, orbit_row};
 use magswim::paper::small_psi::{FirstOrder, SecondOrder, centre, m_first, radius};
 use magswim::claims::{Claim, Point};
 use magswim::fit;
@@ -54,9 +54,9 @@ fn printed_formulas_fail_by_whole_orders() {
         (claim("small-psi/rhs-expansion"), 2.1),
         (claim("small-psi/zeroth-sol"), 1.1),
         (claim("small-psi/field-magnetic-frame"), 2.1),
-        (Box::new(OrbitClaim { quantity: OrbitQuantity::Centre { corrected: false } }), 1.1),
-        (Box::new(OrbitClaim { quantity: OrbitQuantity::Radius { corrected: false } }), 1.1),
-        (Box::new(OrbitClaim { quantity: OrbitQuantity::SecondOrder { corrected: false } }), 2.1),
+        (orbit_row(OrbitQuantity::Centre { corrected: false }), 1.1),
+        (orbit_row(OrbitQuantity::Radius { corrected: false }), 1.1),
+        (orbit_row(OrbitQuantity::SecondOrder { corrected: false }), 2.1),
     ] {
         let r = study(claim.as_ref(), &sw, true).unwrap();
         let q = r.measured_order.unwrap();
@@ -87,9 +87,9 @@ fn orbit_claims_on_a_random_swimmer() {
         (OrbitQuantity::SecondOrder { corrected: false }, Verdict::Refuted),
         (OrbitQuantity::SecondOrder { corrected: true }, Verdict::Confirmed),
     ] {
-        let c = OrbitClaim { quantity: what };
+        let c = orbit_row(what);
         for p in [pt, pt_minus] {
-            let r = check(&c, &sw, &p).unwrap();
+            let r = check(c.as_ref(), &sw, &p).unwrap();
             assert_eq!(r.verdict, verdict, "{} at a = {}, ψ = {}: {}", c.info().id, p.a, p.psi, r.reason);
         }
     }
@@ -131,7 +131,7 @@ proptest! {
     #[test]
     fn algebraic_claims_on_random_swimmers(sw in common::swimmer(), g in generic_swimmer(), a in 0.001f64..100.0, pick in any::<bool>()) {
         let sw = match (pick, g) { (true, Some(g)) => g, _ => sw };
-        let r = check(&DetIdentity, &sw, &Point::new(a, 0.1)).unwrap();
+        let r = check(DetIdentity.row().as_ref(), &sw, &Point::new(a, 0.1)).unwrap();
         prop_assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
         let pt = Point::with_eps(a, 0.01f64.asin(), 0.01);
         let pairs: [(Box<dyn Claim>, Box<dyn Claim>); 5] = [

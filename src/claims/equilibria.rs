@@ -4,21 +4,21 @@
 //! the count changes only where an eigenvalue crosses zero, and at small a
 //! the stable one is the low-a prediction.
 
+use super::table::{Design, Param, Row};
 use std::f64::consts::FRAC_PI_2;
 
-use super::regime::{OutOfRegime, Regime, Side};
+use super::regime::{Regime, Side};
 use super::{Labels, Observed, AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
 use crate::dynamics::{Model, Params};
 use crate::fixed_points::{all_equilibria, newton};
 use crate::error::ClaimError;
 use crate::linalg::Mat3;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
-use crate::swimmer::Swimmer;
 use crate::tolerances::ZERO_EIGENVALUE_FRACTION;
 
 /// All claims of this module.
 pub fn claims() -> Vec<Box<dyn Claim>> {
-    vec![Box::new(Zeros), Box::new(CountChanges), Box::new(LowAMatch)]
+    vec![Zeros.row(), CountChanges.row(), LowAMatch.row()]
 }
 
 /// `equilibria/zeros`: every relative equilibrium found by
@@ -62,27 +62,20 @@ impl Measure for Zeros {
     }
 }
 
-impl Claim for Zeros {
-    fn info(&self) -> &ClaimInfo {
-        &ZEROS_INFO
-    }
-    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
-        Ok(())
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.psi
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let s2 = sw.d.sigma2;
-        let mut v = vec![Point::new(0.1 * s2, FRAC_PI_2 - sw.d.iota / 2.0), Point::new(2.0 * s2, FRAC_PI_2)];
-        if !quick {
-            v.push(Point::new(1.2 * s2, 1.0));
-            v.push(Point::new(3.0 * s2, 2.0));
-        }
-        v
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
+impl Zeros {
+    /// The claim's row: at (0.1σ₂, π/2 − ι/2) and (2σ₂, π/2), and in the full
+    /// study (1.2σ₂, 1) and (3σ₂, 2), at 256 bits.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let s2 = sw.d.sigma2;
+            let mut v = vec![Point::new(0.1 * s2, FRAC_PI_2 - sw.d.iota / 2.0), Point::new(2.0 * s2, FRAC_PI_2)];
+            if !quick {
+                v.push(Point::new(1.2 * s2, 1.0));
+                v.push(Point::new(3.0 * s2, 2.0));
+            }
+            v
+        });
+        Row::new(&ZEROS_INFO, Regime::Everywhere, Param::Psi, design, Rungs::new(Rung::Mpfr256, Rung::Mpfr256), self).boxed()
     }
 }
 
@@ -157,23 +150,15 @@ impl Measure for CountChanges {
     }
 }
 
-impl Claim for CountChanges {
-    fn info(&self) -> &ClaimInfo {
-        &CC_INFO
-    }
-    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
-        Ok(())
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.a
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let s2 = sw.d.sigma2;
-        let fs: &[f64] = if quick { &[1.5, 2.5] } else { &[0.5, 1.3, 2.0, 2.5, 3.2] };
-        fs.iter().map(|f| Point::new(f * s2, 1.0)).collect()
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
+impl CountChanges {
+    /// The claim's row: at ψ = 1 and a = f σ₂ for f in 0.5, 1.3, 2, 2.5, 3.2
+    /// (quick: 1.5, 2.5), at DOP853 10⁻¹².
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let fs: &[f64] = if quick { &[1.5, 2.5] } else { &[0.5, 1.3, 2.0, 2.5, 3.2] };
+            fs.iter().map(|f| Point::new(f * sw.d.sigma2, 1.0)).collect()
+        });
+        Row::new(&CC_INFO, Regime::Everywhere, Param::A, design, Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine), self).boxed()
     }
 }
 
@@ -214,24 +199,18 @@ impl Measure for LowAMatch {
     }
 }
 
-impl Claim for LowAMatch {
-    fn info(&self) -> &ClaimInfo {
-        &LM_INFO
-    }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        Regime::SmallA(Side::Equilibrium).check(sw, pt)
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.a
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        // as the studies of section 3: both signs of cos ψ, the quick study
-        // one halving short of the full one
-        let n = if quick { 7 } else { 8 };
-        let psi = FRAC_PI_2 - sw.d.iota / 3.0;
-        [psi, std::f64::consts::PI - psi]
-            .into_iter()
-            .flat_map(|psi| (0..n).map(move |k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)))
-            .collect()
+impl LowAMatch {
+    /// The claim's row: as the studies of section 3, both signs of cos ψ at
+    /// ψ = π/2 ∓ ι/3, the quick study one halving short of the full one.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let n = if quick { 7 } else { 8 };
+            let psi = FRAC_PI_2 - sw.d.iota / 3.0;
+            [psi, std::f64::consts::PI - psi]
+                .into_iter()
+                .flat_map(|psi| (0..n).map(move |k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k), psi)))
+                .collect()
+        });
+        Row::new(&LM_INFO, Regime::SmallA(Side::Equilibrium), Param::A, design, Rungs::ALL, self).boxed()
     }
 }

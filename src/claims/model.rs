@@ -21,7 +21,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Row::identity(&SYMM_INFO, SymmetrisedMobility).boxed(),
         Row::identity(&SVD_INFO, SvdFrames).boxed(),
         Row::identity(&IZ_INFO, IotaZeta).boxed(),
-        Box::new(PaperHelix),
+        PaperHelix.row(),
         forms_row(&EQ_INFO, FormsEquivalence),
         Row::identity(&QC_INFO, QuaternionCorrection).boxed(),
         Row::identity(&TR_INFO, TimeReversal).boxed(),
@@ -223,21 +223,16 @@ impl Measure for PaperHelix {
     }
 }
 
-impl Claim for PaperHelix {
-    fn info(&self) -> &ClaimInfo {
-        &PH_INFO
-    }
-    fn applies(&self, sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
-        if sw.name == "paper-helix" { Ok(()) } else { Err(OutOfRegime::NotPaperHelix { what: "the printed σ₂ is that of the paper's helix" }) }
-    }
-    fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
-        f64::NAN
-    }
-    fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-        vec![crate::claims::ANY]
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
+/// The paper's helix only.
+fn paper_helix_only(sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
+    if sw.name == "paper-helix" { Ok(()) } else { Err(OutOfRegime::NotPaperHelix { what: "the printed σ₂ is that of the paper's helix" }) }
+}
+
+impl PaperHelix {
+    /// The claim's row: once, at 256 bits, on the paper's helix.
+    pub fn row(self) -> Box<dyn Claim> {
+        let rungs = Rungs::new(Rung::Mpfr256, Rung::Mpfr256);
+        Row::new(&PH_INFO, Regime::Custom(paper_helix_only), Param::None, Design::ONCE, rungs, self).boxed()
     }
 }
 

@@ -1,9 +1,10 @@
 //! Claims of section 6 (numerical integration) that are not about one
 //! regime: the long-time campaign.
 
+use super::table::{Design, Param, Row};
 use std::f64::consts::FRAC_PI_2;
 
-use super::regime::OutOfRegime;
+use super::regime::Regime;
 use super::{Labels, Observed, Claim, ClaimInfo, ClaimKind, Measure, Point, Comparison};
 use crate::campaign::{Budget, EQ_OR_PERIODIC, PointSummary, RegimeData, run_point};
 use crate::error::ClaimError;
@@ -13,7 +14,7 @@ use crate::tolerances::BOUNDARY_MARGIN;
 
 /// All claims of this module.
 pub fn claims() -> Vec<Box<dyn Claim>> {
-    vec![Box::new(LongTimeBehaviour)]
+    vec![LongTimeBehaviour.row()]
 }
 
 /// `numerics/long-time-behaviour` (subsec-numsol): "for various values of
@@ -74,32 +75,26 @@ impl Measure for LongTimeBehaviour {
     }
 }
 
-impl Claim for LongTimeBehaviour {
-    fn info(&self) -> &ClaimInfo {
-        &INFO
+/// Small a (0.1 σ₂) in the middle of the periodic side and, when ι leaves
+/// room, inside the equilibrium band; large a (10 σ₁) at ψ = 1; small ψ
+/// (sin ψ = 0.15) at a = σ₂. `eps` carries the number of samples (quick: 4,
+/// full: 8).
+fn long_time_points(sw: &Swimmer, quick: bool) -> Vec<Point> {
+    let n = if quick { 4.0 } else { 8.0 };
+    let (s1, s2, iota) = (sw.d.sigma1, sw.d.sigma2, sw.d.iota);
+    let mut v = vec![Point::with_eps(0.1 * s2, (FRAC_PI_2 - iota) / 2.0, n)];
+    if iota > 2.0 * BOUNDARY_MARGIN {
+        v.push(Point::with_eps(0.1 * s2, FRAC_PI_2 - iota / 2.0, n));
     }
-    fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), OutOfRegime> {
-        Ok(())
-    }
-    fn param_value(&self, _sw: &Swimmer, _pt: &Point) -> f64 {
-        f64::NAN
-    }
-    /// Small a (0.1 σ₂) in the middle of the periodic side and, when ι
-    /// leaves room, inside the equilibrium band; large a (σ₁/0.3·3) at
-    /// ψ = 1; small ψ (sin ψ = 0.15) at a = σ₂. `eps` carries the number of
-    /// samples.
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let n = if quick { 4.0 } else { 8.0 };
-        let (s1, s2, iota) = (sw.d.sigma1, sw.d.sigma2, sw.d.iota);
-        let mut v = vec![Point::with_eps(0.1 * s2, (FRAC_PI_2 - iota) / 2.0, n)];
-        if iota > 2.0 * BOUNDARY_MARGIN {
-            v.push(Point::with_eps(0.1 * s2, FRAC_PI_2 - iota / 2.0, n));
-        }
-        v.push(Point::with_eps(10.0 * s1, 1.0, n));
-        v.push(Point::with_eps(s2, 0.15f64.asin(), n));
-        v
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
+    v.push(Point::with_eps(10.0 * s1, 1.0, n));
+    v.push(Point::with_eps(s2, 0.15f64.asin(), n));
+    v
+}
+
+impl LongTimeBehaviour {
+    /// The claim's row: a classification at DOP853 10⁻¹².
+    pub fn row(self) -> Box<dyn Claim> {
+        let rungs = Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine);
+        Row::new(&INFO, Regime::Everywhere, Param::None, Design::study(long_time_points), rungs, self).boxed()
     }
 }

@@ -26,7 +26,8 @@
 //! (R(ε) by Rodrigues' formula), where an O(ε³) residual of 10⁻³⁰ is still
 //! 10⁴⁷ times the rounding error, and its order is fitted by the engine.
 
-use super::regime::OutOfRegime;
+use super::table::{Design, Param, Row};
+use super::regime::{OutOfRegime, Regime};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
 use crate::error::ClaimError;
 pub use crate::paper::so3::Variant;
@@ -39,9 +40,9 @@ use crate::swimmer::random::SplitMix64;
 /// All claims of appendix A.
 pub fn claims() -> Vec<Box<dyn Claim>> {
     vec![
-        Box::new(Expansion { variant: Variant::FrameForm }),
-        Box::new(Expansion { variant: Variant::MatrixFormPrinted }),
-        Box::new(Expansion { variant: Variant::MatrixFormCorrected }),
+        Expansion { variant: Variant::FrameForm }.row(),
+        Expansion { variant: Variant::MatrixFormPrinted }.row(),
+        Expansion { variant: Variant::MatrixFormCorrected }.row(),
     ]
 }
 
@@ -230,35 +231,40 @@ impl Measure for Expansion {
     }
 }
 
-impl Claim for Expansion {
-    fn info(&self) -> &ClaimInfo {
-        match self.variant {
+impl Variant {
+    /// The claim on this form.
+    pub fn info(self) -> &'static ClaimInfo {
+        match self {
             Variant::FrameForm => &FRAME_INFO,
             Variant::MatrixFormPrinted => &MATRIX_INFO,
             Variant::MatrixFormCorrected => &MATRIX_CORR_INFO,
         }
     }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        match pt.eps {
-            Some(e) if e > 0.0 && e <= 0.5 => Ok(()),
-            _ => Err(OutOfRegime::ParameterRange { hint: "give the expansion parameter as --eps in (0, 0.5]".into() }),
-        }
+}
+
+/// The expansion parameter given, in (0, 0.5].
+fn eps_given(_sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    match pt.eps {
+        Some(e) if e > 0.0 && e <= 0.5 => Ok(()),
+        _ => Err(OutOfRegime::ParameterRange { hint: "give the expansion parameter as --eps in (0, 0.5]".into() }),
     }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.eps.unwrap_or(f64::NAN)
-    }
-    fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-        study_eps(quick).into_iter().map(|e| Point::with_eps(1.0, 1.0, e)).collect()
-    }
-    /// A local check at ε uses ε, ε/10, … ε/10⁴ (the default doubling would
-    /// leave the regime for ε near 0.5 and resolve less).
-    fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
-        let e = pt.eps.unwrap_or(1e-3);
-        [1.0, 0.1, 0.01, 1e-3, 1e-4].iter().map(|f| Point::with_eps(pt.a, pt.psi, e * f)).collect()
-    }
-    /// 256 bits only: the residual at ε = 10⁻¹⁰ is 10⁻³⁰, out of reach of f64.
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
+}
+
+impl Expansion {
+    /// The claim's row: ε of [`study_eps`] at a = 1, ψ = 1; a local check at
+    /// ε uses ε, ε/10, … ε/10⁴ (the default doubling would leave the regime
+    /// for ε near 0.5 and resolve less). 256 bits only: the residual at
+    /// ε = 10⁻¹⁰ is 10⁻³⁰, out of reach of f64.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::with_local(
+            |_, quick| study_eps(quick).into_iter().map(|e| Point::with_eps(1.0, 1.0, e)).collect(),
+            |_, pt| {
+                let e = pt.eps.unwrap_or(1e-3);
+                [1.0, 0.1, 0.01, 1e-3, 1e-4].iter().map(|f| Point::with_eps(pt.a, pt.psi, e * f)).collect()
+            },
+        );
+        let rungs = Rungs::new(Rung::Mpfr256, Rung::Mpfr256);
+        Row::new(self.variant.info(), Regime::Custom(eps_given), Param::OwnEps, design, rungs, self).boxed()
     }
 }
 
@@ -319,7 +325,7 @@ mod tests {
             (Variant::MatrixFormPrinted, crate::claims::engine::Verdict::Refuted),
             (Variant::MatrixFormCorrected, crate::claims::engine::Verdict::Confirmed),
         ] {
-            let r = crate::claims::engine::study(&Expansion { variant }, &sw, true).unwrap();
+            let r = crate::claims::engine::study(Expansion { variant }.row().as_ref(), &sw, true).unwrap();
             assert_eq!(r.verdict, want, "{variant:?}: {}", r.reason);
         }
     }

@@ -12,7 +12,7 @@ use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
 
 /// The x of a convergence study, read off a point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug)]
 pub enum Param {
     /// No asymptotic parameter (identities, classifications): NaN.
     None,
@@ -24,17 +24,24 @@ pub enum Param {
     Eps,
     /// The point's own expansion parameter `eps` (NaN when absent).
     OwnEps,
+    /// The cone angle ψ (sweeps in ψ).
+    Psi,
+    /// A parameter of the claim's own, by a named function of the swimmer
+    /// and the point (a distance to the swimmer's regime boundary).
+    Custom(fn(&Swimmer, &Point) -> f64),
 }
 
 impl Param {
     /// The value at `pt`.
-    pub fn value(self, pt: &Point) -> f64 {
+    pub fn value(self, sw: &Swimmer, pt: &Point) -> f64 {
         match self {
             Param::None => f64::NAN,
             Param::A => pt.a,
             Param::InvA => 1.0 / pt.a,
             Param::Eps => eps_of(pt),
             Param::OwnEps => pt.eps.unwrap_or(f64::NAN),
+            Param::Psi => pt.psi,
+            Param::Custom(f) => f(sw, pt),
         }
     }
 }
@@ -110,8 +117,8 @@ impl<M: Measure> Claim for Row<M> {
     fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
         self.regime.check(sw, pt)
     }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        self.param.value(pt)
+    fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64 {
+        self.param.value(sw, pt)
     }
     fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
         (self.design.study)(sw, quick)

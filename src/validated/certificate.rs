@@ -418,8 +418,6 @@ pub struct FormulaCertificate {
 /// bound (section 6.3) where it applies.
 pub fn formula_certificate(sw: &Swimmer, cert: &PeriodCertificate) -> Result<FormulaCertificate, ProofError> {
     use crate::claims::Point;
-    use crate::claims::Claim as _;
-    use crate::claims::low_a::PaperErrorBounds;
     use crate::paper::numerics::PAPER_BOUNDS;
     let e = formula_relative_error(sw, cert)?;
     let (lo, hi) = (e.lo().to_f64_round(rug::float::Round::Down), e.hi().to_f64_round(rug::float::Round::Up));
@@ -429,7 +427,7 @@ pub fn formula_certificate(sw: &Swimmer, cert: &PeriodCertificate) -> Result<For
     let bound = PAPER_BOUNDS
         .iter()
         .find(|b| (b.0 - af).abs() < 1e-12)
-        .filter(|_| PaperErrorBounds.applies(sw, &Point::new(af, pf)).is_ok())
+        .filter(|_| crate::claims::low_a::paper_bounds_regime(sw, &Point::new(af, pf)).is_ok())
         .map(|b| b.1);
     let verdict = bound.map(|b| {
         if e.mag() < b {

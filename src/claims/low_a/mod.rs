@@ -21,7 +21,7 @@
 
 use std::f64::consts::{FRAC_PI_2, LN_2, PI};
 
-use super::regime::{OutOfRegime, equilibrium_side, small_a};
+use super::regime::{OutOfRegime, small_a};
 use super::regime::{Regime, Side};
 use super::table::{Design, Param, Row};
 use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
@@ -52,14 +52,14 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         low_a_row(&INNER_INFO, InnerAlignment),
         low_a_row(&PB1_INFO, Pb1),
         low_a_row(&LAMBDA_INFO, LambdaOde),
-        Box::new(RegimeBoundary { closing_sentence: false }),
-        Box::new(RegimeBoundary { closing_sentence: true }),
-        Box::new(Equilibrium),
+        RegimeBoundary { closing_sentence: false }.row(),
+        RegimeBoundary { closing_sentence: true }.row(),
+        Equilibrium.row(),
         low_a_row(&PERIOD_INFO, Period),
-        Box::new(PeriodIntegral { corrected: false }),
-        Box::new(PeriodIntegral { corrected: true }),
-        Box::new(InfinitePeriod),
-        Box::new(PaperErrorBounds),
+        PeriodIntegral { corrected: false }.row(),
+        PeriodIntegral { corrected: true }.row(),
+        InfinitePeriod.row(),
+        PaperErrorBounds.row(),
     ]
 }
 

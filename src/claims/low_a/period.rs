@@ -87,30 +87,26 @@ impl Measure for PeriodIntegral {
     }
 }
 
-impl Claim for PeriodIntegral {
-    fn info(&self) -> &ClaimInfo {
-        if self.corrected { &PIC_INFO } else { &PI_INFO }
-    }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        if (pt.psi - FRAC_PI_2).abs() > sw.d.iota {
-            Ok(())
-        } else {
-            Err(OutOfRegime::PolesOnAxis)
-        }
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.psi
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let lo = FRAC_PI_2 - sw.d.iota;
-        let hi = FRAC_PI_2 + sw.d.iota;
-        let fr: &[f64] = if quick { &[0.5] } else { &[0.2, 0.5, 0.8] };
-        let mut v: Vec<Point> = fr.iter().map(|f| Point::new(1.0, lo * f)).collect();
-        v.extend(fr.iter().map(|f| Point::new(1.0, hi + (PI - hi) * f)));
-        v
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
+/// Outside the band |ψ − π/2| ≤ ι, where the poles of the integrand are off
+/// the axis.
+fn poles_off_axis(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err(OutOfRegime::PolesOnAxis) }
+}
+
+impl PeriodIntegral {
+    /// The claim's row: a sweep in ψ on both sides of the band at a = 1
+    /// (quick: the middle of each side), at 256 bits.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let lo = FRAC_PI_2 - sw.d.iota;
+            let hi = FRAC_PI_2 + sw.d.iota;
+            let fr: &[f64] = if quick { &[0.5] } else { &[0.2, 0.5, 0.8] };
+            let mut v: Vec<Point> = fr.iter().map(|f| Point::new(1.0, lo * f)).collect();
+            v.extend(fr.iter().map(|f| Point::new(1.0, hi + (PI - hi) * f)));
+            v
+        });
+        let info = if self.corrected { &PIC_INFO } else { &PI_INFO };
+        Row::new(info, Regime::Custom(poles_off_axis), Param::Psi, design, Rungs::new(Rung::Mpfr256, Rung::Mpfr256), self).boxed()
     }
 }
 
@@ -139,31 +135,35 @@ impl Measure for InfinitePeriod {
     }
 }
 
-impl Claim for InfinitePeriod {
-    fn info(&self) -> &ClaimInfo {
-        &INF_INFO
+/// Small a, a band wide enough ([`MIN_IOTA_INFINITE_PERIOD`]) and the
+/// periodic side.
+fn infinite_period_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    small_a(sw, pt)?;
+    if sw.d.iota < MIN_IOTA_INFINITE_PERIOD {
+        return Err(OutOfRegime::NarrowBand { iota: sw.d.iota });
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        small_a(sw, pt)?;
-        if sw.d.iota < MIN_IOTA_INFINITE_PERIOD {
-            return Err(OutOfRegime::NarrowBand { iota: sw.d.iota });
-        }
-        if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err(OutOfRegime::NotPeriodic) }
-    }
-    fn param_value(&self, sw: &Swimmer, pt: &Point) -> f64 {
-        (pt.psi - FRAC_PI_2).abs() - sw.d.iota
-    }
-    /// δψ = min(0.2, ι/4)·2⁻ᵏ at a = 0.002 σ₂: the law T ∝ δψ^(−1/2) holds for
-    /// δψ ≪ 2ι (cos(ι − ψ) = sin(2ι + δψ) stays O(1)) and δψ ≫ the O(a) shift
-    /// of the boundary at finite a.
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let a = 0.002 * sw.d.sigma2;
-        let n = if quick { 4 } else { 6 };
-        let d0 = 0.2f64.min(sw.d.iota / 4.0);
-        (0..n).map(|k| Point::new(a, FRAC_PI_2 - sw.d.iota - d0 / 2f64.powi(k))).collect()
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
+    if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err(OutOfRegime::NotPeriodic) }
+}
+
+/// δψ = |ψ − π/2| − ι, the distance to the regime boundary of the formula.
+fn distance_to_band(sw: &Swimmer, pt: &Point) -> f64 {
+    (pt.psi - FRAC_PI_2).abs() - sw.d.iota
+}
+
+impl InfinitePeriod {
+    /// The claim's row: δψ = min(0.2, ι/4)·2⁻ᵏ at a = 0.002 σ₂ (k < 6; quick:
+    /// 4): the law T ∝ δψ^(−1/2) holds for δψ ≪ 2ι (cos(ι − ψ) = sin(2ι + δψ)
+    /// stays O(1)) and δψ ≫ the O(a) shift of the boundary at finite a. On
+    /// the f64 rungs.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let a = 0.002 * sw.d.sigma2;
+            let n = if quick { 4 } else { 6 };
+            let d0 = 0.2f64.min(sw.d.iota / 4.0);
+            (0..n).map(|k| Point::new(a, FRAC_PI_2 - sw.d.iota - d0 / 2f64.powi(k))).collect()
+        });
+        let rungs = Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64);
+        Row::new(&INF_INFO, Regime::Custom(infinite_period_regime), Param::Custom(distance_to_band), design, rungs, self).boxed()
     }
 }
 
@@ -200,42 +200,41 @@ impl Measure for PaperErrorBounds {
     }
 }
 
-impl Claim for PaperErrorBounds {
-    fn info(&self) -> &ClaimInfo {
-        &PEB_INFO
+/// The paper's helix, at one of the paper's a, outside the excluded band
+/// of that a.
+pub fn paper_bounds_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    if sw.name != "paper-helix" {
+        return Err(OutOfRegime::NotPaperHelix { what: "the bounds are the paper's, for its helix" });
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        if sw.name != "paper-helix" {
-            return Err(OutOfRegime::NotPaperHelix { what: "the bounds are the paper's, for its helix" });
-        }
-        let Some(b) = PAPER_BOUNDS.iter().find(|b| (b.0 - pt.a).abs() < 1e-12) else {
-            return Err(OutOfRegime::NotListed { what: "a must be one of 10⁻³, 0.0159, 0.0208" });
-        };
-        let (lo, hi) = (FRAC_PI_2 - sw.d.iota - b.2, FRAC_PI_2 + sw.d.iota + b.3);
-        if pt.psi < lo || pt.psi > hi { Ok(()) } else { Err(OutOfRegime::InsideExcluded { lo, hi }) }
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.psi
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        // fractions of each range, from its end at the regime boundary
-        // (where the error is largest, so a bound that fails, fails there
-        // first) outwards; the quick study keeps the end and the middle
-        let fs: &[f64] = if quick { &[0.05, 0.5] } else { &[0.05, 0.1, 0.3, 0.5, 0.7, 0.9] };
-        let mut v = Vec::new();
-        for (a, _, l, r) in PAPER_BOUNDS {
-            let lo = FRAC_PI_2 - sw.d.iota - l;
-            let hi = FRAC_PI_2 + sw.d.iota + r;
-            for &f in fs {
-                // the left range runs from the boundary end lo down to 0
-                let f_left = 1.0 - f;
-                v.push(Point::new(a, lo * f_left));
-                v.push(Point::new(a, hi + (PI - hi) * f));
+    let Some(b) = PAPER_BOUNDS.iter().find(|b| (b.0 - pt.a).abs() < 1e-12) else {
+        return Err(OutOfRegime::NotListed { what: "a must be one of 10⁻³, 0.0159, 0.0208" });
+    };
+    let (lo, hi) = (FRAC_PI_2 - sw.d.iota - b.2, FRAC_PI_2 + sw.d.iota + b.3);
+    if pt.psi < lo || pt.psi > hi { Ok(()) } else { Err(OutOfRegime::InsideExcluded { lo, hi }) }
+}
+
+impl PaperErrorBounds {
+    /// The claim's row: fractions of each stated range, from its end at the
+    /// regime boundary (where the error is largest, so a bound that fails,
+    /// fails there first) outwards; the quick study keeps the end and the
+    /// middle. On the f64 rungs.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let fs: &[f64] = if quick { &[0.05, 0.5] } else { &[0.05, 0.1, 0.3, 0.5, 0.7, 0.9] };
+            let mut v = Vec::new();
+            for (a, _, l, r) in PAPER_BOUNDS {
+                let lo = FRAC_PI_2 - sw.d.iota - l;
+                let hi = FRAC_PI_2 + sw.d.iota + r;
+                for &f in fs {
+                    // the left range runs from the boundary end lo down to 0
+                    let f_left = 1.0 - f;
+                    v.push(Point::new(a, lo * f_left));
+                    v.push(Point::new(a, hi + (PI - hi) * f));
+                }
             }
-        }
-        v
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
+            v
+        });
+        let rungs = Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64);
+        Row::new(&PEB_INFO, Regime::Custom(paper_bounds_regime), Param::Psi, design, rungs, self).boxed()
     }
 }

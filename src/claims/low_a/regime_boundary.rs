@@ -68,40 +68,44 @@ impl Measure for RegimeBoundary {
     }
 }
 
-impl Claim for RegimeBoundary {
-    fn info(&self) -> &ClaimInfo {
-        if self.closing_sentence { &RB2_INFO } else { &RB_INFO }
+/// Small a, away from the boundaries π/2 ∓ ι, ι and π − ι by
+/// [`BOUNDARY_MARGIN`].
+fn away_from_boundaries(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    small_a(sw, pt)?;
+    let iota = sw.d.iota;
+    let near = |b: f64| (pt.psi - b).abs() < BOUNDARY_MARGIN;
+    if near(FRAC_PI_2 - iota) || near(FRAC_PI_2 + iota) || near(iota) || near(PI - iota) {
+        return Err(OutOfRegime::NearBoundary { psi: pt.psi });
     }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        small_a(sw, pt)?;
-        let iota = sw.d.iota;
-        let near = |b: f64| (pt.psi - b).abs() < BOUNDARY_MARGIN;
-        if near(FRAC_PI_2 - iota) || near(FRAC_PI_2 + iota) || near(iota) || near(PI - iota) {
-            return Err(OutOfRegime::NearBoundary { psi: pt.psi });
-        }
-        Ok(())
+    Ok(())
+}
+
+/// ψ = π/4, 3π/4 and 0.15 either side of π/2 ∓ ι and π/2 (quick: π/4, 3π/4,
+/// π/2 − ι − 0.15 and π/2) at a = 0.05 σ₂, those in the regime.
+fn regime_boundary_points(sw: &Swimmer, quick: bool) -> Vec<Point> {
+    let a = 0.05 * sw.d.sigma2;
+    let iota = sw.d.iota;
+    let mut psis = vec![PI / 4.0, 3.0 * PI / 4.0];
+    if !quick {
+        psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2 - iota + 0.15, FRAC_PI_2, FRAC_PI_2 + iota - 0.15, FRAC_PI_2 + iota + 0.15]);
+    } else {
+        psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2]);
     }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.psi
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let a = 0.05 * sw.d.sigma2;
-        let iota = sw.d.iota;
-        let mut psis = vec![PI / 4.0, 3.0 * PI / 4.0];
-        if !quick {
-            psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2 - iota + 0.15, FRAC_PI_2, FRAC_PI_2 + iota - 0.15, FRAC_PI_2 + iota + 0.15]);
-        } else {
-            psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2]);
-        }
-        psis.sort_by(f64::total_cmp);
-        psis.into_iter()
-            .filter(|&p| p > 0.02 && p < PI - 0.02)
-            .map(|p| Point::new(a, p))
-            .filter(|q| self.applies(sw, q).is_ok())
-            .collect()
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine)
+    psis.sort_by(f64::total_cmp);
+    psis.into_iter()
+        .filter(|&p| p > 0.02 && p < PI - 0.02)
+        .map(|p| Point::new(a, p))
+        .filter(|q| away_from_boundaries(sw, q).is_ok())
+        .collect()
+}
+
+impl RegimeBoundary {
+    /// The claim's row: a classification sweep in ψ, at DOP853 10⁻¹².
+    pub fn row(self) -> Box<dyn Claim> {
+        let info = if self.closing_sentence { &RB2_INFO } else { &RB_INFO };
+        let design = Design::study(regime_boundary_points);
+        let rungs = Rungs::new(Rung::Dop853Fine, Rung::Dop853Fine);
+        Row::new(info, Regime::Custom(away_from_boundaries), Param::Psi, design, rungs, self).boxed()
     }
 }
 
@@ -155,19 +159,13 @@ impl Measure for Equilibrium {
     }
 }
 
-impl Claim for Equilibrium {
-    fn info(&self) -> &ClaimInfo {
-        &EQ_INFO
-    }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        small_a(sw, pt)?;
-        equilibrium_side(sw, pt.psi)
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.a
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        let psi = FRAC_PI_2 - sw.d.iota / 2.0;
-        study_grid(sw, quick, &[psi, PI - psi])
+impl Equilibrium {
+    /// The claim's row: the study in a at ψ = π/2 ∓ ι/2, inside the band.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|sw, quick| {
+            let psi = FRAC_PI_2 - sw.d.iota / 2.0;
+            study_grid(sw, quick, &[psi, PI - psi])
+        });
+        Row::new(&EQ_INFO, Regime::SmallA(Side::Equilibrium), Param::A, design, Rungs::ALL, self).boxed()
     }
 }

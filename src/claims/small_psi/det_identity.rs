@@ -88,20 +88,15 @@ impl Measure for DetIdentity {
     }
 }
 
-impl Claim for DetIdentity {
-    fn info(&self) -> &ClaimInfo {
-        &DET_INFO
-    }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        if pt.a > 0.0 && pt.a.is_finite() { Ok(()) } else { Err(OutOfRegime::ANotPositive) }
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        pt.a
-    }
-    fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-        [1e-3, 1.0, 1e2].iter().map(|&a| Point::new(a, 0.1)).collect()
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Mpfr256, Rung::Mpfr256)
+/// a > 0, finite.
+fn a_positive(_sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    if pt.a > 0.0 && pt.a.is_finite() { Ok(()) } else { Err(OutOfRegime::ANotPositive) }
+}
+
+impl DetIdentity {
+    /// The claim's row: at a = 10⁻³, 1, 10², at 256 bits.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::study(|_, _| [1e-3, 1.0, 1e2].iter().map(|&a| Point::new(a, 0.1)).collect());
+        Row::new(&DET_INFO, Regime::Custom(a_positive), Param::A, design, Rungs::new(Rung::Mpfr256, Rung::Mpfr256), self).boxed()
     }
 }

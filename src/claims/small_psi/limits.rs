@@ -49,44 +49,52 @@ impl Measure for Limits {
     }
 }
 
-impl Claim for Limits {
-    fn info(&self) -> &ClaimInfo {
-        if self.large_a { &LIM_HI_INFO } else { &LIM_LO_INFO }
-    }
-    fn applies(&self, sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        small_eps(pt)?;
-        let (s1, s2) = (sw.d.sigma1, sw.d.sigma2);
+/// The a of a limits study: five doublings from 10 max(σ₁, 1) (a → ∞,
+/// quick: four) or eight halvings from σ₂/10 (a → 0, quick: seven). a → 0 is
+/// cheap (the motion slows): a factor 128, so that an exponent 0.3 off (a
+/// factor 4 over the range) shows; a → ∞ costs like a.
+fn limits_points(sw: &Swimmer, quick: bool, large_a: bool) -> Vec<Point> {
+    let n = match (large_a, quick) {
+        (true, true) => 4,
+        (true, false) => 5,
+        (false, true) => 7,
+        (false, false) => 8,
+    };
+    let psi = LIMITS_EPS.asin();
+    (0..n)
+        .map(|k| {
+            let f = 2f64.powi(k);
+            let a = if large_a { 10.0 * sw.d.sigma1.max(1.0) * f } else { 0.1 * sw.d.sigma2 / f };
+            Point::new(a, psi)
+        })
+        .collect()
+}
+
+/// Small ε and large a: 1/a ≤ REGIME_FACTOR/σ₁.
+fn limits_large_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    small_eps(pt)?;
+    let s1 = sw.d.sigma1;
+    if 1.0 / pt.a <= REGIME_FACTOR / s1 { Ok(()) } else { Err(OutOfRegime::ANotLargeSigma1 { a: pt.a, sigma1: s1 }) }
+}
+
+/// Small ε and small a: a ≤ REGIME_FACTOR σ₂.
+fn limits_small_a_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
+    small_eps(pt)?;
+    let s2 = sw.d.sigma2;
+    if pt.a <= REGIME_FACTOR * s2 { Ok(()) } else { Err(OutOfRegime::ANotSmallSigma2 { a: pt.a, sigma2: s2 }) }
+}
+
+impl Limits {
+    /// The claim's row: `small-psi/limits` (a → ∞, fitted in 1/a) or
+    /// `small-psi/limits-low-a` (a → 0, fitted in a), on the f64 rungs.
+    pub fn row(self) -> Box<dyn Claim> {
+        let rungs = Rungs::new(Rung::Dop853Fine, Rung::TaylorF64);
         if self.large_a {
-            if 1.0 / pt.a <= REGIME_FACTOR / s1 { Ok(()) } else { Err(OutOfRegime::ANotLargeSigma1 { a: pt.a, sigma1: s1 }) }
-        } else if pt.a <= REGIME_FACTOR * s2 {
-            Ok(())
+            let design = Design::study(|sw, quick| limits_points(sw, quick, true));
+            Row::new(&LIM_HI_INFO, Regime::Custom(limits_large_a_regime), Param::InvA, design, rungs, self).boxed()
         } else {
-            Err(OutOfRegime::ANotSmallSigma2 { a: pt.a, sigma2: s2 })
+            let design = Design::study(|sw, quick| limits_points(sw, quick, false));
+            Row::new(&LIM_LO_INFO, Regime::Custom(limits_small_a_regime), Param::A, design, rungs, self).boxed()
         }
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        if self.large_a { 1.0 / pt.a } else { pt.a }
-    }
-    fn study_points(&self, sw: &Swimmer, quick: bool) -> Vec<Point> {
-        // a → 0 is cheap (the motion slows): seven halvings, a factor 128,
-        // so that an exponent 0.3 off (a factor 4 over the range) shows;
-        // a → ∞ costs like a: five doublings in the full study
-        let n = match (self.large_a, quick) {
-            (true, true) => 4,
-            (true, false) => 5,
-            (false, true) => 7,
-            (false, false) => 8,
-        };
-        let psi = LIMITS_EPS.asin();
-        (0..n)
-            .map(|k| {
-                let f = 2f64.powi(k);
-                let a = if self.large_a { 10.0 * sw.d.sigma1.max(1.0) * f } else { 0.1 * sw.d.sigma2 / f };
-                Point::new(a, psi)
-            })
-            .collect()
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
     }
 }

@@ -154,7 +154,7 @@ impl OrbitClaim {
         let d = &sim.d;
         let n = o.q.len();
         let fo = FirstOrder::new(d, &o.a, &o.varsigma).ok_or_else(|| ClaimError::Measurement {
-            claim: self.info().id.into(),
+            claim: self.quantity.info().id.into(),
             reason: "a²I + A² is singular".into(),
         })?;
         let mut pred = Vec::new();
@@ -189,7 +189,7 @@ impl OrbitClaim {
                     })
                     .unzip();
                 let c = fit::circle(&x, &y).ok_or_else(|| ClaimError::Measurement {
-                    claim: self.info().id.into(),
+                    claim: self.quantity.info().id.into(),
                     reason: "the circle fit failed".into(),
                 })?;
                 note = format!("Kåsa fit: centre ({:.6e}, {:.6e}), r {:.6e}, geometric RMS residual {:.2e}", c.cx, c.cy, c.r, c.residual);
@@ -205,7 +205,7 @@ impl OrbitClaim {
             }
             OrbitQuantity::SecondOrder { corrected } => {
                 let so = SecondOrder::new(d, &o.a, &o.varsigma).ok_or_else(|| ClaimError::Measurement {
-                    claim: self.info().id.into(),
+                    claim: self.quantity.info().id.into(),
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;
                 for k in 0..n {
@@ -288,9 +288,10 @@ impl Measure for OrbitClaim {
     }
 }
 
-impl Claim for OrbitClaim {
-    fn info(&self) -> &ClaimInfo {
-        match self.quantity {
+impl OrbitQuantity {
+    /// The claim that measures this quantity.
+    pub fn info(self) -> &'static ClaimInfo {
+        match self {
             OrbitQuantity::U1 => &U1_INFO,
             OrbitQuantity::Tau1 { corrected: false } => &TAU1_INFO,
             OrbitQuantity::Tau1 { corrected: true } => &TAU1C_INFO,
@@ -303,24 +304,24 @@ impl Claim for OrbitClaim {
             OrbitQuantity::SecondOrder { corrected: true } => &SECONDC_INFO,
         }
     }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        small_eps(pt)
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        eps_of(pt)
-    }
-    fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-        match (self.second(), quick) {
-            (true, true) => sweep_points(&SECOND_EPS_QUICK, SECOND_A[SECOND_A.len() - 1]),
-            (true, false) => sweep_points(&SECOND_EPS, SECOND_A[SECOND_A.len() - 1]),
-            (false, true) => sweep_points(&STUDY_EPS_QUICK, QUICK_A_MAX),
-            (false, false) => sweep_points(&STUDY_EPS, SWEEP_A[SWEEP_A.len() - 1]),
-        }
-    }
-    fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
-        sweep_local(pt)
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
-    }
+}
+
+/// The sweeps in ε of the orbit claims: at the largest a of the sweep
+/// (quick: [`QUICK_A_MAX`]).
+const ORBIT_DESIGN: Design = Design::with_local(
+    |_, quick| if quick { sweep_points(&STUDY_EPS_QUICK, QUICK_A_MAX) } else { sweep_points(&STUDY_EPS, SWEEP_A[SWEEP_A.len() - 1]) },
+    |_, pt| sweep_local(pt),
+);
+
+/// The sweeps in ε of the second-order claims, at the largest a of their sweep.
+const SECOND_DESIGN: Design = Design::with_local(
+    |_, quick| sweep_points(if quick { &SECOND_EPS_QUICK } else { &SECOND_EPS }, SECOND_A[SECOND_A.len() - 1]),
+    |_, pt| sweep_local(pt),
+);
+
+/// The row of the claim on `quantity`: small ε, fitted in ε, on the f64 rungs.
+pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
+    let c = OrbitClaim { quantity };
+    let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };
+    Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::TaylorF64), c).boxed()
 }

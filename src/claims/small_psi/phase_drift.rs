@@ -77,23 +77,14 @@ impl Measure for PhaseDrift {
     }
 }
 
-impl Claim for PhaseDrift {
-    fn info(&self) -> &ClaimInfo {
-        &DRIFT_INFO
-    }
-    fn applies(&self, _sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
-        small_eps(pt)
-    }
-    fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-        eps_of(pt)
-    }
-    fn study_points(&self, _sw: &Swimmer, quick: bool) -> Vec<Point> {
-        sweep_points(if quick { &DRIFT_EPS_QUICK } else { &DRIFT_EPS }, DRIFT_A[DRIFT_A.len() - 1])
-    }
-    fn local_points(&self, _sw: &Swimmer, pt: &Point) -> Vec<Point> {
-        sweep_local(pt)
-    }
-    fn rungs(&self) -> Rungs {
-        Rungs::new(Rung::Dop853Fine, Rung::TaylorF64)
+impl PhaseDrift {
+    /// The claim's row: a sweep in ε at the largest a of the drift sweep, on
+    /// the f64 rungs.
+    pub fn row(self) -> Box<dyn Claim> {
+        let design = Design::with_local(
+            |_, quick| sweep_points(if quick { &DRIFT_EPS_QUICK } else { &DRIFT_EPS }, DRIFT_A[DRIFT_A.len() - 1]),
+            |_, pt| sweep_local(pt),
+        );
+        Row::new(&DRIFT_INFO, Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::TaylorF64), self).boxed()
     }
 }
