@@ -942,7 +942,7 @@ fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult]) -> Vec<Point
             continue;
         }
         v.sort_by(|a, b| a.param.total_cmp(&b.param));
-        v.dedup_by(|a, b| a.param == b.param);
+        v.dedup_by(|a, b| a.param.total_cmp(&b.param).is_eq());
         let [smallest, next, ..] = v[..] else {
             continue;
         };

@@ -304,7 +304,10 @@ impl<S: OdeSystem<f64>> Radau5<S> {
         let n = y0.len();
         let last = self.pieces.last().expect("one piece");
         let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        if last.h == 1.0 && last.z[2].iter().all(|v| *v == 0.0) {
+        // the placeholder piece of a fresh history (h = 1, zero stages) predicts nothing
+        #[allow(clippy::float_cmp)]
+        let placeholder = last.h == 1.0 && last.z[2].iter().all(|v| *v == 0.0);
+        if placeholder {
             return out;
         }
         let mut u = vec![0.0; n];
@@ -451,7 +454,10 @@ fn hermite_coefficients(v: [f64; 3], d: [f64; 3]) -> [f64; 6] {
     let mut table = [[0.0; 6]; 6];
     table[0] = q;
     for i in (1..6).rev() {
-        q[i] = if z[i] == z[i - 1] { d[i / 2] } else { (table[0][i] - table[0][i - 1]) / (z[i] - z[i - 1]) };
+        // a repeated node (exactly the same value) takes the derivative there
+        #[allow(clippy::float_cmp)]
+        let repeated = z[i] == z[i - 1];
+        q[i] = if repeated { d[i / 2] } else { (table[0][i] - table[0][i - 1]) / (z[i] - z[i - 1]) };
     }
     table[1] = q;
     for k in 2..6 {
