@@ -13,6 +13,15 @@ pub enum StokesError {
         /// What is missing or wrong, and what to write instead.
         problem: String,
     },
+    /// A shape flag of `magswim swimmer new` (`--helix …`) that does not
+    /// describe a shape.
+    #[error("{message}")]
+    Flag {
+        /// The flag, with its dashes (`--helix`).
+        flag: String,
+        /// What is wrong and what to give, naming the flag.
+        message: String,
+    },
     /// A dimension that is not finite and positive, or a body that would
     /// intersect itself.
     #[error("{what} = {value} is invalid: {reason}")]

@@ -9,7 +9,8 @@
 //!   axis). Square systems are solved by LU, oversampled ones by Householder
 //!   least squares, both dense (faer, all rayon threads).
 //! * [`shape`]: ellipsoids (sphere, spheroids), the capped helical rod of
-//!   appendix B, their reference points and discretisations.
+//!   appendix B, their reference points and discretisations; one file per
+//!   shape implementing [`BodyShape`], registered in one list.
 //! * [`reference`]: the closed forms used for validation.
 //! * [`speed`]: the swimming velocity M₁₂(m × B), averaged over relative
 //!   equilibria and periodic motions, and the step-out curves.
@@ -70,7 +71,7 @@ pub mod speed;
 
 pub use error::StokesError;
 pub use mfs::Resistance;
-pub use shape::{Ellipsoid, Helix, Shape, Surface};
+pub use shape::{BodyShape, Ellipsoid, Helix, Shape, ShapeFlag, Surface};
 
 /// The resistance matrix of `shape` about its reference point, with at most
 /// `points` collocation points (default: the shape's default) and source
@@ -108,12 +109,12 @@ pub fn swimmer_from(
     ));
     let x0 = r.reference_point;
     let description = format!(
-        "{} computed by magswim from its shape; drag matrix in the body frame about ({:.6}, {:.6}, {:.6}){}.",
+        "{} computed by magswim from its shape; drag matrix in the body frame about ({:.6}, {:.6}, {:.6}), {}.",
         shape.name(),
         x0[0],
         x0[1],
         x0[2],
-        if matches!(shape, Shape::Helix(_)) { ", the centre of mass at uniform density" } else { ", the centre" }
+        shape.reference_point_name()
     );
     Swimmer::new(
         name,

@@ -1,49 +1,33 @@
-//! The shapes the solver knows, their reference points, and their surface
-//! discretisations (collocation points on the surface, Stokeslets on an
-//! inner surface).
+//! **The helical rod** of the paper's appendix B: centreline
+//! c(s) = (r cos s, r sin s, p s/2π), s ∈ [0, S], S = L/√(r² + (p/2π)²),
+//! a tube of radius ρ about it capped by half spheres centred at the end
+//! points (a "capsule" swept along the helix). Reference point: the centre
+//! of mass at uniform density (computed exactly, see
+//! [`Helix::centre_of_mass`]). Points lie on rings: the tube rings are
+//! normal cross-sections at equal arc length, each with `nθ` points, spaced
+//! [`MFS_HELIX_RING_ASPECT`](crate::tolerances::MFS_HELIX_RING_ASPECT) ×
+//! 2πρ/nθ apart; the cap rings are circles of latitude at meridian spacing
+//! 2πρ/nθ, with round(nθ cos φ) points; successive rings are staggered by
+//! half a spacing. The Stokeslets sit on such a grid on the inner capsule
+//! of radius λρ swept along the same centreline (the point centre + λρn for
+//! the surface point centre + ρn); the collocation points on a finer grid
+//! on the surface, with
+//! [`MFS_HELIX_OVERSAMPLING`](crate::tolerances::MFS_HELIX_OVERSAMPLING) ×
+//! nθ points around, and the system is solved by least squares. The number
+//! of tube rings is made even, so that each grid is invariant under the
+//! helix's two-fold symmetry (rotation by π about the line through the
+//! centre of mass along e₁ when the helix has whole turns).
 //!
-//! * **Ellipsoids** (sphere, prolate and oblate spheroids, triaxial), semi-axes
-//!   a₁, a₂, a₃ along the body axes e₁, e₂, e₃, centred at the origin (the
-//!   reference point). Collocation points: a Fibonacci lattice on the unit
-//!   sphere, u ↦ (a₁u₁, a₂u₂, a₃u₃). Stokeslets: the same lattice on the
-//!   *confocal* ellipsoid aᵢ'² = aᵢ² − (1 − λ²)a_min², which for a sphere is
-//!   the concentric sphere of radius λR and which always encloses the focal
-//!   set where the analytic continuation of the exterior flow is singular
-//!   (the focal segment of a prolate spheroid, the focal disc of an oblate
-//!   one).
-//! * **The helical rod** of the paper's appendix B: centreline
-//!   c(s) = (r cos s, r sin s, p s/2π), s ∈ [0, S], S = L/√(r² + (p/2π)²),
-//!   a tube of radius ρ about it capped by half spheres centred at the end
-//!   points (a "capsule" swept along the helix). Reference point: the centre
-//!   of mass at uniform density (computed exactly, see
-//!   [`Helix::centre_of_mass`]). Points lie on rings: the tube rings are
-//!   normal cross-sections at equal arc length, each with `nθ` points, spaced
-//!   [`MFS_HELIX_RING_ASPECT`](crate::tolerances::MFS_HELIX_RING_ASPECT) ×
-//!   2πρ/nθ apart; the cap rings are circles of latitude at meridian spacing
-//!   2πρ/nθ, with round(nθ cos φ) points; successive rings are staggered by
-//!   half a spacing. The Stokeslets sit on such a grid on the inner capsule
-//!   of radius λρ swept along the same centreline (the point centre + λρn for
-//!   the surface point centre + ρn); the collocation points on a finer grid
-//!   on the surface, with
-//!   [`MFS_HELIX_OVERSAMPLING`](crate::tolerances::MFS_HELIX_OVERSAMPLING) ×
-//!   nθ points around, and the system is solved by least squares. The number
-//!   of tube rings is made even, so that each grid is invariant under the
-//!   helix's two-fold symmetry (rotation by π about the line through the
-//!   centre of mass along e₁ when the helix has whole turns).
+//! `[geometry]`: `kind = "helix"` (radius, pitch, length, rod_radius).
+//! `swimmer new`: `--helix r=…,pitch=…,length=…,rod-radius=…`.
 
 use nalgebra::Vector3;
 
-use super::error::StokesError;
+use super::{BodyShape, Shape, ShapeFlag, Surface, check_depth, positive};
+use crate::stokes::StokesError;
 use crate::swimmer::Geometry;
 
 type V3 = Vector3<f64>;
-
-/// An ellipsoid centred at the origin, semi-axes along e₁, e₂, e₃.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Ellipsoid {
-    /// Semi-axes a₁, a₂, a₃.
-    pub semi_axes: [f64; 3],
-}
 
 /// The helical rod of appendix B.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,90 +40,6 @@ pub struct Helix {
     pub length: f64,
     /// Rod radius ρ > 0.
     pub rod_radius: f64,
-}
-
-/// A body shape.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Shape {
-    /// Sphere, spheroid or triaxial ellipsoid.
-    Ellipsoid(Ellipsoid),
-    /// Helical rod capped by half spheres.
-    Helix(Helix),
-}
-
-/// The points of one discretisation.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Surface {
-    /// Collocation points on the body surface.
-    pub collocation: Vec<[f64; 3]>,
-    /// Stokeslet positions inside the body (as many as collocation points).
-    pub sources: Vec<[f64; 3]>,
-    /// Human-readable description of the grid.
-    pub description: String,
-}
-
-fn positive(what: &str, v: f64) -> Result<f64, StokesError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(StokesError::BadDimension { what: what.into(), value: v, reason: "must be finite and > 0".into() })
-    }
-}
-
-fn check_depth(depth: f64) -> Result<(), StokesError> {
-    if depth.is_finite() && depth > 0.0 && depth < 1.0 { Ok(()) } else { Err(StokesError::SourceDepth(depth)) }
-}
-
-/// Points i + ½ of a Fibonacci lattice of `n` points on the unit sphere.
-fn fibonacci_sphere(n: usize) -> Vec<V3> {
-    let golden = std::f64::consts::PI * (1.0 + 5f64.sqrt());
-    (0..n)
-        .map(|i| {
-            let t = (i as f64 + 0.5) / n as f64;
-            let z = 1.0 - 2.0 * t;
-            let r = (1.0 - z * z).max(0.0).sqrt();
-            let phi = golden * (i as f64 + 0.5);
-            V3::new(r * phi.cos(), r * phi.sin(), z)
-        })
-        .collect()
-}
-
-impl Ellipsoid {
-    /// Validated ellipsoid.
-    pub fn new(semi_axes: [f64; 3]) -> Result<Self, StokesError> {
-        for (i, a) in semi_axes.iter().enumerate() {
-            positive(&format!("semi-axis a{}", i + 1), *a)?;
-        }
-        Ok(Ellipsoid { semi_axes })
-    }
-
-    /// The semi-axes of the confocal ellipsoid on which the Stokeslets sit.
-    pub fn source_axes(&self, depth: f64) -> [f64; 3] {
-        let amin = self.semi_axes.iter().copied().fold(f64::INFINITY, f64::min);
-        let shrink = (1.0 - depth * depth) * amin * amin;
-        self.semi_axes.map(|a| (a * a - shrink).max(0.0).sqrt())
-    }
-
-    fn discretise(&self, points: usize, depth: f64) -> Result<Surface, StokesError> {
-        check_depth(depth)?;
-        const MIN: usize = 12;
-        if points < MIN {
-            return Err(StokesError::TooFewPoints { points, minimum: MIN, shape: "ellipsoid".into() });
-        }
-        let a = self.semi_axes;
-        let s = self.source_axes(depth);
-        let u = fibonacci_sphere(points);
-        let collocation = u.iter().map(|p| [a[0] * p.x, a[1] * p.y, a[2] * p.z]).collect();
-        let sources = u.iter().map(|p| [s[0] * p.x, s[1] * p.y, s[2] * p.z]).collect();
-        Ok(Surface {
-            collocation,
-            sources,
-            description: format!(
-                "method of fundamental solutions: {points} collocation points (Fibonacci lattice mapped to the ellipsoid), {points} Stokeslets on the confocal ellipsoid with semi-axes ({:.6}, {:.6}, {:.6}) (source depth λ = {depth})",
-                s[0], s[1], s[2]
-            ),
-        })
-    }
 }
 
 /// The Frenet frame of the helix centreline at s.
@@ -338,6 +238,96 @@ impl Helix {
     pub fn collocation_n_theta(n_theta: usize) -> usize {
         ((n_theta as f64 * crate::tolerances::MFS_HELIX_OVERSAMPLING).round() as usize).max(n_theta)
     }
+}
+
+fn flag_error(message: String) -> StokesError {
+    StokesError::Flag { flag: "--helix".into(), message }
+}
+
+/// `r=…,pitch=…,length=…,rod-radius=…` (also `radius`, `p`, `L`, `rho`, `rod_radius`).
+fn parse_flag(text: &str) -> Result<Helix, StokesError> {
+    let (mut r, mut p, mut l, mut rho) = (None, None, None, None);
+    for part in text.split(',') {
+        let (k, v) = part
+            .split_once('=')
+            .ok_or_else(|| flag_error(format!("--helix: `{part}` is not key=value (keys r, pitch, length, rod-radius)")))?;
+        let v: f64 = v
+            .trim()
+            .parse()
+            .ok()
+            .filter(|x: &f64| x.is_finite())
+            .ok_or_else(|| flag_error(format!("--helix: `{}` is not a finite number", v.trim())))?;
+        let slot = match k.trim() {
+            "r" | "radius" => &mut r,
+            "pitch" | "p" => &mut p,
+            "length" | "L" => &mut l,
+            "rod-radius" | "rod_radius" | "rho" => &mut rho,
+            other => return Err(flag_error(format!("--helix: unknown key `{other}` (keys: r, pitch, length, rod-radius)"))),
+        };
+        if slot.replace(v).is_some() {
+            return Err(flag_error(format!("--helix: `{}` given twice", k.trim())));
+        }
+    }
+    let need = |v: Option<f64>, k: &str| v.ok_or_else(|| flag_error(format!("--helix: `{k}=` is missing (give r, pitch, length, rod-radius)")));
+    Helix::new(need(r, "r")?, need(p, "pitch")?, need(l, "length")?, need(rho, "rod-radius")?)
+}
+
+impl BodyShape for Helix {
+    fn kinds() -> &'static [&'static str] {
+        &["helix"]
+    }
+
+    fn from_geometry(g: &Geometry) -> Result<Self, StokesError> {
+        let need = |v: Option<f64>, what: &str| {
+            v.ok_or_else(|| StokesError::Geometry { kind: g.kind.clone(), problem: format!("`{what}` is missing") })
+        };
+        Helix::new(need(g.radius, "radius")?, need(g.pitch, "pitch")?, need(g.length, "length")?, need(g.rod_radius, "rod_radius")?)
+    }
+
+    fn flags() -> Vec<ShapeFlag> {
+        vec![ShapeFlag {
+            long: "helix",
+            value_name: "r=…,pitch=…,length=…,rod-radius=…",
+            help: "Helical rod capped by half spheres, r=…,pitch=…,length=…,rod-radius=…: the drag matrix is computed by the Stokes solver (`src/stokes/`)",
+            parse: |text| Ok(Shape::Helix(parse_flag(text)?)),
+        }]
+    }
+
+    fn name(&self) -> &'static str {
+        "helix"
+    }
+
+    fn geometry(&self) -> Geometry {
+        Geometry {
+            kind: "helix".into(),
+            radius: Some(self.radius),
+            pitch: Some(self.pitch),
+            length: Some(self.length),
+            rod_radius: Some(self.rod_radius),
+            notes: Some("Centreline s ↦ (r cos s, r sin s, p s/2π), s ∈ [0, L/√(r² + (p/2π)²)]; capped by half spheres; drag matrix at the centre of mass (uniform density), body frame.".into()),
+            ..Geometry::default()
+        }
+    }
+
+    fn reference_point(&self) -> [f64; 3] {
+        self.centre_of_mass()
+    }
+
+    fn reference_point_name(&self) -> &'static str {
+        "the centre of mass at uniform density"
+    }
+
+    fn default_depth(&self) -> f64 {
+        crate::tolerances::MFS_DEPTH_HELIX
+    }
+
+    fn default_points(&self) -> usize {
+        crate::tolerances::MFS_POINTS_HELIX
+    }
+
+    fn default_swimmer_name(&self) -> String {
+        format!("helix-r{}-p{}-L{}-rho{}", self.radius, self.pitch, self.length, self.rod_radius)
+    }
 
     fn discretise(&self, points: usize, depth: f64) -> Result<Surface, StokesError> {
         check_depth(depth)?;
@@ -363,117 +353,6 @@ impl Helix {
             collocation,
             sources,
         })
-    }
-}
-
-impl Shape {
-    /// From a swimmer file's `[geometry]`: `kind = "sphere"` (radius),
-    /// `"spheroid"` or `"ellipsoid"` (semi_axes = [a₁, a₂, a₃]; a spheroid has
-    /// a₁ = a₂, its axis along e₃), `"helix"` (radius, pitch, length,
-    /// rod_radius).
-    pub fn from_geometry(g: &Geometry) -> Result<Self, StokesError> {
-        let need = |v: Option<f64>, what: &str| {
-            v.ok_or_else(|| StokesError::Geometry { kind: g.kind.clone(), problem: format!("`{what}` is missing") })
-        };
-        match g.kind.as_str() {
-            "sphere" => {
-                let r = need(g.radius, "radius")?;
-                Ok(Shape::Ellipsoid(Ellipsoid::new([r, r, r])?))
-            }
-            "spheroid" | "ellipsoid" => {
-                let ax = g.semi_axes.as_ref().ok_or_else(|| StokesError::Geometry {
-                    kind: g.kind.clone(),
-                    problem: "`semi_axes = [a1, a2, a3]` is missing".into(),
-                })?;
-                if ax.len() != 3 {
-                    return Err(StokesError::Geometry { kind: g.kind.clone(), problem: format!("semi_axes has {} entries; give three, [a1, a2, a3] along e1, e2, e3", ax.len()) });
-                }
-                let e = Ellipsoid::new([ax[0], ax[1], ax[2]])?;
-                if g.kind == "spheroid" && (ax[0] - ax[1]).abs() > 1e-12 * ax[0].abs().max(ax[1].abs()) {
-                    return Err(StokesError::Geometry {
-                        kind: g.kind.clone(),
-                        problem: format!("a spheroid has a1 = a2 (axis along e3), got {} and {}; use kind = \"ellipsoid\" for three different axes", ax[0], ax[1]),
-                    });
-                }
-                Ok(Shape::Ellipsoid(e))
-            }
-            "helix" => Ok(Shape::Helix(Helix::new(
-                need(g.radius, "radius")?,
-                need(g.pitch, "pitch")?,
-                need(g.length, "length")?,
-                need(g.rod_radius, "rod_radius")?,
-            )?)),
-            other => Err(StokesError::Geometry {
-                kind: other.into(),
-                problem: "unknown shape; the solver knows \"sphere\", \"spheroid\", \"ellipsoid\" and \"helix\"".into(),
-            }),
-        }
-    }
-
-    /// The `[geometry]` table of this shape (no discretisation).
-    pub fn geometry(&self) -> Geometry {
-        match self {
-            Shape::Ellipsoid(e) => {
-                let [a, b, c] = e.semi_axes;
-                if a.total_cmp(&b).is_eq() && b.total_cmp(&c).is_eq() {
-                    Geometry { kind: "sphere".into(), radius: Some(a), ..Geometry::default() }
-                } else {
-                    let kind = if a.total_cmp(&b).is_eq() { "spheroid" } else { "ellipsoid" };
-                    Geometry { kind: kind.into(), semi_axes: Some(vec![a, b, c]), ..Geometry::default() }
-                }
-            }
-            Shape::Helix(h) => Geometry {
-                kind: "helix".into(),
-                radius: Some(h.radius),
-                pitch: Some(h.pitch),
-                length: Some(h.length),
-                rod_radius: Some(h.rod_radius),
-                notes: Some("Centreline s ↦ (r cos s, r sin s, p s/2π), s ∈ [0, L/√(r² + (p/2π)²)]; capped by half spheres; drag matrix at the centre of mass (uniform density), body frame.".into()),
-                ..Geometry::default()
-            },
-        }
-    }
-
-    /// Short name for messages.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Shape::Ellipsoid(_) => "ellipsoid",
-            Shape::Helix(_) => "helix",
-        }
-    }
-
-    /// The point about which torques are taken: the centre of an ellipsoid,
-    /// the centre of mass (uniform density) of a helix.
-    pub fn reference_point(&self) -> [f64; 3] {
-        match self {
-            Shape::Ellipsoid(_) => [0.0; 3],
-            Shape::Helix(h) => h.centre_of_mass(),
-        }
-    }
-
-    /// Default source depth λ (see [`crate::stokes`] for how it was chosen).
-    pub fn default_depth(&self) -> f64 {
-        match self {
-            Shape::Ellipsoid(_) => crate::tolerances::MFS_DEPTH_ELLIPSOID,
-            Shape::Helix(_) => crate::tolerances::MFS_DEPTH_HELIX,
-        }
-    }
-
-    /// Default number of collocation points.
-    pub fn default_points(&self) -> usize {
-        match self {
-            Shape::Ellipsoid(_) => crate::tolerances::MFS_POINTS_ELLIPSOID,
-            Shape::Helix(_) => crate::tolerances::MFS_POINTS_HELIX,
-        }
-    }
-
-    /// The collocation points and Stokeslets for about `points` points (at
-    /// most `points`) and source depth λ.
-    pub fn discretise(&self, points: usize, depth: f64) -> Result<Surface, StokesError> {
-        match self {
-            Shape::Ellipsoid(e) => e.discretise(points, depth),
-            Shape::Helix(h) => h.discretise(points, depth),
-        }
     }
 }
 
@@ -553,16 +432,11 @@ mod tests {
     }
 
     #[test]
-    fn bad_shapes_are_typed_errors() {
-        assert!(matches!(Helix::new(0.1, 0.3, 2.0, 0.2), Err(StokesError::BadDimension { .. })));
-        assert!(matches!(Helix::new(0.5, 1.0, 2.0, 0.6), Err(StokesError::BadDimension { .. })));
-        assert!(matches!(Helix::new(f64::NAN, 1.0, 2.0, 0.1), Err(StokesError::BadDimension { .. })));
-        assert!(matches!(Ellipsoid::new([1.0, 0.0, 1.0]), Err(StokesError::BadDimension { .. })));
-        let g = Geometry { kind: "torus".into(), ..Geometry::default() };
-        assert!(matches!(Shape::from_geometry(&g), Err(StokesError::Geometry { .. })));
-        let g = Geometry { kind: "spheroid".into(), semi_axes: Some(vec![1.0, 2.0, 3.0]), ..Geometry::default() };
-        assert!(matches!(Shape::from_geometry(&g), Err(StokesError::Geometry { .. })));
-        assert!(matches!(paper().discretise(10, 0.4), Err(StokesError::TooFewPoints { .. })));
-        assert!(matches!(paper().discretise(1000, 1.0), Err(StokesError::SourceDepth(_))));
+    fn the_flag_reads_every_key_once() {
+        let h = parse_flag("r=0.1330,p=1.1076,L=4.1628,rho=0.0936").unwrap();
+        assert_eq!(h, paper());
+        assert!(parse_flag("r=1").unwrap_err().to_string().contains("`pitch=` is missing"));
+        assert!(parse_flag("r=0.1,r=0.2").unwrap_err().to_string().contains("given twice"));
+        assert!(parse_flag("q=1").unwrap_err().to_string().contains("unknown key `q`"));
     }
 }
