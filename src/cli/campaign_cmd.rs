@@ -1,13 +1,13 @@
 //! `magswim campaign`: the long-time campaign of section 6.2 (see
 //! `magswim::campaign` for the method and the criteria).
 
-
 use anyhow::bail;
 use clap::{Args, Subcommand, ValueEnum};
 
 use magswim::campaign::{self, CampaignSpec};
 use magswim::sim::Accuracy;
-use magswim::swimmer::file;
+
+use super::args::SwimmerArg;
 
 /// Output format of the campaign.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -43,9 +43,9 @@ pub struct CampaignArgs {
     /// Wall-clock budget of one classification, seconds.
     #[arg(long, default_value_t = 120.0)]
     pub timeout: f64,
-    /// Shipped swimmer name or path to a swimmer file.
-    #[arg(long, default_value = "paper-helix")]
-    pub swimmer: String,
+    /// The swimmer.
+    #[command(flatten)]
+    pub swimmer: SwimmerArg,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: CampaignFormat,
@@ -83,7 +83,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<i32> {
         print_report(&report, *format)?;
         return Ok(0);
     }
-    let sw = file::resolve(&args.swimmer)?;
+    let sw = args.swimmer.load()?;
     if !(args.tol > 0.0 && args.tol < 1.0) {
         return Err(magswim::error::ParamError::Tolerance(args.tol).into());
     }

@@ -1,16 +1,30 @@
 //! Command-line parsing and the commands.
+//!
+//! This file holds the command tree ([`Cli`], [`Command`]) and the
+//! dispatch; each command's arguments (`PeriodArgs`, …) and its `run` live
+//! in its own `*_cmd.rs` file; the argument groups several commands share
+//! (`--swimmer`, `--timeout`/`--max-steps`, `--a`/`--psi`, the formats) in
+//! [`args`], and the progress display in [`progress`]. Dependencies go one
+//! way: this file → the command files → `args` and `progress`.
 
+mod args;
 mod campaign_cmd;
-mod commands;
-mod geometry;
-mod orbits;
-mod survey_cmd;
+mod check_cmd;
+mod continue_cmd;
+mod equilibria_cmd;
+mod figures_cmd;
+mod period_cmd;
 mod progress;
 mod proofs_cmd;
 mod prove_orbit_cmd;
-mod swimmers_new;
+mod simulate_cmd;
+mod speed_cmd;
+mod survey_cmd;
+mod swimmer_cmd;
+mod swimmer_new_cmd;
+mod verify_cmd;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 
 /// Executable proof checks for "Asymptotic Dynamics of Magnetic Micro-Swimmers".
 #[derive(Parser, Debug)]
@@ -24,193 +38,24 @@ pub struct Cli {
     pub quiet: bool,
 }
 
-/// Output format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    /// Human-readable table.
-    Table,
-    /// JSON.
-    Json,
-    /// Markdown (verify only).
-    Markdown,
-}
-
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Show or create swimmers.
-    Swimmer {
-        #[command(subcommand)]
-        action: SwimmerCmd,
-    },
+    Swimmer(swimmer_cmd::SwimmerArgs),
     /// Measure the SO(3) period of the motion at (a, ψ).
-    Period {
-        /// Mason number a > 0.
-        #[arg(long, allow_hyphen_values = true)]
-        a: String,
-        /// Cone angle ψ ∈ (0, π), radians.
-        #[arg(long, allow_hyphen_values = true)]
-        psi: String,
-        /// Shipped swimmer name or path to a swimmer file.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Working precision in bits: above 53 the Taylor integrator runs in MPFR.
-        #[arg(long)]
-        precision: Option<u32>,
-        /// Transient skipped before measuring (default: the relaxation time
-        /// to the working precision).
-        #[arg(long, allow_hyphen_values = true)]
-        transient: Option<f64>,
-        /// Give up after this much time (after the transient).
-        #[arg(long, allow_hyphen_values = true)]
-        max_time: Option<f64>,
-        /// Step budget.
-        #[arg(long)]
-        max_steps: Option<usize>,
-        /// Wall-clock budget in seconds.
-        #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
-        timeout: f64,
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
+    Period(period_cmd::PeriodArgs),
     /// Integrate from Q(0) = I (or --q0) to t = T and print Q(T).
-    Simulate {
-        /// Mason number a > 0.
-        #[arg(long, allow_hyphen_values = true)]
-        a: String,
-        /// Cone angle ψ ∈ (0, π).
-        #[arg(long, allow_hyphen_values = true)]
-        psi: String,
-        /// Final time.
-        #[arg(long, allow_hyphen_values = true)]
-        t: String,
-        /// Initial rotation: 9 numbers (row-major) or a quaternion (q₁,q₂,q₃,q₄), comma-separated.
-        #[arg(long, allow_hyphen_values = true)]
-        q0: Option<String>,
-        /// Working precision in bits.
-        #[arg(long)]
-        precision: Option<u32>,
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Step budget.
-        #[arg(long)]
-        max_steps: Option<usize>,
-        /// Wall-clock budget in seconds.
-        #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
-        timeout: f64,
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
+    Simulate(simulate_cmd::SimulateArgs),
     /// Run every claim's convergence study: the verification report.
-    Verify {
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-        /// Short studies (fewer points).
-        #[arg(long)]
-        quick: bool,
-        /// Exit with status 1 when a claim is refuted.
-        #[arg(long)]
-        strict: bool,
-        /// Only the claims whose id starts with this.
-        #[arg(long)]
-        only: Option<String>,
-        /// Also print the power of every study: the smallest relative change
-        /// of each prediction, and the sign flips of its components, that the
-        /// same measurements refute (JSON always carries it as `power`).
-        #[arg(long)]
-        power: bool,
-        /// Prove the period claims at the points that decide them: the
-        /// period enclosed by a validated integration (`prove-orbit`) in f64
-        /// balls, hence the printed formula's relative error, shown as
-        /// `proved` / `refuted (proved)` against the bound of section 6.
-        #[arg(long)]
-        certify: bool,
-        /// Wall-clock budget in seconds for all integrations of the command;
-        /// when it runs out, the remaining points are `inconclusive` (timeout).
-        #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]
-        timeout: f64,
-        /// Step budget of each integration (default: 5·10⁷).
-        #[arg(long)]
-        max_steps: Option<usize>,
-    },
+    Verify(verify_cmd::VerifyArgs),
     /// Check one claim at one point.
-    Check {
-        /// Claim id (see `magswim claims`).
-        claim: String,
-        /// Mason number a.
-        #[arg(long, allow_hyphen_values = true)]
-        a: f64,
-        /// Cone angle ψ.
-        #[arg(long, allow_hyphen_values = true)]
-        psi: f64,
-        /// Expansion parameter ε (claims that have one).
-        #[arg(long, allow_hyphen_values = true)]
-        eps: Option<f64>,
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Start the accuracy ladder at this precision (bits; > 53 means MPFR).
-        #[arg(long)]
-        precision: Option<u32>,
-        /// Wall-clock budget in seconds for all integrations of the command;
-        /// when it runs out, the remaining points are `inconclusive` (timeout).
-        #[arg(long, allow_hyphen_values = true, default_value_t = 600.0)]
-        timeout: f64,
-        /// Step budget of each integration (default: 5·10⁷).
-        #[arg(long)]
-        max_steps: Option<usize>,
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
+    Check(check_cmd::CheckArgs),
     /// Continue a branch of periodic orbits in ψ (--a A --psi-from X --psi-to Y) or in a (--psi P --a-from A0 --a-to A1).
-    Continue(orbits::ContinueArgs),
+    Continue(continue_cmd::ContinueArgs),
     /// Draw the paper's figures (and ours) as SVG or PNG files.
-    Figures {
-        /// Output directory.
-        #[arg(long, default_value = "figures")]
-        out: std::path::PathBuf,
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// svg or png.
-        #[arg(long, value_enum, default_value = "svg")]
-        format: FigureFormat,
-        /// Fewer points per curve (for tests).
-        #[arg(long)]
-        quick: bool,
-        /// Draw only the figures whose name starts with this.
-        #[arg(long)]
-        only: Option<String>,
-        /// Wall-clock budget in seconds for all integrations of the command;
-        /// when it runs out, the figure being drawn fails with a timeout error.
-        #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]
-        timeout: f64,
-        /// Step budget of each integration (default: 5·10⁷).
-        #[arg(long)]
-        max_steps: Option<usize>,
-    },
+    Figures(figures_cmd::FiguresArgs),
     /// All relative equilibria at (a, ψ), with their stability.
-    Equilibria {
-        /// Mason number a.
-        #[arg(long, allow_hyphen_values = true)]
-        a: f64,
-        /// Cone angle ψ.
-        #[arg(long, allow_hyphen_values = true)]
-        psi: f64,
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
+    Equilibria(equilibria_cmd::EquilibriaArgs),
     /// The long-time campaign: classify random initial orientations on an (a, ψ) grid.
     Campaign(campaign_cmd::CampaignArgs),
     /// Prove the periodic orbit at (a, ψ): existence, uniqueness in a box of a section, enclosures of its period and Floquet multipliers.
@@ -218,75 +63,35 @@ pub enum Command {
     /// The claims over a population of random swimmers, sharded; `survey merge`, `survey report`.
     Survey(survey_cmd::SurveyArgs),
     /// Mean swimming velocity at (a, ψ), or the step-out curves (--figure).
-    Speed(geometry::SpeedArgs),
+    Speed(speed_cmd::SpeedArgs),
     /// The exact proofs: what is proved for every swimmer, with the sizes of
     /// the polynomials and the time of each proof.
-    Prove {
-        /// Only the steps whose claim id starts with this.
-        claim: Option<String>,
-        /// Output format (table or json).
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
+    Prove(proofs_cmd::ProveArgs),
     /// The paper's misprints established by the verdicts and the proofs.
-    Errata {
-        /// markdown or json.
-        #[arg(long, value_enum, default_value = "markdown")]
-        format: ErrataFormat,
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Short studies (fewer points).
-        #[arg(long)]
-        quick: bool,
-        /// Write to this file instead of stdout.
-        #[arg(long)]
-        out: Option<std::path::PathBuf>,
-    },
+    Errata(proofs_cmd::ErrataArgs),
     /// List the claims.
-    Claims {
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
+    Claims(check_cmd::ClaimsArgs),
 }
 
-/// Errata format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ErrataFormat {
-    /// Markdown (the text of docs/errata.md).
-    Markdown,
-    /// JSON.
-    Json,
-}
-
-/// Figure file format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FigureFormat {
-    /// SVG.
-    Svg,
-    /// PNG.
-    Png,
-}
-
-#[derive(Subcommand, Debug)]
-pub enum SwimmerCmd {
-    /// σ₁, σ₂, ι, ζ, the β and η frames, A and det A.
-    Show {
-        /// Shipped swimmer name or path.
-        #[arg(long, default_value = "paper-helix")]
-        swimmer: String,
-        /// Output format.
-        #[arg(long, value_enum, default_value = "table")]
-        format: Format,
-    },
-    /// The shipped swimmers.
-    List,
-    /// Write a validated swimmer file from a plain 6×6 matrix, or from a shape
-    /// (drag matrix computed by the Stokes solver), and a moment.
-    New(swimmers_new::NewArgs),
-    /// Compare the drag matrix computed from a swimmer's [geometry] with the one it gives.
-    Compare(geometry::CompareArgs),
+/// Runs one command; returns the exit status.
+fn dispatch(command: Command) -> anyhow::Result<i32> {
+    match command {
+        Command::Swimmer(args) => swimmer_cmd::run(args),
+        Command::Period(args) => period_cmd::run(args),
+        Command::Simulate(args) => simulate_cmd::run(args),
+        Command::Verify(args) => verify_cmd::run(args),
+        Command::Check(args) => check_cmd::run(args),
+        Command::Continue(args) => continue_cmd::run(args),
+        Command::Figures(args) => figures_cmd::run(args),
+        Command::Equilibria(args) => equilibria_cmd::run(args),
+        Command::Campaign(args) => campaign_cmd::run(args),
+        Command::ProveOrbit(args) => prove_orbit_cmd::run(args),
+        Command::Survey(args) => survey_cmd::run(args),
+        Command::Speed(args) => speed_cmd::run(args),
+        Command::Prove(args) => proofs_cmd::prove(args),
+        Command::Errata(args) => proofs_cmd::errata(args),
+        Command::Claims(args) => check_cmd::claims(args),
+    }
 }
 
 /// Parses the arguments and runs the command; returns the exit status.
@@ -306,5 +111,16 @@ pub fn run() -> anyhow::Result<i32> {
         }
     };
     progress::set_quiet(cli.quiet);
-    commands::dispatch(cli.command)
+    dispatch(cli.command)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_tree_is_consistent() {
+        Cli::command().debug_assert();
+    }
 }

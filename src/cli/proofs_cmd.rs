@@ -5,11 +5,48 @@ use anyhow::{Context, bail};
 use magswim::claims::engine::Verdict;
 use magswim::proofs::{self, errata};
 use magswim::report;
-use magswim::swimmer::{Swimmer, file};
 
-use super::{ErrataFormat, Format};
+use super::args::{Format, SwimmerArg};
 
-pub fn prove(prefix: &str, format: Format) -> anyhow::Result<i32> {
+/// Arguments of `prove`.
+#[derive(clap::Args, Debug)]
+pub struct ProveArgs {
+    /// Only the steps whose claim id starts with this.
+    pub claim: Option<String>,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+/// Errata format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ErrataFormat {
+    /// Markdown (the text of docs/errata.md).
+    Markdown,
+    /// JSON.
+    Json,
+}
+
+/// Arguments of `errata`.
+#[derive(clap::Args, Debug)]
+pub struct ErrataArgs {
+    /// markdown or json.
+    #[arg(long, value_enum, default_value = "markdown")]
+    pub format: ErrataFormat,
+    /// The swimmer.
+    #[command(flatten)]
+    pub swimmer: SwimmerArg,
+    /// Short studies (fewer points).
+    #[arg(long)]
+    pub quick: bool,
+    /// Write to this file instead of stdout.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+}
+
+/// Runs `prove`.
+pub fn prove(args: ProveArgs) -> anyhow::Result<i32> {
+    let (prefix, format) = (args.claim.as_deref().unwrap_or(""), args.format);
     let start = std::time::Instant::now();
     let results = proofs::prove(prefix);
     if results.is_empty() {
@@ -47,12 +84,10 @@ pub fn prove(prefix: &str, format: Format) -> anyhow::Result<i32> {
     Ok(0)
 }
 
-fn load(name: &str) -> anyhow::Result<Swimmer> {
-    Ok(file::resolve(name)?)
-}
-
-pub fn errata(format: ErrataFormat, swimmer: &str, quick: bool, out: Option<&std::path::Path>) -> anyhow::Result<i32> {
-    let sw = load(swimmer)?;
+/// Runs `errata`.
+pub fn errata(args: ErrataArgs) -> anyhow::Result<i32> {
+    let (format, quick, out) = (args.format, args.quick, args.out.as_deref());
+    let sw = args.swimmer.load()?;
     let rep = report::verify(&sw, quick, &|_| {})?;
     let items = errata::errata(&rep);
     let text = match format {

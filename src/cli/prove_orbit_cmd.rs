@@ -5,9 +5,10 @@
 use clap::{Args, ValueEnum};
 use serde_json::json;
 
-use magswim::swimmer::file;
 use magswim::validated::certificate::formula_certificate;
 use magswim::validated::{ProveOptions, certify_period_str};
+
+use super::args::{PointArgs, SwimmerArg};
 
 /// Output format of `prove-orbit`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -21,15 +22,12 @@ pub enum ProveFormat {
 /// Arguments of `prove-orbit`.
 #[derive(Args, Debug)]
 pub struct ProveOrbitArgs {
-    /// Mason number a > 0 (a decimal: the proof is for this exact number).
-    #[arg(long, allow_hyphen_values = true)]
-    pub a: String,
-    /// Cone angle ψ ∈ (0, π), radians (a decimal, taken exactly).
-    #[arg(long, allow_hyphen_values = true)]
-    pub psi: String,
-    /// Shipped swimmer name or path to a swimmer file.
-    #[arg(long, default_value = "paper-helix")]
-    pub swimmer: String,
+    /// The point (a, ψ), decimals: the proof is for these exact numbers.
+    #[command(flatten)]
+    pub point: PointArgs,
+    /// The swimmer.
+    #[command(flatten)]
+    pub swimmer: SwimmerArg,
     /// Working precision in bits of the tight enclosure (53: f64 balls only).
     #[arg(long, default_value_t = 53)]
     pub precision: u32,
@@ -46,7 +44,8 @@ pub struct ProveOrbitArgs {
 
 /// Runs the command; exit status 0 for a proof, 1 for a failed proof.
 pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
-    let sw = file::resolve(&args.swimmer)?;
+    let sw = args.swimmer.load()?;
+    let (a, psi) = (args.point.a.text(), args.point.psi.text());
     let mut opts = ProveOptions::at(args.precision);
     if let Some(r) = args.box_radius {
         opts.box_radius = r;
@@ -55,7 +54,7 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
         opts.max_steps = m;
     }
     let start = std::time::Instant::now();
-    match certify_period_str(&sw, &args.a, &args.psi, &opts) {
+    match certify_period_str(&sw, a, psi, &opts) {
         Ok(c) => {
             let fc = formula_certificate(&sw, &c).ok();
             match args.format {
@@ -101,12 +100,12 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
                 ProveFormat::Json => println!(
                     "{}",
                     serde_json::to_string_pretty(&json!({
-                        "a": args.a, "psi": args.psi, "swimmer": args.swimmer, "bits": args.precision,
+                        "a": a, "psi": psi, "swimmer": args.swimmer.name, "bits": args.precision,
                         "proved": false, "reason": e.to_string(), "stable": null,
                         "seconds": start.elapsed().as_secs_f64(),
                     }))?
                 ),
-                ProveFormat::Table => println!("periodic orbit at a = {}, ψ = {}: NOT proved: {e}", args.a, args.psi),
+                ProveFormat::Table => println!("periodic orbit at a = {a}, ψ = {psi}: NOT proved: {e}"),
             }
             Ok(1)
         }

@@ -9,11 +9,10 @@ use clap::{Args, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use magswim::figures::render::Format as FigFormat;
 use magswim::survey::store::{self, Output};
 use magswim::survey::{Shard, SurveyError, SurveySpec, run_job, summary};
 
-use super::FigureFormat;
+use super::args::FigureFormat;
 
 /// Arguments of `survey`.
 #[derive(Args, Debug)]
@@ -193,11 +192,7 @@ fn report(files: &[PathBuf], format: ReportFormat, figures: Option<PathBuf>, fig
         ReportFormat::Json => println!("{}", serde_json::to_string_pretty(&rep)?),
     }
     if let Some(dir) = figures {
-        let fmt = match figure_format {
-            FigureFormat::Svg => FigFormat::Svg,
-            FigureFormat::Png => FigFormat::Png,
-        };
-        let written = summary::figures(&rows, &rep, &dir, fmt)?;
+        let written = summary::figures(&rows, &rep, &dir, figure_format.render_format())?;
         eprintln!("{} figures in {}", written.len(), dir.display());
     }
     Ok(0)

@@ -1,5 +1,7 @@
 //! `magswim swimmer new`: writes a validated swimmer file from a plain 6×6
-//! matrix (`--from-drag FILE` or `--from-mobility FILE`) and a moment.
+//! matrix (`--from-drag FILE` or `--from-mobility FILE`), or from a shape
+//! whose drag matrix the Stokes solver computes (`src/stokes/`), and a
+//! moment.
 //!
 //! The plain matrix file has six rows of six numbers, separated by
 //! whitespace and/or commas; blank lines and `#` comments are ignored.
@@ -8,16 +10,17 @@
 //! problem.
 //!
 //! The matrix source is a clap argument group (`input`): exactly one of
-//! its members is given. `--helix`, `--sphere` and `--ellipsoid` (shape →
-//! drag matrix by the Stokes solver, `src/stokes/`, handled in
-//! `geometry.rs`) belong to the same group.
+//! its members is given. The shape flags (`--helix`, `--sphere`,
+//! `--ellipsoid`, …) belong to the same group; each shape declares its own
+//! ([`magswim::stokes::shape::flags`]), so that a new shape brings its flag.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
-use clap::Args;
+use clap::{ArgMatches, Args, FromArgMatches};
 
 use magswim::error::SwimmerError;
+use magswim::stokes::{self, Shape, ShapeFlag};
 use magswim::swimmer::{Decimal, MatrixKind, Swimmer, file};
 
 /// Arguments of `swimmer new`.
@@ -30,16 +33,9 @@ pub struct NewArgs {
     /// Plain 6×6 mobility matrix M = D⁻¹.
     #[arg(long, value_name = "FILE", group = "input")]
     pub from_mobility: Option<PathBuf>,
-    /// Helical rod capped by half spheres, r=…,pitch=…,length=…,rod-radius=…:
-    /// the drag matrix is computed by the Stokes solver (`src/stokes/`).
-    #[arg(long, value_name = "r=…,pitch=…,length=…,rod-radius=…", group = "input")]
-    pub helix: Option<String>,
-    /// Sphere of this radius (drag computed).
-    #[arg(long, value_name = "R", group = "input")]
-    pub sphere: Option<String>,
-    /// Ellipsoid or spheroid with semi-axes along e₁, e₂, e₃ (drag computed).
-    #[arg(long, value_name = "A1,A2,A3", group = "input")]
-    pub ellipsoid: Option<String>,
+    /// A shape, its drag matrix computed: `--helix …`, `--sphere R`, …
+    #[command(flatten)]
+    pub shape: ShapeArgs,
     /// With a shape: number of Stokeslets, at most (default: the shape's default).
     #[arg(long)]
     pub points: Option<usize>,
@@ -66,6 +62,54 @@ pub struct NewArgs {
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+}
+
+/// The shape flags of `swimmer new`: one `--LONG VALUE` per
+/// [`ShapeFlag`] of the registered shapes, all in the `input` group.
+#[derive(Clone, Debug, Default)]
+pub struct ShapeArgs {
+    /// The flag given (its long name) and its value.
+    pub given: Option<(&'static str, String)>,
+}
+
+impl ShapeArgs {
+    /// The shape of the flag given (`None` without one).
+    pub fn shape(&self) -> anyhow::Result<Option<Shape>> {
+        let Some((long, value)) = &self.given else { return Ok(None) };
+        let flag = stokes::shape::flags().into_iter().find(|f| f.long == *long).with_context(|| format!("--{long} is not a shape flag"))?;
+        Ok(Some((flag.parse)(value)?))
+    }
+}
+
+impl FromArgMatches for ShapeArgs {
+    fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut s = ShapeArgs::default();
+        s.update_from_arg_matches(matches)?;
+        Ok(s)
+    }
+
+    fn update_from_arg_matches(&mut self, matches: &ArgMatches) -> Result<(), clap::Error> {
+        for f in stokes::shape::flags() {
+            if let Some(v) = matches.get_one::<String>(f.long) {
+                self.given = Some((f.long, v.clone()));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Args for ShapeArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        stokes::shape::flags().iter().fold(cmd, |cmd, f: &ShapeFlag| {
+            cmd.arg(
+                clap::Arg::new(f.long).long(f.long).value_name(f.value_name).help(f.help).value_parser(clap::value_parser!(String)).group("input"),
+            )
+        })
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
 }
 
 /// A plain matrix as read: its decimals and the line of each row.
@@ -161,7 +205,7 @@ pub fn build(
 
 /// The name to give: `--name`, else the stem of `--out` (a swimmer file's
 /// name must match its file name), else `fallback`.
-pub(super) fn chosen_name(args: &NewArgs, fallback: impl FnOnce() -> String) -> String {
+fn chosen_name(args: &NewArgs, fallback: impl FnOnce() -> String) -> String {
     if let Some(n) = &args.name {
         return n.clone();
     }
@@ -179,12 +223,36 @@ fn default_name(path: &Path) -> String {
 
 /// Runs `swimmer new`.
 pub fn run(args: NewArgs) -> anyhow::Result<i32> {
-    let sw = match super::geometry::from_shape(&args)? {
+    let sw = match from_shape(&args)? {
         Some(sw) => sw,
         None => from_matrix(&args)?,
     };
     let name = sw.name.clone();
     write(&args, &sw, &name)
+}
+
+/// `magswim swimmer new` with a shape: the swimmer whose drag matrix is
+/// computed from it (`None` when no shape was given).
+fn from_shape(args: &NewArgs) -> anyhow::Result<Option<Swimmer>> {
+    let Some(shape) = args.shape.shape()? else { return Ok(None) };
+    let moment = parse_moment(&args.moment)?;
+    let depth = args.depth.unwrap_or_else(|| shape.default_depth());
+    let pb = super::progress::spinner(format!("drag matrix of the {} by the method of fundamental solutions", shape.name()));
+    let r = stokes::resistance(&shape, args.points, Some(depth))?;
+    pb.finish_and_clear();
+    let name = chosen_name(args, || shape.default_swimmer_name());
+    let sw = stokes::swimmer_from(&shape, &r, depth, moment, &name)?;
+    eprintln!(
+        "{} Stokeslets, {} collocation points; {:.1} s (assembly {:.1}, factorisation {:.1}, solve {:.1}); error estimate max |D_ij − D_ji| = {:.2e}",
+        r.points,
+        r.collocation_points,
+        r.seconds.total(),
+        r.seconds.assemble,
+        r.seconds.factor,
+        r.seconds.solve,
+        r.max_entry_asymmetry
+    );
+    Ok(Some(sw))
 }
 
 fn from_matrix(args: &NewArgs) -> anyhow::Result<Swimmer> {

@@ -9,7 +9,8 @@ use clap::{Args, ValueEnum};
 use serde_json::json;
 
 use magswim::orbits::branch::{BranchSpec, Row, SpecialRow, StartFrom, continue_swimmer_observed};
-use magswim::swimmer::file;
+
+use super::args::{ParamText, SwimmerArg, Timeout};
 
 /// Output format of `continue`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -34,31 +35,32 @@ pub enum StartArg {
 /// Arguments of `continue`: `--a A --psi-from X --psi-to Y`, or
 /// `--psi P --a-from A0 --a-to A1`.
 #[derive(Args, Debug)]
+#[command(mut_arg("timeout", |a| a.default_value("3600").help("Wall-clock budget in seconds for all integrations of the branch")))]
 pub struct ContinueArgs {
-    /// Wall-clock budget in seconds for all integrations of the branch.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 3600.0)]
-    pub timeout: f64,
+    /// The wall-clock budget of all integrations of the branch.
+    #[command(flatten)]
+    pub timeout: Timeout,
     /// Mason number of a ψ-branch.
     #[arg(long)]
-    pub a: Option<f64>,
+    pub a: Option<ParamText>,
     /// First ψ of a ψ-branch (radians).
     #[arg(long)]
-    pub psi_from: Option<f64>,
+    pub psi_from: Option<ParamText>,
     /// Last ψ of a ψ-branch.
     #[arg(long)]
-    pub psi_to: Option<f64>,
+    pub psi_to: Option<ParamText>,
     /// Cone angle of an a-branch.
     #[arg(long)]
-    pub psi: Option<f64>,
+    pub psi: Option<ParamText>,
     /// First a of an a-branch.
     #[arg(long)]
-    pub a_from: Option<f64>,
+    pub a_from: Option<ParamText>,
     /// Last a of an a-branch.
     #[arg(long)]
-    pub a_to: Option<f64>,
-    /// Shipped swimmer name or path to a swimmer file.
-    #[arg(long, default_value = "paper-helix")]
-    pub swimmer: String,
+    pub a_to: Option<ParamText>,
+    /// The swimmer.
+    #[command(flatten)]
+    pub swimmer: SwimmerArg,
     /// The first cycle.
     #[arg(long, value_enum, default_value = "direct")]
     pub start: StartArg,
@@ -84,9 +86,11 @@ pub struct ContinueArgs {
 
 /// Runs `continue`.
 pub fn run(args: ContinueArgs) -> anyhow::Result<i32> {
-    super::commands::global_budget(args.timeout, None)?;
-    let sw = file::resolve(&args.swimmer)?;
-    let mut spec = match (args.a, args.psi_from, args.psi_to, args.psi, args.a_from, args.a_to) {
+    let number = |p: &Option<ParamText>| p.as_ref().map(ParamText::to_f64).transpose();
+    let given = (number(&args.a)?, number(&args.psi_from)?, number(&args.psi_to)?, number(&args.psi)?, number(&args.a_from)?, number(&args.a_to)?);
+    args.timeout.install()?;
+    let sw = args.swimmer.load()?;
+    let mut spec = match given {
         (Some(a), Some(p0), Some(p1), None, None, None) => BranchSpec::psi(a, p0, p1),
         (None, None, None, Some(psi), Some(a0), Some(a1)) => BranchSpec::a(psi, a0, a1),
         _ => bail!("give either --a A --psi-from X --psi-to Y (a ψ-branch) or --psi P --a-from A0 --a-to A1 (an a-branch)"),

@@ -1,0 +1,91 @@
+//! `magswim verify`: every claim's convergence study, the verification
+//! report.
+
+use anyhow::bail;
+use serde_json::json;
+
+use magswim::claims::engine::Verdict;
+use magswim::claims::registry;
+use magswim::report;
+
+use super::args::{Budget, Format, SwimmerArg};
+
+/// Arguments of `verify`.
+#[derive(clap::Args, Debug)]
+#[command(mut_arg("timeout", |a| a.default_value("3600").help(
+    "Wall-clock budget in seconds for all integrations of the command; when it runs out, the remaining points are `inconclusive` (timeout)"
+)))]
+pub struct VerifyArgs {
+    /// The swimmer.
+    #[command(flatten)]
+    pub swimmer: SwimmerArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+    /// Short studies (fewer points).
+    #[arg(long)]
+    pub quick: bool,
+    /// Exit with status 1 when a claim is refuted.
+    #[arg(long)]
+    pub strict: bool,
+    /// Only the claims whose id starts with this.
+    #[arg(long)]
+    pub only: Option<String>,
+    /// Also print the power of every study: the smallest relative change
+    /// of each prediction, and the sign flips of its components, that the
+    /// same measurements refute (JSON always carries it as `power`).
+    #[arg(long)]
+    pub power: bool,
+    /// Prove the period claims at the points that decide them: the
+    /// period enclosed by a validated integration (`prove-orbit`) in f64
+    /// balls, hence the printed formula's relative error, shown as
+    /// `proved` / `refuted (proved)` against the bound of section 6.
+    #[arg(long)]
+    pub certify: bool,
+    /// The integration budget.
+    #[command(flatten)]
+    pub budget: Budget,
+}
+
+/// Runs `verify`.
+pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
+    args.budget.install()?;
+    let VerifyArgs { swimmer, format, quick, strict, only, power, certify, .. } = args;
+    let sw = swimmer.load()?;
+    let mut claims = registry::all();
+    if let Some(prefix) = only {
+        claims.retain(|c| c.info().id.starts_with(&prefix));
+        if claims.is_empty() {
+            bail!("no claim id starts with {prefix:?}; `magswim claims` lists them");
+        }
+    }
+    // the bar names the claims being studied (up to one per thread)
+    let pb = super::progress::bar(claims.len() as u64, "claims");
+    let running = std::sync::Mutex::new(Vec::<String>::new());
+    let mut rep = report::verify_claims(&sw, quick, &claims, &|event| {
+        let Ok(mut run) = running.lock() else { return };
+        match event {
+            report::Progress::Started(id) => run.push(id.to_string()),
+            report::Progress::Finished(id) => {
+                run.retain(|r| r != id);
+                pb.inc(1);
+            }
+        }
+        pb.set_message(run.join(", "));
+    })?;
+    pb.finish_and_clear();
+    if certify {
+        let pb = super::progress::spinner("validated period enclosures".to_string());
+        magswim::validated::certify_results(&sw, &mut rep.claims, 53);
+        pb.finish_and_clear();
+    }
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds }))?),
+        Format::Markdown => print!("{}", report::render_markdown(&rep)),
+        Format::Table => print!("{}", report::render_table(&rep)),
+    }
+    if power && !matches!(format, Format::Json) {
+        print!("{}", report::render_power(&rep));
+    }
+    Ok(if strict && rep.count(Verdict::Refuted) > 0 { 1 } else { 0 })
+}
