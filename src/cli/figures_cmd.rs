@@ -51,7 +51,7 @@ pub fn run(args: FiguresArgs) -> anyhow::Result<i32> {
     let marks = &marks;
     let jobs: Vec<Job> = vec![
         ("small-a-comp", Box::new(move || Ok(fg::small_a_comp(sw, n)?))),
-        ("small-a-comp-right", Box::new(move || Ok(magswim::orbits::branch_figures::small_a_comp_right_figure(sw).map_err(|e| anyhow::anyhow!("{e}"))?))),
+        ("small-a-comp-right", Box::new(move || magswim::orbits::branch_figures::small_a_comp_right_figure(sw).map_err(|e| anyhow::anyhow!("{e}")))),
         ("large-a-comp", Box::new(move || Ok(fg::large_a_comp(sw, 100.0, &[0.3, 0.8, 2.3, 2.9], samples)?))),
         ("a-2", Box::new(move || Ok(fg::magnetic_frame(sw, "a-2", "Moment in the magnetic frame, a = 2 (fig. a=2)", &fg::a2_points(), samples)?))),
         ("small-psi-comp", Box::new(move || Ok(fg::small_psi_comp(sw, 0.1, &[0.01, 0.05, 0.2, 1.0], samples)?))),
