@@ -125,7 +125,12 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
             Design::study(|sw, quick| {
                 DRIFT_PSIS
                     .iter()
-                    .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
+                    .flat_map(|&psi| {
+                        let grid: Vec<Point> = study_grid(sw, quick, psi).into_iter().filter(|p| (p.psi - psi).abs() < 1e-15).collect();
+                        let last = grid.iter().map(|p| p.a).fold(0.0, f64::max);
+                        let far = drift_far_as(last).into_iter().map(move |a| Point::new(a, psi));
+                        grid.into_iter().chain(far)
+                    })
                     .collect()
             }),
             Rungs::new(Rung::Dop853Fine, Rung::Mpfr192),
@@ -136,6 +141,17 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
 }
 
 // ------------------------------------------------------- the dynamic claims
+
+/// The a beyond a study grid ending at `last` where the drift rate is
+/// measured at a cost independent of a ([`crate::multiscale`], above
+/// [`crate::tolerances::DRIFT_MULTISCALE_A_MIN`]): 10², 10³, 10⁴ where they
+/// exceed 2·`last`, else `last`·10 and `last`·100. There the printed rate's
+/// error (O(1/a²), 10⁻⁷ … 10⁻¹¹ relative on the paper's helix) is smallest,
+/// and a wrong constant or term shows most.
+pub fn drift_far_as(last: f64) -> Vec<f64> {
+    let v: Vec<f64> = [1e2, 1e3, 1e4].into_iter().filter(|&a| a > 2.0 * last).collect();
+    if v.len() >= 2 { v } else { vec![10.0 * last, 100.0 * last] }
+}
 
 /// a₀ = 25σ₁ rounded to one significant digit: the first a of the studies
 /// (5 for the paper's helix, whose σ₁ = 0.199).
