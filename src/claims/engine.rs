@@ -825,9 +825,14 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
         match evaluate_on(claim, sw, pt, rungs) {
             Ok(r) => results.push(r),
             Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, PointReason::IntegrationFailed(e.to_string()))),
-            Err(ClaimError::NotApplicable { reason, .. } | ClaimError::Measurement { reason, .. }) => {
-                results.push(failed_point(claim, sw, pt, PointReason::MeasurementFailed(reason)))
+            Err(ClaimError::NotApplicable { reason, .. }) => {
+                // the statement says nothing at this point (no equilibrium to
+                // check): the point is not counted for or against the claim
+                let mut p = failed_point(claim, sw, pt, PointReason::NothingToCheck(reason));
+                p.verdict = Verdict::NotApplicable;
+                results.push(p)
             }
+            Err(ClaimError::Measurement { reason, .. }) => results.push(failed_point(claim, sw, pt, PointReason::MeasurementFailed(reason))),
             Err(e) => return Err(e),
         }
     }

@@ -22,6 +22,9 @@ pub enum PointReason {
     /// The measurement did not complete (a singular matrix, a failed fit,
     /// a Newton iteration that did not converge).
     MeasurementFailed(String),
+    /// The statement says nothing at this point (its measurement found no
+    /// object to check, e.g. no relative equilibrium): not counted.
+    NothingToCheck(String),
     /// The integration error is not [`INTEGRATION_MARGIN`] times below the
     /// error, even at the last rung of the ladder.
     Unresolved {
@@ -73,10 +76,13 @@ impl PointReason {
     pub fn is_empty(&self) -> bool {
         matches!(self, PointReason::None)
     }
-    /// Whether the point was not measured (outside the regime, or the
-    /// integration or the measurement failed).
+    /// Whether the point was not measured (outside the regime, nothing to
+    /// check there, or the integration or the measurement failed).
     pub fn is_failure(&self) -> bool {
-        matches!(self, PointReason::OutOfRegime(_) | PointReason::IntegrationFailed(_) | PointReason::MeasurementFailed(_))
+        matches!(
+            self,
+            PointReason::OutOfRegime(_) | PointReason::NothingToCheck(_) | PointReason::IntegrationFailed(_) | PointReason::MeasurementFailed(_)
+        )
     }
 }
 
@@ -87,6 +93,7 @@ impl fmt::Display for PointReason {
             PointReason::OutOfRegime(why) => write!(f, "outside the claim's regime: {why}"),
             PointReason::IntegrationFailed(e) => write!(f, "integration failed: {e}"),
             PointReason::MeasurementFailed(e) => write!(f, "the measurement did not complete: {e}"),
+            PointReason::NothingToCheck(why) => f.write_str(why),
             PointReason::Unresolved { integration_error, error, rung } => write!(
                 f,
                 "integration error {integration_error:.2e} is not {INTEGRATION_MARGIN:.0e}× below the error {error:.2e}, even at {rung}"

@@ -319,7 +319,12 @@ const SECOND_DESIGN: Design = Design::with_local(
     |_, pt| sweep_local(pt),
 );
 
-/// The row of the claim on `quantity`: small ε, fitted in ε, on the f64 rungs.
+/// The row of the claim on `quantity`: small ε, fitted in ε, on the f64
+/// rungs. The corrected centre and radius are right to O(ε³), an error of
+/// 10⁻¹⁰ at ε = 10⁻³ that the f64 rungs (integration error 10⁻¹¹) do not
+/// resolve 10³× below on some swimmers; up to 192 bits they are resolved
+/// and confirmed on every shipped swimmer, but the orbit at 128 and 192 bits
+/// costs 4–7 minutes per swimmer, so the f64 rungs are the default.
 pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
     let c = OrbitClaim { quantity };
     let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };

@@ -78,13 +78,14 @@ impl Measure for PhaseDrift {
 }
 
 impl PhaseDrift {
-    /// The claim's row: a sweep in ε at the largest a of the drift sweep, on
-    /// the f64 rungs.
+    /// The claim's row: a sweep in ε at the largest a of the drift sweep,
+    /// from DOP853 up to 192 bits (the MPFR rungs where f64 does not resolve
+    /// the error at the smallest ε).
     pub fn row(self) -> Box<dyn Claim> {
         let design = Design::with_local(
             |_, quick| sweep_points(if quick { &DRIFT_EPS_QUICK } else { &DRIFT_EPS }, DRIFT_A[DRIFT_A.len() - 1]),
             |_, pt| sweep_local(pt),
         );
-        Row::new(&DRIFT_INFO, Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::TaylorF64), self).boxed()
+        Row::new(&DRIFT_INFO, Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::Mpfr192), self).boxed()
     }
 }
