@@ -905,7 +905,8 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason
 /// towards the limit along its last two parameter values.
 pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult, ClaimError> {
     let points = claim.study_points(sw, quick);
-    let r = run_points(claim, sw, &points)?;
+    let rungs = claim.study_rungs(quick);
+    let r = run_points_on(claim, sw, &points, rungs)?;
     if r.verdict != Verdict::Inconclusive {
         return Ok(r);
     }
@@ -915,7 +916,7 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
     }
     let mut all = points;
     all.extend(extra);
-    let mut r2 = run_points(claim, sw, &all)?;
+    let mut r2 = run_points_on(claim, sw, &all, rungs)?;
     r2.reason = format!("{} (the study was extended by {} points towards the limit)", r2.reason, all.len() - r.points.len());
     r2.seconds += r.seconds;
     Ok(r2)

@@ -395,4 +395,12 @@ pub trait Claim: Measured {
     fn rungs(&self) -> Rungs {
         Rungs::ALL
     }
+    /// The rungs of its convergence study (`quick`: the short one): by
+    /// default those of [`Claim::rungs`]. A claim whose error falls below
+    /// what f64 resolves only at the full study's last points climbs higher
+    /// there.
+    fn study_rungs(&self, quick: bool) -> Rungs {
+        let _ = quick;
+        self.rungs()
+    }
 }

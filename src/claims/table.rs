@@ -84,16 +84,32 @@ pub struct Row<M> {
     pub rungs: Rungs,
     /// The measurement.
     pub measure: M,
+    /// The rungs of the full convergence study, when they differ from
+    /// `rungs` (those of the quick study and of local checks).
+    pub full_study_rungs: Option<Rungs>,
 }
 
 impl<M: Measure> Row<M> {
     /// An algebraic identity: everywhere, once, at the top rung (256 bits).
     pub fn identity(info: &'static ClaimInfo, measure: M) -> Self {
-        Row { info, regime: Regime::Everywhere, param: Param::None, design: Design::ONCE, rungs: Rungs::new(Rung::TOP, Rung::TOP), measure }
+        Row {
+            info,
+            regime: Regime::Everywhere,
+            param: Param::None,
+            design: Design::ONCE,
+            rungs: Rungs::new(Rung::TOP, Rung::TOP),
+            measure,
+            full_study_rungs: None,
+        }
     }
     /// A row with every field given.
     pub fn new(info: &'static ClaimInfo, regime: Regime, param: Param, design: Design, rungs: Rungs, measure: M) -> Self {
-        Row { info, regime, param, design, rungs, measure }
+        Row { info, regime, param, design, rungs, measure, full_study_rungs: None }
+    }
+    /// With other rungs for the full convergence study.
+    pub fn with_full_study_rungs(mut self, rungs: Rungs) -> Self {
+        self.full_study_rungs = Some(rungs);
+        self
     }
     /// Boxed, for a section's list.
     pub fn boxed(self) -> Box<dyn Claim>
@@ -131,5 +147,11 @@ impl<M: Measure> Claim for Row<M> {
     }
     fn rungs(&self) -> Rungs {
         self.rungs
+    }
+    fn study_rungs(&self, quick: bool) -> Rungs {
+        match (quick, self.full_study_rungs) {
+            (false, Some(r)) => r,
+            _ => self.rungs,
+        }
     }
 }
