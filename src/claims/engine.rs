@@ -905,8 +905,20 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason
 /// towards the limit along its last two parameter values.
 pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult, ClaimError> {
     let points = claim.study_points(sw, quick);
-    let rungs = claim.study_rungs(quick);
-    let r = run_points_on(claim, sw, &points, rungs)?;
+    let mut rungs = claim.rungs();
+    let mut r = run_points_on(claim, sw, &points, rungs)?;
+    // a study its rungs cannot decide climbs further where the claim allows
+    // it (the points its rungs resolved are measured again on the same
+    // first rungs and stop there)
+    if let Some(higher) = claim.undecided_rungs(quick).filter(|h| r.verdict == Verdict::Inconclusive && h.last > rungs.last) {
+        let first = r.seconds;
+        rungs = higher;
+        r = run_points_on(claim, sw, &points, rungs)?;
+        if r.verdict != Verdict::Inconclusive {
+            r.reason = format!("{} (decided up to {})", r.reason, rungs.last.accuracy().label());
+        }
+        r.seconds += first;
+    }
     if r.verdict != Verdict::Inconclusive {
         return Ok(r);
     }

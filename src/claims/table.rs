@@ -84,9 +84,9 @@ pub struct Row<M> {
     pub rungs: Rungs,
     /// The measurement.
     pub measure: M,
-    /// The rungs of the full convergence study, when they differ from
-    /// `rungs` (those of the quick study and of local checks).
-    pub full_study_rungs: Option<Rungs>,
+    /// The rungs a full convergence study that `rungs` cannot decide is run
+    /// again on ([`Claim::undecided_rungs`]).
+    pub undecided_rungs: Option<Rungs>,
 }
 
 impl<M: Measure> Row<M> {
@@ -99,16 +99,16 @@ impl<M: Measure> Row<M> {
             design: Design::ONCE,
             rungs: Rungs::new(Rung::TOP, Rung::TOP),
             measure,
-            full_study_rungs: None,
+            undecided_rungs: None,
         }
     }
     /// A row with every field given.
     pub fn new(info: &'static ClaimInfo, regime: Regime, param: Param, design: Design, rungs: Rungs, measure: M) -> Self {
-        Row { info, regime, param, design, rungs, measure, full_study_rungs: None }
+        Row { info, regime, param, design, rungs, measure, undecided_rungs: None }
     }
-    /// With other rungs for the full convergence study.
-    pub fn with_full_study_rungs(mut self, rungs: Rungs) -> Self {
-        self.full_study_rungs = Some(rungs);
+    /// With the rungs a full study that `rungs` cannot decide climbs to.
+    pub fn with_undecided_rungs(mut self, rungs: Rungs) -> Self {
+        self.undecided_rungs = Some(rungs);
         self
     }
     /// Boxed, for a section's list.
@@ -148,10 +148,7 @@ impl<M: Measure> Claim for Row<M> {
     fn rungs(&self) -> Rungs {
         self.rungs
     }
-    fn study_rungs(&self, quick: bool) -> Rungs {
-        match (quick, self.full_study_rungs) {
-            (false, Some(r)) => r,
-            _ => self.rungs,
-        }
+    fn undecided_rungs(&self, quick: bool) -> Option<Rungs> {
+        if quick { None } else { self.undecided_rungs }
     }
 }
