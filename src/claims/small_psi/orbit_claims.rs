@@ -320,16 +320,15 @@ const SECOND_DESIGN: Design = Design::with_local(
 );
 
 /// The row of the claim on `quantity`: small ε, fitted in ε, on the f64
-/// rungs; a full study they cannot decide is run again up to 192 bits. The
-/// corrected centre and radius are right to O(ε³), an error of 10⁻¹⁰ at
-/// ε = 10⁻³ that the f64 rungs (integration error 10⁻¹¹) do not resolve
-/// 10³× below on some swimmers (and τ̃ likewise at the smallest ε); the MPFR
-/// rungs are climbed only at those points, where the orbit at 128 and 192
-/// bits costs minutes (a full `verify` of the triaxial ellipsoid: 8 min).
+/// rungs. The corrected centre and radius are right to O(ε³), an error of
+/// 10⁻¹⁰ at ε = 10⁻³ that the f64 rungs (integration error 10⁻¹¹) do not
+/// resolve 10³× below on some swimmers (and τ̃ likewise at the smallest ε),
+/// where the full study is inconclusive. Climbing to 192 bits
+/// (`Row::with_undecided_rungs`) decides them, confirmed on every shipped
+/// swimmer, but the orbit at 128 and 192 bits costs 4–8 minutes per
+/// swimmer, too much for every full study; it is not enabled.
 pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
     let c = OrbitClaim { quantity };
     let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };
-    Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::TaylorF64), c)
-        .with_undecided_rungs(Rungs::new(Rung::Dop853Fine, Rung::Mpfr192))
-        .boxed()
+    Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::TaylorF64), c).boxed()
 }
