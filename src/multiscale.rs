@@ -17,7 +17,7 @@
 //!   from the step rate of a short probe run, exceeds the budget is refused
 //!   at once with that estimate.
 
-use crate::measure::drift::{OrbitDrift, orbit_drift, q_on_family};
+use crate::measure::drift::{OrbitDrift, orbit_drift, orthonormalised, q_on_family};
 use crate::measure::transient::high_a as transient_time;
 use crate::dynamics::{Form, Model, QColumns};
 use crate::error::{ClaimError, IntegrationError};
@@ -42,14 +42,6 @@ pub fn stroboscopic_state(
     let period = std::f64::consts::TAU / model.params.a;
     let n = (t / period).ceil().max(0.0) as u64;
     advance(model, q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), limits)
-}
-
-/// Q with its columns re-orthonormalised (Gram–Schmidt on columns 1 and 3).
-fn orthonormalised<R: Real>(q: &Mat3<R>) -> Mat3<R> {
-    let c1 = q.col(0).normalize();
-    let c3 = q.col(2);
-    let c3 = c3.axpy(&(-c3.dot(&c1)), &c1).normalize();
-    Mat3::from_cols(&c1, &c3.cross(&c1), &c3)
 }
 
 /// The drift rate of `high-a/drift-rate` at large a, at a cost independent

@@ -419,29 +419,21 @@ pub struct ExternalMeasurement {
 
 impl ExternalMeasurement {
     fn point(&self, kind: &ClaimKind) -> PointResult {
-        let difference: Vec<f64> = self.predicted.iter().zip(&self.measured).map(|(p, m)| p - m).collect();
-        let abs_error = vec_norm(&difference);
-        let measured_norm = vec_norm(&self.measured);
-        let rel_error = if measured_norm > 0.0 { abs_error / measured_norm } else { abs_error };
-        let target = match kind {
-            ClaimKind::Asymptotic { norm: ErrorNorm::Relative, .. } => rel_error,
-            ClaimKind::Asymptotic { norm: ErrorNorm::Absolute, .. } | ClaimKind::Bound => abs_error,
-            ClaimKind::Exponent { .. } => measured_norm,
-            ClaimKind::Identity | ClaimKind::Classification => f64::INFINITY,
-        };
-        let resolved = target >= INTEGRATION_MARGIN * self.integration_error;
+        let c: Compared = super::Comparison::vector(self.predicted.clone(), self.measured.clone()).into();
+        let error = target(kind, &c);
+        let resolved = error >= INTEGRATION_MARGIN * self.integration_error;
         PointResult {
             a: self.a,
             psi: self.psi,
             eps: None,
             param: self.param,
-            predicted: self.predicted.clone(),
-            measured: self.measured.clone(),
-            measured_decimal: self.measured.iter().map(|x| format!("{x:e}")).collect(),
-            difference,
+            predicted: c.predicted,
+            measured: c.measured,
+            measured_decimal: c.measured_decimal,
+            difference: c.difference,
             stride: 0,
-            abs_error,
-            rel_error,
+            abs_error: c.abs_error,
+            rel_error: c.rel_error,
             integration_error: self.integration_error,
             accuracy: self.source.into(),
             resolved,
@@ -449,7 +441,7 @@ impl ExternalMeasurement {
             reason: if resolved {
                 PointReason::None
             } else {
-                PointReason::Unresolved { integration_error: self.integration_error, error: target, rung: self.source.into() }
+                PointReason::Unresolved { integration_error: self.integration_error, error, rung: self.source.into() }
             },
             labels: None,
             note: None,
@@ -905,20 +897,7 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason
 /// towards the limit along its last two parameter values.
 pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult, ClaimError> {
     let points = claim.study_points(sw, quick);
-    let mut rungs = claim.rungs();
-    let mut r = run_points_on(claim, sw, &points, rungs)?;
-    // a study its rungs cannot decide climbs further where the claim allows
-    // it (the points its rungs resolved are measured again on the same
-    // first rungs and stop there)
-    if let Some(higher) = claim.undecided_rungs(quick).filter(|h| r.verdict == Verdict::Inconclusive && h.last > rungs.last) {
-        let first = r.seconds;
-        rungs = higher;
-        r = run_points_on(claim, sw, &points, rungs)?;
-        if r.verdict != Verdict::Inconclusive {
-            r.reason = format!("{} (decided up to {})", r.reason, rungs.last.accuracy().label());
-        }
-        r.seconds += first;
-    }
+    let r = run_points(claim, sw, &points)?;
     if r.verdict != Verdict::Inconclusive {
         return Ok(r);
     }
@@ -928,7 +907,7 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
     }
     let mut all = points;
     all.extend(extra);
-    let mut r2 = run_points_on(claim, sw, &all, rungs)?;
+    let mut r2 = run_points(claim, sw, &all)?;
     r2.reason = format!("{} (the study was extended by {} points towards the limit)", r2.reason, all.len() - r.points.len());
     r2.seconds += r.seconds;
     Ok(r2)
@@ -1109,6 +1088,26 @@ mod tests {
             },
             mode,
         }
+    }
+
+    /// Measurements made outside the ladder are judged by the study rule:
+    /// a relative error C·a is confirmed at order 1, a constant one (a
+    /// wrong factor 1.002) refuted, and an error below the integration
+    /// error leaves the points unresolved.
+    #[test]
+    fn external_measurements_are_judged_by_the_study_rule() {
+        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Relative };
+        let series = |factor: &dyn Fn(f64) -> f64, ie: f64| -> Vec<ExternalMeasurement> {
+            (0..10)
+                .map(|k| {
+                    let a = 0.02 / 2f64.powi(k);
+                    ExternalMeasurement { a, psi: 0.2, param: a, predicted: vec![10.0 * factor(a)], measured: vec![10.0], integration_error: ie, source: "test" }
+                })
+                .collect()
+        };
+        assert_eq!(judge_measurements(&kind, &series(&|a| 1.0 + 3.0 * a, 1e-12)).0, Verdict::Confirmed);
+        assert_eq!(judge_measurements(&kind, &series(&|a| 1.002 + 3.0 * a, 1e-12)).0, Verdict::Refuted);
+        assert_eq!(judge_measurements(&kind, &series(&|a| 1.0 + 3.0 * a, 1e-3)).0, Verdict::Inconclusive);
     }
 
     #[test]

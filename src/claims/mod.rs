@@ -395,12 +395,4 @@ pub trait Claim: Measured {
     fn rungs(&self) -> Rungs {
         Rungs::ALL
     }
-    /// The rungs a convergence study (`quick`: the short one) that its
-    /// [`Claim::rungs`] cannot decide is run again on: by default none. A
-    /// claim whose error falls below what f64 resolves at the last points
-    /// of a full study climbs higher there, and only when it must.
-    fn undecided_rungs(&self, quick: bool) -> Option<Rungs> {
-        let _ = quick;
-        None
-    }
 }

@@ -84,9 +84,6 @@ pub struct Row<M> {
     pub rungs: Rungs,
     /// The measurement.
     pub measure: M,
-    /// The rungs a full convergence study that `rungs` cannot decide is run
-    /// again on ([`Claim::undecided_rungs`]).
-    pub undecided_rungs: Option<Rungs>,
 }
 
 impl<M: Measure> Row<M> {
@@ -99,17 +96,11 @@ impl<M: Measure> Row<M> {
             design: Design::ONCE,
             rungs: Rungs::new(Rung::TOP, Rung::TOP),
             measure,
-            undecided_rungs: None,
         }
     }
     /// A row with every field given.
     pub fn new(info: &'static ClaimInfo, regime: Regime, param: Param, design: Design, rungs: Rungs, measure: M) -> Self {
-        Row { info, regime, param, design, rungs, measure, undecided_rungs: None }
-    }
-    /// With the rungs a full study that `rungs` cannot decide climbs to.
-    pub fn with_undecided_rungs(mut self, rungs: Rungs) -> Self {
-        self.undecided_rungs = Some(rungs);
-        self
+        Row { info, regime, param, design, rungs, measure }
     }
     /// Boxed, for a section's list.
     pub fn boxed(self) -> Box<dyn Claim>
@@ -147,8 +138,5 @@ impl<M: Measure> Claim for Row<M> {
     }
     fn rungs(&self) -> Rungs {
         self.rungs
-    }
-    fn undecided_rungs(&self, quick: bool) -> Option<Rungs> {
-        if quick { None } else { self.undecided_rungs }
     }
 }

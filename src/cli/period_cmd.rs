@@ -4,7 +4,7 @@
 
 use serde_json::json;
 
-use magswim::dynamics::{Model, Params};
+use magswim::dynamics::Model;
 use magswim::integrate::Limits;
 use magswim::linalg::Mat3;
 use magswim::period::PeriodOptions;
@@ -41,10 +41,6 @@ pub struct PeriodArgs {
     pub format: Format,
 }
 
-fn parse_params<R: Real>(a: &str, psi: &str, bits: u32) -> anyhow::Result<Params<R>> {
-    Ok(magswim::parse::params::<R>(a, psi, bits)?)
-}
-
 struct PeriodOut {
     period: f64,
     decimal: String,
@@ -65,7 +61,7 @@ fn period_at<R: SimReal>(
 ) -> anyhow::Result<(R, R, magswim::integrate::Stats)> {
     let mut sim = Sim::<R>::new(sw, acc)?;
     sim.limits = lim.clone();
-    let params = parse_params::<R>(a, psi, acc.bits())?;
+    let params = magswim::parse::params::<R>(a, psi, acc.bits())?;
     let af = params.a.to_f64();
     let model = Model::new(sim.d.p.clone(), params);
     let tr = transient.unwrap_or_else(|| magswim::measure::transient::inner_layer(&sim.d, acc.bits()));
@@ -97,7 +93,7 @@ fn period_stiff(
     let acc = Accuracy::Dop853 { tol: 1e-12 };
     let mut sim = Sim::<f64>::new(sw, acc)?;
     sim.limits = lim.clone();
-    let params = parse_params::<f64>(a, psi, 53)?;
+    let params = magswim::parse::params::<f64>(a, psi, 53)?;
     let af = params.a;
     let model = Model::new(sim.d.p.clone(), params);
     let tr = transient.unwrap_or_else(|| magswim::measure::transient::inner_layer(&sim.d, 53));
@@ -140,7 +136,7 @@ pub fn run(args: PeriodArgs) -> anyhow::Result<i32> {
                 // refuse at once what the budget cannot reach (measured on a probe run at `bits`)
                 let mut probe = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: bits + 64 })?;
                 probe.limits = lim.clone();
-                let params = parse_params::<Mpfr>(a, psi, bits + 64)?;
+                let params = magswim::parse::params::<Mpfr>(a, psi, bits + 64)?;
                 let model = Model::new(probe.d.p.clone(), params);
                 let guess = magswim::paper::low_a::period_formula(&probe.d, &model.params).to_f64();
                 let need = tr + 3.0 * if guess.is_finite() { guess } else { std::f64::consts::TAU / af };

@@ -4,7 +4,7 @@
 use anyhow::{Context, bail};
 use serde_json::json;
 
-use magswim::dynamics::{Model, Params, rotation_to_quat};
+use magswim::dynamics::{Model, rotation_to_quat};
 use magswim::integrate::Limits;
 use magswim::linalg::Mat3;
 use magswim::real::{Mpfr, Real};
@@ -39,10 +39,6 @@ pub struct SimulateArgs {
     pub format: Format,
 }
 
-fn parse_params<R: Real>(a: &str, psi: &str, bits: u32) -> anyhow::Result<Params<R>> {
-    Ok(magswim::parse::params::<R>(a, psi, bits)?)
-}
-
 fn parse_q0<R: Real>(text: &str, bits: u32) -> anyhow::Result<Mat3<R>> {
     Ok(magswim::parse::rotation::<R>(text, bits)?)
 }
@@ -59,7 +55,7 @@ fn simulate_at<R: SimReal>(
     let bits = acc.bits();
     let mut sim = Sim::<R>::new(sw, acc)?;
     sim.limits = lim.clone();
-    let params = parse_params::<R>(a, psi, bits)?;
+    let params = magswim::parse::params::<R>(a, psi, bits)?;
     let t_end = R::parse_decimal(t, bits).with_context(|| format!("--t {t:?} is not a finite number"))?;
     if t_end < R::from_f64(0.0, bits) {
         bail!("--t must be ≥ 0");

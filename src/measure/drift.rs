@@ -420,3 +420,12 @@ pub fn q_on_family<R: Real>(d: &Derived<R>, p: &Params<R>) -> Mat3<R> {
 /// uniform rule converges geometrically; 32 nodes put its error far below
 /// the O(1/a²) terms the averages are compared with.
 pub const PERIOD_SAMPLES: usize = 32;
+
+/// Q with its columns re-orthonormalised (Gram–Schmidt on columns 1 and 3):
+/// the start of [`orbit_drift`] from a state rounded from f64.
+pub fn orthonormalised<R: Real>(q: &Mat3<R>) -> Mat3<R> {
+    let c1 = q.col(0).normalize();
+    let c3 = q.col(2);
+    let c3 = c3.axpy(&(-c3.dot(&c1)), &c1).normalize();
+    Mat3::from_cols(&c1, &c3.cross(&c1), &c3)
+}

@@ -54,14 +54,6 @@ pub(super) const DRIFT_PSIS: [f64; 2] = [0.5, PI - 0.5];
 /// on a line to the working precision there; more only repeat it).
 pub(super) const ORBIT_FIT_PERIODS: usize = 4;
 
-/// Q with its columns re-orthonormalised (Gram–Schmidt on columns 1 and 3).
-pub(super) fn orthonormalised<R: Real>(q: &Mat3<R>) -> Mat3<R> {
-    let c1 = q.col(0).normalize();
-    let c3 = q.col(2);
-    let c3 = c3.axpy(&(-c3.dot(&c1)), &c1).normalize();
-    Mat3::from_cols(&c1, &c3.cross(&c1), &c3)
-}
-
 impl Measure for DriftRate {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;

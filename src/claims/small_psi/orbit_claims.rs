@@ -323,10 +323,9 @@ const SECOND_DESIGN: Design = Design::with_local(
 /// rungs. The corrected centre and radius are right to O(ε³), an error of
 /// 10⁻¹⁰ at ε = 10⁻³ that the f64 rungs (integration error 10⁻¹¹) do not
 /// resolve 10³× below on some swimmers (and τ̃ likewise at the smallest ε),
-/// where the full study is inconclusive. Climbing to 192 bits
-/// (`Row::with_undecided_rungs`) decides them, confirmed on every shipped
-/// swimmer, but the orbit at 128 and 192 bits costs 4–8 minutes per
-/// swimmer, too much for every full study; it is not enabled.
+/// where the full study is inconclusive. Measured up to 192 bits they are
+/// resolved and confirmed on every shipped swimmer, but the orbit at 128 and
+/// 192 bits costs 4–8 minutes per swimmer, too much for every full study.
 pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
     let c = OrbitClaim { quantity };
     let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };
