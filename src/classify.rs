@@ -68,7 +68,7 @@ pub fn classify<R: SimReal>(
     let form = QColumns(model.clone());
     let t0 = sim.num(0.0);
     let y0 = form.state(&t0, q0);
-    let mut st = R::stepper(&form, t0, &y0, sim.acc)?;
+    let mut st = sim.stepper(&form, t0, &y0)?;
     let half = sim.num(t_settle / 2.0);
     integrate_to(&mut *st, &half, &sim.limits, |_| std::ops::ControlFlow::Continue(()))?;
     let speed_half = model.q_dot(&form.rotation(st.t(), st.y())).max_abs().to_f64();

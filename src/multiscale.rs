@@ -27,7 +27,7 @@ use crate::integrate::{Limits, Stepper};
 use crate::linalg::{Mat3, Vec3};
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
-use crate::sim::{Accuracy, Sim, SimReal};
+use crate::sim::{Sim, SimReal};
 use crate::tolerances::{MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO};
 
 /// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
@@ -78,28 +78,6 @@ pub fn stiff_period(
     let y0 = form.state(&0.0, q0);
     let mut st = Radau5::new(&form, 0.0, &y0, RadauOptions::with_tol(tol))?;
     find_period(&mut st, &form, opts, &sim.limits)
-}
-
-/// The Radau IIA stepper that stands for the f64 rung `acc` in the stiff
-/// regime: its tolerance is the rung's, capped at 10⁻¹¹ and floored at
-/// 10⁻¹³ (what Radau's Newton iteration resolves in f64), so that
-/// successive rungs still differ by their integration error. (At 10⁻⁹ the
-/// step-doubling control was measured to hold steps near 200 time units at
-/// a = 10⁻⁹, 10⁵ steps short of a period: not understood, so not used.)
-/// None for an MPFR rung.
-pub fn radau_for_rung<'a>(
-    form: &'a QColumns<f64>,
-    t0: f64,
-    y0: &[f64],
-    acc: Accuracy,
-) -> Option<Result<Box<dyn Stepper<f64> + 'a>, IntegrationError>> {
-    let tol = match acc {
-        Accuracy::Dop853 { tol } => tol.clamp(1e-13, 1e-11),
-        // the Taylor rung (10⁻¹⁵) one decade finer than the DOP853(10⁻¹²) rung
-        Accuracy::TaylorF64 { tol } => (tol * 100.0).max(1e-13),
-        Accuracy::Mpfr { .. } => return None,
-    };
-    Some(Radau5::new(form, t0, y0, RadauOptions::with_tol(tol)).map(|s| Box::new(s) as Box<dyn Stepper<f64> + 'a>))
 }
 
 /// The cost of integrating to `t_needed`, extrapolated from a probe run of
@@ -178,6 +156,5 @@ pub fn check_sim_reach<R: SimReal>(
     let form = QColumns(model.clone());
     let zero = R::from_f64(0.0, sim.prec());
     let y0 = form.state(&zero, q0);
-    let acc: Accuracy = sim.acc;
-    check_reach(|| R::stepper(&form, zero.clone(), &y0, acc), t_needed, &sim.limits, hint)
+    check_reach(|| sim.stepper(&form, zero.clone(), &y0), t_needed, &sim.limits, hint)
 }

@@ -15,12 +15,14 @@ use crate::dynamics::taylor_q::QColumnsTaylor;
 use crate::dynamics::{Form, Model, Params, QColumns};
 use crate::error::{IntegrationError, ParamError};
 use crate::integrate::dop853::{Dop853, Dop853Options};
+use crate::integrate::radau::{Radau5, RadauOptions};
 use crate::integrate::taylor::{Taylor, TaylorOptions};
 use crate::integrate::{Limits, Stepper, integrate_to};
 use crate::linalg::Mat3;
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::{Mpfr, Real};
 use crate::swimmer::{Derived, Swimmer};
+use crate::tolerances::STIFF_A_MAX;
 
 /// An integrator and its accuracy.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -50,6 +52,31 @@ impl Accuracy {
             Accuracy::Dop853 { tol } => format!("dop853({tol:.0e})"),
             Accuracy::TaylorF64 { tol } => format!("taylor-f64({tol:.0e})"),
             Accuracy::Mpfr { bits } => format!("taylor-mpfr({bits})"),
+        }
+    }
+    /// The label of the integrator that runs this accuracy at Mason number
+    /// `a`: below [`STIFF_A_MAX`] an f64 accuracy is run by Radau IIA at
+    /// [`Accuracy::radau_tol`], e.g. `radau5(1e-12)`.
+    pub fn label_at(&self, a: f64) -> String {
+        match self.radau_tol() {
+            Some(tol) if a < STIFF_A_MAX => format!("radau5({tol:.0e})"),
+            _ => self.label(),
+        }
+    }
+    /// The tolerance of the Radau IIA method that stands for this f64
+    /// accuracy in the stiff regime a < [`STIFF_A_MAX`]: the rung's, capped
+    /// at 10⁻¹¹ and floored at 10⁻¹³ (what Radau's Newton iteration resolves
+    /// in f64), so that successive rungs still differ by their integration
+    /// error; the Taylor rung (10⁻¹⁵) is one decade finer than the
+    /// DOP853(10⁻¹²) rung. (At 10⁻⁹ the step-doubling control was measured
+    /// to hold steps near 200 time units at a = 10⁻⁹, 10⁵ steps short of a
+    /// period: not understood, so not used.) `None` for MPFR, whose Taylor
+    /// method stays explicit.
+    pub fn radau_tol(&self) -> Option<f64> {
+        match *self {
+            Accuracy::Dop853 { tol } => Some(tol.clamp(1e-13, 1e-11)),
+            Accuracy::TaylorF64 { tol } => Some((tol * 100.0).max(1e-13)),
+            Accuracy::Mpfr { .. } => None,
         }
     }
     /// Working precision in bits.
@@ -150,6 +177,17 @@ pub trait SimReal: Real {
         y0: &[Self],
         acc: Accuracy,
     ) -> Result<Box<dyn Stepper<Self> + 'a>, IntegrationError>;
+    /// The stepper that stands for `acc` in the stiff regime a <
+    /// [`STIFF_A_MAX`]: Radau IIA at [`Accuracy::radau_tol`] in f64; `None`
+    /// where there is none (MPFR).
+    fn stiff_stepper<'a>(
+        _form: &'a QColumns<Self>,
+        _t0: Self,
+        _y0: &[Self],
+        _acc: Accuracy,
+    ) -> Option<Result<Box<dyn Stepper<Self> + 'a>, IntegrationError>> {
+        None
+    }
 }
 
 impl SimReal for f64 {
@@ -166,6 +204,15 @@ impl SimReal for f64 {
             }
             Accuracy::Mpfr { .. } => Err(IntegrationError::InitialState("an MPFR accuracy asked of an f64 simulation".into())),
         }
+    }
+    fn stiff_stepper<'a>(
+        form: &'a QColumns<f64>,
+        t0: f64,
+        y0: &[f64],
+        acc: Accuracy,
+    ) -> Option<Result<Box<dyn Stepper<f64> + 'a>, IntegrationError>> {
+        let tol = acc.radau_tol()?;
+        Some(Radau5::new(form, t0, y0, RadauOptions::with_tol(tol)).map(|s| Box::new(s) as Box<dyn Stepper<f64> + 'a>))
     }
 }
 
@@ -220,6 +267,25 @@ impl<R: SimReal> Sim<R> {
     pub fn num(&self, x: f64) -> R {
         R::parse_decimal(&format!("{x:?}"), self.prec()).unwrap_or_else(|| R::from_f64(x, self.prec()))
     }
+    /// The stepper of this simulation for `form` from (t0, y0): the
+    /// integrator of its accuracy, except in the stiff regime a <
+    /// [`STIFF_A_MAX`], where an f64 accuracy is run by Radau IIA
+    /// ([`SimReal::stiff_stepper`]): an explicit method is held there to
+    /// steps O(1) by the fast relaxation, so its cost grows like 1/a, while
+    /// Radau's steps follow the slow motion (`cargo bench --bench
+    /// multiscale`: 259 steps per period at a = 10⁻⁶, DOP853 188 780).
+    pub fn stepper<'a>(&self, form: &'a QColumns<R>, t0: R, y0: &[R]) -> Result<Box<dyn Stepper<R> + 'a>, IntegrationError> {
+        if form.0.params.a.to_f64() < STIFF_A_MAX {
+            if let Some(st) = R::stiff_stepper(form, t0.clone(), y0, self.acc) {
+                return st;
+            }
+        }
+        R::stepper(form, t0, y0, self.acc)
+    }
+    /// The label of the integrator [`Sim::stepper`] runs at Mason number `a`.
+    pub fn method_label(&self, a: f64) -> String {
+        self.acc.label_at(a)
+    }
     /// The model at (a, ψ).
     pub fn model(&self, a: f64, psi: f64) -> Result<Model<R>, ParamError> {
         Ok(Model::new(self.d.p.clone(), Params::from_f64(a, psi, self.prec())?))
@@ -236,7 +302,7 @@ impl<R: SimReal> Sim<R> {
     ) -> Result<Mat3<R>, IntegrationError> {
         let form = QColumns(model.clone());
         let y0 = form.state(t0, q0);
-        let mut st = R::stepper(&form, t0.clone(), &y0, self.acc)?;
+        let mut st = self.stepper(&form, t0.clone(), &y0)?;
         integrate_to(&mut *st, t_end, &self.limits, |s| {
             observe(s, &form);
             std::ops::ControlFlow::Continue(())
@@ -277,7 +343,7 @@ impl<R: SimReal> Sim<R> {
         let form = QColumns(model.clone());
         let t0 = R::from_f64(0.0, self.prec());
         let y0 = form.state(&t0, q0);
-        let mut st = R::stepper(&form, t0, &y0, self.acc)?;
+        let mut st = self.stepper(&form, t0, &y0)?;
         find_period(&mut *st, &form, opts, &self.limits)
     }
 }

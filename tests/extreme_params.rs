@@ -109,7 +109,7 @@ fn long_runs_are_bounded() {
     expect_error("simulate --a 0.3 --psi 1.2 --t 10 --precision 2048 --timeout 1", "time budget of 1 s exhausted", 30.0);
     // claims: the point becomes inconclusive with the reason, exit status 0
     for (input, needle) in [
-        ("check low-a/period --a 1e-9 --psi 0.2 --max-steps 100000 --format json", "stopped after 100000 steps"),
+        ("check low-a/period --a 1e-9 --psi 0.2 --max-steps 300 --format json", "stopped after 300 steps"),
         ("check high-a/drift-rate --a 1e6 --psi 0.5 --timeout 2 --format json", "time budget of 2 s exhausted"),
     ] {
         let o = magswim(&args(input));

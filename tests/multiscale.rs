@@ -10,7 +10,7 @@ use magswim::error::IntegrationError;
 use magswim::integrate::stroboscopic::{StroboscopicOptions, advance};
 use magswim::integrate::Limits;
 use magswim::linalg::Mat3;
-use magswim::multiscale::{check_sim_reach, drift_rate_multiscale, stiff_period};
+use magswim::multiscale::{check_reach, check_sim_reach, drift_rate_multiscale, stiff_period};
 use magswim::period::PeriodOptions;
 use magswim::sim::{Accuracy, Sim};
 use magswim::swimmer::Swimmer;
@@ -133,20 +133,26 @@ fn stiff_period_agrees_with_dop853_and_its_cost_does_not_grow() {
     assert!(steps[2] < 3_000, "{steps:?}");
 }
 
-/// DOP853 at a = 10⁻⁹ is refused at once, with its estimated cost.
+/// DOP853 at a = 10⁻⁹ is refused at once, with its estimated cost; the
+/// simulation's own stepper there (Radau IIA) is within reach.
 #[test]
 fn out_of_reach_requests_are_refused_at_once() {
+    use magswim::dynamics::{Form, QColumns};
+    use magswim::sim::SimReal;
     let sw = Swimmer::paper_helix();
     let mut sim = Sim::<f64>::new(&sw, Accuracy::Dop853 { tol: 1e-12 }).unwrap();
     sim.limits = Limits { max_steps: 50_000_000, timeout_seconds: Some(60.0) };
     let model = sim.model(1e-9, 0.2).unwrap();
     let guess = magswim::paper::low_a::period_formula(&sim.d, &model.params);
+    let form = QColumns(model.clone());
+    let y0 = form.state(&0.0, &Mat3::identity(53));
     let clock = std::time::Instant::now();
-    let e = check_sim_reach(&sim, &model, &Mat3::identity(53), 3.0 * guess, "use the stiff integrator").unwrap_err();
+    let e = check_reach(|| f64::stepper(&form, 0.0, &y0, sim.acc), 3.0 * guess, &sim.limits, "use the stiff integrator").unwrap_err();
     let secs = clock.elapsed().as_secs_f64();
     println!("{e} (after {secs:.2} s)");
     assert!(matches!(e, IntegrationError::OutOfReach { estimated_steps, .. } if estimated_steps > 1e8));
     assert!(secs < 2.0, "{secs}");
+    check_sim_reach(&sim, &model, &Mat3::identity(53), 3.0 * guess, "").unwrap();
     // a request within reach passes
     let model = sim.model(1e-2, 0.2).unwrap();
     let guess = magswim::paper::low_a::period_formula(&sim.d, &model.params);
@@ -173,4 +179,69 @@ fn drift_transient_takes_few_macro_steps() {
         let bound = if a > 5e3 { 400 } else { 150 };
         assert!(r.macro_steps + r.rejected < bound, "a = {a}: {} + {}", r.macro_steps, r.rejected);
     }
+}
+
+/// Below `STIFF_A_MAX` the claims' f64 rungs run Radau IIA (`Sim::stepper`):
+/// the period at a = 10⁻⁶ from `Sim::period` on the DOP853(10⁻¹²) rung
+/// takes a few hundred steps (DOP853 itself would take 188 780), agrees
+/// with `stiff_period` at the same tolerance, and the rung is labelled by
+/// the method that ran. Above `STIFF_A_MAX` the rung is DOP853 again.
+#[test]
+fn f64_rungs_are_radau_in_the_stiff_regime() {
+    let sw = Swimmer::paper_helix();
+    let sim = Sim::<f64>::new(&sw, Accuracy::Dop853 { tol: 1e-12 }).unwrap();
+    let psi = 0.2;
+    let model = sim.model(1e-6, psi).unwrap();
+    let guess = magswim::paper::low_a::period_formula(&sim.d, &model.params);
+    let tr = magswim::measure::transient::inner_layer(&sim.d, 53);
+    let opts = PeriodOptions { transient: tr, periods: 2, max_time: 4.0 * guess + 100.0 };
+    let r = sim.period(&model, &Mat3::identity(53), &opts).unwrap();
+    let s = stiff_period(&sim, &model, &Mat3::identity(53), &opts, 1e-12).unwrap();
+    println!("a = 1e-6: Sim::period {:.12e} ({} steps), stiff_period {:.12e} ({} steps)", r.period, r.stats.accepted_steps, s.period, s.stats.accepted_steps);
+    assert!(r.stats.accepted_steps < 2_000, "{} steps: not the stiff integrator", r.stats.accepted_steps);
+    assert!((r.period - s.period).abs() < 1e-13 * s.period);
+    assert_eq!(sim.method_label(1e-6), "radau5(1e-12)");
+    assert_eq!(sim.method_label(1e-4), "dop853(1e-12)");
+    let above = sim.model(1e-4, psi).unwrap();
+    let guess = magswim::paper::low_a::period_formula(&sim.d, &above.params);
+    let opts = PeriodOptions { transient: tr, periods: 2, max_time: 4.0 * guess + 100.0 };
+    let d = sim.period(&above, &Mat3::identity(53), &opts).unwrap();
+    assert!(d.stats.accepted_steps > 1_000, "a = 10⁻⁴ runs DOP853: {} steps", d.stats.accepted_steps);
+}
+
+/// The small-ψ orbit at an MPFR precision starts by Newton's method on the
+/// return map after an f64 transient (`small_psi_orbit::orbit`); the f64
+/// orbit waits the transient out. On the triaxial ellipsoid at a = 100,
+/// ε = 10⁻², the 128-bit orbit agrees with the directly integrated f64 one
+/// to the f64 error (u⁽¹⁾ at every sample to 10⁻⁹) and with the 192-bit one
+/// to 10⁻³⁰: the Newton start lands on the orbit the direct transient
+/// approaches, at every precision.
+#[test]
+fn mpfr_small_psi_orbit_by_newton_agrees_with_direct_integration() {
+    use magswim::measure::small_psi_orbit::orbit;
+    use magswim::real::{Mpfr, Real};
+    let sw = magswim::swimmer::file::shipped("triaxial-ellipsoid").unwrap();
+    let (a, eps, n) = (100.0, 1e-2f64, 16);
+    let psi = eps.asin();
+    let s64 = Sim::<f64>::new(&sw, Accuracy::TaylorF64 { tol: 1e-15 }).unwrap();
+    let o64 = orbit(&s64, a, psi, n).unwrap();
+    let u_of = |bits: u32| {
+        let s = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits }).unwrap();
+        let o = orbit(&s, a, psi, n).unwrap();
+        (0..n).map(|k| o.u(&s.d, k)).collect::<Vec<_>>()
+    };
+    let clock = std::time::Instant::now();
+    let (u128, u192) = (u_of(128), u_of(192));
+    println!("128- and 192-bit orbits in {:.2} s", clock.elapsed().as_secs_f64());
+    let (mut d64, mut dmp) = (0f64, 0f64);
+    for k in 0..n {
+        let u = o64.u(&s64.d, k);
+        for i in 0..2 {
+            d64 = d64.max((u[i] - u128[k][i].to_f64()).abs());
+            dmp = dmp.max((u128[k][i].clone() - &Mpfr(rug::Float::with_val(128, &u192[k][i].0))).abs().to_f64());
+        }
+    }
+    println!("u⁽¹⁾: f64 direct vs 128-bit Newton {d64:.1e}; 128 vs 192 bits {dmp:.1e}");
+    assert!(d64 < 1e-9, "{d64:e}");
+    assert!(dmp < 1e-30, "{dmp:e}");
 }

@@ -78,7 +78,7 @@ use crate::sim::{Rung, Rungs};
 use crate::swimmer::Swimmer;
 use crate::tolerances::{
     CONVERGING_ORDER_STEP, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
-    SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, STUDY_EXTENSION, TAIL_POINTS,
+    SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, STIFF_A_MAX, STUDY_EXTENSION, TAIL_POINTS,
 };
 
 /// A verdict.
@@ -245,6 +245,21 @@ fn in_norm(kind: &ClaimKind, r: &Compared, abs_err: f64) -> f64 {
     }
 }
 
+/// The rungs a measurement at `pt` may climb: in the stiff regime a <
+/// [`STIFF_A_MAX`] a claim that starts on the f64 rungs (there Radau IIA,
+/// [`crate::sim::Sim::stepper`]) stays on them. The MPFR rungs integrate with
+/// the explicit Taylor method, whose steps the fast relaxation holds O(1):
+/// its cost grows like 1/a (68 530 steps of 128 bits per period at a = 10⁻⁶,
+/// about 20 s). A point the f64 rungs do not resolve there is unresolved,
+/// and the study decides on the points it resolves.
+fn stiff_cap(rungs: Rungs, pt: &Point) -> Rungs {
+    if pt.a < STIFF_A_MAX && rungs.first <= Rung::TaylorF64 {
+        Rungs::new(rungs.first, rungs.last.min(Rung::TaylorF64))
+    } else {
+        rungs
+    }
+}
+
 /// Measures `claim` at `pt`, climbing the accuracy ladder until the error is
 /// resolved (see the module docs). The verdict field is provisional.
 pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResult, ClaimError> {
@@ -278,7 +293,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
             physical: None,
         });
     }
-    let (first, last) = (rungs.first, rungs.last.max(rungs.first));
+    let (first, last) = (rungs.first, stiff_cap(rungs, pt).last.max(rungs.first));
     let mut prev = claim.measure_at(sw, pt, first.accuracy())?;
     let mut rung = first;
     let mut ie = in_norm(&info.kind, &prev, prev.own_error);
@@ -300,7 +315,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
     let reason = if resolved || single {
         PointReason::None
     } else {
-        PointReason::Unresolved { integration_error: ie, error: target(&info.kind, &cur), rung: rung.accuracy().label() }
+        PointReason::Unresolved { integration_error: ie, error: target(&info.kind, &cur), rung: rung.accuracy().label_at(pt.a) }
     };
     Ok(PointResult {
         a: pt.a,
@@ -315,7 +330,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
         abs_error: cur.abs_error,
         rel_error: cur.rel_error,
         integration_error: ie,
-        accuracy: rung.accuracy().label(),
+        accuracy: rung.accuracy().label_at(pt.a),
         resolved: resolved || single,
         verdict: Verdict::Inconclusive,
         reason,

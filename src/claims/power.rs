@@ -5,7 +5,7 @@
 //! again — against perturbed predictions, with the same rule
 //! ([`super::engine`]):
 //!
-//! * **relative changes** pred·(1 ± δ) for δ = 10⁻¹, 10⁻², 10⁻³, 10⁻⁴; a
+//! * **relative changes** pred·(1 ± δ) for δ = 10⁻¹, 10⁻², …, 10⁻⁸; a
 //!   change counts as detected when both signs are refuted. The smallest δ
 //!   detected is `smallest_relative_detected`: a printed constant off by less
 //!   than that could pass this study unnoticed.
@@ -38,7 +38,7 @@ use crate::tolerances::INTEGRATION_MARGIN;
 pub const SIGNIFICANT_FLIP: f64 = 5e-2;
 
 /// The relative changes tried, largest first.
-pub const RELATIVE_CHANGES: [f64; 4] = [1e-1, 1e-2, 1e-3, 1e-4];
+pub const RELATIVE_CHANGES: [f64; 8] = [1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8];
 
 /// What a study's measurements refute.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]

@@ -226,40 +226,37 @@ pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampli
     })
 }
 
-/// The periodic orbit of (sysQ) after the transient, found by Newton's
-/// method on the return map of the section through `q_star` (a state near
-/// the orbit), and the line fitted to τ at `periods` further crossings, all at
-/// the working precision. The section is the hyperplane
+/// A point of the periodic orbit of (sysQ) near `q_star` (a state near the
+/// orbit), found by Newton's method on the return map of the section
+/// through `q_star`, at the working precision. The section is the hyperplane
 /// ⟨Q − Q*, Q̇(Q*)⟩_F = 0; its points are charted by v ⊥ w* (w* the angular
 /// velocity of the flow at Q*): Q(v) = exp(\[(v + s ŵ*)×\]) Q* with s solving
 /// the section equation, and log(Q Q*ᵀ) projected on the plane ⊥ w* inverts
 /// the chart. The Jacobian of the return map is taken by forward
 /// differences with step 2^(−bits/2). Each Newton step costs three
-/// integrations over one period, whatever a is: this is what makes the MPFR
-/// rungs cheap at large a, where waiting out the transient would cost
-/// ~10⁴–10⁵ field turns.
-pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, periods: usize) -> Result<OrbitDrift<R>, ClaimError> {
-    let d = &sim.d;
+/// integrations over one period of the motion relative to the field
+/// (about 2π/a), whatever the transient that led to `q_star`: this is what
+/// makes the MPFR rungs cheap where waiting out the transient would cost
+/// ~10⁴–10⁵ field turns. `claim` names the measurement in the errors.
+pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, claim: &str) -> Result<OrbitPoint<R>, ClaimError> {
     let p = &model.params;
     let prec = sim.prec();
     let zero = sim.num(0.0);
-    let normal = model.q_dot(q_star);
-    let w = model.w(&q_star.col(0), &q_star.col(2));
-    let what = w.normalize();
+    let sec = section_through(model, q_star);
+    let what = model.w(&q_star.col(0), &q_star.col(2)).normalize();
     // an orthonormal basis of the plane ⊥ w*
     let trial = if what.0[0].abs() < zero.like(0.6) { Vec3::basis(0, prec) } else { Vec3::basis(1, prec) };
     let n1 = trial.axpy(&(-trial.dot(&what)), &what).normalize();
     let n2 = what.cross(&n1);
     let eps = R::epsilon(prec);
-    let g = |q: &Mat3<R>| frob(&q.sub(q_star), &normal);
-    let sec = QSection { form: crate::dynamics::QColumns(model.clone()), q_ref: q_star.clone(), normal: normal.clone() };
+    let g = |q: &Mat3<R>| frob(&q.sub(q_star), &sec.normal);
     let on_section = |v: &[R; 2]| -> Mat3<R> {
         let u = n1.scale(&v[0]).axpy(&v[1], &n2);
         let mut s = zero.clone();
         for _ in 0..60 {
             let q = Mat3::exp_so3(&u.axpy(&s, &what)).mul_mat(q_star);
             let gv = g(&q);
-            let dg = frob(&what.cross_matrix().mul_mat(&q), &normal);
+            let dg = frob(&what.cross_matrix().mul_mat(&q), &sec.normal);
             let ds = gv / &dg;
             s -= &ds;
             if ds.abs() <= eps.clone() * &zero.like(16.0) {
@@ -287,21 +284,21 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
             }
         })?;
         found.ok_or_else(|| ClaimError::Measurement {
-            claim: "high-a/drift-rate".into(),
+            claim: claim.into(),
             reason: "the motion did not return to its section within 1.5 field turns".into(),
         })
     };
-    let residual = |v: &[R; 2]| -> Result<([R; 2], R, Mat3<R>), ClaimError> {
+    let residual = |v: &[R; 2]| -> Result<[R; 2], ClaimError> {
         let q0 = on_section(v);
-        let (t, q1) = ret(&q0)?;
+        let (_, q1) = ret(&q0)?;
         let u = chart(&q1);
-        Ok(([u[0].clone() - &v[0], u[1].clone() - &v[1]], t, q0))
+        Ok([u[0].clone() - &v[0], u[1].clone() - &v[1]])
     };
     let mut v = [zero.clone(), zero.clone()];
     let h = R::from_f64(2f64.powf(-(f64::from(prec)) / 2.0), prec);
     let tol = eps.clone() * &zero.like(1024.0);
     let mut iterations = 0usize;
-    let (mut r, _, _) = residual(&v)?;
+    let mut r = residual(&v)?;
     let r_start = r[0].abs().max_of(r[1].abs()).to_f64();
     while r[0].abs().max_of(r[1].abs()) > tol && iterations < 12 {
         iterations += 1;
@@ -309,7 +306,7 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         for k in 0..2 {
             let mut vk = v.clone();
             vk[k] += &h;
-            let (rk, _, _) = residual(&vk)?;
+            let rk = residual(&vk)?;
             for i in 0..2 {
                 jac[i][k] = (rk[i].clone() - &r[i]) / &h;
             }
@@ -322,17 +319,48 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         d1.set_mul_sub_mul(&jac[0][0], &r[1], &r[0], &jac[1][0]);
         v[0] -= &(d0 / &det);
         v[1] -= &(d1 / &det);
-        r = residual(&v)?.0;
+        r = residual(&v)?;
     }
     let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
     if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
         return Err(ClaimError::Measurement {
-            claim: "high-a/drift-rate".into(),
+            claim: claim.into(),
             reason: format!("Newton's method on the return map did not converge: residual {r_start:.1e} → {r_end:.1e} after {iterations} steps"),
         });
     }
+    Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end })
+}
+
+/// A point of a periodic orbit, found by [`orbit_point`].
+#[derive(Clone, Debug)]
+pub struct OrbitPoint<R> {
+    /// The point, on the section through the start.
+    pub q: Mat3<R>,
+    /// Newton steps.
+    pub iterations: usize,
+    /// Final residual of the return map.
+    pub residual: f64,
+}
+
+/// The section ⟨Q − Q*, Q̇(Q*)⟩_F = 0 through `q_star`.
+fn section_through<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> QSection<R> {
+    QSection { form: crate::dynamics::QColumns(model.clone()), q_ref: q_star.clone(), normal: model.q_dot(q_star) }
+}
+
+/// The periodic orbit of (sysQ) after the transient, found by Newton's
+/// method near `q_star` ([`orbit_point`]), and the line fitted to τ at
+/// `periods` further crossings of the section through `q_star`, all at the
+/// working precision.
+pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, periods: usize) -> Result<OrbitDrift<R>, ClaimError> {
+    let d = &sim.d;
+    let p = &model.params;
+    let prec = sim.prec();
+    let zero = sim.num(0.0);
+    let pt = orbit_point(sim, model, q_star, "high-a/drift-rate")?;
+    let sec = section_through(model, q_star);
+    let t_guess = TAU / p.a.to_f64();
     // τ at the next crossings of the converged orbit
-    let q0 = on_section(&v);
+    let q0 = pt.q;
     let vs = p.varsigma();
     let half = sim.num(0.5 * t_guess);
     let mut ts = vec![zero.clone()];
@@ -355,7 +383,7 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     }
     let (slope, stderr) = line_r(&ts, &taus);
     let period = ts.get(1).cloned().unwrap_or_else(|| zero.clone());
-    Ok(OrbitDrift { slope, slope_stderr: stderr, period, iterations, residual: r_end, crossings: ts.len() })
+    Ok(OrbitDrift { slope, slope_stderr: stderr, period, iterations: pt.iterations, residual: pt.residual, crossings: ts.len() })
 }
 
 /// What [`orbit_drift`] found.

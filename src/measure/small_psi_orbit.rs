@@ -2,7 +2,9 @@
 //! fast period, shared by the claims of section 5.
 //!
 //! [`orbit`] starts (sysQ) on the first-order solution (smallpsi-u1),
-//! discards the transient of [`super::transient::small_psi`], and samples Q
+//! discards the transient of [`super::transient::small_psi`] (at an MPFR
+//! precision: the transient in f64, then the orbit by Newton's method,
+//! [`orbit_start`]), and samples Q
 //! at equispaced times over one fast period 2π/a, integrating to each sample
 //! time ([`sample_exact`]). The grid is locked to the orbit's own phase
 //! (φ ≈ 0 at the first sample, from the phase measured at the end of the
@@ -28,7 +30,8 @@ use crate::linalg::{Mat3, Vec3};
 use crate::dynamics::Params;
 use crate::paper::small_psi::{FirstOrder, V2, tau_tilde};
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
+use crate::measure::drift::{orbit_point, orthonormalised};
+use crate::sim::{Rung, Sim, SimReal};
 use crate::swimmer::Derived;
 
 /// A sampled orbit after its transient (module docs).
@@ -100,6 +103,30 @@ pub fn sample_exact<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0
     Ok(out)
 }
 
+/// The state at the end of the transient, at an MPFR precision: the
+/// transient from the first-order start in f64 (Taylor, 10⁻¹⁵), then the
+/// point of the periodic orbit near its end by Newton's method on the return
+/// map at the working precision ([`orbit_point`]). Waiting out the transient
+/// at 128 or 192 bits costs 10⁴–10⁵ field turns at a = 100 (minutes per
+/// swimmer); Newton costs a few turns. The f64 transient leaves the state
+/// 10⁻⁹ε³ from the orbit ([`transient::small_psi`]) plus its integration
+/// error; Newton removes both from the transverse directions, and the phase
+/// along the orbit, which the f64 error also shifts, is the neutral
+/// direction the samples are locked to (module docs).
+fn orbit_start<R: SimReal>(sim: &Sim<R>, model: &Model<R>, a: f64, psi: f64, t_tr: &R) -> Result<Mat3<R>, ClaimError> {
+    let s64 = Sim { d: sim.d64.clone(), d64: sim.d64.clone(), acc: Rung::TaylorF64.accuracy(), limits: sim.limits.clone() };
+    let m64: Model<f64> = s64.model(a, psi)?;
+    let p64 = &m64.params;
+    let fo = FirstOrder::new(&s64.d, &p64.a, &p64.varsigma()).ok_or_else(|| ClaimError::Measurement {
+        claim: "small-psi".into(),
+        reason: "a²I + A² is singular".into(),
+    })?;
+    let q0 = first_order_start(&s64.d, &fo, &p64.sin_psi);
+    let q64 = s64.run(&m64, &q0, &0.0, &t_tr.to_f64(), |_, _| {})?;
+    let q_star = orthonormalised(&Mat3::from_f64(q64.0, sim.prec()));
+    Ok(orbit_point(sim, model, &q_star, "small-psi")?.q)
+}
+
 /// Integrates and samples the orbit at (a, ψ) (module docs).
 pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orbit<R>, ClaimError> {
     let model: Model<R> = sim.model(a, psi)?;
@@ -110,9 +137,12 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
         claim: "small-psi".into(),
         reason: "a²I + A² is singular".into(),
     })?;
-    let q0 = first_order_start(d, &fo, &eps);
     let t_tr = sim.num(transient::small_psi(d, eps.to_f64()));
-    let q_tr = sim.run(&model, &q0, &sim.num(0.0), &t_tr, |_, _| {})?;
+    let q_tr = if sim.prec() > 53 {
+        orbit_start(sim, &model, a, psi, &t_tr)?
+    } else {
+        sim.run(&model, &first_order_start(d, &fo, &eps), &sim.num(0.0), &t_tr, |_, _| {})?
+    };
     let phase = |qk: &Mat3<R>, t: &R| {
         let e1 = lab_frame(qk, &av, t).col(0);
         (varsigma.clone() * &e1.dot(&d.beta[2])).atan2(&e1.dot(&d.beta[1]))

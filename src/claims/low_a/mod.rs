@@ -80,20 +80,26 @@ fn study_psis(sw: &Swimmer) -> [f64; 2] {
     [psi, PI - psi]
 }
 
-/// Points of the studies in a: 0.2·σ₂ halved n − 1 times, `n` =
-/// [`LOW_A_QUICK`] or [`LOW_A_FULL`], at each ψ of `psis`. The quick study
-/// reaches the same smallest a as the full one less one halving: a wrong
-/// term or constant shows where the O(a) error has fallen below it, and the
-/// cost of a point grows only like 1/a (its period).
+/// Points of the studies in a: 0.2·σ₂ halved down to [`LOW_A_SMALLEST`]
+/// (the full study) at each ψ of `psis`; the quick study stops one halving
+/// earlier. A wrong term or constant shows where the O(a) error has fallen
+/// below it, so the smallest a sets the study's power. Below
+/// [`crate::tolerances::STIFF_A_MAX`] the f64 rungs are Radau IIA, whose
+/// cost per period does not grow as a falls
+/// ([`crate::sim::Sim::stepper`]); a point there whose error the f64 rungs
+/// do not resolve stays unresolved and the study decides on the others.
 fn study_grid(sw: &Swimmer, quick: bool, psis: &[f64]) -> Vec<Point> {
-    let n = if quick { LOW_A_QUICK } else { LOW_A_FULL };
-    psis.iter().flat_map(|&psi| (0..n).map(move |k| Point::new(0.2 * sw.d.sigma2 / 2f64.powi(k as i32), psi))).collect()
+    let top = 0.2 * sw.d.sigma2;
+    let full = ((top / LOW_A_SMALLEST).log2().floor().max(0.0) as usize + 1).max(LOW_A_MIN_POINTS);
+    let n = if quick { full - 1 } else { full };
+    psis.iter().flat_map(|&psi| (0..n).map(move |k| Point::new(top / 2f64.powi(k as i32), psi))).collect()
 }
 
-/// Points per ψ of the quick studies in a.
-const LOW_A_QUICK: usize = 7;
-/// Points per ψ of the full studies in a.
-const LOW_A_FULL: usize = 8;
+/// The smallest Mason number of the full studies in a.
+const LOW_A_SMALLEST: f64 = 1e-6;
+/// Fewest points per ψ of a full study in a (for a swimmer with σ₂ so small
+/// that 0.2 σ₂ is near [`LOW_A_SMALLEST`]).
+const LOW_A_MIN_POINTS: usize = 8;
 
 /// Q at the times `t_tr + k·span/(n−1)`, k = 0 … n−1, from Q(0) = I.
 fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {

@@ -319,15 +319,15 @@ const SECOND_DESIGN: Design = Design::with_local(
     |_, pt| sweep_local(pt),
 );
 
-/// The row of the claim on `quantity`: small ε, fitted in ε, on the f64
-/// rungs. The corrected centre and radius are right to O(ε³), an error of
-/// 10⁻¹⁰ at ε = 10⁻³ that the f64 rungs (integration error 10⁻¹¹) do not
-/// resolve 10³× below on some swimmers (and τ̃ likewise at the smallest ε),
-/// where the full study is inconclusive. Measured up to 192 bits they are
-/// resolved and confirmed on every shipped swimmer, but the orbit at 128 and
-/// 192 bits costs 4–8 minutes per swimmer, too much for every full study.
+/// The row of the claim on `quantity`: small ε, fitted in ε, from the f64
+/// rungs up to 192 bits. The corrected centre and radius are right to
+/// O(ε³), an error of 10⁻¹⁰ at ε = 10⁻³ that the f64 rungs (integration
+/// error 10⁻¹¹) do not resolve 10³× below on some swimmers (and τ̃ likewise
+/// at the smallest ε); those points climb to the MPFR rungs, whose orbits
+/// start by Newton's method after an f64 transient
+/// ([`crate::measure::small_psi_orbit`]) and cost a few field turns.
 pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
     let c = OrbitClaim { quantity };
     let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };
-    Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::TaylorF64), c).boxed()
+    Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::Mpfr192), c).boxed()
 }
