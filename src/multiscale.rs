@@ -17,7 +17,7 @@
 //!   from the step rate of a short probe run, exceeds the budget is refused
 //!   at once with that estimate.
 
-use crate::measure::drift::{OrbitDrift, orbit_drift, orthonormalised, q_on_family};
+use crate::measure::drift::{OrbitDrift, orbit_drift, orbit_point, orthonormalised, q_on_family};
 use crate::measure::transient::high_a as transient_time;
 use crate::dynamics::{Form, Model, QColumns};
 use crate::error::{ClaimError, IntegrationError};
@@ -42,6 +42,32 @@ pub fn stroboscopic_state(
     let period = std::f64::consts::TAU / model.params.a;
     let n = (t / period).ceil().max(0.0) as u64;
     advance(model, q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), limits)
+}
+
+/// A point of the periodic orbit at large a, at a cost independent of a:
+/// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging
+/// in f64 ([`stroboscopic_state`], which ends at the first multiple t of the
+/// field period at or after `t_tr`), then the orbit near that state by
+/// Newton's method on the return map at the working precision of `sim`
+/// ([`orbit_point`]). Returns t, the point of the orbit (to be read as the
+/// state at t) and the averaging run. The averaging error moves only the
+/// start of Newton's method: the point carries the integration error of the
+/// working precision alone. `claim` names the measurement in the errors.
+pub fn orbit_multiscale<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    q0: &Mat3<f64>,
+    t_tr: f64,
+    claim: &str,
+) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
+    let (a, psi) = (model.params.a.to_f64(), model.params.psi.to_f64());
+    let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(a, psi)?);
+    let sam = stroboscopic_state(&m64, q0, t_tr, &sim.limits)?;
+    let q_star = orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec()));
+    let pt = orbit_point(sim, model, &q_star, claim)?;
+    let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
+    let t = period * &model.params.a.like(sam.periods as f64);
+    Ok((t, pt.q, sam))
 }
 
 /// The drift rate of `high-a/drift-rate` at large a, at a cost independent

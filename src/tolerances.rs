@@ -340,13 +340,15 @@ pub const STROBOSCOPIC_MICRO: crate::sim::Accuracy = crate::sim::Accuracy::Taylo
 /// (validated against direct integration in `tests/multiscale.rs`).
 pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 
-/// From this Mason number on, `high-a/drift-rate` takes the transient by
-/// stroboscopic averaging and the rate from the orbit by Newton at every
-/// rung (`multiscale::drift_rate_multiscale`), at a cost independent of a.
-/// Below it the direct section fit is kept: the averaged field's stencil
-/// error O(T⁶) = O((2π/a)⁶) is then no longer small (0.06 at a = 10), and
-/// direct integration is cheap there (0.3 s at a = 20).
-pub const DRIFT_MULTISCALE_A_MIN: f64 = 100.0;
+/// From this Mason number on, the large-a claims measured on the periodic
+/// orbit after the transient (`high-a/drift-rate`, `high-a/alignment`,
+/// `high-a/mismatch`) take the transient by stroboscopic averaging and the
+/// orbit by Newton's method at every rung (`multiscale::orbit_multiscale`),
+/// at a cost independent of a. Below it the transient is integrated
+/// directly: the averaged field's stencil error O(T⁶) = O((2π/a)⁶) is then
+/// no longer small (0.06 at a = 10), and direct integration is cheap there
+/// (0.3 s at a = 20).
+pub const MULTISCALE_A_MIN: f64 = 100.0;
 
 /// Below this Mason number `magswim period` in f64 integrates with Radau IIA
 /// instead of DOP853: the problem is

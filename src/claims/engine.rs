@@ -293,6 +293,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
             physical: None,
         });
     }
+    let rungs = claim.rungs_at(pt, rungs);
     let (first, last) = (rungs.first, stiff_cap(rungs, pt).last.max(rungs.first));
     let mut prev = claim.measure_at(sw, pt, first.accuracy())?;
     let mut rung = first;

@@ -395,4 +395,10 @@ pub trait Claim: Measured {
     fn rungs(&self) -> Rungs {
         Rungs::ALL
     }
+    /// The rungs a measurement at `pt` may use, given the rungs of its study
+    /// (or of `check --precision`): by default those.
+    fn rungs_at(&self, pt: &Point, rungs: Rungs) -> Rungs {
+        let _ = pt;
+        rungs
+    }
 }

@@ -82,6 +82,9 @@ pub struct Row<M> {
     pub design: Design,
     /// The rungs of the ladder its measurements use.
     pub rungs: Rungs,
+    /// From this Mason number on, the measurements start no lower than
+    /// these rungs (see [`Row::with_rungs_from`]).
+    pub rungs_from: Option<(f64, Rungs)>,
     /// The measurement.
     pub measure: M,
 }
@@ -95,12 +98,22 @@ impl<M: Measure> Row<M> {
             param: Param::None,
             design: Design::ONCE,
             rungs: Rungs::new(Rung::TOP, Rung::TOP),
+            rungs_from: None,
             measure,
         }
     }
     /// A row with every field given.
     pub fn new(info: &'static ClaimInfo, regime: Regime, param: Param, design: Design, rungs: Rungs, measure: M) -> Self {
-        Row { info, regime, param, design, rungs, measure }
+        Row { info, regime, param, design, rungs, rungs_from: None, measure }
+    }
+    /// From Mason number `a_min` on, the measurements start at
+    /// `rungs.first` and may climb to `rungs.last`: where the measurement
+    /// changes method there (the orbit by averaging and Newton's method at
+    /// large a), and the f64 rungs of that method would agree with each other
+    /// while sharing an error the ladder cannot see.
+    pub fn with_rungs_from(mut self, a_min: f64, rungs: Rungs) -> Self {
+        self.rungs_from = Some((a_min, rungs));
+        self
     }
     /// Boxed, for a section's list.
     pub fn boxed(self) -> Box<dyn Claim>
@@ -138,5 +151,14 @@ impl<M: Measure> Claim for Row<M> {
     }
     fn rungs(&self) -> Rungs {
         self.rungs
+    }
+    fn rungs_at(&self, pt: &Point, rungs: Rungs) -> Rungs {
+        match self.rungs_from {
+            Some((a_min, from)) if pt.a >= a_min => {
+                let started = rungs.starting_at(from.first);
+                Rungs::new(started.first, started.last.max(from.last))
+            }
+            _ => rungs,
+        }
     }
 }

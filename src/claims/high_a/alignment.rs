@@ -30,11 +30,12 @@ impl Measure for Alignment {
         let t_tr = transient::high_a(d, pt.psi, &Vec3([0.0, 0.0, 1.0]));
         let target = d.beta[0].scale(&model.params.varsigma());
         let mut worst = sim.num(0.0);
-        for (_, q) in one_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES)? {
+        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id)?;
+        for (_, q) in samples {
             worst = worst.max_of(angle(&q.col(2), &target));
         }
         let w = worst.to_f64();
-        Ok(Comparison::scalar(sim.num(0.0), worst).with_note(format!("after t = {t_tr:.1}; a·angle = {:.5}", w * pt.a)))
+        Ok(Comparison::scalar(sim.num(0.0), worst).with_note(format!("{how}; a·angle = {:.5}", w * pt.a)))
     }
 }
 
@@ -74,7 +75,7 @@ impl Measure for Mismatch {
         let p = &model.params;
         let q0 = q_on_family(d, p);
         let t_tr = transient::high_a(d, pt.psi, &Vec3(q0.col(2).to_f64()));
-        let s = one_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES)?;
+        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id)?;
         let es: Vec<Mat3<R>> = s.iter().map(|(t, q)| lab_frame(q, &p.a, t)).collect();
         let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
         let e3 = mean(&es.iter().map(|e| e.col(2)).collect::<Vec<_>>());
@@ -83,6 +84,6 @@ impl Measure for Mismatch {
         let x_meas = f[2].cross(&e3.sub(&f[2])).scale(&p.a);
         let g2 = g2_printed(&d.p, p, &f);
         let x = x_printed(d, p, &f, &g2);
-        Ok(Comparison::vector(x.0.to_vec(), x_meas.0.to_vec()).with_note(format!("after t = {t_tr:.1}, τ = {:.4}", tau.to_f64())))
+        Ok(Comparison::vector(x.0.to_vec(), x_meas.0.to_vec()).with_note(format!("{how}, τ = {:.4}", tau.to_f64())))
     }
 }

@@ -58,7 +58,7 @@ impl Measure for DriftRate {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let pred = tau1_printed(&sim.d, &model.params) / &model.params.a;
-        if pt.a >= crate::tolerances::DRIFT_MULTISCALE_A_MIN {
+        if pt.a >= crate::tolerances::MULTISCALE_A_MIN {
             // a-independent cost: the transient by stroboscopic averaging, the orbit by Newton
             let (o, sam) = crate::multiscale::drift_rate_multiscale(sim, &model, ORBIT_FIT_PERIODS)?;
             return Ok(Comparison::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(

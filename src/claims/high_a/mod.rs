@@ -66,9 +66,7 @@ use crate::paper::high_a::*;
 use crate::real::Real;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
-use crate::tolerances::{
-    GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN,
-};
+use crate::tolerances::{GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN, MULTISCALE_A_MIN};
 
 mod algebra;
 pub use algebra::*;
@@ -96,25 +94,29 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         .boxed(),
         // up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
         // error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
-        // 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a
+        // 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a;
+        // from a = 100 on the orbit is reached by averaging and Newton, and
+        // the studies go on to a = 10³ and 10⁴
         Row::new(
             &ALIGN_INFO,
             Regime::LargeA,
             Param::InvA,
-            Design::study(|sw, quick| study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 })),
+            Design::study(|sw, quick| with_far_as(study_grid_n(sw, quick, ALIGN_PSI, if quick { 6 } else { 7 }))),
             Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64),
             Alignment,
         )
+        .with_rungs_from(MULTISCALE_A_MIN, ORBIT_NEWTON_RUNGS)
         .boxed(),
         Row::identity(&XEQ_INFO, XEquilibrium).boxed(),
         Row::new(
             &MISMATCH_INFO,
             Regime::LargeA,
             Param::InvA,
-            Design::study(|sw, quick| study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 })),
+            Design::study(|sw, quick| with_far_as(study_grid_n(sw, quick, MISMATCH_PSI, if quick { 6 } else { 7 }))),
             Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64),
             Mismatch,
         )
+        .with_rungs_from(MULTISCALE_A_MIN, ORBIT_NEWTON_RUNGS)
         .boxed(),
         Row::identity(&TAU1_INFO, Tau1).boxed(),
         // both signs of cos ψ in the quick study too: ς enters the drift rate
@@ -136,21 +138,53 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
             Rungs::new(Rung::Dop853Fine, Rung::Mpfr192),
             DriftRate,
         )
+        .with_rungs_from(MULTISCALE_A_MIN, ORBIT_NEWTON_RUNGS)
         .boxed(),
     ]
 }
 
 // ------------------------------------------------------- the dynamic claims
 
+/// The rungs of the measurements on the orbit by averaging and Newton's
+/// method (from [`MULTISCALE_A_MIN`] on): 128 bits, checked at 192. In f64
+/// the orbit is ill-conditioned there: the return map contracts by only
+/// 1 − r·2π/a per field turn (r the relaxation rate), so Newton's stopping
+/// residual 2·10⁻¹³ leaves the fixed point off by 2·10⁻¹³·a/(2πr), an error
+/// every f64 rung shares, as they share the start. Measured on the triaxial
+/// ellipsoid at a = 10⁴: the f64 mismatch 10⁻⁷ off the O(1/a) law while its
+/// two f64 rungs agreed to 4·10⁻¹¹.
+pub const ORBIT_NEWTON_RUNGS: Rungs = Rungs::new(Rung::Mpfr128, Rung::Mpfr192);
+
 /// The a beyond a study grid ending at `last` where the drift rate is
 /// measured at a cost independent of a ([`crate::multiscale`], above
-/// [`crate::tolerances::DRIFT_MULTISCALE_A_MIN`]): 10², 10³, 10⁴ where they
+/// [`crate::tolerances::MULTISCALE_A_MIN`]): 10², 10³, 10⁴ where they
 /// exceed 2·`last`, else `last`·10 and `last`·100. There the printed rate's
 /// error (O(1/a²), 10⁻⁷ … 10⁻¹¹ relative on the paper's helix) is smallest,
 /// and a wrong constant or term shows most.
 pub fn drift_far_as(last: f64) -> Vec<f64> {
     let v: Vec<f64> = [1e2, 1e3, 1e4].into_iter().filter(|&a| a > 2.0 * last).collect();
     if v.len() >= 2 { v } else { vec![10.0 * last, 100.0 * last] }
+}
+
+/// `points` with, for each ψ among them, the a of [`drift_far_as`] beyond
+/// their largest a: measured on the orbit by averaging and Newton's method
+/// ([`orbit_field_period`]), where the O(1/a) error is smallest and a wrong
+/// constant or term shows most.
+fn with_far_as(points: Vec<Point>) -> Vec<Point> {
+    let mut psis: Vec<f64> = Vec::new();
+    for p in &points {
+        if !psis.iter().any(|q| (q - p.psi).abs() < 1e-15) {
+            psis.push(p.psi);
+        }
+    }
+    let mut out = Vec::with_capacity(points.len() + 2 * psis.len());
+    for psi in psis {
+        let grid: Vec<Point> = points.iter().filter(|p| (p.psi - psi).abs() < 1e-15).copied().collect();
+        let last = grid.iter().map(|p| p.a).fold(0.0, f64::max);
+        out.extend(grid);
+        out.extend(drift_far_as(last).into_iter().map(|a| Point::new(a, psi)));
+    }
+    out
 }
 
 /// a₀ = 25σ₁ rounded to one significant digit: the first a of the studies
@@ -193,6 +227,59 @@ fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0
         (0..n).map(|k| sim.num(t0) + &(two_pi.clone() * &a.like(k as f64) / &(a.clone() * &a.like(n as f64)))).collect();
     let qs = sim.sample(model, q0, &sim.num(0.0), &times)?;
     Ok(times.into_iter().zip(qs).collect())
+}
+
+/// One field period of the orbit reached from Q(0) = q0 after the transient
+/// to `t_tr` ([`PERIOD_SAMPLES`]-style: Q at t₀ + k·(2π/a)/n, k < n), and a
+/// note saying how: integrated directly below
+/// [`crate::tolerances::MULTISCALE_A_MIN`]; from it on by stroboscopic
+/// averaging and Newton's method on the orbit at the working precision
+/// ([`crate::multiscale::orbit_multiscale`]), at a cost independent of a
+/// (the averaging ends at the last multiple of the field period before
+/// `t_tr`, and the orbit is integrated from there to `t_tr`).
+fn orbit_field_period<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    q0: &Mat3<R>,
+    t_tr: f64,
+    n: usize,
+    claim: &str,
+) -> Result<(Vec<(R, Mat3<R>)>, String), ClaimError> {
+    orbit_field_period_by(sim, model, q0, t_tr, n, claim, model.params.a.to_f64() >= crate::tolerances::MULTISCALE_A_MIN)
+}
+
+/// [`orbit_field_period`], directly or (`multiscale`) by averaging and Newton.
+fn orbit_field_period_by<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    q0: &Mat3<R>,
+    t_tr: f64,
+    n: usize,
+    claim: &str,
+    multiscale: bool,
+) -> Result<(Vec<(R, Mat3<R>)>, String), ClaimError> {
+    if !multiscale {
+        return Ok((one_field_period(sim, model, q0, t_tr, n)?, format!("after t = {t_tr:.1}")));
+    }
+    // the averaging ends at the last multiple t₀ of the field period at or
+    // before t_tr, so that the samples fall at the same times as the direct
+    // ones: the largest angle over the samples depends on where on the orbit
+    // they fall (at a = 160, by 1.8·10⁻⁴ of itself between two phases)
+    let a = model.params.a.clone();
+    let two_pi = R::pi(sim.prec()) * &a.like(2.0);
+    let field_period = TAU / a.to_f64();
+    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, claim)?;
+    let start = sim.num(t_tr).max_of(t0.clone());
+    let times: Vec<R> = (0..n).map(|k| start.clone() + &(two_pi.clone() * &a.like(k as f64) / &(a.clone() * &a.like(n as f64)))).collect();
+    let qs = sim.sample(model, &q, &t0, &times)?;
+    let note = format!(
+        "transient to t = {:.1} by stroboscopic averaging ({} macro steps, {} of {} field turns integrated), then the orbit by Newton's method",
+        t0.to_f64(),
+        sam.macro_steps,
+        sam.micro_periods,
+        sam.periods
+    );
+    Ok((times.into_iter().zip(qs).collect(), note))
 }
 
 /// The angle between two vectors, atan2(|u × v|, u·v).
@@ -303,6 +390,46 @@ mod tests {
         assert!(crate::claims::regime::large_a(&sw, &Point::new(0.5, 0.5)).is_err());
         assert!(crate::claims::regime::large_a(&sw, &Point::new(50.0, FRAC_PI_2 + 0.05)).is_err());
         assert!(crate::claims::regime::large_a(&sw, &Point::new(50.0, f64::NAN)).is_err());
+    }
+
+    /// The period of the orbit sampled after the transient by averaging and
+    /// Newton's method at 128 bits (what the claims measure from
+    /// [`MULTISCALE_A_MIN`] on) agrees with direct integration in f64 where
+    /// both are affordable (a = 160, the largest direct a of the full
+    /// alignment and mismatch studies on the paper's helix). The largest
+    /// angle agrees to 10⁻⁵ of itself (measured: 7·10⁻⁷ from Q(0) = I, the
+    /// tail of the direct transient; with a transient longer by 200 the two
+    /// agree to 1.7·10⁻⁸) and a·ē₃ to 10⁻⁵ (measured 3·10⁻⁶ and 2·10⁻⁹),
+    /// against O(1/a) errors of 3·10⁻⁴ and 10⁻⁴. A wrong time label of the
+    /// Newton point (the averaging's end instead of the transient's) moves
+    /// the angle by 1.8·10⁻⁴ of itself and fails.
+    #[test]
+    fn orbit_by_averaging_and_newton_agrees_with_direct_integration() {
+        let sw = Swimmer::paper_helix();
+        let sim = Sim::<f64>::new(&sw, crate::sim::Accuracy::Dop853 { tol: 1e-12 }).unwrap();
+        let s128 = Sim::<Mpfr>::new(&sw, crate::sim::Accuracy::Mpfr { bits: 128 }).unwrap();
+        let a = 160.0;
+        for (psi, family) in [(ALIGN_PSI, false), (MISMATCH_PSI, true)] {
+            let model = sim.model(a, psi).unwrap();
+            let m128 = s128.model(a, psi).unwrap();
+            let q0 = if family { q_on_family(&sim.d, &model.params) } else { Mat3::identity(53) };
+            let t_tr = transient::high_a(&sim.d, psi, &Vec3(q0.col(2).0));
+            let (direct, _) = orbit_field_period_by(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", false).unwrap();
+            let q128 = Mat3::from_f64(q0.0, 128);
+            let (multi, note) = orbit_field_period_by(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", true).unwrap();
+            let multi: Vec<(f64, Mat3<f64>)> = multi.iter().map(|(t, q)| (t.to_f64(), Mat3(q.to_f64()))).collect();
+            let target = sim.d.beta[0].scale(&model.params.varsigma());
+            let worst = |s: &[(f64, Mat3<f64>)]| s.iter().map(|(_, q)| angle(&q.col(2), &target)).fold(0.0, f64::max);
+            let mean_e3 = |s: &[(f64, Mat3<f64>)]| {
+                let es: Vec<Vec3<f64>> = s.iter().map(|(t, q)| lab_frame(q, &a, t).col(2)).collect();
+                mean(&es)
+            };
+            let (wd, wm) = (worst(&direct), worst(&multi));
+            let de3 = mean_e3(&direct).sub(&mean_e3(&multi)).max_abs() * a;
+            println!("ψ = {psi}: max angle direct {wd:.12e}, multiscale {wm:.12e}; a·|Δē₃| = {de3:.1e} ({note})");
+            assert!((wd - wm).abs() < 1e-5 * wd, "alignment {wd} vs {wm}");
+            assert!(de3 < 1e-5, "mismatch {de3:e}");
+        }
     }
 
     /// The fixed cases are deterministic and cover both signs of cos ψ.
