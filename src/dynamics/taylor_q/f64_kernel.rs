@@ -34,6 +34,14 @@ pub(super) fn scratch_len(order: usize) -> usize {
 /// in 256-bit registers and the whole kernel in one AVX function, so that
 /// they inline). Both perform the same IEEE operations in the same order (no
 /// fused multiply-add), so the results agree bitwise.
+///
+/// The intrinsics (and the `unsafe` they need) are kept because they were
+/// measured to matter: the same recurrence with the Cauchy sums as plain
+/// loops, left to the auto-vectoriser, took 213–295 µs against heyoka's
+/// 196–237 µs on the six-component problem of `cargo bench --bench peers`
+/// (baseline build), and 220–288 µs against 220–255 µs compiled for AVX
+/// through `#[target_feature]`; with the intrinsics, 176–214 µs against
+/// 199–264 µs in the same session (six runs each).
 macro_rules! coefficients_f64_body {
     ($cauchy:ident, $wm:ident, $a:ident, $order:ident, $c:ident, $scratch:ident) => {{
         let (wm, a, order, c, scratch) = ($wm, $a, $order, $c, $scratch);
