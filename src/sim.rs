@@ -275,10 +275,10 @@ impl<R: SimReal> Sim<R> {
     /// Radau's steps follow the slow motion (`cargo bench --bench
     /// multiscale`: 259 steps per period at a = 10⁻⁶, DOP853 188 780).
     pub fn stepper<'a>(&self, form: &'a QColumns<R>, t0: R, y0: &[R]) -> Result<Box<dyn Stepper<R> + 'a>, IntegrationError> {
-        if form.0.params.a.to_f64() < STIFF_A_MAX {
-            if let Some(st) = R::stiff_stepper(form, t0.clone(), y0, self.acc) {
-                return st;
-            }
+        if form.0.params.a.to_f64() < STIFF_A_MAX
+            && let Some(st) = R::stiff_stepper(form, t0.clone(), y0, self.acc)
+        {
+            return st;
         }
         R::stepper(form, t0, y0, self.acc)
     }

@@ -229,10 +229,13 @@ fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0
     Ok(times.into_iter().zip(qs).collect())
 }
 
+/// States Q(t) with their times.
+type TimedStates<R> = Vec<(R, Mat3<R>)>;
+
 /// One field period of the orbit reached from Q(0) = q0 after the transient
 /// to `t_tr` ([`PERIOD_SAMPLES`]-style: Q at t₀ + k·(2π/a)/n, k < n), and a
-/// note saying how: integrated directly below
-/// [`crate::tolerances::MULTISCALE_A_MIN`]; from it on by stroboscopic
+/// note saying how: integrated directly, or (`multiscale`, the claims' choice
+/// from [`MULTISCALE_A_MIN`] on) by stroboscopic
 /// averaging and Newton's method on the orbit at the working precision
 /// ([`crate::multiscale::orbit_multiscale`]), at a cost independent of a
 /// (the averaging ends at the last multiple of the field period before
@@ -244,20 +247,8 @@ fn orbit_field_period<R: SimReal>(
     t_tr: f64,
     n: usize,
     claim: &str,
-) -> Result<(Vec<(R, Mat3<R>)>, String), ClaimError> {
-    orbit_field_period_by(sim, model, q0, t_tr, n, claim, model.params.a.to_f64() >= crate::tolerances::MULTISCALE_A_MIN)
-}
-
-/// [`orbit_field_period`], directly or (`multiscale`) by averaging and Newton.
-fn orbit_field_period_by<R: SimReal>(
-    sim: &Sim<R>,
-    model: &Model<R>,
-    q0: &Mat3<R>,
-    t_tr: f64,
-    n: usize,
-    claim: &str,
     multiscale: bool,
-) -> Result<(Vec<(R, Mat3<R>)>, String), ClaimError> {
+) -> Result<(TimedStates<R>, String), ClaimError> {
     if !multiscale {
         return Ok((one_field_period(sim, model, q0, t_tr, n)?, format!("after t = {t_tr:.1}")));
     }
@@ -414,9 +405,9 @@ mod tests {
             let m128 = s128.model(a, psi).unwrap();
             let q0 = if family { q_on_family(&sim.d, &model.params) } else { Mat3::identity(53) };
             let t_tr = transient::high_a(&sim.d, psi, &Vec3(q0.col(2).0));
-            let (direct, _) = orbit_field_period_by(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", false).unwrap();
+            let (direct, _) = orbit_field_period(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", false).unwrap();
             let q128 = Mat3::from_f64(q0.0, 128);
-            let (multi, note) = orbit_field_period_by(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", true).unwrap();
+            let (multi, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", true).unwrap();
             let multi: Vec<(f64, Mat3<f64>)> = multi.iter().map(|(t, q)| (t.to_f64(), Mat3(q.to_f64()))).collect();
             let target = sim.d.beta[0].scale(&model.params.varsigma());
             let worst = |s: &[(f64, Mat3<f64>)]| s.iter().map(|(_, q)| angle(&q.col(2), &target)).fold(0.0, f64::max);
