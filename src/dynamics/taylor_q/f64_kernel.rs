@@ -41,7 +41,7 @@ pub(super) fn scratch_len(order: usize) -> usize {
 /// 196–237 µs on the six-component problem of `cargo bench --bench peers`
 /// (baseline build), and 220–288 µs against 220–255 µs compiled for AVX
 /// through `#[target_feature]`; with the intrinsics, 176–214 µs against
-/// 199–264 µs in the same session (six runs each).
+/// 199–264 µs measured alongside them (six runs each).
 macro_rules! coefficients_f64_body {
     ($cauchy:ident, $wm:ident, $a:ident, $order:ident, $c:ident, $scratch:ident) => {{
         let (wm, a, order, c, scratch) = ($wm, $a, $order, $c, $scratch);
