@@ -191,7 +191,8 @@ fn the_fast_oscillation_is_removed_only_by_section_sampling() {
 
 /// The table of `derivations/high-a.md`: the relative deviation of each
 /// sampling from the periodic orbit (Newton, 128 bits), and the orbit's
-/// relative difference from the printed rate.
+/// relative difference from the printed rate; it asserts what the table
+/// states of each sampling (3 s in release).
 #[test]
 #[ignore = "prints the sampling table of derivations/high-a.md (~20 s)"]
 fn sampling_table() {
@@ -205,11 +206,25 @@ fn sampling_table() {
             let r = claim.measure_at(&sw, &Point::new(a, psi), Accuracy::Mpfr { bits: 128 }).unwrap();
             let (orbit, pred) = (r.measured[0], r.predicted[0]);
             let mut row = format!("ψ {psi:.4} a {a:>4}: printed−orbit {:+.4e}", (pred - orbit) / orbit);
+            let mut dev = Vec::new();
             for s in [Sampling::Section, Sampling::PeriodAverage, Sampling::Stroboscopic] {
                 let f = drift_fit(&sim, &model, w, s).unwrap();
-                row += &format!("  {s:?} {:+.3e} (±{:.1e})", (f.slope - orbit) / orbit, f.slope_stderr / orbit.abs());
+                let (d, se) = ((f.slope - orbit) / orbit, f.slope_stderr / orbit.abs());
+                row += &format!("  {s:?} {d:+.3e} (±{se:.1e})");
+                dev.push((d.abs(), se));
             }
             println!("{row}");
+            // what the table of derivations/high-a.md states: the section
+            // fit is the orbit's rate; the period averages carry a bias below
+            // 1.5·10⁻⁶ that their standard error does not show at a = 5; the
+            // stroboscopic fit is off by 3·10⁻⁴ or more
+            let ((sec, _), (avg, avg_se), (strob, _)) = (dev[0], dev[1], dev[2]);
+            assert!(sec < 1e-8, "ψ {psi} a {a}: section {sec:e}");
+            assert!(avg < 2e-6, "ψ {psi} a {a}: period average {avg:e}");
+            if a == 5.0 {
+                assert!(avg > 100.0 * avg_se, "ψ {psi}: the bias {avg:e} is hidden by ±{avg_se:e}");
+            }
+            assert!(strob > 1e-4, "ψ {psi} a {a}: stroboscopic {strob:e}");
         }
     }
 }

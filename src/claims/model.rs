@@ -418,24 +418,6 @@ fn quaternion_residuals<R: SimReal>(sim: &Sim<R>, corrected: bool) -> Result<Vec
     Ok(res)
 }
 
-#[cfg(test)]
-mod quaternion_tests {
-    use super::*;
-    use crate::real::Mpfr;
-    use crate::sim::Accuracy;
-
-    /// The identities hold to 256 bits; a form without the correction (the
-    /// planted error) leaves ½(‖q‖² − 1)‖q‖² ≈ 0.2 at ‖q‖ = 0.7 and 1.3.
-    #[test]
-    fn the_quaternion_identities_hold_and_catch_a_missing_correction() {
-        let sw = Swimmer::paper_helix();
-        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 256 }).unwrap();
-        let max = |v: Vec<Mpfr>| v.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max);
-        assert!(max(quaternion_residuals(&sim, true).unwrap()) < 1e-70);
-        assert!(max(quaternion_residuals(&sim, false).unwrap()) > 0.1);
-    }
-}
-
 /// `forms/time-reversal-symmetry` (subsec-numsol): (sysQ) is invariant under
 /// Q(t) ↦ Q(−t) R₂(π). With Q̃(t) = Q(−t)R, R = R₂(π) = diag(−1, 1, −1),
 /// Q̃′ = −[w(Q̃R)×]Q̃, so the symmetry is the identity w(QR) = −w(Q) of the
@@ -480,4 +462,20 @@ impl Measure for TimeReversal {
     }
 }
 
+#[cfg(test)]
+mod quaternion_tests {
+    use super::*;
+    use crate::real::Mpfr;
+    use crate::sim::Accuracy;
 
+    /// The identities hold to 256 bits; a form without the correction (the
+    /// planted error) leaves ½(‖q‖² − 1)‖q‖² ≈ 0.2 at ‖q‖ = 0.7 and 1.3.
+    #[test]
+    fn the_quaternion_identities_hold_and_catch_a_missing_correction() {
+        let sw = Swimmer::paper_helix();
+        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 256 }).unwrap();
+        let max = |v: Vec<Mpfr>| v.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max);
+        assert!(max(quaternion_residuals(&sim, true).unwrap()) < 1e-70);
+        assert!(max(quaternion_residuals(&sim, false).unwrap()) > 0.1);
+    }
+}
