@@ -26,7 +26,8 @@
 //!     [`SIGN_CHANGE_MARGIN`] beyond the last change are fitted;
 //!   - `refuted` when the whole-study order (at least five values) is short
 //!     of claimed − [`ORDER_SLACK`] even two standard errors up: an error
-//!     that does not shrink is refuted whatever its scatter;
+//!     that does not shrink is refuted whatever its scatter — unless it is
+//!     still converging (the exception below), which is `inconclusive`;
 //!   - `inconclusive` when fewer than [`MIN_STUDY_POINTS`] values are left,
 //!     or the tail fit is too noisy to decide (standard error above
 //!     [`FIT_NOISE_LIMIT`]). The fit's uncertainty never widens the
@@ -674,7 +675,20 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
     // up) is short of the claimed order
     let significantly_short =
         if exponent_kind { (fit.order - order).abs() - 2.0 * fit.order_stderr > ORDER_SLACK } else { fit.order + 2.0 * fit.order_stderr < order - ORDER_SLACK };
-    if significantly_short && distinct.len() >= MIN_STUDY_POINTS + 1 {
+    let off = |q: f64| if exponent_kind { (q - order).abs() } else { order - q };
+    // an error still converging: the local order nearest the limit closer to
+    // the claimed one than the preceding window's by more than
+    // CONVERGING_ORDER_STEP, within twice the slack, and positive. A wrong
+    // constant or term does the opposite (its local order falls towards 0),
+    // so this defers only a study whose error is still approaching its law
+    // (a swimmer whose O(ε) remainder has a large constant); more points
+    // decide, and a study that stays short after its extension is refuted
+    let converging = previous.is_some_and(|prev| {
+        off(tail_fit.order) < off(prev.order) - CONVERGING_ORDER_STEP
+            && off(tail_fit.order) <= 2.0 * ORDER_SLACK
+            && (exponent_kind || tail_fit.order > 0.0)
+    });
+    if significantly_short && distinct.len() >= MIN_STUDY_POINTS + 1 && !converging {
         return (
             Verdict::Refuted,
             format!(
@@ -694,8 +708,7 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
             Some(fit),
         );
     }
-    let off = |q: f64| if exponent_kind { (q - order).abs() } else { order - q };
-    if off(tail_fit.order) <= ORDER_SLACK {
+    if off(tail_fit.order) <= ORDER_SLACK && !significantly_short {
         let beat = if !exponent_kind && tail_fit.order > order + ORDER_SLACK { " (better than claimed)" } else { "" };
         return (
             Verdict::Confirmed,
@@ -1124,6 +1137,31 @@ mod tests {
         assert_eq!(judge_measurements(&kind, &series(&|a| 1.0 + 3.0 * a, 1e-12)).0, Verdict::Confirmed);
         assert_eq!(judge_measurements(&kind, &series(&|a| 1.002 + 3.0 * a, 1e-12)).0, Verdict::Refuted);
         assert_eq!(judge_measurements(&kind, &series(&|a| 1.0 + 3.0 * a, 1e-3)).0, Verdict::Inconclusive);
+    }
+
+    /// An error still approaching its O(ε) law (local orders 0.07, 0.14,
+    /// 0.48, 0.88 towards the limit: the corrected τ̃ on a fat helix with
+    /// ι = 0.0012, whose O(ε) remainder has a constant near 130) is not
+    /// refuted by the whole-study order, 0.37: the study does not decide. The
+    /// errors of a wrong term, flattening towards a constant (local orders
+    /// 0.25, 0.35, 0.25, 0.06), are refuted.
+    #[test]
+    fn an_error_still_converging_is_not_refuted_but_one_that_flattens_is() {
+        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::SinPsi, order: 1.0, norm: ErrorNorm::Relative };
+        let series = |errors: &[f64]| -> Vec<ExternalMeasurement> {
+            errors
+                .iter()
+                .enumerate()
+                .map(|(k, e)| {
+                    let eps = 0.1 / 10f64.powf(0.5 * k as f64);
+                    ExternalMeasurement { a: 100.0, psi: eps.asin(), param: eps, predicted: vec![10.0 * (1.0 + e)], measured: vec![10.0], integration_error: 1e-12, source: "test" }
+                })
+                .collect()
+        };
+        let converging = judge_measurements(&kind, &series(&[0.794, 0.7305, 0.6246, 0.3603, 0.1312]));
+        assert_eq!(converging.0, Verdict::Inconclusive, "{}", converging.1);
+        let flattening = judge_measurements(&kind, &series(&[0.4, 0.3, 0.2, 0.15, 0.14]));
+        assert_eq!(flattening.0, Verdict::Refuted, "{}", flattening.1);
     }
 
     #[test]
