@@ -44,6 +44,21 @@ pub fn stroboscopic_state(
     advance(model, q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), limits)
 }
 
+/// The start of Newton's method at large a: Q from Q(0) = `q0` at the first
+/// multiple of the field period at or after `t_tr` by stroboscopic averaging
+/// in f64 ([`stroboscopic_state`]), re-orthonormalised at the working
+/// precision of `sim`; and the averaging run.
+fn averaged_start<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    q0: &Mat3<f64>,
+    t_tr: f64,
+) -> Result<(Mat3<R>, StroboscopicResult<f64>), ClaimError> {
+    let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(model.params.a.to_f64(), model.params.psi.to_f64())?);
+    let sam = stroboscopic_state(&m64, q0, t_tr, &sim.limits)?;
+    Ok((orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec())), sam))
+}
+
 /// A point of the periodic orbit at large a, at a cost independent of a:
 /// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging
 /// in f64 ([`stroboscopic_state`], which ends at the first multiple t of the
@@ -60,10 +75,7 @@ pub fn orbit_multiscale<R: SimReal>(
     t_tr: f64,
     claim: &str,
 ) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
-    let (a, psi) = (model.params.a.to_f64(), model.params.psi.to_f64());
-    let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(a, psi)?);
-    let sam = stroboscopic_state(&m64, q0, t_tr, &sim.limits)?;
-    let q_star = orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec()));
+    let (q_star, sam) = averaged_start(sim, model, q0, t_tr)?;
     let pt = orbit_point(sim, model, &q_star, claim)?;
     let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
     let t = period * &model.params.a.like(sam.periods as f64);
@@ -81,12 +93,9 @@ pub fn drift_rate_multiscale<R: SimReal>(
     model: &Model<R>,
     periods: usize,
 ) -> Result<(OrbitDrift<R>, StroboscopicResult<f64>), ClaimError> {
-    let (a, psi) = (model.params.a.to_f64(), model.params.psi.to_f64());
-    let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(a, psi)?);
     let q0 = Mat3(q_on_family(&sim.d, &model.params).to_f64());
-    let t_tr = transient_time(&sim.d, psi, &Vec3(q0.col(2).0));
-    let sam = stroboscopic_state(&m64, &q0, t_tr, &sim.limits)?;
-    let q_star = orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec()));
+    let t_tr = transient_time(&sim.d, model.params.psi.to_f64(), &Vec3(q0.col(2).0));
+    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr)?;
     let o = orbit_drift(sim, model, &q_star, periods)?;
     Ok((o, sam))
 }

@@ -125,15 +125,12 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
             Regime::LargeA,
             Param::InvA,
             Design::study(|sw, quick| {
-                DRIFT_PSIS
-                    .iter()
-                    .flat_map(|&psi| {
-                        let grid: Vec<Point> = study_grid(sw, quick, psi).into_iter().filter(|p| (p.psi - psi).abs() < 1e-15).collect();
-                        let last = grid.iter().map(|p| p.a).fold(0.0, f64::max);
-                        let far = drift_far_as(last).into_iter().map(move |a| Point::new(a, psi));
-                        grid.into_iter().chain(far)
-                    })
-                    .collect()
+                with_far_as(
+                    DRIFT_PSIS
+                        .iter()
+                        .flat_map(|&psi| study_grid(sw, quick, psi).into_iter().filter(move |p| (p.psi - psi).abs() < 1e-15))
+                        .collect(),
+                )
             }),
             Rungs::new(Rung::Dop853Fine, Rung::Mpfr192),
             DriftRate,
@@ -219,13 +216,13 @@ pub fn study_as(sw: &Swimmer, n: usize) -> Vec<f64> {
     (0..n).map(|k| a0 * 2f64.powi(k as i32)).collect()
 }
 
-/// Q at t₀ + k·(2π/a)/n, k = 0 … n−1 (one field period), from Q(0) = q0.
-fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
+/// Q at t₁ + k·(2π/a)/n, k = 0 … n−1 (one field period), from Q(t₀) = q0,
+/// t₀ ≤ t₁.
+fn one_field_period<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0: &R, t1: &R, n: usize) -> Result<TimedStates<R>, ClaimError> {
     let a = model.params.a.clone();
     let two_pi = R::pi(sim.prec()) * &a.like(2.0);
-    let times: Vec<R> =
-        (0..n).map(|k| sim.num(t0) + &(two_pi.clone() * &a.like(k as f64) / &(a.clone() * &a.like(n as f64)))).collect();
-    let qs = sim.sample(model, q0, &sim.num(0.0), &times)?;
+    let times: Vec<R> = (0..n).map(|k| t1.clone() + &(two_pi.clone() * &a.like(k as f64) / &(a.clone() * &a.like(n as f64)))).collect();
+    let qs = sim.sample(model, q0, t0, &times)?;
     Ok(times.into_iter().zip(qs).collect())
 }
 
@@ -250,19 +247,15 @@ fn orbit_field_period<R: SimReal>(
     multiscale: bool,
 ) -> Result<(TimedStates<R>, String), ClaimError> {
     if !multiscale {
-        return Ok((one_field_period(sim, model, q0, t_tr, n)?, format!("after t = {t_tr:.1}")));
+        return Ok((one_field_period(sim, model, q0, &sim.num(0.0), &sim.num(t_tr), n)?, format!("after t = {t_tr:.1}")));
     }
     // the averaging ends at the last multiple t₀ of the field period at or
     // before t_tr, so that the samples fall at the same times as the direct
     // ones: the largest angle over the samples depends on where on the orbit
     // they fall (at a = 160, by 1.8·10⁻⁴ of itself between two phases)
-    let a = model.params.a.clone();
-    let two_pi = R::pi(sim.prec()) * &a.like(2.0);
-    let field_period = TAU / a.to_f64();
+    let field_period = TAU / model.params.a.to_f64();
     let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, claim)?;
-    let start = sim.num(t_tr).max_of(t0.clone());
-    let times: Vec<R> = (0..n).map(|k| start.clone() + &(two_pi.clone() * &a.like(k as f64) / &(a.clone() * &a.like(n as f64)))).collect();
-    let qs = sim.sample(model, &q, &t0, &times)?;
+    let samples = one_field_period(sim, model, &q, &t0, &sim.num(t_tr).max_of(t0.clone()), n)?;
     let note = format!(
         "transient to t = {:.1} by stroboscopic averaging ({} macro steps, {} of {} field turns integrated), then the orbit by Newton's method",
         t0.to_f64(),
@@ -270,7 +263,7 @@ fn orbit_field_period<R: SimReal>(
         sam.micro_periods,
         sam.periods
     );
-    Ok((times.into_iter().zip(qs).collect(), note))
+    Ok((samples, note))
 }
 
 /// The angle between two vectors, atan2(|u × v|, u·v).
