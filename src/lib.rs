@@ -33,6 +33,7 @@ pub mod error;
 pub mod fit;
 pub mod figures;
 pub mod integrate;
+pub mod jsonl;
 pub mod linalg;
 pub mod measure;
 pub mod multiscale;

@@ -27,12 +27,12 @@ use crate::integrate::{Limits, Stepper};
 use crate::linalg::{Mat3, Vec3};
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
-use crate::sim::{Sim, SimReal};
-use crate::tolerances::{MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO};
+use crate::sim::{Accuracy, Sim, SimReal};
+use crate::tolerances::{MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL};
 
 /// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
 /// after `t`, by stroboscopic averaging in f64 (micro-integrator
-/// [`STROBOSCOPIC_MICRO`], macro tolerance [`STROBOSCOPIC_MACRO_TOL`]).
+/// [`STROBOSCOPIC_MICRO_TOL`], macro tolerance [`STROBOSCOPIC_MACRO_TOL`]).
 pub fn stroboscopic_state(
     model: &Model<f64>,
     q0: &Mat3<f64>,
@@ -41,7 +41,7 @@ pub fn stroboscopic_state(
 ) -> Result<StroboscopicResult<f64>, IntegrationError> {
     let period = std::f64::consts::TAU / model.params.a;
     let n = (t / period).ceil().max(0.0) as u64;
-    advance(model, q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), limits)
+    advance(model, q0, n, &StroboscopicOptions::new(Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL }, STROBOSCOPIC_MACRO_TOL), limits)
 }
 
 /// The start of Newton's method at large a: Q from Q(0) = `q0` at the first

@@ -19,8 +19,6 @@ use rug::float::{Constant, Round};
 use rug::ops::Pow;
 use rug::{Assign, Float};
 
-use crate::dynamics::Model;
-use crate::dynamics::taylor_q::{self, QColumnsTaylor};
 
 /// Bits of an IEEE double's significand: the "precision" of `f64`.
 pub const F64_BITS: u32 = 53;
@@ -131,31 +129,9 @@ pub trait Real:
     fn decimal_digits(&self) -> usize {
         (f64::from(self.prec()) * std::f64::consts::LOG10_2).floor() as usize
     }
-
-    /// The Taylor coefficients of (sysQ) on its columns in this scalar type
-    /// ([`TaylorSystem::taylor_coefficients`](crate::integrate::taylor::TaylorSystem::taylor_coefficients)):
-    /// the generic recurrence by default; `f64` and [`Mpfr`] override it with
-    /// their kernels ([`crate::dynamics::taylor_q`]).
-    fn taylor_q_coefficients(sys: &QColumnsTaylor<Self>, order: usize, c: &mut [Self], scratch: &mut [Self]) {
-        sys.coefficients_generic(order, c, scratch)
-    }
-    /// Scratch values [`Real::taylor_q_coefficients`] needs at `order`.
-    fn taylor_q_scratch_len(order: usize) -> usize {
-        taylor_q::generic_scratch_len(order)
-    }
-    /// What this scalar's (sysQ) Taylor kernel precomputes from the model.
-    fn taylor_q_prepare(_model: &Model<Self>) -> taylor_q::Prepared {
-        taylor_q::Prepared::none()
-    }
 }
 
 impl Real for f64 {
-    fn taylor_q_coefficients(sys: &QColumnsTaylor<f64>, order: usize, c: &mut [f64], scratch: &mut [f64]) {
-        taylor_q::coefficients_f64(sys, order, c, scratch)
-    }
-    fn taylor_q_scratch_len(order: usize) -> usize {
-        taylor_q::scratch_len_f64(order)
-    }
     #[inline]
     fn prec(&self) -> u32 {
         F64_BITS
@@ -314,12 +290,6 @@ impl Neg for Mpfr {
 }
 
 impl Real for Mpfr {
-    fn taylor_q_coefficients(sys: &QColumnsTaylor<Mpfr>, order: usize, c: &mut [Mpfr], scratch: &mut [Mpfr]) {
-        taylor_q::coefficients_mpfr(sys, order, c, scratch)
-    }
-    fn taylor_q_prepare(model: &Model<Mpfr>) -> taylor_q::Prepared {
-        taylor_q::Prepared::for_mpfr(model)
-    }
     #[inline]
     fn prec(&self) -> u32 {
         self.0.prec()

@@ -327,11 +327,11 @@ pub const PROOF_JACOBIAN_WIDTH: f64 = 1e-9;
 /// ~10⁻³⁰⁰ at a = 10⁻³ on the paper helix), so that 256 bits are reached
 /// from the f64 point where the orbit is least attracting.
 pub const PROOF_MAX_PASSES: usize = 8;
-/// Micro-integrator of stroboscopic averaging: Taylor in f64 at 10⁻¹⁵ per
-/// step. The averaged field divides differences of strobes by T = 2π/a,
+/// Tolerance of the micro-integrator of stroboscopic averaging (Taylor in
+/// f64, [`crate::multiscale`]): 10⁻¹⁵ per step. The averaged field divides differences of strobes by T = 2π/a,
 /// amplifying their error by Σ|dₖ|·2/T ≈ 0.3 a (stencil n = 3): at a = 10⁴
 /// the field then carries ~3·10⁻¹², far below the macro tolerance.
-pub const STROBOSCOPIC_MICRO: crate::sim::Accuracy = crate::sim::Accuracy::TaylorF64 { tol: 1e-15 };
+pub const STROBOSCOPIC_MICRO_TOL: f64 = 1e-15;
 
 /// Local tolerance of the macro steps of stroboscopic averaging (max-abs
 /// over Q e₁, Q e₃). Where the averaged state only starts Newton's method on

@@ -14,7 +14,7 @@ use magswim::multiscale::{check_reach, check_sim_reach, drift_rate_multiscale, s
 use magswim::period::PeriodOptions;
 use magswim::sim::{Accuracy, Sim};
 use magswim::swimmer::Swimmer;
-use magswim::tolerances::{RADAU_PERIOD_TOL, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO};
+use magswim::tolerances::{RADAU_PERIOD_TOL, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL};
 
 /// Q(NT) by direct Taylor f64 integration at 10⁻¹⁵.
 fn direct(model: &Model<f64>, q0: &Mat3<f64>, t_end: f64) -> Mat3<f64> {
@@ -37,7 +37,7 @@ fn stroboscopic_averaging_agrees_with_direct_integration() {
         let q0 = q_on_family(&sw.d, &model.params);
         let period = std::f64::consts::TAU / a;
         let n = (30.0 / period).ceil() as u64;
-        let r = advance(&model, &q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), &Limits::default())
+        let r = advance(&model, &q0, n, &StroboscopicOptions::new(magswim::sim::Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL }, STROBOSCOPIC_MACRO_TOL), &Limits::default())
             .unwrap();
         let d = direct(&model, &q0, r.t);
         let diff = max_diff(&r.q, &d);
@@ -67,7 +67,7 @@ fn stroboscopic_cost_is_independent_of_a() {
         let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
         let q0 = q_on_family(&sw.d, &model.params);
         let n = (30.0 * a / std::f64::consts::TAU).ceil() as u64;
-        let r = advance(&model, &q0, n, &StroboscopicOptions::new(STROBOSCOPIC_MICRO, STROBOSCOPIC_MACRO_TOL), &Limits::default())
+        let r = advance(&model, &q0, n, &StroboscopicOptions::new(magswim::sim::Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL }, STROBOSCOPIC_MACRO_TOL), &Limits::default())
             .unwrap();
         println!("a = {a}: {} macro steps, {} micro turns for {n} field turns, estimate {:.1e}", r.macro_steps, r.micro_periods, r.error_estimate);
         turns.push(r.micro_periods as f64);

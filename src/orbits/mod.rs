@@ -20,6 +20,7 @@
 
 pub mod branch;
 pub mod checks;
+pub mod claim_checks;
 pub mod continuation;
 pub mod error;
 pub mod euclid;

@@ -35,6 +35,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::claims::engine::study;
+use crate::jsonl::JsonlError;
 use crate::claims::{Claim, registry};
 use crate::swimmer::random::InvariantSpec;
 
@@ -176,6 +177,16 @@ pub enum SurveyError {
     /// A figure could not be drawn.
     #[error("figure: {0}")]
     Figure(String),
+}
+
+impl From<JsonlError> for SurveyError {
+    fn from(e: JsonlError) -> Self {
+        match e {
+            JsonlError::Io { path, source } => SurveyError::Io { path, source },
+            JsonlError::BadRow { path, line, why } => SurveyError::BadRow { path, line, why },
+            JsonlError::Locked(path) => SurveyError::Locked(path),
+        }
+    }
 }
 
 /// Shard I of K.

@@ -18,52 +18,18 @@ use std::path::Path;
 use std::sync::Mutex;
 
 use super::{FORMAT, Row, Shard, SurveyError, SurveySpec, sort_rows};
+use crate::jsonl::{Lines, lock, parse_lines};
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> SurveyError + '_ {
     move |source| SurveyError::Io { path: path.display().to_string(), source }
 }
 
-/// A file's records with their 1-based line numbers and byte offsets.
-pub struct Lines<T> {
-    /// (record, line, byte offset of the line, byte length with its newline).
-    pub rows: Vec<(T, usize, u64, u64)>,
-    /// Offset of the bytes after the last newline (a partial record), if any.
-    pub partial_at: Option<u64>,
-}
-
 /// A survey file's rows.
 pub type Parsed = Lines<Row>;
 
-/// Parses JSON Lines: one record per complete line (blank lines skipped);
-/// bytes after the last newline are reported, not parsed.
-pub fn parse_lines<T: serde::de::DeserializeOwned>(path: &Path, bytes: &[u8]) -> Result<Lines<T>, SurveyError> {
-    let mut rows = Vec::new();
-    let mut off = 0usize;
-    let mut line = 0usize;
-    let mut partial_at = None;
-    while off < bytes.len() {
-        line += 1;
-        let Some(nl) = bytes[off..].iter().position(|&b| b == b'\n') else {
-            partial_at = Some(off as u64);
-            break;
-        };
-        let text = &bytes[off..off + nl];
-        if !text.iter().all(u8::is_ascii_whitespace) {
-            let row: T = serde_json::from_slice(text).map_err(|e| SurveyError::BadRow {
-                path: path.display().to_string(),
-                line,
-                why: e.to_string(),
-            })?;
-            rows.push((row, line, off as u64, nl as u64 + 1));
-        }
-        off += nl + 1;
-    }
-    Ok(Lines { rows, partial_at })
-}
-
 /// Parses a survey file's bytes.
 pub fn parse(path: &Path, bytes: &[u8]) -> Result<Parsed, SurveyError> {
-    parse_lines(path, bytes)
+    Ok(parse_lines(path, bytes)?)
 }
 
 /// Reads and parses a file.
@@ -140,22 +106,6 @@ pub struct Resumed {
     pub dropped_rows: usize,
     /// Bytes of a trailing partial line that were truncated.
     pub truncated_bytes: u64,
-}
-
-/// Takes the exclusive `flock` of an output file (a typed error when
-/// another process holds it).
-pub fn lock(file: &File, path: &Path) -> Result<(), SurveyError> {
-    use std::os::fd::AsRawFd;
-    // SAFETY: flock on a file descriptor we own; no memory is involved.
-    let rc = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) };
-    if rc != 0 {
-        let e = std::io::Error::last_os_error();
-        if e.raw_os_error() == Some(libc::EWOULDBLOCK) {
-            return Err(SurveyError::Locked(path.display().to_string()));
-        }
-        // file systems without locks (some network ones): go on unlocked
-    }
-    Ok(())
 }
 
 impl Output {

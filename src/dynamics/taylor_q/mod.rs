@@ -26,9 +26,9 @@
 //! at run time), [`mpfr_kernel`] (products into one preallocated temporary and a
 //! plain add, cheaper than MPFR's fused `fma` at these precisions, and no
 //! copies) and [`fixed_point`] (MPFR precisions ≤ 448 bits in exact scaled fixed
-//! point). The kernel is chosen by the scalar type through the methods
-//! [`Real::taylor_q_coefficients`], [`Real::taylor_q_scratch_len`] and
-//! [`Real::taylor_q_prepare`]: their default bodies are the generic
+//! point). The kernel is chosen by the scalar type through the trait
+//! [`QKernel`], which lives here with the kernels (the scalar trait
+//! [`Real`] knows nothing of this ODE): its default methods are the generic
 //! recurrence, and `f64` and [`Mpfr`] override them with their kernels.
 
 mod f64_kernel;
@@ -51,7 +51,7 @@ pub struct QColumnsTaylor<R> {
     w3: Mat3<R>,
     /// a.
     a: R,
-    /// What the scalar's kernel precomputed ([`Real::taylor_q_prepare`]).
+    /// What the scalar's kernel precomputed ([`QKernel::prepare`]).
     prepared: Prepared,
 }
 
@@ -80,28 +80,51 @@ pub fn generic_scratch_len(order: usize) -> usize {
     3 * (order + 1) + 3
 }
 
-/// The f64 kernel (for [`Real::taylor_q_coefficients`] of `f64`).
-pub fn coefficients_f64(sys: &QColumnsTaylor<f64>, order: usize, c: &mut [f64], scratch: &mut [f64]) {
-    f64_kernel::coefficients(sys, order, c, scratch)
+/// The scalar types that have a Taylor kernel for (sysQ): the choice of
+/// kernel by the scalar type. The default methods are the generic recurrence
+/// ([`QColumnsTaylor::coefficients_generic`]); `f64` and [`Mpfr`] override
+/// them with their kernels.
+pub trait QKernel: Real {
+    /// The Taylor coefficients of (sysQ) on its columns, as
+    /// [`TaylorSystem::taylor_coefficients`].
+    fn coefficients(sys: &QColumnsTaylor<Self>, order: usize, c: &mut [Self], scratch: &mut [Self]) {
+        sys.coefficients_generic(order, c, scratch)
+    }
+    /// Scratch values [`QKernel::coefficients`] needs at `order`.
+    fn scratch_len(order: usize) -> usize {
+        generic_scratch_len(order)
+    }
+    /// What this scalar's kernel precomputes from the model.
+    fn prepare(_model: &Model<Self>) -> Prepared {
+        Prepared::none()
+    }
 }
 
-/// Scratch length of the f64 kernel (for [`Real::taylor_q_scratch_len`] of `f64`).
-pub fn scratch_len_f64(order: usize) -> usize {
-    f64_kernel::scratch_len(order)
+impl QKernel for f64 {
+    fn coefficients(sys: &QColumnsTaylor<f64>, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+        f64_kernel::coefficients(sys, order, c, scratch)
+    }
+    fn scratch_len(order: usize) -> usize {
+        f64_kernel::scratch_len(order)
+    }
 }
 
-/// The MPFR kernels (for [`Real::taylor_q_coefficients`] of [`Mpfr`]).
-pub fn coefficients_mpfr(sys: &QColumnsTaylor<Mpfr>, order: usize, c: &mut [Mpfr], scratch: &mut [Mpfr]) {
-    mpfr_kernel::coefficients(sys, order, c, scratch)
+impl QKernel for Mpfr {
+    fn coefficients(sys: &QColumnsTaylor<Mpfr>, order: usize, c: &mut [Mpfr], scratch: &mut [Mpfr]) {
+        mpfr_kernel::coefficients(sys, order, c, scratch)
+    }
+    fn prepare(model: &Model<Mpfr>) -> Prepared {
+        Prepared::for_mpfr(model)
+    }
 }
 
-impl<R: Real> QColumnsTaylor<R> {
+impl<R: QKernel> QColumnsTaylor<R> {
     /// From the model.
     pub fn new(model: &Model<R>) -> Self {
         let pr = &model.params;
         let w1 = model.p.scale(&(-pr.sin_psi.clone()));
         let w3 = model.p.scale(&(-pr.cos_psi.clone()));
-        QColumnsTaylor { w1, w3, a: pr.a.clone(), prepared: R::taylor_q_prepare(model) }
+        QColumnsTaylor { w1, w3, a: pr.a.clone(), prepared: R::prepare(model) }
     }
 
     /// The generic recurrence (any [`Real`]): the definition that the f64
@@ -140,15 +163,15 @@ impl<R: Real> QColumnsTaylor<R> {
     }
 }
 
-impl<R: Real> TaylorSystem<R> for QColumnsTaylor<R> {
+impl<R: QKernel> TaylorSystem<R> for QColumnsTaylor<R> {
     fn dim(&self) -> usize {
         6
     }
     fn scratch_len(&self, order: usize) -> usize {
-        R::taylor_q_scratch_len(order)
+        R::scratch_len(order)
     }
     fn taylor_coefficients(&self, _t0: &R, order: usize, c: &mut [R], scratch: &mut [R]) {
-        R::taylor_q_coefficients(self, order, c, scratch)
+        R::coefficients(self, order, c, scratch)
     }
 }
 
