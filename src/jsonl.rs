@@ -106,14 +106,14 @@ mod tests {
     fn records_round_trip_bit_for_bit() {
         let mut text = String::new();
         for x in HARD {
-            text.push_str(&serde_json::to_string(&vec![x, -x, x / 3.0, x * 7.0]).unwrap());
+            text.push_str(&serde_json::to_string(&vec![x, -x, x / 3.0, x * 0.7]).unwrap());
             text.push('\n');
         }
         let lines: Lines<Vec<f64>> = parse_lines(Path::new("x.jsonl"), text.as_bytes()).unwrap();
         assert_eq!(lines.rows.len(), HARD.len());
         assert!(lines.partial_at.is_none());
         for ((row, ..), x) in lines.rows.iter().zip(HARD) {
-            let want = [x, -x, x / 3.0, x * 7.0];
+            let want = [x, -x, x / 3.0, x * 0.7];
             for (got, want) in row.iter().zip(want) {
                 assert_eq!(got.to_bits(), want.to_bits(), "{want:e} read back as {got:e}");
             }
@@ -124,7 +124,7 @@ mod tests {
     fn a_partial_last_line_is_reported_not_parsed_and_a_bad_line_names_itself() {
         let lines: Lines<Vec<f64>> = parse_lines(Path::new("x.jsonl"), b"[1.0]\n\n[2.5]\n[3.").unwrap();
         assert_eq!(lines.rows.iter().map(|r| r.1).collect::<Vec<_>>(), [1, 3]);
-        assert_eq!(lines.partial_at, Some(12));
+        assert_eq!(lines.partial_at, Some(13));
         let err = parse_lines::<Vec<f64>>(Path::new("x.jsonl"), b"[1.0]\n{\n").err().unwrap();
         assert!(err.to_string().starts_with("x.jsonl, line 2: not a valid row"), "{err}");
     }
