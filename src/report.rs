@@ -298,7 +298,9 @@ pub fn render_certificates(r: &VerifyReport) -> String {
     let mut s = String::new();
     for c in r.claims.iter() {
         let Some(k) = &c.certificate else { continue };
-        let _ = if k.decision.starts_with("failed") {
+        let _ = if k.kind != "period" {
+            writeln!(s, "  certificate {} ({}): {}", c.claim, if k.proved { "proved" } else { "not proved" }, k.statement)
+        } else if k.decision.starts_with("failed") {
             writeln!(s, "  certificate {} at a = {}, ψ = {}: {}", c.claim, k.a, k.psi, k.decision)
         } else {
             let bound = k.bound.map(|b| format!(" against the bound {b}")).unwrap_or_default();

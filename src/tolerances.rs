@@ -300,13 +300,6 @@ pub const SYMMETRY_LN_MULTIPLIER_TOL: f64 = 1e-6;
 /// the tight stage.
 pub const PROOF_BOX_RADIUS: f64 = 1e-9;
 
-/// P = M₂₂\[m×\] enters a proof with a relative margin of 2^−(bits + this)
-/// on each entry: P is computed by MPFR at bits + 64 bits from the
-/// swimmer's decimals (a 6×6 inverse and a normalisation), whose error is a
-/// few units of 2^−(bits+64) times the condition number (below 10⁴ = 2¹³
-/// for the shipped swimmers); the margin is 2¹⁹ times larger.
-pub const PROOF_P_MARGIN_BITS: u32 = 32;
-
 /// The Lagrange remainder h^{q+1} V⁽q+1⁾(B, 𝒱) of the derivative of a
 /// validated step (`magswim prove-orbit`) stays below this: it widens the
 /// Jacobian that multiplies the set, and the derivative of the Poincaré map

@@ -177,3 +177,222 @@ fn verify_certify_proves_the_refutation() {
     let (lo, hi) = (k["relative_error_lo"].as_f64().unwrap(), k["relative_error_hi"].as_f64().unwrap());
     assert!(lo.abs().min(hi.abs()) <= e * (1.0 + 1e-6) && e <= lo.abs().max(hi.abs()) * (1.0 + 1e-6), "{e} vs [{lo}, {hi}]");
 }
+
+// ------------------------------------------------------------ precision
+
+/// The radii are doubles: 2^−prec is carried exactly up to 1000 bits, and
+/// above the bound stays 2⁻¹⁰⁰⁰ (larger than the true error, so sound).
+/// 1/3 at 1010 bits: its rounding error (≈ 2⁻¹⁰¹²) lies inside the radius —
+/// a radius of 2⁻¹⁰⁷⁴ (the smallest subnormal, the old floor) would not
+/// hold it. The commands refuse more than 1000 bits with the reason.
+#[test]
+fn precision_cap_is_sound_and_refused_above() {
+    use magswim::validated::interval::{MAX_PRECISION, check_precision, unit_roundoff};
+    assert_eq!(MAX_PRECISION, 1000);
+    assert_eq!(unit_roundoff(1000), 2f64.powi(-1000));
+    assert_eq!(unit_roundoff(1010), 2f64.powi(-1000));
+    assert_eq!(unit_roundoff(53), 2f64.powi(-53));
+    assert!(check_precision(1000).is_ok());
+    let e = check_precision(1001).unwrap_err();
+    assert!(e.to_string().contains("1000") && e.to_string().contains("radii"), "{e}");
+    for prec in [999u32, 1000, 1010, 2000] {
+        let third = BMp::exact(1.0, prec).div(&BMp::exact(3.0, prec));
+        let exact = rug::Float::with_val(4096, rug::Rational::from((1, 3)));
+        let err = rug::Float::with_val(4096, &third.m - &exact).abs();
+        assert!(err > 0 && err <= third.r, "{prec} bits: error {err:e} > radius {:e}", third.r);
+        if prec <= 1010 {
+            assert!(err > 5e-324, "the planted floor 2^-1074 would miss it at {prec} bits");
+        }
+    }
+    // the proof and the command refuse 1010 bits
+    let sw = Swimmer::paper_helix();
+    let e = certify_period_str(&sw, "0.0159", "2.80", &ProveOptions::at(1010)).unwrap_err();
+    assert!(matches!(e, ProofError::Precision(_)), "{e}");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_magswim"))
+        .args(["prove-orbit", "--a", "0.0159", "--psi", "2.80", "--precision", "1010"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("precision 1010 bits exceeds 1000 bits") && err.contains("--precision 1000"), "{err}");
+}
+
+// ------------------------------------------------------ validated model
+
+use magswim::validated::model::{ValidatedModel, ball_holds, verified_inverse};
+
+/// The enclosure of P from the decimals holds the P that MPFR computes at
+/// 1024 bits from the same decimals, for every shipped swimmer, and is
+/// narrow (radius < 10⁻⁷⁰ at 288 bits).
+#[test]
+fn validated_p_holds_the_high_precision_p() {
+    for name in magswim::swimmer::file::shipped_names() {
+        let sw = magswim::swimmer::file::shipped(name).unwrap();
+        let m = ValidatedModel::new(&sw, 288).unwrap();
+        let d = sw.derived_at::<Mpfr>(1024).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(ball_holds(&m.p[i][j], &d.p.0[i][j].0), "{name} P[{i}][{j}]");
+                assert!(m.p[i][j].r < 1e-70, "{name} P[{i}][{j}] radius {:e}", m.p[i][j].r);
+            }
+        }
+        assert!(ball_holds(&m.cos_iota, &d.cos_iota.0), "{name} cos ι {:?} vs {}", m.cos_iota, d.cos_iota.0);
+        assert!(ball_holds(&m.iota, &d.iota.0), "{name} ι {:?} vs {}", m.iota, d.iota.0);
+        // the planted error: the largest entry of P moved by 10⁻¹⁵ relative is outside
+        let (i, j) = (0..9).map(|k| (k / 3, k % 3)).max_by(|x, y| d.p.0[x.0][x.1].0.to_f64().abs().total_cmp(&d.p.0[y.0][y.1].0.to_f64().abs())).unwrap();
+        let moved = rug::Float::with_val(1024, &d.p.0[i][j].0 * rug::Float::with_val(1024, 1.0 + 1e-15));
+        assert!(!ball_holds(&m.p[i][j], &moved), "{name}");
+    }
+}
+
+/// The decimals are enclosed as written, not as their doubles: 0.1736 (the
+/// paper helix's moment) is inside its ball and the double 0.1736 is not.
+#[test]
+fn decimals_are_enclosed_as_typed() {
+    let sw = Swimmer::paper_helix();
+    let m = ValidatedModel::new(&sw, 256).unwrap();
+    let typed = rug::Float::with_val(1024, rug::Float::parse("0.1736").unwrap());
+    let as_double = rug::Float::with_val(1024, 0.1736f64);
+    let b = magswim::validated::model::enclose_decimal(&sw.moment_input[1], "m", 256).unwrap();
+    assert!(ball_holds(&b, &typed));
+    assert!(!ball_holds(&b, &as_double), "the f64 parse must not be what is enclosed");
+    assert!(m.inverse_residual.unwrap() < 1e-60);
+    // a decimal whose text is not its value is refused
+    let mut bad = sw.clone();
+    bad.matrix[0][0].text = "12.4655".into();
+    assert!(matches!(ValidatedModel::new(&bad, 128), Err(ProofError::Unvalidated(_))));
+}
+
+/// A matrix that cannot be validated is refused: singular, or so wide that
+/// ‖I − R·X‖∞ ≥ 1.
+#[test]
+fn unvalidated_matrices_are_refused() {
+    let b = |x: f64, r: f64| BMp::new(rug::Float::with_val(128, x), r);
+    let singular = vec![vec![b(1.0, 0.0), b(1.0, 0.0)], vec![b(1.0, 0.0), b(1.0, 0.0)]];
+    assert!(matches!(verified_inverse(&singular, 128, "X"), Err(ProofError::Unvalidated(_))));
+    // [[1 ± 1.2, 0], [0, 1]] holds singular matrices
+    let wide = vec![vec![b(1.0, 1.2), b(0.0, 0.0)], vec![b(0.0, 0.0), b(1.0, 0.0)]];
+    let e = verified_inverse(&wide, 128, "X").unwrap_err();
+    assert!(e.to_string().contains("cannot be validated"), "{e}");
+    // a well-conditioned one: the inverse of [[2, 1], [1, 3]] is [[3, −1], [−1, 2]]/5
+    let ok = vec![vec![b(2.0, 0.0), b(1.0, 0.0)], vec![b(1.0, 0.0), b(3.0, 0.0)]];
+    let (x, beta) = verified_inverse(&ok, 128, "X").unwrap();
+    assert!(beta < 1e-30);
+    let fifth = |n: i32| rug::Float::with_val(512, rug::Rational::from((n, 5)));
+    assert!(ball_holds(&x[0][0], &fifth(3)) && ball_holds(&x[0][1], &fifth(-1)) && ball_holds(&x[1][1], &fifth(2)));
+    assert!(!ball_holds(&x[0][0], &rug::Float::with_val(512, 0.6f64)));
+}
+
+/// A planted error in the non-rigorous derived data (every P of
+/// `swimmer/derived.rs` multiplied by 1 + 10⁻⁵) reaches the candidate orbit
+/// but not the proof: the proved enclosure still holds the unplanted 256-bit
+/// period, more than 10⁴ of its widths away from where the planted P puts it;
+/// the planted P lies outside the validated enclosure of P.
+#[test]
+fn a_planted_error_in_the_derived_p_does_not_reach_the_proof() {
+    use magswim::swimmer::derived::with_planted_p_error;
+    let sw = Swimmer::paper_helix();
+    let t256 = period_256(&sw, 0.0159, 2.80);
+    let (c, planted_p, planted_t) = with_planted_p_error(1e-5, || {
+        let c = certify_period_str(&sw, "0.0159", "2.80", &ProveOptions::at(53)).unwrap();
+        (c, sw.derived_at::<Mpfr>(512).unwrap().p, period_256(&sw, 0.0159, 2.80))
+    });
+    assert!(contains(&c.period, &t256), "[{}, {}] vs {}", c.period_lo, c.period_hi, t256.m);
+    // the plant did reach the non-rigorous path …
+    let shift = planted_t.sub(&t256).mag() / t256.mid_f64();
+    assert!(shift > 1e-7 && shift > 1e4 * c.relative_width, "{shift:e}");
+    assert!(!contains(&c.period, &planted_t));
+    // … and the old route (P from derived_at with a margin) would have taken it
+    let m = ValidatedModel::new(&sw, 85).unwrap();
+    assert!(!ball_holds(&m.p[0][1], &planted_p.0[0][1].0));
+}
+
+// ------------------------------------------------------ formula (periodlowa)
+
+/// (periodlowa) enclosed on the validated model holds the formula evaluated
+/// at 1024 bits; at the band edge ψ = π/2 − ι (nearest double) and inside
+/// the band it is refused, not evaluated.
+#[test]
+fn formula_enclosure_and_its_refusal_at_the_band_edge() {
+    use magswim::validated::model::FormulaEnclosure;
+    let sw = Swimmer::paper_helix();
+    let m = ValidatedModel::new(&sw, 200).unwrap();
+    let f: FormulaEnclosure = m.period_formula("0.0159", "2.80").unwrap();
+    let d = sw.derived_at::<Mpfr>(1024).unwrap();
+    let p = magswim::dynamics::Params::<Mpfr>::new(
+        <Mpfr as magswim::real::Real>::parse_decimal("0.0159", 1024).unwrap(),
+        <Mpfr as magswim::real::Real>::parse_decimal("2.80", 1024).unwrap(),
+    )
+    .unwrap();
+    let t = magswim::paper::low_a::period_formula(&d, &p);
+    assert!(ball_holds(&f.period, &t.0));
+    assert!(f.relative_width() < 1e-50 && f.product_lo > 0.0);
+    // the edge π/2 − ι to 70 digits: closer than the enclosure of ι resolves
+    let d400 = sw.derived_at::<Mpfr>(400).unwrap();
+    let edge_f = rug::Float::with_val(400, rug::Float::with_val(400, rug::float::Constant::Pi) / 2u32) - &d400.iota.0;
+    let edge = edge_f.to_string_radix(10, Some(70));
+    for psi in [edge.as_str(), "1.2", "1.5707963"] {
+        let e = m.period_formula("0.0159", psi).unwrap_err();
+        assert!(matches!(e, ProofError::FormulaSingular(_)), "{psi}: {e}");
+    }
+    // close to the edge but provably outside: enclosed, and wider
+    let near = format!("{:?}", std::f64::consts::FRAC_PI_2 - sw.d.iota - 1e-6);
+    let g = m.period_formula("0.0159", &near).unwrap();
+    assert!(g.product_lo > 0.0 && g.product_lo < 1e-5 && g.relative_width() > f.relative_width());
+}
+
+// ------------------------------------------------------ equilibria, integral sign
+
+/// `low-a/equilibrium-interval-iota` predicts periodic orbits at ψ = π/4 <
+/// ι (paper helix, ι ≈ 1.128); a stable relative equilibrium is proved
+/// there. Planted: the same guess at ψ = 0.3 (outside the band: no
+/// equilibrium) is not proved.
+#[test]
+fn a_stable_relative_equilibrium_is_proved_where_the_interval_predicts_orbits() {
+    use magswim::validated::equilibrium::certify_equilibrium;
+    let sw = Swimmer::paper_helix();
+    let model = ValidatedModel::new(&sw, 85).unwrap();
+    let a = 0.05 * sw.d.sigma2;
+    let psi = std::f64::consts::FRAC_PI_4;
+    let m = magswim::dynamics::Model::new(sw.d.p.clone(), magswim::dynamics::Params::new(a, psi).unwrap());
+    let eqs = magswim::fixed_points::all_equilibria(&m, &sw.d);
+    let stable = eqs.iter().find(|e| e.stable).expect("a stable equilibrium");
+    let c = certify_equilibrium(&model, &format!("{a:?}"), &format!("{psi:?}"), &stable.q).unwrap();
+    assert_eq!(c.stable, Some(true), "{c:?}");
+    assert!(c.radius < 1e-10 && c.hurwitz_lo.iter().all(|&h| h > 0.0));
+    // the unstable one is proved unstable
+    if let Some(u) = eqs.iter().find(|e| !e.stable) {
+        let cu = certify_equilibrium(&model, &format!("{a:?}"), &format!("{psi:?}"), &u.q).unwrap();
+        assert_eq!(cu.stable, Some(false), "{cu:?}");
+    }
+    assert!(certify_equilibrium(&model, &format!("{a:?}"), "0.3", &stable.q).is_err());
+}
+
+// ------------------------------------------------------ verify --certify
+
+/// The README's example, `verify --quick --only low-a/p --certify`: it
+/// finishes, every refuted claim carries a certificate, the proved ones say
+/// `proved: true`, and the certificates take seconds.
+#[test]
+fn readme_certify_example_certifies_every_refutation() {
+    let (code, v) = run_cli(&["verify", "--quick", "--only", "low-a/p", "--certify", "--format", "json"]);
+    assert_eq!(code, 0, "{v}");
+    let claims = v["claims"].as_array().unwrap();
+    let certify_s = v["certify_seconds"].as_f64().unwrap();
+    for c in claims {
+        if c["verdict"] == "refuted" {
+            assert!(!c["certificate"].is_null(), "{} refuted without a certificate", c["claim"]);
+            assert_eq!(c["certificate"]["proved"], true, "{}: {}", c["claim"], c["certificate"]);
+        }
+    }
+    let get = |id: &str| claims.iter().find(|c| c["claim"] == id).unwrap();
+    let peb = &get("low-a/paper-error-bounds")["certificate"];
+    assert_eq!(peb["decision"], "refuted (proved)", "{peb}");
+    let per = &get("low-a/period")["certificate"];
+    assert_eq!(per["proved"], true, "{per}");
+    assert!(per["statement"].as_str().unwrap().contains("measured error lies inside"), "{per}");
+    let pi = &get("low-a/period-integral")["certificate"];
+    assert_eq!(pi["kind"], "integral-sign", "{pi}");
+    // the certificates within 30 s of the report
+    assert!(certify_s < 30.0, "the certificates took {certify_s:.1} s");
+}

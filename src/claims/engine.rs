@@ -342,12 +342,21 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
     })
 }
 
-/// A proved statement at one point of a study: the enclosure of the true
-/// period by a validated integration (interval arithmetic, Krawczyk), and
-/// hence of the printed formula's relative error.
+/// A certificate of a claim's verdict (`verify --certify`): an enclosure of
+/// the true period by a validated integration (interval arithmetic,
+/// Krawczyk) and hence of the printed formula's relative error (`kind`
+/// "period"), or another validated or exact statement (`statement`).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Certificate {
-    /// Mason number of the point.
+    /// "period", "exact" (a counterexample of exact algebra),
+    /// "equilibrium" (a validated relative equilibrium), "integral-sign".
+    pub kind: String,
+    /// Whether `statement` is a theorem (false: the proof failed or was not
+    /// attempted, and `statement` says why).
+    pub proved: bool,
+    /// What is proved, with its numbers.
+    pub statement: String,
+    /// Mason number of the point (null where the statement has none).
     pub a: f64,
     /// Cone angle of the point.
     pub psi: f64,

@@ -28,7 +28,8 @@ pub struct ProveOrbitArgs {
     /// The swimmer.
     #[command(flatten)]
     pub swimmer: SwimmerArg,
-    /// Working precision in bits of the tight enclosure (53: f64 balls only).
+    /// Working precision in bits of the tight enclosure (53: f64 balls only;
+    /// at most 1000: the radii are doubles).
     #[arg(long, default_value_t = 53)]
     pub precision: u32,
     /// Radius of the box of section coordinates in which uniqueness is proved.
@@ -44,6 +45,8 @@ pub struct ProveOrbitArgs {
 
 /// Runs the command; exit status 0 for a proof, 1 for a failed proof.
 pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
+    // more bits than the radii resolve: bad input, refused before any work
+    magswim::validated::interval::check_precision(args.precision)?;
     let sw = args.swimmer.load()?;
     let (a, psi) = (args.point.a.text(), args.point.psi.text());
     let mut opts = ProveOptions::at(args.precision);
@@ -56,13 +59,14 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
     let start = std::time::Instant::now();
     match certify_period_str(&sw, a, psi, &opts) {
         Ok(c) => {
-            let fc = formula_certificate(&sw, &c).ok();
+            let fc = formula_certificate(&sw, &c);
             match args.format {
                 ProveFormat::Json => {
                     let mut v = serde_json::to_value(&c)?;
                     v["seconds"] = json!(start.elapsed().as_secs_f64());
-                    if let Some(f) = &fc {
-                        v["formula"] = serde_json::to_value(f)?;
+                    match &fc {
+                        Ok(f) => v["formula"] = serde_json::to_value(f)?,
+                        Err(e) => v["formula"] = json!({ "proved": false, "reason": e.to_string() }),
                     }
                     println!("{}", serde_json::to_string_pretty(&v)?)
                 }
@@ -71,6 +75,13 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
                     println!("  minimal period T ∈ [{}, {}]", c.period_lo, c.period_hi);
                     println!("  width ≤ {:.3e} (relative {:.3e}), {} bits", c.width, c.relative_width, c.bits);
                     println!("  unique in a box of radius {:.1e} of the section", c.uniqueness_radius);
+                    match c.model_inverse_residual {
+                        Some(b) => println!(
+                            "  model: P enclosed from the file's decimals (verified inverse, ‖I − R·D‖∞ ≤ {b:.1e}; radius ≤ {:.1e})",
+                            c.model_p_radius
+                        ),
+                        None => println!("  model: P enclosed from the file's decimals (radius ≤ {:.1e})", c.model_p_radius),
+                    }
                     println!("  non-trivial multipliers: {}", serde_json::to_string(&c.multipliers)?);
                     println!(
                         "  stable: {}",
@@ -81,14 +92,17 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
                         }
                     );
                     println!("  candidate period (DOP853, f64): {:.15}", c.candidate_period);
-                    if let Some(f) = &fc {
-                        println!(
-                            "  low-a/period: (periodlowa) = {:.12}, relative error (T_formula − T)/T ∈ [{:.6e}, {:.6e}] (proved)",
-                            f.formula_period, f.relative_error_lo, f.relative_error_hi
-                        );
-                        if let (Some(b), Some(v)) = (f.paper_bound, f.paper_bound_verdict) {
-                            println!("  low-a/paper-error-bounds: |error| < {b} at a = {}: {}", c.a, v.label());
+                    match &fc {
+                        Ok(f) => {
+                            println!(
+                                "  low-a/period: (periodlowa) ∈ [{}, {}], relative error (T_formula − T)/T ∈ [{:.6e}, {:.6e}] (proved)",
+                                f.formula_period_lo, f.formula_period_hi, f.relative_error_lo, f.relative_error_hi
+                            );
+                            if let (Some(b), Some(v)) = (f.paper_bound, f.paper_bound_verdict) {
+                                println!("  low-a/paper-error-bounds: |error| < {b} at a = {}: {}", c.a, v.label());
+                            }
                         }
+                        Err(e) => println!("  low-a/period: not enclosed: {e}"),
                     }
                     println!("  {} validated steps, {:.2} s", c.steps, c.seconds);
                 }

@@ -36,10 +36,12 @@ pub struct VerifyArgs {
     /// same measurements refute (JSON always carries it as `power`).
     #[arg(long)]
     pub power: bool,
-    /// Prove the period claims at the points that decide them: the
-    /// period enclosed by a validated integration (`prove-orbit`) in f64
-    /// balls, hence the printed formula's relative error, shown as
-    /// `proved` / `refuted (proved)` against the bound of section 6.
+    /// Certify the verdicts: the period claims proved at cheap deciding
+    /// points (a validated integration, `prove-orbit`, in f64 balls on the
+    /// model enclosed from the file's decimals; the bound of section 6
+    /// `proved` / `refuted (proved)`), and each refuted claim with its exact
+    /// counterexample or a validated certificate at a refuting point
+    /// (`certificate.proved` in JSON).
     #[arg(long)]
     pub certify: bool,
     /// The integration budget.
@@ -74,13 +76,22 @@ pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
         pb.set_message(run.join(", "));
     })?;
     pb.finish_and_clear();
+    let mut certify_seconds = None;
     if certify {
-        let pb = super::progress::spinner("validated period enclosures".to_string());
+        let pb = super::progress::spinner("certificates".to_string());
+        let t = std::time::Instant::now();
         magswim::validated::certify_results(&sw, &mut rep.claims, 53);
+        certify_seconds = Some(t.elapsed().as_secs_f64());
         pb.finish_and_clear();
     }
     match format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds }))?),
+        Format::Json => {
+            let mut v = json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds });
+            if let Some(s) = certify_seconds {
+                v["certify_seconds"] = json!(s);
+            }
+            println!("{}", serde_json::to_string_pretty(&v)?)
+        }
         Format::Markdown => print!("{}", report::render_markdown(&rep)),
         Format::Table => print!("{}", report::render_table(&rep)),
     }

@@ -67,6 +67,23 @@ pub struct Derived<R> {
     pub a_matrix: Mat2<R>,
 }
 
+thread_local! {
+    static PLANTED_P_ERROR: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+}
+
+/// Runs `f` with every P computed by [`Derived::from_m22`] on this thread
+/// multiplied by 1 + `rel`: a planted error in the non-rigorous derived data,
+/// with which the tests show what depends on them (the integrators, the
+/// candidate orbit of a proof) and what does not (the validated model of
+/// `crate::validated::model`, computed from the decimals alone).
+#[doc(hidden)]
+pub fn with_planted_p_error<T>(rel: f64, f: impl FnOnce() -> T) -> T {
+    let old = PLANTED_P_ERROR.with(|c| c.replace(rel));
+    let out = f();
+    PLANTED_P_ERROR.with(|c| c.set(old));
+    out
+}
+
 /// Parses a decimal at precision `prec` (the text was validated on load).
 fn dec<R: Real>(d: &Decimal, prec: u32) -> R {
     R::parse_decimal(&d.text, prec).unwrap_or_else(|| R::from_f64(d.value, prec))
@@ -135,7 +152,16 @@ impl<R: Real> Derived<R> {
     pub fn from_m22(mobility: Option<DenseMat<R>>, m22: Mat3<R>, moment: Vec3<R>, seed_beta1: [f64; 3]) -> Option<Self> {
         let prec = moment.prec();
         let zero = R::from_f64(0.0, prec);
-        let p = m22.mul_mat(&moment.cross_matrix());
+        let mut p = m22.mul_mat(&moment.cross_matrix());
+        let planted = PLANTED_P_ERROR.with(std::cell::Cell::get);
+        if planted != 0.0 {
+            let f = zero.like(1.0 + planted);
+            for row in p.0.iter_mut() {
+                for x in row.iter_mut() {
+                    *x = x.clone() * &f;
+                }
+            }
+        }
         let b0 = moment.clone();
         // plane ⊥ m, seeded by the f64 β₁
         let seed = Vec3::<R>::from_f64(seed_beta1, prec);

@@ -18,27 +18,28 @@
 //!
 //! The model data are enclosed as follows: a and ψ are the decimals given,
 //! enclosed at the working precision; sin ψ, cos ψ correctly rounded (MPFR);
-//! P = M₂₂\[m×\] is computed from the swimmer's decimals by MPFR linear
-//! algebra at `bits` + 64 bits (not rigorous) and enclosed with a relative
-//! margin of 2^−(bits+32) on each entry, far above that computation's error
-//! for the well-conditioned matrices of the shipped swimmers.
+//! P = M₂₂\[m×\] is enclosed from the swimmer file's decimals by
+//! [`ValidatedModel`] (a verified inverse, the symmetrisation and the
+//! normalisation in ball arithmetic); a swimmer whose matrix cannot be
+//! validated is refused ([`ProofError::Unvalidated`]). The non-rigorous
+//! derived data ([`crate::swimmer::Derived`]) serve only the candidate.
 
 use std::time::Instant;
 
 use rug::Float;
 
 use super::ProofError;
-use super::interval::{B64, BMp, Ball, Mid, add_up, mul_up};
+use super::interval::{B64, BMp, Ball, MAX_PRECISION, Mid, add_up, check_precision, mul_up, unit_roundoff};
 use super::krawczyk::{Multiplier, krawczyk, multipliers};
+use super::model::ValidatedModel;
 use super::poincare::{Chart, Return, ReturnOptions, first_return, initial_set};
 use super::taylor::{Field, StepOptions};
 use crate::dynamics::{Model, Params};
 use crate::linalg::Mat3;
 use crate::period::PeriodOptions;
-use crate::real::Mpfr;
 use crate::sim::{Accuracy, Sim};
 use crate::swimmer::Swimmer;
-use crate::tolerances::{PROOF_BOX_RADIUS, PROOF_MAX_PASSES, PROOF_P_MARGIN_BITS};
+use crate::tolerances::{PROOF_BOX_RADIUS, PROOF_MAX_PASSES};
 
 /// Options of a proof.
 #[derive(Clone, Debug)]
@@ -92,6 +93,11 @@ pub struct PeriodCertificate {
     pub stable: Option<bool>,
     /// Always true: a certificate exists only for a proof.
     pub proved: bool,
+    /// ‖I − R D‖∞ of the verified inverse of the drag matrix (null when the
+    /// file gives a mobility): the model P is enclosed from the decimals.
+    pub model_inverse_residual: Option<f64>,
+    /// The largest radius of the enclosure of P.
+    pub model_p_radius: f64,
     /// Validated steps of all integrations.
     pub steps: usize,
     /// Wall-clock seconds.
@@ -119,17 +125,21 @@ fn params_balls<M: Mid>(a: &str, psi: &str, prec: u32) -> Result<ParamBalls<M>, 
     Ok((ab, sb, cb))
 }
 
-fn field_at<M: Mid>(sw: &Swimmer, a: &str, psi: &str, prec: u32) -> Result<Field<M>, ProofError> {
-    let d = sw.derived_at::<Mpfr>(prec.max(53) + 64).map_err(|e| ProofError::Swimmer(e.to_string()))?;
-    let margin = 2f64.powi(-((prec.max(53) + PROOF_P_MARGIN_BITS) as i32));
-    let p: [[Ball<M>; 3]; 3] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            let x = &d.p.0[i][j].0;
-            Ball::<M>::from_float(x, prec).inflate(mul_up(x.to_f64().abs(), margin))
-        })
-    });
+fn field_at<M: Mid>(model: &ValidatedModel, a: &str, psi: &str, prec: u32) -> Result<Field<M>, ProofError> {
+    let p = model.p_at::<M>(prec);
     let (ab, sb, cb) = params_balls::<M>(a, psi, prec)?;
     Ok(Field::new(&p, &ab, &sb, &cb))
+}
+
+/// The precision of the model's centres for a proof at `bits`: 32 guard
+/// bits, within [`MAX_PRECISION`].
+fn model_precision(bits: u32) -> u32 {
+    (bits.max(53) + 32).min(MAX_PRECISION)
+}
+
+/// The validated model of `sw` for a proof at `bits` bits.
+pub fn model_for(sw: &Swimmer, bits: u32) -> Result<ValidatedModel, ProofError> {
+    ValidatedModel::new(sw, model_precision(bits))
 }
 
 /// The proper signed permutation nearest Q (largest trace of Q_bᵀ Q).
@@ -225,11 +235,13 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     if opts.bits < 53 {
         return Err(ProofError::Input(format!("precision {} bits: at least 53", opts.bits)));
     }
+    check_precision(opts.bits).map_err(|e| ProofError::Precision(e.to_string()))?;
     if !(opts.box_radius > 0.0 && opts.box_radius < 0.1) {
         return Err(ProofError::Input(format!("box radius {} must lie in (0, 0.1)", opts.box_radius)));
     }
+    let model = model_for(sw, opts.bits)?;
     let (q, t_hat) = candidate(sw, af, pf)?;
-    let f64f = field_at::<f64>(sw, a, psi, 53)?;
+    let f64f = field_at::<f64>(&model, a, psi, 53)?;
     let chart = chart_at(&f64f, &q);
     let zero = [B64::exact(0.0, 53), B64::exact(0.0, 53)];
     let mut steps = 0;
@@ -255,7 +267,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let start_u: [f64; 2] = std::array::from_fn(|i| r1.u[i].m);
     let stage = Stage { chart: &chart, t_hat, window: rb.window, dp: &dp, dtau: &dtau, ubox: &ubox, max_steps: opts.max_steps };
     let (period, s_steps) = if opts.bits > 53 {
-        let mpf = field_at::<Float>(sw, a, psi, opts.bits)?;
+        let mpf = field_at::<Float>(&model, a, psi, opts.bits)?;
         let (p, n) = stage.tight(&mpf, start_u, PROOF_MAX_PASSES, opts.bits)?;
         (p, n)
     } else {
@@ -279,6 +291,8 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         multipliers: mults,
         stable,
         proved: true,
+        model_inverse_residual: model.inverse_residual,
+        model_p_radius: model.p.iter().flatten().map(|x| x.r).fold(0.0, f64::max),
         steps,
         seconds: start.elapsed().as_secs_f64(),
         period,
@@ -305,7 +319,7 @@ impl Stage<'_> {
     fn tight<M: Mid>(&self, field: &Field<M>, start: [f64; 2], passes: usize, bits: u32) -> Result<(Ball<M>, usize), ProofError> {
         let mut x: [Ball<M>; 2] = std::array::from_fn(|i| Ball::<M>::exact(start[i], bits));
         let mut steps = 0;
-        let scale = if bits <= 1000 { f64::from_bits(u64::from(1023 - bits) << 52) } else { 0.0 };
+        let scale = unit_roundoff(bits);
         let mut last_defect = f64::INFINITY;
         for pass in 0..passes.max(1) {
             for i in 0..2 {
@@ -353,25 +367,26 @@ pub fn certify_period(sw: &Swimmer, a: f64, psi: f64, bits: u32) -> Result<Perio
 }
 
 /// The period formula's relative error (T_formula − T)/T, enclosed from a
-/// certificate; the formula (periodlowa) evaluated in MPFR at the
-/// certificate's precision + 64 bits and enclosed with a relative margin of
-/// 2^−(bits+32) (a closed form of a few correctly rounded operations).
+/// certificate; (periodlowa) enclosed from the validated model
+/// ([`ValidatedModel::period_formula`]) at the certificate's precision + 64
+/// bits. Refused ([`ProofError::FormulaSingular`]) where the formula is
+/// singular within the enclosures.
 pub fn formula_relative_error(sw: &Swimmer, cert: &PeriodCertificate) -> Result<BMp, ProofError> {
-    let prec = cert.bits.max(53) + 64;
-    let d = sw.derived_at::<Mpfr>(prec).map_err(|e| ProofError::Swimmer(e.to_string()))?;
-    let params = Params::<Mpfr>::new(
-        <Mpfr as crate::real::Real>::parse_decimal(&cert.a, prec).ok_or_else(|| ProofError::Input(cert.a.clone()))?,
-        <Mpfr as crate::real::Real>::parse_decimal(&cert.psi, prec).ok_or_else(|| ProofError::Input(cert.psi.clone()))?,
-    )
-    .map_err(|e| ProofError::Input(e.to_string()))?;
-    let tf = crate::paper::low_a::period_formula(&d, &params);
-    let bits = cert.bits.max(64);
-    let tfb = BMp::from_float(&tf.0, bits).inflate(mul_up(tf.0.to_f64().abs(), 2f64.powi(-((bits + 32) as i32))));
-    let t = BMp::new(cert.period.m.clone(), cert.period.r);
-    let t = BMp::from_float(&t.m, bits).inflate(t.r);
-    Ok(tfb.sub(&t).div(&t))
+    Ok(formula_enclosures(sw, cert)?.0)
 }
 
+/// The relative error and the formula's enclosure.
+fn formula_enclosures(sw: &Swimmer, cert: &PeriodCertificate) -> Result<(BMp, super::model::FormulaEnclosure), ProofError> {
+    let prec = (cert.bits.max(53) + 64).min(MAX_PRECISION);
+    let model = ValidatedModel::new(sw, prec)?;
+    let f = model.period_formula(&cert.a, &cert.psi)?;
+    let t = &cert.period;
+    if !t.is_positive() {
+        return Err(ProofError::StepFailed("the period enclosure is not positive".into()));
+    }
+    let e = f.period.sub(t).div(t);
+    Ok((e, f))
+}
 
 /// What a certificate proves about a claim at its point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -401,8 +416,15 @@ impl ProvedVerdict {
 /// `low-a/paper-error-bounds` when the point is one of that claim's.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct FormulaCertificate {
-    /// (periodlowa) at (a, ψ).
+    /// (periodlowa) at (a, ψ) (the centre of its enclosure).
     pub formula_period: f64,
+    /// Lower end of the enclosure of (periodlowa) (decimal, rounded down).
+    pub formula_period_lo: String,
+    /// Upper end (decimal, rounded up).
+    pub formula_period_hi: String,
+    /// A lower bound of cos(ι+ψ) cos(ι−ψ) > 0, the distance from the band
+    /// edge where the formula is singular.
+    pub formula_product_lo: f64,
     /// Lower bound of (T_formula − T)/T.
     pub relative_error_lo: f64,
     /// Upper bound of (T_formula − T)/T.
@@ -419,9 +441,9 @@ pub struct FormulaCertificate {
 pub fn formula_certificate(sw: &Swimmer, cert: &PeriodCertificate) -> Result<FormulaCertificate, ProofError> {
     use crate::claims::Point;
     use crate::paper::numerics::PAPER_BOUNDS;
-    let e = formula_relative_error(sw, cert)?;
+    let (e, fe) = formula_enclosures(sw, cert)?;
     let (lo, hi) = (e.lo().to_f64_round(rug::float::Round::Down), e.hi().to_f64_round(rug::float::Round::Up));
-    let t = cert.period.mid_f64();
+    let (flo, fhi) = fe.period.bounds_decimal((f64::from(cert.bits) * std::f64::consts::LOG10_2).ceil() as usize + 2);
     let af: f64 = cert.a.parse().unwrap_or(f64::NAN);
     let pf: f64 = cert.psi.parse().unwrap_or(f64::NAN);
     let bound = PAPER_BOUNDS
@@ -439,59 +461,13 @@ pub fn formula_certificate(sw: &Swimmer, cert: &PeriodCertificate) -> Result<For
         }
     });
     Ok(FormulaCertificate {
-        formula_period: t * (1.0 + e.mid_f64()),
+        formula_period: fe.period.mid_f64(),
+        formula_period_lo: flo,
+        formula_period_hi: fhi,
+        formula_product_lo: fe.product_lo,
         relative_error_lo: lo,
         relative_error_hi: hi,
         paper_bound: bound,
         paper_bound_verdict: verdict,
     })
-}
-
-/// Certificates for the period claims of a report (`magswim verify
-/// --certify`), at the point where each verdict is decided:
-/// `low-a/paper-error-bounds` at its point of largest error (a refuting
-/// point when the claim is refuted), `low-a/period` at its smallest a, the
-/// end of the study the order is fitted on. Each proof runs at `bits` bits
-/// (53: f64 balls, a few seconds each); a proof that fails is recorded with
-/// its reason, never as a proof.
-pub fn certify_results(sw: &Swimmer, claims: &mut [crate::claims::engine::ClaimResult], bits: u32) {
-    use crate::claims::engine::{Certificate, Verdict};
-    for c in claims.iter_mut() {
-        let measured = c.points.iter().filter(|p| p.rel_error.is_finite() && p.verdict != Verdict::NotApplicable);
-        let point = match c.claim.as_str() {
-            "low-a/paper-error-bounds" => {
-                let refuting: Vec<_> = c.points.iter().filter(|p| p.verdict == Verdict::Refuted).collect();
-                let pool: Vec<_> = if refuting.is_empty() { measured.collect() } else { refuting };
-                pool.into_iter().max_by(|x, y| x.rel_error.total_cmp(&y.rel_error)).map(|p| (p.a, p.psi))
-            }
-            "low-a/period" => measured.min_by(|x, y| x.a.total_cmp(&y.a)).map(|p| (p.a, p.psi)),
-            _ => None,
-        };
-        let Some((a, psi)) = point else { continue };
-        let cert = match certify_period(sw, a, psi, bits).and_then(|p| formula_certificate(sw, &p).map(|f| (p, f))) {
-            Ok((p, f)) => Certificate {
-                a,
-                psi,
-                bits,
-                period_lo: p.period_lo.clone(),
-                period_hi: p.period_hi.clone(),
-                relative_error_lo: f.relative_error_lo,
-                relative_error_hi: f.relative_error_hi,
-                bound: f.paper_bound,
-                decision: f.paper_bound_verdict.map_or("enclosed", ProvedVerdict::label).to_string(),
-            },
-            Err(e) => Certificate {
-                a,
-                psi,
-                bits,
-                period_lo: String::new(),
-                period_hi: String::new(),
-                relative_error_lo: f64::NAN,
-                relative_error_hi: f64::NAN,
-                bound: None,
-                decision: format!("failed: {e}"),
-            },
-        };
-        c.certificate = Some(cert);
-    }
 }

@@ -17,9 +17,10 @@
 //! operation followed by `next_up`, so that each is an upper bound without
 //! changing the processor's rounding mode: the code is portable and needs no
 //! target flags. This is the arithmetic of Arb (mag_t radii), with the radius
-//! in a plain double; its floor is the smallest subnormal, so widths below
-//! ~10⁻³⁰⁰ are not resolved (at precisions above ~1000 bits the enclosures
-//! stop shrinking).
+//! in a plain double: the relative rounding error is bounded by
+//! [`unit_roundoff`], 2^(−prec) up to [`MAX_PRECISION`] = 1000 bits and
+//! 2⁻¹⁰⁰⁰ above (an over-estimate, so every precision is sound, but widths
+//! below ~10⁻³⁰¹ relative are not resolved; the commands refuse more bits).
 //!
 //! A non-finite radius (overflow, NaN) is an enclosure of everything: every
 //! later test that asks for a bound fails, and a proof fails with it.
@@ -90,11 +91,46 @@ pub trait Mid: Clone + Debug + Send + Sync + 'static {
     fn to_float(&self, prec: u32) -> Float;
 }
 
+/// The largest precision whose unit roundoff the `f64` radii carry exactly.
+///
+/// Radii are doubles, whose normal range ends at 2⁻¹⁰²²: the relative
+/// rounding error 2^(−prec) of a centre is a normal double (an exact power of
+/// two) for every prec ≤ 1000. Above, [`unit_roundoff`] stays 2⁻¹⁰⁰⁰, which
+/// is larger than the true error and so still an upper bound (sound), but the
+/// enclosures stop shrinking: `magswim prove-orbit --precision` refuses more
+/// than this many bits ([`check_precision`]).
+pub const MAX_PRECISION: u32 = 1000;
+
+/// An upper bound of the unit roundoff 2^(−prec) of a centre of `prec`
+/// bits, as an exact power of two: 2^(−prec) for prec ≤ [`MAX_PRECISION`],
+/// 2^(−MAX_PRECISION) (larger, still a bound) above.
+#[inline]
+pub fn unit_roundoff(prec: u32) -> f64 {
+    let p = prec.clamp(1, MAX_PRECISION);
+    f64::from_bits(u64::from(1023 - p) << 52)
+}
+
+/// Why a precision is refused: more bits than the radii resolve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "precision {bits} bits exceeds {max} bits: the radii of the enclosures are doubles, whose normal range ends at 2^-1022, so the rounding errors of a wider centre are bounded by 2^-{max} and the enclosures cannot get tighter; use --precision {max} or less"
+)]
+pub struct PrecisionTooHigh {
+    /// The precision asked for.
+    pub bits: u32,
+    /// [`MAX_PRECISION`].
+    pub max: u32,
+}
+
+/// `Ok` when `bits` ≤ [`MAX_PRECISION`].
+pub fn check_precision(bits: u32) -> Result<(), PrecisionTooHigh> {
+    if bits > MAX_PRECISION { Err(PrecisionTooHigh { bits, max: MAX_PRECISION }) } else { Ok(()) }
+}
+
 fn round_err(abs_up: f64, prec: u32) -> f64 {
-    // half an ulp ≤ 2^(−prec)·|x|, plus an underflow term
-    // 2^(−prec), built from its exponent bits (exact; 0 beyond the normals)
-    let scale = if prec <= 1000 { f64::from_bits(u64::from(1023 - prec) << 52) } else { 0.0 };
-    add_up(mul_up(abs_up, scale), TINY)
+    // half an ulp ≤ 2^(−prec)·|x| ≤ unit_roundoff(prec)·|x|, plus an
+    // underflow term (the product may round to a subnormal)
+    add_up(mul_up(abs_up, unit_roundoff(prec)), TINY)
 }
 
 impl Mid for f64 {
@@ -158,7 +194,9 @@ fn float_abs_up(x: &Float) -> f64 {
 fn float_abs_down(x: &Float) -> f64 {
     if x.is_sign_negative() { -x.to_f64_round(Round::Up) } else { x.to_f64_round(Round::Down) }
 }
-fn float_err(x: &Float, o: Ordering) -> f64 {
+/// A bound of the error of an MPFR result `x` that MPFR reports as rounded
+/// in direction `o` (zero when exact; +∞ for a non-finite result).
+pub fn float_err(x: &Float, o: Ordering) -> f64 {
     if o == Ordering::Equal {
         0.0
     } else if !x.is_finite() {

@@ -11,17 +11,26 @@
 //! * [`poincare`]: the Cayley chart of SO(3), the section and the return
 //!   map with its return time and derivative;
 //! * [`krawczyk`]: the Krawczyk operator on the section, multipliers;
-//! * [`certificate`]: [`certify_period`], the whole proof at a point (a, ψ).
+//! * [`model`]: P, cos ι, ι and (periodlowa) enclosed from the swimmer
+//!   file's decimals (verified inverse, symmetrisation, normalisation);
+//! * [`certificate`]: [`certify_period`], the whole proof at a point (a, ψ);
+//! * [`equilibrium`]: a relative equilibrium proved by the Krawczyk operator
+//!   on its equations, with its stability (Routh–Hurwitz);
+//! * [`certify`]: the certificates of `magswim verify --certify`.
 //!
 //! The method, step by step, is in `derivations/validated-periods.md`.
 
 pub mod certificate;
+pub mod certify;
+pub mod equilibrium;
 pub mod interval;
 pub mod krawczyk;
+pub mod model;
 pub mod poincare;
 pub mod taylor;
 
-pub use certificate::{PeriodCertificate, ProveOptions, certify_period, certify_period_str, certify_results};
+pub use certificate::{PeriodCertificate, ProveOptions, certify_period, certify_period_str};
+pub use certify::certify_results;
 
 /// Why a proof failed. A failed proof is never reported as a proof.
 #[derive(Debug, thiserror::Error)]
@@ -47,4 +56,15 @@ pub enum ProofError {
     /// The swimmer's data could not be computed.
     #[error("swimmer: {0}")]
     Swimmer(String),
+    /// The swimmer's model (P, ι) could not be enclosed from its decimals:
+    /// nothing is proved on it.
+    #[error("the swimmer's model cannot be validated: {0}; nothing is proved on it (check the matrix: it must be well-conditioned for the precision, or raise --precision)")]
+    Unvalidated(String),
+    /// More bits than the enclosures resolve.
+    #[error("{0}")]
+    Precision(String),
+    /// (periodlowa) is singular within the enclosures (ψ at the band edge
+    /// π/2 ± ι or inside the band).
+    #[error("(periodlowa) cannot be enclosed: {0}")]
+    FormulaSingular(String),
 }

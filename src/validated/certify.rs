@@ -1,0 +1,271 @@
+//! `magswim verify --certify`: a certificate for each refuted claim and for
+//! the period claims, at points a validated computation reaches in seconds.
+//!
+//! * `low-a/paper-error-bounds`: the period proved ([`certify_period`]) at
+//!   the point of largest error (a refuting one when the claim is refuted),
+//!   and (periodlowa) enclosed on the validated model: the bound of section
+//!   6.3 *proved* or *refuted (proved)* there.
+//! * `low-a/period`: the period proved at the largest a of the study (the
+//!   cheapest point: the cost of a validated explicit integration grows like
+//!   1/a), the formula's relative error enclosed, and the measured error at
+//!   that point checked to lie in the enclosure. An O(a) law is not decided
+//!   at one point: the certificate proves the error there, not the law.
+//! * `low-a/equilibrium-interval-iota`, refuted where the printed interval
+//!   \[ι, π − ι\] predicts periodic motion and the integration finds an
+//!   equilibrium: a relative equilibrium proved there by the Krawczyk
+//!   operator on the equilibrium equations, with its stability
+//!   ([`certify_equilibrium`]).
+//! * `low-a/period-integral`, refuted where ψ > π/2 + ι: c = cos ψ < 0 and
+//!   k = sin ψ tan ι < |c| are enclosed, so the integrand 1/(c − k sin μ) is
+//!   negative for every μ and the integral is at most −2π/(|c| + k) < 0,
+//!   while the printed right side is proved positive.
+//! * every other refuted claim with an exact proof step: its exact
+//!   counterexample ([`crate::proofs::for_claim`]).
+//!
+//! A certificate that could not be completed says why, with `proved: false`.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use rug::float::Round;
+
+use super::certificate::{ProvedVerdict, certify_period, formula_certificate, model_for};
+use super::equilibrium::certify_equilibrium;
+use super::interval::BMp;
+use super::model::{ValidatedModel, cos_ball, pi_ball, sin_ball};
+use crate::claims::engine::{Certificate, ClaimResult, PointResult, Verdict};
+use crate::swimmer::Swimmer;
+
+/// A certificate of kind `kind` without a period.
+fn plain(kind: &str, proved: bool, statement: String, a: f64, psi: f64) -> Certificate {
+    Certificate {
+        kind: kind.into(),
+        proved,
+        statement,
+        a,
+        psi,
+        bits: 53,
+        period_lo: String::new(),
+        period_hi: String::new(),
+        relative_error_lo: f64::NAN,
+        relative_error_hi: f64::NAN,
+        bound: None,
+        decision: String::new(),
+    }
+}
+
+/// The period proved at (a, ψ) and (periodlowa)'s relative error enclosed.
+fn period_cert(sw: &Swimmer, a: f64, psi: f64, bits: u32, measured_rel: Option<f64>) -> Certificate {
+    match certify_period(sw, a, psi, bits).and_then(|p| formula_certificate(sw, &p).map(|f| (p, f))) {
+        Ok((p, f)) => {
+            let decision = f.paper_bound_verdict.map_or("enclosed", ProvedVerdict::label).to_string();
+            let inside = measured_rel.map(|e| {
+                // the claim's measurement: |error| for a bound, the signed
+                // relative error otherwise
+                let (lo, hi) = (f.relative_error_lo, f.relative_error_hi);
+                let tol = 1e-6 * lo.abs().max(hi.abs());
+                (lo - tol <= e && e <= hi + tol) || (lo.abs().min(hi.abs()) - tol <= e && e <= lo.abs().max(hi.abs()) + tol)
+            });
+            let statement = format!(
+                "T ∈ [{}, {}] ({} bits, validated, P from the file's decimals); (periodlowa) ∈ [{}, {}]; (T_formula − T)/T ∈ [{:.6e}, {:.6e}]{}{}",
+                p.period_lo,
+                p.period_hi,
+                bits,
+                f.formula_period_lo,
+                f.formula_period_hi,
+                f.relative_error_lo,
+                f.relative_error_hi,
+                f.paper_bound.map(|b| format!(" against the bound {b}: {decision}")).unwrap_or_default(),
+                match inside {
+                    Some(true) => "; the measured error lies inside",
+                    Some(false) => "; the measured error lies OUTSIDE the enclosure",
+                    None => "",
+                }
+            );
+            let proved = match f.paper_bound_verdict {
+                Some(v) => v != ProvedVerdict::Undecided,
+                None => true,
+            };
+            Certificate {
+                kind: "period".into(),
+                proved,
+                statement,
+                a,
+                psi,
+                bits,
+                period_lo: p.period_lo.clone(),
+                period_hi: p.period_hi.clone(),
+                relative_error_lo: f.relative_error_lo,
+                relative_error_hi: f.relative_error_hi,
+                bound: f.paper_bound,
+                decision,
+            }
+        }
+        Err(e) => {
+            let mut c = plain("period", false, format!("failed: {e}"), a, psi);
+            c.kind = "period".into();
+            c.bits = bits;
+            c.decision = format!("failed: {e}");
+            c
+        }
+    }
+}
+
+/// The decimal of an f64 as the proofs take it.
+fn dec(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// `low-a/equilibrium-interval-iota` at a refuting point where the printed
+/// interval predicts periodic motion.
+fn equilibrium_cert(sw: &Swimmer, model: &ValidatedModel, p: &PointResult) -> Certificate {
+    let (a, psi) = (p.a, p.psi);
+    let params = match crate::dynamics::Params::<f64>::new(a, psi) {
+        Ok(x) => x,
+        Err(e) => return plain("equilibrium", false, format!("bad point: {e}"), a, psi),
+    };
+    let m = crate::dynamics::Model::new(sw.d.p.clone(), params);
+    let eqs = crate::fixed_points::all_equilibria(&m, &sw.d);
+    let mut tried = Vec::new();
+    for e in eqs.iter().filter(|e| e.stable) {
+        match certify_equilibrium(model, &dec(a), &dec(psi), &e.q) {
+            Ok(c) if c.stable == Some(true) => {
+                return plain(
+                    "equilibrium",
+                    true,
+                    format!(
+                        "a stable relative equilibrium exists at a = {a}, ψ = {psi} (ψ ∉ [ι, π − ι], where the claim predicts periodic orbits): unique in a box of radius {:.1e} of the Cayley chart, enclosed to {:.1e}; Routh–Hurwitz c₂, c₁c₂ − c₀, c₀ ≥ [{:.3e}, {:.3e}, {:.3e}] > 0",
+                        c.uniqueness_radius, c.radius, c.hurwitz_lo[0], c.hurwitz_lo[1], c.hurwitz_lo[2]
+                    ),
+                    a,
+                    psi,
+                );
+            }
+            Ok(c) => tried.push(format!("equilibrium proved, stability {:?}", c.stable)),
+            Err(e) => tried.push(e.to_string()),
+        }
+    }
+    plain("equilibrium", false, format!("no stable relative equilibrium proved at a = {a}, ψ = {psi}: {}", tried.join("; ")), a, psi)
+}
+
+/// `low-a/period-integral`: the integral's sign against the printed
+/// positive right side.
+fn integral_sign_cert(model: &ValidatedModel, a: f64, psi: f64) -> Certificate {
+    let prec = model.prec;
+    let Some(pb) = BMp::parse_decimal(&dec(psi), prec) else {
+        return plain("integral-sign", false, format!("ψ = {psi} is not a decimal"), a, psi);
+    };
+    let c = cos_ball(&pb);
+    let tan_iota = sin_ball(&model.iota).div(&model.cos_iota);
+    let k = sin_ball(&pb).mul(&tan_iota);
+    // |c| − k > 0 and c < 0: c − k sin μ ≤ c + k < 0 for every μ
+    let margin = c.neg().sub(&k);
+    let rhs = match model.period_formula(&dec(a), &dec(psi)) {
+        Ok(f) => f.period.mul(&BMp::parse_decimal(&dec(a), prec).unwrap_or_else(|| BMp::exact(a, prec))),
+        Err(e) => return plain("integral-sign", false, format!("the printed right side is not enclosed: {e}"), a, psi),
+    };
+    if !(c.is_negative() && k.is_positive() && margin.is_positive() && rhs.is_positive()) {
+        return plain(
+            "integral-sign",
+            false,
+            format!("at ψ = {psi} the signs are not proved (cos ψ < 0, 0 < sin ψ tan ι < |cos ψ|, printed side > 0)"),
+            a,
+            psi,
+        );
+    }
+    // c − k sin μ ∈ [c − k, c + k] < 0, so 1/(c − k sin μ) ≤ 1/(c − k) < 0
+    // and the integral over a period 2π is at most 2π/(c − k)
+    let two_pi = pi_ball(prec).mul(&BMp::exact(2.0, prec));
+    let upper = two_pi.div(&c.sub(&k));
+    let hi = upper.hi().to_f64_round(Round::Up);
+    let (rlo, rhi) = rhs.bounds_decimal(12);
+    plain(
+        "integral-sign",
+        true,
+        format!(
+            "at ψ = {psi} > π/2 + ι: cos ψ ∈ [{:.6e}, {:.6e}] < 0 and sin ψ tan ι ∈ [{:.6e}, {:.6e}] < |cos ψ|, so the integrand is negative for every λ and ∫ ≤ {hi:.6e} < 0, while the printed right side 2π cos ι/√(cos(ι+ψ) cos(ι−ψ)) ∈ [{rlo}, {rhi}] > 0",
+            c.lo().to_f64_round(Round::Down),
+            c.hi().to_f64_round(Round::Up),
+            k.lo().to_f64_round(Round::Down),
+            k.hi().to_f64_round(Round::Up),
+        ),
+        a,
+        psi,
+    )
+}
+
+/// The exact counterexample of a refuted claim, from its proof step.
+fn exact_cert(id: &str) -> Option<Certificate> {
+    let p = crate::proofs::for_claim(id)?;
+    (p.verdict == Verdict::Refuted).then(|| {
+        plain(
+            "exact",
+            true,
+            format!(
+                "refuted exactly ({}): {}{}",
+                p.test,
+                p.remainder.clone().unwrap_or_default(),
+                p.counterexample.as_ref().map(|c| format!("; at {c}")).unwrap_or_default()
+            ),
+            f64::NAN,
+            f64::NAN,
+        )
+    })
+}
+
+/// Certificates for the claims of a report (`magswim verify --certify`),
+/// each proof at `bits` bits (53: f64 balls). A proof that fails is
+/// recorded with its reason, never as a proof.
+pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
+    let model = model_for(sw, bits);
+    for c in claims.iter_mut() {
+        let refuted = c.verdict == Verdict::Refuted;
+        let measured = || c.points.iter().filter(|p| p.rel_error.is_finite() && p.verdict != Verdict::NotApplicable);
+        let cert = match c.claim.as_str() {
+            "low-a/paper-error-bounds" => {
+                let refuting: Vec<&PointResult> = c.points.iter().filter(|p| p.verdict == Verdict::Refuted).collect();
+                let pool: Vec<&PointResult> = if refuting.is_empty() { measured().collect() } else { refuting };
+                pool.into_iter()
+                    .max_by(|x, y| x.rel_error.total_cmp(&y.rel_error))
+                    .map(|p| period_cert(sw, p.a, p.psi, bits, p.measured.first().copied()))
+            }
+            "low-a/period" => measured().max_by(|x, y| x.a.total_cmp(&y.a)).map(|p| {
+                let rel = p.predicted.first().zip(p.measured.first()).map(|(tf, t)| (tf - t) / t);
+                period_cert(sw, p.a, p.psi, bits, rel)
+            }),
+            "low-a/equilibrium-interval-iota" if refuted => {
+                // a refuting point where the printed interval predicts periodic
+                // motion and an equilibrium was observed
+                let iota = sw.d.iota;
+                let pt = c
+                    .points
+                    .iter()
+                    .filter(|p| p.verdict == Verdict::Refuted)
+                    .find(|p| !(p.psi >= iota && p.psi <= PI - iota) && (p.psi - FRAC_PI_2).abs() < iota);
+                Some(match (pt, &model) {
+                    (Some(p), Ok(m)) => equilibrium_cert(sw, m, p),
+                    (Some(p), Err(e)) => plain("equilibrium", false, e.to_string(), p.a, p.psi),
+                    (None, _) => plain(
+                        "equilibrium",
+                        false,
+                        "no refuting point where the printed interval predicts periodic motion (an absence of equilibria is not certified)".into(),
+                        f64::NAN,
+                        f64::NAN,
+                    ),
+                })
+            }
+            "low-a/period-integral" if refuted => {
+                let pt = c.points.iter().filter(|p| p.verdict == Verdict::Refuted).find(|p| p.psi > FRAC_PI_2 + sw.d.iota);
+                Some(match (pt, &model) {
+                    (Some(p), Ok(m)) => integral_sign_cert(m, p.a, p.psi),
+                    (Some(p), Err(e)) => plain("integral-sign", false, e.to_string(), p.a, p.psi),
+                    (None, _) => plain("integral-sign", false, "no refuting point with ψ > π/2 + ι".into(), f64::NAN, f64::NAN),
+                })
+            }
+            id if refuted => Some(exact_cert(id).unwrap_or_else(|| {
+                plain("none", false, "no validated certificate of this refutation (the verdict rests on the convergence study)".into(), f64::NAN, f64::NAN)
+            })),
+            _ => None,
+        };
+        c.certificate = cert;
+    }
+}
