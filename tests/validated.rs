@@ -379,6 +379,7 @@ fn readme_certify_example_certifies_every_refutation() {
     assert_eq!(code, 0, "{v}");
     let claims = v["claims"].as_array().unwrap();
     let certify_s = v["certify_seconds"].as_f64().unwrap();
+    let certify_cpu = v["certify_cpu_seconds"].as_f64().unwrap();
     for c in claims {
         if c["verdict"] == "refuted" {
             assert!(!c["certificate"].is_null(), "{} refuted without a certificate", c["claim"]);
@@ -393,6 +394,7 @@ fn readme_certify_example_certifies_every_refutation() {
     assert!(per["statement"].as_str().unwrap().contains("measured error lies inside"), "{per}");
     let pi = &get("low-a/period-integral")["certificate"];
     assert_eq!(pi["kind"], "integral-sign", "{pi}");
-    // the certificates within 30 s of the report
-    assert!(certify_s < 30.0, "the certificates took {certify_s:.1} s");
+    // the certificates within 30 s of the report: in CPU seconds (all
+    // threads), which a machine shared with other builds does not inflate
+    assert!(certify_cpu < 30.0, "the certificates took {certify_cpu:.1} s of CPU ({certify_s:.1} s wall)");
 }

@@ -80,15 +80,17 @@ pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
     if certify {
         let pb = super::progress::spinner("certificates".to_string());
         let t = std::time::Instant::now();
+        let cpu = magswim::validated::certify::process_cpu_seconds();
         magswim::validated::certify_results(&sw, &mut rep.claims, 53);
-        certify_seconds = Some(t.elapsed().as_secs_f64());
+        certify_seconds = Some((t.elapsed().as_secs_f64(), magswim::validated::certify::process_cpu_seconds() - cpu));
         pb.finish_and_clear();
     }
     match format {
         Format::Json => {
             let mut v = json!({ "swimmer": rep.swimmer, "quick": rep.quick, "claims": rep.claims, "seconds": rep.seconds });
-            if let Some(s) = certify_seconds {
-                v["certify_seconds"] = json!(s);
+            if let Some((wall, cpu)) = certify_seconds {
+                v["certify_seconds"] = json!(wall);
+                v["certify_cpu_seconds"] = json!(cpu);
             }
             println!("{}", serde_json::to_string_pretty(&v)?)
         }

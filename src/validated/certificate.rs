@@ -11,7 +11,8 @@
 //!    Krawczyk test K(X) ⊂ int X: a unique fixed point u* in X, hence a
 //!    periodic orbit whose minimal period is τ(u*).
 //! 4. *Tight enclosure* at the working precision (MPFR balls, when
-//!    `bits` > 53): P(û) → x̂₂ = mid P(û), then P(x̂₂) and the Krawczyk test on
+//!    `bits` > 53; in f64 the period is taken from step 3, τ(u*) ∈
+//!    τ(û) + Dτ(X)(K(X) − û)): P(û) → x̂₂ = mid P(û), then P(x̂₂) and the Krawczyk test on
 //!    the small box X₂ = x̂₂ ± ρ₂ ⊂ X with the same \[DP(X)\]:
 //!    u* ∈ K(X₂).
 //! 5. *Period*: τ(u*) ∈ τ(x̂) + Dτ(X)(K − x̂) (mean value theorem).
@@ -262,7 +263,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     // uniqueness in X: P(û) from the point û, the Krawczyk test over X
     let r1 = point_return(&f64f, &chart, &uh, t_hat, Some(rb.window), opts.max_steps, 53)?;
     steps += r1.steps;
-    krawczyk(&uh, &r1.u, &dp, [delta, delta])?;
+    let kx = krawczyk(&uh, &r1.u, &dp, [delta, delta])?;
     let (mults, stable) = multipliers(&dp);
     let start_u: [f64; 2] = std::array::from_fn(|i| r1.u[i].m);
     let stage = Stage { chart: &chart, t_hat, window: rb.window, dp: &dp, dtau: &dtau, ubox: &ubox, max_steps: opts.max_steps };
@@ -271,8 +272,9 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         let (p, n) = stage.tight(&mpf, start_u, PROOF_MAX_PASSES, opts.bits)?;
         (p, n)
     } else {
-        let (p, n) = stage.tight(&f64f, start_u, 2, 53)?;
-        (BMp::from_b64(&p, 64), n)
+        // f64: the return from û already has the working precision; the
+        // period from u* ∈ K(X) by the mean value theorem over X
+        (BMp::from_b64(&period_from(&r1, &uh, &kx, &dtau), 64), 0)
     };
     steps += s_steps;
     let (lo, hi) = period.bounds_decimal((f64::from(opts.bits) * std::f64::consts::LOG10_2).ceil() as usize + 2);

@@ -216,8 +216,10 @@ fn exact_cert(id: &str) -> Option<Certificate> {
 /// each proof at `bits` bits (53: f64 balls). A proof that fails is
 /// recorded with its reason, never as a proof.
 pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
+    use rayon::prelude::*;
     let model = model_for(sw, bits);
-    for c in claims.iter_mut() {
+    // the certificates are independent: one per claim, in parallel
+    claims.par_iter_mut().for_each(|c| {
         let refuted = c.verdict == Verdict::Refuted;
         let measured = || c.points.iter().filter(|p| p.rel_error.is_finite() && p.verdict != Verdict::NotApplicable);
         let cert = match c.claim.as_str() {
@@ -247,7 +249,7 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
                     (None, _) => plain(
                         "equilibrium",
                         false,
-                        "no refuting point where the printed interval predicts periodic motion (an absence of equilibria is not certified)".into(),
+                        "not certified: the refuting points are where [ι, π − ι] predicts stable equilibria and periodic motion is observed (ι < π/4); refuting them needs a proof that no stable relative equilibrium exists there, which is not implemented".into(),
                         f64::NAN,
                         f64::NAN,
                     ),
@@ -267,5 +269,20 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
             _ => None,
         };
         c.certificate = cert;
+    });
+}
+
+/// CPU seconds of this process so far (all threads; user + system), for
+/// reporting the cost of the certificates on a loaded machine.
+pub fn process_cpu_seconds() -> f64 {
+    // SAFETY: getrusage writes into the zero-initialised struct it is given
+    // and has no other effect.
+    unsafe {
+        let mut u: libc::rusage = std::mem::zeroed();
+        if libc::getrusage(libc::RUSAGE_SELF, &mut u) != 0 {
+            return f64::NAN;
+        }
+        let tv = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+        tv(u.ru_utime) + tv(u.ru_stime)
     }
 }

@@ -252,7 +252,10 @@ pub fn first_return<M: Mid>(
         leaving = leaving && !disjoint0(&d.b);
         set = advance(&set, &d)?;
         t += d.h;
-        h_next = 1.1 * d.h;
+        // the step size that worked, grown a little only when it was
+        // accepted at the first try: a rejected try costs a whole
+        // a-priori enclosure (the choice does not affect soundness)
+        h_next = if d.h < h0 { d.h } else { 1.03 * d.h };
     }
 }
 
