@@ -219,6 +219,7 @@ fn precision_cap_is_sound_and_refused_above() {
 
 // ------------------------------------------------------ validated model
 
+use magswim::validated::equilibrium::{certify_equilibrium, certify_no_equilibrium};
 use magswim::validated::model::{ValidatedModel, ball_holds, verified_inverse};
 
 /// The enclosure of P from the decimals holds the P that MPFR computes at
@@ -349,7 +350,6 @@ fn formula_enclosure_and_its_refusal_at_the_band_edge() {
 /// equilibrium) is not proved.
 #[test]
 fn a_stable_relative_equilibrium_is_proved_where_the_interval_predicts_orbits() {
-    use magswim::validated::equilibrium::certify_equilibrium;
     let sw = Swimmer::paper_helix();
     let model = ValidatedModel::new(&sw, 85).unwrap();
     let a = 0.05 * sw.d.sigma2;
@@ -366,6 +366,30 @@ fn a_stable_relative_equilibrium_is_proved_where_the_interval_predicts_orbits() 
         assert_eq!(cu.stable, Some(false), "{cu:?}");
     }
     assert!(certify_equilibrium(&model, &format!("{a:?}"), "0.3", &stable.q).is_err());
+    // the exclusion of equilibria fails where one was just proved
+    assert!(certify_no_equilibrium(&model, &format!("{a:?}"), &format!("{psi:?}")).is_err());
+}
+
+/// On the generic body (ι < π/4) the closing sentence predicts stable
+/// equilibria at ψ = π/4 ∈ [ι, π − ι]; it is proved that no relative
+/// equilibrium exists there. Planted: at ψ = π/2, inside the band, where
+/// equilibria exist, the exclusion fails.
+#[test]
+fn no_relative_equilibrium_is_proved_where_the_interval_predicts_one() {
+    let sw = magswim::swimmer::file::shipped("generic-body").unwrap();
+    assert!(sw.d.iota < std::f64::consts::FRAC_PI_4 && (std::f64::consts::FRAC_PI_4 - std::f64::consts::FRAC_PI_2).abs() > sw.d.iota);
+    let model = ValidatedModel::new(&sw, 85).unwrap();
+    let a = format!("{:?}", 0.05 * sw.d.sigma2);
+    let n = certify_no_equilibrium(&model, &a, &format!("{:?}", std::f64::consts::FRAC_PI_4)).unwrap();
+    assert!(n.cells >= 6);
+    // the non-rigorous search agrees: no equilibrium at π/4, some at π/2
+    let at = |psi: f64| {
+        let m = magswim::dynamics::Model::new(sw.d.p.clone(), magswim::dynamics::Params::new(0.05 * sw.d.sigma2, psi).unwrap());
+        magswim::fixed_points::all_equilibria(&m, &sw.d).len()
+    };
+    assert_eq!(at(std::f64::consts::FRAC_PI_4), 0);
+    assert!(at(std::f64::consts::FRAC_PI_2) > 0);
+    assert!(certify_no_equilibrium(&model, &a, &format!("{:?}", std::f64::consts::FRAC_PI_2)).is_err());
 }
 
 // ------------------------------------------------------ verify --certify

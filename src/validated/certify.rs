@@ -14,7 +14,10 @@
 //!   \[ι, π − ι\] predicts periodic motion and the integration finds an
 //!   equilibrium: a relative equilibrium proved there by the Krawczyk
 //!   operator on the equilibrium equations, with its stability
-//!   ([`certify_equilibrium`]).
+//!   ([`certify_equilibrium`]); where ι < π/4 the refuting points are where
+//!   \[ι, π − ι\] predicts stable equilibria and the motion is periodic: the
+//!   absence of any relative equilibrium is proved there
+//!   ([`certify_no_equilibrium`]).
 //! * `low-a/period-integral`, refuted where ψ > π/2 + ι: c = cos ψ < 0 and
 //!   k = sin ψ tan ι < |c| are enclosed, so the integrand 1/(c − k sin μ) is
 //!   negative for every μ and the integral is at most −2π/(|c| + k) < 0,
@@ -29,7 +32,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use rug::float::Round;
 
 use super::certificate::{ProvedVerdict, certify_period, formula_certificate, model_for};
-use super::equilibrium::certify_equilibrium;
+use super::equilibrium::{certify_equilibrium, certify_no_equilibrium};
 use super::interval::BMp;
 use super::model::{ValidatedModel, cos_ball, pi_ball, sin_ball};
 use crate::claims::engine::{Certificate, ClaimResult, PointResult, Verdict};
@@ -147,6 +150,24 @@ fn equilibrium_cert(sw: &Swimmer, model: &ValidatedModel, p: &PointResult) -> Ce
     plain("equilibrium", false, format!("no stable relative equilibrium proved at a = {a}, ψ = {psi}: {}", tried.join("; ")), a, psi)
 }
 
+/// `low-a/equilibrium-interval-iota` at a refuting point where the printed
+/// interval predicts stable equilibria: no relative equilibrium at all.
+fn no_equilibrium_cert(model: &ValidatedModel, a: f64, psi: f64) -> Certificate {
+    match certify_no_equilibrium(model, &dec(a), &dec(psi)) {
+        Ok(n) => plain(
+            "equilibrium",
+            true,
+            format!(
+                "no relative equilibrium exists at a = {a}, ψ = {psi} (ψ ∈ [ι, π − ι], where the claim predicts stable equilibria): |PB|² = a² and B·PB = a cos ψ have no common solution B on the sphere ({} cells, the smallest of half-width {:.1e})",
+                n.cells, n.smallest_cell
+            ),
+            a,
+            psi,
+        ),
+        Err(e) => plain("equilibrium", false, format!("the absence of equilibria at a = {a}, ψ = {psi} is not proved: {e}"), a, psi),
+    }
+}
+
 /// `low-a/period-integral`: the integral's sign against the printed
 /// positive right side.
 fn integral_sign_cert(model: &ValidatedModel, a: f64, psi: f64) -> Certificate {
@@ -246,13 +267,20 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
                 Some(match (pt, &model) {
                     (Some(p), Ok(m)) => equilibrium_cert(sw, m, p),
                     (Some(p), Err(e)) => plain("equilibrium", false, e.to_string(), p.a, p.psi),
-                    (None, _) => plain(
-                        "equilibrium",
-                        false,
-                        "not certified: the refuting points are where [ι, π − ι] predicts stable equilibria and periodic motion is observed (ι < π/4); refuting them needs a proof that no stable relative equilibrium exists there, which is not implemented".into(),
-                        f64::NAN,
-                        f64::NAN,
-                    ),
+                    (None, Ok(m)) => {
+                        // ι < π/4: refuting points where [ι, π − ι] predicts
+                        // stable equilibria and the motion is periodic
+                        let pt = c
+                            .points
+                            .iter()
+                            .filter(|p| p.verdict == Verdict::Refuted)
+                            .find(|p| p.psi >= iota && p.psi <= PI - iota && (p.psi - FRAC_PI_2).abs() > iota);
+                        match pt {
+                            Some(p) => no_equilibrium_cert(m, p.a, p.psi),
+                            None => plain("equilibrium", false, "no refuting point to certify".into(), f64::NAN, f64::NAN),
+                        }
+                    }
+                    (None, Err(e)) => plain("equilibrium", false, e.to_string(), f64::NAN, f64::NAN),
                 })
             }
             "low-a/period-integral" if refuted => {

@@ -217,3 +217,73 @@ fn stability(
         stable,
     }
 }
+
+/// A proof that (sysQ) has no relative equilibrium at (a, ψ).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct NoEquilibrium {
+    /// Mason number (decimal as given).
+    pub a: String,
+    /// Cone angle (decimal as given).
+    pub psi: String,
+    /// Cells of the six faces of the cube examined.
+    pub cells: usize,
+    /// Half-width of the smallest cell.
+    pub smallest_cell: f64,
+}
+
+/// Largest number of cells the exclusion examines.
+const MAX_EXCLUSION_CELLS: usize = 4_000_000;
+
+/// Proves that no relative equilibrium exists at (a, ψ).
+///
+/// An equilibrium Q gives e = Q e₃ and B = Q b, unit vectors with
+/// e·B = cos ψ and a e = P B; so |PB|² = a² and B·PB = a cos ψ. With
+/// B = v/|v| for v on the faces of the cube \[−1, 1\]³ (which cover every
+/// direction), the homogeneous forms G₁(v) = |Pv|² − a²|v|² and
+/// G₂(v) = v·Pv − a cos ψ |v|² would both vanish. Each face is bisected
+/// until, on every cell, the ball enclosure of G₁ or of G₂ excludes 0: then
+/// no B ∈ S² solves both equations, and there is no equilibrium. Fails when
+/// a cell below 10⁻¹⁰ cannot be excluded (an equilibrium, or a near
+/// tangency) or the cell budget is spent.
+pub fn certify_no_equilibrium(model: &ValidatedModel, a: &str, psi: &str) -> Result<NoEquilibrium, ProofError> {
+    let p = model.p_at::<f64>(53);
+    let ab = B64::parse_decimal(a, 53).ok_or_else(|| ProofError::Input(format!("a = {a:?} is not a decimal number")))?;
+    let pm = super::interval::BMp::parse_decimal(psi, model.prec).ok_or_else(|| ProofError::Input(format!("ψ = {psi:?} is not a decimal number")))?;
+    let cos = super::model::cos_ball(&pm).to_b64();
+    let a2 = ab.sqr();
+    let acos = ab.mul(&cos);
+    let mut stack: Vec<(usize, [f64; 2], f64)> = (0..6).map(|f| (f, [0.0, 0.0], 1.0)).collect();
+    let mut cells = 0usize;
+    let mut smallest = 1.0f64;
+    while let Some((face, c, h)) = stack.pop() {
+        cells += 1;
+        if cells > MAX_EXCLUSION_CELLS {
+            return Err(ProofError::NotContracting(format!("the exclusion of equilibria spent its {MAX_EXCLUSION_CELLS} cells")));
+        }
+        smallest = smallest.min(h);
+        let k = face / 2;
+        let mut v: [B64; 3] = std::array::from_fn(|_| B64::exact(0.0, 53));
+        v[k] = B64::exact(if face % 2 == 0 { 1.0 } else { -1.0 }, 53);
+        v[(k + 1) % 3] = B64::new(c[0], h);
+        v[(k + 2) % 3] = B64::new(c[1], h);
+        let pv: [B64; 3] = std::array::from_fn(|i| p[i][0].mul(&v[0]).add(&p[i][1].mul(&v[1])).add(&p[i][2].mul(&v[2])));
+        let vv = v[0].sqr().add(&v[1].sqr()).add(&v[2].sqr());
+        let g1 = pv[0].sqr().add(&pv[1].sqr()).add(&pv[2].sqr()).sub(&a2.mul(&vv));
+        let g2 = v[0].mul(&pv[0]).add(&v[1].mul(&pv[1])).add(&v[2].mul(&pv[2])).sub(&acos.mul(&vv));
+        let excluded = |g: &B64| g.is_positive() || g.is_negative();
+        if excluded(&g1) || excluded(&g2) {
+            continue;
+        }
+        if h < 1e-10 {
+            return Err(ProofError::NotContracting(format!(
+                "an equilibrium cannot be excluded near the direction of v = ({:.6}, {:.6}, {:.6})",
+                v[0].m, v[1].m, v[2].m
+            )));
+        }
+        let q = 0.5 * h;
+        for (dx, dy) in [(-q, -q), (-q, q), (q, -q), (q, q)] {
+            stack.push((face, [c[0] + dx, c[1] + dy], q));
+        }
+    }
+    Ok(NoEquilibrium { a: a.trim().into(), psi: psi.trim().into(), cells, smallest_cell: smallest })
+}
