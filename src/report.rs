@@ -98,7 +98,7 @@ pub fn verify_claims(
 
 /// "1 proved, 40 confirmed, …": every verdict that occurs, in a fixed order.
 pub fn counts(r: &VerifyReport) -> String {
-    let all = [Verdict::Proved, Verdict::Confirmed, Verdict::Refuted, Verdict::Inconclusive, Verdict::NotApplicable];
+    let all = [Verdict::Proved, Verdict::Confirmed, Verdict::Refuted, Verdict::Contradiction, Verdict::Inconclusive, Verdict::NotApplicable];
     let parts: Vec<String> = all
         .iter()
         .filter(|v| **v == Verdict::Confirmed || **v == Verdict::Refuted || r.count(**v) > 0)

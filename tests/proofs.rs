@@ -3,12 +3,17 @@
 //! `magswim::exact::swimmer`), and a planted error turning a proof into a
 //! refutation. The Markdown derivations name these tests.
 
+use rayon::prelude::*;
+
 use magswim::claims::engine::Verdict;
-use magswim::paper::small_psi;
 use magswim::exact::swimmer::generic;
 use magswim::exact::{Sym, Var};
+use magswim::linalg::Vec3;
+use magswim::paper::small_psi::{self, FirstOrder, SecondOrder};
+use magswim::paper::{high_a, low_a, model, so3};
 use magswim::proofs::check::Checker;
-use magswim::proofs::{ProofResult, STEPS, run_step};
+use magswim::proofs::{Formulas, ProofResult, STEPS, Step, run_step, run_step_with};
+use magswim::swimmer::Derived;
 
 /// The step's result, from the one parallel run of every step per process
 /// (`proofs::all`, the run `magswim verify` uses).
@@ -150,4 +155,318 @@ fn planted_errors_are_refuted() {
     c.zero("⟨−PB⋆⟩ − 2g⁽¹⁾", &avg.sub(&g1).0);
     let o = c.finish();
     assert!(!o.holds && o.counterexample.is_some(), "{o:?}");
+}
+
+// ------------------------------------------------------------ planted errors
+
+/// 1 + 10⁻³.
+fn k() -> Sym {
+    Sym::frac(1001, 1000)
+}
+
+fn neg_zeta(d: &Derived<Sym>) -> Derived<Sym> {
+    let mut d = d.clone();
+    d.zeta = -d.zeta.clone();
+    d
+}
+
+fn scale0(mut v: Vec3<Sym>, i: usize) -> Vec3<Sym> {
+    v.0[i] = v.0[i].clone() * &k();
+    v
+}
+
+fn negate(mut v: Vec3<Sym>, i: usize) -> Vec3<Sym> {
+    v.0[i] = -v.0[i].clone();
+    v
+}
+
+/// Copies of the paper's formulas with one function wrapped by a planted
+/// error: (what was planted, the formulas). Two per function: a factor
+/// 1 + 10⁻³ on one term and one sign flipped (the sign of ζ where the
+/// formula has one, invisible on the paper's helix, where ζ = π). Plants
+/// named "(full phase)" change the phase's ετ⁽¹⁾ only.
+fn plants(field: &str) -> Vec<(String, Formulas)> {
+    let mut out: Vec<(String, Formulas)> = Vec::new();
+    let mut add = |what: &str, set: &dyn Fn(&mut Formulas)| {
+        let mut f = Formulas::paper();
+        set(&mut f);
+        out.push((format!("{field}: {what}"), f));
+    };
+    match field {
+        "iota_zeta_components" => {
+            add("factor on sin ι sin ζ", &|f| {
+                f.iota_zeta_components = Box::new(|d| {
+                    let mut c = model::iota_zeta_components(d);
+                    c[1] = c[1].clone() * &k();
+                    c
+                })
+            });
+            add("sign of ζ", &|f| f.iota_zeta_components = Box::new(|d| model::iota_zeta_components(&neg_zeta(d))));
+        }
+        "pb1_formula" => {
+            add("factor on the β₀ term", &|f| f.pb1_formula = Box::new(|d, p, l| scale0(low_a::pb1_formula(d, p, l), 0)));
+            add("sign of ζ", &|f| f.pb1_formula = Box::new(|d, p, l| low_a::pb1_formula(&neg_zeta(d), p, l)));
+        }
+        "c_k" => {
+            add("factor on k", &|f| {
+                f.c_k = Box::new(|d, p| {
+                    let (c, kk) = low_a::c_k(d, p);
+                    (c, kk * &k())
+                })
+            });
+            add("sign of k", &|f| {
+                f.c_k = Box::new(|d, p| {
+                    let (c, kk) = low_a::c_k(d, p);
+                    (c, -kk)
+                })
+            });
+        }
+        "lambda_rate" => {
+            add("factor on c", &|f| f.lambda_rate = Box::new(|c, kk, z, l| low_a::lambda_rate(&(c.clone() * &k()), kk, z, l)));
+            add("sign of ζ", &|f| f.lambda_rate = Box::new(|c, kk, z, l| low_a::lambda_rate(c, kk, &-z.clone(), l)));
+        }
+        "b_star" => {
+            // (the β₀ component and the sign of T are invisible to P and to the average)
+            add("factor on one component", &|f| f.b_star = Box::new(|p, c, t| scale0(high_a::b_star(p, c, t), 1)));
+            add("sign of the cos ψ term", &|f| {
+                f.b_star = Box::new(|p, c, t| {
+                    let mut q = p.clone();
+                    q.cos_psi = -q.cos_psi.clone();
+                    high_a::b_star(&q, c, t)
+                })
+            });
+        }
+        "g1_printed" => {
+            add("factor on one component", &|f| f.g1_printed = Box::new(|m, p, c| scale0(high_a::g1_printed(m, p, c), 0)));
+            add("sign", &|f| f.g1_printed = Box::new(|m, p, c| high_a::g1_printed(m, p, c).neg()));
+        }
+        "u1_printed" => {
+            add("factor on one component", &|f| f.u1_printed = Box::new(|m, p, c, t| scale0(high_a::u1_printed(m, p, c, t), 0)));
+            add("sign of T", &|f| f.u1_printed = Box::new(|m, p, c, t| high_a::u1_printed(m, p, c, &-t.clone())));
+        }
+        "g2_printed" => {
+            add("factor on one component", &|f| f.g2_printed = Box::new(|m, p, c| scale0(high_a::g2_printed(m, p, c), 0)));
+            add("sign of one component", &|f| f.g2_printed = Box::new(|m, p, c| negate(high_a::g2_printed(m, p, c), 1)));
+        }
+        "g2_fasbetas_printed" => {
+            add("factor on one component", &|f| f.g2_fasbetas_printed = Box::new(|d, p| scale0(high_a::g2_fasbetas_printed(d, p), 0)));
+            add("sign of one component", &|f| f.g2_fasbetas_printed = Box::new(|d, p| negate(high_a::g2_fasbetas_printed(d, p), 1)));
+        }
+        "x_printed" => {
+            add("factor on one component", &|f| f.x_printed = Box::new(|d, p, c, g| scale0(high_a::x_printed(d, p, c, g), 1)));
+            add("sign", &|f| f.x_printed = Box::new(|d, p, c, g| high_a::x_printed(d, p, c, g).neg()));
+        }
+        "x_components_printed" => {
+            add("factor on x₁", &|f| {
+                f.x_components_printed = Box::new(|d, p, c, g| {
+                    let [a, b] = high_a::x_components_printed(d, p, c, g);
+                    [a * &k(), b]
+                })
+            });
+            add("sign of x₂", &|f| {
+                f.x_components_printed = Box::new(|d, p, c, g| {
+                    let [a, b] = high_a::x_components_printed(d, p, c, g);
+                    [a, -b]
+                })
+            });
+        }
+        "tau1_printed" => {
+            add("factor", &|f| f.tau1_printed = Box::new(|d, p| high_a::tau1_printed(d, p) * &k()));
+            add("sign", &|f| f.tau1_printed = Box::new(|d, p| -high_a::tau1_printed(d, p)));
+        }
+        "rhs_expansion" => {
+            add("factor on one component", &|f| {
+                f.rhs_expansion = Box::new(|m, es, e, vs, c, s, corr| {
+                    let mut r = small_psi::rhs_expansion(m, es, e, vs, c, s, corr);
+                    r[0] = scale0(r[0].clone(), 0);
+                    r
+                })
+            });
+            add("sign of the ε² term", &|f| f.rhs_expansion = Box::new(|m, es, e, vs, c, s, corr| small_psi::rhs_expansion(m, es, e, vs, c, s, !corr)));
+        }
+        "zeroth_sol" => {
+            add("factor on one component", &|f| {
+                f.zeroth_sol = Box::new(|d, t0, t1, e, vs, corr| {
+                    let mut r = small_psi::zeroth_sol(d, t0, t1, e, vs, corr);
+                    r[0] = scale0(r[0].clone(), 1);
+                    r
+                })
+            });
+            add("sign of τ⁽¹⁾", &|f| f.zeroth_sol = Box::new(|d, t0, t1, e, vs, corr| small_psi::zeroth_sol(d, t0, &-t1.clone(), e, vs, corr)));
+        }
+        "first_order_rhs" => {
+            add("factor on one component", &|f| f.first_order_rhs = Box::new(|d, u, c, s, vs, corr| scale0(small_psi::first_order_rhs(d, u, c, s, vs, corr), 1)));
+            add("sign (the printed ς)", &|f| f.first_order_rhs = Box::new(|d, u, c, s, vs, corr| small_psi::first_order_rhs(d, u, c, s, vs, !corr)));
+        }
+        "first_order" => {
+            add("factor on one term of U_c", &|f| {
+                f.first_order = Box::new(|d, a, vs| {
+                    let mut fo = FirstOrder::new(d, a, vs)?;
+                    fo.uc[0] = fo.uc[0].clone() * &k();
+                    Some(fo)
+                })
+            });
+            add("sign of one term of U_s", &|f| {
+                f.first_order = Box::new(|d, a, vs| {
+                    let mut fo = FirstOrder::new(d, a, vs)?;
+                    fo.us[1] = -fo.us[1].clone();
+                    Some(fo)
+                })
+            });
+        }
+        "tau_tilde" => {
+            add("factor on τ̃₁", &|f| {
+                f.tau_tilde = Box::new(|d, fo, corr| {
+                    let (a, b) = small_psi::tau_tilde(d, fo, corr);
+                    (a * &k(), b)
+                })
+            });
+            add("sign (the printed τ̃)", &|f| f.tau_tilde = Box::new(|d, fo, corr| small_psi::tau_tilde(d, fo, !corr)));
+        }
+        "second_order" => {
+            add("factor on one term of u₀", &|f| {
+                f.second_order = Box::new(|d, a, vs| {
+                    let mut so = SecondOrder::new(d, a, vs)?;
+                    so.u0[0] = so.u0[0].clone() * &k();
+                    Some(so)
+                })
+            });
+            add("sign of the drift", &|f| {
+                f.second_order = Box::new(|d, a, vs| {
+                    let mut so = SecondOrder::new(d, a, vs)?;
+                    so.drift = -so.drift.clone();
+                    Some(so)
+                })
+            });
+        }
+        "second_order_rhs_corrected" => {
+            add("factor on one component", &|f| {
+                f.second_order_rhs_corrected = Box::new(|d, u2, t1, c, s, vs| scale0(small_psi::second_order_rhs_corrected(d, u2, t1, c, s, vs), 1))
+            });
+            add("sign of τ⁽¹⁾", &|f| {
+                f.second_order_rhs_corrected = Box::new(|d, u2, t1, c, s, vs| small_psi::second_order_rhs_corrected(d, u2, &-t1.clone(), c, s, vs))
+            });
+        }
+        "second_order_angular_velocity" => {
+            add("factor on one component", &|f| {
+                f.second_order_angular_velocity = Box::new(|b0, u1, du1, du2, dt1, dt2, vs| scale0(small_psi::second_order_angular_velocity(b0, u1, du1, du2, dt1, dt2, vs), 1))
+            });
+            add("sign of τ̇⁽¹⁾", &|f| {
+                f.second_order_angular_velocity = Box::new(|b0, u1, du1, du2, dt1, dt2, vs| small_psi::second_order_angular_velocity(b0, u1, du1, du2, &-dt1.clone(), dt2, vs))
+            });
+        }
+        "det_identity_sides" => {
+            add("factor on the right side", &|f| {
+                f.det_identity_sides = Box::new(|d, a| {
+                    let (l, r) = small_psi::det_identity_sides(d, a);
+                    (l, r * &k())
+                })
+            });
+            add("sign of a⁴", &|f| {
+                f.det_identity_sides = Box::new(|d, a| {
+                    let (l, r) = small_psi::det_identity_sides(d, a);
+                    let a4 = a.clone() * a * a * a;
+                    (l, r - &(Sym::int(2) * &a4))
+                })
+            });
+        }
+        "m_inner" => {
+            add("factor on one component", &|f| f.m_inner = Box::new(|u1, u2, vs, e| scale0(small_psi::m_inner(u1, u2, vs, e), 0)));
+            add("sign of u₁⁽¹⁾", &|f| f.m_inner = Box::new(|u1, u2, vs, e| small_psi::m_inner(&[-u1[0].clone(), u1[1].clone()], u2, vs, e)));
+        }
+        "m_phase" => {
+            add("sign of the phase", &|f| f.m_phase = Box::new(|phi, e, t| -small_psi::m_phase(phi, e, t)));
+            add("factor on τ⁽¹⁾ (full phase)", &|f| f.m_phase = Box::new(|phi, e, t| small_psi::m_phase(phi, e, t.map(|x| x.clone() * &k()).as_ref())));
+            add("sign of τ⁽¹⁾ (full phase)", &|f| f.m_phase = Box::new(|phi, e, t| small_psi::m_phase(phi, e, t.map(|x| -x.clone()).as_ref())));
+        }
+        "m_first" => {
+            add("factor on one component", &|f| f.m_first = Box::new(|fo, phi, e| scale0(small_psi::m_first(fo, phi, e), 0)));
+            // (a reflection of the curve keeps its radius: the sign is flipped inside)
+            add("sign of u₂ inside", &|f| {
+                f.m_first = Box::new(|fo, phi, e| {
+                    let u = fo.u(phi);
+                    small_psi::rot3_t(phi, &small_psi::m_inner(&[u[0].clone(), -u[1].clone()], None, &fo.varsigma, e))
+                })
+            });
+        }
+        "centre" => {
+            add("factor on x", &|f| {
+                f.centre = Box::new(|d, a, e, corr| {
+                    let [x, y] = small_psi::centre(d, a, e, corr);
+                    [x * &k(), y]
+                })
+            });
+            add("sign of y", &|f| {
+                f.centre = Box::new(|d, a, e, corr| {
+                    let [x, y] = small_psi::centre(d, a, e, corr);
+                    [x, -y]
+                })
+            });
+        }
+        "radius" => {
+            add("factor", &|f| f.radius = Box::new(|d, a, vs, e, corr| small_psi::radius(d, a, vs, e, corr) * &k()));
+            add("the printed form", &|f| f.radius = Box::new(|d, a, vs, e, corr| small_psi::radius(d, a, vs, e, !corr)));
+        }
+        "field_in_magnetic_frame" => {
+            add("factor on the ε² term", &|f| {
+                f.field_in_magnetic_frame = Box::new(|e, vs, corr| {
+                    let mut b = small_psi::field_in_magnetic_frame(e, vs, corr);
+                    b[2] = b[2].clone() - &(vs.clone() * e * e * &Sym::frac(1, 2000));
+                    b
+                })
+            });
+            add("sign of the ε² term", &|f| f.field_in_magnetic_frame = Box::new(|e, vs, corr| small_psi::field_in_magnetic_frame(e, vs, !corr)));
+        }
+        "so3_expansion" => {
+            add("factor on one entry", &|f| {
+                f.so3_expansion = Box::new(|v, r0, u1, u2, e| {
+                    let mut m = so3::expansion(v, r0, u1, u2, e);
+                    m.0[0][1] = m.0[0][1].clone() * &k();
+                    m
+                })
+            });
+            add("sign of u⁽²⁾", &|f| f.so3_expansion = Box::new(|v, r0, u1, u2, e| so3::expansion(v, r0, u1, &u2.neg(), e)));
+        }
+        other => panic!("no planted errors for {other}"),
+    }
+    out
+}
+
+/// Every step is built from the claim's own function: for every proved
+/// step and every function it evaluates, each planted error (a factor
+/// 1 + 10⁻³ on one term, one sign flipped) refutes the step.
+#[test]
+fn every_step_refutes_planted_errors_in_its_functions() {
+    let jobs: Vec<(&'static Step, String, Formulas)> = STEPS
+        .iter()
+        .filter(|s| magswim::proofs::for_claim(s.claim).is_some_and(|r| r.verdict == Verdict::Proved))
+        .flat_map(|s| {
+            s.uses.iter().flat_map(move |u| {
+                plants(u).into_iter().filter(move |(w, _)| !(w.contains("(full phase)") && s.claim == "small-psi/magnetic-frame")).map(move |(w, f)| (s, w, f))
+            })
+        })
+        .collect();
+    let missed: Vec<String> = jobs
+        .par_iter()
+        .filter_map(|(s, what, f)| {
+            let r = run_step_with(s, f);
+            (r.verdict != Verdict::Refuted).then(|| format!("{} with {what}: {} {:?}", s.claim, r.verdict.name(), r.failure))
+        })
+        .collect();
+    eprintln!("{} planted errors in {} steps", jobs.len(), STEPS.len());
+    assert!(missed.is_empty(), "planted errors not refuted:\n{}", missed.join("\n"));
+}
+
+/// Every proved step evaluates at least one `paper::` function, except the
+/// frames of section 2.2, which are the generic swimmer's own construction.
+#[test]
+fn every_proved_step_names_the_functions_it_evaluates() {
+    for s in STEPS {
+        if s.claim != "swimmer/svd-frames" {
+            assert!(!s.uses.is_empty(), "{} evaluates no paper function", s.claim);
+        }
+        assert!(!s.hypotheses.is_empty(), "{} states no hypotheses", s.claim);
+        let r = magswim::proofs::for_claim(s.claim).unwrap();
+        assert!(r.evaluates.iter().all(|e| !e.ends_with('?')), "{}: {:?}", s.claim, r.evaluates);
+    }
 }

@@ -100,6 +100,9 @@ pub enum Verdict {
     /// Proved exactly, for every swimmer in the claim's domain (exact
     /// rational-function algebra, not a sample).
     Proved,
+    /// The exact proof and the measurement disagree (proved for every
+    /// swimmer, refuted by the numbers here): one of them is defective.
+    Contradiction,
 }
 
 impl Verdict {
@@ -111,6 +114,7 @@ impl Verdict {
             Verdict::Inconclusive => "inconclusive",
             Verdict::NotApplicable => "not-applicable",
             Verdict::Proved => "proved",
+            Verdict::Contradiction => "contradiction",
         }
     }
 }

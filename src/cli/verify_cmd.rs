@@ -87,5 +87,5 @@ pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
     if power && !matches!(format, Format::Json) {
         print!("{}", report::render_power(&rep));
     }
-    Ok(if strict && rep.count(Verdict::Refuted) > 0 { 1 } else { 0 })
+    Ok(if strict && rep.count(Verdict::Refuted) + rep.count(Verdict::Contradiction) > 0 { 1 } else { 0 })
 }

@@ -11,6 +11,7 @@
 //! here rounds.
 
 pub mod poly;
+pub mod stats;
 pub mod swimmer;
 pub mod sym;
 

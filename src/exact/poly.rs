@@ -12,16 +12,19 @@ use std::fmt;
 use rug::Rational;
 
 /// Number of variables.
-pub const NV: usize = 57;
+pub const NV: usize = 59;
 
 /// The variables. Angles (φ, ψ, θ) stand for themselves only as arguments of
 /// sin and cos; their cosines and sines are the variables cφ, sφ, … with the
-/// relation s² = 1 − c². ρ₁ … ρ₄ are square roots registered on the fly.
+/// relation s² = 1 − c². ρ₁ … ρ₄ are square roots registered on the fly. ζ
+/// and ι are angles too, whose cosines and sines are registered expressions
+/// (`sym::register_angle`), not variables.
 pub const VAR_NAMES: [&str; NV] = [
     "σ₁", "x", "y", "z", "a", "ε", "ς", "φ", "cφ", "sφ", "ψ", "cψ", "sψ", "p", "q", "r", "θ", "cθ", "sθ", "τ₁", "u₁", "u₂",
     "u₃", "v₁", "v₂", "v₃", "μ", "ρ₁", "ρ₂", "ρ₃", "ρ₄", "w", "P₀₀", "P₀₁", "P₀₂", "P₁₀", "P₁₁", "P₁₂", "P₂₀", "P₂₁", "P₂₂",
     "c₁₁", "c₁₂", "c₁₃", "c₂₁", "c₂₂", "c₂₃", "c₃₁", "c₃₂", "c₃₃", "u̇₁⁽¹⁾", "u̇₂⁽¹⁾", "u̇₁⁽²⁾", "u̇₂⁽²⁾", "τ̇⁽¹⁾", "τ⁽²⁾",
     "τ̇⁽²⁾",
+    "ζ", "ι",
 ];
 
 /// The symbols of the second order of section 5: u̇⁽¹⁾ (2), u̇⁽²⁾ (2), τ̇⁽¹⁾,
@@ -75,6 +78,10 @@ impl Var {
     pub const MU: Var = Var(26);
     pub const RHO1: Var = Var(27);
     pub const W: Var = Var(31);
+    /// The angle ζ of section 2.2 (only inside sin and cos).
+    pub const ZETA: Var = Var(57);
+    /// The angle ι of section 2.2 (only inside sin and cos).
+    pub const IOTA: Var = Var(58);
     /// The printable name.
     pub fn name(self) -> &'static str {
         VAR_NAMES[self.0 as usize]
@@ -87,10 +94,14 @@ pub type Mono = [u8; NV];
 /// The monomial 1.
 pub const ONE_MONO: Mono = [0; NV];
 
+/// The product of two monomials. An exponent above 255 does not fit a
+/// [`Mono`]: that is an error of the computation (it would otherwise be a
+/// wrong polynomial), raised as a panic with its reason, which a proof step
+/// reports as not completed (`proofs::run_step`).
 fn mono_mul(a: &Mono, b: &Mono) -> Mono {
     let mut m = *a;
-    for (x, y) in m.iter_mut().zip(b) {
-        *x = x.saturating_add(*y);
+    for (i, (x, y)) in m.iter_mut().zip(b).enumerate() {
+        *x = x.checked_add(*y).unwrap_or_else(|| panic!("exponent overflow: {} to a power above 255 in one monomial", VAR_NAMES[i]));
     }
     m
 }
@@ -273,7 +284,7 @@ impl Poly {
             }
         }
         let p = Poly::from_terms(acc.into_iter().collect());
-        super::sym::note_size(&p);
+        super::stats::note(p.len(), p.degree());
         p
     }
     /// selfᵏ.

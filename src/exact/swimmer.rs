@@ -13,17 +13,21 @@
 //! is then an identity for every swimmer: the parametrisation reaches every
 //! swimmer whose H is not a half-turn, and both sides are continuous.
 //!
-//! cos ι = β₀·η₀ = H₀₀, sin ι sin ζ = H₁₀, −sin ι cos ζ = H₂₀ (section 2.2);
-//! sin ι = √(1 − H₀₀²) is a registered square root; ι and ζ themselves have
-//! no exact value (a formula that needs them fails, it is not guessed).
+//! cos ι = β₀·η₀ = H₀₀, sin ι sin ζ = H₁₀, −sin ι cos ζ = H₂₀ (section 2.2,
+//! by `swimmer::derived::iota_zeta_parts`, the function the numeric swimmer
+//! uses); sin ι = √(H₁₀² + H₂₀²) is a registered square root, and ι, ζ are
+//! registered angles (`sym::register_angle`) with cos ι, sin ι and
+//! cos ζ = −H₂₀/sin ι, sin ζ = H₁₀/sin ι, so that every formula written
+//! with sin, cos of ι, ζ and of integer combinations with φ, ψ runs exactly.
+//! ζ needs sin ι ≠ 0 (η₀ ≠ β₀), a hypothesis of every step that uses it.
 
 use rug::Rational;
 
 use super::poly::Var;
-use super::sym::Sym;
+use super::sym::{Sym, register_angle};
 use crate::dynamics::Params;
 use crate::linalg::{Mat2, Mat3, Vec3};
-use crate::real::Real;
+use crate::swimmer::derived::iota_zeta_parts;
 use crate::swimmer::{Derived, MatrixKind};
 
 fn v(x: Var) -> Sym {
@@ -65,7 +69,7 @@ pub fn sigma2() -> Sym {
 }
 
 /// The generic swimmer's derived data, with the same fields and conventions
-/// as [`Derived`] (`iota` and `zeta` have no exact value and are poisoned).
+/// as [`Derived`] (`iota` and `zeta` are the registered angles ι, ζ).
 pub fn generic() -> Derived<Sym> {
     let h = eta_frame();
     let s1 = v(Var::SIGMA1);
@@ -80,8 +84,11 @@ pub fn generic() -> Derived<Sym> {
         let c0 = Vec3([v(Var::MU), c1.0[0].clone(), c2.0[0].clone()]);
         Mat3::from_cols(&c0, &c1, &c2)
     };
-    let cos_iota = h.0[0][0].clone();
-    let sin_iota = (Sym::int(1) - &(cos_iota.clone() * &cos_iota)).sqrt();
+    let parts = iota_zeta_parts(&beta, &eta[0]);
+    let (cos_iota, sin_iota) = (parts.cos_iota.clone(), parts.sin_iota.clone());
+    register_angle(Var::IOTA, cos_iota.clone(), sin_iota.clone());
+    let inv = Sym::int(1) / &sin_iota;
+    register_angle(Var::ZETA, parts.sin_iota_cos_zeta * &inv, parts.sin_iota_sin_zeta * &inv);
     let bp = |i: usize, j: usize| beta[i].dot(&p.mul_vec(&beta[j]));
     let a_matrix = Mat2([[-bp(1, 2), bp(1, 1)], [-bp(2, 2), bp(2, 1)]]);
     Derived {
@@ -97,8 +104,8 @@ pub fn generic() -> Derived<Sym> {
         eta,
         cos_iota,
         sin_iota,
-        iota: Sym::poisoned("ι itself (only cos ι, sin ι are exact)"),
-        zeta: Sym::poisoned("ζ itself (only sin ι sin ζ, sin ι cos ζ are exact)"),
+        iota: v(Var::IOTA),
+        zeta: v(Var::ZETA),
         a_matrix,
     }
 }
@@ -106,6 +113,11 @@ pub fn generic() -> Derived<Sym> {
 /// (a, ψ) as symbols: a, ψ, sin ψ = sψ, cos ψ = cψ (sψ² = 1 − cψ²).
 pub fn params() -> Params<Sym> {
     Params { a: v(Var::A), psi: v(Var::PSI), sin_psi: v(Var::S_PSI), cos_psi: v(Var::C_PSI) }
+}
+
+/// σ₂ of the generic swimmer at a rational point (`None` where undefined).
+pub fn sigma2_at(pt: &[Rational; super::poly::NV]) -> Option<Rational> {
+    sigma2().eval(pt)
 }
 
 /// A rational swimmer from a rational point (σ₁, x, y, z, μ): its M₂₂ (m = e₁

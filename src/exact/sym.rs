@@ -2,19 +2,30 @@
 //! as a product of powers of normalised factors, modulo the relations
 //! ς² = 1, s² = 1 − c² (for each angle) and ρ² = radicand (square roots
 //! registered on the fly). [`Sym`] implements [`Real`], so every formula of
-//! `src/claims/` that is generic over the scalar runs on symbols unchanged:
+//! `src/paper/` that is generic over the scalar runs on symbols unchanged:
 //! an identity is proved when the numerator of the difference reduces to 0.
 //!
-//! What has no exact value (π, exp, atan2, comparisons of non-constants, sin
-//! of anything but an integer multiple of an angle variable) gives a
-//! *poisoned* value carrying the reason; a proof that meets one fails with
-//! that reason instead of guessing.
+//! sin and cos are exact of an integer combination of angles: the angle
+//! variables φ, ψ, θ (whose cosines and sines are variables) and the angles
+//! registered with [`register_angle`] (whose cosine and sine are given
+//! expressions, such as ζ of the generic swimmer); [`Sym::trig_series`] adds
+//! a small phase, as a Taylor polynomial exact to a stated order. What has
+//! no exact value (π, exp, atan2, sin of anything else) gives a *poisoned*
+//! value carrying the reason; a proof that meets one fails with that reason
+//! instead of guessing. An ordering (`<`, `>`) of two symbols that are not
+//! constants has no answer and panics with that message (a step reports it
+//! as not completed), instead of being silently false.
 //!
 //! The reduction is sound: it only replaces a power by an equal expression.
 //! It is also complete for the fixed relations (their leading monomials
 //! ς², sφ², sψ², sθ², ρ² are pairwise coprime, so they form a Gröbner basis),
 //! which is why a nonzero remainder is reported with a counterexample point,
 //! never taken as a refutation by itself.
+//!
+//! Derivatives, coefficients and truncations see the registered roots: the
+//! derivative of ρ is (d radicand)/(2ρ), and a coefficient, truncation or
+//! average in a variable that a radicand depends on has no exact form here
+//! (`None` or poisoned), since ρ is not a polynomial in it.
 
 use std::cell::RefCell;
 use std::fmt;
@@ -24,76 +35,65 @@ use std::sync::Arc;
 use rug::Rational;
 
 use super::poly::{Mono, NV, ONE_MONO, Poly, Var};
-use crate::real::Real;
+pub use super::stats::{Sizes, restore_sizes, sizes};
+
+mod real_impl;
+mod trig;
+#[cfg(test)]
+mod tests;
+
+pub use real_impl::parse_decimal_exact;
+pub use trig::register_angle;
 
 /// The angle variables: (angle, cosine, sine).
 pub const ANGLES: [(Var, Var, Var); 3] =
     [(Var::PHI, Var::C_PHI, Var::S_PHI), (Var::PSI, Var::C_PSI, Var::S_PSI), (Var::THETA, Var::C_THETA, Var::S_THETA)];
 
 /// Slots for registered square roots.
-const ROOT_VARS: [Var; 4] = [Var(27), Var(28), Var(29), Var(30)];
+pub const ROOT_VARS: [Var; 4] = [Var(27), Var(28), Var(29), Var(30)];
 
 #[derive(Default)]
 struct Ctx {
     /// (radicand, root variable, relation ρ² = polynomial).
     roots: Vec<(Sym, Var, Poly)>,
+    /// Registered angles: (angle variable, cos, sin).
+    angles: Vec<(Var, Sym, Sym)>,
     /// The relations in force (fixed ones and the roots'), cached.
     rels: Option<Vec<(Var, Poly)>>,
-    max_terms: usize,
-    max_degree: u32,
 }
 
 thread_local! {
     static CTX: RefCell<Ctx> = RefCell::new(Ctx::default());
 }
 
-/// Size statistics of one computation: the largest polynomial produced.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
-pub struct Sizes {
-    /// Most terms of any product.
-    pub max_terms: usize,
-    /// Highest total degree of any product.
-    pub max_degree: u32,
-}
-
-/// Starts a fresh context on this thread (no roots, statistics zeroed).
+/// Starts a fresh context on this thread (no roots, no registered angles,
+/// statistics zeroed).
 pub fn reset() {
     CTX.with(|c| *c.borrow_mut() = Ctx::default());
-}
-
-/// The statistics since the last [`reset`].
-pub fn sizes() -> Sizes {
-    CTX.with(|c| {
-        let c = c.borrow();
-        Sizes { max_terms: c.max_terms, max_degree: c.max_degree }
-    })
-}
-
-/// Puts back statistics saved by [`sizes`] (for side computations that
-/// should not count, such as building counterexample points).
-pub fn restore_sizes(s: Sizes) {
-    CTX.with(|c| {
-        let mut c = c.borrow_mut();
-        c.max_terms = s.max_terms;
-        c.max_degree = s.max_degree;
-    });
-}
-
-/// Records the size of a product.
-pub(crate) fn note_size(p: &Poly) {
-    CTX.with(|c| {
-        if let Ok(mut c) = c.try_borrow_mut() {
-            c.max_terms = c.max_terms.max(p.len());
-            if !p.is_empty() {
-                c.max_degree = c.max_degree.max(p.degree());
-            }
-        }
-    });
+    super::stats::reset();
 }
 
 /// The registered square roots: (root variable, radicand as text).
 pub fn roots() -> Vec<(Var, String)> {
     CTX.with(|c| c.borrow().roots.iter().map(|(s, v, _)| (*v, s.to_string())).collect())
+}
+
+/// The registered roots: (root variable, relation ρ² = polynomial), in
+/// registration order (a relation mentions earlier roots only).
+pub fn root_relations() -> Vec<(Var, Poly)> {
+    CTX.with(|c| c.borrow().roots.iter().map(|(_, v, p)| (*v, p.clone())).collect())
+}
+
+/// The root variables whose radicand depends on `v` (directly or through
+/// an earlier root).
+fn roots_depending_on(v: Var) -> Vec<Var> {
+    let mut out: Vec<Var> = Vec::new();
+    for (r, rel) in root_relations() {
+        if rel.contains(v) || out.iter().any(|x| rel.contains(*x)) {
+            out.push(r);
+        }
+    }
+    out
 }
 
 fn relations() -> Vec<(Var, Poly)> {
@@ -349,8 +349,26 @@ impl Sym {
         out
     }
     /// The derivative along the derivation that sends each listed variable
-    /// to the given value (all others to 0), by the quotient rule.
+    /// to the given value (all others to 0), by the quotient rule. A
+    /// registered root ρ whose radicand r the derivation does not kill is
+    /// sent to (dr)/(2ρ).
     pub fn derive(&self, rules: &[(Var, Sym)]) -> Sym {
+        if self.bad.is_some() {
+            return self.clone();
+        }
+        let mut all: Vec<(Var, Sym)> = rules.to_vec();
+        for (r, rel) in root_relations() {
+            if all.iter().any(|(v, _)| rel.contains(*v)) {
+                let dr = Sym::poly(rel).derive_plain(&all);
+                if !dr.is_zero() {
+                    let two_rho = Sym::var(r).mul_sym(&Sym::int(2));
+                    all.push((r, dr.mul_sym(&two_rho.recip())));
+                }
+            }
+        }
+        self.derive_plain(&all)
+    }
+    fn derive_plain(&self, rules: &[(Var, Sym)]) -> Sym {
         if self.bad.is_some() {
             return self.clone();
         }
@@ -381,6 +399,11 @@ impl Sym {
         }
         out
     }
+    /// Whether the value depends on `v` through a registered root (whose
+    /// radicand contains `v`): it is then not a polynomial in `v`.
+    pub fn has_root_in(&self, v: Var) -> bool {
+        roots_depending_on(v).into_iter().any(|r| self.contains(r))
+    }
     fn sub_sym(&self, o: &Sym) -> Sym {
         self.add_sym(&o.neg_sym())
     }
@@ -399,7 +422,7 @@ impl Sym {
         if self.bad.is_some() {
             return Some(self.clone());
         }
-        if self.den.iter().any(|(f, _)| f.contains(c) || f.contains(s)) {
+        if self.den.iter().any(|(f, _)| f.contains(c) || f.contains(s)) || self.has_root_in(c) || self.has_root_in(s) {
             return None;
         }
         let (ci, si) = (c.0 as usize, s.0 as usize);
@@ -424,18 +447,23 @@ impl Sym {
         }
         Some(Sym { num: Poly::from_terms(t), den: self.den.clone(), bad: None }.clean())
     }
-    /// The coefficient of vᵏ, for a denominator free of v.
+    /// The coefficient of vᵏ, for a denominator free of v and no root whose
+    /// radicand contains v.
     pub fn coeff(&self, v: Var, k: u8) -> Option<Sym> {
-        if self.den.iter().any(|(f, _)| f.contains(v)) {
+        if self.den.iter().any(|(f, _)| f.contains(v)) || self.has_root_in(v) {
             return None;
         }
         Some(Sym { num: self.num.coeff_of(v, k), den: self.den.clone(), bad: self.bad.clone() }.clean())
     }
     /// Drops the terms of degree > k in v (a truncated power series in v;
-    /// unchanged when a denominator depends on v).
+    /// unchanged when a denominator depends on v; poisoned when a root's
+    /// radicand does, since ρ is then no polynomial in v).
     pub fn truncate(&self, v: Var, k: u8) -> Sym {
         if self.bad.is_some() || self.den.iter().any(|(f, _)| f.contains(v)) {
             return self.clone();
+        }
+        if self.has_root_in(v) {
+            return Sym::poisoned(&format!("a truncation in {} of a square root that depends on it", v.name()));
         }
         let i = v.0 as usize;
         let t: Vec<_> = self.num.terms().iter().filter(|(m, _)| m[i] <= k).cloned().collect();
@@ -504,12 +532,27 @@ impl PartialEq for Sym {
     }
 }
 
-impl PartialOrd for Sym {
-    fn partial_cmp(&self, o: &Sym) -> Option<std::cmp::Ordering> {
+impl Sym {
+    /// The order of two values when both are constants (or equal); `None`
+    /// otherwise.
+    pub fn try_cmp(&self, o: &Sym) -> Option<std::cmp::Ordering> {
         match (self.as_constant(), o.as_constant()) {
             (Some(a), Some(b)) => a.partial_cmp(&b),
             _ if self == o => Some(std::cmp::Ordering::Equal),
             _ => None,
+        }
+    }
+}
+
+/// Constants compare as rationals; two symbols that are not constants have
+/// no order here, and comparing them panics with that message (`<` would
+/// otherwise be silently false). Code that can meet symbols uses
+/// [`Sym::try_cmp`].
+impl PartialOrd for Sym {
+    fn partial_cmp(&self, o: &Sym) -> Option<std::cmp::Ordering> {
+        match self.try_cmp(o) {
+            Some(x) => Some(x),
+            None => panic!("comparison of symbols without an order: {self} against {o}"),
         }
     }
 }
@@ -548,218 +591,6 @@ impl Neg for Sym {
     }
 }
 
-/// cos kθ and sin kθ as polynomials in (c, s), reduced.
-fn multiple_angle(k: i64, c: Var, s: Var) -> (Sym, Sym) {
-    let (cv, sv) = (Sym::var(c), Sym::var(s));
-    let (mut ck, mut sk) = (Sym::int(1), Sym::int(0));
-    for _ in 0..k.unsigned_abs() {
-        let nc = ck.clone() * &cv - &(sk.clone() * &sv);
-        let ns = sk * &cv + &(ck * &sv);
-        ck = nc;
-        sk = ns;
-    }
-    if k < 0 { (ck, -sk) } else { (ck, sk) }
-}
-
-impl Sym {
-    fn trig(&self) -> Result<(Sym, Sym), Sym> {
-        if self.bad.is_some() {
-            return Err(self.clone());
-        }
-        if self.num.is_zero() {
-            return Ok((Sym::int(1), Sym::int(0)));
-        }
-        if self.den.is_empty()
-            && let Some((v, k)) = self.num.as_int_multiple_of_var()
-            && let Some((_, c, s)) = ANGLES.iter().find(|(a, _, _)| *a == v)
-        {
-            return Ok(multiple_angle(k, *c, *s));
-        }
-        Err(Sym::poisoned(&format!("sin/cos of {self}, which is not an integer multiple of an angle variable")))
-    }
-    fn sqrt_sym(&self) -> Sym {
-        if self.bad.is_some() {
-            return self.clone();
-        }
-        if self.num.is_zero() {
-            return Sym::int(0);
-        }
-        if let Some(c) = self.as_constant()
-            && c > 0
-        {
-            let (n, d) = (c.numer().clone(), c.denom().clone());
-            if n.is_perfect_square() && d.is_perfect_square() {
-                return Sym::rat(Rational::from((n.sqrt(), d.sqrt())));
-            }
-        }
-        let found = CTX.with(|c| c.borrow().roots.iter().find(|(r, _, _)| r == self).map(|(_, v, _)| *v));
-        let v = match found {
-            Some(v) => v,
-            None => {
-                let n = CTX.with(|c| c.borrow().roots.len());
-                let Some(&v) = ROOT_VARS.get(n) else {
-                    return Sym::poisoned("more than four square roots in one computation");
-                };
-                let rel = reduce(&self.num.mul(&self.den_poly()));
-                CTX.with(|c| {
-                    let mut c = c.borrow_mut();
-                    c.roots.push((self.clone(), v, rel));
-                    c.rels = None;
-                });
-                v
-            }
-        };
-        Sym { num: Poly::var(v), den: self.den.clone(), bad: None }
-    }
-}
-
-fn parse_decimal_exact(s: &str) -> Option<Rational> {
-    let s = s.trim();
-    let (mant, exp) = match s.find(['e', 'E']) {
-        Some(i) => (&s[..i], s[i + 1..].parse::<i32>().ok()?),
-        None => (s, 0),
-    };
-    let (neg, mant) = match mant.strip_prefix('-') {
-        Some(m) => (true, m),
-        None => (false, mant.strip_prefix('+').unwrap_or(mant)),
-    };
-    let (ip, fp) = mant.split_once('.').unwrap_or((mant, ""));
-    if ip.is_empty() && fp.is_empty() || !ip.chars().chain(fp.chars()).all(|c| c.is_ascii_digit()) {
-        return None;
-    }
-    let digits: rug::Integer = format!("0{ip}{fp}").parse().ok()?;
-    let e = exp - fp.len() as i32;
-    let mut r = Rational::from(digits);
-    if e >= 0 {
-        r *= Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, e as u32)));
-    } else {
-        r /= Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, (-e) as u32)));
-    }
-    Some(if neg { -r } else { r })
-}
-
-impl Real for Sym {
-    fn prec(&self) -> u32 {
-        0
-    }
-    fn from_f64(x: f64, _prec: u32) -> Self {
-        match Rational::from_f64(x) {
-            Some(r) => Sym::rat(r),
-            None => Sym::poisoned("a non-finite number"),
-        }
-    }
-    fn from_i64(n: i64, _prec: u32) -> Self {
-        Sym::int(n)
-    }
-    fn parse_decimal(s: &str, _prec: u32) -> Option<Self> {
-        parse_decimal_exact(s).map(Sym::rat)
-    }
-    fn pi(_prec: u32) -> Self {
-        Sym::poisoned("π")
-    }
-    fn epsilon(_prec: u32) -> Self {
-        Sym::int(0)
-    }
-    fn to_f64(&self) -> f64 {
-        self.as_constant().map(|c| c.to_f64()).unwrap_or(f64::NAN)
-    }
-    fn to_decimal(&self, _digits: usize) -> String {
-        self.to_string()
-    }
-    fn sqrt(&self) -> Self {
-        self.sqrt_sym()
-    }
-    fn sin(&self) -> Self {
-        match self.trig() {
-            Ok((_, s)) => s,
-            Err(p) => p,
-        }
-    }
-    fn cos(&self) -> Self {
-        match self.trig() {
-            Ok((c, _)) => c,
-            Err(p) => p,
-        }
-    }
-    fn acos(&self) -> Self {
-        Sym::poisoned("acos")
-    }
-    fn asin(&self) -> Self {
-        Sym::poisoned("asin")
-    }
-    fn atan2(&self, _x: &Self) -> Self {
-        Sym::poisoned("atan2")
-    }
-    fn exp(&self) -> Self {
-        Sym::poisoned("exp")
-    }
-    fn ln(&self) -> Self {
-        Sym::poisoned("ln")
-    }
-    fn abs(&self) -> Self {
-        match self.as_constant() {
-            Some(c) => Sym::rat(c.abs()),
-            None => Sym::poisoned("|·| of a non-constant"),
-        }
-    }
-    fn powi(&self, n: i32) -> Self {
-        self.pow(n)
-    }
-    fn is_finite(&self) -> bool {
-        self.bad.is_none()
-    }
-    fn add_mul(&mut self, a: &Self, b: &Self) {
-        *self = self.add_sym(&a.mul_sym(b));
-    }
-    fn sub_mul(&mut self, a: &Self, b: &Self) {
-        *self = self.sub_sym(&a.mul_sym(b));
-    }
-    fn set_mul_sub_mul(&mut self, a: &Self, b: &Self, c: &Self, d: &Self) {
-        *self = a.mul_sym(b).sub_sym(&c.mul_sym(d));
-    }
-    fn set(&mut self, other: &Self) {
-        *self = other.clone();
-    }
-    fn set_f64(&mut self, x: f64) {
-        *self = Sym::from_f64(x, 0);
-    }
-    fn div_u32(&mut self, n: u32) {
-        *self = self.mul_sym(&Sym::rat(Rational::from((1, n))));
-    }
-    fn mul_i32(&mut self, n: i32) {
-        *self = self.mul_sym(&Sym::int(i64::from(n)));
-    }
-    fn max_of(self, other: Self) -> Self {
-        match self.partial_cmp(&other) {
-            Some(std::cmp::Ordering::Less) => other,
-            Some(_) => self,
-            None => Sym::poisoned("max of non-constants"),
-        }
-    }
-    fn min_of(self, other: Self) -> Self {
-        match self.partial_cmp(&other) {
-            Some(std::cmp::Ordering::Greater) => other,
-            Some(_) => self,
-            None => Sym::poisoned("min of non-constants"),
-        }
-    }
-    /// ±1 for a constant; ±ς for ±cos ψ (ς = sign cos ψ is the variable ς
-    /// with ς² = 1); poisoned otherwise.
-    fn signum_like(&self) -> Self {
-        if let Some(c) = self.as_constant() {
-            return Sym::int(if c < 0 { -1 } else { 1 });
-        }
-        let cpsi = Sym::var(Var::C_PSI);
-        if *self == cpsi {
-            return Sym::var(Var::VARSIGMA);
-        }
-        if *self == -cpsi {
-            return -Sym::var(Var::VARSIGMA);
-        }
-        Sym::poisoned("the sign of a non-constant")
-    }
-}
-
 /// A rational point with every relation satisfied: ς = `vs`, each (c, s) on
 /// the unit circle from tᵢ by c = (1 − t²)/(1 + t²), s = 2t/(1 + t²), the
 /// angle variables at 0 (they only appear inside sin and cos), and the other
@@ -782,82 +613,3 @@ pub fn rational_point(values: &[(Var, Rational)], vs: i64, ts: [Rational; 3]) ->
 /// The monomial 1 (re-export for callers that build terms).
 pub const ONE: Mono = ONE_MONO;
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::real::Real;
-
-    fn v(x: Var) -> Sym {
-        Sym::var(x)
-    }
-
-    #[test]
-    fn fractions_cancel_and_combine() {
-        reset();
-        let x = v(Var::X);
-        let y = v(Var::Y);
-        // 1/x + 1/y − (x + y)/(xy) = 0
-        let e = Sym::int(1) / &x + &(Sym::int(1) / &y) - &((x.clone() + &y) / &(x.clone() * &y));
-        assert!(e.is_zero(), "{e}");
-        // 1/(1+x²) − 1/(1+x²) with the factor built twice
-        let f = Sym::int(1) / &(Sym::int(1) + &(x.clone() * &x));
-        let twice = Sym::int(2) + &(x.clone() * &x * &Sym::int(2));
-        assert!((f.clone() - &(Sym::int(2) / &twice)).is_zero());
-        assert!(!(f + &Sym::int(1)).is_zero());
-    }
-
-    #[test]
-    fn relations_reduce() {
-        reset();
-        let c = v(Var::C_PHI);
-        let s = v(Var::S_PHI);
-        assert!((c.clone() * &c + &(s.clone() * &s) - &Sym::int(1)).is_zero());
-        let vs = v(Var::VARSIGMA);
-        assert!((vs.clone() * &vs - &Sym::int(1)).is_zero());
-        // cos 2φ = 2c² − 1, sin 3φ = 3s − 4s³
-        let phi = v(Var::PHI);
-        let two = Sym::int(2) * &phi;
-        assert!((two.cos() - &(Sym::int(2) * &c * &c - &Sym::int(1))).is_zero());
-        let s3 = (Sym::int(3) * &phi).sin();
-        assert!((s3 - &(Sym::int(3) * &s - &(Sym::int(4) * &s * &s * &s))).is_zero());
-        // sin of a non-angle is poisoned, not a guess
-        assert!((phi.clone() + &Sym::int(1)).sin().poison().is_some());
-    }
-
-    #[test]
-    fn averages_and_derivatives() {
-        reset();
-        let c = v(Var::C_PHI);
-        let s = v(Var::S_PHI);
-        let avg = |e: &Sym| e.average(Var::C_PHI, Var::S_PHI).unwrap();
-        assert_eq!(avg(&(c.clone() * &c)), Sym::frac(1, 2));
-        assert_eq!(avg(&(c.clone() * &s)), Sym::int(0));
-        assert_eq!(avg(&c.pow(4)), Sym::frac(3, 8));
-        assert_eq!(avg(&(s.clone() * &s * &c * &c)), Sym::frac(1, 8));
-        let d = [(Var::C_PHI, -s.clone()), (Var::S_PHI, c.clone())];
-        assert_eq!((s.clone() * &c).derive(&d), c.clone() * &c - &(s.clone() * &s));
-        // quotient rule: d/dx (1/x) = −1/x²
-        let x = v(Var::X);
-        let q = (Sym::int(1) / &x).derive(&[(Var::X, Sym::int(1))]);
-        assert_eq!(q, -(Sym::int(1) / &(x.clone() * &x)));
-    }
-
-    #[test]
-    fn square_roots_are_variables_with_their_relation() {
-        reset();
-        let x = v(Var::X);
-        let r = (Sym::int(1) + &(x.clone() * &x)).sqrt();
-        assert!((r.clone() * &r - &(Sym::int(1) + &(x.clone() * &x))).is_zero());
-        let q = (Sym::int(1) / &(Sym::int(2) + &x)).sqrt();
-        assert!((q.clone() * &q * &(Sym::int(2) + &x) - &Sym::int(1)).is_zero());
-        assert_eq!(Sym::frac(9, 4).sqrt(), Sym::frac(3, 2));
-        assert_eq!(roots().len(), 2);
-    }
-
-    #[test]
-    fn decimals_are_exact() {
-        assert_eq!(parse_decimal_exact("0.1"), Some(Rational::from((1, 10))));
-        assert_eq!(parse_decimal_exact("-1.25e2"), Some(Rational::from(-125)));
-        assert_eq!(parse_decimal_exact("x"), None);
-    }
-}

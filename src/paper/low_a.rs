@@ -16,6 +16,12 @@ pub fn c_k<R: Real>(d: &Derived<R>, p: &Params<R>) -> (R, R) {
     (p.cos_psi.clone(), p.sin_psi.clone() * &tan_iota)
 }
 
+/// The right side of (dTlambda), dλ/dT = c − k sin(λ − ζ), with (c, k) of
+/// [`c_k`]; [`lambda_solution`] is its exact solution.
+pub fn lambda_rate<R: Real>(c: &R, k: &R, zeta: &R, lambda: &R) -> R {
+    c.clone() - &(k.clone() * &(lambda.clone() - zeta).sin())
+}
+
 /// The period of (periodlowa) as printed: 2π cos ι / (a √(cos(ι+ψ) cos(ι−ψ))).
 pub fn period_formula<R: Real>(d: &Derived<R>, p: &Params<R>) -> R {
     let two_pi = R::pi(p.prec()) * &p.a.like(2.0);

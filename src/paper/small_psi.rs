@@ -222,20 +222,47 @@ impl<R: Real> SecondOrder<R> {
 
 /// R₃ᵀ(θ) x.
 pub fn rot3_t<R: Real>(theta: &R, x: &Vec3<R>) -> Vec3<R> {
-    let (s, c) = (theta.sin(), theta.cos());
+    rot3_t_cs(&theta.cos(), &theta.sin(), x)
+}
+
+/// R₃ᵀ(θ) x from c = cos θ, s = sin θ.
+pub fn rot3_t_cs<R: Real>(c: &R, s: &R, x: &Vec3<R>) -> Vec3<R> {
     let [x0, x1, x2] = &x.0;
     let mut y0 = c.clone() * x0;
-    y0.add_mul(&s, x1);
-    let mut y1 = c * x1;
-    y1.sub_mul(&s, x0);
+    y0.add_mul(s, x1);
+    let mut y1 = c.clone() * x1;
+    y1.sub_mul(s, x0);
     Vec3([y0, y1, x2.clone()])
+}
+
+/// The vector that R₃ᵀ turns in (smallpsi-m mag), from the tilts
+/// u⁽¹⁾ = [u₁, u₂] and (second order) u⁽²⁾:
+/// [0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] (+ ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2]).
+pub fn m_inner<R: Real>(u1: &V2<R>, u2: Option<&V2<R>>, varsigma: &R, eps: &R) -> Vec3<R> {
+    let Some(u2) = u2 else {
+        return Vec3([-(eps.clone() * &u1[1]), eps.clone() * varsigma * &u1[0], varsigma.clone()]);
+    };
+    let e2 = eps.clone() * eps;
+    let half = eps.like(0.5);
+    Vec3([
+        -(eps.clone() * &u1[1]) - &(e2.clone() * &u2[1]),
+        varsigma.clone() * &(eps.clone() * &u1[0] + &(e2.clone() * &u2[0])),
+        varsigma.clone() - &(varsigma.clone() * &e2 * &v2_dot(u1, u1) * &half),
+    ])
+}
+
+/// The angle of the rotation R₃ᵀ in (smallpsi-m mag): φ = a t + τ⁽⁰⁾ as
+/// printed (`tau1 = None`); φ + ετ⁽¹⁾, the full phase, with `Some(τ⁽¹⁾)`.
+pub fn m_phase<R: Real>(phi: &R, eps: &R, tau1: Option<&R>) -> R {
+    match tau1 {
+        Some(t) => phi.clone() + &(eps.clone() * t),
+        None => phi.clone(),
+    }
 }
 
 /// Qᵀm of (smallpsi-m mag) to first order: R₃ᵀ(φ)([0, 0, ς] + ε[−u₂, ςu₁, 0]).
 pub fn m_first<R: Real>(fo: &FirstOrder<R>, phi: &R, eps: &R) -> Vec3<R> {
-    let u = fo.u(phi);
-    let v = Vec3([-(eps.clone() * &u[1]), eps.clone() * &fo.varsigma * &u[0], fo.varsigma.clone()]);
-    rot3_t(phi, &v)
+    rot3_t(&m_phase(phi, eps, None), &m_inner(&fo.u(phi), None, &fo.varsigma, eps))
 }
 
 /// Qᵀm to second order. `full_phase = false`: (smallpsi-m mag) as printed,
@@ -244,18 +271,9 @@ pub fn m_first<R: Real>(fo: &FirstOrder<R>, phi: &R, eps: &R) -> Vec3<R> {
 /// [0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] + ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2].
 pub fn m_second<R: Real>(so: &SecondOrder<R>, phi: &R, eps: &R, full_phase: bool) -> Vec3<R> {
     let fo = &so.first;
-    let varsigma = &fo.varsigma;
-    let u1 = fo.u(phi);
-    let u2 = so.u2(phi);
-    let e2 = eps.clone() * eps;
-    let half = eps.like(0.5);
-    let v = Vec3([
-        -(eps.clone() * &u1[1]) - &(e2.clone() * &u2[1]),
-        varsigma.clone() * &(eps.clone() * &u1[0] + &(e2.clone() * &u2[0])),
-        varsigma.clone() - &(varsigma.clone() * &e2 * &v2_dot(&u1, &u1) * &half),
-    ]);
-    let theta = if full_phase { phi.clone() + &(eps.clone() * &so.tau1_at(phi)) } else { phi.clone() };
-    rot3_t(&theta, &v)
+    let v = m_inner(&fo.u(phi), Some(&so.u2(phi)), &fo.varsigma, eps);
+    let t1 = so.tau1_at(phi);
+    rot3_t(&m_phase(phi, eps, full_phase.then_some(&t1)), &v)
 }
 
 /// det(a²I + A²), computed directly, and the printed right side
@@ -403,6 +421,48 @@ pub fn second_order_rhs_printed<R: Real>(d: &Derived<R>, u1: &Vec3<R>, u2: &Vec3
     let b1 = u1.cross(&d.beta[1]).scale(cos_phi);
     let b2 = u1.cross(&d.beta[2]).scale(&(varsigma.clone() * sin_phi));
     d.p.mul_vec(&inner).scale(&(-varsigma.clone())).sub(&d.p.mul_vec(&b1.add(&b2)))
+}
+
+/// What the printed second-order equation predicts for the O(ε²) part of
+/// the angular velocity −P B of the expanded frame, given the first order:
+/// the printed right side with the printed ςτ⁽¹⁾u⁽¹⁾×β₀ moved over and the
+/// frame's own ςτ̇⁽¹⁾u⁽¹⁾×β₀ added (the u̇⁽²⁾, ςτ̇⁽²⁾β₀ and ½u⁽¹⁾×u̇⁽¹⁾ of the
+/// left side are those of the frame's angular velocity):
+/// (printed right side) + ς(τ̇⁽¹⁾ − τ⁽¹⁾) u⁽¹⁾×β₀.
+#[allow(clippy::too_many_arguments)]
+pub fn second_order_predicted_printed<R: Real>(
+    d: &Derived<R>,
+    u1: &Vec3<R>,
+    u2: &Vec3<R>,
+    tau1: &R,
+    tau1_dot: &R,
+    cos_phi: &R,
+    sin_phi: &R,
+    varsigma: &R,
+) -> Vec3<R> {
+    let u1xb0 = u1.cross(&d.beta[0]);
+    second_order_rhs_printed(d, u1, u2, cos_phi, sin_phi, varsigma)
+        .axpy(&(-(varsigma.clone() * tau1)), &u1xb0)
+        .axpy(&(varsigma.clone() * tau1_dot), &u1xb0)
+}
+
+/// The O(ε²) angular velocity of E = exp([η×])E₀(τ), η = εu⁽¹⁾ + ε²u⁽²⁾,
+/// τ = τ⁽⁰⁾ + ετ⁽¹⁾ + ε²τ⁽²⁾ (derivations/small-psi.md): the left side
+/// u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀ of the derived equation.
+pub fn second_order_angular_velocity<R: Real>(
+    beta0: &Vec3<R>,
+    u1: &Vec3<R>,
+    u1_dot: &Vec3<R>,
+    u2_dot: &Vec3<R>,
+    tau1_dot: &R,
+    tau2_dot: &R,
+    varsigma: &R,
+) -> Vec3<R> {
+    let half = varsigma.like(0.5);
+    u2_dot
+        .add(&u1.cross(u1_dot).scale(&half))
+        .add(&beta0.scale(&(varsigma.clone() * tau2_dot)))
+        .add(&u1.cross(beta0).scale(&(varsigma.clone() * tau1_dot)))
 }
 
 /// (sec-smallpsi, second order), the right side as derived

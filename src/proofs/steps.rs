@@ -1,10 +1,12 @@
-//! The proofs, one function per step. Each builds the claim's formula with
-//! the functions of `src/claims/` (generic over the scalar, run here on
-//! [`Sym`]) wherever the claim's module has one, on the generic swimmer of
+//! The proofs, one function per step. Each evaluates the claim's formula —
+//! the `paper::` function its measurement compares with, received in a
+//! [`Formulas`] (run here on [`Sym`]) — on the generic swimmer of
 //! [`crate::exact::swimmer`], and hands the expressions that must vanish to
-//! a [`Checker`].
+//! a [`Checker`]. What a step builds itself is the other side: the exact
+//! equation, average or Taylor expansion the formula is claimed to satisfy.
 
 use crate::paper::{high_a, small_psi};
+use crate::paper::so3::Variant;
 use crate::dynamics::Params;
 use crate::exact::swimmer::{self, cayley, generic, generic_frame, params};
 use crate::exact::poly::{c_entry, p_entry, second_order_symbol};
@@ -14,6 +16,7 @@ use crate::real::Real;
 use crate::swimmer::{Derived, MatrixKind};
 
 use super::check::{Checker, Outcome};
+use super::formulas::Formulas;
 
 fn v(x: Var) -> Sym {
     Sym::var(x)
@@ -81,9 +84,13 @@ pub fn svd_frames() -> Outcome {
 /// −sin ι cos ζ = β₂·η₀ (the definitions of `swimmer::derived`),
 /// cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂) = η₀ for every orthonormal β frame
 /// and every η₀, and (sin ι sin ζ)² + (sin ι cos ζ)² = 1 − cos²ι for a unit
-/// η₀, so sin ι ≥ 0 and ζ exist. (cos ι = m·M₂₂⁻¹m/‖M₂₂⁻¹m‖ > 0 because
-/// M₂₂⁻¹ is positive definite: ι ∈ [0, π/2).)
-pub fn iota_zeta() -> Outcome {
+/// η₀, so sin ι ≥ 0 and ζ exist. On the generic swimmer, whose ι and ζ are
+/// the registered angles of `swimmer::derived::iota_zeta_parts`, the
+/// claim's `iota_zeta_components` (what its measurement compares with η₀)
+/// equals (β₀·η₀, β₁·η₀, β₂·η₀), and the registered cos, sin of ι and ζ lie
+/// on the unit circle. (cos ι = m·M₂₂⁻¹m/‖M₂₂⁻¹m‖ > 0 because M₂₂⁻¹ is
+/// positive definite: ι ∈ [0, π/2).)
+pub fn iota_zeta(f: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let b = generic_frame();
     let [b0, b1, b2] = cols(&b);
@@ -93,7 +100,12 @@ pub fn iota_zeta() -> Outcome {
     c.zero("cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂) − η₀", &diff(&rec, &e0));
     c.zero("(β₁·η₀)² + (β₂·η₀)² − (|η₀|² − (β₀·η₀)²)", &[sz.sqr() + &mcz.sqr() - &(e0.dot(&e0) - &ci.sqr())]);
     let d = generic();
-    c.zero("sin²ι − (1 − cos²ι) (generic swimmer)", &[d.sin_iota.sqr() - &(int(1) - &d.cos_iota.sqr())]);
+    let comps = (f.iota_zeta_components)(&d);
+    let want: Vec<Sym> = (0..3).map(|k| d.eta[0].dot(&d.beta[k])).collect();
+    c.zero("iota_zeta_components − (β₀·η₀, β₁·η₀, β₂·η₀) (generic swimmer)", &[comps[0].clone() - &want[0], comps[1].clone() - &want[1], comps[2].clone() - &want[2]]);
+    let unit = |x: &Sym| x.cos().sqr() + &x.sin().sqr() - &int(1);
+    c.zero("cos²ι + sin²ι − 1, cos²ζ + sin²ζ − 1 (generic swimmer)", &[unit(&d.iota), unit(&d.zeta)]);
+    c.zero("cos ι − β₀·η₀ (generic swimmer)", &[d.iota.cos() - &want[0]]);
     c.finish()
 }
 
@@ -101,10 +113,10 @@ pub fn iota_zeta() -> Outcome {
 
 /// `small-psi/det-identity`: det(a²I + A²) = (σ₁σ₂ cos ι)² + a² tr A² + a⁴ on
 /// the generic swimmer, with the claim's own `det_identity_sides`.
-pub fn det_identity() -> Outcome {
+pub fn det_identity(f: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
-    let (lhs, rhs) = small_psi::det_identity_sides(&d, &v(Var::A));
+    let (lhs, rhs) = (f.det_identity_sides)(&d, &v(Var::A));
     c.zero("det(a²I + A²) − ((σ₁σ₂ cos ι)² + a² tr A² + a⁴)", &[lhs - &rhs]);
     c.zero("det A − σ₁σ₂ cos ι", &[d.a_matrix.det() - &(d.sigma1.clone() * &d.sigma2 * &d.cos_iota)]);
     c.finish()
@@ -119,25 +131,25 @@ fn high_a_case() -> (Derived<Sym>, Params<Sym>, [Vec3<Sym>; 3]) {
 /// `high-a/g1`: −⟨P B⋆⟩_T = −cos ψ P c₃, the average exact over T (the
 /// claim's `b_star` and `g1_printed`, T the angle φ), for every swimmer,
 /// frame c and ψ.
-pub fn g1() -> Outcome {
+pub fn g1(fx: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let (d, p, f) = high_a_case();
-    let bs = high_a::b_star(&p, &f, &phi());
+    let bs = (fx.b_star)(&p, &f, &phi());
     let Some(avg) = average_vec(&d.p.mul_vec(&bs).neg()) else {
         return Outcome { failure: Some("average".into()), ..Default::default() };
     };
-    c.zero("⟨−P B⋆⟩_T − g⁽¹⁾", &diff(&avg, &high_a::g1_printed(&d.p, &p, &f)));
+    c.zero("⟨−P B⋆⟩_T − g⁽¹⁾", &diff(&avg, &(fx.g1_printed)(&d.p, &p, &f)));
     c.finish()
 }
 
 /// `high-a/u1`: ∂_T u⁽¹⁾ = −P B⋆ − g⁽¹⁾ and ⟨u⁽¹⁾⟩_T = 0 exactly (u⁽¹⁾ is a
 /// trigonometric polynomial in T, hence 2π-periodic).
-pub fn u1() -> Outcome {
+pub fn u1(fx: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let (d, p, f) = high_a_case();
-    let u = high_a::u1_printed(&d.p, &p, &f, &phi());
+    let u = (fx.u1_printed)(&d.p, &p, &f, &phi());
     let du = derive_vec(&u, &d_phi(&int(1)));
-    let rhs = d.p.mul_vec(&high_a::b_star(&p, &f, &phi())).neg().sub(&high_a::g1_printed(&d.p, &p, &f));
+    let rhs = d.p.mul_vec(&(fx.b_star)(&p, &f, &phi())).neg().sub(&(fx.g1_printed)(&d.p, &p, &f));
     c.zero("∂_T u⁽¹⁾ + P B⋆ + g⁽¹⁾", &diff(&du, &rhs));
     match average_vec(&u) {
         Some(m) => c.zero("⟨u⁽¹⁾⟩_T", &m.0),
@@ -151,7 +163,7 @@ pub fn u1() -> Outcome {
 /// ½u⁽¹⁾ × ∂_T u⁽¹⁾ + g⁽¹⁾ × u⁽¹⁾, the directional derivative exact because
 /// u⁽¹⁾ is linear in the frame — equals (g2); and on (fasbetas) (g2) equals
 /// ς ½ sin²ψ (P(β₁ × Pβ₂ − β₂ × Pβ₁) − σ₁σ₂η₀) for every τ.
-pub fn g2() -> Outcome {
+pub fn g2(fx: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let (d, p, _) = high_a_case();
     // any matrix P and any three vectors: the averaging algebra does not use
@@ -159,27 +171,27 @@ pub fn g2() -> Outcome {
     let pm = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| v(p_entry(i, j)))));
     let f: [Vec3<Sym>; 3] = std::array::from_fn(|j| Vec3(std::array::from_fn(|k| v(c_entry(j, k)))));
     let t = phi();
-    let g1 = high_a::g1_printed(&pm, &p, &f);
-    let u = high_a::u1_printed(&pm, &p, &f, &t);
+    let g1 = (fx.g1_printed)(&pm, &p, &f);
+    let u = (fx.u1_printed)(&pm, &p, &f, &t);
     let du = derive_vec(&u, &d_phi(&int(1)));
-    let dir = high_a::u1_printed(&pm, &p, &[g1.cross(&f[0]), g1.cross(&f[1]), g1.cross(&f[2])], &t);
+    let dir = (fx.u1_printed)(&pm, &p, &[g1.cross(&f[0]), g1.cross(&f[1]), g1.cross(&f[2])], &t);
     let half = Sym::frac(1, 2);
     let integrand =
-        pm.mul_vec(&u.cross(&high_a::b_star(&p, &f, &t))).neg().sub(&dir).sub(&u.cross(&du).scale(&half)).add(&g1.cross(&u));
+        pm.mul_vec(&u.cross(&(fx.b_star)(&p, &f, &t))).neg().sub(&dir).sub(&u.cross(&du).scale(&half)).add(&g1.cross(&u));
     let Some(avg) = average_vec(&integrand) else {
         return Outcome { failure: Some("average".into()), ..Default::default() };
     };
-    c.zero("⟨(highaexp2) without −g⁽²⁾⟩_T − g⁽²⁾ (any P, any c₁, c₂, c₃)", &diff(&avg, &high_a::g2_printed(&pm, &p, &f)));
+    c.zero("⟨(highaexp2) without −g⁽²⁾⟩_T − g⁽²⁾ (any P, any c₁, c₂, c₃)", &diff(&avg, &(fx.g2_printed)(&pm, &p, &f)));
     let fr = high_a::f_frame(&d, &v(Var::THETA), &p.varsigma());
-    c.zero("g⁽²⁾(f(τ)) − ς ½ sin²ψ (P(β₁ × Pβ₂ − β₂ × Pβ₁) − σ₁σ₂η₀)", &diff(&high_a::g2_printed(&d.p, &p, &fr), &high_a::g2_fasbetas_printed(&d, &p)));
+    c.zero("g⁽²⁾(f(τ)) − ς ½ sin²ψ (P(β₁ × Pβ₂ − β₂ × Pβ₁) − σ₁σ₂η₀)", &diff(&(fx.g2_printed)(&d.p, &p, &fr), &(fx.g2_fasbetas_printed)(&d, &p)));
     c.finish()
 }
 
-fn on_family() -> (Derived<Sym>, Params<Sym>, [Vec3<Sym>; 3], Vec3<Sym>) {
+fn on_family(fx: &Formulas) -> (Derived<Sym>, Params<Sym>, [Vec3<Sym>; 3], Vec3<Sym>) {
     let d = generic();
     let p = params();
     let f = high_a::f_frame(&d, &v(Var::THETA), &p.varsigma());
-    let g2 = high_a::g2_printed(&d.p, &p, &f);
+    let g2 = (fx.g2_printed)(&d.p, &p, &f);
     (d, p, f, g2)
 }
 
@@ -187,48 +199,53 @@ fn on_family() -> (Derived<Sym>, Params<Sym>, [Vec3<Sym>; 3], Vec3<Sym>) {
 /// by Cramer's rule and the pseudo-inverse form, both x equations vanish at
 /// it, and the printed components [x₁, x₂] are x·f₁, x·f₂ (the claim's own
 /// functions), for every swimmer, τ and ψ (cos ψ ≠ 0).
-pub fn x_equilibrium() -> Outcome {
+pub fn x_equilibrium(fx: &Formulas) -> Outcome {
     let mut c = Checker::new();
-    let (d, p, f, g2) = on_family();
-    let x = high_a::x_printed(&d, &p, &f, &g2);
+    let (d, p, f, g2) = on_family(fx);
+    let x = (fx.x_printed)(&d, &p, &f, &g2);
     c.zero("x(printed) − x(solved)", &diff(&x, &high_a::x_solved(&d, &p, &f, &g2)));
     c.zero("x(printed) − x(pseudo-inverse)", &diff(&x, &high_a::x_pseudo_inverse(&d, &p, &f, &g2)));
     let vv = high_a::v_of(&d, &p, &f, &g2, &x);
     c.zero("h(f₂)·f₃, h(f₃)·f₁ at x", &[vv.cross(&f[1]).dot(&f[2]), vv.cross(&f[2]).dot(&f[0])]);
-    let [x1, x2] = high_a::x_components_printed(&d, &p, &f, &g2);
+    let [x1, x2] = (fx.x_components_printed)(&d, &p, &f, &g2);
     c.zero("[x₁, x₂](printed) − [x·f₁, x·f₂]", &[x1 - &x.dot(&f[0]), x2 - &x.dot(&f[1])]);
     c.finish()
 }
 
 /// `high-a/tau1`: with the printed x, ς h(f₁)·f₂ = −ς σ₁σ₂ sin²ψ/(2 cos ι),
 /// independent of τ.
-pub fn tau1_high_a() -> Outcome {
+pub fn tau1_high_a(fx: &Formulas) -> Outcome {
     let mut c = Checker::new();
-    let (d, p, f, g2) = on_family();
-    let x = high_a::x_printed(&d, &p, &f, &g2);
+    let (d, p, f, g2) = on_family(fx);
+    let x = (fx.x_printed)(&d, &p, &f, &g2);
     let vv = high_a::v_of(&d, &p, &f, &g2, &x);
-    c.zero("ς h(f₁)·f₂ − τ̇⁽¹⁾(printed)", &[p.varsigma() * &vv.cross(&f[0]).dot(&f[1]) - &high_a::tau1_printed(&d, &p)]);
+    c.zero("ς h(f₁)·f₂ − τ̇⁽¹⁾(printed)", &[p.varsigma() * &vv.cross(&f[0]).dot(&f[1]) - &(fx.tau1_printed)(&d, &p)]);
     c.finish()
 }
 
 // ------------------------------------------------------------ section 5
 
-/// cos ψ = ς√(1 − ε²) against ς(1 ± ε²/2): with ρ = √(1 − ε²) and
-/// q = 1 ± ε²/2, ρ − q = (ρ² − q²)/(ρ + q) and ρ + q → 2, so ρ − q = O(ε³)
-/// iff 1 − ε² − q² = O(ε³).
-fn cos_psi_expansion(c: &mut Checker, plus: bool) {
+/// ς√(1 − ε²) − z = O(ε^k) for a z = ς q with q a polynomial in ε: with
+/// ρ = √(1 − ε²), ρ − q = (ρ² − q²)/(ρ + q), and ρ + q → 2 when q(0) = 1
+/// (checked), so ρ − q = O(εᵏ) iff 1 − ε² − q² = O(εᵏ). The root is not
+/// expanded: only polynomials in ε are compared.
+fn sqrt_expansion(c: &mut Checker, name: &str, z: &Sym, varsigma: &Sym, k: u8) {
     let e = v(Var::EPS);
-    let h = e.clone() * &e * &Sym::frac(1, 2);
-    let q = if plus { int(1) + &h } else { int(1) - &h };
-    c.order("1 − ε² − q², q = 1 ∓ ε²/2", &[int(1) - &(e.clone() * &e) - &(q.clone() * &q)], Var::EPS, 3);
+    let q = z.clone() * varsigma;
+    match q.coeff(Var::EPS, 0) {
+        Some(q0) => c.zero(&format!("{name}: q(0) − 1, q = ς·(third component) (so ρ + q → 2 ≠ 0)"), &[q0 - &int(1)]),
+        None => c.zero(name, &[Sym::poisoned("the third component is not a polynomial in ε")]),
+    }
+    c.order(&format!("{name}: 1 − ε² − q²"), &[int(1) - &(e.clone() * &e) - &q.sqr()], Var::EPS, k);
 }
 
 /// `small-psi/rhs-expansion` (printed: `plus = true`, the −ς(ε²/2) term): the
 /// exact right side −(P B) × eᵢ with B = ε(cos at e₁ + sin at e₂) + cos ψ e₃
-/// minus the expansion, for every matrix P and vectors eᵢ, is
+/// minus the claim's `rhs_expansion`, for every matrix P and vectors eᵢ, is
 /// −(cos ψ − ς(1 ± ε²/2))(P e₃) × eᵢ (an identity), and
-/// cos ψ − ς(1 ± ε²/2) is O(ε³) for the corrected sign only.
-pub fn rhs_expansion(plus: bool) -> Outcome {
+/// cos ψ − ς(1 ± ε²/2) is O(ε³) (the claim's order) for the corrected sign
+/// only (in fact O(ε⁴), checked for the correction).
+pub fn rhs_expansion(f: &Formulas, plus: bool) -> Outcome {
     let mut c = Checker::new();
     // linear in P and in the frame: any matrix and any three vectors
     let pm = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| v(p_entry(i, j)))));
@@ -237,27 +254,35 @@ pub fn rhs_expansion(plus: bool) -> Outcome {
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
     let b = es[0].scale(&(e.clone() * &ct)).axpy(&(e.clone() * &st), &es[1]).axpy(&cpsi, &es[2]);
     let omega = pm.mul_vec(&b);
+    let expanded = (f.rhs_expansion)(&pm, &es, &e, &varsigma, &ct, &st, !plus);
+    // the expansion's coefficient of −(Pe₃)×eᵢ, read off as the part of
+    // ė₃'s … : z = ς(1 ± ε²/2) if the expansion has the printed form; the
+    // identity below checks that form, then z against ς√(1 − ε²)
     let half_e2 = e.clone() * &e * &Sym::frac(1, 2);
-    let c2 = if plus { -(varsigma.clone() * &half_e2) } else { varsigma.clone() * &half_e2 };
+    let z = if plus { varsigma.clone() + &(varsigma.clone() * &half_e2) } else { varsigma.clone() - &(varsigma.clone() * &half_e2) };
     let pe3 = pm.mul_vec(&es[2]);
-    let coef = cpsi.clone() - &(varsigma.clone() - &c2);
-    let expanded = small_psi::rhs_expansion(&pm, &es, &e, &varsigma, &ct, &st, !plus);
+    let coef = cpsi.clone() - &z;
     let mut rem = Vec::new();
     for (ei, pred) in es.iter().zip(&expanded) {
         let exact = ei.cross(&omega);
         rem.extend(exact.sub(pred).sub(&pe3.cross(ei).scale(&(-coef.clone()))).0);
     }
-    c.zero("exact − expanded + (cos ψ − ς(1 ∓ ε²/2))(Pe₃)×eᵢ", &rem);
-    cos_psi_expansion(&mut c, plus);
+    c.zero("exact − expanded + (cos ψ − z)(Pe₃)×eᵢ, z = ς(1 ∓ ε²/2)", &rem);
+    sqrt_expansion(&mut c, "cos ψ − z, cos ψ = ς√(1 − ε²)", &z, &varsigma, if plus { 3 } else { 4 });
     c.finish()
 }
 
 /// `small-psi/field-magnetic-frame` (printed: `plus = true`): b = (sin ψ, 0,
-/// cos ψ) = (ε, 0, ς√(1 − ε²)) against [ε, 0, ς(1 ± ε²/2)]: the first two
-/// components agree exactly, the third is O(ε³) for the minus sign only.
-pub fn field_magnetic_frame(plus: bool) -> Outcome {
+/// cos ψ) = (ε, 0, ς√(1 − ε²)) against the claim's
+/// `field_in_magnetic_frame`: the first two components agree exactly, the
+/// third to O(ε³) (the claim's order) for the printed sign, O(ε⁴) (the order
+/// the correction states) for the corrected one.
+pub fn field_magnetic_frame(f: &Formulas, plus: bool) -> Outcome {
     let mut c = Checker::new();
-    cos_psi_expansion(&mut c, plus);
+    let (e, varsigma) = (v(Var::EPS), v(Var::VARSIGMA));
+    let b = (f.field_in_magnetic_frame)(&e, &varsigma, !plus);
+    c.zero("b₁ − ε, b₂ − 0", &[b[0].clone() - &e, b[1].clone()]);
+    sqrt_expansion(&mut c, "ς√(1 − ε²) − b₃", &b[2], &varsigma, if plus { 3 } else { 4 });
     c.finish()
 }
 
@@ -266,7 +291,7 @@ pub fn field_magnetic_frame(plus: bool) -> Outcome {
 /// exact e⁽⁰⁾(τ⁽⁰⁾ + ετ⁽¹⁾) = E₀(τ⁽⁰⁾) + ετ⁽¹⁾∂_τE₀(τ⁽⁰⁾) + O(ε²) (τ⁽⁰⁾ the
 /// angle φ, τ⁽¹⁾ the variable τ₁; the printed sin τ⁽¹⁾, cos τ⁽¹⁾ are those
 /// of the angle θ = τ⁽¹⁾): coefficients of ε⁰ and ε¹.
-pub fn zeroth_sol(corrected: bool) -> Outcome {
+pub fn zeroth_sol(f: &Formulas, corrected: bool) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
     let (e, varsigma, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
@@ -276,7 +301,7 @@ pub fn zeroth_sol(corrected: bool) -> Outcome {
     // the printed ε terms are sin, cos of τ⁽¹⁾ alone: the angle θ stands for it there
     let tau1 = if corrected { t1.clone() } else { v(Var::THETA) };
     let mut rem = Vec::new();
-    for (j, p) in small_psi::zeroth_sol(&d, &phi(), &tau1, &e, &varsigma, corrected).into_iter().enumerate() {
+    for (j, p) in (f.zeroth_sol)(&d, &phi(), &tau1, &e, &varsigma, corrected).into_iter().enumerate() {
         let x = exact.col(j);
         for b in [1usize, 2] {
             rem.push(p.dot(&d.beta[b]) - &x.dot(&d.beta[b]));
@@ -292,7 +317,7 @@ pub fn zeroth_sol(corrected: bool) -> Outcome {
 /// the O(ε) part of −P B there, with cos ψ = ς(1 − ε²/2) + O(ε⁴) (the
 /// corrected expansion), at φ = at + τ⁽⁰⁾ (θ = at), is
 /// −P(u × β₀) − P(cos φ β₁ + ς sin φ β₂): the right side of the equation.
-pub fn first_order_eq(corrected: bool) -> Outcome {
+pub fn first_order_eq(f: &Formulas, corrected: bool) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
     let (e, varsigma, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
@@ -310,7 +335,7 @@ pub fn first_order_eq(corrected: bool) -> Outcome {
     let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
     let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
     let sin_phi = st * &cp + &(ct * &sp);
-    let rhs = small_psi::first_order_rhs(&d, &u, &cos_phi, &sin_phi, &varsigma, corrected);
+    let rhs = (f.first_order_rhs)(&d, &u, &cos_phi, &sin_phi, &varsigma, corrected);
     let xi1: Vec<Sym> = xi.0.iter().map(|x| x.coeff(Var::EPS, 1).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))).collect();
     let xi0: Vec<Sym> = xi.0.iter().map(|x| x.coeff(Var::EPS, 0).unwrap_or_else(|| Sym::poisoned("ε in a denominator"))).collect();
     c.zero("O(1) part of −P B on the family", &xi0);
@@ -356,15 +381,15 @@ fn a_level() -> Derived<Sym> {
 /// (β₁, β₂ components, β₀ component, (τ̃₁, τ̃₂)) of the first-order residual.
 type FirstOrderResidual = (Vec<Sym>, Sym, (Sym, Sym));
 
-fn first_order_residual(corrected_tau: bool) -> Result<FirstOrderResidual, String> {
+fn first_order_residual(f: &Formulas, corrected_tau: bool) -> Result<FirstOrderResidual, String> {
     let d = a_level();
     let (a, varsigma) = (v(Var::A), v(Var::VARSIGMA));
-    let fo = small_psi::FirstOrder::new(&d, &a, &varsigma).ok_or("a²I + A² singular")?;
+    let fo = (f.first_order)(&d, &a, &varsigma).ok_or("a²I + A² singular")?;
     let uu = fo.u(&phi());
     let u = d.beta[1].scale(&uu[0]).axpy(&uu[1], &d.beta[2]);
     let dt = d_phi(&a);
     let du = derive_vec(&u, &dt);
-    let (t1, t2) = small_psi::tau_tilde(&d, &fo, corrected_tau);
+    let (t1, t2) = (f.tau_tilde)(&d, &fo, corrected_tau);
     let tau1 = t1.clone() * &phi().cos() + &(t2.clone() * &phi().sin());
     let dtau = tau1.derive(&dt);
     let n = d.beta[1].scale(&phi().cos()).axpy(&(varsigma.clone() * &phi().sin()), &d.beta[2]);
@@ -376,10 +401,10 @@ fn first_order_residual(corrected_tau: bool) -> Result<FirstOrderResidual, Strin
 
 /// `small-psi/u1`: the printed u⁽¹⁾ solves the β₁, β₂ components of the
 /// corrected first-order equation exactly, for every 2×2 A and a.
-pub fn u1_small_psi() -> Outcome {
+pub fn u1_small_psi(f: &Formulas) -> Outcome {
     let mut c = Checker::new();
     c.set_a_level();
-    match first_order_residual(true) {
+    match first_order_residual(f, true) {
         Ok((plane, _, _)) => c.zero("u̇ + A u + A w (β₁, β₂ components)", &plane),
         Err(e) => return Outcome { failure: Some(e), ..Default::default() },
     }
@@ -389,13 +414,13 @@ pub fn u1_small_psi() -> Outcome {
 /// `small-psi/tau1` (printed: `corrected = false`): the β₀ component of the
 /// first-order equation with τ⁽¹⁾ = τ̃₁ cos φ + τ̃₂ sin φ; the printed τ̃ are
 /// exactly the negatives of the corrected ones.
-pub fn tau1_small_psi(corrected: bool) -> Outcome {
+pub fn tau1_small_psi(f: &Formulas, corrected: bool) -> Outcome {
     let mut c = Checker::new();
     c.set_a_level();
-    match first_order_residual(corrected) {
+    match first_order_residual(f, corrected) {
         Ok((_, b0, (t1, t2))) => {
             c.zero("ςτ̇⁽¹⁾ + β₀·P(u × β₀) + β₀·P n (β₀ component)", &[b0]);
-            if !corrected && let Ok((_, _, (c1, c2))) = first_order_residual(true) {
+            if !corrected && let Ok((_, _, (c1, c2))) = first_order_residual(f, true) {
                 c.zero("τ̃(printed) + τ̃(corrected)", &[t1 + &c1, t2 + &c2]);
             }
         }
@@ -428,16 +453,19 @@ fn circle_lemmas(c: &mut Checker) {
 }
 
 /// Swimmer data with the symmetric A = [[p, q], [q, r]], β₀·Pβ₁ = v₁,
-/// β₀·Pβ₂ = v₂ free, and σ₁ = 1, σ₂ = √(tr A² + v₁² + v₂² − 1),
-/// cos ι = det A/σ₂: the combinations of [`circle_lemmas`] take the values
-/// every swimmer has (η, ι, ζ are not used and poisoned).
+/// β₀·Pβ₂ = v₂ and σ₁ free, σ₂ = √(tr A² + v₁² + v₂² − σ₁²) and
+/// cos ι = det A/(σ₁σ₂): the combinations of [`circle_lemmas`] take the
+/// values every swimmer has, whatever its σ₁ (η, ι, ζ are not used and
+/// poisoned). No scale is fixed: a formula that used σ₁ or σ₂ other than
+/// through those combinations would keep σ₁ in the remainder.
 fn a_symmetric() -> Derived<Sym> {
     let (p, q, r) = (v(Var::P), v(Var::Q), v(Var::R));
     let am = Mat2([[p.clone(), q.clone()], [q.clone(), r.clone()]]);
     let z = int(0);
     let pm = Mat3([[z.clone(), v(Var::V1), v(Var::V2)], [z.clone(), q.clone(), -p.clone()], [z, r, -q]]);
     let tr2 = am.mul_mat(&am).trace();
-    let s2 = (tr2 + &v(Var::V1).sqr() + &v(Var::V2).sqr() - &int(1)).sqrt();
+    let s1 = v(Var::SIGMA1);
+    let s2 = (tr2 + &v(Var::V1).sqr() + &v(Var::V2).sqr() - &s1.sqr()).sqrt();
     let beta = [Vec3::basis(0, 0), Vec3::basis(1, 0), Vec3::basis(2, 0)];
     let no = |w: &str| Sym::poisoned(w);
     let nov = || Vec3([no("η"), no("η"), no("η")]);
@@ -448,8 +476,8 @@ fn a_symmetric() -> Derived<Sym> {
         m22: Mat3::zeros(0),
         moment: beta[0].clone(),
         p: pm,
-        sigma1: int(1),
-        cos_iota: am.det() / &s2,
+        cos_iota: am.det() / &(s1.clone() * &s2),
+        sigma1: s1,
         sigma2: s2,
         beta,
         eta: [nov(), nov(), nov()],
@@ -466,26 +494,26 @@ fn a_symmetric() -> Derived<Sym> {
 /// and |Qᵀm⊥ − centre|² is the radius² for every φ (corrected); the printed
 /// centre and radius² differ from these at order ε (resp. ε²). Proved on
 /// [`a_symmetric`] after [`circle_lemmas`] on the generic swimmer.
-pub fn circle(centre_claim: bool, corrected: bool) -> Outcome {
+pub fn circle(f: &Formulas, centre_claim: bool, corrected: bool) -> Outcome {
     let mut c = Checker::new();
     circle_lemmas(&mut c);
     c.set_a_level();
     let d = a_symmetric();
     let (a, varsigma, e) = (v(Var::A), v(Var::VARSIGMA), v(Var::EPS));
-    let Some(fo) = small_psi::FirstOrder::new(&d, &a, &varsigma) else {
+    let Some(fo) = (f.first_order)(&d, &a, &varsigma) else {
         return Outcome { failure: Some("a²I + A² singular".into()), ..Default::default() };
     };
-    let m = small_psi::m_first(&fo, &phi(), &e);
+    let m = (f.m_first)(&fo, &phi(), &e);
     let (x, y) = (m.0[0].clone(), m.0[1].clone());
     let (Some(x0), Some(y0)) = (x.average(Var::C_PHI, Var::S_PHI), y.average(Var::C_PHI, Var::S_PHI)) else {
         return Outcome { failure: Some("average".into()), ..Default::default() };
     };
     let true_r2 = (x.clone() - &x0).sqr() + &(y.clone() - &y0).sqr();
     if centre_claim {
-        let [cx, cy] = small_psi::centre(&d, &a, &e, corrected);
+        let [cx, cy] = (f.centre)(&d, &a, &e, corrected);
         c.order("centre − ⟨Qᵀm⊥⟩_φ", &[cx - &x0, cy - &y0], Var::EPS, 2);
     } else {
-        let r = small_psi::radius(&d, &a, &varsigma, &e, corrected);
+        let r = (f.radius)(&d, &a, &varsigma, &e, corrected);
         if corrected {
             c.zero("|Qᵀm⊥ − ⟨Qᵀm⊥⟩|² − r² (every φ)", &[true_r2 - &r.sqr()]);
         } else {
@@ -504,11 +532,11 @@ pub fn circle(centre_claim: bool, corrected: bool) -> Outcome {
 /// `so3/…`: for any R⁽⁰⁾ ∈ SO(3) (generic rotation) and u⁽¹⁾, u⁽²⁾ (generic
 /// vectors), the Taylor coefficients of the solution of R′ = [u×]R,
 /// u = u⁽¹⁾ + 2εu⁽²⁾ + O(ε²), are R⁽¹⁾ = [u⁽¹⁾×]R⁽⁰⁾ (order ε⁰ of the ODE)
-/// and R⁽²⁾ = ½([u⁽¹⁾×]R⁽¹⁾ + 2[u⁽²⁾×]R⁽⁰⁾) (order ε¹); the expansion with
-/// `half_square` (the frame form and the corrected matrix form) equals
-/// R⁽⁰⁾ + εR⁽¹⁾ + ε²R⁽²⁾ and is orthogonal to O(ε³); without it (the printed
-/// matrix form) it is off at ε².
-pub fn so3_expansion(half_square: bool) -> Outcome {
+/// and R⁽²⁾ = ½([u⁽¹⁾×]R⁽¹⁾ + 2[u⁽²⁾×]R⁽⁰⁾) (order ε¹); the claim's
+/// `so3::expansion` of `variant` is compared with R⁽⁰⁾ + εR⁽¹⁾ + ε²R⁽²⁾ to
+/// O(ε³): the frame form and the corrected matrix form agree, the printed
+/// matrix form is off at ε².
+pub fn so3_expansion(f: &Formulas, variant: Variant) -> Outcome {
     let mut c = Checker::new();
     let r0 = cayley(&v(Var::P), &v(Var::Q), &v(Var::R));
     let u1 = vec_of([Var::U1, Var::U2, Var::U3]).cross_matrix();
@@ -517,11 +545,7 @@ pub fn so3_expansion(half_square: bool) -> Outcome {
     let r1 = u1.mul_mat(&r0);
     let r2 = u1.mul_mat(&r1).add(&u2.mul_mat(&r0).scale(&int(2))).scale(&Sym::frac(1, 2));
     let truth = r0.add(&r1.scale(&e)).add(&r2.scale(&(e.clone() * &e)));
-    let mut second = u2.clone();
-    if half_square {
-        second = second.add(&u1.mul_mat(&u1).scale(&Sym::frac(1, 2)));
-    }
-    let formula = r0.add(&u1.mul_mat(&r0).scale(&e)).add(&second.mul_mat(&r0).scale(&(e.clone() * &e)));
+    let formula = (f.so3_expansion)(variant, &r0, &vec_of([Var::U1, Var::U2, Var::U3]), &vec_of([Var::V1, Var::V2, Var::V3]), &e);
     // the ODE R′ − [u×]R at orders ε⁰, ε¹ on the truth
     let ode = r1.add(&r2.scale(&(int(2) * &e))).sub(&u1.add(&u2.scale(&(int(2) * &e))).mul_mat(&truth));
     c.order("R′ − [u×]R for R⁽¹⁾, R⁽²⁾", &entries(&ode), Var::EPS, 2);
@@ -539,42 +563,33 @@ fn e3_low_a(d: &Derived<Sym>, p: &Params<Sym>) -> Vec3<Sym> {
     d.beta[0].scale(&p.cos_psi).add(&d.beta[1].scale(&l.cos()).add(&d.beta[2].scale(&l.sin())).scale(&p.sin_psi))
 }
 
-/// (solvepb1lowa) with sin(λ − ζ) tan ι = (sin λ · sin ι cos ζ − cos λ · sin ι sin ζ)/cos ι
-/// = (−sin λ β₂·η₀ − cos λ β₁·η₀)/(β₀·η₀) (section 2.2's definitions; ζ itself
-/// has no exact value).
-fn pb1_exact(d: &Derived<Sym>, p: &Params<Sym>) -> Vec3<Sym> {
-    let l = phi();
-    let e0 = &d.eta[0];
-    let st = (-(l.sin() * &d.beta[2].dot(e0)) - &(l.cos() * &d.beta[1].dot(e0))) / &d.beta[0].dot(e0);
-    d.beta[1].scale(&l.cos()).add(&d.beta[2].scale(&l.sin())).add(&d.beta[0].scale(&st)).scale(&p.sin_psi)
-}
-
-/// `low-a/pb1`: the printed P B⁽¹⁾ is orthogonal to η₀ (as every P x is:
-/// Pᵀη₀ = 0) and solves (lowafourthagain) P B⁽¹⁾ × β₀ = e₃⁽⁰⁾ × β₀; the
-/// solution is unique because two differ by a multiple of β₀ and β₀·η₀ = cos ι ≠ 0.
-pub fn pb1() -> Outcome {
+/// `low-a/pb1`: the claim's `pb1_formula` (solvepb1lowa), evaluated on the
+/// generic swimmer with ι, ζ its registered angles and λ the angle φ, is
+/// orthogonal to η₀ (as every P x is: Pᵀη₀ = 0) and solves
+/// (lowafourthagain) P B⁽¹⁾ × β₀ = e₃⁽⁰⁾ × β₀; the solution is unique because
+/// two differ by a multiple of β₀ and β₀·η₀ = cos ι ≠ 0.
+pub fn pb1(f: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
     let p = params();
-    let pb = pb1_exact(&d, &p);
+    let pb = (f.pb1_formula)(&d, &p, &phi());
     c.zero("η₀·P B⁽¹⁾", &[d.eta[0].dot(&pb)]);
     c.zero("P B⁽¹⁾ × β₀ − e₃⁽⁰⁾ × β₀", &diff(&pb.cross(&d.beta[0]), &e3_low_a(&d, &p).cross(&d.beta[0])));
     c.finish()
 }
 
-/// `low-a/lambda-ode`: with the printed P B⁽¹⁾, de₃⁽⁰⁾/dT = −(P B⁽¹⁾) × e₃⁽⁰⁾
-/// (the third equation of (sysla), P B⁽⁰⁾ = Pβ₀ = 0) holds on the cone
-/// (deflambdalowa) exactly when dλ/dT = cos ψ − sin ψ tan ι sin(λ − ζ).
-pub fn lambda_ode() -> Outcome {
+/// `low-a/lambda-ode`: with the claim's `pb1_formula` for P B⁽¹⁾ and its
+/// rate dλ/dT = `lambda_rate`(`c_k`, ζ, λ) = c − k sin(λ − ζ) (the rate
+/// `lambda_solution` integrates), de₃⁽⁰⁾/dT = −(P B⁽¹⁾) × e₃⁽⁰⁾ (the third equation of (sysla),
+/// P B⁽⁰⁾ = Pβ₀ = 0) holds on the cone (deflambdalowa), and e₃·β₀ = cos ψ.
+pub fn lambda_ode(f: &Formulas) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
     let p = params();
-    let pb = pb1_exact(&d, &p);
+    let pb = (f.pb1_formula)(&d, &p, &phi());
     let e3 = e3_low_a(&d, &p);
-    let l = phi();
-    let e0 = &d.eta[0];
-    let st = (-(l.sin() * &d.beta[2].dot(e0)) - &(l.cos() * &d.beta[1].dot(e0))) / &d.beta[0].dot(e0);
-    let rate = p.cos_psi.clone() - &(p.sin_psi.clone() * &st);
+    let (cc, k) = (f.c_k)(&d, &p);
+    let rate = (f.lambda_rate)(&cc, &k, &d.zeta, &phi());
     let de3 = derive_vec(&e3, &d_phi(&rate));
     c.zero("de₃/dT + (P B⁽¹⁾) × e₃", &diff(&de3, &pb.cross(&e3).neg()));
     c.zero("e₃·β₀ − cos ψ", &[e3.dot(&d.beta[0]) - &p.cos_psi]);
@@ -606,10 +621,13 @@ fn coeff_vec(x: &Vec3<Sym>, k: u8) -> Vec3<Sym> {
 /// symbols. Its angular velocity (the axial part of Ė Eᵀ) at O(ε²) is
 /// u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀ (the corrected left side), and
 /// the O(ε²) part of −P B there (cos ψ = ς(1 − ε²/2), φ = at + τ⁽⁰⁾) is
-/// −τ⁽¹⁾P(−sin φ β₁ + ς cos φ β₂) − P(u⁽²⁾×β₀) (the corrected right side). For
-/// the printed equation, (left − right)(printed) − (left − right)(true), which
-/// does not contain u̇⁽²⁾, must vanish for it to give the true u̇⁽²⁾.
-pub fn second_order_eq(corrected: bool) -> Outcome {
+/// −τ⁽¹⁾P(−sin φ β₁ + ς cos φ β₂) − P(u⁽²⁾×β₀) (the corrected right side,
+/// the claim's `second_order_rhs_corrected`). For the printed equation, the
+/// O(ε²) part of −P B must equal what the printed equation predicts for it,
+/// the claim's `second_order_predicted_printed` (with the frame's own
+/// τ̇⁽¹⁾): the values of u⁽¹⁾, u⁽²⁾, τ⁽¹⁾, τ̇⁽¹⁾ are free (a jet, not a
+/// solution).
+pub fn second_order_eq(fx: &Formulas, corrected: bool) -> Outcome {
     let mut c = Checker::new();
     // β the axes; P any matrix with Pβ₀ = 0 (every swimmer's P is one)
     let mut d = generic();
@@ -643,7 +661,7 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     let xi = axial(&tr(dframe.mul_mat(&frame.transpose())));
     let xi2 = coeff_vec(&xi, 2);
     let b0 = &d.beta[0];
-    let lhs_true = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(varsigma.clone() * &dt2))).add(&u1.cross(b0).scale(&(varsigma.clone() * &dt1)));
+    let lhs_true = (fx.second_order_angular_velocity)(b0, &u1, &du1, &du2, &dt1, &dt2, &varsigma);
     // −P B at O(ε²)
     let es = cols(&frame);
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
@@ -653,17 +671,16 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
     let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
     let cos_phi = ct.clone() * &cp - &(st.clone() * &sp);
     let sin_phi = st * &cp + &(ct * &sp);
-    let rhs_true = small_psi::second_order_rhs_corrected(&d, &u2, &t1, &cos_phi, &sin_phi, &varsigma);
     if corrected {
+        let rhs_true = (fx.second_order_rhs_corrected)(&d, &u2, &t1, &cos_phi, &sin_phi, &varsigma);
         c.zero("O(ε²) angular velocity − (u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀)", &diff(&xi2, &lhs_true));
         c.zero("O(ε²) part of −P B − (−τ⁽¹⁾P n′(φ) − P(u⁽²⁾×β₀))", &diff(&pb2, &rhs_true));
-        second_order_solution(&mut c);
+        second_order_solution(fx, &mut c);
     } else {
-        let lhs_p = du2.add(&u1.cross(&du1).scale(&half)).add(&b0.scale(&(varsigma.clone() * &dt2))).add(&u1.cross(b0).scale(&(varsigma.clone() * &t1)));
-        let rhs_p = small_psi::second_order_rhs_printed(&d, &u1, &u2, &cos_phi, &sin_phi, &varsigma);
-        let printed = lhs_p.sub(&rhs_p);
-        let truth = xi2.sub(&pb2);
-        c.zero("(left − right)(printed) − (O(ε²) angular velocity − O(ε²) part of −P B)", &diff(&printed, &truth));
+        c.set_jet("u₁, u₂ (u⁽¹⁾), v₁, v₂ (u⁽²⁾), τ₁ (τ⁽¹⁾), τ̇⁽¹⁾ and the phases are free values, not a swimmer's solution");
+        let pred = (fx.second_order_predicted_printed)(&d, &u1, &u2, &t1, &dt1, &cos_phi, &sin_phi, &varsigma);
+        c.zero("O(ε²) part of −P B − (printed prediction)", &diff(&pb2, &pred));
+        c.zero("O(ε²) angular velocity − (u̇⁽²⁾ + ½u⁽¹⁾×u̇⁽¹⁾ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u⁽¹⁾×β₀)", &diff(&xi2, &lhs_true));
     }
     c.finish()
 }
@@ -672,10 +689,11 @@ pub fn second_order_eq(corrected: bool) -> Outcome {
 /// `…/second-order/corrected` (`full_phase`): Qᵀm = R₃ᵀ(at)[eᵢ·β₀] on the
 /// frame E = exp([η×])E₀(τ) to O(ε²) (η = εu⁽¹⁾ + ε²u⁽²⁾ ⊥ β₀, τ = τ⁽⁰⁾ +
 /// ετ⁽¹⁾ + ε²τ⁽²⁾, all independent symbols; θ = at, φ-angle = τ⁽⁰⁾) against
-/// R₃ᵀ(at + τ⁽⁰⁾ [+ ετ⁽¹⁾])([0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] +
-/// ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2]), the rotation's phase shift expanded
-/// by Taylor; to O(ε^`order`).
-pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
+/// the claim's R₃ᵀ(`m_phase`)`m_inner`: R₃ᵀ(at + τ⁽⁰⁾ [+ ετ⁽¹⁾]) applied to
+/// [0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] (+ ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2]), the
+/// cosine and sine of the phase as Taylor polynomials exact to O(ε^`order`)
+/// (`Sym::trig_series`); to O(ε^`order`).
+pub fn magnetic_frame(fx: &Formulas, order: u8, full_phase: bool) -> Outcome {
     let mut c = Checker::new();
     let d = generic();
     let (e, varsigma) = (v(Var::EPS), v(Var::VARSIGMA));
@@ -695,24 +713,13 @@ pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
     let frame = x.mul_mat(&f);
     let w = frame.transpose().mul_vec(&d.beta[0]);
     let (ct, st) = (v(Var::C_THETA), v(Var::S_THETA));
-    let rot = |cth: &Sym, sth: &Sym, y: &Vec3<Sym>| {
-        Vec3([cth.clone() * &y.0[0] + &(sth.clone() * &y.0[1]), cth.clone() * &y.0[1] - &(sth.clone() * &y.0[0]), y.0[2].clone()])
-    };
-    let exact = rot(&ct, &st, &w);
-    let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
-    let cc = ct.clone() * &cp - &(st.clone() * &sp);
-    let ss = st * &cp + &(ct * &sp);
-    let dl = if full_phase { e.clone() * &t1 } else { int(0) };
-    let dl2 = dl.clone() * &dl * &half;
-    let cth = cc.clone() - &(dl.clone() * &ss) - &(dl2.clone() * &cc);
-    let sth = ss.clone() + &(dl * &cc) - &(dl2 * &ss);
-    let (a1, a2, b1, b2) = (v(Var::U1), v(Var::U2), v(Var::V1), v(Var::V2));
-    let mut vec = Vec3([-(e.clone() * &a2), varsigma.clone() * &e * &a1, varsigma.clone()]);
-    if order > 2 {
-        let sq = (a1.clone() * &a1 + &(a2.clone() * &a2)) * &half;
-        vec = vec.add(&Vec3([-(e2.clone() * &b2), varsigma.clone() * &e2 * &b1, -(varsigma.clone() * &e2 * &sq)]));
-    }
-    let pred = rot(&cth, &sth, &vec);
+    let exact = small_psi::rot3_t_cs(&ct, &st, &w);
+    let uu1 = [v(Var::U1), v(Var::U2)];
+    let uu2 = [v(Var::V1), v(Var::V2)];
+    let inner = (fx.m_inner)(&uu1, (order > 2).then_some(&uu2), &varsigma, &e);
+    let phase = (fx.m_phase)(&(v(Var::THETA) + &phi()), &e, full_phase.then_some(&t1));
+    let (cth, sth) = phase.trig_series(Var::EPS, order);
+    let pred = small_psi::rot3_t_cs(&cth, &sth, &inner);
     c.order("Qᵀm(formula) − R₃ᵀ(at)Eᵀβ₀", &diff(&pred, &exact), Var::EPS, order);
     c.finish()
 }
@@ -723,13 +730,13 @@ pub fn magnetic_frame(order: u8, full_phase: bool) -> Outcome {
 /// equation read u̇⁽²⁾ = −A u⁽²⁾ + f(φ) with f the claim's `forcing_at`, the
 /// claim's u⁽²⁾ solves it, and the drift d₂ is the φ-average of τ̇⁽²⁾ from
 /// the β₀ component.
-fn second_order_solution(c: &mut Checker) {
+fn second_order_solution(fx: &Formulas, c: &mut Checker) {
     // A symmetric (every swimmer's A is: `circle_lemmas`)
     let mut d = a_level();
     d.a_matrix.0[1][0] = d.a_matrix.0[0][1].clone();
     d.p.0[2][2] = -d.a_matrix.0[1][0].clone();
     let (a, varsigma) = (v(Var::A), v(Var::VARSIGMA));
-    let Some(so) = small_psi::SecondOrder::new(&d, &a, &varsigma) else {
+    let Some(so) = (fx.second_order)(&d, &a, &varsigma) else {
         c.zero("SecondOrder::new (A or A² + 4a² singular)", &[Sym::poisoned("singular")]);
         return;
     };

@@ -169,12 +169,10 @@ impl<R: Real> Derived<R> {
         }
         let m22inv = m22.scale(&(zero.like(1.0) / &scale)).inverse()?;
         let e0 = m22inv.mul_vec(&b0).normalize();
-        let cos_iota = b0.dot(&e0);
-        let sz = b1.dot(&e0); // sin ι sin ζ
-        let mcz = b2.dot(&e0); // −sin ι cos ζ
-        let sin_iota = (sz.sqr() + mcz.sqr()).sqrt();
+        let IotaZetaParts { cos_iota, sin_iota, sin_iota_sin_zeta, sin_iota_cos_zeta } =
+            iota_zeta_parts(&[b0.clone(), b1.clone(), b2.clone()], &e0);
         let iota = sin_iota.atan2(&cos_iota);
-        let mut zeta = sz.atan2(&(-mcz));
+        let mut zeta = sin_iota_sin_zeta.atan2(&sin_iota_cos_zeta);
         if zeta < zero {
             zeta += &(R::pi(prec) * &two);
         }
@@ -226,6 +224,31 @@ impl<R: Real> Derived<R> {
     pub fn beta_matrix(&self) -> Mat3<R> {
         Mat3::from_cols(&self.beta[0], &self.beta[1], &self.beta[2])
     }
+}
+
+/// Where η₀ lies in the β frame (section 2.2), from η₀ = cos ι β₀ +
+/// sin ι (sin ζ β₁ − cos ζ β₂): cos ι = β₀·η₀, sin ι sin ζ = β₁·η₀,
+/// sin ι cos ζ = −β₂·η₀ and sin ι = √((β₁·η₀)² + (β₂·η₀)²) ≥ 0; then
+/// ι = atan2(sin ι, cos ι) and ζ = atan2(sin ι sin ζ, sin ι cos ζ). The exact
+/// proofs take ι and ζ of the generic swimmer from this function too.
+pub struct IotaZetaParts<R> {
+    /// cos ι = β₀·η₀.
+    pub cos_iota: R,
+    /// sin ι ≥ 0.
+    pub sin_iota: R,
+    /// sin ι sin ζ = β₁·η₀.
+    pub sin_iota_sin_zeta: R,
+    /// sin ι cos ζ = −β₂·η₀.
+    pub sin_iota_cos_zeta: R,
+}
+
+/// The parts of ι and ζ from the β frame and η₀ (see [`IotaZetaParts`]).
+pub fn iota_zeta_parts<R: Real>(beta: &[Vec3<R>; 3], eta0: &Vec3<R>) -> IotaZetaParts<R> {
+    let cos_iota = beta[0].dot(eta0);
+    let sz = beta[1].dot(eta0);
+    let mcz = beta[2].dot(eta0);
+    let sin_iota = (sz.sqr() + mcz.sqr()).sqrt();
+    IotaZetaParts { cos_iota, sin_iota, sin_iota_sin_zeta: sz, sin_iota_cos_zeta: -mcz }
 }
 
 /// v/‖v‖, scaling by the largest component first so that 10⁻³⁰⁰ and 10³⁰⁰

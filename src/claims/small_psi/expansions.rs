@@ -282,15 +282,13 @@ impl Measure for SecondOrderEq {
                 // first order (corrected): ςτ̇⁽¹⁾β₀ + u̇⁽¹⁾ = −P(u⁽¹⁾×β₀) − P n
                 let xi1 = first_order_rhs(d, &u1, &cos_phi, &sin_phi, &varsigma, true);
                 let t1dot = varsigma.clone() * &xi1.dot(&d.beta[0]);
-                let u1xb0 = u1.cross(&d.beta[0]);
                 let xi2 = if self.corrected {
                     second_order_rhs_corrected(d, &u2, &t1, &cos_phi, &sin_phi, &varsigma)
                 } else {
                     // printed right side, minus the printed ςτ⁽¹⁾u×β₀ moved over,
                     // plus the ςτ̇⁽¹⁾u×β₀ of the frame's angular velocity (the
                     // ½u×u̇ is on both sides)
-                    let rhs = second_order_rhs_printed(d, &u1, &u2, &cos_phi, &sin_phi, &varsigma);
-                    rhs.axpy(&(-(varsigma.clone() * &t1)), &u1xb0).axpy(&(varsigma.clone() * &t1dot), &u1xb0)
+                    second_order_predicted_printed(d, &u1, &u2, &t1, &t1dot, &cos_phi, &sin_phi, &varsigma)
                 };
                 // corrected: ξ₂ = u̇⁽²⁾ + ½u×u̇ + ςτ̇⁽²⁾β₀ + ςτ̇⁽¹⁾u×β₀ is the right side itself
                 pred.extend(xi2.0);
