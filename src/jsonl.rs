@@ -128,4 +128,17 @@ mod tests {
         let err = parse_lines::<Vec<f64>>(Path::new("x.jsonl"), b"[1.0]\n{\n").err().unwrap();
         assert!(err.to_string().starts_with("x.jsonl, line 2: not a valid row"), "{err}");
     }
+
+    #[test]
+    fn a_second_writer_is_refused_with_the_file_named() {
+        let path = std::env::temp_dir().join(format!("magswim-jsonl-lock-{}.jsonl", std::process::id()));
+        let first = File::create(&path).unwrap();
+        lock(&first, &path).unwrap();
+        let second = std::fs::OpenOptions::new().append(true).open(&path).unwrap();
+        let err = lock(&second, &path).err().expect("the lock is held");
+        assert!(matches!(err, JsonlError::Locked(_)) && err.to_string().contains("holds the file's lock"), "{err}");
+        drop(first);
+        lock(&second, &path).unwrap();
+        let _ = std::fs::remove_file(&path);
+    }
 }

@@ -54,24 +54,9 @@ pub enum SurveyError {
     /// `--only` selects nothing.
     #[error("no claim id starts with {0:?}; `magswim claims` lists them")]
     NoClaims(String),
-    /// A file could not be read or written.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file.
-        path: String,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// A line is not a survey row.
-    #[error("{path}, line {line}: not a valid row ({why}); the file is not the output of this magswim command, or it was edited")]
-    BadRow {
-        /// The file.
-        path: String,
-        /// 1-based line.
-        line: usize,
-        /// Parser message.
-        why: String,
-    },
+    /// A file could not be read, written or parsed as JSON Lines.
+    #[error(transparent)]
+    File(#[from] JsonlError),
     /// A file ends in the middle of a row (merge and report refuse it).
     #[error("{path} ends with a partial row (an interrupted run); rerun the same `magswim survey` command to complete it")]
     PartialRow {
@@ -143,9 +128,6 @@ pub enum SurveyError {
     /// No rows at all.
     #[error("no survey rows in {0}")]
     Empty(String),
-    /// Another process holds the output file.
-    #[error("{0} is being written by another `magswim survey` (it holds the file's lock); wait for it or choose another --out")]
-    Locked(String),
     /// Parquet asked without the feature.
     #[error("{0}: Parquet output needs the `parquet` feature (cargo build --release --features parquet); without it write JSON Lines (.jsonl)")]
     NoParquet(String),
@@ -179,15 +161,6 @@ pub enum SurveyError {
     Figure(String),
 }
 
-impl From<JsonlError> for SurveyError {
-    fn from(e: JsonlError) -> Self {
-        match e {
-            JsonlError::Io { path, source } => SurveyError::Io { path, source },
-            JsonlError::BadRow { path, line, why } => SurveyError::BadRow { path, line, why },
-            JsonlError::Locked(path) => SurveyError::Locked(path),
-        }
-    }
-}
 
 /// Shard I of K.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -79,9 +79,9 @@ fn columns(rows: &[Row]) -> Vec<Col> {
 /// Writes `rows` to `path` as Parquet (through a temporary file renamed
 /// into place).
 pub fn write(path: &Path, rows: &[Row]) -> Result<(), SurveyError> {
-    let perr = |e: parquet::errors::ParquetError| SurveyError::Io { path: path.display().to_string(), source: std::io::Error::other(e.to_string()) };
+    let perr = |e: parquet::errors::ParquetError| SurveyError::File(crate::jsonl::JsonlError::Io { path: path.display().to_string(), source: std::io::Error::other(e.to_string()) });
     let tmp = path.with_extension("parquet.partial");
-    let file = std::fs::File::create(&tmp).map_err(|source| SurveyError::Io { path: tmp.display().to_string(), source })?;
+    let file = std::fs::File::create(&tmp).map_err(|source| SurveyError::File(crate::jsonl::JsonlError::Io { path: tmp.display().to_string(), source }))?;
     let schema = Arc::new(parse_message_type(SCHEMA).map_err(perr)?);
     let props = Arc::new(WriterProperties::builder().set_compression(Compression::SNAPPY).build());
     let mut writer = SerializedFileWriter::new(file, schema, props).map_err(perr)?;
@@ -105,7 +105,7 @@ pub fn write(path: &Path, rows: &[Row]) -> Result<(), SurveyError> {
     }
     group.close().map_err(perr)?;
     writer.close().map_err(perr)?;
-    std::fs::rename(&tmp, path).map_err(|source| SurveyError::Io { path: path.display().to_string(), source })
+    std::fs::rename(&tmp, path).map_err(|source| SurveyError::File(crate::jsonl::JsonlError::Io { path: path.display().to_string(), source }))
 }
 
 #[cfg(test)]

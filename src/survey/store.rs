@@ -21,7 +21,7 @@ use super::{FORMAT, Row, Shard, SurveyError, SurveySpec, sort_rows};
 use crate::jsonl::{Lines, lock, parse_lines};
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> SurveyError + '_ {
-    move |source| SurveyError::Io { path: path.display().to_string(), source }
+    move |source| SurveyError::File(crate::jsonl::JsonlError::Io { path: path.display().to_string(), source })
 }
 
 /// A survey file's rows.
@@ -172,7 +172,7 @@ impl Output {
             buf.push('\n');
         }
         let mut f = self.file.lock().unwrap_or_else(|e| e.into_inner());
-        let err = |source| SurveyError::Io { path: self.path.clone(), source };
+        let err = |source| SurveyError::File(crate::jsonl::JsonlError::Io { path: self.path.clone(), source });
         f.write_all(buf.as_bytes()).map_err(err)?;
         f.flush().map_err(err)
     }
