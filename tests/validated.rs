@@ -422,3 +422,18 @@ fn readme_certify_example_certifies_every_refutation() {
     // threads), which a machine shared with other builds does not inflate
     assert!(certify_cpu < 30.0, "the certificates took {certify_cpu:.1} s of CPU ({certify_s:.1} s wall)");
 }
+
+/// Where the orbit is only mildly attracting (generic body, a = 0.5,
+/// ψ = 0.6) the tight stage places its point by Newton's method on
+/// P(u) − u, so that 128 bits give a 128-bit enclosure (relative width
+/// below 10⁻³³, it was 6·10⁻¹⁹ by iterating P), holding the 256-bit period;
+/// planted: that period moved by 10 widths is outside.
+#[test]
+fn a_mildly_attracting_orbit_is_enclosed_to_the_working_precision() {
+    let sw = magswim::swimmer::file::shipped("generic-body").unwrap();
+    let c = certify_period_str(&sw, "0.5", "0.6", &ProveOptions::at(128)).unwrap();
+    assert!(c.relative_width < 1e-33, "{}", c.relative_width);
+    let t256 = period_256(&sw, 0.5, 0.6);
+    assert!(contains(&c.period, &t256), "[{}, {}] vs {}", c.period_lo, c.period_hi, t256.m);
+    assert!(!contains(&c.period, &t256.add(&BMp::exact(10.0 * c.width, 256))));
+}

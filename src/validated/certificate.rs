@@ -314,6 +314,13 @@ struct Stage<'a> {
 }
 
 impl Stage<'_> {
+    /// (mid[DP] − I)⁻¹ in f64, `None` when singular.
+    fn newton_matrix(&self) -> Option<[[f64; 2]; 2]> {
+        let (a, b, c, d) = (self.dp[0][0].m - 1.0, self.dp[0][1].m, self.dp[1][0].m, self.dp[1][1].m - 1.0);
+        let det = a * d - b * c;
+        (det.is_finite() && det.abs() > 1e-300).then(|| [[d / det, -b / det], [-c / det, a / det]])
+    }
+
     /// Up to `passes` returns from `start` (each from the centre of the
     /// last P, while the defect |P(x̂) − x̂| falls by half or more and stays
     /// above 64·2^−bits), then K(X₂) ⊂ int X₂ on X₂ = x̂ ± ρ₂, ρ₂ = 8(|P(x̂) − x̂| + 2^−bits),
@@ -332,12 +339,21 @@ impl Stage<'_> {
             let r = point_return(field, self.chart, &x, self.t_hat, Some(self.window), self.max_steps, bits)?;
             steps += r.steps;
             let defect = (0..2).map(|i| r.u[i].sub(&x[i]).mag()).fold(0.0, f64::max);
-            // iterate P (a strong contraction) while the defect still falls
-            // well above the precision
+            // Newton's method on P(u) − u with the centre of [DP(X)] (not
+            // rigorous: it only places x̂; P itself where P is a strong
+            // contraction, C ≈ −I) while the defect still falls well above
+            // the precision
             let more = pass + 1 < passes && defect > 64.0 * scale && defect < 0.5 * last_defect;
             if more {
                 last_defect = defect;
-                x = std::array::from_fn(|i| r.u[i].point());
+                x = match self.newton_matrix() {
+                    Some(cm) => std::array::from_fn(|i| {
+                        let d0 = r.u[0].sub(&x[0]).point();
+                        let d1 = r.u[1].sub(&x[1]).point();
+                        x[i].sub(&d0.mul_f64(cm[i][0]).add(&d1.mul_f64(cm[i][1]))).point()
+                    }),
+                    None => std::array::from_fn(|i| r.u[i].point()),
+                };
                 continue;
             }
             let rho: [f64; 2] = std::array::from_fn(|i| mul_up(add_up(r.u[i].sub(&x[i]).mag(), scale), 8.0));
