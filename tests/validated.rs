@@ -415,7 +415,9 @@ fn readme_certify_example_certifies_every_refutation() {
     assert_eq!(peb["decision"], "refuted (proved)", "{peb}");
     let per = &get("low-a/period")["certificate"];
     assert_eq!(per["proved"], true, "{per}");
-    assert!(per["statement"].as_str().unwrap().contains("measured error lies inside"), "{per}");
+    let st = per["statement"].as_str().unwrap();
+    assert!(st.contains("measured error lies inside") && !st.contains("OUTSIDE"), "{per}");
+    assert!(st.contains("local order"), "{per}");
     let pi = &get("low-a/period-integral")["certificate"];
     assert_eq!(pi["kind"], "integral-sign", "{pi}");
     // the certificates within 30 s of the report: in CPU seconds (all

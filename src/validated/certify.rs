@@ -5,11 +5,13 @@
 //!   the point of largest error (a refuting one when the claim is refuted),
 //!   and (periodlowa) enclosed on the validated model: the bound of section
 //!   6.3 *proved* or *refuted (proved)* there.
-//! * `low-a/period`: the period proved at the largest a of the study (the
-//!   cheapest point: the cost of a validated explicit integration grows like
-//!   1/a), the formula's relative error enclosed, and the measured error at
-//!   that point checked to lie in the enclosure. An O(a) law is not decided
-//!   at one point: the certificate proves the error there, not the law.
+//! * `low-a/period`: the period proved at the two largest a of the study at
+//!   one ψ (the cheapest points: the cost of a validated explicit
+//!   integration grows like 1/a), the formula's relative error enclosed at
+//!   both, the measured errors checked to lie in the enclosures, and the
+//!   local order of the error between them enclosed. An O(a) law is not
+//!   decided at two points: the certificate proves the errors there, not
+//!   the law.
 //! * `low-a/equilibrium-interval-iota`, refuted where the printed interval
 //!   \[ι, π − ι\] predicts periodic motion and the integration finds an
 //!   equilibrium: a relative equilibrium proved there by the Krawczyk
@@ -111,6 +113,25 @@ fn period_cert(sw: &Swimmer, a: f64, psi: f64, bits: u32, measured_rel: Option<f
             c
         }
     }
+}
+
+/// ln(e₁/e₂)/ln(a₁/a₂) for enclosed errors of one sign, bounded away from
+/// 0 (outward by 10⁻⁹ for the f64 logarithms).
+fn local_order(p1: (f64, &Certificate), p2: (f64, &Certificate)) -> Option<(f64, f64)> {
+    let (a1, c1) = p1;
+    let (a2, c2) = p2;
+    let abs = |c: &Certificate| {
+        let (lo, hi) = (c.relative_error_lo, c.relative_error_hi);
+        if lo > 0.0 { Some((lo, hi)) } else if hi < 0.0 { Some((-hi, -lo)) } else { None }
+    };
+    let ((l1, h1), (l2, h2)) = (abs(c1)?, abs(c2)?);
+    if (c1.relative_error_lo > 0.0) != (c2.relative_error_lo > 0.0) || !(a1 > a2) {
+        return None;
+    }
+    let la = (a1 / a2).ln();
+    let lo = (l1 / h2).ln() / la - 1e-9;
+    let hi = (h1 / l2).ln() / la + 1e-9;
+    (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
 /// The decimal of an f64 as the proofs take it.
@@ -252,8 +273,26 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
                     .map(|p| period_cert(sw, p.a, p.psi, bits, p.measured.first().copied()))
             }
             "low-a/period" => measured().max_by(|x, y| x.a.total_cmp(&y.a)).map(|p| {
-                let rel = p.predicted.first().zip(p.measured.first()).map(|(tf, t)| (tf - t) / t);
-                period_cert(sw, p.a, p.psi, bits, rel)
+                let rel = |p: &PointResult| p.predicted.first().zip(p.measured.first()).map(|(tf, t)| (tf - t) / t);
+                let mut cert = period_cert(sw, p.a, p.psi, bits, rel(p));
+                // the next a of the study at the same ψ: the local order of
+                // the error between the two, enclosed
+                let next = measured().filter(|q| q.psi == p.psi && q.a < p.a).max_by(|x, y| x.a.total_cmp(&y.a));
+                if let (true, Some(q)) = (cert.proved, next) {
+                    let c2 = period_cert(sw, q.a, q.psi, bits, rel(q));
+                    cert.statement = match local_order((p.a, &cert), (q.a, &c2)) {
+                        Some((lo, hi)) if c2.proved => format!(
+                            "{}; at a = {}: {}; local order ln(e₁/e₂)/ln(a₁/a₂) ∈ [{lo:.6}, {hi:.6}] (claimed {})",
+                            cert.statement,
+                            q.a,
+                            c2.statement,
+                            c.claimed_order.map_or("—".to_string(), |o| format!("{o}"))
+                        ),
+                        _ => format!("{}; at a = {}: {}", cert.statement, q.a, c2.statement),
+                    };
+                    cert.proved = cert.proved && c2.proved;
+                }
+                cert
             }),
             "low-a/equilibrium-interval-iota" if refuted => {
                 // a refuting point where the printed interval predicts periodic
