@@ -202,8 +202,9 @@ pub struct ClaimResult {
     pub corrects: Option<String>,
     /// What the study's measurements would refute ([`super::power`]).
     pub power: Option<super::power::Power>,
-    /// A rigorous enclosure at one of the study's points, when asked for
-    /// (`magswim verify --certify`; [`crate::validated`]).
+    /// A certificate of the verdict, when asked for (`magswim verify
+    /// --certify`; [`crate::validated::certify`]): a rigorous enclosure at
+    /// one of the study's points, or an exact counterexample.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub certificate: Option<Certificate>,
     /// Wall time in seconds.
