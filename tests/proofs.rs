@@ -13,6 +13,7 @@ use magswim::paper::small_psi::{self, FirstOrder, SecondOrder};
 use magswim::paper::{high_a, low_a, model, so3};
 use magswim::proofs::check::Checker;
 use magswim::proofs::{Formulas, ProofResult, STEPS, Step, run_step, run_step_with};
+use magswim::real::Real;
 use magswim::swimmer::Derived;
 
 /// The step's result, from the one parallel run of every step per process
@@ -58,6 +59,8 @@ proved!(svd_frames, "swimmer/svd-frames");
 proved!(iota_zeta, "swimmer/iota-zeta");
 proved!(pb1, "low-a/pb1");
 proved!(lambda_ode, "low-a/lambda-ode");
+proved!(low_a_equilibrium, "low-a/equilibrium");
+proved!(low_a_period, "low-a/period");
 proved!(g1, "high-a/g1");
 proved!(u1, "high-a/u1");
 proved!(g2, "high-a/g2");
@@ -224,6 +227,33 @@ fn plants(field: &str) -> Vec<(String, Formulas)> {
         "lambda_rate" => {
             add("factor on c", &|f| f.lambda_rate = Box::new(|c, kk, z, l| low_a::lambda_rate(&(c.clone() * &k()), kk, z, l)));
             add("sign of ζ", &|f| f.lambda_rate = Box::new(|c, kk, z, l| low_a::lambda_rate(c, kk, &-z.clone(), l)));
+        }
+        "equilibrium_lambdas" => {
+            add("factor on the arccos argument", &|f| {
+                f.equilibrium_lambdas = Box::new(|d, p| {
+                    let mut q = p.clone();
+                    q.cos_psi = q.cos_psi.clone() * &k();
+                    low_a::equilibrium_lambdas(d, &q)
+                })
+            });
+            add("sign of the arccos in λ₊", &|f| {
+                f.equilibrium_lambdas = Box::new(|d, p| {
+                    let (a, _) = low_a::equilibrium_lambdas(d, p);
+                    (a.clone(), a)
+                })
+            });
+            add("sign of ζ", &|f| f.equilibrium_lambdas = Box::new(|d, p| low_a::equilibrium_lambdas(&neg_zeta(d), p)));
+        }
+        "period_formula" => {
+            add("factor", &|f| f.period_formula = Box::new(|d, p| low_a::period_formula(d, p) * &k()));
+            add("sign of ψ in one cosine", &|f| {
+                f.period_formula = Box::new(|d, p| {
+                    // 2π cos ι/(a√(cos(ι+ψ) cos(ι+ψ))): cos(ι − ψ) with the sign of ψ flipped
+                    let two_pi = <Sym as Real>::pi(0) * &Sym::int(2);
+                    let c = (d.iota.clone() + &p.psi).cos();
+                    two_pi * &d.cos_iota / &(p.a.clone() * &(c.clone() * &c).sqrt())
+                })
+            });
         }
         "b_star" => {
             // (the β₀ component and the sign of T are invisible to P and to the average)
@@ -432,6 +462,13 @@ fn plants(field: &str) -> Vec<(String, Formulas)> {
     out
 }
 
+/// Plants a statement cannot see, by its mathematics: the first-order
+/// magnetic frame has no ετ⁽¹⁾ in its phase, and the period depends on k
+/// through k² only.
+fn invisible(claim: &str, plant: &str) -> bool {
+    (claim == "small-psi/magnetic-frame" && plant.contains("(full phase)")) || (claim == "low-a/period" && plant == "c_k: sign of k")
+}
+
 /// Every step is built from the claim's own function: for every proved
 /// step and every function it evaluates, each planted error (a factor
 /// 1 + 10⁻³ on one term, one sign flipped) refutes the step.
@@ -442,7 +479,7 @@ fn every_step_refutes_planted_errors_in_its_functions() {
         .filter(|s| magswim::proofs::for_claim(s.claim).is_some_and(|r| r.verdict == Verdict::Proved))
         .flat_map(|s| {
             s.uses.iter().flat_map(move |u| {
-                plants(u).into_iter().filter(move |(w, _)| !(w.contains("(full phase)") && s.claim == "small-psi/magnetic-frame")).map(move |(w, f)| (s, w, f))
+                plants(u).into_iter().filter(move |(w, _)| !invisible(s.claim, w)).map(move |(w, f)| (s, w, f))
             })
         })
         .collect();

@@ -61,6 +61,10 @@ pub fn prove(args: ProveArgs) -> anyhow::Result<i32> {
             println!("{}", "-".repeat(w + 42));
             for r in &results {
                 println!("{:<w$} {:<9} {:>7} {:>6} {:>7.2}  {}", r.claim, r.verdict.name(), r.max_terms, r.max_degree, r.seconds, r.statement);
+                if !r.evaluates.is_empty() {
+                    println!("{:w$}   evaluates: {}", "", r.evaluates.join(", "));
+                }
+                println!("{:w$}   hypotheses: {}", "", r.hypotheses.join("; "));
                 if let Some(x) = &r.remainder {
                     println!("{:w$}   remainder: {x}", "");
                 }

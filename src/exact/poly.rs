@@ -12,7 +12,7 @@ use std::fmt;
 use rug::Rational;
 
 /// Number of variables.
-pub const NV: usize = 59;
+pub const NV: usize = 62;
 
 /// The variables. Angles (φ, ψ, θ) stand for themselves only as arguments of
 /// sin and cos; their cosines and sines are the variables cφ, sφ, … with the
@@ -24,7 +24,7 @@ pub const VAR_NAMES: [&str; NV] = [
     "u₃", "v₁", "v₂", "v₃", "μ", "ρ₁", "ρ₂", "ρ₃", "ρ₄", "w", "P₀₀", "P₀₁", "P₀₂", "P₁₀", "P₁₁", "P₁₂", "P₂₀", "P₂₁", "P₂₂",
     "c₁₁", "c₁₂", "c₁₃", "c₂₁", "c₂₂", "c₂₃", "c₃₁", "c₃₂", "c₃₃", "u̇₁⁽¹⁾", "u̇₂⁽¹⁾", "u̇₁⁽²⁾", "u̇₂⁽²⁾", "τ̇⁽¹⁾", "τ⁽²⁾",
     "τ̇⁽²⁾",
-    "ζ", "ι",
+    "ζ", "ι", "½π", "α₁", "α₂",
 ];
 
 /// The symbols of the second order of section 5: u̇⁽¹⁾ (2), u̇⁽²⁾ (2), τ̇⁽¹⁾,
@@ -82,6 +82,11 @@ impl Var {
     pub const ZETA: Var = Var(57);
     /// The angle ι of section 2.2 (only inside sin and cos).
     pub const IOTA: Var = Var(58);
+    /// π/2 as an angle (cos = 0, sin = 1; only inside sin and cos, or as a
+    /// symbol where π multiplies).
+    pub const HALF_PI: Var = Var(59);
+    /// Angles registered for acos and asin of expressions (α₁, α₂).
+    pub const ALPHA: [Var; 2] = [Var(60), Var(61)];
     /// The printable name.
     pub fn name(self) -> &'static str {
         VAR_NAMES[self.0 as usize]
@@ -513,6 +518,12 @@ mod tests {
         assert_eq!(q, y().mul(&y()).add(&y().scale(&Rational::from(3))).add(&Poly::one()));
         assert_eq!(p.partial(Var::X), x().scale(&Rational::from(2)));
         assert_eq!(p.coeff_of(Var::X, 2), Poly::one());
+    }
+
+    #[test]
+    #[should_panic(expected = "exponent overflow")]
+    fn exponent_overflow_is_an_error() {
+        let _ = x().pow(200).mul(&x().pow(100));
     }
 
     #[test]

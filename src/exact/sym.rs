@@ -9,8 +9,10 @@
 //! variables φ, ψ, θ (whose cosines and sines are variables) and the angles
 //! registered with [`register_angle`] (whose cosine and sine are given
 //! expressions, such as ζ of the generic swimmer); [`Sym::trig_series`] adds
-//! a small phase, as a Taylor polynomial exact to a stated order. What has
-//! no exact value (π, exp, atan2, sin of anything else) gives a *poisoned*
+//! a small phase, as a Taylor polynomial exact to a stated order. π is
+//! 2·(½π) with ½π an angle (cos 0, sin 1); acos and asin of an expression
+//! are fresh registered angles on their principal branches. What has no
+//! exact value (exp, atan2, sin of anything else) gives a *poisoned*
 //! value carrying the reason; a proof that meets one fails with that reason
 //! instead of guessing. An ordering (`<`, `>`) of two symbols that are not
 //! constants has no answer and panics with that message (a step reports it

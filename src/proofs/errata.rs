@@ -50,7 +50,7 @@ fn evidence_of(c: &ClaimResult) -> String {
     if let Some(p) = super::for_claim(&c.claim) {
         let _ = write!(s, "; exactly {}", p.verdict.name());
         if p.verdict == Verdict::Proved {
-            let _ = write!(s, ": {}", p.statement);
+            let _ = write!(s, ": {} (evaluating {}; hypotheses: {})", p.statement, p.evaluates.join(", "), p.hypotheses.join("; "));
         }
     }
     s
@@ -66,6 +66,7 @@ pub fn errata(report: &VerifyReport) -> Vec<Erratum> {
             if let Some(x) = &p.counterexample {
                 let _ = write!(s, "; at {x}");
             }
+            let _ = write!(s, " (evaluating {}; hypotheses: {})", p.evaluates.join(", "), p.hypotheses.join("; "));
             s
         });
         out.push(Erratum {

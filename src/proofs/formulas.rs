@@ -37,6 +37,10 @@ pub struct Formulas {
     pub c_k: Fx<dyn Fn(&D, &P) -> (S, S) + Send + Sync>,
     /// `paper::low_a::lambda_rate`: c − k sin(λ − ζ), which `lambda_solution` integrates.
     pub lambda_rate: Fx<dyn Fn(&S, &S, &S, &S) -> S + Send + Sync>,
+    /// `paper::low_a::equilibrium_lambdas` (low-a/equilibrium).
+    pub equilibrium_lambdas: Fx<dyn Fn(&D, &P) -> (S, S) + Send + Sync>,
+    /// `paper::low_a::period_formula` (low-a/period).
+    pub period_formula: Fx<dyn Fn(&D, &P) -> S + Send + Sync>,
     /// `paper::high_a::b_star`.
     pub b_star: Fx<dyn Fn(&P, &F3, &S) -> Vec3<S> + Send + Sync>,
     /// `paper::high_a::g1_printed`.
@@ -97,6 +101,8 @@ impl Formulas {
             pb1_formula: Box::new(low_a::pb1_formula::<S>),
             c_k: Box::new(low_a::c_k::<S>),
             lambda_rate: Box::new(low_a::lambda_rate::<S>),
+            equilibrium_lambdas: Box::new(low_a::equilibrium_lambdas::<S>),
+            period_formula: Box::new(low_a::period_formula::<S>),
             b_star: Box::new(high_a::b_star::<S>),
             g1_printed: Box::new(high_a::g1_printed::<S>),
             u1_printed: Box::new(high_a::u1_printed::<S>),
@@ -133,6 +139,8 @@ pub fn path_of(field: &str) -> &'static str {
         "pb1_formula" => "low_a::pb1_formula",
         "c_k" => "low_a::c_k",
         "lambda_rate" => "low_a::lambda_rate",
+        "equilibrium_lambdas" => "low_a::equilibrium_lambdas",
+        "period_formula" => "low_a::period_formula",
         "b_star" => "high_a::b_star",
         "g1_printed" => "high_a::g1_printed",
         "u1_printed" => "high_a::u1_printed",

@@ -78,7 +78,7 @@ pub const SMALL_PSI: &str = "regime: small ε = sin ψ, cos ψ = ς√(1 − ε�
 /// The regime of section 4.
 pub const HIGH_A: &str = "regime: large a (ε = 1/a); the statement is about the averaged expansion, exact in T";
 /// The regime of section 3.
-pub const LOW_A: &str = "regime: small a, on the periodic side; the statement is about the O(a) equation of the outer layer";
+pub const LOW_A: &str = "regime: small a; the statement is about the O(a) equation of the outer layer";
 
 /// Every step, in registry order of the claims.
 pub static STEPS: &[Step] = &[
@@ -87,9 +87,13 @@ pub static STEPS: &[Step] = &[
     step!("swimmer/iota-zeta", "iota_zeta", "cos ι β₀ + sin ι (sin ζ β₁ − cos ζ β₂) = η₀ with cos ι = β₀·η₀, sin ι sin ζ = β₁·η₀, −sin ι cos ζ = β₂·η₀ (swimmer::derived::iota_zeta_parts), sin²ι = 1 − cos²ι, and the claim's iota_zeta_components equals (β₀·η₀, β₁·η₀, β₂·η₀)",
         &["iota_zeta_components"], &[CHART, "sin ι ≠ 0 (η₀ ≠ β₀: ζ is defined)", ORDERING], steps::iota_zeta),
     step!("low-a/pb1", "pb1", "the claim's pb1_formula is ⊥ η₀ and solves P B⁽¹⁾ × β₀ = e₃⁽⁰⁾ × β₀ (lowafourthagain), which fixes it",
-        &["pb1_formula"], &[CHART, "cos ι ≠ 0 (tan ι), sin ι ≠ 0 (ζ)", LOW_A, ORDERING], steps::pb1),
+        &["pb1_formula"], &[CHART, "cos ι ≠ 0 (tan ι), sin ι ≠ 0 (ζ)", "the periodic side (on the cone)", LOW_A, ORDERING], steps::pb1),
     step!("low-a/lambda-ode", "lambda_ode", "on the cone (deflambdalowa), de₃⁽⁰⁾/dT = −(P B⁽¹⁾) × e₃⁽⁰⁾ with the claim's pb1_formula and dλ/dT = lambda_rate(c_k) = cos ψ − sin ψ tan ι sin(λ − ζ)",
-        &["pb1_formula", "c_k", "lambda_rate"], &[CHART, "cos ι ≠ 0 (tan ι), sin ι ≠ 0 (ζ)", LOW_A, ORDERING], steps::lambda_ode),
+        &["pb1_formula", "c_k", "lambda_rate"], &[CHART, "cos ι ≠ 0 (tan ι), sin ι ≠ 0 (ζ)", "the periodic side (on the cone)", LOW_A, ORDERING], steps::lambda_ode),
+    step!("low-a/equilibrium", "low_a_equilibrium", "the claim's λ± = ζ + π/2 ± arccos(cos ψ cos ι/(sin ψ sin ι)) are zeros of dλ/dT = cos ψ − sin ψ tan ι sin(λ − ζ), with slope ∓k sin α (λ₋ stable, λ₊ unstable for k, sin α ≥ 0)",
+        &["equilibrium_lambdas", "c_k", "lambda_rate"], &[CHART, "cos ι ≠ 0, sin ι ≠ 0, sin ψ ≠ 0", "the equilibrium side |cos ψ cos ι| ≤ sin ψ sin ι (arccos real); arccos on its principal branch, sin α ≥ 0", LOW_A, ORDERING], steps::low_a_equilibrium),
+    step!("low-a/period", "low_a_period", "the claim's T_Q = 2π cos ι/(a√(cos(ι+ψ) cos(ι−ψ))) equals 2π/(a√(c² − k²)) with (c, k) of c_k, and (2/s) atan((c tan(μ/2) − k)/s) is an antiderivative of 1/(c − k sin μ)",
+        &["period_formula", "c_k"], &[CHART, "cos ι ≠ 0, a ≠ 0, c² − k² ≠ 0", "the periodic side |cos ψ| cos ι > sin ψ sin ι (c² > k²); the increase 2π/s of the antiderivative over a period is analysis, not algebra", LOW_A, ORDERING], steps::low_a_period),
     step!("high-a/g1", "g1", "−⟨P B⋆⟩_T = −cos ψ P c₃ (exact average over T)",
         &["b_star", "g1_printed"], &[CHART, "any frame c (Cayley chart)", HIGH_A], steps::g1),
     step!("high-a/u1", "u1", "∂_T u⁽¹⁾ = −P B⋆ − g⁽¹⁾ and ⟨u⁽¹⁾⟩_T = 0 for the printed u⁽¹⁾",

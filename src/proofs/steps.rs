@@ -319,6 +319,7 @@ pub fn zeroth_sol(f: &Formulas, corrected: bool) -> Outcome {
 /// −P(u × β₀) − P(cos φ β₁ + ς sin φ β₂): the right side of the equation.
 pub fn first_order_eq(f: &Formulas, corrected: bool) -> Outcome {
     let mut c = Checker::new();
+    c.set_jet("u₁, u₂ (u⁽¹⁾), τ₁ (τ⁽¹⁾) and the phases are free values, not a swimmer's solution");
     let d = generic();
     let (e, varsigma, t1) = (v(Var::EPS), v(Var::VARSIGMA), v(Var::TAU1));
     let e0 = small_psi::e0_frame(&d, &phi(), &varsigma);
@@ -593,6 +594,53 @@ pub fn lambda_ode(f: &Formulas) -> Outcome {
     let de3 = derive_vec(&e3, &d_phi(&rate));
     c.zero("de₃/dT + (P B⁽¹⁾) × e₃", &diff(&de3, &pb.cross(&e3).neg()));
     c.zero("e₃·β₀ − cos ψ", &[e3.dot(&d.beta[0]) - &p.cos_psi]);
+    c.finish()
+}
+
+/// `low-a/equilibrium`: the claim's `equilibrium_lambdas` (sec-lowa),
+/// λ± = ζ + π/2 ± α, α = arccos(cos ψ cos ι/(sin ψ sin ι)) (α a registered
+/// angle with cos α the argument and sin α = √(1 − cos²α) ≥ 0, π/2 exact),
+/// are zeros of the claim's rate `lambda_rate`(`c_k`) = cos ψ − sin ψ tan ι
+/// sin(λ − ζ), and the rate's λ-derivative there is ±k sin α (k = sin ψ tan ι):
+/// with k ≥ 0 and sin α ≥ 0, λ₋ is stable and λ₊ unstable.
+pub fn low_a_equilibrium(f: &Formulas) -> Outcome {
+    let mut c = Checker::new();
+    let d = generic();
+    let p = params();
+    let (lm, lp) = (f.equilibrium_lambdas)(&d, &p);
+    let (cc, k) = (f.c_k)(&d, &p);
+    let rate = |l: &Sym| (f.lambda_rate)(&cc, &k, &d.zeta, l);
+    c.zero("lambda_rate(λ₋), lambda_rate(λ₊)", &[rate(&lm), rate(&lp)]);
+    // d/dλ [c − k sin(λ − ζ)] = −k cos(λ − ζ); sin α from the registered angle
+    let alpha = (p.cos_psi.clone() * &d.cos_iota / &(p.sin_psi.clone() * &d.sin_iota)).acos();
+    let sa = alpha.sin();
+    let slope = |l: &Sym| -(k.clone() * &(l.clone() - &d.zeta).cos());
+    c.zero("rate′(λ₋) + k sin α, rate′(λ₊) − k sin α", &[slope(&lm) + &(k.clone() * &sa), slope(&lp) - &(k.clone() * &sa)]);
+    c.finish()
+}
+
+/// `low-a/period`: the claim's `period_formula` (periodlowa),
+/// T_Q = 2π cos ι/(a√(cos(ι + ψ) cos(ι − ψ))) (π and the angles ι ± ψ exact),
+/// is 2π/(a s), s = √(c² − k²), (c, k) of `c_k`: (a T_Q/2π)² (c² − k²) = 1.
+/// That 2π/s is the period of dλ/dT = c − k sin(λ − ζ) for |c| > k: with
+/// t = tan(μ/2), μ = λ − ζ, F = (2/s) atan((c t − k)/s) has
+/// dF/dμ = c(1 + t²)/(s²(1 + w²)), w = (ct − k)/s, which is 1/(c − k sin μ)
+/// iff c(c(1 + t²) − 2kt) = s²(1 + w²) (checked, t a free symbol), and F
+/// increases by 2π/s as μ runs over a period (atan runs over (−π/2, π/2)
+/// once per branch of tan(μ/2): the analysis, not checked by the algebra).
+pub fn low_a_period(f: &Formulas) -> Outcome {
+    let mut c = Checker::new();
+    let d = generic();
+    let p = params();
+    let tq = (f.period_formula)(&d, &p);
+    let (cc, k) = (f.c_k)(&d, &p);
+    let two_pi = Sym::var(Var::HALF_PI) * &int(4);
+    let s2 = cc.sqr() - &k.sqr();
+    let x = p.a.clone() * &tq / &two_pi;
+    c.zero("(a T_Q/2π)² (c² − k²) − 1", &[x.sqr() * &s2 - &int(1)]);
+    let t = v(Var::U3);
+    let w2 = (cc.clone() * &t - &k).sqr() / &s2;
+    c.zero("c(c(1 + t²) − 2kt) − s²(1 + w²)", &[cc.clone() * &(cc.clone() * &(int(1) + &t.sqr()) - &(int(2) * &k * &t)) - &(s2.clone() * &(int(1) + &w2))]);
     c.finish()
 }
 

@@ -49,8 +49,10 @@ impl Real for Sym {
     fn parse_decimal(s: &str, _prec: u32) -> Option<Self> {
         parse_decimal_exact(s).map(Sym::rat)
     }
+    /// π = 2·(½π), ½π an angle variable: exact inside sin and cos, a
+    /// symbol elsewhere.
     fn pi(_prec: u32) -> Self {
-        Sym::poisoned("π")
+        Sym::var(Var::HALF_PI) * &Sym::int(2)
     }
     fn epsilon(_prec: u32) -> Self {
         Sym::int(0)
@@ -77,10 +79,10 @@ impl Real for Sym {
         }
     }
     fn acos(&self) -> Self {
-        Sym::poisoned("acos")
+        super::trig::inverse_trig(self, true)
     }
     fn asin(&self) -> Self {
-        Sym::poisoned("asin")
+        super::trig::inverse_trig(self, false)
     }
     fn atan2(&self, _x: &Self) -> Self {
         Sym::poisoned("atan2")

@@ -76,3 +76,62 @@ fn decimals_are_exact() {
     assert_eq!(parse_decimal_exact("-1.25e2"), Some(Rational::from(-125)));
     assert_eq!(parse_decimal_exact("x"), None);
 }
+
+#[test]
+fn registered_angles_combine_by_the_addition_theorems() {
+    reset();
+    // an angle ζ with cos ζ = 3/5, sin ζ = 4/5
+    register_angle(Var::ZETA, Sym::frac(3, 5), Sym::frac(4, 5));
+    let (phi, zeta) = (v(Var::PHI), v(Var::ZETA));
+    let (c, s) = (v(Var::C_PHI), v(Var::S_PHI));
+    // sin(φ − ζ) = sin φ cos ζ − cos φ sin ζ
+    let lhs = (phi.clone() - &zeta).sin();
+    assert_eq!(lhs, s.clone() * &Sym::frac(3, 5) - &(c.clone() * &Sym::frac(4, 5)));
+    // cos 2ζ = cos²ζ − sin²ζ = −7/25
+    assert_eq!((Sym::int(2) * &zeta).cos(), Sym::frac(-7, 25));
+    // a non-integer multiple has no exact value
+    assert!((Sym::frac(1, 2) * &zeta).sin().poison().is_some());
+}
+
+#[test]
+fn a_small_phase_is_a_taylor_polynomial_to_the_stated_order() {
+    reset();
+    let (e, t) = (v(Var::EPS), v(Var::TAU1));
+    let theta = v(Var::PHI) + &(e.clone() * &t);
+    let (c, s) = theta.trig_series(Var::EPS, 3);
+    let (cp, sp) = (v(Var::C_PHI), v(Var::S_PHI));
+    // cos(φ + δ) = cos φ (1 − δ²/2) − sin φ δ + O(ε³), δ = ετ
+    let d = e.clone() * &t;
+    let half = Sym::frac(1, 2);
+    assert_eq!(c, cp.clone() * &(Sym::int(1) - &(d.clone() * &d * &half)) - &(sp.clone() * &d));
+    assert_eq!(s, sp * &(Sym::int(1) - &(d.clone() * &d * &half)) + &(cp * &d));
+}
+
+#[test]
+fn roots_have_derivatives_and_no_coefficients_in_their_radicand_variables() {
+    reset();
+    let x = v(Var::X);
+    let r = (Sym::int(1) + &(x.clone() * &x)).sqrt();
+    // d/dx √(1 + x²) = x/√(1 + x²)
+    let dr = r.derive(&[(Var::X, Sym::int(1))]);
+    assert_eq!(dr, x.clone() / &r);
+    assert!(r.coeff(Var::X, 0).is_none());
+    assert!(r.truncate(Var::X, 1).poison().is_some());
+    // a variable the radicand does not contain is fine
+    assert!(r.coeff(Var::Y, 0).is_some());
+}
+
+#[test]
+#[should_panic(expected = "comparison of symbols without an order")]
+fn ordering_symbols_is_refused() {
+    reset();
+    let _ = v(Var::X) < v(Var::Y);
+}
+
+#[test]
+fn constants_and_equal_symbols_compare() {
+    reset();
+    assert!(Sym::int(1) < Sym::int(2));
+    assert_eq!(v(Var::X).try_cmp(&v(Var::Y)), None);
+    assert_eq!(v(Var::X).partial_cmp(&v(Var::X)), Some(std::cmp::Ordering::Equal));
+}

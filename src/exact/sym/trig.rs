@@ -27,7 +27,36 @@ fn angle_cos_sin(v: Var) -> Option<(Sym, Sym)> {
     if let Some((_, c, s)) = ANGLES.iter().find(|(a, _, _)| *a == v) {
         return Some((Sym::var(*c), Sym::var(*s)));
     }
+    if v == Var::HALF_PI {
+        return Some((Sym::int(0), Sym::int(1)));
+    }
     CTX.with(|c| c.borrow().angles.iter().find(|(a, _, _)| *a == v).map(|(_, c, s)| (c.clone(), s.clone())))
+}
+
+/// acos x (`acos`) or asin x as a fresh registered angle α with cos α = x,
+/// sin α = √(1 − x²) (acos, α ∈ [0, π]) or sin α = x, cos α = √(1 − x²)
+/// (asin, α ∈ [−π/2, π/2]): the principal branches. The same x gives the
+/// same angle; poisoned when both slots are taken.
+pub(super) fn inverse_trig(x: &Sym, acos: bool) -> Sym {
+    if x.bad.is_some() {
+        return x.clone();
+    }
+    let (c, s) = {
+        let r = (Sym::int(1) - &(x.clone() * x)).sqrt_sym();
+        if acos { (x.clone(), r) } else { (r, x.clone()) }
+    };
+    // (cloned out first: comparing symbols reduces, which reads the context)
+    let angles = CTX.with(|ctx| ctx.borrow().angles.clone());
+    let found = angles.iter().find(|(v, cv, sv)| Var::ALPHA.contains(v) && *cv == c && *sv == s).map(|(v, _, _)| *v);
+    if let Some(v) = found {
+        return Sym::var(v);
+    }
+    let used = CTX.with(|ctx| ctx.borrow().angles.iter().filter(|(v, _, _)| Var::ALPHA.contains(v)).count());
+    let Some(&v) = Var::ALPHA.get(used) else {
+        return Sym::poisoned("more than two inverse trigonometric angles in one computation");
+    };
+    register_angle(v, c, s);
+    Sym::var(v)
 }
 
 /// cos kθ and sin kθ from (cos θ, sin θ), reduced.
@@ -137,7 +166,9 @@ impl Sym {
                 return Sym::rat(Rational::from((n.sqrt(), d.sqrt())));
             }
         }
-        let found = CTX.with(|c| c.borrow().roots.iter().find(|(r, _, _)| r == self).map(|(_, v, _)| *v));
+        // (cloned out first: comparing symbols reduces, which reads the context)
+        let roots = CTX.with(|c| c.borrow().roots.clone());
+        let found = roots.iter().find(|(r, _, _)| r == self).map(|(_, v, _)| *v);
         let v = match found {
             Some(v) => v,
             None => {
