@@ -507,3 +507,57 @@ fn every_proved_step_names_the_functions_it_evaluates() {
         assert!(r.evaluates.iter().all(|e| !e.ends_with('?')), "{}: {:?}", s.claim, r.evaluates);
     }
 }
+
+// ------------------------------------------------------------ verdicts
+
+fn result(claim: &str, verdict: Verdict) -> magswim::claims::engine::ClaimResult {
+    use magswim::claims::{AsymptoticParam, ClaimKind, ErrorNorm};
+    magswim::claims::engine::ClaimResult {
+        claim: claim.into(),
+        label: String::new(),
+        section: String::new(),
+        statement: String::new(),
+        kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Relative },
+        verdict,
+        reason: "the numbers".into(),
+        claimed_order: Some(1.0),
+        measured_order: Some(1.0),
+        fit: None,
+        max_rel_error: None,
+        max_error: None,
+        max_error_kind: "rel".into(),
+        points: Vec::new(),
+        corrects: None,
+        power: None,
+        certificate: None,
+        seconds: 0.0,
+        derivation: None,
+    }
+}
+
+/// A wrong sign of ζ in `pb1_formula` is invisible on the paper's helix
+/// (ζ = π) but refuted exactly; `verify` then reports the claim refuted on
+/// every swimmer, saying that it happens to hold on the one at hand when
+/// the numbers confirm it there. A proof that the numbers refute is a
+/// contradiction, never proved.
+#[test]
+fn an_exact_refutation_refutes_on_every_swimmer_and_a_disagreement_is_a_contradiction() {
+    let step = STEPS.iter().find(|s| s.claim == "low-a/pb1").unwrap();
+    let mut f = Formulas::paper();
+    f.pb1_formula = Box::new(|d, p, l| low_a::pb1_formula(&neg_zeta(d), p, l));
+    let wrong = run_step_with(step, &f);
+    assert_eq!(wrong.verdict, Verdict::Refuted);
+    let mut r = result("low-a/pb1", Verdict::Confirmed);
+    magswim::proofs::apply_one(&mut r, &wrong);
+    assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
+    assert!(r.reason.contains("happens to hold on this swimmer"), "{}", r.reason);
+    assert!(r.reason.contains("refuted exactly"), "{}", r.reason);
+    assert_eq!(r.derivation.as_deref(), Some("refuted"));
+    let right = run_step(step);
+    let mut r = result("low-a/pb1", Verdict::Refuted);
+    magswim::proofs::apply_one(&mut r, &right);
+    assert_eq!(r.verdict, Verdict::Contradiction, "{}", r.reason);
+    let mut r = result("low-a/pb1", Verdict::Confirmed);
+    magswim::proofs::apply_one(&mut r, &right);
+    assert_eq!((r.verdict, r.derivation.as_deref()), (Verdict::Confirmed, Some("proved")));
+}
