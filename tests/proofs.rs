@@ -13,6 +13,7 @@ use magswim::paper::small_psi::{self, FirstOrder, SecondOrder};
 use magswim::paper::{high_a, low_a, model, so3};
 use magswim::proofs::check::Checker;
 use magswim::proofs::{Formulas, ProofResult, STEPS, Step, run_step, run_step_with};
+use magswim::real::Real;
 use magswim::swimmer::Derived;
 
 /// The step's result, from the one parallel run of every step per process
@@ -58,6 +59,8 @@ proved!(svd_frames, "swimmer/svd-frames");
 proved!(iota_zeta, "swimmer/iota-zeta");
 proved!(pb1, "low-a/pb1");
 proved!(lambda_ode, "low-a/lambda-ode");
+proved!(low_a_equilibrium, "low-a/equilibrium");
+proved!(low_a_period, "low-a/period");
 proved!(g1, "high-a/g1");
 proved!(u1, "high-a/u1");
 proved!(g2, "high-a/g2");
@@ -224,6 +227,33 @@ fn plants(field: &str) -> Vec<(String, Formulas)> {
         "lambda_rate" => {
             add("factor on c", &|f| f.lambda_rate = Box::new(|c, kk, z, l| low_a::lambda_rate(&(c.clone() * &k()), kk, z, l)));
             add("sign of ζ", &|f| f.lambda_rate = Box::new(|c, kk, z, l| low_a::lambda_rate(c, kk, &-z.clone(), l)));
+        }
+        "equilibrium_lambdas" => {
+            add("factor on the arccos argument", &|f| {
+                f.equilibrium_lambdas = Box::new(|d, p| {
+                    let mut q = p.clone();
+                    q.cos_psi = q.cos_psi.clone() * &k();
+                    low_a::equilibrium_lambdas(d, &q)
+                })
+            });
+            add("sign of the arccos in λ₊", &|f| {
+                f.equilibrium_lambdas = Box::new(|d, p| {
+                    let (a, _) = low_a::equilibrium_lambdas(d, p);
+                    (a.clone(), a)
+                })
+            });
+            add("sign of ζ", &|f| f.equilibrium_lambdas = Box::new(|d, p| low_a::equilibrium_lambdas(&neg_zeta(d), p)));
+        }
+        "period_formula" => {
+            add("factor", &|f| f.period_formula = Box::new(|d, p| low_a::period_formula(d, p) * &k()));
+            add("sign of ψ in one cosine", &|f| {
+                f.period_formula = Box::new(|d, p| {
+                    // 2π cos ι/(a√(cos(ι+ψ) cos(ι+ψ))): cos(ι − ψ) with the sign of ψ flipped
+                    let two_pi = <Sym as Real>::pi(0) * &Sym::int(2);
+                    let c = (d.iota.clone() + &p.psi).cos();
+                    two_pi * &d.cos_iota / &(p.a.clone() * &(c.clone() * &c).sqrt())
+                })
+            });
         }
         "b_star" => {
             // (the β₀ component and the sign of T are invisible to P and to the average)
@@ -432,6 +462,13 @@ fn plants(field: &str) -> Vec<(String, Formulas)> {
     out
 }
 
+/// Plants a statement cannot see, by its mathematics: the first-order
+/// magnetic frame has no ετ⁽¹⁾ in its phase, and the period depends on k
+/// through k² only.
+fn invisible(claim: &str, plant: &str) -> bool {
+    (claim == "small-psi/magnetic-frame" && plant.contains("(full phase)")) || (claim == "low-a/period" && plant == "c_k: sign of k")
+}
+
 /// Every step is built from the claim's own function: for every proved
 /// step and every function it evaluates, each planted error (a factor
 /// 1 + 10⁻³ on one term, one sign flipped) refutes the step.
@@ -442,7 +479,7 @@ fn every_step_refutes_planted_errors_in_its_functions() {
         .filter(|s| magswim::proofs::for_claim(s.claim).is_some_and(|r| r.verdict == Verdict::Proved))
         .flat_map(|s| {
             s.uses.iter().flat_map(move |u| {
-                plants(u).into_iter().filter(move |(w, _)| !(w.contains("(full phase)") && s.claim == "small-psi/magnetic-frame")).map(move |(w, f)| (s, w, f))
+                plants(u).into_iter().filter(move |(w, _)| !invisible(s.claim, w)).map(move |(w, f)| (s, w, f))
             })
         })
         .collect();
@@ -469,4 +506,58 @@ fn every_proved_step_names_the_functions_it_evaluates() {
         let r = magswim::proofs::for_claim(s.claim).unwrap();
         assert!(r.evaluates.iter().all(|e| !e.ends_with('?')), "{}: {:?}", s.claim, r.evaluates);
     }
+}
+
+// ------------------------------------------------------------ verdicts
+
+fn result(claim: &str, verdict: Verdict) -> magswim::claims::engine::ClaimResult {
+    use magswim::claims::{AsymptoticParam, ClaimKind, ErrorNorm};
+    magswim::claims::engine::ClaimResult {
+        claim: claim.into(),
+        label: String::new(),
+        section: String::new(),
+        statement: String::new(),
+        kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Relative },
+        verdict,
+        reason: "the numbers".into(),
+        claimed_order: Some(1.0),
+        measured_order: Some(1.0),
+        fit: None,
+        max_rel_error: None,
+        max_error: None,
+        max_error_kind: "rel".into(),
+        points: Vec::new(),
+        corrects: None,
+        power: None,
+        certificate: None,
+        seconds: 0.0,
+        derivation: None,
+    }
+}
+
+/// A wrong sign of ζ in `pb1_formula` is invisible on the paper's helix
+/// (ζ = π) but refuted exactly; `verify` then reports the claim refuted on
+/// every swimmer, saying that it happens to hold on the one at hand when
+/// the numbers confirm it there. A proof that the numbers refute is a
+/// contradiction, never proved.
+#[test]
+fn an_exact_refutation_refutes_on_every_swimmer_and_a_disagreement_is_a_contradiction() {
+    let step = STEPS.iter().find(|s| s.claim == "low-a/pb1").unwrap();
+    let mut f = Formulas::paper();
+    f.pb1_formula = Box::new(|d, p, l| low_a::pb1_formula(&neg_zeta(d), p, l));
+    let wrong = run_step_with(step, &f);
+    assert_eq!(wrong.verdict, Verdict::Refuted);
+    let mut r = result("low-a/pb1", Verdict::Confirmed);
+    magswim::proofs::apply_one(&mut r, &wrong);
+    assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
+    assert!(r.reason.contains("happens to hold on this swimmer"), "{}", r.reason);
+    assert!(r.reason.contains("refuted exactly"), "{}", r.reason);
+    assert_eq!(r.derivation.as_deref(), Some("refuted"));
+    let right = run_step(step);
+    let mut r = result("low-a/pb1", Verdict::Refuted);
+    magswim::proofs::apply_one(&mut r, &right);
+    assert_eq!(r.verdict, Verdict::Contradiction, "{}", r.reason);
+    let mut r = result("low-a/pb1", Verdict::Confirmed);
+    magswim::proofs::apply_one(&mut r, &right);
+    assert_eq!((r.verdict, r.derivation.as_deref()), (Verdict::Confirmed, Some("proved")));
 }
