@@ -144,7 +144,8 @@ pub fn integrate_to<R: Real, S: Stepper<R> + ?Sized>(
             {
                 return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
             }
-            if let Some(GlobalBudget { start: g0, seconds: Some(s), .. }) = global
+            // read afresh: a budget lowered while this loop runs stops it too
+            if let Some(GlobalBudget { start: g0, seconds: Some(s), .. }) = global_budget()
                 && g0.elapsed().as_secs_f64() > s
             {
                 return Err(IntegrationError::Timeout { seconds: s, t_reached: stepper.t().to_f64() });
