@@ -53,6 +53,10 @@ def main():
         magswim.simulate(helix, 0.3, 0.8, 0.5)
     py_sims = time.perf_counter() - start
     start = time.perf_counter()
+    for _ in range(n):
+        magswim.simulate(helix, 0.3, 0.8, 0.5, interruptible=False)
+    py_inline = time.perf_counter() - start
+    start = time.perf_counter()
     for _ in range(args.cli_runs):
         subprocess.run([args.magswim, "--quiet", "simulate", "--a", "0.3", "--psi", "0.8", "--t", "0.5", "--format", "json"], capture_output=True, check=True)
     cli_sim = (time.perf_counter() - start) / args.cli_runs
@@ -64,7 +68,8 @@ def main():
         f"one short simulation (mean of {n})  {rust['simulations_seconds'] / n * us:7.1f} µs   {py_sims / n * us:9.1f} µs   {cli_sim * 1e3:9.2f} ms"
         f"  (the command line: mean of {args.cli_runs} runs, with its confirming second integration)"
     )
-    print(f"Python overhead per short simulation: {(py_sims - rust['simulations_seconds']) / n * us:.1f} µs")
+    print(f"one short simulation, interruptible=False: {py_inline / n * us:9.1f} µs (no worker thread)")
+    print(f"Python overhead per short simulation: {(py_sims - rust['simulations_seconds']) / n * us:.1f} µs, interruptible=False {(py_inline - rust['simulations_seconds']) / n * us:.1f} µs")
     print(f"10⁴ short simulations: Rust {rust['simulations_seconds']:.2f} s, Python {py_sims:.2f} s, command line ≈ {cli_sim * n:.0f} s")
 
 

@@ -238,6 +238,7 @@ def simulate(
     timeout: Optional[float] = 600.0,
     max_steps: Optional[int] = None,
     progress: Progress = False,
+    interruptible: bool = True,
 ) -> Trajectory:
     r"""Integrates (sysQ), dQ/dt = [(a Q e₃ − P Q b)×] Q, b = (sin ψ, 0, cos ψ),
     on the columns Q e₁, Q e₃ from Q(0) = q0 (default I) to t = ``t_end``.
@@ -256,6 +257,11 @@ def simulate(
     ``q0``: a rotation, (3, 3), or a quaternion (q₁, q₂, q₃, q₄).
     ``timeout`` (seconds, ``None`` for none) and ``max_steps`` bound the
     integration; past them :class:`IntegrationError`.
+
+    ``interruptible=False`` runs the integration on the calling thread (the
+    GIL still released): it saves the worker thread's start, most of the cost
+    of a short call, but Ctrl-C and ``progress`` then wait for its end. For
+    loops over many short simulations.
     """
     q0_text = None
     if q0 is not None:
@@ -280,6 +286,7 @@ def simulate(
             timeout=timeout,
             max_steps=max_steps,
             progress=cb,
+            interruptible=interruptible,
         ),
     )
     extra = {}

@@ -106,6 +106,7 @@ def simulate(
     timeout: Optional[float] = 600.0,
     max_steps: Optional[int] = None,
     progress: _Progress = None,
+    interruptible: bool = True,
 ) -> dict[str, Any]: ...
 def claims_json() -> str: ...
 def check(

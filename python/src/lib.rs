@@ -202,6 +202,23 @@ impl Budget {
 /// polls for Ctrl-C and calls `progress(done, total, message)` every
 /// [`POLL`] (and once at the end).
 fn run<T: Send>(py: Python<'_>, budget: Budget, progress: Option<Bound<'_, PyAny>>, work: impl FnOnce(&Watch) -> Res<T> + Send) -> PyResult<T> {
+    run_with(py, budget, progress, true, work)
+}
+
+/// [`run`], or, with `interruptible` false, `work` on the calling thread
+/// with the GIL released: no worker thread to start (its cost dominates a
+/// short call), but neither Ctrl-C nor progress until it returns.
+fn run_with<T: Send>(py: Python<'_>, budget: Budget, progress: Option<Bound<'_, PyAny>>, interruptible: bool, work: impl FnOnce(&Watch) -> Res<T> + Send) -> PyResult<T> {
+    if !interruptible {
+        let watch = Watch::default();
+        magswim::integrate::set_global_budget(budget.timeout, budget.max_steps);
+        let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| work(&watch))));
+        magswim::integrate::set_global_budget(None, None);
+        return match outcome {
+            Ok(r) => r.map_err(|f| f.into_py(py)),
+            Err(panic) => Err(panicked(panic).into_py(py)),
+        };
+    }
     let watch = Watch::default();
     let progress: Option<Py<PyAny>> = progress.filter(|p| !p.is_none()).map(Bound::unbind);
     magswim::integrate::set_global_budget(budget.timeout, budget.max_steps);
@@ -245,20 +262,23 @@ fn run<T: Send>(py: Python<'_>, budget: Budget, progress: Option<Bound<'_, PyAny
     }
     let value = match outcome {
         Ok(Ok(r)) => r,
-        Ok(Err(panic)) | Err(panic) => {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown panic".into());
-            Err(Failure::Internal(format!("internal error in magswim (please report): {what}")))
-        }
+        Ok(Err(panic)) | Err(panic) => Err(panicked(panic)),
     };
     if let Some(cb) = &progress {
         let total = watch.total.load(Ordering::Relaxed);
         cb.call1(py, (total.max(watch.done.load(Ordering::Relaxed)), total, String::new()))?;
     }
     value.map_err(|f| f.into_py(py))
+}
+
+/// A panic of the core, as an error.
+fn panicked(panic: Box<dyn std::any::Any + Send>) -> Failure {
+    let what = panic
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into());
+    Failure::Internal(format!("internal error in magswim (please report): {what}"))
 }
 
 // ---------------------------------------------------------------- swimmer
@@ -738,7 +758,7 @@ fn array_q<'py, R: Real>(py: Python<'py>, q: &[Mat3<R>]) -> PyResult<Bound<'py, 
 /// Returns a dict with `t` (n,) and `Q` (n, 3, 3) float64 arrays, and at
 /// MPFR precision `t_decimal` and `Q_decimal` (lists of decimal strings).
 #[pyfunction]
-#[pyo3(signature = (swimmer, a, psi, t_end, *, t_eval = None, method = "taylor".to_string(), tol = 1e-12, precision = None, q0 = None, timeout = Some(600.0), max_steps = None, progress = None))]
+#[pyo3(signature = (swimmer, a, psi, t_end, *, t_eval = None, method = "taylor".to_string(), tol = 1e-12, precision = None, q0 = None, timeout = Some(600.0), max_steps = None, progress = None, interruptible = true))]
 #[allow(clippy::too_many_arguments)]
 fn simulate<'py>(
     py: Python<'py>,
@@ -754,6 +774,7 @@ fn simulate<'py>(
     timeout: Option<f64>,
     max_steps: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
+    interruptible: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let fail = |f: Failure| f.into_py(py);
     let budget = Budget::new(timeout, max_steps).map_err(fail)?;
@@ -772,13 +793,13 @@ fn simulate<'py>(
     let d = PyDict::new(py);
     match bits {
         None => {
-            let s = run(py, budget, progress, move |_| simulate_f64(&sw, &a, &psi, t_end_f, te_f.as_deref(), m, tol, q0.as_deref(), &budget.limits()))?;
+            let s = run_with(py, budget, progress, interruptible, move |_| simulate_f64(&sw, &a, &psi, t_end_f, te_f.as_deref(), m, tol, q0.as_deref(), &budget.limits()))?;
             d.set_item("t", array_t(py, &s.t))?;
             d.set_item("Q", array_q(py, &s.q)?)?;
             fill_stats(&d, &s.stats, &s.method)?;
         }
         Some(bits) => {
-            let s = run(py, budget, progress, move |_| simulate_mpfr(&sw, &a, &psi, &t_end, t_eval.as_deref(), bits, q0.as_deref(), &budget.limits()))?;
+            let s = run_with(py, budget, progress, interruptible, move |_| simulate_mpfr(&sw, &a, &psi, &t_end, t_eval.as_deref(), bits, q0.as_deref(), &budget.limits()))?;
             let digits = (f64::from(bits) * std::f64::consts::LOG10_2).floor() as usize;
             d.set_item("t", array_t(py, &s.t))?;
             d.set_item("Q", array_q(py, &s.q)?)?;

@@ -90,6 +90,13 @@ def test_q_stays_a_rotation_along_a_trajectory(helix, method):
     assert tr.accepted_steps == n - 1 and tr.method.startswith({"taylor": "taylor-f64", "dop853": "dop853", "radau": "radau5"}[method])
 
 
+def test_simulate_on_the_calling_thread_is_the_same_integration(helix):
+    a = magswim.simulate(helix, 0.3, 0.8, 5.0)
+    b = magswim.simulate(helix, 0.3, 0.8, 5.0, interruptible=False)
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.Q, b.Q)
+    _raises(IntegrationError, magswim.simulate, helix, 0.3, 0.8, 1e6, max_steps=10, interruptible=False, match="steps")
+
+
 def test_simulate_at_the_sample_times_agrees_with_the_command_line(helix, cli):
     t_eval = np.linspace(0.0, 25.0, 11)
     tr = magswim.simulate(helix, 0.3, 0.8, 25.0, t_eval=t_eval, method="dop853", tol=1e-13)
@@ -287,6 +294,7 @@ def test_no_leak_across_ten_thousand_calls(helix):
         for _ in range(n):
             tr = magswim.simulate(helix, 0.3, 0.8, 0.5)
             assert tr.Q.shape[1:] == (3, 3)
+            magswim.simulate(helix, 0.3, 0.8, 0.5, interruptible=False)
             helix.P
             magswim.period_formula(helix, 1e-3, 0.2)
 
