@@ -1,29 +1,36 @@
 //! Embeds every `swimmers/*.toml` file in the library, so that the binary runs
 //! with no file and adding a swimmer is adding a file.
+//!
+//! The folder is the one of the package cargo builds, read from
+//! `CARGO_MANIFEST_DIR` when this script runs (`env!` would freeze the
+//! folder of the checkout that compiled the script, which a moved or copied
+//! checkout sharing a target folder would then reuse). The folder and each
+//! of its files are watched, relative to the package root.
 
-use std::fmt::Write as _;
-use std::path::Path;
+#[path = "build/swimmers.rs"]
+mod swimmers;
+
+use std::path::PathBuf;
 
 fn main() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("swimmers");
-    println!("cargo:rerun-if-changed={}", dir.display());
-    let mut entries: Vec<(String, String)> = Vec::new();
-    if let Ok(rd) = std::fs::read_dir(&dir) {
-        for e in rd.flatten() {
-            let p = e.path();
-            if p.extension().and_then(|x| x.to_str()) == Some("toml") {
-                println!("cargo:rerun-if-changed={}", p.display());
-                let name = p.file_stem().and_then(|s| s.to_str()).unwrap_or("").to_string();
-                entries.push((name, p.display().to_string()));
-            }
-        }
+    let Some(root) = std::env::var_os("CARGO_MANIFEST_DIR") else {
+        fail("CARGO_MANIFEST_DIR is not set; build with cargo");
+    };
+    let embedded = swimmers::embed(&PathBuf::from(root)).unwrap_or_else(|e| fail(&e));
+    for p in &embedded.watch {
+        println!("cargo:rerun-if-changed={}", p.display());
     }
-    entries.sort();
-    let mut out = String::from("/// Shipped swimmer files: (name, text).\npub static SHIPPED: &[(&str, &str)] = &[\n");
-    for (name, path) in &entries {
-        writeln!(out, "    ({name:?}, include_str!({path:?})),").unwrap();
+    let Some(out) = std::env::var_os("OUT_DIR") else {
+        fail("OUT_DIR is not set; build with cargo");
+    };
+    let dest = PathBuf::from(out).join("shipped_swimmers.rs");
+    if let Err(e) = std::fs::write(&dest, &embedded.source) {
+        fail(&format!("cannot write {}: {e}", dest.display()));
     }
-    out.push_str("];\n");
-    let dest = Path::new(&std::env::var("OUT_DIR").unwrap()).join("shipped_swimmers.rs");
-    std::fs::write(dest, out).unwrap();
+}
+
+/// Stops the build with the message (cargo shows the script's stderr).
+fn fail(msg: &str) -> ! {
+    eprintln!("error: {msg}");
+    std::process::exit(1);
 }
