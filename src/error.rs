@@ -14,7 +14,21 @@ pub enum SwimmerError {
         /// OS error text.
         reason: String,
     },
-    /// TOML syntax error or an unknown or missing key.
+    /// Not TOML: a syntax error (a missing comma, quote or bracket …).
+    #[error("{file}: line {line}, column {column}: TOML syntax error: {message}; `{text}`")]
+    Syntax {
+        /// File name (or `<string>`).
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column (in characters).
+        column: usize,
+        /// The parser's message.
+        message: String,
+        /// The line's text (trimmed).
+        text: String,
+    },
+    /// An unknown or missing key, or a value of the wrong type.
     #[error("{file}: line {line}: {message}")]
     Toml {
         /// File name (or `<string>`).

@@ -140,3 +140,101 @@ fn verify_json_marks_proved_identities_and_derivations() {
     assert_eq!(c[0]["derivation"], "refuted");
     assert_eq!(c[1]["derivation"], "proved");
 }
+
+/// A bad command line gets clap's whole message: the missing argument by
+/// name, the similar argument, the allowed values, and the subcommand's
+/// usage, with status 2.
+#[test]
+fn argument_errors_are_clap_s_whole_message() {
+    let (code, _, err) = magswim(&["period", "--a", "0.1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--psi <PSI>") && err.contains("Usage: magswim period"), "{err}");
+    let (code, _, err) = magswim(&["period", "--a", "0.1", "--psi", "0.5", "--swimer", "x"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("'--swimmer'"), "{err}");
+    // markdown is verify's alone: the others refuse it and name what they print
+    let (code, _, err) = magswim(&["period", "--a", "0.1", "--psi", "0.5", "--format", "markdown"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("[possible values: table, json]"), "{err}");
+    let (code, _, err) = magswim(&["verify", "--format", "yaml"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("table, json, markdown"), "{err}");
+}
+
+/// Unknown claims, swimmers and figures are answered with the nearest name.
+#[test]
+fn unknown_names_get_the_nearest_known_one() {
+    for (args, want) in [
+        (vec!["check", "low-a/perid", "--a", "0.1", "--psi", "0.2"], "did you mean `low-a/period`?"),
+        (vec!["verify", "--only", "low-a/,smal-psi/", "--quick"], "did you mean `small-psi"),
+        (vec!["survey", "--only", "low-a/perod", "--swimmers", "1", "--out", "/dev/null"], "did you mean `low-a/period`?"),
+        (vec!["swimmer", "show", "--swimmer", "paper-helx"], "did you mean `paper-helix`?"),
+        (vec!["figures", "--only", "spead"], "did you mean `speed`?"),
+        (vec!["prove", "high-a/gg"], "did you mean `high-a/g"),
+    ] {
+        let (code, _, err) = magswim(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.starts_with("magswim: error: ") && err.contains(want), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+}
+
+/// `--only` is one syntax everywhere: comma-separated prefixes.
+#[test]
+fn verify_only_takes_a_list_of_prefixes() {
+    let v = json(&["verify", "--only", "small-psi/det, so3/expansion-matrix-form", "--quick", "--quiet", "--format", "json"]);
+    let ids: Vec<&str> = v["claims"].as_array().unwrap().iter().map(|c| c["claim"].as_str().unwrap()).collect();
+    assert!(ids.iter().any(|i| i.starts_with("small-psi/det")) && ids.iter().any(|i| i.starts_with("so3/expansion-matrix-form")), "{ids:?}");
+    assert!(ids.iter().all(|i| i.starts_with("small-psi/det") || i.starts_with("so3/expansion-matrix-form")), "{ids:?}");
+}
+
+/// `figures --help` lists the figures by their file names.
+#[test]
+fn figures_help_lists_the_file_names() {
+    let (code, out, _) = magswim(&["figures", "--help"]);
+    assert_eq!(code, 0);
+    for name in ["small-a-comp", "small-a-comp-right-continuation", "large-a-comp", "a-2", "small-psi-comp", "psi-pi-4", "param-regimes", "orbit-families", "speed", "convergence-"] {
+        assert!(out.contains(name), "{name} missing from:\n{out}");
+    }
+}
+
+/// `swimmer random` writes the swimmer of a survey job: the file gives the
+/// same swimmer (matrix in the same body frame, so the same invariants and
+/// the same start), named after the job.
+#[test]
+fn swimmer_random_writes_the_survey_swimmer() {
+    let path = std::env::temp_dir().join(format!("magswim-random-{}.toml", std::process::id()));
+    let (code, _, err) = magswim(&["swimmer", "random", "--seed", "7", "--index", "3", "--out", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let file = magswim::swimmer::file::load(&path).unwrap();
+    let job = magswim::survey::swimmer(7, 3).unwrap();
+    assert_eq!(file.name, "survey-7-3");
+    assert_eq!(file.d, job.d, "the file is the survey's swimmer");
+    assert_eq!(file.matrix, job.matrix);
+    let other = magswim::survey::swimmer(7, 4).unwrap();
+    assert_ne!(file.d, other.d);
+    let _ = std::fs::remove_file(&path);
+}
+
+/// `swimmer list` keeps its columns aligned and its words whole.
+#[test]
+fn swimmer_list_is_aligned_and_wrapped_at_words() {
+    let out = Command::new(env!("CARGO_BIN_EXE_magswim")).args(["swimmer", "list"]).env("COLUMNS", "80").output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    let names = magswim::swimmer::file::shipped_names();
+    let col = names.iter().map(|n| n.len()).max().unwrap() + 2;
+    for line in text.lines() {
+        assert!(line.chars().count() <= 80, "{line}");
+        let (head, rest) = line.split_at(col);
+        assert!(head.trim().is_empty() || names.contains(&head.trim()), "{line}");
+        assert!(!rest.starts_with(' '), "description column out of line: {line}");
+    }
+    // every word of every description is there, none cut
+    let words: Vec<&str> = text.split_whitespace().collect();
+    for n in names {
+        let d = magswim::swimmer::file::shipped(n).unwrap().description;
+        for w in d.split_whitespace() {
+            assert!(words.contains(&w), "{w}");
+        }
+    }
+}

@@ -72,9 +72,16 @@ fn convergence_panels() {
         .iter()
         .map(|id| study(registry::find(id).unwrap().as_ref(), &sw, true).unwrap())
         .collect();
-    let f = figures::convergence(&results);
+    let figs = figures::convergence(&results);
+    // one figure per family, named as its file, each axis naming the parameter
+    assert_eq!(figs.len(), 1);
+    let f = &figs[0];
+    assert_eq!(f.name, "convergence-low-a");
     assert_eq!(f.panels.len(), 3);
-    check(&f, &out());
+    let labels: Vec<&str> = f.panels.iter().map(|p| p.x_label.as_str()).collect();
+    assert_eq!(labels, ["log₁₀ a", "log₁₀ a", "log₁₀ δψ"]);
+    assert!(f.panels.iter().all(|p| p.min_y_span >= 1.0));
+    check(f, &out());
 }
 
 #[test]

@@ -25,18 +25,27 @@ use magswim::claims::engine::Verdict;
 use magswim::report::{self, VerifyReport};
 use magswim::swimmer::file;
 
+/// The quick report of every shipped swimmer, computed once for all the
+/// tests of this file (the snapshot test needs these alone, so that
+/// `cargo test --test shipped_swimmers every_shipped_swimmer_has_its_verification_snapshot`
+/// runs the quick studies only).
+fn quick_reports() -> &'static BTreeMap<String, VerifyReport> {
+    static R: OnceLock<BTreeMap<String, VerifyReport>> = OnceLock::new();
+    R.get_or_init(|| {
+        file::shipped_names().into_iter().map(|name| (name.to_string(), report::verify(&file::shipped(name).unwrap(), true, &|_| {}).unwrap())).collect()
+    })
+}
+
 /// The quick and the full report of every shipped swimmer, computed once
 /// for all the tests of this file.
 fn reports() -> &'static BTreeMap<String, (VerifyReport, VerifyReport)> {
     static R: OnceLock<BTreeMap<String, (VerifyReport, VerifyReport)>> = OnceLock::new();
     R.get_or_init(|| {
-        file::shipped_names()
-            .into_iter()
-            .map(|name| {
-                let sw = file::shipped(name).unwrap();
-                let quick = report::verify(&sw, true, &|_| {}).unwrap();
-                let full = report::verify(&sw, false, &|_| {}).unwrap();
-                (name.to_string(), (quick, full))
+        quick_reports()
+            .iter()
+            .map(|(name, quick)| {
+                let full = report::verify(&file::shipped(name).unwrap(), false, &|_| {}).unwrap();
+                (name.clone(), (quick.clone(), full))
             })
             .collect()
     })
@@ -64,7 +73,7 @@ fn every_shipped_swimmer_has_its_verification_snapshot() {
     // every swimmer is checked (and every new or changed snapshot written)
     // before the test fails, so one `cargo insta review` sees them all
     let mut failed = Vec::new();
-    for (name, (quick, _)) in reports() {
+    for (name, quick) in quick_reports() {
         let text = report::render_snapshot(quick);
         let r = std::panic::catch_unwind(|| insta::assert_snapshot!(format!("verify-quick-{name}"), text));
         if r.is_err() {

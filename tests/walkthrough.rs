@@ -104,10 +104,23 @@ fn adding_a_swimmer_from_a_shape_or_a_matrix_up_to_its_accepted_snapshot() {
     let pending = std::fs::read_to_string(&new).unwrap();
     assert!(pending.contains(&snap), "the .snap.new holds the report:\n{pending}");
 
-    // 5. accepting it without cargo-insta: rename; the next run passes
-    std::fs::rename(&new, &accepted).unwrap();
+    // 6. accepting it without cargo-insta, as the README does: the
+    // `.snap.new` without its `assertion_line` header line (which insta
+    // writes into pending snapshots only) becomes the `.snap`; the next run
+    // passes
+    let clean: String = pending.lines().filter(|l| !l.starts_with("assertion_line:")).map(|l| format!("{l}\n")).collect();
+    std::fs::write(&accepted, &clean).unwrap();
+    std::fs::remove_file(&new).unwrap();
     assert!(assert_snapshot(&snapshots, "fat-helix", &snap), "the accepted snapshot passes");
     assert!(!new.exists());
+    let kept = std::fs::read_to_string(&accepted).unwrap();
+    assert!(!kept.contains("assertion_line"), "{kept}");
+    // its header is that of the shipped snapshots
+    let shipped = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots/verify-quick-paper-helix.snap")).unwrap();
+    let keys = |t: &str| -> Vec<String> {
+        t.lines().skip(1).take_while(|l| *l != "---").filter_map(|l| l.split_once(':').map(|(k, _)| k.to_string())).collect()
+    };
+    assert_eq!(keys(&kept), keys(&shipped), "the accepted header has the keys of the shipped snapshots");
 
     // the same swimmer from a plain 6×6 drag matrix
     let rows: Vec<String> = sw.matrix.iter().map(|r| r.iter().map(|x| x.text.clone()).collect::<Vec<_>>().join(" ")).collect();

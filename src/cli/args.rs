@@ -10,17 +10,29 @@ use clap::ValueEnum;
 use clap::builder::{TypedValueParser, ValueParserFactory};
 use clap::error::ErrorKind;
 
+use magswim::claims::registry;
+use magswim::claims::Claim;
+use magswim::error::SwimmerError;
 use magswim::integrate::Limits;
 use magswim::swimmer::{Swimmer, file};
 
-/// Output format.
+/// Output format of the commands that print a table or JSON.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
     /// Human-readable table.
     Table,
     /// JSON.
     Json,
-    /// Markdown (verify only).
+}
+
+/// Output format of `verify`: also Markdown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum VerifyFormat {
+    /// Human-readable table.
+    Table,
+    /// JSON.
+    Json,
+    /// Markdown.
     Markdown,
 }
 
@@ -52,10 +64,59 @@ pub struct SwimmerArg {
 }
 
 impl SwimmerArg {
-    /// The swimmer: a shipped one by name, else the file at the path.
+    /// The swimmer: a shipped one by name, else the file at the path; for an
+    /// unknown name, the nearest shipped one is suggested.
     pub fn load(&self) -> anyhow::Result<Swimmer> {
-        Ok(file::resolve(&self.name)?)
+        file::resolve(&self.name).map_err(|e| match e {
+            SwimmerError::Unknown { ref name, ref known } => {
+                anyhow::anyhow!("unknown swimmer `{name}`{}: not a shipped swimmer ({known}) and not a readable file", did_you_mean(name, file::shipped_names()))
+            }
+            e => e.into(),
+        })
     }
+}
+
+/// `" (did you mean `x`?)"` for the candidate nearest to `given` (Jaro–Winkler
+/// similarity at least 0.8, as clap's own suggestions), else nothing.
+pub fn did_you_mean<'a>(given: &str, candidates: impl IntoIterator<Item = &'a str>) -> String {
+    let best = candidates
+        .into_iter()
+        .map(|c| (strsim::jaro_winkler(given, c), c))
+        .filter(|(score, _)| *score >= 0.8)
+        .max_by(|x, y| x.0.total_cmp(&y.0));
+    best.map_or_else(String::new, |(_, c)| format!(" (did you mean `{c}`?)"))
+}
+
+/// The claims `--only` selects: every claim whose id starts with one of the
+/// comma-separated prefixes (every claim without `--only`). A prefix that
+/// selects nothing is an error that suggests the nearest claim id or family.
+pub fn select_claims(only: Option<&str>) -> anyhow::Result<Vec<Box<dyn Claim>>> {
+    let Some(only) = only else { return Ok(registry::all()) };
+    let all = registry::all();
+    for prefix in only.split(',').map(str::trim) {
+        if !all.iter().any(|c| c.info().id.starts_with(prefix)) {
+            anyhow::bail!(
+                "no claim id starts with {prefix:?}{}; `--only` takes comma-separated prefixes of the ids that `magswim claims` lists",
+                did_you_mean(prefix, claim_names(&all))
+            );
+        }
+    }
+    Ok(magswim::survey::selected(only))
+}
+
+/// The claim ids and their families (the parts before a `/`), for suggestions.
+pub fn claim_names(claims: &[Box<dyn Claim>]) -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for c in claims {
+        let id: &'static str = c.info().id;
+        for (k, _) in id.match_indices('/') {
+            names.push(&id[..k]);
+        }
+        names.push(id);
+    }
+    names.sort_unstable();
+    names.dedup();
+    names
 }
 
 /// `--timeout SECONDS`: the wall-clock budget of all integrations of the

@@ -46,7 +46,10 @@ pub fn run(args: CheckArgs) -> anyhow::Result<i32> {
     let claim = claim.as_str();
     let sw = swimmer.load()?;
     Params::<f64>::new(a, psi)?;
-    let c = registry::find(claim).ok_or_else(|| magswim::error::ClaimError::Unknown(claim.into()))?;
+    let c = registry::find(claim).ok_or_else(|| {
+        let hint = super::args::did_you_mean(claim, registry::all().iter().map(|c| c.info().id));
+        anyhow::anyhow!("unknown claim `{claim}`{hint}; `magswim claims` lists them")
+    })?;
     let pt = Point { a, psi, eps };
     let pb = super::progress::spinner(format!("{claim}: local study at a = {a}, ψ = {psi}{}", eps.map(|e| format!(", ε = {e}")).unwrap_or_default()));
     let r = match super::args::precision(precision)? {

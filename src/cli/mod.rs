@@ -11,6 +11,7 @@ mod args;
 mod campaign_cmd;
 mod check_cmd;
 mod continue_cmd;
+mod costs;
 mod equilibria_cmd;
 mod figures_cmd;
 mod period_cmd;
@@ -22,6 +23,7 @@ mod speed_cmd;
 mod survey_cmd;
 mod swimmer_cmd;
 mod swimmer_new_cmd;
+mod text;
 mod verify_cmd;
 
 use clap::{Parser, Subcommand};
@@ -96,20 +98,11 @@ fn dispatch(command: Command) -> anyhow::Result<i32> {
 
 /// Parses the arguments and runs the command; returns the exit status.
 pub fn run() -> anyhow::Result<i32> {
-    let cli = match Cli::try_parse() {
-        Ok(c) => c,
-        Err(e) => {
-            use clap::error::ErrorKind;
-            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand) {
-                let _ = e.print();
-                return Ok(if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 });
-            }
-            // one line: clap's first line without its "error: " prefix
-            let text = e.to_string();
-            let first = text.lines().next().unwrap_or("bad arguments").trim_start_matches("error: ");
-            anyhow::bail!("{first} (see magswim --help)");
-        }
-    };
+    // clap's own rendering of a bad command line: what is wrong (the
+    // missing argument by name, "did you mean", the allowed values) and the
+    // usage of the subcommand; help and version go to stdout with status 0,
+    // errors to stderr with status 2
+    let cli = Cli::try_parse().unwrap_or_else(|e| e.exit());
     progress::set_quiet(cli.quiet);
     dispatch(cli.command)
 }

@@ -50,12 +50,13 @@ pub fn prove(args: ProveArgs) -> anyhow::Result<i32> {
     let start = std::time::Instant::now();
     let results = proofs::prove(prefix);
     if results.is_empty() {
-        bail!("no proof step for a claim id starting with {prefix:?}; `magswim prove` lists them all");
+        let names = proofs::STEPS.iter().map(|s| s.claim);
+        bail!("no proof step for a claim id starting with {prefix:?}{}; `magswim prove` lists them all", super::args::did_you_mean(prefix, names));
     }
     let seconds = start.elapsed().as_secs_f64();
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&serde_json::json!({ "steps": results, "seconds": seconds }))?),
-        Format::Table | Format::Markdown => {
+        Format::Table => {
             let w = results.iter().map(|r| r.claim.chars().count()).max().unwrap_or(5).max(5);
             println!("{:<w$} {:<9} {:>7} {:>6} {:>7}  statement", "claim", "verdict", "terms", "degree", "time/s");
             println!("{}", "-".repeat(w + 42));

@@ -35,8 +35,9 @@ pub struct RunArgs {
     /// Seed of the swimmer family: swimmer j depends on (seed, j) only.
     #[arg(long, default_value_t = 2019)]
     pub seed: u64,
-    /// Only the claims whose id starts with one of these comma-separated prefixes.
-    #[arg(long)]
+    /// Only the claims whose id starts with one of these comma-separated
+    /// prefixes (e.g. `low-a/,small-psi/det`).
+    #[arg(long, value_name = "PREFIXES")]
     pub only: Option<String>,
     /// Short studies (fewer points).
     #[arg(long)]
@@ -79,8 +80,9 @@ pub enum SurveyAction {
         /// Figure file format.
         #[arg(long, value_enum, default_value = "svg")]
         figure_format: FigureFormat,
-        /// Only the claims whose id starts with this.
-        #[arg(long)]
+        /// Only the claims whose id starts with one of these
+        /// comma-separated prefixes (e.g. `low-a/,small-psi/det`).
+        #[arg(long, value_name = "PREFIXES")]
         only: Option<String>,
     },
 }
@@ -114,6 +116,7 @@ fn survey(a: RunArgs) -> anyhow::Result<i32> {
             out.display()
         );
     }
+    super::args::select_claims(a.only.as_deref())?;
     let spec = SurveySpec::new(swimmers, a.seed, a.only.as_deref(), a.quick)?;
     let shard = Shard::parse(&a.shard)?;
     let claims = spec.claims();
@@ -129,35 +132,69 @@ fn survey(a: RunArgs) -> anyhow::Result<i32> {
         pb
     };
     let start = Instant::now();
+    // without a terminal (a log file, a batch job): a line a minute at most,
+    // after a job ends, with the jobs done and the time left at the rate so far
+    let lines = !super::progress::quiet() && !std::io::stderr().is_terminal();
+    let last_line = std::sync::Mutex::new(Instant::now());
+    let done = std::sync::atomic::AtomicUsize::new(0);
     let result: Result<(), SurveyError> = pending.par_iter().try_for_each(|&j| {
         let rows = run_job(&spec, &claims, j)?;
         output.write_job(&rows)?;
         pb.inc(1);
+        let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        if lines && let Ok(mut last) = last_line.lock() {
+            if last.elapsed().as_secs_f64() >= PROGRESS_LINE_SECONDS && n < pending.len() {
+                *last = Instant::now();
+                let secs = start.elapsed().as_secs_f64();
+                let left = secs / n as f64 * (pending.len() - n) as f64;
+                eprintln!("survey shard {shard}: {n}/{} jobs done in {}, about {} left", pending.len(), minutes(secs), minutes(left));
+            }
+        }
         Ok(())
     });
     pb.finish_and_clear();
-    result?;
-    if !super::progress::quiet() {
-        let secs = start.elapsed().as_secs_f64();
-        let mut resumed_note = String::new();
-        if !resumed.done.is_empty() {
-            resumed_note = format!(", {} already in {} (skipped)", resumed.done.len(), out.display());
-        }
-        if resumed.dropped_rows > 0 || resumed.truncated_bytes > 0 {
-            resumed_note.push_str(&format!(
-                "; dropped {} rows of incomplete jobs and {} bytes of a partial row",
-                resumed.dropped_rows, resumed.truncated_bytes
-            ));
-        }
-        eprintln!(
-            "survey shard {shard}: {} jobs × {} claims in {secs:.1} s ({:.3} jobs/s on {} threads){resumed_note}",
-            pending.len(),
-            claims.len(),
-            if secs > 0.0 { pending.len() as f64 / secs } else { 0.0 },
-            rayon::current_num_threads()
-        );
+    let secs = start.elapsed().as_secs_f64();
+    let n = done.load(std::sync::atomic::Ordering::Relaxed);
+    if let Err(e) = result {
+        // the summary line even on failure: what is in the file, for resuming
+        eprintln!("survey shard {shard}: stopped after {n} of {} jobs in {} ({} holds them; rerun to resume)", pending.len(), minutes(secs), out.display());
+        return Err(e.into());
     }
+    // the one-line summary, also with --quiet
+    let mut resumed_note = String::new();
+    if !resumed.done.is_empty() {
+        resumed_note = format!(", {} already in {} (skipped)", resumed.done.len(), out.display());
+    }
+    if resumed.dropped_rows > 0 || resumed.truncated_bytes > 0 {
+        resumed_note.push_str(&format!(
+            "; dropped {} rows of incomplete jobs and {} bytes of a partial row",
+            resumed.dropped_rows, resumed.truncated_bytes
+        ));
+    }
+    eprintln!(
+        "survey shard {shard}: {} jobs × {} claims in {} ({:.3} jobs/s on {} threads) into {}{resumed_note}",
+        pending.len(),
+        claims.len(),
+        minutes(secs),
+        if secs > 0.0 { pending.len() as f64 / secs } else { 0.0 },
+        rayon::current_num_threads(),
+        out.display()
+    );
     Ok(0)
+}
+
+/// Seconds between two progress lines of a survey without a terminal.
+const PROGRESS_LINE_SECONDS: f64 = 60.0;
+
+/// "12.3 s", "4 min 5 s", "2 h 3 min".
+fn minutes(s: f64) -> String {
+    if s < 60.0 {
+        format!("{s:.1} s")
+    } else if s < 3600.0 {
+        format!("{} min {} s", (s / 60.0) as u64, (s % 60.0) as u64)
+    } else {
+        format!("{} h {} min", (s / 3600.0) as u64, ((s % 3600.0) / 60.0) as u64)
+    }
 }
 
 fn merge(files: &[PathBuf], out: &std::path::Path, keep_timings: bool) -> anyhow::Result<i32> {
@@ -180,14 +217,15 @@ fn report(files: &[PathBuf], format: ReportFormat, figures: Option<PathBuf>, fig
     let paths: Vec<&std::path::Path> = files.iter().map(PathBuf::as_path).collect();
     let (spec, mut rows) = store::load(&paths)?;
     if let Some(p) = &only {
-        rows.retain(|r| r.claim.starts_with(p.as_str()));
+        let prefixes: Vec<&str> = p.split(',').map(str::trim).collect();
+        rows.retain(|r| prefixes.iter().any(|q| r.claim.starts_with(q)));
         if rows.is_empty() {
             return Err(SurveyError::NoClaims(p.clone()).into());
         }
     }
     let rep = summary::summarise(&spec, &rows);
     match format {
-        ReportFormat::Table => print!("{}", summary::render_table(&rep)),
+        ReportFormat::Table => print!("{}", summary::render_table(&rep, super::text::width())),
         ReportFormat::Markdown => print!("{}", summary::render_markdown(&rep)),
         ReportFormat::Json => println!("{}", serde_json::to_string_pretty(&rep)?),
     }

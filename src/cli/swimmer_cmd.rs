@@ -30,6 +30,24 @@ pub enum SwimmerCmd {
     New(swimmer_new_cmd::NewArgs),
     /// Compare the drag matrix computed from a swimmer's [geometry] with the one it gives.
     Compare(CompareArgs),
+    /// The swimmer of job J of a survey of seed S, as a swimmer file: the
+    /// exact swimmer the survey studied (its matrix in the body frame of the
+    /// survey, so the same start and the same numbers).
+    Random(RandomArgs),
+}
+
+/// Arguments of `swimmer random`.
+#[derive(clap::Args, Debug)]
+pub struct RandomArgs {
+    /// Seed of the survey (`survey --seed`).
+    #[arg(long, default_value_t = 2019)]
+    pub seed: u64,
+    /// The job J (0 … N − 1) of the survey.
+    #[arg(long)]
+    pub index: usize,
+    /// Write to this file (else stdout).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
 }
 
 /// Arguments of `swimmer show`.
@@ -68,14 +86,30 @@ pub fn run(args: SwimmerArgs) -> anyhow::Result<i32> {
         SwimmerCmd::Compare(args) => compare(args),
         SwimmerCmd::List => list(),
         SwimmerCmd::Show(args) => show(args),
+        SwimmerCmd::Random(args) => random(args),
     }
 }
 
+fn random(args: RandomArgs) -> anyhow::Result<i32> {
+    let sw = magswim::survey::swimmer(args.seed, args.index)?;
+    let text = file::to_toml(&sw);
+    match &args.out {
+        Some(path) => {
+            std::fs::write(path, &text).with_context(|| format!("cannot write {}", path.display()))?;
+            eprintln!("swimmer {} of the survey of seed {} written to {}", args.index, args.seed, path.display());
+        }
+        None => print!("{text}"),
+    }
+    Ok(0)
+}
+
 fn list() -> anyhow::Result<i32> {
+    let mut rows = Vec::new();
     for n in file::shipped_names() {
         let s = file::shipped(n)?;
-        println!("{n:<24} {}", s.description.chars().take(90).collect::<String>());
+        rows.push((n.to_string(), s.description.clone()));
     }
+    print!("{}", super::text::two_columns(&rows, super::text::width()));
     Ok(0)
 }
 

@@ -1,14 +1,12 @@
 //! `magswim verify`: every claim's convergence study, the verification
 //! report.
 
-use anyhow::bail;
 use serde_json::json;
 
 use magswim::claims::engine::Verdict;
-use magswim::claims::registry;
 use magswim::report;
 
-use super::args::{Budget, Format, SwimmerArg};
+use super::args::{Budget, SwimmerArg, VerifyFormat as Format};
 
 /// Arguments of `verify`.
 #[derive(clap::Args, Debug)]
@@ -28,8 +26,9 @@ pub struct VerifyArgs {
     /// Exit with status 1 when a claim is refuted.
     #[arg(long)]
     pub strict: bool,
-    /// Only the claims whose id starts with this.
-    #[arg(long)]
+    /// Only the claims whose id starts with one of these comma-separated
+    /// prefixes (e.g. `low-a/,small-psi/det`).
+    #[arg(long, value_name = "PREFIXES")]
     pub only: Option<String>,
     /// Also print the power of every study: the smallest relative change
     /// of each prediction, and the sign flips of its components, that the
@@ -52,26 +51,14 @@ pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
     args.budget.install()?;
     let VerifyArgs { swimmer, format, quick, strict, only, power, certify, .. } = args;
     let sw = swimmer.load()?;
-    let mut claims = registry::all();
-    if let Some(prefix) = only {
-        claims.retain(|c| c.info().id.starts_with(&prefix));
-        if claims.is_empty() {
-            bail!("no claim id starts with {prefix:?}; `magswim claims` lists them");
-        }
-    }
-    // the bar names the claims being studied (up to one per thread)
-    let pb = super::progress::bar(claims.len() as u64, "claims");
-    let running = std::sync::Mutex::new(Vec::<String>::new());
-    let mut rep = report::verify_claims(&sw, quick, &claims, &|event| {
-        let Ok(mut run) = running.lock() else { return };
-        match event {
-            report::Progress::Started(id) => run.push(id.to_string()),
-            report::Progress::Finished(id) => {
-                run.retain(|r| r != id);
-                pb.inc(1);
-            }
-        }
-        pb.set_message(run.join(", "));
+    let claims = super::args::select_claims(only.as_deref())?;
+    // the bar weighs each claim by its expected cost and names the claims
+    // being studied (up to one per thread)
+    let items: Vec<(String, f64)> = claims.iter().map(|c| (c.info().id.to_string(), super::costs::expected_seconds(c.info().id, quick))).collect();
+    let pb = super::progress::CostBar::new(&items, "claims", Some("the exact proofs of the identities".into()));
+    let mut rep = report::verify_claims(&sw, quick, &claims, &|event| match event {
+        report::Progress::Started(id) => pb.start(id),
+        report::Progress::Finished(id) => pb.finish(id),
     })?;
     pb.finish_and_clear();
     if certify {

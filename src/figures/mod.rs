@@ -2,7 +2,7 @@
 //! formulas (the paper's source has none of its figure files).
 //!
 //! A figure is data first ([`Figure`]: panels of named series and markers),
-//! then drawing ([`render`], SVG or PNG with plotters). Tests check the data
+//! then drawing ([`render`](fn@render), SVG or PNG with plotters). Tests check the data
 //! (non-empty, finite) and that the files are produced and well formed.
 //!
 //! | function | paper | content |
@@ -40,6 +40,9 @@ pub enum Style {
     Dashed,
     /// Markers only.
     Points,
+    /// Open circles at sparse points, drawn over the lines: a prediction
+    /// that stays visible where it lies on the numerics.
+    Open,
 }
 
 /// A named curve.
@@ -51,7 +54,7 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Line style.
     pub style: Style,
-    /// Colour index (palette in [`render`]).
+    /// Colour index (palette in [`render`](mod@render)).
     pub color: usize,
 }
 
@@ -107,6 +110,9 @@ pub struct Panel {
     pub shading: Option<Shading>,
     /// Force equal scales on both axes (trajectories).
     pub equal_aspect: bool,
+    /// The y axis spans at least this much (0: the data's range), so that
+    /// differences far below the scale of the data do not fill the panel.
+    pub min_y_span: f64,
 }
 
 impl Panel {
@@ -119,6 +125,7 @@ impl Panel {
             markers: vec![],
             shading: None,
             equal_aspect: false,
+            min_y_span: 0.0,
         }
     }
     /// Every point of every series finite, and at least one non-empty series
@@ -141,6 +148,16 @@ pub struct Figure {
     pub panels: Vec<Panel>,
     /// Panels per row.
     pub columns: usize,
+}
+
+/// About `n` points of `points`, evenly spaced along it (the first and the
+/// last kept), for [`Style::Open`] markers.
+pub fn sparse(points: &[(f64, f64)], n: usize) -> Vec<(f64, f64)> {
+    if points.len() <= n.max(2) {
+        return points.to_vec();
+    }
+    let step = (points.len() - 1) as f64 / (n.max(2) - 1) as f64;
+    (0..n.max(2)).map(|k| points[((k as f64 * step).round() as usize).min(points.len() - 1)]).collect()
 }
 
 fn f64_sim(sw: &Swimmer) -> Result<Sim<f64>, ClaimError> {
@@ -172,8 +189,8 @@ pub fn small_a_comp(sw: &Swimmer, n: usize) -> Result<Figure, ClaimError> {
                 }
                 pred.push((psi.cos(), period_formula(&sim.d, &model.params)));
             }
-            p.series.push(Series { name: "numerics (SO(3) period)".into(), points: meas, style: Style::Solid, color: k });
-            p.series.push(Series { name: "(periodlowa)".into(), points: pred, style: Style::Dashed, color: k });
+            p.series.push(Series { name: "numerics: measured SO(3) period".into(), points: meas, style: Style::Solid, color: k });
+            p.series.push(Series { name: "prediction: low-a period formula (periodlowa)".into(), points: pred, style: Style::Open, color: k });
             panels.push(p);
         }
     }
@@ -201,23 +218,51 @@ pub fn moment_curve(sim: &Sim<f64>, a: f64, psi: f64, samples: usize) -> Result<
 
 /// Figs. "a=2" and "psi=pi/4": trajectories of the moment in the magnetic
 /// frame (numerics only), one series per (a, ψ), e₃ at the origin and, when
-/// ψ is fixed, B marked.
+/// ψ is fixed, B marked; a relative equilibrium (the moment at rest in the
+/// magnetic frame) is a dot. An orbit smaller than [`SMALL_ORBIT`] of the
+/// first panel's extent gets a panel of its own, magnified.
 pub fn magnetic_frame(sw: &Swimmer, name: &str, title: &str, points: &[(f64, f64)], samples: usize) -> Result<Figure, ClaimError> {
     let sim = f64_sim(sw)?;
-    let mut p = Panel::new(title, "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+    let mut p = Panel::new("all orbits, one scale", "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
     p.equal_aspect = true;
     for (k, &(a, psi)) in points.iter().enumerate() {
         let c = moment_curve(&sim, a, psi, samples)?;
-        let style = if c.len() > 1 && c.iter().all(|q| (q.0 - c[0].0).abs() < 1e-9 && (q.1 - c[0].1).abs() < 1e-9) { Style::Points } else { Style::Solid };
-        p.series.push(Series { name: format!("a = {a}, ψ = {psi:.4}"), points: c, style, color: k });
+        let still = c.len() > 1 && c.iter().all(|q| (q.0 - c[0].0).abs() < 1e-9 && (q.1 - c[0].1).abs() < 1e-9);
+        let (style, what) = if still { (Style::Points, ": relative equilibrium") } else { (Style::Solid, "") };
+        p.series.push(Series { name: format!("a = {a}, ψ = {psi:.4}{what}"), points: c, style, color: k });
     }
     p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });
     let psis: Vec<f64> = points.iter().map(|p| p.1).collect();
     if psis.iter().all(|x| (x - psis[0]).abs() < 1e-12) {
         p.markers.push(Marker { name: "B".into(), at: (psis[0].sin(), 0.0), shape: MarkerShape::Star });
     }
-    Ok(Figure { name: name.into(), title: title.into(), panels: vec![p], columns: 1 })
+    let extent = |pts: &[(f64, f64)]| {
+        let (x0, x1, y0, y1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |b, q| {
+            (b.0.min(q.0), b.1.max(q.0), b.2.min(q.1), b.3.max(q.1))
+        });
+        (x1 - x0).max(y1 - y0)
+    };
+    let mut all: Vec<(f64, f64)> = p.series.iter().flat_map(|s| s.points.iter().copied()).collect();
+    all.extend(p.markers.iter().map(|m| m.at));
+    let whole = extent(&all);
+    let mut panels = vec![];
+    for s in p.series.iter().filter(|s| s.style == Style::Solid) {
+        let e = extent(&s.points);
+        if e > 0.0 && e < SMALL_ORBIT * whole {
+            let mut z = Panel::new(format!("{}, magnified ×{:.0}", s.name, (0.8 * whole / e).floor().max(2.0)), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+            z.equal_aspect = true;
+            z.series.push(Series { name: String::new(), ..s.clone() });
+            panels.push(z);
+        }
+    }
+    panels.insert(0, p);
+    let columns = panels.len().min(2);
+    Ok(Figure { name: name.into(), title: title.into(), panels, columns })
 }
+
+/// An orbit of [`magnetic_frame`] below this fraction of the common scale
+/// gets a magnified panel of its own.
+pub const SMALL_ORBIT: f64 = 0.15;
 
 /// The (a, ψ) points of fig. "a=2".
 pub fn a2_points() -> Vec<(f64, f64)> {
@@ -275,7 +320,7 @@ pub fn param_regimes(sw: &Swimmer, na: usize, npsi: usize, marks: &[(f64, f64)],
             name: "stable periodic orbit found".into(),
             points: periodic.iter().map(|&(a, psi)| (a.log10(), psi)).collect(),
             style: Style::Points,
-            color: 1,
+            color: 2,
         });
     }
     Ok(Figure { name: "param-regimes".into(), title: format!("The parameter plane of `{}` (fig. param regimes)", sw.name), panels: vec![p], columns: 1 })
@@ -283,13 +328,20 @@ pub fn param_regimes(sw: &Swimmer, na: usize, npsi: usize, marks: &[(f64, f64)],
 
 /// Our fig. 7: every convergence study (asymptotic and exponent claims) of a
 /// verification report, log₁₀ error (or measured quantity) vs log₁₀ of the
-/// asymptotic parameter, with the fitted line and the claimed slope through
-/// the last point.
-pub fn convergence(results: &[ClaimResult]) -> Figure {
-    let mut panels = Vec::new();
+/// claim's asymptotic parameter (a, 1/a, sin ψ, ε or δψ, named on the axis),
+/// with the fitted line and the claimed slope through the last point: one
+/// figure per family of claims (`convergence-low-a`, …, the family being the
+/// id up to its first `/`), in the report's order. The y axis of a panel
+/// spans at least one decade.
+pub fn convergence(results: &[ClaimResult]) -> Vec<Figure> {
+    let mut figures: Vec<Figure> = Vec::new();
     for r in results {
         let (Some(claimed), Some(fit)) = (r.claimed_order, r.fit) else { continue };
-        let exponent_kind = matches!(r.kind, crate::claims::ClaimKind::Exponent { .. });
+        let (exponent_kind, param) = match r.kind {
+            crate::claims::ClaimKind::Exponent { param, .. } => (true, param),
+            crate::claims::ClaimKind::Asymptotic { param, .. } => (false, param),
+            _ => continue,
+        };
         let pts: Vec<(f64, f64)> = r
             .points
             .iter()
@@ -302,26 +354,33 @@ pub fn convergence(results: &[ClaimResult]) -> Figure {
         if pts.len() < 2 {
             continue;
         }
-        let mut p = Panel::new(format!("{} [{}]", r.claim, r.verdict.name()), "log₁₀ parameter", "log₁₀ error");
+        let what = if exponent_kind { "log₁₀ measured quantity" } else if r.max_error_kind == "rel" { "log₁₀ relative error" } else { "log₁₀ error" };
+        let mut p = Panel::new(format!("{} [{}]", r.claim, r.verdict.name()), format!("log₁₀ {}", param.name()), what);
+        p.min_y_span = 1.0;
         let (x0, x1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| (a.min(q.0), b.max(q.0)));
         let lc = fit.constant.log10();
         p.series.push(Series { name: "measured".into(), points: pts.clone(), style: Style::Points, color: 0 });
         p.series.push(Series {
-            name: format!("fit, slope {:.2}", fit.order),
+            name: format!("least-squares fit over the study, slope {:.2}", fit.order),
             points: vec![(x0, lc + fit.order * x0), (x1, lc + fit.order * x1)],
             style: Style::Solid,
             color: 1,
         });
         let (xa, ya) = pts[pts.len() - 1];
         p.series.push(Series {
-            name: format!("claimed slope {claimed}"),
+            name: format!("claimed slope {claimed}, through the last point"),
             points: vec![(x0, ya + claimed * (x0 - xa)), (x1, ya + claimed * (x1 - xa))],
             style: Style::Dashed,
             color: 2,
         });
-        panels.push(p);
+        let family = r.claim.split('/').next().unwrap_or("other").to_string();
+        let name = format!("convergence-{family}");
+        match figures.iter_mut().find(|f| f.name == name) {
+            Some(f) => f.panels.push(p),
+            None => figures.push(Figure { name, title: format!("Convergence studies of the {family} claims"), panels: vec![p], columns: 3 }),
+        }
     }
-    Figure { name: "convergence".into(), title: "Convergence studies of the verification report".into(), panels, columns: 4 }
+    figures
 }
 
 /// The first-order large-a prediction of Qᵀm over one field turn (section
@@ -352,11 +411,16 @@ pub fn large_a_prediction(sw: &Swimmer, a: f64, psi: f64, samples: usize) -> Res
 /// projected ⊥ e₃, e₃ marked.
 pub fn large_a_comp(sw: &Swimmer, a: f64, psis: &[f64], samples: usize) -> Result<Figure, ClaimError> {
     let sim = f64_sim(sw)?;
-    let mut p = Panel::new(format!("a = {a}"), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+    let mut p = Panel::new("projection on the plane ⊥ e₃ (circles: prediction)", "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
     p.equal_aspect = true;
     for (k, &psi) in psis.iter().enumerate() {
-        p.series.push(Series { name: format!("numerics, ψ = {psi}"), points: moment_curve(&sim, a, psi, samples)?, style: Style::Solid, color: k });
-        p.series.push(Series { name: format!("section 4, ψ = {psi}"), points: large_a_prediction(sw, a, psi, samples)?, style: Style::Dashed, color: k });
+        p.series.push(Series { name: format!("ψ = {psi}, numerics"), points: moment_curve(&sim, a, psi, samples)?, style: Style::Solid, color: k });
+        p.series.push(Series {
+            name: format!("ψ = {psi}, prediction to first order in 1/a (section 4)"),
+            points: sparse(&large_a_prediction(sw, a, psi, samples)?, 36),
+            style: Style::Open,
+            color: k,
+        });
     }
     p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });
     Ok(Figure { name: "large-a-comp".into(), title: format!("Moment in the magnetic frame, a = {a} (fig. large a comp)"), panels: vec![p], columns: 1 })
@@ -401,10 +465,10 @@ pub fn small_psi_comp(sw: &Swimmer, psi: f64, a_values: &[f64], samples: usize) 
     let sim = f64_sim(sw)?;
     let mut panels = Vec::new();
     for (second, title, what) in [
-        (false, "first order (smallpsi-m mag)", "first order: one circle, run twice"),
-        (true, "second order (derivations/small-psi.md)", "second order: two loops"),
+        (false, "first order (smallpsi-m mag)", "prediction to first order in ε: one circle, run twice"),
+        (true, "second order (derivations/small-psi.md)", "prediction to second order in ε: two loops"),
     ] {
-        let mut p = Panel::new(format!("ψ = {psi}: {title}"), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
+        let mut p = Panel::new(title, "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
         p.equal_aspect = true;
         for (k, &a) in a_values.iter().enumerate() {
             p.series.push(Series {
@@ -414,7 +478,7 @@ pub fn small_psi_comp(sw: &Swimmer, psi: f64, a_values: &[f64], samples: usize) 
                 color: k,
             });
             if let Some(pred) = small_psi_prediction(sw, a, psi, second, samples) {
-                p.series.push(Series { name: format!("a = {a}, {what}"), points: pred, style: Style::Dashed, color: k });
+                p.series.push(Series { name: format!("a = {a}, {what}"), points: sparse(&pred, 40), style: Style::Open, color: k });
             }
         }
         p.markers.push(Marker { name: "e₃".into(), at: (0.0, 0.0), shape: MarkerShape::Dot });

@@ -46,7 +46,9 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
+    // olive, not the pink of the palette this follows: the markers e₃ and B
+    // are magenta
+    RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
 ];
 
@@ -127,7 +129,22 @@ fn bounds(panel: &Panel) -> (f64, f64, f64, f64) {
     };
     let (x0, x1) = if panel.shading.is_some() { (x0, x1) } else { pad(x0, x1) };
     let (y0, y1) = if panel.shading.is_some() { (y0, y1) } else { pad(y0, y1) };
+    let (y0, y1) = if y1 - y0 < panel.min_y_span {
+        let c = 0.5 * (y0 + y1);
+        (c - 0.5 * panel.min_y_span, c + 0.5 * panel.min_y_span)
+    } else {
+        (y0, y1)
+    };
     (x0, x1, y0, y1)
+}
+
+/// A tick label: as many decimals as the axis's span needs (about five
+/// ticks), and 0 for a value that is zero at that resolution (never "−0.0").
+fn tick(v: f64, span: f64) -> String {
+    let step = (span.abs() / 5.0).max(1e-300);
+    let digits = (-step.log10().floor()).clamp(0.0, 10.0) as usize;
+    let text = format!("{v:.digits$}");
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') { "0".into() } else { text }
 }
 
 /// What a legend line shows beside its text.
@@ -136,6 +153,7 @@ enum Swatch {
     Line(RGBColor),
     Dashed(RGBColor),
     Dot(RGBColor),
+    Open(RGBColor),
     Marker(MarkerShape),
     Cell(RGBColor),
 }
@@ -160,6 +178,7 @@ fn legend_entries(panel: &Panel) -> Vec<(String, Swatch)> {
             Style::Solid => Swatch::Line(color),
             Style::Dashed => Swatch::Dashed(color),
             Style::Points => Swatch::Dot(color),
+            Style::Open => Swatch::Open(color),
         };
         out.push((s.name.clone(), swatch));
     }
@@ -197,13 +216,14 @@ where
                 area.draw(&PathElement::new(vec![(18, y), (25, y)], c.stroke_width(2))).map_err(e)?;
             }
             Swatch::Dot(c) => area.draw(&Circle::new((18, y), 3, c.filled())).map_err(e)?,
+            Swatch::Open(c) => area.draw(&Circle::new((18, y), 4, c.stroke_width(2))).map_err(e)?,
             Swatch::Cell(c) => {
                 area.draw(&Rectangle::new([(8, y - 6), (28, y + 6)], c.filled())).map_err(e)?;
                 area.draw(&Rectangle::new([(8, y - 6), (28, y + 6)], BLACK.stroke_width(1))).map_err(e)?;
             }
             Swatch::Marker(MarkerShape::Dot) => area.draw(&Circle::new((18, y), 5, MAGENTA.filled())).map_err(e)?,
             Swatch::Marker(MarkerShape::Star) => area.draw(&TriangleMarker::new((18, y), 7, MAGENTA.filled())).map_err(e)?,
-            Swatch::Marker(MarkerShape::Cross) => area.draw(&Cross::new((18, y), 5, RED.stroke_width(2))).map_err(e)?,
+            Swatch::Marker(MarkerShape::Cross) => area.draw(&Cross::new((18, y), 5, BLACK.stroke_width(2))).map_err(e)?,
         }
         area.draw(&Text::new(name.clone(), (38, y - 7), ("sans-serif", LEGEND_FONT).into_font())).map_err(e)?;
     }
@@ -236,6 +256,8 @@ where
         .x_desc(panel.x_label.as_str())
         .y_desc(panel.y_label.as_str())
         .label_style(("sans-serif", 12))
+        .x_label_formatter(&|v| tick(*v, x1 - x0))
+        .y_label_formatter(&|v| tick(*v, y1 - y0))
         .axis_desc_style(("sans-serif", 14))
         .draw()
         .map_err(|e| e.to_string())?;
@@ -250,7 +272,9 @@ where
         }
         chart.draw_series(cells).map_err(|e| e.to_string())?;
     }
-    for s in &panel.series {
+    // open markers (predictions) over every line
+    let (lines, open): (Vec<_>, Vec<_>) = panel.series.iter().partition(|s| s.style != Style::Open);
+    for s in lines.into_iter().chain(open) {
         let color = PALETTE[s.color % PALETTE.len()];
         match s.style {
             Style::Solid => {
@@ -264,6 +288,9 @@ where
             Style::Points => {
                 chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled()))).map_err(|e| e.to_string())?;
             }
+            Style::Open => {
+                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 4, color.stroke_width(2)))).map_err(|e| e.to_string())?;
+            }
         }
     }
     for m in &panel.markers {
@@ -272,7 +299,7 @@ where
             MarkerShape::Star => chart
                 .draw_series(std::iter::once(TriangleMarker::new(m.at, 7, MAGENTA.filled())))
                 .map_err(|e| e.to_string())?,
-            MarkerShape::Cross => chart.draw_series(std::iter::once(Cross::new(m.at, 5, RED.stroke_width(2)))).map_err(|e| e.to_string())?,
+            MarkerShape::Cross => chart.draw_series(std::iter::once(Cross::new(m.at, 5, BLACK.stroke_width(2)))).map_err(|e| e.to_string())?,
         };
     }
     if let Some(strip) = &strip {

@@ -444,7 +444,7 @@ fn draw_families(sw: &Swimmer, path: &Path, data: &FamiliesData) -> Result<(), O
 // ------------------------------------- the same figures as crate::figures data
 
 /// [`small_a_comp_right`] as a [`crate::figures::Figure`], for the shared
-/// renderer of `magswim figures` ([`crate::figures::render`], SVG or PNG with
+/// renderer of `magswim figures` ([`crate::figures::render()`], SVG or PNG with
 /// text): one panel per periodic range (ψ < π/2 − ι, ψ > π/2 + ι, i.e.
 /// cos ψ near 1 and near −1), each on its own axes, with per a the continued
 /// periods (solid) and (periodlowa) (dashed), T ≤ 1600.
@@ -455,13 +455,14 @@ pub fn small_a_comp_right_figure(sw: &Swimmer) -> Result<crate::figures::Figure,
     let mut panels: Vec<Panel> = ["ψ < π/2 − ι", "ψ > π/2 + ι"]
         .iter()
         .map(|range| Panel {
-            title: format!("{range}: continuation (solid) vs (periodlowa) (dashed)"),
+            title: range.to_string(),
             x_label: "cos ψ".into(),
             y_label: "SO(3) period T".into(),
             series: vec![],
             markers: vec![],
             shading: None,
             equal_aspect: false,
+            min_y_span: 0.0,
         })
         .collect();
     for (k, a) in [0.0159, 0.0208].into_iter().enumerate() {
@@ -479,16 +480,32 @@ pub fn small_a_comp_right_figure(sw: &Swimmer) -> Result<crate::figures::Figure,
                 .collect();
             formula.sort_by(|x, y| x.0.total_cmp(&y.0));
             let panel = &mut panels[side.min(1)];
-            panel.series.push(Series { name: format!("a = {a}, continuation"), points: num, style: Style::Solid, color: k });
-            panel.series.push(Series { name: format!("a = {a}, (periodlowa)"), points: formula, style: Style::Dashed, color: k });
+            panel.series.push(Series { name: format!("a = {a}, numerics: continued periodic orbits"), points: num, style: Style::Solid, color: k });
+            panel.series.push(Series {
+                name: format!("a = {a}, prediction: low-a period formula (periodlowa)"),
+                points: crate::figures::sparse(&formula, 40),
+                style: Style::Open,
+                color: k,
+            });
         }
     }
     Ok(Figure {
         name: "small-a-comp-right-continuation".into(),
-        title: "fig. small a comp, right panel, from continuation in ψ".into(),
+        title: "Periods against cos ψ from continuation in ψ (fig. small a comp, right panel)".into(),
         panels,
         columns: 2,
     })
+}
+
+/// A special point's label in words (the legends of the figures).
+fn special_words(label: &str) -> String {
+    match label {
+        "NS" => "Neimark–Sacker bifurcation".into(),
+        "LPC" => "fold of cycles".into(),
+        "PD" => "period doubling".into(),
+        "BPC" => "branch point of cycles".into(),
+        _ => "stability change".into(),
+    }
 }
 
 /// [`families`]' data as a [`crate::figures::Figure`]: two panels (family
@@ -502,7 +519,7 @@ pub fn families_figure(data: &FamiliesData) -> crate::figures::Figure {
             data.points.iter().filter(|p| (if b { p.stable_b() } else { p.stable_a() }) == stable).map(|p| (p.psi, p.a.log10())).collect()
         };
         let mut markers: Vec<Marker> =
-            data.special.iter().map(|s| Marker { name: s.label.clone(), at: (s.psi, s.a.log10()), shape: MarkerShape::Star }).collect();
+            data.special.iter().map(|s| Marker { name: special_words(&s.label), at: (s.psi, s.a.log10()), shape: MarkerShape::Star }).collect();
         markers.extend(data.infinite_period_ends.iter().map(|(psi, a)| Marker {
             name: "infinite period".into(),
             at: (*psi, a.log10()),
@@ -519,6 +536,7 @@ pub fn families_figure(data: &FamiliesData) -> crate::figures::Figure {
             markers,
             shading: None,
             equal_aspect: false,
+            min_y_span: 0.0,
         }
     };
     Figure {

@@ -171,19 +171,20 @@ pub fn step_out_figure(sw: &Swimmer, a_values: &[f64], psis: &[f64]) -> (Figure,
         psis.iter().map(|&psi| a_values.par_iter().map(|&a| speed(sw, a, psi)).collect()).collect();
     let mut panel = Panel {
         title: format!("{}: mean speed along the field axis (dots: relative equilibria)", sw.name),
-        x_label: "Mason number a".into(),
+        x_label: "log₁₀ a (Mason number)".into(),
         y_label: "mean V·e₃".into(),
         series: vec![],
         markers: vec![],
         shading: None,
         equal_aspect: false,
+        min_y_span: 0.0,
     };
     for (k, (psi, curve)) in psis.iter().zip(&curves).enumerate() {
-        let all: Vec<(f64, f64)> = curve.iter().flatten().map(|s| (s.a, s.axial)).collect();
-        let eq: Vec<(f64, f64)> = curve.iter().flatten().filter(|s| s.motion == "equilibrium").map(|s| (s.a, s.axial)).collect();
+        let all: Vec<(f64, f64)> = curve.iter().flatten().map(|s| (s.a.log10(), s.axial)).collect();
+        let eq: Vec<(f64, f64)> = curve.iter().flatten().filter(|s| s.motion == "equilibrium").map(|s| (s.a.log10(), s.axial)).collect();
         panel.series.push(Series { name: format!("ψ = {psi:.4}"), points: all, style: Style::Solid, color: k });
         if !eq.is_empty() {
-            panel.series.push(Series { name: format!("ψ = {psi:.4}, equilibria"), points: eq, style: Style::Points, color: k });
+            panel.series.push(Series { name: format!("ψ = {psi:.4}, relative equilibria"), points: eq, style: Style::Points, color: k });
         }
     }
     let fig = Figure { name: "speed".into(), title: "Step-out curves: mean swimming speed along e₃ against a".into(), panels: vec![panel], columns: 1 };

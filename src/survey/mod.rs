@@ -318,14 +318,22 @@ impl Row {
     }
 }
 
+/// Swimmer j of the surveys of seed `seed`, named `survey-S-j`: the one
+/// [`run_job`] studies (`magswim swimmer random` writes its file).
+pub fn swimmer(seed: u64, j: usize) -> Result<crate::swimmer::Swimmer, SurveyError> {
+    let sw = InvariantSpec::nth(seed, j as u64).build().map_err(|e| SurveyError::Swimmer { seed, job: j, source: Box::new(e) })?;
+    Ok(crate::swimmer::Swimmer {
+        name: format!("survey-{seed}-{j}"),
+        description: format!("swimmer {j} of the surveys of seed {seed} (magswim survey --seed {seed})"),
+        ..sw
+    })
+}
+
 /// Runs job `j` of `spec`: the study of every selected claim on swimmer j,
 /// one row per claim in registry order (claims in parallel; the rows do not
 /// depend on the thread count).
 pub fn run_job(spec: &SurveySpec, claims: &[Box<dyn Claim>], j: usize) -> Result<Vec<Row>, SurveyError> {
-    let sw = InvariantSpec::nth(spec.seed, j as u64)
-        .build()
-        .map_err(|e| SurveyError::Swimmer { seed: spec.seed, job: j, source: Box::new(e) })?;
-    let sw = crate::swimmer::Swimmer { name: format!("survey-{}-{j}", spec.seed), ..sw };
+    let sw = swimmer(spec.seed, j)?;
     claims
         .par_iter()
         .map(|c| {

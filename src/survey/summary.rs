@@ -2,7 +2,7 @@
 //! is confirmed, refuted, inconclusive, not applicable or proved, the worst
 //! error, the distribution of the fitted order, where it fails in the
 //! (ι, σ₂/σ₁) plane, and the figures (verdict over that plane, order
-//! histogram) drawn by [`crate::figures::render`].
+//! histogram) drawn by [`crate::figures::render()`].
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -23,13 +23,36 @@ pub struct Failures {
     pub iota: (f64, f64),
     /// Smallest and largest σ₂/σ₁ of the refuting swimmers.
     pub sigma_ratio: (f64, f64),
-    /// The first refuting job and its reason.
+    /// The same ranges over every swimmer of the claim, to compare with.
+    pub population_iota: (f64, f64),
+    /// σ₂/σ₁ over every swimmer of the claim.
+    pub population_sigma_ratio: (f64, f64),
+    /// The refuting jobs, in order.
+    pub jobs: Vec<usize>,
+    /// The refuting job with the largest headline error (the first refuting
+    /// job when none has one): the example.
     pub example_job: usize,
+    /// Its ι and σ₂/σ₁.
+    pub example_at: (f64, f64),
     /// Its reason.
     pub example_reason: String,
 }
 
-/// The distribution of the fitted order.
+/// The order that decides a study: the fit over the values nearest the
+/// limit, as the engine's reason states it ("at the N values nearest the
+/// limit q ± s"); else the whole study's fitted order.
+pub fn deciding_order(r: &Row) -> Option<f64> {
+    tail_order(&r.reason).or(r.measured_order)
+}
+
+/// The tail order in a study's reason, if it states one.
+fn tail_order(reason: &str) -> Option<f64> {
+    let (_, rest) = reason.split_once("values nearest the limit ")?;
+    let num: String = rest.chars().take_while(|c| c.is_ascii_digit() || matches!(c, '-' | '.' | 'e' | '+')).collect();
+    num.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
+/// The distribution of the deciding order ([`deciding_order`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Orders {
     /// Rows with a fitted order.
@@ -59,7 +82,7 @@ pub struct ClaimSummary {
     pub claimed_order: Option<f64>,
     /// The largest headline error, its kind and the job.
     pub worst_error: Option<(f64, String, usize)>,
-    /// Fitted orders.
+    /// Deciding (tail) orders.
     pub orders: Option<Orders>,
     /// Where it is refuted.
     pub failures: Option<Failures>,
@@ -120,7 +143,7 @@ pub fn summarise(spec: &SurveySpec, rows: &[Row]) -> SurveyReport {
                 Some(m) if m.0 >= x.0 => Some(m),
                 _ => Some(x),
             });
-        let mut ord: Vec<f64> = rs.iter().filter_map(|r| r.measured_order).collect();
+        let mut ord: Vec<f64> = rs.iter().filter_map(|r| deciding_order(r)).collect();
         ord.sort_by(f64::total_cmp);
         let orders = (!ord.is_empty()).then(|| Orders {
             count: ord.len(),
@@ -130,16 +153,25 @@ pub fn summarise(spec: &SurveySpec, rows: &[Row]) -> SurveyReport {
             p90: quantile(&ord, 0.9),
             max: ord[ord.len() - 1],
         });
-        let refuted: Vec<&&Row> = rs.iter().filter(|r| r.verdict == "refuted").collect();
+        let refuted: Vec<&Row> = rs.iter().copied().filter(|r| r.verdict == "refuted").collect();
+        let range = |rows: &[&Row], f: &dyn Fn(&Row) -> f64| {
+            rows.iter().map(|r| f(r)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
+        };
         let failures = refuted.first().map(|first| {
-            let range = |f: &dyn Fn(&Row) -> f64| {
-                refuted.iter().map(|r| f(r)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
-            };
+            let example = refuted
+                .iter()
+                .filter(|r| r.max_error.is_some())
+                .max_by(|x, y| x.max_error.unwrap_or(0.0).total_cmp(&y.max_error.unwrap_or(0.0)))
+                .unwrap_or(first);
             Failures {
-                iota: range(&|r| r.iota),
-                sigma_ratio: range(&|r| r.sigma2 / r.sigma1),
-                example_job: first.job,
-                example_reason: first.reason.clone(),
+                iota: range(&refuted, &|r| r.iota),
+                sigma_ratio: range(&refuted, &|r| r.sigma2 / r.sigma1),
+                population_iota: range(&rs, &|r| r.iota),
+                population_sigma_ratio: range(&rs, &|r| r.sigma2 / r.sigma1),
+                jobs: refuted.iter().map(|r| r.job).collect(),
+                example_job: example.job,
+                example_at: (example.iota, example.sigma2 / example.sigma1),
+                example_reason: example.reason.clone(),
             }
         });
         claims.push(ClaimSummary {
@@ -164,30 +196,57 @@ fn sci(x: f64) -> String {
     format!("{x:.2e}")
 }
 
-/// The plain-text report.
-pub fn render_table(r: &SurveyReport) -> String {
-    let mut s = format!(
-        "survey of {} random swimmers (seed {}, {} studies{}): {} swimmers present\n",
+/// `text` cut at spaces into lines of at most `width` characters (a word
+/// longer than that is a line of its own).
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let n = line.chars().count();
+        if n > 0 && n + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// Appends `text` wrapped to `width`, the first line after `first`, the
+/// others indented by `indent` spaces.
+fn paragraph(s: &mut String, first: &str, indent: usize, text: &str, width: usize) {
+    let pad = " ".repeat(indent);
+    let lines = wrap(text, width.saturating_sub(indent).max(30));
+    for (k, line) in lines.iter().enumerate() {
+        let _ = writeln!(s, "{}{line}", if k == 0 { first } else { pad.as_str() });
+    }
+}
+
+/// The plain-text report, laid out in `width` columns (a claim whose row
+/// does not fit has its numbers on the next line; the text is wrapped at
+/// words).
+pub fn render_table(r: &SurveyReport, width: usize) -> String {
+    let mut s = String::new();
+    let head = format!(
+        "survey of {} random swimmers (seed {}, {} studies{}): {} swimmers present",
         r.swimmers,
         r.seed,
         if r.quick { "quick" } else { "full" },
-        if r.only.is_empty() { String::new() } else { format!(", claims {}…", r.only) },
+        if r.only.is_empty() { String::new() } else { format!(", claims {}", r.only) },
         r.swimmers_present
     );
-    let w = r.claims.iter().map(|c| c.claim.chars().count()).max().unwrap_or(5).max(5);
-    let _ = writeln!(
-        s,
-        "{:<w$} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}  {:>18}  {:>7} {:>24}",
-        "claim", "n", "conf%", "prov%", "ref%", "inc%", "n/a%", "worst error", "claimed", "order min/median/max"
-    );
-    let _ = writeln!(s, "{}", "-".repeat(w + 95));
-    for c in &r.claims {
+    paragraph(&mut s, "", 0, &head, width);
+    let _ = writeln!(s, "verdicts in % of the swimmers; the order is the one that decides, fitted at the values nearest the limit");
+    let numbers = |c: &ClaimSummary| {
         let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
-        let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2} / {:.2} / {:.2}", o.min, o.median, o.max));
-        let _ = writeln!(
-            s,
-            "{:<w$} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}  {:>18}  {:>7} {:>24}",
-            c.claim,
+        let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2}/{:.2}/{:.2}", o.min, o.median, o.max));
+        format!(
+            "{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>16} {:>7} {:>17}",
             c.swimmers,
             pct(c.counts[0], c.swimmers),
             pct(c.counts[1], c.swimmers),
@@ -197,27 +256,58 @@ pub fn render_table(r: &SurveyReport) -> String {
             worst,
             c.claimed_order.map_or("—".into(), |o| format!("{o:.2}")),
             ord
-        );
+        )
+    };
+    let header = format!("{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>16} {:>7} {:>17}", "n", "conf", "prov", "ref", "inc", "n/a", "worst error", "claimed", "order min/med/max");
+    let nw = header.chars().count();
+    let w = r.claims.iter().map(|c| c.claim.chars().count()).max().unwrap_or(5).max(5);
+    // one line per claim when it fits, else the id and, below it, the numbers
+    let one_line = w + 1 + nw <= width;
+    if one_line {
+        let _ = writeln!(s, "{:<w$} {header}", "claim");
+        let _ = writeln!(s, "{}", "-".repeat(w + 1 + nw));
+    } else {
+        let _ = writeln!(s, "claim\n  {header}");
+        let _ = writeln!(s, "{}", "-".repeat((nw + 2).min(width)));
+    }
+    for c in &r.claims {
+        if one_line {
+            let _ = writeln!(s, "{:<w$} {}", c.claim, numbers(c));
+        } else {
+            let _ = writeln!(s, "{}\n  {}", c.claim, numbers(c));
+        }
     }
     let holds: Vec<&str> = r.claims.iter().filter(|c| c.holds_everywhere()).map(|c| c.claim.as_str()).collect();
-    let _ = writeln!(s, "\nconfirmed or proved on every swimmer ({} claims): {}", holds.len(), holds.join(", "));
+    s.push('\n');
+    paragraph(&mut s, "", 2, &format!("confirmed or proved on every swimmer ({} claims): {}", holds.len(), holds.join(", ")), width);
     let refuted = r.claims.iter().filter(|c| c.failures.is_some()).count();
     let _ = writeln!(s, "\nrefuted on some swimmer ({refuted} claims){}", if refuted == 0 { ": none" } else { ":" });
     for c in r.claims.iter().filter(|c| c.failures.is_some()) {
         if let Some(f) = &c.failures {
-            let _ = writeln!(
-                s,
-                "  {} on {} of {}: ι ∈ [{:.3}, {:.3}], σ₂/σ₁ ∈ [{:.3}, {:.3}]; e.g. job {}: {}",
+            let jobs: Vec<String> = f.jobs.iter().take(8).map(|j| j.to_string()).collect();
+            let more = if f.jobs.len() > 8 { format!(" and {} more", f.jobs.len() - 8) } else { String::new() };
+            let text = format!(
+                "{} on {} of {} swimmers (jobs {}{more}), where ι ∈ [{:.3}, {:.3}] and σ₂/σ₁ ∈ [{:.3}, {:.3}] (all its swimmers: ι ∈ [{:.3}, {:.3}], σ₂/σ₁ ∈ [{:.3}, {:.3}]). Worst: job {} (ι = {:.3}, σ₂/σ₁ = {:.3}; `magswim swimmer random --seed {} --index {} --out s.toml` writes it): {}",
                 c.claim,
                 c.count("refuted"),
                 c.swimmers,
+                jobs.join(", "),
                 f.iota.0,
                 f.iota.1,
                 f.sigma_ratio.0,
                 f.sigma_ratio.1,
+                f.population_iota.0,
+                f.population_iota.1,
+                f.population_sigma_ratio.0,
+                f.population_sigma_ratio.1,
+                f.example_job,
+                f.example_at.0,
+                f.example_at.1,
+                r.seed,
                 f.example_job,
                 f.example_reason
             );
+            paragraph(&mut s, "  ", 4, &text, width);
         }
     }
     let other: Vec<String> = r
@@ -229,14 +319,15 @@ pub fn render_table(r: &SurveyReport) -> String {
         })
         .collect();
     if !other.is_empty() {
-        let _ = writeln!(s, "\nnever refuted, but not decided on every swimmer: {}", other.join(", "));
+        s.push('\n');
+        paragraph(&mut s, "", 2, &format!("never refuted, but not decided on every swimmer: {}", other.join(", ")), width);
     }
     s
 }
 
 /// A Markdown table (for notes and READMEs).
 pub fn render_markdown(r: &SurveyReport) -> String {
-    let mut s = String::from("| claim | n | confirmed % | proved % | refuted % | inconclusive % | n/a % | worst error | order min / median / max |\n|---|---|---|---|---|---|---|---|---|\n");
+    let mut s = String::from("| claim | n | confirmed % | proved % | refuted % | inconclusive % | n/a % | worst error | deciding order min / median / max |\n|---|---|---|---|---|---|---|---|---|\n");
     for c in &r.claims {
         let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
         let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2} / {:.2} / {:.2}", o.min, o.median, o.max));
@@ -280,6 +371,7 @@ pub fn claim_figure(rows: &[Row], claim: &str) -> Figure {
         markers: vec![],
         shading: None,
         equal_aspect: false,
+        min_y_span: 0.0,
     };
     for v in VERDICTS {
         let pts: Vec<(f64, f64)> = rs.iter().filter(|r| r.verdict == v).map(|r| (r.iota, r.sigma2 / r.sigma1)).collect();
@@ -288,7 +380,7 @@ pub fn claim_figure(rows: &[Row], claim: &str) -> Figure {
         }
     }
     let mut panels = vec![plane];
-    let ord: Vec<f64> = rs.iter().filter_map(|r| r.measured_order).collect();
+    let ord: Vec<f64> = rs.iter().filter_map(|r| deciding_order(r)).collect();
     if !ord.is_empty() {
         let claimed = rs.iter().find_map(|r| r.claimed_order);
         let lo = ord.iter().copied().fold(f64::INFINITY, f64::min).min(claimed.unwrap_or(f64::INFINITY));
@@ -307,13 +399,14 @@ pub fn claim_figure(rows: &[Row], claim: &str) -> Figure {
         outline.push((lo + bins as f64 * width, 0.0));
         let top = *counts.iter().max().unwrap_or(&1) as f64;
         let mut hist = Panel {
-            title: "fitted order".into(),
+            title: "deciding order (values nearest the limit)".into(),
             x_label: "order".into(),
             y_label: "swimmers".into(),
             series: vec![Series { name: format!("fitted ({})", ord.len()), points: outline, style: Style::Solid, color: 0 }],
             markers: vec![],
             shading: None,
             equal_aspect: false,
+            min_y_span: 0.0,
         };
         if let Some(c) = claimed {
             hist.series.push(Series { name: format!("claimed {c}"), points: vec![(c, 0.0), (c, top)], style: Style::Dashed, color: 1 });
@@ -327,4 +420,29 @@ pub fn claim_figure(rows: &[Row], claim: &str) -> Figure {
 /// Draws one figure per claim of the report into `dir`.
 pub fn figures(rows: &[Row], report: &SurveyReport, dir: &Path, format: Format) -> Result<Vec<PathBuf>, SurveyError> {
     report.claims.iter().map(|c| render(&claim_figure(rows, &c.claim), dir, format).map_err(SurveyError::Figure)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_deciding_order_is_the_tail_fit_of_the_reason() {
+        let reason = "confirmed: over the study 0.480 ± 0.020; at the 4 values nearest the limit 1.003 ± 0.004 (claimed 1)";
+        assert_eq!(tail_order(reason), Some(1.003));
+        assert_eq!(tail_order("the fit failed (parameter values coincide)"), None);
+        assert_eq!(tail_order("at the 4 values nearest the limit -0.250 ± 0.1"), Some(-0.25));
+        // the engine states its tail fit in these words
+        let engine = include_str!("../claims/engine.rs");
+        assert!(engine.contains("values nearest the limit {}"), "the engine's reason no longer names the tail fit");
+    }
+
+    #[test]
+    fn wrapped_lines_fit_and_keep_words() {
+        let text = "a b ".repeat(60) + "unbreakable_word_longer_than_the_width_of_the_line";
+        for line in wrap(&text, 30) {
+            assert!(line.chars().count() <= 30 || !line.contains(' '), "{line}");
+        }
+        assert!(wrap(&text, 30).last().unwrap().starts_with("unbreakable"));
+    }
 }

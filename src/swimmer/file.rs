@@ -97,8 +97,33 @@ fn number(src: &str, file: &str, what: &str, v: &Spanned<toml::Value>) -> Result
     }
 }
 
+/// The parser's message, with what it usually means in a swimmer file: the
+/// TOML parser reads two numbers without a comma between them as one
+/// unquoted string.
+fn syntax_hint(message: &str) -> String {
+    if message.contains("string values must be quoted") {
+        format!("{message} (in a list of numbers: a comma is missing between two of them)")
+    } else {
+        message.to_string()
+    }
+}
+
 /// Parses a swimmer file's text. `file` names it in error messages.
 pub fn parse(src: &str, file: &str) -> Result<Swimmer, SwimmerError> {
+    // syntax first, so that a missing comma is reported as what it is and
+    // not as the deserialiser's view of the broken value
+    if let Err(e) = toml::de::DeTable::parse(src) {
+        let at = e.span().map_or(0, |s| s.start.min(src.len()));
+        let line_start = src[..at].rfind('\n').map_or(0, |k| k + 1);
+        let text = src[line_start..].lines().next().unwrap_or("").trim().to_string();
+        return Err(SwimmerError::Syntax {
+            file: file.into(),
+            line: line_of(src, at),
+            column: src[line_start..at].chars().count() + 1,
+            message: syntax_hint(e.message().trim()),
+            text,
+        });
+    }
     let raw: RawFile = toml::from_str(src).map_err(|e| SwimmerError::Toml {
         file: file.into(),
         line: e.span().map(|s| line_of(src, s.start)).unwrap_or(0),
@@ -308,7 +333,18 @@ m = [0.0, 0.1736, 0.9848]
     fn malformed_toml_reports_the_line() {
         let bad = GOOD.replace("m = [0.0, 0.1736, 0.9848]", "m = [0.0, 0.1736 0.9848]");
         let e = parse(&bad, "t.toml").unwrap_err();
-        assert!(matches!(e, SwimmerError::Toml { line: 6, .. }), "{e}");
+        assert!(matches!(e, SwimmerError::Syntax { line: 6, .. }), "{e}");
+        assert!(e.to_string().contains("TOML syntax error"), "{e}");
+        // a missing comma between rows of a matrix
+        let bad = GOOD.replace("[0.05, 0.0, 0.0], [0.0", "[0.05, 0.0, 0.0] [0.0");
+        let e = parse(&bad, "t.toml").unwrap_err();
+        assert!(matches!(e, SwimmerError::Syntax { line: 4, column: 28, .. }), "{e}");
+        assert!(e.to_string().contains("missing comma"), "{e}");
+        // two numbers without a comma read as an unquoted string
+        let bad = GOOD.replace("m = [0.0, 0.1736", "m = [0.0 0.1736");
+        let e = parse(&bad, "t.toml").unwrap_err();
+        assert!(matches!(e, SwimmerError::Syntax { line: 6, column: 6, .. }), "{e}");
+        assert!(e.to_string().contains("a comma is missing"), "{e}");
     }
 
     #[test]
