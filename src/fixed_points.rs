@@ -107,7 +107,7 @@ const ROOT_SAMPLES: usize = 4096;
 /// closed through x₀ = 0 and parametrised smoothly by θ = θₘ sin s,
 /// x₀ = sign(cos s)√(1 − x₁² − x₂²); for a > σ₁ it is empty. On each loop
 /// F₂ is a periodic function of one parameter: it is sampled at
-/// [`ROOT_SAMPLES`] points; every sign change is bisected, and every local
+/// `ROOT_SAMPLES` points; every sign change is bisected, and every local
 /// extremum of F₂ between samples is located by golden-section search, so
 /// that the two close roots of a nearly double root (just before a fold)
 /// are found too. Each root is polished by Newton's method on (sysQ)

@@ -468,7 +468,7 @@ impl ExternalMeasurement {
 }
 
 /// The engine's verdict on measurements made outside it: each becomes a
-/// point of a study of a claim of kind `kind`, judged by [`combine`] (the
+/// point of a study of a claim of kind `kind`, judged by `combine` (the
 /// tail fit, the order slack, the size ceiling, the sign-change rule, as for
 /// every study). Returns the verdict, its reason and the fit.
 pub fn judge_measurements(kind: &ClaimKind, measurements: &[ExternalMeasurement]) -> (Verdict, String, Option<PowerFit>) {

@@ -344,7 +344,7 @@ impl Measure for FormsEquivalence {
 /// conditions keep ‖q‖ = 1 and are solutions of the uncorrected form
 /// q̇ = ½Fᵀ(q)u. Both follow from two identities of the vector fields, which
 /// are measured at the working precision (256 bits) at fixed quaternions, of
-/// norm 1 and of norms 0.7 and 1.3, at the (a, ψ) of [`TR_POINTS`]:
+/// norm 1 and of norms 0.7 and 1.3, at the (a, ψ) of `TR_POINTS`:
 /// - q·½Fᵀ(q)u = 0 for every q (the uncorrected field is tangent to the
 ///   spheres ‖q‖ = const), so that n = ‖q‖² obeys ṅ = −(n − 1)n under the
 ///   corrected one — q·q̇ + ½(n − 1)n = 0, also measured — and n(0) = 1

@@ -158,7 +158,7 @@ pub enum Sampling {
 }
 
 /// Fits τ(t) by a line over `window` after the transient, from the family
-/// frame at τ = 0 (see [`DriftRate`] for why the section sampling is used).
+/// frame at τ = 0 (see [`DriftRate`](crate::claims::high_a::DriftRate) for why the section sampling is used).
 pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampling: Sampling) -> Result<DriftFit, ClaimError> {
     let d = &sim.d;
     let p = &model.params;

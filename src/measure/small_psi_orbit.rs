@@ -4,7 +4,7 @@
 //! [`orbit`] starts (sysQ) on the first-order solution (smallpsi-u1),
 //! discards the transient of [`super::transient::small_psi`] (at an MPFR
 //! precision: the transient in f64, then the orbit by Newton's method,
-//! [`orbit_start`]), and samples Q
+//! `orbit_start`), and samples Q
 //! at equispaced times over one fast period 2π/a, integrating to each sample
 //! time ([`sample_exact`]). The grid is locked to the orbit's own phase
 //! (φ ≈ 0 at the first sample, from the phase measured at the end of the

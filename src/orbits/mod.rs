@@ -16,7 +16,7 @@
 //!   multipliers and test functions ([`floquet`]), starting cycles and the
 //!   time-reversal partner ([`start`]).
 //! * The results: branches, and the checks made along them ([`checks`]);
-//!   figures ([`figures`]).
+//!   figures ([`branch_figures`]).
 
 pub mod branch;
 pub mod checks;

@@ -465,7 +465,7 @@ fn a_symmetric() -> Derived<Sym> {
 /// `FirstOrder` of (smallpsi-u1)): its exact average over φ is the centre,
 /// and |Qᵀm⊥ − centre|² is the radius² for every φ (corrected); the printed
 /// centre and radius² differ from these at order ε (resp. ε²). Proved on
-/// [`a_symmetric`] after [`circle_lemmas`] on the generic swimmer.
+/// `a_symmetric` after `circle_lemmas` on the generic swimmer.
 pub fn circle(centre_claim: bool, corrected: bool) -> Outcome {
     let mut c = Checker::new();
     circle_lemmas(&mut c);

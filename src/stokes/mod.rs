@@ -11,7 +11,7 @@
 //! * [`shape`]: ellipsoids (sphere, spheroids), the capped helical rod of
 //!   appendix B, their reference points and discretisations; one file per
 //!   shape implementing [`BodyShape`], registered in one list.
-//! * [`reference`]: the closed forms used for validation.
+//! * [`reference`](mod@reference): the closed forms used for validation.
 //! * [`speed`]: the swimming velocity M₁₂(m × B), averaged over relative
 //!   equilibria and periodic motions, and the step-out curves.
 //!
@@ -22,7 +22,7 @@
 //!
 //! N is the number of Stokeslets (3N unknowns); errors are the largest
 //! relative error of the diagonal resistances against the exact values
-//! (sphere: 6π, 8π; spheroids: the ellipsoid integrals of [`reference`],
+//! (sphere: 6π, 8π; spheroids: the ellipsoid integrals of [`reference`](mod@reference),
 //! which agree with Chwang & Wu to 10⁻⁹), source depth λ = 0.5, square
 //! systems.
 //!

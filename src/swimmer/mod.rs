@@ -7,7 +7,7 @@
 //! at any MPFR precision on demand from the decimals as written in the file
 //! ([`Swimmer::derived_at`]).
 //!
-//! The file format is documented in [`file`].
+//! The file format is documented in [`file`](mod@file).
 
 pub mod derived;
 pub mod file;

@@ -9,7 +9,7 @@ use super::*;
 /// [`transient::high_a`], τ ([`tau_lab`]) is sampled once per period of the
 /// motion relative to the field — at the crossings of a Poincaré section of
 /// (sysQ) through the state at the end of the transient — over the window of
-/// [`drift_window`] (τ turns by [`DRIFT_WINDOW`] rad), and fitted by a line
+/// [`drift_window`] (τ turns by [`DRIFT_WINDOW`](crate::tolerances::DRIFT_WINDOW) rad), and fitted by a line
 /// ([`crate::fit::line`]); the slope's standard error is the measurement's
 /// own error.
 ///
@@ -31,7 +31,7 @@ use super::*;
 /// At the MPFR rungs the transient (10³–10⁴ field turns) is not integrated:
 /// the state at its end is taken from an f64 run and the periodic orbit is
 /// found by Newton's method at the working precision ([`orbit_drift`]); τ is
-/// then sampled and fitted the same way over [`ORBIT_FIT_PERIODS`] periods.
+/// then sampled and fitted the same way over `ORBIT_FIT_PERIODS` periods.
 /// That costs a few one-period integrations whatever a is, and resolves the
 /// error where the f64 rungs cannot: the printed rate turns out right to
 /// O(1/a²), and at a = 20 its relative error 2.7·10⁻⁶ is within 1000× of the

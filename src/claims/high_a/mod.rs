@@ -39,9 +39,9 @@
 //! quadrature adds nothing but rounding.
 //!
 //! # The regime of the dynamic claims
-//! 1/a ≤ [`REGIME_FACTOR`]·|cos ψ|/σ₁ (the expansion parameter is σ₁/a, and
+//! 1/a ≤ [`REGIME_FACTOR`](crate::tolerances::REGIME_FACTOR)·|cos ψ|/σ₁ (the expansion parameter is σ₁/a, and
 //! the first-order mismatch x carries 1/cos ψ) and |cos ψ| ≥
-//! [`HIGH_A_MIN_COS_PSI`]. The studies use a = a₀·2ᵏ with a₀ = 25σ₁ rounded
+//! [`HIGH_A_MIN_COS_PSI`](crate::tolerances::HIGH_A_MIN_COS_PSI). The studies use a = a₀·2ᵏ with a₀ = 25σ₁ rounded
 //! to one significant digit (5 for the paper's helix): the problem is
 //! invariant under P → λP, a → λa, t → t/λ, so a/σ₁ is what matters, and
 //! the studies cost the same on every swimmer of the same σ₁/σ₂.

@@ -27,11 +27,11 @@ impl Measure for Period {
     }
 }
 
-/// `low-a/period-integral` (periodlowa): ∫_{ζ−π}^{ζ+π} dλ/(cos ψ − sin ψ
-/// tan ι sin(λ − ζ)) = 2π cos ι / √(cos(ι+ψ) cos(ι−ψ)). The integrand is
+/// `low-a/period-integral` (periodlowa): $\int_{ζ−π}^{ζ+π} \frac{dλ}{\cos ψ − \sin ψ
+/// \tan ι \sin(λ − ζ)} = \frac{2π \cos ι}{\sqrt{\cos(ι+ψ) \cos(ι−ψ)}}$. The integrand is
 /// periodic and analytic in a strip of half-width acosh(|cos ψ|/(sin ψ tan ι))
 /// (its poles), so the trapezoidal rule with N nodes has error
-/// ~ e^{−N·acosh(…)}; N is chosen for 256 bits. As printed the right side is
+/// $\sim e^{−N \operatorname{acosh}(…)}$; N is chosen for 256 bits. As printed the right side is
 /// positive; for ψ > π/2 + ι the integrand is negative. The `corrected`
 /// claim multiplies the right side by sign(cos ψ).
 pub struct PeriodIntegral {
@@ -114,7 +114,7 @@ impl PeriodIntegral {
 /// through a periodic orbit of infinite period. Measured: the SO(3) period
 /// at ψ = π/2 − ι − δ for δ → 0 at a = 10⁻³ σ₂/0.05·… (a = 0.002 σ₂), whose
 /// growth law is fitted; a saddle-node on the invariant circle, as (dTlambda)
-/// has, gives T ∝ δ^{−1/2}, which the formula (periodlowa) also has.
+/// has, gives $T ∝ δ^{−1/2}$, which the formula (periodlowa) also has.
 pub struct InfinitePeriod;
 
 /// `low-a/infinite-period`: its id, label, statement and kind (also used by the branch checks of [`crate::orbits::checks`]).

@@ -22,10 +22,10 @@
 //! [`SecondOrder`].
 //!
 //! # How the numerical claims measure
-//! [`orbit`](crate::measure::small_psi_orbit::orbit) starts (sysQ) on the first-order solution, discards a transient
+//! [`crate::measure::small_psi_orbit::orbit`] starts (sysQ) on the first-order solution, discards a transient
 //! of (ln(1/ε) + [`SMALL_PSI_TRANSIENT_DECADES`](crate::tolerances::SMALL_PSI_TRANSIENT_DECADES)·ln 10)/r (r the slower
 //! relaxation rate), and samples Q at [`SAMPLES`] equispaced times over one
-//! fast period 2π/a, integrating to each sample time ([`sample_exact`](crate::measure::small_psi_orbit::sample_exact)).
+//! fast period 2π/a, integrating to each sample time ([`crate::measure::small_psi_orbit::sample_exact`]).
 //! The grid is locked to the orbit's own phase (φ ≈ 0 at the first sample,
 //! from the phase measured at the end of the transient): the phase is a
 //! neutral direction, so integration errors shift it without decay, and
@@ -48,7 +48,7 @@
 //! independent of ε at leading order), so that every a weighs alike and the
 //! log–log fit over ε is the fit of one power law. The per-block errors are
 //! in the note of each point. Studies are sweeps (quick studies: fewer,
-//! larger ε, and a only up to [`QUICK_A_MAX`]). Orbits are memoised per process ([`cached_orbit`](crate::measure::small_psi_orbit::cached_orbit)) and
+//! larger ε, and a only up to [`QUICK_A_MAX`]). Orbits are memoised per process ([`crate::measure::small_psi_orbit::cached_orbit`]) and
 //! shared by the claims.
 
 use std::f64::consts::{PI, TAU};

@@ -21,11 +21,11 @@
 //! **Kernels.** The recurrence has one definition, generic over [`Real`]
 //! ([`QColumnsTaylor::coefficients_generic`]), and a kernel per scalar type
 //! that computes the same arithmetic definition faster, each in its own file:
-//! [`f64_kernel`] (coefficients copied into an order-major buffer, the
+//! `f64_kernel` (coefficients copied into an order-major buffer, the
 //! twelve running sums of a Cauchy term kept in registers, an AVX build chosen
-//! at run time), [`mpfr_kernel`] (products into one preallocated temporary and a
+//! at run time), `mpfr_kernel` (products into one preallocated temporary and a
 //! plain add, cheaper than MPFR's fused `fma` at these precisions, and no
-//! copies) and [`fixed_point`] (MPFR precisions ≤ 448 bits in exact scaled fixed
+//! copies) and `fixed_point` (MPFR precisions ≤ 448 bits in exact scaled fixed
 //! point). The kernel is chosen by the scalar type through the methods
 //! [`Real::taylor_q_coefficients`], [`Real::taylor_q_scratch_len`] and
 //! [`Real::taylor_q_prepare`]: their default bodies are the generic
