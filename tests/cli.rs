@@ -238,3 +238,25 @@ fn swimmer_list_is_aligned_and_wrapped_at_words() {
         }
     }
 }
+
+/// A survey ends with its one-line summary on stderr, `--quiet` or not, and
+/// its report names the deciding order and fits the terminal's width.
+#[test]
+fn a_survey_says_when_it_is_done_and_its_report_fits_the_width() {
+    let dir = std::env::temp_dir().join(format!("magswim-survey-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("s.jsonl");
+    let (code, _, err) = magswim(&["survey", "--swimmers", "2", "--seed", "5", "--only", "swimmer/svd,swimmer/iota", "--quick", "--quiet", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(lines[0].starts_with("survey shard 0/1: 2 jobs × 2 claims in ") && lines[0].contains(out.to_str().unwrap()), "{err}");
+    let rep = Command::new(env!("CARGO_BIN_EXE_magswim")).args(["survey", "report", out.to_str().unwrap()]).env("COLUMNS", "80").output().unwrap();
+    let text = String::from_utf8_lossy(&rep.stdout);
+    assert!(rep.status.success(), "{}", String::from_utf8_lossy(&rep.stderr));
+    assert!(text.contains("the order is the one that"), "{text}");
+    for line in text.lines() {
+        assert!(line.chars().count() <= 80, "{line}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -241,12 +241,12 @@ pub fn render_table(r: &SurveyReport, width: usize) -> String {
         r.swimmers_present
     );
     paragraph(&mut s, "", 0, &head, width);
-    let _ = writeln!(s, "verdicts in % of the swimmers; the order is the one that decides, fitted at the values nearest the limit");
+    paragraph(&mut s, "", 0, "verdicts in % of the swimmers; the order is the one that decides, fitted at the values nearest the limit", width);
     let numbers = |c: &ClaimSummary| {
         let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
         let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2}/{:.2}/{:.2}", o.min, o.median, o.max));
         format!(
-            "{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>16} {:>7} {:>17}",
+            "{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}",
             c.swimmers,
             pct(c.counts[0], c.swimmers),
             pct(c.counts[1], c.swimmers),
@@ -258,7 +258,7 @@ pub fn render_table(r: &SurveyReport, width: usize) -> String {
             ord
         )
     };
-    let header = format!("{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>16} {:>7} {:>17}", "n", "conf", "prov", "ref", "inc", "n/a", "worst error", "claimed", "order min/med/max");
+    let header = format!("{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}", "n", "conf", "prov", "ref", "inc", "n/a", "worst error", "claimed", "order lo/med/hi");
     let nw = header.chars().count();
     let w = r.claims.iter().map(|c| c.claim.chars().count()).max().unwrap_or(5).max(5);
     // one line per claim when it fits, else the id and, below it, the numbers
