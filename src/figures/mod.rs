@@ -236,33 +236,48 @@ pub fn magnetic_frame(sw: &Swimmer, name: &str, title: &str, points: &[(f64, f64
     if psis.iter().all(|x| (x - psis[0]).abs() < 1e-12) {
         p.markers.push(Marker { name: "B".into(), at: (psis[0].sin(), 0.0), shape: MarkerShape::Star });
     }
-    let extent = |pts: &[(f64, f64)]| {
-        let (x0, x1, y0, y1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |b, q| {
-            (b.0.min(q.0), b.1.max(q.0), b.2.min(q.1), b.3.max(q.1))
-        });
-        (x1 - x0).max(y1 - y0)
-    };
-    let mut all: Vec<(f64, f64)> = p.series.iter().flat_map(|s| s.points.iter().copied()).collect();
-    all.extend(p.markers.iter().map(|m| m.at));
-    let whole = extent(&all);
-    let mut panels = vec![];
-    for s in p.series.iter().filter(|s| s.style == Style::Solid) {
-        let e = extent(&s.points);
-        if e > 0.0 && e < SMALL_ORBIT * whole {
-            let mut z = Panel::new(format!("{}, magnified ×{:.0}", s.name, (0.8 * whole / e).floor().max(2.0)), "(Qᵀm)·ẽ₁", "(Qᵀm)·ẽ₂");
-            z.equal_aspect = true;
-            z.series.push(Series { name: String::new(), ..s.clone() });
-            panels.push(z);
-        }
-    }
+    let mut panels = magnified(&p, false);
     panels.insert(0, p);
     let columns = panels.len().min(2);
     Ok(Figure { name: name.into(), title: title.into(), panels, columns })
 }
 
-/// An orbit of [`magnetic_frame`] below this fraction of the common scale
-/// gets a magnified panel of its own.
+/// An orbit of [`magnetic_frame`] or [`small_psi_comp`] below this fraction
+/// of its panel's extent gets a magnified panel of its own.
 pub const SMALL_ORBIT: f64 = 0.15;
+
+/// The largest extent (width or height) of a set of points.
+fn extent(pts: &[(f64, f64)]) -> f64 {
+    let (x0, x1, y0, y1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |b, q| {
+        (b.0.min(q.0), b.1.max(q.0), b.2.min(q.1), b.3.max(q.1))
+    });
+    (x1 - x0).max(y1 - y0)
+}
+
+/// One magnified panel for each orbit of `p` (its solid series with the
+/// other series of the same colour: its prediction) smaller than
+/// [`SMALL_ORBIT`] of the panel's extent, in equal scales, titled with the
+/// orbit's name (after the panel's title `with_title`) and the magnification.
+fn magnified(p: &Panel, with_title: bool) -> Vec<Panel> {
+    let mut all: Vec<(f64, f64)> = p.series.iter().flat_map(|s| s.points.iter().copied()).collect();
+    all.extend(p.markers.iter().map(|m| m.at));
+    let whole = extent(&all);
+    let mut out = Vec::new();
+    for s in p.series.iter().filter(|s| s.style == Style::Solid) {
+        let e = extent(&s.points);
+        if e > 0.0 && e < SMALL_ORBIT * whole {
+            let prefix = if with_title { format!("{}: ", p.title) } else { String::new() };
+            let label = s.name.split(", numerics").next().unwrap_or(&s.name);
+            let mut z = Panel::new(format!("{prefix}{label}, magnified ×{:.0}", (0.8 * whole / e).floor().max(2.0)), p.x_label.clone(), p.y_label.clone());
+            z.equal_aspect = true;
+            for t in p.series.iter().filter(|t| t.color == s.color) {
+                z.series.push(Series { name: String::new(), ..t.clone() });
+            }
+            out.push(z);
+        }
+    }
+    out
+}
 
 /// The (a, ψ) points of fig. "a=2".
 pub fn a2_points() -> Vec<(f64, f64)> {
@@ -485,6 +500,9 @@ pub fn small_psi_comp(sw: &Swimmer, psi: f64, a_values: &[f64], samples: usize) 
         p.markers.push(Marker { name: "B".into(), at: (psi.sin(), 0.0), shape: MarkerShape::Star });
         panels.push(p);
     }
+    // the small orbits magnified, below the two panels
+    let zooms: Vec<Panel> = panels.iter().flat_map(|p| magnified(p, true)).collect();
+    panels.extend(zooms);
     Ok(Figure { name: "small-psi-comp".into(), title: format!("Moment in the magnetic frame, ψ = {psi} (fig. small psi comp)"), panels, columns: 2 })
 }
 
