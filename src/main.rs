@@ -1,5 +1,7 @@
 //! The `magswim` command line. Errors print one line to stderr and exit
-//! with status 2; `verify --strict` exits 1 when a claim is refuted.
+//! with status 2 (a bad command line: clap's own message, with the
+//! subcommand's usage, also status 2); `verify --strict` exits 1 when a
+//! claim is refuted.
 
 mod cli;
 

@@ -156,9 +156,8 @@ fn survey(a: RunArgs) -> anyhow::Result<i32> {
     let secs = start.elapsed().as_secs_f64();
     let n = done.load(std::sync::atomic::Ordering::Relaxed);
     if let Err(e) = result {
-        // the summary line even on failure: what is in the file, for resuming
-        eprintln!("survey shard {shard}: stopped after {n} of {} jobs in {} ({} holds them; rerun to resume)", pending.len(), minutes(secs), out.display());
-        return Err(e.into());
+        // one line still, saying what the file holds, for resuming
+        anyhow::bail!("{e}; survey shard {shard} stopped after {n} of {} jobs in {} ({} holds them; rerun to resume)", pending.len(), minutes(secs), out.display());
     }
     // the one-line summary, also with --quiet
     let mut resumed_note = String::new();
