@@ -113,7 +113,11 @@ pub fn parse(src: &str, file: &str) -> Result<Swimmer, SwimmerError> {
     // syntax first, so that a missing comma is reported as what it is and
     // not as the deserialiser's view of the broken value
     if let Err(e) = toml::de::DeTable::parse(src) {
-        let at = e.span().map_or(0, |s| s.start.min(src.len()));
+        let mut at = e.span().map_or(0, |s| s.start.min(src.len()));
+        // a byte offset; on a character boundary for the slices below
+        while !src.is_char_boundary(at) {
+            at -= 1;
+        }
         let line_start = src[..at].rfind('\n').map_or(0, |k| k + 1);
         let text = src[line_start..].lines().next().unwrap_or("").trim().to_string();
         return Err(SwimmerError::Syntax {
