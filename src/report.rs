@@ -185,18 +185,37 @@ pub fn render_table(r: &VerifyReport) -> String {
 /// (both signs) and the sign flips of the prediction's components they
 /// refute (see `claims::power`).
 pub fn render_power(r: &VerifyReport) -> String {
+    use crate::claims::power::PowerKind;
     let mut s = String::new();
     let w = r.claims.iter().map(|c| c.claim.len()).max().unwrap_or(5).max(5);
     let _ = writeln!(s, "\npower of the studies (the same measurements against perturbed predictions)");
-    let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}", "claim", "verdict", "smallest change refuted", "sign flips refuted");
+    let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}  {}", "claim", "verdict", "smallest change refuted", "sign flips refuted", "kind");
+    let rel_text = |d: Option<f64>, zero: bool| match d {
+        Some(d) => format!("{d:.0e}"),
+        None if zero => "(predicts 0)".into(),
+        None => "none ≥ 1e-1".into(),
+    };
     for c in &r.claims {
         let Some(p) = &c.power else { continue };
-        let rel = match p.smallest_relative_detected {
-            Some(d) => format!("{d:.0e}"),
-            None if c.points.iter().all(|q| q.predicted.iter().all(|v| *v == 0.0)) => "(predicts 0)".into(),
-            None => "none ≥ 1e-1".into(),
+        let zero = c.points.iter().all(|q| q.predicted.iter().all(|v| *v == 0.0));
+        let kind = match p.kind {
+            PowerKind::Rejudged => "re-judged",
+            PowerKind::FormulaDependent => "formula-dependent (re-judged; the measurement uses the formula)",
         };
-        let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}", c.claim, c.verdict.name(), rel, format!("{}/{}", p.sign_flips_detected, p.sign_flips));
+        if let Some(d) = p.smallest_exponent_shift_detected.or(if matches!(c.kind, crate::claims::ClaimKind::Exponent { .. }) { Some(f64::NAN) } else { None }) {
+            let shift = if d.is_nan() { "none ≤ 0.3".to_string() } else { format!("exponent ±{d}") };
+            let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}  {kind}", c.claim, c.verdict.name(), shift, "—");
+            continue;
+        }
+        let rel = rel_text(p.smallest_relative_detected, zero);
+        let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}  {kind}", c.claim, c.verdict.name(), rel, format!("{}/{}", p.sign_flips_detected, p.sign_flips));
+        if p.terms.len() > 1 || p.terms.iter().any(|t| t.name != "prediction") {
+            for t in &p.terms {
+                let rel = if t.vanishes { "(vanishes here)".into() } else { rel_text(t.smallest_relative_detected, false) };
+                let flip = if t.vanishes { "—" } else if t.sign_flip_detected { "refuted" } else { "not refuted" };
+                let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}", format!("  term {}", t.name), "", rel, flip);
+            }
+        }
     }
     s
 }

@@ -33,14 +33,54 @@ pub const IDENTITY_ULPS: f64 = 1e4;
 /// fitted order is the claim's and not the integrator's.
 pub const INTEGRATION_MARGIN: f64 = 1e3;
 
-/// A fitted order (or exponent) is accepted as the claimed order `p` when it
-/// is at least `p − ORDER_SLACK` (exponents: within ± ORDER_SLACK) over the
-/// [`TAIL_POINTS`] values of the study nearest the limit.
+/// A fitted order is accepted as the claimed order `p` when it is at least
+/// `p − ORDER_SLACK` over the [`TAIL_POINTS`] values of the study nearest the
+/// limit (exponents are judged by their own precision instead:
+/// [`EXPONENT_STDERRS`], [`EXPONENT_NEXT_ORDER_FACTOR`],
+/// [`EXPONENT_RESOLUTION`]).
 /// The slack covers the pre-asymptotic curvature of a log–log line over a
 /// decade or two of the parameter, where the next term of the expansion still
 /// bends the fit by a few tenths. It is fixed: the fit's own uncertainty never
 /// widens it (a noisier fit is not easier to accept; see [`FIT_NOISE_LIMIT`]).
 pub const ORDER_SLACK: f64 = 0.3;
+
+/// Standard errors of the tail fit in the precision of a measured exponent
+/// (`low-a/infinite-period`, `small-psi/limits`, `…/limits-low-a`,
+/// `high-a/guiding-system`). The tail fit has [`TAIL_POINTS`] values, one
+/// degree of freedom: its standard error is itself uncertain by a factor of
+/// order one, so three of them, not two.
+pub const EXPONENT_STDERRS: f64 = 3.0;
+
+/// Multiple of the change of the local exponent between the last two windows
+/// of a study (the window before the tail and the tail, one parameter value
+/// apart) counted as the next-order correction still in the tail exponent.
+/// A quantity C pᵉ(1 + c pᵏ + …) has local exponents e + c k pᵏ + …; with
+/// parameter values a factor 2 apart the correction left in the tail is
+/// Δ·r/(1 − r), r = 2⁻ᵏ, where Δ is the change between the windows: at most
+/// Δ for k ≥ 1, 2Δ for corrections as slow as p^0.58. Two covers every
+/// correction of at least that order; the studies' corrections are O(p) and
+/// O(p²) (regular expansions in δψ, 1/a and a). Only a change towards the
+/// claimed exponent counts: a decaying correction does not carry the local
+/// exponent back once it moves away, and a wrong term (a g⁽²⁾ 1 % off in the
+/// guiding system) makes it move away, towards the limit.
+pub const EXPONENT_NEXT_ORDER_FACTOR: f64 = 2.0;
+
+/// Finest precision credited to a measured exponent: the local exponents of
+/// the studies' measurements wander below it for reasons no fit sees. The
+/// largest guiding-system distance is a refined sampled peak, biased by up
+/// to 1 − cos(π/64) = 1.2·10⁻³ by an amount that moves with the slow phase,
+/// 9·10⁻⁴ in the exponent over a tail window (a factor 4 in 1/a); the
+/// triaxial ellipsoid's tail exponent 1.0004 ± 0.0001 is that. A tenth of
+/// [`EXPONENT_RESOLUTION`]: an exponent off by 0.01 is still refuted.
+pub const EXPONENT_PRECISION_FLOOR: f64 = 5e-3;
+
+/// Coarsest precision with which a measured exponent confirms the claimed
+/// one: the precision must be at most half the smallest error an exponent
+/// study must refute, 0.1 (an exponent off by a sixth or a quarter is a
+/// different law), so that the claimed exponent ± 0.1 falls outside it
+/// whenever the true one is confirmed. A study measuring its exponent more
+/// coarsely is `inconclusive` and extends.
+pub const EXPONENT_RESOLUTION: f64 = 0.05;
 
 /// Largest standard error of a fitted order for which the fit decides. A
 /// log–log line through errors that follow a power law has a standard error
@@ -87,8 +127,16 @@ pub const SIGN_CHANGE_ANGLE_COS: f64 = -0.5;
 /// clean power laws measured in the studies (a few hundredths) times three.
 pub const CONVERGING_ORDER_STEP: f64 = 0.1;
 
-/// Points a study adds, once, towards the limit when it cannot decide.
+/// Points a study adds towards the limit, in each block that cannot decide,
+/// per round of extension.
 pub const STUDY_EXTENSION: usize = 2;
+
+/// Rounds of extension of a study that cannot decide (or has blocks that
+/// cannot): each adds [`STUDY_EXTENSION`] points per undecided block, a
+/// factor (ratio of the block's two smallest values)² further towards the
+/// limit; two rounds reach a factor 16 beyond a halving study's end, where
+/// the next-order term of a true claim has shrunk by 16 (order 1) or more.
+pub const STUDY_EXTENSION_ROUNDS: usize = 2;
 
 /// A study whose smallest error is above this fraction of the size of the
 /// measured quantity is refuted whatever its slope: the prediction does not

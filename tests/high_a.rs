@@ -157,12 +157,27 @@ fn a_guiding_system_without_g2_leaves_the_full_system() {
     let e0 = frame_of(&Mat3::<f64>::identity(53));
     let mut dist = Vec::new();
     for second_order in [true, false] {
-        let g = Guide { p: sw.d.p.clone(), params: Params::new(a, psi).unwrap(), second_order };
+        let g = Guide { p: sw.d.p.clone(), params: Params::new(a, psi).unwrap(), second_order, g2_factor: 1.0 };
         let c = magswim::measure::guide::guide_samples(&g, &e0, &[t_end], 1e-12).unwrap().remove(0);
         dist.push((0..3).map(|i| e.col(i).sub(&c[i]).norm()).fold(0.0, f64::max));
     }
     assert!(dist[0] * a < 0.5, "with g⁽²⁾: a·D = {}", dist[0] * a);
     assert!(dist[1] > 0.3, "without g⁽²⁾: D = {}", dist[1]);
+}
+
+/// The power of `high-a/guiding-system`, whose measurement integrates the
+/// claimed guiding system, by re-running its quick study with g⁽²⁾ planted
+/// 1 % off either way: the distance then stops shrinking like 1/a (the
+/// wrong drift turns the frame by 1 % of O(1) over the horizon, whatever a),
+/// and the study refutes it; the printed g⁽²⁾ is confirmed.
+#[test]
+fn a_one_percent_error_in_g2_is_refuted_by_the_quick_study() {
+    let sw = Swimmer::paper_helix();
+    for (factor, verdict) in [(1.0, Verdict::Confirmed), (1.01, Verdict::Refuted), (0.99, Verdict::Refuted)] {
+        let c = high_a::guiding_system_with_g2_factor(factor);
+        let r = study(c.as_ref(), &sw, true).unwrap();
+        assert_eq!(r.verdict, verdict, "g⁽²⁾ × {factor}: {}", r.reason);
+    }
 }
 
 /// Stroboscopic sampling at the field period leaks the fast oscillation
@@ -240,7 +255,13 @@ fn every_high_a_claim_is_confirmed_on_the_paper_helix() {
         let r = study(c.as_ref(), &sw, true).unwrap();
         assert_eq!(r.verdict, Verdict::Confirmed, "{}: {}", r.claim, r.reason);
         match r.claim.as_str() {
-            "high-a/guiding-system" | "high-a/alignment" | "high-a/mismatch" => {
+            "high-a/guiding-system" => {
+                // the claimed exponent ± 0.1 (and ± 0.01) is refuted by the
+                // same measurements
+                let shift = r.power.as_ref().and_then(|p| p.smallest_exponent_shift_detected);
+                assert!(shift.is_some_and(|d| d <= 0.01), "{}: exponent shift detected {shift:?}", r.claim);
+            }
+            "high-a/alignment" | "high-a/mismatch" => {
                 let q = r.measured_order.unwrap();
                 assert!((q - 1.0).abs() < 0.1, "{}: order {q}", r.claim);
             }

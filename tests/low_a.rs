@@ -79,7 +79,10 @@ fn period_integral_sign() {
 #[test]
 fn infinite_period_grows_like_inverse_square_root() {
     let r = assert_verdict("low-a/infinite-period", Verdict::Confirmed);
-    assert!((r.measured_order.unwrap() + 0.5).abs() < 0.1);
+    // the claimed exponent −1/2 shifted by ±0.1 is refuted by the same
+    // measurements (and by less: the power of the study)
+    let shift = r.power.as_ref().and_then(|p| p.smallest_exponent_shift_detected);
+    assert!(shift.is_some_and(|d| d <= 0.1), "exponent shift detected {shift:?}: {}", r.reason);
 }
 
 /// The sweep of section 6.3's bounds, quick and full, samples each range

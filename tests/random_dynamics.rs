@@ -42,6 +42,13 @@ proptest! {
 }
 
 
+/// Inconclusive verdicts per claim over the swimmers of
+/// `every_claim_on_random_swimmers`.
+static INCONCLUSIVE: std::sync::Mutex<std::collections::BTreeMap<String, usize>> = std::sync::Mutex::new(std::collections::BTreeMap::new());
+
+/// At most one of the three swimmers may leave a claim inconclusive.
+const MAX_INCONCLUSIVE_PER_CLAIM: usize = 1;
+
 proptest! {
     // a quick `verify` of every claim takes 3–5 s per swimmer on 2 cores
     #![proptest_config(ProptestConfig { max_shrink_iters: 4, ..common::seeded(3, "random_dynamics/every-claim") })]
@@ -51,7 +58,9 @@ proptest! {
     /// gives the same verdict, and every confirmed asymptotic study with a
     /// nonzero prediction refutes every sign flip of a component that carries
     /// 5 % of it, and a 1 % change of its prediction (both signs) wherever its
-    /// own error nearest the limit is below 0.1 % of the quantity (a study
+    /// own error nearest the limit is below 0.1 % of the quantity, and the
+    /// same of every term of its prediction; a claim may be inconclusive on
+    /// at most one of the swimmers (a study
     /// whose asymptotic error is still larger cannot see 1 %: it must see
     /// 10 %; e.g. the mismatch x of a body with small ι, whose O(1/a) error is
     /// large against x itself).
@@ -80,6 +89,23 @@ proptest! {
                 {
                     weak.push(format!("{}: {:?}", c.claim, p));
                 }
+                // every term of a confirmed study's prediction: its sign flip
+                // is refuted, and 1 % of it wherever the study's own error
+                // allows 1 % of the whole
+                if c.verdict == Verdict::Confirmed && nonzero && asymptotic {
+                    for t in p.terms.iter().filter(|t| !t.vanishes) {
+                        if !t.sign_flip_detected || (required <= 1e-2 && !t.one_percent_detected) {
+                            weak.push(format!("{}: term {}: {:?}", c.claim, t.name, t));
+                        }
+                    }
+                }
+            }
+            // a claim that applies decides: inconclusive only where its
+            // numbers cannot (counted over the swimmers, bounded below)
+            if c.verdict == Verdict::Inconclusive {
+                let mut n = INCONCLUSIVE.lock().unwrap();
+                *n.entry(c.claim.clone()).or_insert(0) += 1;
+                prop_assert!(n[&c.claim] <= MAX_INCONCLUSIVE_PER_CLAIM, "{} inconclusive on {} swimmers (at most {MAX_INCONCLUSIVE_PER_CLAIM}): {}", c.claim, n[&c.claim], c.reason);
             }
         }
         eprintln!("{:?}: σ₁ {:.4} σ₂ {:.4} ι {:.4} ζ {:.4}\n{}", sw.spec, sw.d.sigma1, sw.d.sigma2, sw.d.iota, sw.d.zeta, magswim::report::render_snapshot(&rep));

@@ -38,8 +38,22 @@ fn every_small_psi_claim_on_the_paper_helix() {
                 (Verdict::Confirmed, magswim::claims::ClaimKind::Asymptotic { .. }) => {
                     assert!(q > claimed - 0.3, "{id}: order {q}")
                 }
-                (Verdict::Confirmed, _) => assert!((q - claimed).abs() < 0.3, "{id}: exponent {q}"),
+                (Verdict::Confirmed, _) => {
+                    // an exponent claim: the claimed exponent ± 0.1 is
+                    // refuted by the same measurements
+                    let shift = r.power.as_ref().and_then(|p| p.smallest_exponent_shift_detected);
+                    assert!(shift.is_some_and(|d| d <= 0.1), "{id}: exponent {q}, shift detected {shift:?}")
+                }
                 _ => {}
+            }
+        }
+        // every term of a confirmed study's prediction: a 10 % error in it
+        // is refuted (the small terms included, not only the leading one)
+        if r.verdict == Verdict::Confirmed {
+            if let Some(p) = &r.power {
+                for t in p.terms.iter().filter(|t| !t.vanishes) {
+                    assert!(t.smallest_relative_detected.is_some_and(|d| d <= 0.1), "{id}: term {} {t:?}", t.name);
+                }
             }
         }
     }

@@ -44,16 +44,27 @@
 //!     one exception is an error still converging — the tail order closer to
 //!     the claimed one than the preceding window's by more than
 //!     [`CONVERGING_ORDER_STEP`], and positive — which is `inconclusive`.
-//!   Before giving up, a study that cannot decide extends itself once by
-//!   [`STUDY_EXTENSION`] points towards the limit in each undecided block.
+//!   Before giving up, a study that cannot decide extends itself, up to
+//!   [`STUDY_EXTENSION_ROUNDS`] times, by [`STUDY_EXTENSION`] points towards
+//!   the limit in each undecided block (also when another block confirms),
+//!   and a confirmed study that cannot see a 1 % error in some term of its
+//!   prediction ([`super::power`]) extends every block the same way. A
+//!   prediction that is not a real number at a point of the regime refutes
+//!   the claim.
 //!   A study of several blocks (ψ and π − ψ, several a of a sweep in sin ψ)
 //!   with enough points in each is judged block by block: refuted when one
 //!   block is, confirmed when one block is and none refutes (the report names
 //!   the blocks that cannot decide), inconclusive otherwise. The fit over the
 //!   whole study is reported beside the tail's.
 //! * **Exponent**: the measured quantity itself is fitted, by the same
-//!   windows; `confirmed` when the tail decides and |q − claimed| ≤
-//!   [`ORDER_SLACK`], `refuted` when it is further off and not converging.
+//!   windows; the tail exponent q is judged by its own precision, δq =
+//!   [`EXPONENT_STDERRS`] standard errors plus [`EXPONENT_NEXT_ORDER_FACTOR`]
+//!   times the change of q from the preceding window when it is towards the
+//!   claimed exponent (the next-order correction left in the tail; a local
+//!   exponent moving away is a wrong law taking over): `refuted` when
+//!   |q − claimed| > δq,
+//!   `confirmed` when |q − claimed| ≤ δq ≤ [`EXPONENT_RESOLUTION`],
+//!   `inconclusive` (and the study extends) when δq is coarser than that.
 //! * **Identity**: `confirmed` when the residual is within
 //!   [`IDENTITY_ULPS`] ulps of the working precision (times the scale of the
 //!   measured value), `refuted` otherwise.
@@ -78,8 +89,8 @@ use crate::real::{Mpfr, Real};
 use crate::sim::{Rung, Rungs};
 use crate::swimmer::Swimmer;
 use crate::tolerances::{
-    CONVERGING_ORDER_STEP, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
-    SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, STIFF_A_MAX, STUDY_EXTENSION, TAIL_POINTS,
+    CONVERGING_ORDER_STEP, EXPONENT_NEXT_ORDER_FACTOR, EXPONENT_PRECISION_FLOOR, EXPONENT_RESOLUTION, EXPONENT_STDERRS, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
+    SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, STIFF_A_MAX, STUDY_EXTENSION, STUDY_EXTENSION_ROUNDS, TAIL_POINTS,
 };
 
 /// A verdict.
@@ -139,6 +150,10 @@ pub struct PointResult {
     /// Components per sample of the vectors (0: unrelated components).
     #[serde(skip)]
     pub stride: usize,
+    /// The prediction's terms, for the power of the study (empty: the
+    /// prediction is one term).
+    #[serde(skip)]
+    pub terms: Vec<super::TermValues>,
     /// ‖pred − meas‖.
     pub abs_error: f64,
     /// ‖pred − meas‖/‖meas‖.
@@ -282,6 +297,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
             measured_decimal: vec![],
             difference: vec![],
             stride: 0,
+            terms: vec![],
             abs_error: f64::NAN,
             rel_error: f64::NAN,
             integration_error: f64::NAN,
@@ -300,7 +316,11 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
     let mut rung = first;
     let mut ie = in_norm(&info.kind, &prev, prev.own_error);
     let mut cur = prev.clone();
-    let single = matches!(info.kind, ClaimKind::Identity | ClaimKind::Classification) || first == last;
+    // a prediction that is not a real number refutes the claim at any rung:
+    // there is nothing to resolve by climbing
+    let single = matches!(info.kind, ClaimKind::Identity | ClaimKind::Classification)
+        || first == last
+        || undefined_prediction(&prev.predicted, &prev.measured).is_some();
     if !single {
         while let Some(next) = rung.next() {
             cur = claim.measure_at(sw, pt, next.accuracy())?;
@@ -329,6 +349,7 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
         measured_decimal: cur.measured_decimal,
         difference: cur.difference,
         stride: cur.stride,
+        terms: cur.terms,
         abs_error: cur.abs_error,
         rel_error: cur.rel_error,
         integration_error: ie,
@@ -369,10 +390,26 @@ pub struct Certificate {
     pub decision: String,
 }
 
+/// The number of components of a prediction that are not real numbers (NaN
+/// or infinite) when every component of the measurement is finite, if any:
+/// inside the claim's regime such a formula predicts nothing, and is refuted
+/// ([`PointReason::UndefinedPrediction`]). A measurement that is not finite
+/// is a failed measurement instead, and decides nothing.
+pub(crate) fn undefined_prediction(predicted: &[f64], measured: &[f64]) -> Option<PointReason> {
+    let undefined = predicted.iter().filter(|v| !v.is_finite()).count();
+    (undefined > 0 && !measured.is_empty() && measured.iter().all(|v| v.is_finite()))
+        .then_some(PointReason::UndefinedPrediction { undefined, components: predicted.len() })
+}
+
 /// Point-wise verdicts for the kinds that have them.
 fn point_verdict(kind: &ClaimKind, p: &mut PointResult, bits: u32) {
     if p.verdict == Verdict::NotApplicable || p.reason.is_failure() {
         return; // outside the regime, or the measurement failed
+    }
+    if let Some(why) = undefined_prediction(&p.predicted, &p.measured) {
+        p.verdict = Verdict::Refuted;
+        p.reason = why;
+        return;
     }
     match kind {
         ClaimKind::Identity => {
@@ -449,6 +486,7 @@ impl ExternalMeasurement {
             measured_decimal: c.measured_decimal,
             difference: c.difference,
             stride: 0,
+            terms: vec![],
             abs_error: c.abs_error,
             rel_error: c.rel_error,
             integration_error: self.integration_error,
@@ -501,6 +539,16 @@ pub(crate) fn combine(kind: &ClaimKind, points: &mut [PointResult]) -> (Verdict,
         let why = points.first().map(|p| p.reason.to_string()).unwrap_or_else(|| "no points".into());
         return (Verdict::NotApplicable, format!("no point of the study is in the claim's domain: {why}"), None);
     }
+    // a prediction that is not a real number inside the regime refutes every
+    // kind of claim, whatever the other points say
+    let undefined: Vec<&PointResult> = points.iter().filter(|p| matches!(p.reason, PointReason::UndefinedPrediction { .. })).collect();
+    if let Some(u) = undefined.first() {
+        let at = match u.eps {
+            Some(e) => format!("a = {}, ψ = {}, ε = {e}", u.a, u.psi),
+            None => format!("a = {}, ψ = {}", u.a, u.psi),
+        };
+        return (Verdict::Refuted, format!("{} of {applicable} points refute it; e.g. at {at}: {}", undefined.len(), u.reason), None);
+    }
     match kind {
         ClaimKind::Identity | ClaimKind::Bound | ClaimKind::Classification => {
             let refuted: Vec<&PointResult> = points.iter().filter(|p| p.verdict == Verdict::Refuted).collect();
@@ -542,7 +590,9 @@ fn block_key(param: AsymptoticParam, p: &PointResult) -> (u64, u64, u64) {
     let eps = p.eps.map_or(0, bits);
     match param {
         AsymptoticParam::A | AsymptoticParam::InvA => (0, bits(p.psi), eps),
-        AsymptoticParam::SinPsi | AsymptoticParam::DeltaPsi => (bits(p.a), u64::from(p.psi > h), eps),
+        // a sweep in ε carries its ε as the point's eps: the parameter, not
+        // a coordinate of the block
+        AsymptoticParam::SinPsi | AsymptoticParam::DeltaPsi => (bits(p.a), u64::from(p.psi > h), 0),
         AsymptoticParam::Eps => (bits(p.a), bits(p.psi), 0),
     }
 }
@@ -670,6 +720,10 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
     let what = if exponent_kind { "exponent" } else { "order" };
     let described = |f: &PowerFit| format!("{:.3} ± {:.3}", f.order, f.order_stderr);
     let summary = format!("over the study {}; at the {TAIL_POINTS} values nearest the limit {}", described(&fit), described(&tail_fit));
+    if exponent_kind {
+        let (v, why) = judge_exponent(order, &tail_fit, previous.as_ref(), &summary);
+        return (v, why, Some(fit));
+    }
     // an error that does not shrink over the study, whatever its scatter, is
     // refuted: even the fit's most favourable reading (two standard errors
     // up) is short of the claimed order
@@ -764,6 +818,71 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
             if exponent_kind { "quantity" } else { "error" }
         ),
         Some(fit),
+    )
+}
+
+/// The precision of an exponent measured by a study: [`EXPONENT_STDERRS`]
+/// standard errors of the tail fit plus [`EXPONENT_NEXT_ORDER_FACTOR`] times
+/// the change of the local exponent from the preceding window to the tail
+/// when that change is towards the claimed exponent (the estimate of the
+/// next-order correction still in the tail), at least
+/// [`EXPONENT_PRECISION_FLOOR`]; infinite when the study has a single
+/// window.
+pub(crate) fn exponent_tolerance(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>) -> f64 {
+    match previous {
+        Some(prev) => (EXPONENT_STDERRS * tail.order_stderr + EXPONENT_NEXT_ORDER_FACTOR * next_order_change(claimed, tail, prev))
+            .max(EXPONENT_PRECISION_FLOOR),
+        None => f64::INFINITY,
+    }
+}
+
+/// The change of the local exponent from the window before to the tail,
+/// when it is towards the claimed exponent (the next-order correction a
+/// true law still carries there); 0 when it moves away from it: a correction
+/// that decays does not carry the exponent back, and a wrong term makes the
+/// local exponent leave the claimed one as it takes over, towards the limit.
+fn next_order_change(claimed: f64, tail: &PowerFit, prev: &PowerFit) -> f64 {
+    if (tail.order - claimed).abs() <= (prev.order - claimed).abs() { (tail.order - prev.order).abs() } else { 0.0 }
+}
+
+/// The rule for exponent claims: the exponent nearest the limit is compared
+/// with the claimed one within its own precision ([`exponent_tolerance`]).
+/// Refuted when it is further off than that; confirmed when it is within it
+/// and the precision is at least [`EXPONENT_RESOLUTION`] (so that an exponent
+/// off by twice that is refuted); inconclusive otherwise (the study extends).
+fn judge_exponent(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>, summary: &str) -> (Verdict, String) {
+    let tol = exponent_tolerance(claimed, tail, previous);
+    let off = (tail.order - claimed).abs();
+    let precision = match previous {
+        Some(prev) => format!(
+            "±{tol:.3} = max({EXPONENT_STDERRS}·{:.4} (standard error) + {EXPONENT_NEXT_ORDER_FACTOR}·{:.4} (change towards {claimed} from the preceding window, {:.4}), {EXPONENT_PRECISION_FLOOR})",
+            tail.order_stderr,
+            next_order_change(claimed, tail, prev),
+            prev.order
+        ),
+        None => "unknown (a single window)".into(),
+    };
+    if off > tol {
+        return (
+            Verdict::Refuted,
+            format!(
+                "fitted exponent nearest the limit {:.4} differs from {claimed} by {off:.3}, more than its precision {precision}: the quantity does not follow the claimed law ({summary})",
+                tail.order
+            ),
+        );
+    }
+    if tol > EXPONENT_RESOLUTION {
+        return (
+            Verdict::Inconclusive,
+            format!(
+                "fitted exponent nearest the limit {:.4} is within its precision {precision} of {claimed}, but that precision is coarser than {EXPONENT_RESOLUTION}: the study does not decide ({summary})",
+                tail.order
+            ),
+        );
+    }
+    (
+        Verdict::Confirmed,
+        format!("fitted exponent nearest the limit {:.4} matches {claimed} within its precision {precision} ({summary})", tail.order),
     )
 }
 
@@ -892,7 +1011,10 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
         seconds: start.elapsed().as_secs_f64(),
         derivation: None,
     };
-    result.power = super::power::power(&result);
+    result.power = super::power::power(&result).map(|mut p| {
+        p.kind = claim.power_kind();
+        p
+    });
     Ok(result)
 }
 
@@ -907,6 +1029,7 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason
         measured_decimal: vec![],
         difference: vec![],
         stride: 0,
+        terms: vec![],
         abs_error: f64::NAN,
         rel_error: f64::NAN,
         integration_error: f64::NAN,
@@ -922,30 +1045,64 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason
 
 /// The convergence study (or sweep) of `claim` on `sw`. An asymptotic or
 /// exponent study that cannot decide (too few resolved points, a fit too
-/// noisy) extends itself once, by [`STUDY_EXTENSION`] more points further
-/// towards the limit along its last two parameter values.
+/// noisy, a block undecided) extends itself ([`extend_study`]).
 pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult, ClaimError> {
     let points = claim.study_points(sw, quick);
     let r = run_points(claim, sw, &points)?;
-    if r.verdict != Verdict::Inconclusive {
-        return Ok(r);
+    extend_study(claim, sw, points, r)
+}
+
+/// Extends a finished study towards the limit ([`extension`]) when it cannot
+/// decide, or when it is confirmed by some blocks while others cannot
+/// decide, up to [`STUDY_EXTENSION_ROUNDS`] times; a refuted study, or one
+/// confirmed in every block, is final.
+pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult) -> Result<ClaimResult, ClaimError> {
+    let first = points.len();
+    let mut seconds = r.seconds;
+    for _ in 0..STUDY_EXTENSION_ROUNDS {
+        if r.verdict == Verdict::Refuted || r.verdict == Verdict::NotApplicable {
+            break;
+        }
+        let extra: Vec<Point> = extension(claim, sw, &r.points, false).into_iter().filter(|q| !points.contains(q)).collect();
+        if extra.is_empty() {
+            break;
+        }
+        points.extend(extra);
+        r = run_points(claim, sw, &points)?;
+        seconds += r.seconds;
     }
-    let extra = extension(claim, sw, &r.points);
-    if extra.is_empty() {
-        return Ok(r);
+    let extended = points.len() - first;
+    // a confirmed study whose grid cannot see a 1 % error in some term of
+    // its prediction extends towards the limit in every block until it can
+    // (the term then says whether it is seen)
+    for _ in 0..STUDY_EXTENSION_ROUNDS {
+        if r.verdict != Verdict::Confirmed || !r.power.as_ref().is_some_and(|p| p.terms.iter().any(|t| !t.vanishes && !t.one_percent_detected)) {
+            break;
+        }
+        let extra: Vec<Point> = extension(claim, sw, &r.points, true).into_iter().filter(|q| !points.contains(q)).collect();
+        if extra.is_empty() {
+            break;
+        }
+        points.extend(extra);
+        r = run_points(claim, sw, &points)?;
+        seconds += r.seconds;
     }
-    let mut all = points;
-    all.extend(extra);
-    let mut r2 = run_points(claim, sw, &all)?;
-    r2.reason = format!("{} (the study was extended by {} points towards the limit)", r2.reason, all.len() - r.points.len());
-    r2.seconds += r.seconds;
-    Ok(r2)
+    let for_terms = points.len() - first - extended;
+    if extended > 0 {
+        r.reason = format!("{} (the study was extended by {extended} points towards the limit)", r.reason);
+    }
+    if for_terms > 0 {
+        r.reason = format!("{} (extended by {for_terms} points towards the limit to see a 1 % error in every term)", r.reason);
+    }
+    r.seconds = seconds;
+    Ok(r)
 }
 
 /// Up to [`STUDY_EXTENSION`] points beyond the smallest parameter value of
-/// each block of an asymptotic or exponent study, on the geometric sequence
-/// of the block's two smallest values, that are in the claim's regime.
-fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult]) -> Vec<Point> {
+/// each block of an asymptotic or exponent study that does not decide on
+/// its own (`every_block`: of every block), on the geometric sequence of the
+/// block's two smallest values, that are in the claim's regime.
+fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult], every_block: bool) -> Vec<Point> {
     let kind = claim.info().kind;
     let (param, order) = match kind {
         ClaimKind::Asymptotic { param, order, .. } | ClaimKind::Exponent { param, exponent: order } => (param, order),
@@ -960,11 +1117,10 @@ fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult]) -> Vec<Point
         }
     }
     let mut out = Vec::new();
-    let several = blocks.len() > 1;
     for (_, mut v) in blocks {
         // a block that decides on its own needs no more points
         let owned: Vec<PointResult> = v.iter().map(|p| (*p).clone()).collect();
-        if several && judge_block(&kind, order, &owned).0 == Verdict::Confirmed {
+        if !every_block && matches!(judge_block(&kind, order, &owned).0, Verdict::Confirmed | Verdict::Refuted) {
             continue;
         }
         v.sort_by(|a, b| a.param.total_cmp(&b.param));
@@ -997,6 +1153,8 @@ pub fn set_param(param: AsymptoticParam, sw: &Swimmer, pt: &Point, value: f64) -
     match param {
         AsymptoticParam::A => p.a = value,
         AsymptoticParam::InvA => p.a = 1.0 / value,
+        // a sweep in ε (the point's eps) moves ε; a block moves ψ
+        AsymptoticParam::SinPsi if pt.eps.is_some() => p.eps = Some(value),
         AsymptoticParam::SinPsi => {
             let s = value.clamp(0.0, 1.0).asin();
             p.psi = if pt.psi > std::f64::consts::FRAC_PI_2 { std::f64::consts::PI - s } else { s };
@@ -1071,6 +1229,9 @@ mod tests {
                 // a true order-2 law whose error changes sign at a = 0.05:
                 // exp a − pred = a² − 20a³ + O(a³)
                 4 => one + &a + &(a.clone() * &a * &a.like(-0.5)) + &(a.clone() * &a * &a * &a.like(20.0 - 1.0 / 6.0)),
+                // a formula whose radicand turns negative below a = 0.01:
+                // right (to O(a²)) above it, not a real number below
+                5 => one + &a + &((a.clone() - &a.like(0.01)).sqrt() * &a.like(1e-9)),
                 _ => one + &a,
             };
             // mode 2: a "measurement" whose value depends on the rung by
@@ -1164,6 +1325,133 @@ mod tests {
         assert_eq!(flattening.0, Verdict::Refuted, "{}", flattening.1);
     }
 
+    /// A claim of a given kind whose study is given: the error of
+    /// prediction 1 + x against e^x (order 2, absolute), x the asymptotic
+    /// parameter read off the point as the engine moves it ([`set_param`]);
+    /// for an exponent claim, the quantity x(1 + x) (exponent 1).
+    struct Extending {
+        info: ClaimInfo,
+        points: Vec<Point>,
+    }
+    impl Extending {
+        fn x(&self, pt: &Point) -> f64 {
+            match self.info.kind {
+                ClaimKind::Asymptotic { param, .. } | ClaimKind::Exponent { param, .. } => match param {
+                    AsymptoticParam::A => pt.a,
+                    AsymptoticParam::InvA => 1.0 / pt.a,
+                    AsymptoticParam::SinPsi => pt.eps.unwrap_or_else(|| pt.psi.sin()),
+                    AsymptoticParam::Eps => pt.eps.unwrap_or(f64::NAN),
+                    AsymptoticParam::DeltaPsi => std::f64::consts::FRAC_PI_2 - pt.psi,
+                },
+                _ => f64::NAN,
+            }
+        }
+    }
+    impl Measure for Extending {
+        fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
+            let x = sim.num(self.x(pt));
+            let one = x.like(1.0);
+            if matches!(self.info.kind, ClaimKind::Exponent { .. }) {
+                return Ok(Comparison::scalar(x.clone(), x.clone() * &(one + &x)));
+            }
+            Ok(Comparison::scalar(one + &x, x.exp()))
+        }
+    }
+    impl Claim for Extending {
+        fn info(&self) -> &ClaimInfo {
+            &self.info
+        }
+        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), crate::claims::OutOfRegime> {
+            Ok(())
+        }
+        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
+            self.x(pt)
+        }
+        fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
+            self.points.clone()
+        }
+        fn rungs(&self) -> Rungs {
+            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
+        }
+    }
+    fn extending(kind: ClaimKind, points: Vec<Point>) -> Extending {
+        Extending {
+            info: ClaimInfo { id: "test/extending", label: "none", section: "none", statement: "e^x = 1 + x + O(x²)", kind, corrects: None },
+            points,
+        }
+    }
+
+    /// Each kind of study that cannot decide (three parameter values, one
+    /// fewer than a study needs) extends towards its limit and decides: a
+    /// study in a, in 1/a, a sweep in ε (the point's ε moves, not ψ), a block
+    /// in sin ψ on either side of π/2, and an exponent study.
+    #[test]
+    fn an_undecided_study_of_each_kind_extends_and_decides() {
+        let sw = Swimmer::paper_helix();
+        let asym = |param| ClaimKind::Asymptotic { param, order: 2.0, norm: ErrorNorm::Absolute };
+        let xs = [0.1, 0.05, 0.025];
+        let cases: Vec<(&str, ClaimKind, Vec<Point>)> = vec![
+            ("a", asym(AsymptoticParam::A), xs.iter().map(|&x| Point::new(x, 1.0)).collect()),
+            ("1/a", asym(AsymptoticParam::InvA), xs.iter().map(|&x| Point::new(1.0 / x, 1.0)).collect()),
+            ("ε sweep", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::with_eps(1.0, 0.01f64.asin(), x)).collect()),
+            ("sin ψ < π/2", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::new(1.0, x.asin())).collect()),
+            ("sin ψ > π/2", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::new(1.0, std::f64::consts::PI - x.asin())).collect()),
+            ("exponent", ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 1.0 }, xs.iter().map(|&x| Point::new(x, 1.0)).collect()),
+        ];
+        for (name, kind, points) in cases {
+            let c = extending(kind, points.clone());
+            let before = run_points(&c, &sw, &points).unwrap();
+            assert_eq!(before.verdict, Verdict::Inconclusive, "{name}: {}", before.reason);
+            let r = study(&c, &sw, true).unwrap();
+            assert_eq!(r.verdict, Verdict::Confirmed, "{name}: {}", r.reason);
+            assert!(r.reason.contains("extended"), "{name}: {}", r.reason);
+            let mut x: Vec<f64> = r.points.iter().map(|p| p.param).collect();
+            x.sort_by(f64::total_cmp);
+            assert!(x.len() > 3 && x[0] < 0.02 && (x[0] - 0.025 * 0.5f64.powi(x.len() as i32 - 3)).abs() < 1e-12, "{name}: {x:?}");
+        }
+    }
+
+    /// A block that cannot decide extends although another block confirms
+    /// the claim.
+    #[test]
+    fn an_undecided_block_extends_beside_a_confirming_one() {
+        let sw = Swimmer::paper_helix();
+        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 2.0, norm: ErrorNorm::Absolute };
+        let mut points: Vec<Point> = (0..6).map(|k| Point::new(0.1 / 2f64.powi(k), 0.5)).collect();
+        points.extend((0..3).map(|k| Point::new(0.1 / 2f64.powi(k), 2.5)));
+        let c = extending(kind, points);
+        let r = study(&c, &sw, true).unwrap();
+        assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
+        let second = r.points.iter().filter(|p| p.psi == 2.5).count();
+        assert!(second >= MIN_STUDY_POINTS, "{second} points at ψ = 2.5: {}", r.reason);
+        assert_eq!(r.points.iter().filter(|p| p.psi == 0.5).count(), 6);
+    }
+
+    /// Exponents are judged by their measured precision: a quantity
+    /// x^(−1/2)(1 + 0.3x) is confirmed at −1/2 and an exponent off by 0.1
+    /// either way (the planted exponent) is refuted; the power of the study
+    /// detects a shift of 0.01.
+    #[test]
+    fn an_exponent_off_by_a_tenth_is_refuted() {
+        let series = |exponent: f64| -> (Verdict, String, Option<PowerFit>) {
+            let kind = ClaimKind::Exponent { param: AsymptoticParam::DeltaPsi, exponent };
+            let m: Vec<ExternalMeasurement> = (0..6)
+                .map(|k| {
+                    let x = 0.2 / 2f64.powi(k);
+                    let y = x.powf(-0.5) * (1.0 + 0.3 * x);
+                    ExternalMeasurement { a: 1e-3, psi: 0.4, param: x, predicted: vec![x.powf(-0.5)], measured: vec![y], integration_error: 1e-12, source: "test" }
+                })
+                .collect();
+            judge_measurements(&kind, &m)
+        };
+        let (v, why, _) = series(-0.5);
+        assert_eq!(v, Verdict::Confirmed, "{why}");
+        for planted in [-0.4, -0.6] {
+            let (v, why, _) = series(planted);
+            assert_eq!(v, Verdict::Refuted, "{planted}: {why}");
+        }
+    }
+
     #[test]
     fn a_known_error_law_is_measured_at_its_order_and_confirmed() {
         let sw = Swimmer::paper_helix();
@@ -1187,6 +1475,21 @@ mod tests {
         let r = study(&synthetic(3), &sw, true).unwrap();
         assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
         assert!(r.reason.contains("nearest the limit"), "{}", r.reason);
+    }
+
+    /// A prediction that is not a real number at some points of the regime
+    /// (a negative radicand) refutes the claim, although the points where it
+    /// is defined follow the claimed law; the points are not climbed.
+    #[test]
+    fn an_undefined_prediction_is_refuted() {
+        let sw = Swimmer::paper_helix();
+        let r = study(&synthetic(5), &sw, true).unwrap();
+        assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
+        assert!(r.reason.contains("not a real number"), "{}", r.reason);
+        let undefined: Vec<&PointResult> = r.points.iter().filter(|p| p.a < 0.01).collect();
+        assert!(!undefined.is_empty());
+        assert!(undefined.iter().all(|p| p.verdict == Verdict::Refuted && p.accuracy == Rung::Dop853Coarse.accuracy().label_at(p.a)), "{:?}", undefined[0]);
+        assert_eq!(r.power.as_ref().map(|p| p.unperturbed), Some(Verdict::Refuted));
     }
 
     #[test]

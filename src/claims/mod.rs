@@ -189,6 +189,33 @@ pub struct Comparison<R> {
     /// sample is the same component of the quantity. 0: the components are
     /// unrelated. The power of a study flips a component of every sample.
     pub stride: usize,
+    /// The prediction's terms (and the factors a misprint would touch), for
+    /// the power of a study ([`Term`]); empty: the prediction is one term.
+    pub terms: Vec<Term<R>>,
+}
+
+/// One term of a prediction, or one of its factors: the change of every
+/// predicted component per unit relative change of it. For an additive term
+/// that is the term itself; for a factor, the part of the prediction it
+/// multiplies; for a phase, the derivative of the prediction along it times
+/// the phase. The power of a study perturbs the prediction by δ times this
+/// (a relative error δ in the term, to first order) and flips the term's
+/// sign (the prediction minus twice this).
+#[derive(Clone, Debug)]
+pub struct Term<R> {
+    /// Name, with the paper's notation (`ε τ⁽¹⁾ (phase)`).
+    pub name: &'static str,
+    /// Its contribution to each component of the prediction.
+    pub values: Vec<R>,
+}
+
+/// A [`Term`] brought to f64, at one point of a study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermValues {
+    /// Name.
+    pub name: &'static str,
+    /// Contribution to each component of the prediction.
+    pub values: Vec<f64>,
 }
 
 /// What a classification observed: a label, or nothing decided within the
@@ -254,11 +281,11 @@ pub struct Physical {
 impl<R: Real> Comparison<R> {
     /// Scalar prediction and measurement.
     pub fn scalar(predicted: R, measured: R) -> Self {
-        Comparison { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
+        Comparison { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0, terms: Vec::new() }
     }
     /// Vector prediction and measurement.
     pub fn vector(predicted: Vec<R>, measured: Vec<R>) -> Self {
-        Comparison { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0 }
+        Comparison { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0, terms: Vec::new() }
     }
     /// With the measurement's own error estimate.
     pub fn with_own_error(mut self, e: f64) -> Self {
@@ -268,6 +295,13 @@ impl<R: Real> Comparison<R> {
     /// With the number of components of one sample (see [`Comparison::stride`]).
     pub fn with_stride(mut self, n: usize) -> Self {
         self.stride = n;
+        self
+    }
+    /// With the prediction's terms (see [`Term`]); each has one value per
+    /// predicted component.
+    pub fn with_terms(mut self, terms: Vec<Term<R>>) -> Self {
+        debug_assert!(terms.iter().all(|t| t.values.len() == self.predicted.len()));
+        self.terms = terms;
         self
     }
     /// With a note.
@@ -306,6 +340,9 @@ pub struct Compared {
     pub physical: Option<Physical>,
     /// Components per sample ([`Comparison::stride`]).
     pub stride: usize,
+    /// The prediction's terms ([`Term`]).
+    #[serde(skip)]
+    pub terms: Vec<TermValues>,
     /// Working precision.
     pub bits: u32,
 }
@@ -339,6 +376,7 @@ impl<R: Real> From<Comparison<R>> for Compared {
             note: r.note,
             physical: r.physical,
             stride: r.stride,
+            terms: r.terms.iter().map(|t| TermValues { name: t.name, values: t.values.iter().map(Real::to_f64).collect() }).collect(),
             bits: zero.prec(),
         }
     }
@@ -400,5 +438,11 @@ pub trait Claim: Measured {
     fn rungs_at(&self, pt: &Point, rungs: Rungs) -> Rungs {
         let _ = pt;
         rungs
+    }
+    /// Whether re-judging the study's measurements against perturbed
+    /// predictions is its power ([`power::PowerKind`]): by default yes; a
+    /// claim whose measurement uses the formula under test says otherwise.
+    fn power_kind(&self) -> power::PowerKind {
+        power::PowerKind::Rejudged
     }
 }

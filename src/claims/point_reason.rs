@@ -69,6 +69,15 @@ pub enum PointReason {
     },
     /// A classification whose measurement gave no labels.
     NoLabels,
+    /// The prediction is not a real number at a point of the claim's regime
+    /// (a negative radicand, a division by zero) while the measurement is:
+    /// the formula predicts nothing there, which refutes it.
+    UndefinedPrediction {
+        /// Components of the prediction that are NaN or infinite.
+        undefined: usize,
+        /// Components of the prediction.
+        components: usize,
+    },
 }
 
 impl PointReason {
@@ -117,6 +126,10 @@ impl fmt::Display for PointReason {
             PointReason::Labels { predicted, observed: Observed::Label(l) } if predicted == l => write!(f, "{l}, as predicted"),
             PointReason::Labels { predicted, observed: Observed::Label(l) } => write!(f, "predicted {predicted}, measured {l}"),
             PointReason::NoLabels => f.write_str("no labels"),
+            PointReason::UndefinedPrediction { undefined, components } => write!(
+                f,
+                "the prediction is not a real number here ({undefined} of {components} components NaN or infinite) while the measurement is"
+            ),
         }
     }
 }

@@ -21,12 +21,32 @@
 //!   error, which flips a term at every sample.
 //!   `sign_flips_detected` of `sign_flips` are refuted.
 //!
+//! * **terms**: a prediction made of several terms (or factors a misprint
+//!   would touch: [`super::Term`]) has each of them changed by ±δ for the
+//!   same δ, the prediction becoming pred ± δ·term, and flipped (pred −
+//!   2·term). Per term, the smallest δ refuted (both signs) and whether its
+//!   flip is refuted (`terms`). The row's `smallest_relative_detected` is
+//!   the weakest term's: a small term wrong by a few per cent is not hidden
+//!   behind the leading term's power. A prediction without terms is one term,
+//!   `prediction`. A term 0 at every point (by a symmetry of the swimmer)
+//!   cannot be seen and is reported as vanishing, not counted.
+//! * **exponents**: an exponent claim is re-judged with its claimed exponent
+//!   shifted by ±Δ for Δ in [`EXPONENT_SHIFTS`]; the smallest Δ refuted both
+//!   ways is `smallest_exponent_shift_detected`.
+//!
 //! The perturbed error at a point is ‖(pred − meas) + Δpred‖, from the
 //! difference computed at the working precision; the integration error
 //! estimate and the rung stay those of the measurement. Claims whose
 //! prediction is 0 everywhere have no relative change to make (their
-//! quantity itself vanishes); bounds, exponents and classifications have no
-//! prediction to perturb in this sense and get no power.
+//! quantity itself vanishes); bounds and classifications have no prediction
+//! to perturb in this sense and get no power.
+//!
+//! Re-judging is the power of the study only where the measurement does not
+//! use the formula under test. Where it does (the measurement subtracts or
+//! starts from the printed formula), the claim says so
+//! ([`super::Claim::power_kind`]) and the power is marked
+//! [`PowerKind::FormulaDependent`]: a wrong formula would also move the
+//! measurement, which re-judging does not see.
 
 use super::ClaimKind;
 use super::engine::{ClaimResult, PointResult, Verdict, combine};
@@ -40,44 +60,110 @@ pub const SIGNIFICANT_FLIP: f64 = 5e-2;
 /// The relative changes tried, largest first.
 pub const RELATIVE_CHANGES: [f64; 8] = [1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8];
 
+/// The shifts of a claimed exponent tried, largest first.
+pub const EXPONENT_SHIFTS: [f64; 7] = [0.3, 0.1, 0.03, 0.01, 3e-3, 1e-3, 3e-4];
+
+/// A term is taken to vanish when its contribution is below this fraction
+/// of the prediction at every point (rounding of a term that is 0 by a
+/// symmetry of the swimmer).
+pub const VANISHING_TERM: f64 = 1e-12;
+
+/// The relative error of a term every study must see: 1 %.
+pub const TERM_POWER_REQUIRED: f64 = 1e-2;
+
+/// How the power was measured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum PowerKind {
+    /// The measurements do not depend on the formula: re-judging them
+    /// against perturbed predictions is the study's power.
+    #[serde(rename = "re-judged")]
+    Rejudged,
+    /// The measurement uses the formula under test (subtracts it, is
+    /// normalised by it, starts a Newton iteration from it): the power
+    /// shown is that of re-judging the fixed measurements, which a wrong
+    /// formula would also have moved.
+    #[serde(rename = "formula-dependent")]
+    FormulaDependent,
+}
+
+/// What a study refutes of one term of its prediction.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct TermPower {
+    /// The term.
+    pub name: String,
+    /// The smallest relative change of the term (both signs) refuted.
+    pub smallest_relative_detected: Option<f64>,
+    /// Whether negating the term is refuted.
+    pub sign_flip_detected: bool,
+    /// Whether a change of [`TERM_POWER_REQUIRED`] (both signs) is refuted:
+    /// when not, the study cannot decide about this term (it extends towards
+    /// the limit first, [`super::engine::extend_study`]).
+    pub one_percent_detected: bool,
+    /// The term is 0 at every point of the study (a symmetry): nothing to
+    /// detect, not counted in the row's power.
+    pub vanishes: bool,
+}
+
 /// What a study's measurements refute.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Power {
-    /// The smallest relative change of the prediction (both signs) the study
-    /// refutes, from [`RELATIVE_CHANGES`]; `None` when it refutes none, or
+    /// The smallest relative change refuted (both signs) of the weakest term
+    /// of the prediction (of the whole prediction when it has no terms), from
+    /// [`RELATIVE_CHANGES`]; `None` when some term has no change refuted, or
     /// when the prediction is 0 everywhere.
     pub smallest_relative_detected: Option<f64>,
+    /// The smallest relative change of the whole prediction refuted.
+    pub whole_prediction_detected: Option<f64>,
     /// Sign flips of a prediction component that the study refutes.
     pub sign_flips_detected: usize,
     /// Sign flips tried (components not 0 everywhere).
     pub sign_flips: usize,
+    /// Per term of the prediction.
+    pub terms: Vec<TermPower>,
+    /// For an exponent claim: the smallest shift of the claimed exponent
+    /// (both signs) refuted, from [`EXPONENT_SHIFTS`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smallest_exponent_shift_detected: Option<f64>,
+    /// How the power was measured.
+    pub kind: PowerKind,
     /// The verdict of the unperturbed re-judgement (must equal the study's).
     pub unperturbed: Verdict,
 }
 
 impl Power {
-    /// Short text for the report's "detects" column: `1e-3 ±4/4`.
+    /// Short text for the report's "detects" column: `1e-3 ±4/4`, with the
+    /// number of terms when there are several (`1e-3 ±4/4 5 terms`), and
+    /// `exponent ±0.01` for exponent claims.
     pub fn short(&self) -> String {
+        if let Some(d) = self.smallest_exponent_shift_detected {
+            return format!("exponent ±{d}");
+        }
         let rel = self.smallest_relative_detected.map(|d| format!("{d:.0e}")).unwrap_or_else(|| "—".into());
-        format!("{rel} ±{}/{}", self.sign_flips_detected, self.sign_flips)
+        let counted = self.terms.iter().filter(|t| !t.vanishes).count();
+        let terms = if counted > 1 { format!(" {counted} terms") } else { String::new() };
+        format!("{rel} ±{}/{}{terms}", self.sign_flips_detected, self.sign_flips)
     }
 }
 
 /// Re-judges `r`'s points with every prediction replaced by `f(point, k,
 /// pred_k)` for component k.
-fn rejudge(r: &ClaimResult, f: &dyn Fn(usize, f64) -> f64) -> Verdict {
-    let mut points: Vec<PointResult> = r.points.iter().map(|p| perturbed(&r.kind, p, f)).collect();
-    combine(&r.kind, &mut points).0
+fn rejudge(r: &ClaimResult, f: &dyn Fn(&PointResult, usize, f64) -> f64) -> Verdict {
+    rejudge_as(&r.kind, r, f)
 }
 
-fn perturbed(kind: &ClaimKind, p: &PointResult, f: &dyn Fn(usize, f64) -> f64) -> PointResult {
+fn rejudge_as(kind: &ClaimKind, r: &ClaimResult, f: &dyn Fn(&PointResult, usize, f64) -> f64) -> Verdict {
+    let mut points: Vec<PointResult> = r.points.iter().map(|p| perturbed(kind, p, f)).collect();
+    combine(kind, &mut points).0
+}
+
+fn perturbed(kind: &ClaimKind, p: &PointResult, f: &dyn Fn(&PointResult, usize, f64) -> f64) -> PointResult {
     let mut q = p.clone();
     if p.predicted.is_empty() || p.difference.len() != p.predicted.len() {
         return q;
     }
     let mut d2 = 0.0;
     for (k, (pred, diff)) in p.predicted.iter().zip(&p.difference).enumerate() {
-        let new_pred = f(k, *pred);
+        let new_pred = f(p, k, *pred);
         let d = diff + (new_pred - pred);
         d2 += d * d;
         q.predicted[k] = new_pred;
@@ -100,24 +186,103 @@ fn perturbed(kind: &ClaimKind, p: &PointResult, f: &dyn Fn(usize, f64) -> f64) -
     q
 }
 
-/// The power of a finished study, for asymptotic and identity claims.
+/// The smallest δ of [`RELATIVE_CHANGES`] for which `changed(δ)` and
+/// `changed(−δ)` are both refuted, the ladder stopping at the first δ that
+/// is not.
+type Change<'a> = Box<dyn Fn(&PointResult, usize, f64) -> f64 + 'a>;
+
+fn smallest_refuted<'a>(r: &ClaimResult, changed: &dyn Fn(f64) -> Change<'a>) -> Option<f64> {
+    RELATIVE_CHANGES
+        .iter()
+        .copied()
+        .take_while(|d| rejudge(r, &*changed(*d)) == Verdict::Refuted && rejudge(r, &*changed(-*d)) == Verdict::Refuted)
+        .last()
+}
+
+/// The value of term `name` at component k of point p (0 when the point
+/// does not have it).
+fn term_at(p: &PointResult, name: &str, k: usize) -> f64 {
+    p.terms.iter().find(|t| t.name == name).and_then(|t| t.values.get(k)).copied().unwrap_or(0.0)
+}
+
+/// The power of each term of the prediction ([`super::Term`]).
+fn term_powers(r: &ClaimResult) -> Vec<TermPower> {
+    let mut names: Vec<&'static str> = Vec::new();
+    for p in &r.points {
+        for t in &p.terms {
+            if !names.contains(&t.name) {
+                names.push(t.name);
+            }
+        }
+    }
+    names
+        .into_iter()
+        .map(|name| {
+            let vanishes = r.points.iter().filter(|p| !p.predicted.is_empty()).all(|p| {
+                let n = p.predicted.iter().map(|v| v * v).sum::<f64>().sqrt();
+                let t = (0..p.predicted.len()).map(|k| term_at(p, name, k).powi(2)).sum::<f64>().sqrt();
+                !(t > VANISHING_TERM * n)
+            });
+            if vanishes {
+                return TermPower { name: name.into(), smallest_relative_detected: None, sign_flip_detected: false, one_percent_detected: false, vanishes };
+            }
+            let smallest = smallest_refuted(r, &|d| Box::new(move |p: &PointResult, k, v| v + d * term_at(p, name, k)));
+            let flip = rejudge(r, &|p, k, v| v - 2.0 * term_at(p, name, k)) == Verdict::Refuted;
+            let one_percent_detected = smallest.is_some_and(|d| d <= TERM_POWER_REQUIRED);
+            TermPower { name: name.into(), smallest_relative_detected: smallest, sign_flip_detected: flip, one_percent_detected, vanishes }
+        })
+        .collect()
+}
+
+/// The power of an exponent claim: the smallest shift of the claimed
+/// exponent refuted both ways.
+fn exponent_power(r: &ClaimResult) -> Option<Power> {
+    let ClaimKind::Exponent { param, exponent } = r.kind else { return None };
+    if r.points.iter().all(|p| p.predicted.is_empty()) {
+        return None;
+    }
+    let unperturbed = rejudge(r, &|_, _, v| v);
+    let shifted = |d: f64| rejudge_as(&ClaimKind::Exponent { param, exponent: exponent + d }, r, &|_, _, v| v);
+    let shift = EXPONENT_SHIFTS.iter().copied().take_while(|d| shifted(*d) == Verdict::Refuted && shifted(-*d) == Verdict::Refuted).last();
+    Some(Power {
+        smallest_relative_detected: None,
+        whole_prediction_detected: None,
+        sign_flips_detected: 0,
+        sign_flips: 0,
+        terms: Vec::new(),
+        smallest_exponent_shift_detected: shift,
+        kind: PowerKind::Rejudged,
+        unperturbed,
+    })
+}
+
+/// The power of a finished study, for asymptotic, identity and exponent
+/// claims.
 pub fn power(r: &ClaimResult) -> Option<Power> {
+    if matches!(r.kind, ClaimKind::Exponent { .. }) {
+        return exponent_power(r);
+    }
     if !matches!(r.kind, ClaimKind::Asymptotic { .. } | ClaimKind::Identity) {
         return None;
     }
     if r.points.iter().all(|p| p.predicted.is_empty()) {
         return None;
     }
-    let unperturbed = rejudge(r, &|_, v| v);
+    let unperturbed = rejudge(r, &|_, _, v| v);
     let nonzero = r.points.iter().any(|p| p.predicted.iter().any(|v| *v != 0.0));
-    let smallest_relative_detected = if nonzero {
-        RELATIVE_CHANGES
-            .iter()
-            .copied()
-            .take_while(|d| {
-                rejudge(r, &|_, v| v * (1.0 + d)) == Verdict::Refuted && rejudge(r, &|_, v| v * (1.0 - d)) == Verdict::Refuted
-            })
-            .last()
+    let whole = if nonzero { smallest_refuted(r, &|d| Box::new(move |_: &PointResult, _, v| v * (1.0 + d))) } else { None };
+    let mut terms = if nonzero { term_powers(r) } else { Vec::new() };
+    if nonzero && terms.is_empty() {
+        // the prediction is its one term
+        let flip = rejudge(r, &|_, _, v| -v) == Verdict::Refuted;
+        let one_percent_detected = whole.is_some_and(|d| d <= TERM_POWER_REQUIRED);
+        terms.push(TermPower { name: "prediction".into(), smallest_relative_detected: whole, sign_flip_detected: flip, one_percent_detected, vanishes: false });
+    }
+    let counted: Vec<&TermPower> = terms.iter().filter(|t| !t.vanishes).collect();
+    let smallest_relative_detected = if counted.is_empty() {
+        whole
+    } else if counted.iter().all(|t| t.smallest_relative_detected.is_some()) {
+        counted.iter().filter_map(|t| t.smallest_relative_detected).fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))))
     } else {
         None
     };
@@ -149,9 +314,18 @@ pub fn power(r: &ClaimResult) -> Option<Power> {
             continue;
         }
         tried += 1;
-        if rejudge(r, &|j, v| if in_class(j, k) { -v } else { v }) == Verdict::Refuted {
+        if rejudge(r, &|_, j, v| if in_class(j, k) { -v } else { v }) == Verdict::Refuted {
             detected += 1;
         }
     }
-    Some(Power { smallest_relative_detected, sign_flips_detected: detected, sign_flips: tried, unperturbed })
+    Some(Power {
+        smallest_relative_detected,
+        whole_prediction_detected: whole,
+        sign_flips_detected: detected,
+        sign_flips: tried,
+        terms,
+        smallest_exponent_shift_detected: None,
+        kind: PowerKind::Rejudged,
+        unperturbed,
+    })
 }

@@ -85,6 +85,9 @@ pub struct Row<M> {
     /// From this Mason number on, the measurements start no lower than
     /// these rungs (see [`Row::with_rungs_from`]).
     pub rungs_from: Option<(f64, Rungs)>,
+    /// How the power of its studies is measured (see
+    /// [`Row::formula_dependent`]).
+    pub power_kind: super::power::PowerKind,
     /// The measurement.
     pub measure: M,
 }
@@ -99,12 +102,13 @@ impl<M: Measure> Row<M> {
             design: Design::ONCE,
             rungs: Rungs::new(Rung::TOP, Rung::TOP),
             rungs_from: None,
+            power_kind: super::power::PowerKind::Rejudged,
             measure,
         }
     }
     /// A row with every field given.
     pub fn new(info: &'static ClaimInfo, regime: Regime, param: Param, design: Design, rungs: Rungs, measure: M) -> Self {
-        Row { info, regime, param, design, rungs, rungs_from: None, measure }
+        Row { info, regime, param, design, rungs, rungs_from: None, power_kind: super::power::PowerKind::Rejudged, measure }
     }
     /// From Mason number `a_min` on, the measurements start at
     /// `rungs.first` and may climb to `rungs.last`: where the measurement
@@ -113,6 +117,13 @@ impl<M: Measure> Row<M> {
     /// while sharing an error the ladder cannot see.
     pub fn with_rungs_from(mut self, a_min: f64, rungs: Rungs) -> Self {
         self.rungs_from = Some((a_min, rungs));
+        self
+    }
+    /// The measurement uses the formula under test (subtracts it, starts
+    /// from it, is normalised by it): the power of re-judging its fixed
+    /// measurements is marked as such ([`super::power::PowerKind`]).
+    pub fn formula_dependent(mut self) -> Self {
+        self.power_kind = super::power::PowerKind::FormulaDependent;
         self
     }
     /// Boxed, for a section's list.
@@ -151,6 +162,9 @@ impl<M: Measure> Claim for Row<M> {
     }
     fn rungs(&self) -> Rungs {
         self.rungs
+    }
+    fn power_kind(&self) -> super::power::PowerKind {
+        self.power_kind
     }
     fn rungs_at(&self, pt: &Point, rungs: Rungs) -> Rungs {
         match self.rungs_from {

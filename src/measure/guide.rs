@@ -21,6 +21,10 @@ pub struct Guide<R> {
     pub params: Params<R>,
     /// Keep the ε g⁽²⁾ term.
     pub second_order: bool,
+    /// The factor of g⁽²⁾: 1 for the printed system; another value plants
+    /// an error in it (the power of `high-a/guiding-system` is measured by
+    /// re-running the study with it).
+    pub g2_factor: f64,
 }
 
 impl<R: Real> Guide<R> {
@@ -28,7 +32,7 @@ impl<R: Real> Guide<R> {
     pub fn omega(&self, c: &Frame<R>) -> Vec3<R> {
         let g1 = g1_printed(&self.p, &self.params, c);
         if self.second_order {
-            let eps = self.params.a.like(1.0) / &self.params.a;
+            let eps = self.params.a.like(self.g2_factor) / &self.params.a;
             g1.axpy(&eps, &g2_printed(&self.p, &self.params, c))
         } else {
             g1

@@ -83,15 +83,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Row::identity(&G1_INFO, G1).boxed(),
         Row::identity(&U1_INFO, U1).boxed(),
         Row::identity(&G2_INFO, G2).boxed(),
-        Row::new(
-            &GUIDE_INFO,
-            Regime::LargeA,
-            Param::InvA,
-            Design::study(|sw, quick| study_grid(sw, quick, GUIDE_PSI)),
-            Rungs::new(Rung::Dop853Coarse, Rung::Dop853Fine),
-            GuidingSystem,
-        )
-        .boxed(),
+        guiding_system_with_g2_factor(1.0),
         // up to Taylor in f64: DOP853 at 10⁻¹² does not resolve the O(1/a)
         // error against its own 10⁻⁹ run beyond a ≈ 8a₀ (the transient spans
         // 10⁴–10⁵ field turns there); the Taylor rung does, at a cost ∝ a;
@@ -192,8 +184,8 @@ pub fn study_a0(sw: &Swimmer) -> f64 {
     (x / e).round() * e
 }
 
-/// The points of a large-a study at ψ (and π − ψ in the full study, the
-/// other sign of cos ψ): the quick study a₀/2 … 4a₀, the full one a₀ … 8a₀,
+/// The points of a large-a study at ψ and π − ψ (the other sign of cos ψ):
+/// the quick study a₀/2 … 4a₀, the full one a₀ … 8a₀,
 /// four values each (the cost of a point of the drift rate grows like
 /// a^1.7).
 pub fn study_grid(sw: &Swimmer, quick: bool, psi: f64) -> Vec<Point> {
@@ -206,7 +198,10 @@ pub fn study_grid(sw: &Swimmer, quick: bool, psi: f64) -> Vec<Point> {
 /// a up to 16a₀ (quick) and 64a₀ (full).
 pub fn study_grid_n(sw: &Swimmer, quick: bool, psi: f64, n: usize) -> Vec<Point> {
     let a0 = study_a0(sw);
-    let (first, psis) = if quick { (0.5 * a0, vec![psi]) } else { (a0, vec![psi, PI - psi]) };
+    // both signs of cos ψ in the quick study too: ς enters every large-a
+    // formula, and a sign error in how it does shows on one side only
+    let first = if quick { 0.5 * a0 } else { a0 };
+    let psis = [psi, PI - psi];
     psis.into_iter().flat_map(|psi| (0..n).map(move |k| Point::new(first * 2f64.powi(k as i32), psi))).collect()
 }
 

@@ -166,6 +166,7 @@ impl Equilibrium {
             let psi = FRAC_PI_2 - sw.d.iota / 2.0;
             study_grid(sw, quick, &[psi, PI - psi])
         });
-        Row::new(&EQ_INFO, Regime::SmallA(Side::Equilibrium), Param::A, design, Rungs::ALL, self).boxed()
+        // Newton's method starts from the predicted equilibrium
+        Row::new(&EQ_INFO, Regime::SmallA(Side::Equilibrium), Param::A, design, Rungs::ALL, self).formula_dependent().boxed()
     }
 }

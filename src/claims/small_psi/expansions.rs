@@ -13,24 +13,38 @@ pub(super) fn both_psi(eps: f64) -> [f64; 2] {
     [s, PI - s]
 }
 
+/// The Mason numbers of the expansion identities: a ≪ 1, a = 1 and a ≫ 1,
+/// so that an error in how a enters a formula (through R₃(at), (a²I + A²)⁻¹,
+/// τ⁽¹⁾ ∝ 1/a) shows in some block. Each a is a block of the study, judged on
+/// its own.
+pub const EXPANSION_A: [f64; 3] = [1.0, 1e-2, 1e2];
+
 /// An expansion identity in ε, checked along the exact motion at fixed
-/// states: ε = 0.1 halved 7 times (quick: 6), at a = 1, both signs ς, at the
-/// top rung (256 bits). These are evaluations of formulas, cheap: the quick
-/// study is the full one less its last halving. `corrected` picks the row of
-/// the correction.
+/// states: ε = 0.1 halved 7 times (quick: 6), at each a of [`EXPANSION_A`],
+/// both signs ς, at the top rung (256 bits). These are evaluations of
+/// formulas, cheap: the quick study is the full one less its last halving.
+/// `corrected` picks the row of the correction.
 pub(super) fn eps_row<M: Measure + 'static>(corrected: bool, infos: (&'static ClaimInfo, &'static ClaimInfo), measure: M) -> Box<dyn Claim> {
+    eps_row_of(corrected, infos, measure).boxed()
+}
+
+/// [`eps_row`], unboxed.
+pub(super) fn eps_row_of<M: Measure + 'static>(corrected: bool, infos: (&'static ClaimInfo, &'static ClaimInfo), measure: M) -> Row<M> {
     let info = if corrected { infos.0 } else { infos.1 };
     let design = Design::with_local(
         |_, quick| {
             let n = if quick { 7 } else { 8 };
-            (0..n).map(|k| 0.1 / 2f64.powi(k)).map(|e| Point::with_eps(1.0, e.asin(), e)).collect()
+            EXPANSION_A
+                .iter()
+                .flat_map(|&a| (0..n).map(|k| 0.1 / 2f64.powi(k)).map(move |e| Point::with_eps(a, e.asin(), e)))
+                .collect()
         },
         |_, pt| {
             let e = eps_of(pt);
             LOCAL_EPS_FACTORS.iter().map(|f| Point::with_eps(pt.a, (e * f).asin(), e * f)).collect()
         },
     );
-    Row::new(info, Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::TOP, Rung::TOP), measure).boxed()
+    Row::new(info, Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::TOP, Rung::TOP), measure)
 }
 
 /// `small-psi/rhs-expansion` (sys-smallpsi): the lab-frame equation

@@ -59,7 +59,7 @@ use rayon::prelude::*;
 use super::regime::{OutOfRegime, eps_of, small_eps};
 use super::regime::Regime;
 use super::table::{Design, Param, Row};
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison, Term};
 use crate::dynamics::{Model, Params};
 use crate::error::ClaimError;
 use crate::fit;
@@ -98,8 +98,10 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         orbit_row(OrbitQuantity::Tau1 { corrected: true }),
         Limits { large_a: true }.row(),
         Limits { large_a: false }.row(),
-        eps_row(false, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: false }),
-        eps_row(true, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: true }),
+        // the measurement subtracts the first-order formula
+        eps_row_of(false, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: false }).formula_dependent().boxed(),
+        // the measurement subtracts the first-order formula
+        eps_row_of(true, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: true }).formula_dependent().boxed(),
         orbit_row(OrbitQuantity::MagneticFrame),
         DetIdentity.row(),
         orbit_row(OrbitQuantity::Centre { corrected: false }),

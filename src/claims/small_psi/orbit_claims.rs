@@ -149,8 +149,8 @@ impl OrbitClaim {
         matches!(self.quantity, OrbitQuantity::U1 | OrbitQuantity::Tau1 { .. })
     }
 
-    /// One block: (predicted, measured, note).
-    fn block<R: SimReal>(&self, sim: &Sim<R>, o: &Orbit<R>) -> Result<(Vec<R>, Vec<R>, String), ClaimError> {
+    /// One block: (predicted, measured, note, the prediction's terms).
+    fn block<R: SimReal>(&self, sim: &Sim<R>, o: &Orbit<R>) -> Result<(Vec<R>, Vec<R>, String, Vec<Term<R>>), ClaimError> {
         let d = &sim.d;
         let n = o.q.len();
         let fo = FirstOrder::new(d, &o.a, &o.varsigma).ok_or_else(|| ClaimError::Measurement {
@@ -160,25 +160,41 @@ impl OrbitClaim {
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         let mut note = String::new();
+        let mut terms = TermsBuilder::default();
         match self.quantity {
             OrbitQuantity::U1 => {
                 for k in 0..n {
-                    pred.extend(fo.u(&o.phi(k)));
+                    let phi = o.phi(k);
+                    pred.extend(fo.u(&phi));
                     meas.extend(o.u(d, k));
+                    let (c, s) = (phi.cos(), phi.sin());
+                    let v = [o.varsigma.clone() * &c, s.clone()];
+                    let w = [-(o.varsigma.clone() * &s), c];
+                    terms.push("−a(a²I+A²)⁻¹A v(φ)", mat2_vec(&fo.m1, &v));
+                    terms.push("−(a²I+A²)⁻¹A² w(φ)", mat2_vec(&fo.m2, &w));
                 }
             }
             OrbitQuantity::Tau1 { corrected } => {
                 let (t1, t2) = tau_tilde(d, &fo, corrected);
                 for k in 0..n {
                     let phi = o.phi(k);
-                    pred.push(t1.clone() * &phi.cos() + &(t2.clone() * &phi.sin()));
+                    let (c1, c2) = (t1.clone() * &phi.cos(), t2.clone() * &phi.sin());
+                    pred.push(c1.clone() + &c2);
                     meas.push((o.tau[k].clone() - &o.tau0[k]) / &o.eps);
+                    terms.push("τ̃₁ cos φ", vec![c1]);
+                    terms.push("τ̃₂ sin φ", vec![c2]);
                 }
             }
             OrbitQuantity::MagneticFrame => {
                 for k in 0..n {
-                    pred.extend(m_first(&fo, &o.phi(k), &o.eps).0);
+                    let phi = o.phi(k);
+                    pred.extend(m_first(&fo, &phi, &o.eps).0);
                     meas.extend(o.m(d, k).0);
+                    let u = fo.u(&phi);
+                    let zero = o.eps.zero_like();
+                    terms.push("ς", vec![zero.clone(), zero.clone(), o.varsigma.clone()]);
+                    let first = Vec3([-(o.eps.clone() * &u[1]), o.eps.clone() * &o.varsigma * &u[0], zero]);
+                    terms.push("ε u⁽¹⁾", rot3_t(&phi, &first).0.to_vec());
                 }
             }
             OrbitQuantity::Centre { .. } | OrbitQuantity::Radius { .. } => {
@@ -194,7 +210,17 @@ impl OrbitClaim {
                 })?;
                 note = format!("Kåsa fit: centre ({:.6e}, {:.6e}), r {:.6e}, geometric RMS residual {:.2e}", c.cx, c.cy, c.r, c.residual);
                 if let OrbitQuantity::Centre { corrected } = self.quantity {
-                    pred.extend(centre(d, &o.a, &o.eps, corrected));
+                    let m0 = centre(d, &o.a, &o.eps, corrected);
+                    // x = ε(2(σ₁σ₂cos ι)² ∓ a² tr A²)/(2 det), y = ±ε a(a² + σ₁σ₂cos ι)(…)/(2 det)
+                    let am = &d.a_matrix;
+                    let det = am.mul_mat(am).add_identity(&(o.a.clone() * &o.a)).det();
+                    let s12 = d.sigma1.clone() * &d.sigma2 * &d.cos_iota;
+                    let lead = o.eps.like(2.0) * &s12.sqr() * &o.eps / &(o.eps.like(2.0) * &det);
+                    let zero = o.eps.zero_like();
+                    terms.push("x: 2(σ₁σ₂cos ι)²", vec![lead.clone(), zero.clone()]);
+                    terms.push("x: a² tr A²", vec![m0[0].clone() - &lead, zero.clone()]);
+                    terms.push("y", vec![zero, m0[1].clone()]);
+                    pred.extend(m0);
                     meas.push(sim.num(c.cx));
                     meas.push(sim.num(c.cy));
                 }
@@ -209,13 +235,81 @@ impl OrbitClaim {
                     reason: "A or A² + 4a²I is singular".into(),
                 })?;
                 for k in 0..n {
-                    pred.extend(m_second(&so, &o.phi(k), &o.eps, corrected).0);
+                    let phi = o.phi(k);
+                    pred.extend(m_second(&so, &phi, &o.eps, corrected).0);
                     meas.extend(o.m(d, k).0);
+                    for (name, t) in second_order_terms(&so, &phi, &o.eps, corrected) {
+                        terms.push(name, t);
+                    }
                 }
             }
         }
-        Ok((pred, meas, note))
+        Ok((pred, meas, note, terms.finish()))
     }
+}
+
+/// M v for a 2×2 matrix.
+fn mat2_vec<R: Real>(m: &crate::linalg::Mat2<R>, v: &V2<R>) -> Vec<R> {
+    let (c0, c1) = (col(m, 0), col(m, 1));
+    vec![c0[0].clone() * &v[0] + &(c1[0].clone() * &v[1]), c0[1].clone() * &v[0] + &(c1[1].clone() * &v[1])]
+}
+
+/// The terms of a prediction, gathered sample by sample in a fixed order of
+/// names.
+struct TermsBuilder<R> {
+    terms: Vec<Term<R>>,
+}
+
+impl<R> Default for TermsBuilder<R> {
+    fn default() -> Self {
+        TermsBuilder { terms: Vec::new() }
+    }
+}
+
+impl<R: Real> TermsBuilder<R> {
+    fn push(&mut self, name: &'static str, values: Vec<R>) {
+        match self.terms.iter_mut().find(|t| t.name == name) {
+            Some(t) => t.values.extend(values),
+            None => self.terms.push(Term { name, values }),
+        }
+    }
+    fn finish(self) -> Vec<Term<R>> {
+        self.terms
+    }
+}
+
+/// The terms of (smallpsi-m mag) to second order at φ ([`m_second`]): the
+/// vector [0, 0, ς] + ε[−u₂⁽¹⁾, ςu₁⁽¹⁾, 0] + ε²[−u₂⁽²⁾, ςu₁⁽²⁾, −ς|u⁽¹⁾|²/2]
+/// term by term, each rotated by R₃ᵀ(θ), and, at the full phase θ = φ +
+/// ετ⁽¹⁾, the phase term ετ⁽¹⁾ ∂θ R₃ᵀ(θ)(…) = ετ⁽¹⁾ R₃ᵀ(θ + π/2)(…)ₓᵧ (a
+/// relative error δ in τ⁽¹⁾ moves the prediction by δ times it, to first
+/// order). Their sum (without the phase term) is the prediction.
+pub fn second_order_terms<R: Real>(so: &SecondOrder<R>, phi: &R, eps: &R, full_phase: bool) -> Vec<(&'static str, Vec<R>)> {
+    let fo = &so.first;
+    let vs = &fo.varsigma;
+    let u1 = fo.u(phi);
+    let u2 = so.u2(phi);
+    let e2 = eps.clone() * eps;
+    let zero = eps.zero_like();
+    let tau1 = eps.clone() * &so.tau1_at(phi);
+    let theta = if full_phase { phi.clone() + &tau1 } else { phi.clone() };
+    let rot = |x: [R; 3]| rot3_t(&theta, &Vec3(x)).0.to_vec();
+    let first = [-(eps.clone() * &u1[1]), vs.clone() * eps * &u1[0], zero.clone()];
+    let second = [-(e2.clone() * &u2[1]), vs.clone() * &e2 * &u2[0], zero.clone()];
+    let half = eps.like(0.5);
+    let mut out = vec![
+        ("ς", rot([zero.clone(), zero.clone(), vs.clone()])),
+        ("ε u⁽¹⁾", rot(first.clone())),
+        ("ε² u⁽²⁾", rot(second.clone())),
+        ("ε² |u⁽¹⁾|²/2", rot([zero.clone(), zero.clone(), -(vs.clone() * &e2 * &v2_dot(&u1, &u1) * &half)])),
+    ];
+    if full_phase {
+        let xy = [first[0].clone() + &second[0], first[1].clone() + &second[1], zero];
+        let quarter = phi.like(std::f64::consts::FRAC_PI_2);
+        let d = rot3_t(&(theta.clone() + &quarter), &Vec3(xy));
+        out.push(("ε τ⁽¹⁾ (phase)", d.0.iter().map(|x| x.clone() * &tau1).collect()));
+    }
+    out
 }
 
 pub(super) fn norm<R: Real>(v: &[R]) -> R {
@@ -237,8 +331,9 @@ impl Measure for OrbitClaim {
         let mut phys_pred = Vec::new();
         let mut phys_meas = Vec::new();
         let mut weights = Vec::new();
+        let mut all_terms: Vec<Term<R>> = Vec::new();
         for o in &orbits {
-            let (p, m, note) = self.block(sim, o)?;
+            let (p, m, note, terms) = self.block(sim, o)?;
             phys_pred.extend(p.iter().map(Real::to_f64));
             phys_meas.extend(m.iter().map(Real::to_f64));
             let scale = if self.relative() {
@@ -260,8 +355,19 @@ impl Measure for OrbitClaim {
             ));
             let inv = o.a.like(1.0) / &scale;
             weights.push(format!("{:.6e} (a = {:.0e})", inv.to_f64(), o.a.to_f64()));
+            // each term in every block, 0 in the blocks that do not have it
+            for t in terms {
+                if !all_terms.iter().any(|u| u.name == t.name) {
+                    all_terms.push(Term { name: t.name, values: vec![o.a.zero_like(); pred.len()] });
+                }
+                let u = all_terms.iter_mut().find(|u| u.name == t.name).expect("just added");
+                u.values.extend(t.values.into_iter().map(|x| x * &inv));
+            }
             pred.extend(p.into_iter().map(|x| x * &inv));
             meas.extend(m.into_iter().map(|x| x * &inv));
+            for u in all_terms.iter_mut() {
+                u.values.resize(pred.len(), o.a.zero_like());
+            }
         }
         let head = if pt.eps.is_some() {
             "blocks weighted by 1/scale (relative: ‖meas‖; absolute: ‖u⁽¹⁾‖ rms); per block".to_string()
@@ -273,7 +379,8 @@ impl Measure for OrbitClaim {
             OrbitQuantity::Tau1 { .. } | OrbitQuantity::Radius { .. } => 1,
             OrbitQuantity::MagneticFrame | OrbitQuantity::SecondOrder { .. } => 3,
         };
-        let mut raw = Comparison::vector(pred, meas).with_stride(stride).with_note(format!("{head}: {}", notes.join("; ")));
+        let mut raw =
+            Comparison::vector(pred, meas).with_stride(stride).with_terms(all_terms).with_note(format!("{head}: {}", notes.join("; ")));
         raw.physical = Some(crate::claims::Physical {
             predicted: phys_pred,
             measured: phys_meas,
@@ -329,5 +436,8 @@ const SECOND_DESIGN: Design = Design::with_local(
 pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
     let c = OrbitClaim { quantity };
     let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };
-    Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::Mpfr192), c).boxed()
+    let relative = c.relative();
+    let row = Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::Mpfr192), c);
+    // the absolute claims are normalised by the printed u⁽¹⁾'s amplitude
+    if relative { row.boxed() } else { row.formula_dependent().boxed() }
 }
