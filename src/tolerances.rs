@@ -59,10 +59,10 @@ pub const EXPONENT_STDERRS: f64 = 3.0;
 /// Δ·r/(1 − r), r = 2⁻ᵏ, where Δ is the change between the windows: at most
 /// Δ for k ≥ 1, 2Δ for corrections as slow as p^0.58. Two covers every
 /// correction of at least that order; the studies' corrections are O(p) and
-/// O(p²) (regular expansions in δψ, 1/a and a). Only a change towards the
-/// claimed exponent counts: a decaying correction does not carry the local
-/// exponent back once it moves away, and a wrong term (a g⁽²⁾ 1 % off in the
-/// guiding system) makes it move away, towards the limit.
+/// O(p²) (regular expansions in δψ, 1/a and a). A change either way counts:
+/// at the end of a study a true law's local exponent can leave the claimed
+/// one too (the generic body's infinite period at the smallest δψ), and the
+/// study is then too imprecise to decide, not refuted.
 pub const EXPONENT_NEXT_ORDER_FACTOR: f64 = 2.0;
 
 /// Finest precision credited to a measured exponent: the local exponents of

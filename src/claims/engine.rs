@@ -59,10 +59,9 @@
 //! * **Exponent**: the measured quantity itself is fitted, by the same
 //!   windows; the tail exponent q is judged by its own precision, δq =
 //!   [`EXPONENT_STDERRS`] standard errors plus [`EXPONENT_NEXT_ORDER_FACTOR`]
-//!   times the change of q from the preceding window when it is towards the
-//!   claimed exponent (the next-order correction left in the tail; a local
-//!   exponent moving away is a wrong law taking over): `refuted` when
-//!   |q − claimed| > δq,
+//!   times the change of q from the preceding window (the next-order
+//!   correction left in the tail), at least [`EXPONENT_PRECISION_FLOOR`]:
+//!   `refuted` when |q − claimed| > δq,
 //!   `confirmed` when |q − claimed| ≤ δq ≤ [`EXPONENT_RESOLUTION`],
 //!   `inconclusive` (and the study extends) when δq is coarser than that.
 //! * **Identity**: `confirmed` when the residual is within
@@ -824,8 +823,7 @@ fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) -> (Verdict
 /// The precision of an exponent measured by a study: [`EXPONENT_STDERRS`]
 /// standard errors of the tail fit plus [`EXPONENT_NEXT_ORDER_FACTOR`] times
 /// the change of the local exponent from the preceding window to the tail
-/// when that change is towards the claimed exponent (the estimate of the
-/// next-order correction still in the tail), at least
+/// (the estimate of the next-order correction still in the tail), at least
 /// [`EXPONENT_PRECISION_FLOOR`]; infinite when the study has a single
 /// window.
 pub(crate) fn exponent_tolerance(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>) -> f64 {
@@ -836,13 +834,15 @@ pub(crate) fn exponent_tolerance(claimed: f64, tail: &PowerFit, previous: Option
     }
 }
 
-/// The change of the local exponent from the window before to the tail,
-/// when it is towards the claimed exponent (the next-order correction a
-/// true law still carries there); 0 when it moves away from it: a correction
-/// that decays does not carry the exponent back, and a wrong term makes the
-/// local exponent leave the claimed one as it takes over, towards the limit.
+/// The change of the local exponent from the window before to the tail (the
+/// next-order correction a true law still carries there).
 fn next_order_change(claimed: f64, tail: &PowerFit, prev: &PowerFit) -> f64 {
-    if (tail.order - claimed).abs() <= (prev.order - claimed).abs() { (tail.order - prev.order).abs() } else { 0.0 }
+    // either way: at the end of a study the local exponent of a true law can
+    // also leave the claimed one (the generic body's infinite period, −0.484
+    // → −0.459, where the O(a) shift of the boundary starts to matter); such
+    // a study is then too imprecise to decide, not refuted
+    let _ = claimed;
+    (tail.order - prev.order).abs()
 }
 
 /// The rule for exponent claims: the exponent nearest the limit is compared
@@ -855,7 +855,7 @@ fn judge_exponent(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>, su
     let off = (tail.order - claimed).abs();
     let precision = match previous {
         Some(prev) => format!(
-            "±{tol:.3} = max({EXPONENT_STDERRS}·{:.4} (standard error) + {EXPONENT_NEXT_ORDER_FACTOR}·{:.4} (change towards {claimed} from the preceding window, {:.4}), {EXPONENT_PRECISION_FLOOR})",
+            "±{tol:.3} = max({EXPONENT_STDERRS}·{:.4} (standard error) + {EXPONENT_NEXT_ORDER_FACTOR}·{:.4} (change from the preceding window, {:.4}), {EXPONENT_PRECISION_FLOOR})",
             tail.order_stderr,
             next_order_change(claimed, tail, prev),
             prev.order

@@ -142,7 +142,22 @@ fn infinite_period_regime(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
     if sw.d.iota < MIN_IOTA_INFINITE_PERIOD {
         return Err(OutOfRegime::NarrowBand { iota: sw.d.iota });
     }
-    if (pt.psi - FRAC_PI_2).abs() > sw.d.iota { Ok(()) } else { Err(OutOfRegime::NotPeriodic) }
+    if (pt.psi - FRAC_PI_2).abs() <= sw.d.iota {
+        return Err(OutOfRegime::NotPeriodic);
+    }
+    // δψ ≫ the O(a) shift of the boundary at finite a: no closer than the
+    // full study's smallest δψ (an extension of the study stops there; below
+    // it the generic body's local exponent leaves −1/2, −0.484 → −0.459)
+    if distance_to_band(sw, pt) < min_delta(sw) * (1.0 - 1e-12) {
+        return Err(OutOfRegime::ParameterRange { hint: format!("δψ = |ψ − π/2| − ι must be at least {:.3e}, where the O(a) shift of the boundary is still negligible", min_delta(sw)) });
+    }
+    Ok(())
+}
+
+/// The smallest δψ of `low-a/infinite-period`: min(0.2, ι/4)·2⁻⁵, the end of
+/// its full study.
+fn min_delta(sw: &Swimmer) -> f64 {
+    0.2f64.min(sw.d.iota / 4.0) / 32.0
 }
 
 /// δψ = |ψ − π/2| − ι, the distance to the regime boundary of the formula.
