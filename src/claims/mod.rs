@@ -29,6 +29,8 @@ pub mod model;
 pub mod numerics;
 pub mod point_reason;
 pub mod power;
+pub mod results;
+pub mod verdict;
 pub mod regime;
 pub mod table;
 pub mod registry;

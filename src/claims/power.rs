@@ -49,7 +49,9 @@
 //! measurement, which re-judging does not see.
 
 use super::ClaimKind;
-use super::engine::{ClaimResult, PointResult, Verdict, combine};
+use super::results::{ClaimResult, PointResult, Verdict};
+pub use super::results::{Power, PowerKind, TermPower};
+use super::verdict::combine;
 use crate::tolerances::INTEGRATION_MARGIN;
 
 /// A sign flip is tried when it changes the prediction by at least this
@@ -71,79 +73,6 @@ pub const VANISHING_TERM: f64 = 1e-12;
 /// The relative error of a term every study must see: 1 %.
 pub const TERM_POWER_REQUIRED: f64 = 1e-2;
 
-/// How the power was measured.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-pub enum PowerKind {
-    /// The measurements do not depend on the formula: re-judging them
-    /// against perturbed predictions is the study's power.
-    #[serde(rename = "re-judged")]
-    Rejudged,
-    /// The measurement uses the formula under test (subtracts it, is
-    /// normalised by it, starts a Newton iteration from it): the power
-    /// shown is that of re-judging the fixed measurements, which a wrong
-    /// formula would also have moved.
-    #[serde(rename = "formula-dependent")]
-    FormulaDependent,
-}
-
-/// What a study refutes of one term of its prediction.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct TermPower {
-    /// The term.
-    pub name: String,
-    /// The smallest relative change of the term (both signs) refuted.
-    pub smallest_relative_detected: Option<f64>,
-    /// Whether negating the term is refuted.
-    pub sign_flip_detected: bool,
-    /// Whether a change of [`TERM_POWER_REQUIRED`] (both signs) is refuted:
-    /// when not, the study cannot decide about this term (it extends towards
-    /// the limit first, [`super::engine::extend_study`]).
-    pub one_percent_detected: bool,
-    /// The term is 0 at every point of the study (a symmetry): nothing to
-    /// detect, not counted in the row's power.
-    pub vanishes: bool,
-}
-
-/// What a study's measurements refute.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct Power {
-    /// The smallest relative change refuted (both signs) of the weakest term
-    /// of the prediction (of the whole prediction when it has no terms), from
-    /// [`RELATIVE_CHANGES`]; `None` when some term has no change refuted, or
-    /// when the prediction is 0 everywhere.
-    pub smallest_relative_detected: Option<f64>,
-    /// The smallest relative change of the whole prediction refuted.
-    pub whole_prediction_detected: Option<f64>,
-    /// Sign flips of a prediction component that the study refutes.
-    pub sign_flips_detected: usize,
-    /// Sign flips tried (components not 0 everywhere).
-    pub sign_flips: usize,
-    /// Per term of the prediction.
-    pub terms: Vec<TermPower>,
-    /// For an exponent claim: the smallest shift of the claimed exponent
-    /// (both signs) refuted, from [`EXPONENT_SHIFTS`].
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub smallest_exponent_shift_detected: Option<f64>,
-    /// How the power was measured.
-    pub kind: PowerKind,
-    /// The verdict of the unperturbed re-judgement (must equal the study's).
-    pub unperturbed: Verdict,
-}
-
-impl Power {
-    /// Short text for the report's "detects" column: `1e-3 ±4/4`, with the
-    /// number of terms when there are several (`1e-3 ±4/4 5 terms`), and
-    /// `exponent ±0.01` for exponent claims.
-    pub fn short(&self) -> String {
-        if let Some(d) = self.smallest_exponent_shift_detected {
-            return format!("exponent ±{d}");
-        }
-        let rel = self.smallest_relative_detected.map(|d| format!("{d:.0e}")).unwrap_or_else(|| "—".into());
-        let counted = self.terms.iter().filter(|t| !t.vanishes).count();
-        let terms = if counted > 1 { format!(" {counted} terms") } else { String::new() };
-        format!("{rel} ±{}/{}{terms}", self.sign_flips_detected, self.sign_flips)
-    }
-}
 
 /// Re-judges `r`'s points with every prediction replaced by `f(point, k,
 /// pred_k)` for component k.
