@@ -1,4 +1,6 @@
-//! From measurements to verdicts.
+//! From measurements to verdicts: the study runner. The result types are in
+//! [`super::results`] and the verdict rules stated below in
+//! [`super::verdict`]; both are re-exported here.
 //!
 //! # The accuracy ladder
 //! A measurement is taken at two successive rungs of [`crate::sim::LADDER`] ([`Rung`]); the second
@@ -94,6 +96,13 @@ pub use super::results::{Certificate, ClaimResult, PointResult, Verdict};
 pub use super::verdict::{ExternalMeasurement, bound_verdict, judge_measurements};
 use super::verdict::*;
 
+/// The rungs a measurement at `pt` may climb: in the stiff regime a <
+/// [`STIFF_A_MAX`] a claim that starts on the f64 rungs (there Radau IIA,
+/// [`crate::sim::Sim::stepper`]) stays on them. The MPFR rungs integrate with
+/// the explicit Taylor method, whose steps the fast relaxation holds O(1):
+/// its cost grows like 1/a (68 530 steps of 128 bits per period at a = 10⁻⁶,
+/// about 20 s). A point the f64 rungs do not resolve there is unresolved,
+/// and the study decides on the points it resolves.
 fn stiff_cap(rungs: Rungs, pt: &Point) -> Rungs {
     if pt.a < STIFF_A_MAX && rungs.first <= Rung::TaylorF64 {
         Rungs::new(rungs.first, rungs.last.min(Rung::TaylorF64))
@@ -189,10 +198,6 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
     })
 }
 
-/// A certificate of a claim's verdict (`verify --certify`): an enclosure of
-/// the true period by a validated integration (interval arithmetic,
-/// Krawczyk) and hence of the printed formula's relative error (`kind`
-/// "period"), or another validated or exact statement (`statement`).
 
 /// Runs `claim` over `points` and judges the whole.
 pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<ClaimResult, ClaimError> {

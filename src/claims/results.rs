@@ -150,7 +150,10 @@ pub struct ClaimResult {
     pub derivation: Option<String>,
 }
 
-
+/// A certificate of a claim's verdict (`verify --certify`): an enclosure of
+/// the true period by a validated integration (interval arithmetic,
+/// Krawczyk) and hence of the printed formula's relative error (`kind`
+/// "period"), or another validated or exact statement (`statement`).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Certificate {
     /// "period", "exact" (a counterexample of exact algebra),
@@ -182,12 +185,6 @@ pub struct Certificate {
     /// the proof did not succeed, with its reason.
     pub decision: String,
 }
-
-/// The number of components of a prediction that are not real numbers (NaN
-/// or infinite) when every component of the measurement is finite, if any:
-/// inside the claim's regime such a formula predicts nothing, and is refuted
-/// ([`PointReason::UndefinedPrediction`]). A measurement that is not finite
-/// is a failed measurement instead, and decides nothing.
 
 /// How the power was measured.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]

@@ -44,14 +44,11 @@ pub(crate) fn in_norm(kind: &ClaimKind, r: &Compared, abs_err: f64) -> f64 {
     }
 }
 
-/// The rungs a measurement at `pt` may climb: in the stiff regime a <
-/// [`STIFF_A_MAX`] a claim that starts on the f64 rungs (there Radau IIA,
-/// [`crate::sim::Sim::stepper`]) stays on them. The MPFR rungs integrate with
-/// the explicit Taylor method, whose steps the fast relaxation holds O(1):
-/// its cost grows like 1/a (68 530 steps of 128 bits per period at a = 10⁻⁶,
-/// about 20 s). A point the f64 rungs do not resolve there is unresolved,
-/// and the study decides on the points it resolves.
-
+/// The number of components of a prediction that are not real numbers (NaN
+/// or infinite) when every component of the measurement is finite, if any:
+/// inside the claim's regime such a formula predicts nothing, and is refuted
+/// ([`PointReason::UndefinedPrediction`]). A measurement that is not finite
+/// is a failed measurement instead, and decides nothing.
 pub(crate) fn undefined_prediction(predicted: &[f64], measured: &[f64]) -> Option<PointReason> {
     let undefined = predicted.iter().filter(|v| !v.is_finite()).count();
     (undefined > 0 && !measured.is_empty() && measured.iter().all(|v| v.is_finite()))
