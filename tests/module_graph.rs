@@ -2,7 +2,8 @@
 //! nodes are the files of `src/` and whose edges are the paths a file names
 //! (`use crate::…`, `super::…`, `self::…`, and fully qualified `crate::…`
 //! paths in code; not `mod` declarations, comments or doc links) has no
-//! cycle, and no source file is longer than [`MAX_LINES`] lines.
+//! cycle, and no source file (of `src/`, and of the Python binding's
+//! `python/src/`) is longer than [`MAX_LINES`] lines.
 //!
 //! A path resolves to the file of its longest module prefix: `crate::a::b::C`
 //! is `src/a/b.rs` (or `src/a/b/mod.rs`) when that file exists, else
@@ -322,6 +323,15 @@ fn no_module_cycle_and_no_file_over_the_limit() {
             format!("{}\n{}", v.join(" ⇄ "), inside.join("\n"))
         })
         .collect();
+    let mut binding = Vec::new();
+    files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("python").join("src"), &mut binding);
+    assert!(binding.len() > 3, "the binding's files are read");
+    for f in &binding {
+        let n = std::fs::read_to_string(f).unwrap().lines().count();
+        if n > MAX_LINES {
+            long.push(format!("python/src/{}: {n} lines", f.file_name().unwrap().to_string_lossy()));
+        }
+    }
     assert!(
         cycles.is_empty() && long.is_empty(),
         "module cycles (files that import each other, directly or through others):\n{}\nsource files over {MAX_LINES} lines:\n{}",
