@@ -454,6 +454,7 @@ pub fn check_from(claim: &dyn Claim, sw: &Swimmer, pt: &Point, start: Option<Run
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fit::PowerFit;
     use crate::claims::{ClaimInfo, Measure, Comparison};
     use crate::sim::{Sim, SimReal};
 
