@@ -432,8 +432,8 @@ mod tests {
         assert_eq!(tail_order(reason), Some(1.003));
         assert_eq!(tail_order("the fit failed (parameter values coincide)"), None);
         assert_eq!(tail_order("at the 4 values nearest the limit -0.250 ± 0.1"), Some(-0.25));
-        // the engine states its tail fit in these words
-        let engine = include_str!("../claims/engine.rs");
+        // the verdict rules state the tail fit in these words
+        let engine = include_str!("../claims/verdict.rs");
         assert!(engine.contains("values nearest the limit {}"), "the engine's reason no longer names the tail fit");
     }
 
