@@ -57,13 +57,19 @@ pub const EXPONENT_STDERRS: f64 = 3.0;
 /// A quantity C pᵉ(1 + c pᵏ + …) has local exponents e + c k pᵏ + …; with
 /// parameter values a factor 2 apart the correction left in the tail is
 /// Δ·r/(1 − r), r = 2⁻ᵏ, where Δ is the change between the windows: at most
-/// Δ for k ≥ 1, 2Δ for corrections as slow as p^0.58. Two covers every
-/// correction of at least that order; the studies' corrections are O(p) and
-/// O(p²) (regular expansions in δψ, 1/a and a). A change either way counts:
+/// Δ for k ≥ 1, 2Δ for k ≈ 0.58, 4Δ for k ≈ 0.32. Four, because not every
+/// study's correction is regular: at small a the infinite period's boundary
+/// sits O(a) from the printed π/2 ± ι, so T ∝ (δψ + O(a))^(−1/2), whose
+/// correction grows relative to δψ⁰ towards the smallest δψ. On a random
+/// swimmer (σ₁ = 1.054, σ₂ = 0.297, ι = 0.293) the tail exponent −0.5248
+/// was 3.5 times the last change (−0.5318 → −0.5248) from −1/2, which a
+/// factor two called a refutation of a true law. A change either way counts:
 /// at the end of a study a true law's local exponent can leave the claimed
 /// one too (the generic body's infinite period at the smallest δψ), and the
-/// study is then too imprecise to decide, not refuted.
-pub const EXPONENT_NEXT_ORDER_FACTOR: f64 = 2.0;
+/// study is then too imprecise to decide, not refuted. An exponent off by
+/// 0.1 is still refuted wherever the true one is confirmed
+/// ([`EXPONENT_RESOLUTION`]).
+pub const EXPONENT_NEXT_ORDER_FACTOR: f64 = 4.0;
 
 /// Finest precision credited to a measured exponent: the local exponents of
 /// the studies' measurements wander below it for reasons no fit sees. The
