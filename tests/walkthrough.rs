@@ -88,7 +88,7 @@ fn adding_a_swimmer_from_a_shape_or_a_matrix_up_to_its_accepted_snapshot() {
     for line in &lines {
         let verdict = line.split_whitespace().nth(1).unwrap_or("");
         assert!(
-            ["confirmed", "refuted", "inconclusive", "not-applicable", "proved"].contains(&verdict),
+            ["confirmed", "refuted", "inconclusive", "not-applicable", "proved", "contradiction"].contains(&verdict),
             "every line names a verdict: {line}"
         );
     }
