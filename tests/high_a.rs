@@ -262,10 +262,11 @@ fn every_high_a_claim_is_confirmed_on_the_paper_helix() {
         assert_eq!(r.verdict, Verdict::Confirmed, "{}: {}", r.claim, r.reason);
         match r.claim.as_str() {
             "high-a/guiding-system" => {
-                // the claimed exponent ± 0.1 (and ± 0.01) is refuted by the
-                // same measurements
+                // the claimed exponent ± 0.1 is refuted by the same
+                // measurements, and so is ± 0.03 (what the study measures
+                // with the next-order allowance of four times the last change)
                 let shift = r.power.as_ref().and_then(|p| p.smallest_exponent_shift_detected);
-                assert!(shift.is_some_and(|d| d <= 0.01), "{}: exponent shift detected {shift:?}", r.claim);
+                assert!(shift.is_some_and(|d| d <= 0.03), "{}: exponent shift detected {shift:?}", r.claim);
             }
             "high-a/alignment" | "high-a/mismatch" => {
                 let q = r.measured_order.unwrap();
