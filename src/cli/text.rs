@@ -21,22 +21,8 @@ pub fn width() -> usize {
 /// `text` cut into lines of at most `width` characters at spaces (a word
 /// longer than the width is a line of its own, never cut).
 pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        let n = line.chars().count();
-        if n > 0 && n + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line.push_str(word);
-    }
-    if !line.is_empty() || lines.is_empty() {
-        lines.push(line);
-    }
-    lines
+    let lines = magswim::survey::summary::wrap(text, width);
+    if lines.is_empty() { vec![String::new()] } else { lines }
 }
 
 /// Rows of a two-column table: the first column as wide as its longest

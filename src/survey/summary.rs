@@ -198,7 +198,7 @@ fn sci(x: f64) -> String {
 
 /// `text` cut at spaces into lines of at most `width` characters (a word
 /// longer than that is a line of its own).
-fn wrap(text: &str, width: usize) -> Vec<String> {
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
     let mut lines = Vec::new();
     let mut line = String::new();
     for word in text.split_whitespace() {
