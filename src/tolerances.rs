@@ -192,6 +192,20 @@ pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
 /// a test; such swimmers are `inconclusive` for this claim, with the reason.
 pub const MIN_IOTA_INFINITE_PERIOD: f64 = 0.1;
 
+/// Mason number of `low-a/infinite-period` per unit of its smallest δψ and
+/// of σ₂: a = 0.03·δ_min·σ₂. At finite a the transition sits O(a) from the
+/// printed π/2 − ι, so T ∝ (δ − s·a)^(−1/2) and the local exponent at δ is
+/// −1/2 · δ/(δ − s·a): off by about s·a/(2δ). At a = 0.002 σ₂ (δ_min/a ≈ 5)
+/// a random swimmer (σ₁ = 2.61, σ₂ = 0.46, ι = 1.18) read −0.481 ± 0.001
+/// nearest the limit, refuted against its precision ±0.008, while its
+/// next-order term δ/(2|tan 2ι|) accounts for only 0.006 of the 0.019; at
+/// a = 0.03·δ_min·σ₂ (16 times smaller) it reads −0.492, within ±0.031, and
+/// the shift is below 10⁻³. Smaller a costs more: the period grows like
+/// 1/a on the explicit rungs, and the stiff rungs below
+/// [`STIFF_A_MAX`] take about 0.25 s a period (at 10⁻³·δ_min·σ₂ the quick
+/// study took 3–10 s of CPU on the shipped swimmers against 3.3–4.8 s here).
+pub const INFINITE_PERIOD_A_PER_DELTA: f64 = 0.03;
+
 /// Length of the transient the small-sin ψ claims (section 5) discard, in
 /// decades: they start on the first-order solution, an O(ε²) distance from the
 /// attracting orbit, and integrate for (ln(1/ε) + this·ln 10)/r, r the slower
@@ -207,6 +221,13 @@ pub const SMALL_PSI_TRANSIENT_DECADES: f64 = 9.0;
 /// first-order terms stop dominating; at 0.2 the paper helix's transient is
 /// ~1200 time units, the longest the studies afford.
 pub const HIGH_A_MIN_COS_PSI: f64 = 0.2;
+
+/// Precision (bits) whose inner layer a small-a measurement that samples
+/// the motion at given times waits out, at every rung: the top of
+/// [`crate::sim::LADDER`], so that no rung samples before its own precision
+/// has relaxed and all rungs sample the same times
+/// ([`crate::measure::transient::inner_layer_sampled`]).
+pub const INNER_LAYER_SAMPLING_BITS: u32 = 256;
 
 /// e-folds of the guiding system's slowest relaxation waited before a
 /// large-a measurement: the transient starts at O(1) (or O(1/a) from the

@@ -116,3 +116,27 @@ fn outside_the_regime_is_not_applicable() {
     let c = registry::find("low-a/paper-error-bounds").unwrap();
     assert_eq!(study(c.as_ref(), &other, true).unwrap().verdict, Verdict::NotApplicable);
 }
+
+/// Every rung measures the same quantity: the claims that sample the motion
+/// at given times after the inner layer (`inner-alignment`, `pb1`,
+/// `lambda-ode`) wait the same transient at every precision, so their f64
+/// and 128-bit measurements differ by the integration error only. With a
+/// transient that depends on the working precision the two rungs sample
+/// times about 10³ apart on the paper helix, and P(B − β₀)/a moves by O(1)
+/// between them at a = 10⁻³: the comparison of rungs, the engine's
+/// integration error, would be the motion along the orbit.
+#[test]
+fn f64_and_mpfr_rungs_sample_the_same_times() {
+    use magswim::sim::Accuracy;
+    let sw = Swimmer::paper_helix();
+    let pt = Point::new(1e-3, 0.2);
+    for id in ["low-a/inner-alignment", "low-a/pb1", "low-a/lambda-ode"] {
+        let c = registry::find(id).unwrap();
+        let lo = c.measure_at(&sw, &pt, Accuracy::TaylorF64 { tol: 1e-15 }).unwrap();
+        let hi = c.measure_at(&sw, &pt, Accuracy::Mpfr { bits: 128 }).unwrap();
+        assert_eq!(lo.measured.len(), hi.measured.len(), "{id}");
+        let diff = lo.measured.iter().zip(&hi.measured).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        let size = hi.measured.iter().map(|y| y.abs()).fold(0.0, f64::max);
+        assert!(diff <= 1e-7 * size.max(1.0), "{id}: f64 and 128-bit measurements differ by {diff:.3e} (size {size:.3e})");
+    }
+}

@@ -46,16 +46,11 @@ proptest! {
 /// `every_claim_on_random_swimmers`.
 static INCONCLUSIVE: std::sync::Mutex<std::collections::BTreeMap<String, usize>> = std::sync::Mutex::new(std::collections::BTreeMap::new());
 
-/// At most one of the three swimmers may leave a claim inconclusive.
+/// At most one of the three swimmers may leave a claim inconclusive (every
+/// claim: `low-a/infinite-period`, once exempt, decides since its study
+/// runs at a ≪ its smallest δψ, `tolerances::INFINITE_PERIOD_A_PER_DELTA`).
 const MAX_INCONCLUSIVE_PER_CLAIM: usize = 1;
 
-/// Claims whose study is often undecided on random swimmers, exempt from
-/// that bound (they must still never be refuted): `low-a/infinite-period`
-/// measures T ∝ δψ^(−1/2) at the printed boundary π/2 ± ι, which sits O(a)
-/// from the true one, so towards the smallest δψ its local exponent drifts
-/// (−0.4736 → −0.4396 on σ₁ = 0.204, σ₂ = 0.138, ι = 0.132) and the
-/// exponent rule's precision (±0.17) is too coarse to confirm.
-const OFTEN_UNDECIDED: &[&str] = &["low-a/infinite-period"];
 
 proptest! {
     // a quick `verify` of every claim takes 3–5 s per swimmer on 2 cores
@@ -110,7 +105,7 @@ proptest! {
             }
             // a claim that applies decides: inconclusive only where its
             // numbers cannot (counted over the swimmers, bounded below)
-            if c.verdict == Verdict::Inconclusive && !OFTEN_UNDECIDED.contains(&c.claim.as_str()) {
+            if c.verdict == Verdict::Inconclusive {
                 let mut n = INCONCLUSIVE.lock().unwrap();
                 *n.entry(c.claim.clone()).or_insert(0) += 1;
                 prop_assert!(n[&c.claim] <= MAX_INCONCLUSIVE_PER_CLAIM, "{} inconclusive on {} swimmers (at most {MAX_INCONCLUSIVE_PER_CLAIM}): {}", c.claim, n[&c.claim], c.reason);

@@ -6,7 +6,8 @@
 //! [`Poly::leading`] reports the term of highest total degree (ties broken
 //! by that order), which is what a remainder's "leading term" means here.
 
-use std::collections::HashMap;
+use std::collections::btree_map::Entry;
+use std::collections::{BTreeMap, HashMap};
 use std::fmt;
 
 use rug::Rational;
@@ -378,10 +379,14 @@ impl Poly {
     /// largest exponent vector), else `None`.
     pub fn div_exact(&self, f: &Poly) -> Option<Poly> {
         let (lf, lc) = f.terms.last()?.clone();
-        let mut rem = self.clone();
+        // the remainder as an ordered map: each step removes its leading term
+        // and subtracts k·m·f term by term, O(|f| log |rem|), where a sorted
+        // vector rebuilt per step cost O(|rem|) allocations
+        let mut rem: BTreeMap<Mono, Rational> = self.terms.iter().cloned().collect();
         let mut q = Vec::new();
         let mut steps = 0usize;
-        while let Some((lm, c)) = rem.terms.last().cloned() {
+        let mut t = Rational::new();
+        while let Some((lm, c)) = rem.pop_last() {
             steps += 1;
             if steps > 4 * (self.len() + 1) {
                 return None;
@@ -394,7 +399,21 @@ impl Poly {
                 *x -= *y;
             }
             let k = Rational::from(&c / &lc);
-            rem = rem.sub(&f.mul_mono(&m).scale(&k));
+            // rem −= k·m·f; its leading term k·lc·m·lf = c·lm was popped
+            for (mf, cf) in &f.terms[..f.terms.len() - 1] {
+                t.assign(&k * cf);
+                match rem.entry(mono_mul(&m, mf)) {
+                    Entry::Occupied(mut e) => {
+                        *e.get_mut() -= &t;
+                        if *e.get() == 0 {
+                            e.remove();
+                        }
+                    }
+                    Entry::Vacant(e) => {
+                        e.insert(Rational::from(-&t));
+                    }
+                }
+            }
             q.push((m, k));
         }
         Some(Poly::from_terms(q))
@@ -496,6 +515,23 @@ mod tests {
     }
     fn y() -> Poly {
         Poly::var(Var::Y)
+    }
+
+    /// Exact division returns the quotient of a product, with cancellations
+    /// inside the remainder, and refuses a divisor that leaves a remainder.
+    #[test]
+    fn exact_division_recovers_the_quotient_and_refuses_a_remainder() {
+        let c = |n: i32, d: u32| Poly::constant(Rational::from((n, d)));
+        let f = x().mul(&x()).sub(&y().mul(&c(3, 2))).add(&c(1, 7));
+        let q = x().pow(3).sub(&x().mul(&y()).mul(&c(5, 3))).add(&y().pow(2)).add(&Poly::one());
+        assert_eq!(f.mul(&q).div_exact(&f), Some(q.clone()));
+        assert_eq!(q.mul(&f).div_exact(&q), Some(f.clone()));
+        // (x − y)(x + y) / (x − y), whose middle terms cancel in the product
+        let s = x().sub(&y());
+        assert_eq!(s.mul(&x().add(&y())).div_exact(&s), Some(x().add(&y())));
+        assert_eq!(f.mul(&q).add(&Poly::one()).div_exact(&f), None);
+        assert_eq!(x().div_exact(&y()), None);
+        assert_eq!(Poly::zero().div_exact(&f), Some(Poly::zero()));
     }
 
     #[test]

@@ -7,12 +7,23 @@ use std::f64::consts::{LN_2, LN_10, PI};
 use crate::linalg::Vec3;
 use crate::real::Real;
 use crate::swimmer::Derived;
-use crate::tolerances::{HIGH_A_TRANSIENT_E_FOLDS, SMALL_PSI_TRANSIENT_DECADES};
+use crate::tolerances::{HIGH_A_TRANSIENT_E_FOLDS, INNER_LAYER_SAMPLING_BITS, SMALL_PSI_TRANSIENT_DECADES};
 
 /// Small a: time for the inner layer to decay below the working precision,
 /// (bits·ln 2 + 10)/r, r the fast relaxation rate (the smaller eigenvalue of A).
 pub fn inner_layer<R: Real>(d: &Derived<R>, bits: u32) -> f64 {
     (f64::from(bits) * LN_2 + 10.0) / d.relaxation_rate().to_f64()
+}
+
+/// Small a, for a measurement that samples the motion at given times: the
+/// transient of [`inner_layer`] at [`INNER_LAYER_SAMPLING_BITS`], whatever the
+/// working precision. Every rung of the accuracy ladder then samples the
+/// same times, so the difference of two rungs is the integration error and
+/// not the motion along the orbit between two sets of times (which, with the
+/// transient of the working precision, is O(a) times the difference of the
+/// transients: 2·10⁻² of P B⁽¹⁾ at a = 10⁻⁴ between f64 and 128 bits).
+pub fn inner_layer_sampled<R: Real>(d: &Derived<R>) -> f64 {
+    inner_layer(d, INNER_LAYER_SAMPLING_BITS)
 }
 
 /// Small ε = sin ψ: the transient discarded before sampling the orbit,

@@ -39,7 +39,7 @@ impl Measure for InnerAlignment {
         let b_start = q0.mul_vec(&model.params.b());
         let start_angle = b_start.cross(&d.beta[0]).norm().atan2(&b_start.dot(&d.beta[0])).to_f64();
         // escaping −β₀ takes ln(1/10⁻²)/r longer than the plain transient
-        let t_tr = transient::inner_layer(d, sim.prec()) + (1e2f64).ln() / d.relaxation_rate().to_f64();
+        let t_tr = transient::inner_layer_sampled(d) + (1e2f64).ln() / d.relaxation_rate().to_f64();
         let span = period_formula(d, &model.params).to_f64();
         let n = 9;
         let times: Vec<R> = (0..n).map(|k| sim.num(t_tr + span * k as f64 / (n - 1) as f64)).collect();
@@ -73,7 +73,7 @@ impl Measure for Pb1 {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
-        let t_tr = transient::inner_layer(d, sim.prec());
+        let t_tr = transient::inner_layer_sampled(d);
         let span = period_formula(d, &model.params).to_f64();
         let mut pred = Vec::new();
         let mut meas = Vec::new();
@@ -109,7 +109,7 @@ impl Measure for LambdaOde {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let (c, k) = c_k(d, &model.params);
-        let t_tr = transient::inner_layer(d, sim.prec());
+        let t_tr = transient::inner_layer_sampled(d);
         let span = period_formula(d, &model.params).to_f64();
         let s = samples(sim, &model, t_tr, span, 9)?;
         let (t0, q0) = &s[0];

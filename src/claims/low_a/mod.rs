@@ -37,7 +37,7 @@ use crate::paper::numerics::PAPER_BOUNDS;
 use crate::real::Real;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::{Derived, Swimmer};
-use crate::tolerances::{BOUNDARY_MARGIN, MIN_IOTA_INFINITE_PERIOD};
+use crate::tolerances::{BOUNDARY_MARGIN, INFINITE_PERIOD_A_PER_DELTA, MIN_IOTA_INFINITE_PERIOD};
 
 mod inner;
 pub use inner::*;

@@ -112,9 +112,12 @@ impl PeriodIntegral {
 
 /// `low-a/infinite-period` (sec-lowa): the transition at ψ → π/2 ± ι goes
 /// through a periodic orbit of infinite period. Measured: the SO(3) period
-/// at ψ = π/2 − ι − δ for δ → 0 at a = 10⁻³ σ₂/0.05·… (a = 0.002 σ₂), whose
+/// at ψ = π/2 − ι − δ for δ → 0 at small a, whose
 /// growth law is fitted; a saddle-node on the invariant circle, as (dTlambda)
-/// has, gives $T ∝ δ^{−1/2}$, which the formula (periodlowa) also has.
+/// has, gives $T ∝ δ^{−1/2}$, which the formula (periodlowa) also has. The
+/// Mason number is [`INFINITE_PERIOD_A_PER_DELTA`]·δ_min·σ₂, δ_min the study's
+/// smallest δ: at finite a the boundary sits O(a) from π/2 − ι, which moves
+/// the local exponent at δ by about s·a/(2δ) (see the constant).
 pub struct InfinitePeriod;
 
 /// `low-a/infinite-period`: its id, label, statement and kind (also used by the branch checks of [`crate::orbits::checks`]).
@@ -166,13 +169,13 @@ fn distance_to_band(sw: &Swimmer, pt: &Point) -> f64 {
 }
 
 impl InfinitePeriod {
-    /// The claim's row: δψ = min(0.2, ι/4)·2⁻ᵏ at a = 0.002 σ₂ (k < 6; quick:
+    /// The claim's row: δψ = min(0.2, ι/4)·2⁻ᵏ at a = [`INFINITE_PERIOD_A_PER_DELTA`]·δ_min·σ₂ (k < 6; quick:
     /// 4): the law T ∝ δψ^(−1/2) holds for δψ ≪ 2ι (cos(ι − ψ) = sin(2ι + δψ)
     /// stays O(1)) and δψ ≫ the O(a) shift of the boundary at finite a. On
     /// the f64 rungs.
     pub fn row(self) -> Box<dyn Claim> {
         let design = Design::study(|sw, quick| {
-            let a = 0.002 * sw.d.sigma2;
+            let a = INFINITE_PERIOD_A_PER_DELTA * min_delta(sw) * sw.d.sigma2;
             let n = if quick { 4 } else { 6 };
             let d0 = 0.2f64.min(sw.d.iota / 4.0);
             (0..n).map(|k| Point::new(a, FRAC_PI_2 - sw.d.iota - d0 / 2f64.powi(k))).collect()
