@@ -41,6 +41,7 @@ pub mod orbits;
 pub mod paper;
 pub mod parse;
 pub mod period;
+pub mod point_period;
 pub mod proofs;
 pub mod real;
 pub mod report;

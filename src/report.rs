@@ -96,6 +96,41 @@ pub fn verify_claims(
     Ok(VerifyReport { swimmer: SwimmerSummary::of(sw), quick, claims, seconds: start.elapsed().as_secs_f64() })
 }
 
+/// A local study as JSON (`magswim check --format json`; the Python
+/// `check` returns the same text): the claim, the swimmer and the point, the
+/// quantity predicted and measured at the point (the physical quantity where
+/// the study normalises it, with the study's values and the normalisation
+/// beside), its errors and accuracy, the verdict with its reason and orders,
+/// and every point of the local study.
+pub fn check_json(r: &ClaimResult, swimmer: &str, pt: &crate::claims::Point) -> serde_json::Value {
+    let p0 = r.points.first();
+    serde_json::json!({
+        "claim": r.claim,
+        "label": r.label,
+        "statement": r.statement,
+        "swimmer": swimmer,
+        "a": pt.a,
+        "psi": pt.psi,
+        "eps": pt.eps,
+        // the quantity itself; a study's normalised values beside it
+        "predicted": p0.map(|p| p.physical.as_ref().map_or_else(|| p.predicted.clone(), |q| q.predicted.clone())),
+        "measured": p0.map(|p| p.physical.as_ref().map_or_else(|| p.measured.clone(), |q| q.measured.clone())),
+        "study_predicted": p0.and_then(|p| p.physical.as_ref().map(|_| p.predicted.clone())),
+        "study_measured": p0.and_then(|p| p.physical.as_ref().map(|_| p.measured.clone())),
+        "normalisation": p0.and_then(|p| p.physical.as_ref().map(|q| q.normalisation.clone())),
+        "abs_error": p0.map(|p| p.abs_error),
+        "rel_error": p0.map(|p| p.rel_error),
+        "integration_error": p0.map(|p| p.integration_error),
+        "accuracy": p0.map(|p| p.accuracy.clone()),
+        "verdict": r.verdict,
+        "reason": r.reason,
+        "claimed_order": r.claimed_order,
+        "measured_order": r.measured_order,
+        "local_study": r.points,
+        "seconds": r.seconds,
+    })
+}
+
 /// "1 proved, 40 confirmed, …": every verdict that occurs, in a fixed order.
 pub fn counts(r: &VerifyReport) -> String {
     let all = [Verdict::Proved, Verdict::Confirmed, Verdict::Refuted, Verdict::Contradiction, Verdict::Inconclusive, Verdict::NotApplicable];

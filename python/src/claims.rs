@@ -40,31 +40,7 @@ pub(crate) fn check<'py>(
                 check_from(c.as_ref(), &sw, &pt, Some(rung))?
             }
         };
-        let p0 = r.points.first();
-        let v = serde_json::json!({
-            "claim": r.claim,
-            "label": r.label,
-            "statement": r.statement,
-            "swimmer": sw.name,
-            "a": a,
-            "psi": psi,
-            "eps": eps,
-            "predicted": p0.map(|p| p.physical.as_ref().map_or_else(|| p.predicted.clone(), |q| q.predicted.clone())),
-            "measured": p0.map(|p| p.physical.as_ref().map_or_else(|| p.measured.clone(), |q| q.measured.clone())),
-            "study_predicted": p0.and_then(|p| p.physical.as_ref().map(|_| p.predicted.clone())),
-            "study_measured": p0.and_then(|p| p.physical.as_ref().map(|_| p.measured.clone())),
-            "normalisation": p0.and_then(|p| p.physical.as_ref().map(|q| q.normalisation.clone())),
-            "abs_error": p0.map(|p| p.abs_error),
-            "rel_error": p0.map(|p| p.rel_error),
-            "integration_error": p0.map(|p| p.integration_error),
-            "accuracy": p0.map(|p| p.accuracy.clone()),
-            "verdict": r.verdict,
-            "reason": r.reason,
-            "claimed_order": r.claimed_order,
-            "measured_order": r.measured_order,
-            "local_study": r.points,
-            "seconds": r.seconds,
-        });
+        let v = magswim::report::check_json(&r, &sw.name, &pt);
         Ok(serde_json::to_string(&v)?)
     })
 }

@@ -68,6 +68,15 @@ impl From<IntegrationError> for Failure {
     }
 }
 
+impl From<magswim::point_period::PointPeriodError> for Failure {
+    fn from(e: magswim::point_period::PointPeriodError) -> Self {
+        match e {
+            magswim::point_period::PointPeriodError::Parse(p) => p.into(),
+            magswim::point_period::PointPeriodError::Claim(c) => c.into(),
+        }
+    }
+}
+
 impl From<ClaimError> for Failure {
     fn from(e: ClaimError) -> Self {
         match e {

@@ -33,7 +33,6 @@ use magswim::integrate::radau::{Radau5, RadauOptions};
 use magswim::integrate::taylor::{Taylor, TaylorOptions};
 use magswim::integrate::{Limits, Stats, Stepper, integrate_to};
 use magswim::linalg::Mat3;
-use magswim::period::PeriodOptions;
 use magswim::real::{Mpfr, Real};
 use magswim::sim::{Accuracy, Rung, Sim, SimReal};
 use magswim::swimmer::random::InvariantSpec;

@@ -1,8 +1,6 @@
 //! `magswim check`: one claim at one point; `magswim claims`: the list of
 //! the claims.
 
-use serde_json::json;
-
 use magswim::claims::engine::{check, check_from};
 use magswim::claims::{Point, registry};
 use magswim::dynamics::Params;
@@ -62,33 +60,9 @@ pub fn run(args: CheckArgs) -> anyhow::Result<i32> {
         }
     };
     pb.finish_and_clear();
-    let p0 = r.points.first();
     match format {
         Format::Json => {
-            let v = json!({
-                "claim": r.claim,
-                "label": r.label,
-                "swimmer": sw.name,
-                "a": a,
-                "psi": psi,
-                "eps": eps,
-                // the quantity itself; a study's normalised values beside it
-                "predicted": p0.map(|p| p.physical.as_ref().map_or_else(|| p.predicted.clone(), |q| q.predicted.clone())),
-                "measured": p0.map(|p| p.physical.as_ref().map_or_else(|| p.measured.clone(), |q| q.measured.clone())),
-                "study_predicted": p0.and_then(|p| p.physical.as_ref().map(|_| p.predicted.clone())),
-                "study_measured": p0.and_then(|p| p.physical.as_ref().map(|_| p.measured.clone())),
-                "normalisation": p0.and_then(|p| p.physical.as_ref().map(|q| q.normalisation.clone())),
-                "abs_error": p0.map(|p| p.abs_error),
-                "rel_error": p0.map(|p| p.rel_error),
-                "integration_error": p0.map(|p| p.integration_error),
-                "accuracy": p0.map(|p| p.accuracy.clone()),
-                "verdict": r.verdict,
-                "reason": r.reason,
-                "claimed_order": r.claimed_order,
-                "measured_order": r.measured_order,
-                "local_study": r.points,
-                "seconds": r.seconds,
-            });
+            let v = magswim::report::check_json(&r, &sw.name, &pt);
             println!("{}", serde_json::to_string_pretty(&v)?);
         }
         _ => {
