@@ -32,10 +32,10 @@ use std::collections::BTreeMap;
 use std::process::Command;
 
 use common::{A, PSI, REF_BITS, T_END, fmt_secs, markdown_table, max_abs_diff, max_abs_diff_f64, model, taylor_mpfr, time_runs};
-use magswim::dynamics::taylor_q::QColumnsTaylor;
+use magswim::dynamics::taylor_q::{F64Kernel, QColumnsTaylor};
 use magswim::dynamics::{Form, QColumns};
 use magswim::integrate::dop853::{Dop853, Dop853Options};
-use magswim::integrate::taylor::{Taylor, TaylorOptions};
+use magswim::integrate::taylor::{Taylor, TaylorOptions, TaylorSystem};
 use magswim::integrate::{Limits, Stepper, integrate_to};
 use magswim::linalg::Mat3;
 use magswim::real::{Mpfr, Real};
@@ -101,6 +101,21 @@ fn parse_q(v: &Value, bits: u32) -> Option<Mat3<Mpfr>> {
     (xs.len() == 9).then(|| Mat3([[xs[0].clone(), xs[1].clone(), xs[2].clone()], [xs[3].clone(), xs[4].clone(), xs[5].clone()], [xs[6].clone(), xs[7].clone(), xs[8].clone()]]))
 }
 
+/// (sysQ) on its columns with the f64 Taylor kernel's pulp build.
+struct PulpColumns(QColumnsTaylor<f64>);
+
+impl TaylorSystem<f64> for PulpColumns {
+    fn dim(&self) -> usize {
+        self.0.dim()
+    }
+    fn scratch_len(&self, order: usize) -> usize {
+        self.0.scratch_len(order)
+    }
+    fn taylor_coefficients(&self, _t0: &f64, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+        self.0.coefficients_f64_with(F64Kernel::Pulp, order, c, scratch)
+    }
+}
+
 fn magswim_f64(runs: usize, budget: f64, rows: &mut Vec<Row>, q_ref: &Mat3<Mpfr>) {
     let m = model::<f64>(53);
     let cols = QColumns(m.clone());
@@ -130,6 +145,28 @@ fn magswim_f64(runs: usize, budget: f64, rows: &mut Vec<Row>, q_ref: &Mat3<Mpfr>
         integrate_to(&mut st, &T_END, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).expect("completes");
         st
     };
+    // the same integration with the kernel's pulp build (safe SIMD)
+    let run_pulp = || {
+        let mut st = Taylor::new(PulpColumns(QColumnsTaylor::new(&m)), 0.0, &y0, TaylorOptions::with_tol(1e-12)).expect("valid start");
+        integrate_to(&mut st, &T_END, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).expect("completes");
+        st
+    };
+    let sp = run_pulp();
+    assert!(sp.y().iter().zip(st.y()).all(|(x, y)| x.to_bits() == y.to_bits()), "the pulp and intrinsics kernels integrate bitwise alike");
+    let t = time_runs(runs, budget, || {
+        std::hint::black_box(run_pulp().y()[0]);
+    });
+    rows.push(Row {
+        name: "magswim Taylor f64, pulp kernel".into(),
+        integrates: "sysQ, columns 1, 3 (6)".into(),
+        precision: "f64".into(),
+        tol: "1e-12".into(),
+        order: sp.order().to_string(),
+        steps: sp.stats().accepted_steps.to_string(),
+        seconds: Some(t.best),
+        error: Some(max_abs_diff_f64(&cols.rotation(&T_END, sp.y()), q_ref)),
+        note: format!("safe SIMD (pulp, run-time dispatch), bitwise equal to the row above; best of {}, median {}", t.runs, fmt_secs(t.median)),
+    });
     let st = run_dop();
     let t = time_runs(runs, budget, || {
         std::hint::black_box(run_dop().y()[0]);

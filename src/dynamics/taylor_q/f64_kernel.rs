@@ -41,7 +41,13 @@ pub(super) fn scratch_len(order: usize) -> usize {
 /// 196–237 µs on the six-component problem of `cargo bench --bench peers`
 /// (baseline build), and 220–288 µs against 220–255 µs compiled for AVX
 /// through `#[target_feature]`; with the intrinsics, 176–214 µs against
-/// 199–264 µs measured alongside them (six runs each).
+/// 199–264 µs measured alongside them (six runs each). The safe SIMD of
+/// `pulp` ([`coefficients_f64_pulp`], AVX2 registers of 4 lanes and the last
+/// two components as scalars) is slower: best of 20 in three runs of
+/// `cargo bench --bench peers -- --quick`, 127.8–142.4 µs against the
+/// intrinsics' 118.0–131.6 µs (8 % slower every time) and heyoka's 6-component
+/// 101.1–112.8 µs, so the intrinsics stay the default; the pulp build is kept
+/// beside them, tested bitwise equal, as a row of that benchmark.
 macro_rules! coefficients_f64_body {
     ($cauchy:ident, $wm:ident, $a:ident, $order:ident, $c:ident, $scratch:ident) => {{
         let (wm, a, order, c, scratch) = ($wm, $a, $order, $c, $scratch);
@@ -120,6 +126,66 @@ fn coefficients_f64(wm: &[[f64; 9]; 2], a: f64, order: usize, c: &mut [f64], scr
         return unsafe { coefficients_f64_avx(wm, a, order, c, scratch) };
     }
     coefficients_f64_base(wm, a, order, c, scratch)
+}
+
+/// The f64 recurrence through `pulp`: safe SIMD, the instruction set chosen
+/// at run time (AVX2 with its 4-lane registers where the CPU has it, else
+/// the baseline). The Cauchy sums take the first lanes of each 6-vector in
+/// SIMD registers and the rest as scalars; the operations and their order
+/// are those of the other builds (no fused multiply-add), so the results
+/// agree bitwise. Measured against the intrinsics in `cargo bench --bench
+/// peers` (see [`coefficients_f64`]).
+pub(super) fn coefficients_f64_pulp(wm: &[[f64; 9]; 2], a: f64, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+    struct Kernel<'a> {
+        wm: &'a [[f64; 9]; 2],
+        a: f64,
+        order: usize,
+        c: &'a mut [f64],
+        scratch: &'a mut [f64],
+    }
+    impl pulp::WithSimd for Kernel<'_> {
+        type Output = ();
+        #[inline(always)]
+        fn with_simd<S: pulp::Simd>(self, simd: S) {
+            let Kernel { wm, a, order, c, scratch } = self;
+            let cauchy = |wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]| cauchy_pulp(simd, wy, xz, wz, xy);
+            coefficients_f64_body!(cauchy, wm, a, order, c, scratch)
+        }
+    }
+    pulp::Arch::new().dispatch(Kernel { wm, a, order, c, scratch })
+}
+
+/// Σᵢ (wyᵢ ∘ xz₍ₖ₋ᵢ₎ − wzᵢ ∘ xy₍ₖ₋ᵢ₎) in `pulp`'s registers of `S`.
+#[inline(always)]
+fn cauchy_pulp<S: pulp::Simd>(simd: S, wy: &[[f64; 6]], xz: &[[f64; 6]], wz: &[[f64; 6]], xy: &[[f64; 6]]) -> [f64; 6] {
+    let mut pos = [0.0f64; 6];
+    let mut neg = [0.0f64; 6];
+    let terms = wy.iter().zip(xz.iter().rev()).zip(wz.iter().zip(xy.iter().rev()));
+    for ((a, b), (d, e)) in terms {
+        let (ph, pt) = S::as_mut_simd_f64s(&mut pos);
+        let (ah, at) = S::as_simd_f64s(a);
+        let (bh, bt) = S::as_simd_f64s(b);
+        for ((p, x), y) in ph.iter_mut().zip(ah).zip(bh) {
+            *p = simd.add_f64s(*p, simd.mul_f64s(*x, *y));
+        }
+        for ((p, x), y) in pt.iter_mut().zip(at).zip(bt) {
+            *p += x * y;
+        }
+        let (nh, nt) = S::as_mut_simd_f64s(&mut neg);
+        let (dh, dt) = S::as_simd_f64s(d);
+        let (eh, et) = S::as_simd_f64s(e);
+        for ((n, x), y) in nh.iter_mut().zip(dh).zip(eh) {
+            *n = simd.add_f64s(*n, simd.mul_f64s(*x, *y));
+        }
+        for ((n, x), y) in nt.iter_mut().zip(dt).zip(et) {
+            *n += x * y;
+        }
+    }
+    let mut out = [0.0; 6];
+    for comp in 0..6 {
+        out[comp] = pos[comp] - neg[comp];
+    }
+    out
 }
 
 /// Σᵢ (wyᵢ ∘ xz₍ₖ₋ᵢ₎ − wzᵢ ∘ xy₍ₖ₋ᵢ₎) over the orders i = 0 … k (∘:

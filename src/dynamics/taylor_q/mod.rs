@@ -163,6 +163,28 @@ impl<R: QKernel> QColumnsTaylor<R> {
     }
 }
 
+/// The builds of the f64 kernel, to measure them side by side (`cargo bench
+/// --bench peers`); [`QKernel::coefficients`] for f64 is
+/// [`F64Kernel::Intrinsics`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum F64Kernel {
+    /// `std::arch` intrinsics: AVX where the CPU has it, else SSE2 pairs.
+    Intrinsics,
+    /// `pulp`'s safe SIMD with run-time dispatch.
+    Pulp,
+}
+
+impl QColumnsTaylor<f64> {
+    /// [`TaylorSystem::taylor_coefficients`] by the chosen build of the f64
+    /// kernel (all builds agree bitwise).
+    pub fn coefficients_f64_with(&self, kernel: F64Kernel, order: usize, c: &mut [f64], scratch: &mut [f64]) {
+        match kernel {
+            F64Kernel::Intrinsics => f64_kernel::coefficients(self, order, c, scratch),
+            F64Kernel::Pulp => f64_kernel::coefficients_f64_pulp(&f64_kernel::flat_w(self), self.a, order, c, scratch),
+        }
+    }
+}
+
 impl<R: QKernel> TaylorSystem<R> for QColumnsTaylor<R> {
     fn dim(&self) -> usize {
         6
@@ -263,6 +285,27 @@ mod tests {
             // SAFETY: AVX was detected.
             unsafe { f64_kernel::coefficients_f64_avx(&wm, a, order, &mut c2, &mut sc) };
             assert!(c1.iter().zip(&c2).all(|(x, y)| x.to_bits() == y.to_bits()), "order {order}");
+        }
+    }
+
+    /// The pulp build of the f64 kernel agrees bitwise with the default.
+    #[test]
+    fn pulp_and_intrinsics_f64_kernels_agree_bitwise() {
+        let s = Swimmer::paper_helix();
+        let m = Model::new(s.d.p.clone(), Params::new(0.3, 1.1).unwrap());
+        let sys = QColumnsTaylor::new(&m);
+        let y = QColumns(m.clone()).state(&0.0, &Mat3::exp_so3(&Vec3([0.2, 0.5, -0.4])));
+        for order in [1usize, 2, 15, 30] {
+            let mut c1 = vec![0.0; 6 * (order + 1)];
+            for i in 0..6 {
+                c1[i * (order + 1)] = y[i];
+            }
+            let mut c2 = c1.clone();
+            let mut sc = vec![0.0; sys.scratch_len(order)];
+            sys.coefficients_f64_with(F64Kernel::Intrinsics, order, &mut c1, &mut sc);
+            sys.coefficients_f64_with(F64Kernel::Pulp, order, &mut c2, &mut sc);
+            assert!(c1.iter().zip(&c2).all(|(x, y)| x.to_bits() == y.to_bits()), "order {order}");
+            assert!(c1[1..].iter().any(|x| *x != 0.0));
         }
     }
 
