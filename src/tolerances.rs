@@ -418,14 +418,23 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 /// (0.3 s at a = 20).
 pub const MULTISCALE_A_MIN: f64 = 100.0;
 
-/// Below this Mason number `magswim period` in f64 integrates with Radau IIA
-/// instead of DOP853: the problem is
-/// stiff there (relaxation rate O(1), motion at rate a) and DOP853's step
-/// count grows as 1/a. Measured (`cargo bench --bench multiscale`, ψ = 0.2):
-/// at a = 10⁻⁴ DOP853 takes 10 ms (1 979 steps), Radau 16 ms; at 10⁻⁵
-/// DOP853 153 ms (18 928 steps), Radau 36 ms; the cross-over is near
-/// 3·10⁻⁵.
-pub const STIFF_A_MAX: f64 = 2e-5;
+/// Below this Mason number every f64 integration of the motion (the f64
+/// rungs of the claims' studies, `magswim period` in f64) runs Radau IIA
+/// instead of the explicit DOP853 and Taylor methods: the problem is stiff
+/// there (relaxation rate O(1), motion at rate a), the explicit methods'
+/// step count grows as 1/a, and the claims engine does not climb to the
+/// MPFR rungs, whose Taylor method is explicit ([`crate::claims::engine`]).
+/// For one period alone the cross-over is lower (`cargo bench --bench
+/// multiscale`, ψ = 0.2: at a = 10⁻⁴ DOP853 takes 10 ms, 1 979 steps, and
+/// Radau 16 ms; at 10⁻⁵ DOP853 153 ms, 18 928 steps, and Radau 36 ms), but a
+/// study's measurement must resolve an error O(a) of a quantity divided by
+/// a: between 2·10⁻⁵ and 10⁻⁴ the explicit f64 rungs did not (DOP853 at
+/// 10⁻¹² against the Taylor rung), and `low-a/pb1` climbed to 128 bits at
+/// each such point: 8.9 s of its quick study on a random swimmer (σ₁ = 2.61,
+/// σ₂ = 0.46), against 0.54 s with Radau from 10⁻⁴, the same points
+/// resolved and its order unchanged to seven digits. (Below 2·10⁻⁵ it was
+/// Radau already.)
+pub const STIFF_A_MAX: f64 = 1e-4;
 
 /// Local tolerance of the Radau IIA period measurement (f64). With the
 /// order-5 Hermite dense output the section crossings are located to about
