@@ -71,6 +71,28 @@ pub const EXPONENT_STDERRS: f64 = 3.0;
 /// ([`EXPONENT_RESOLUTION`]).
 pub const EXPONENT_NEXT_ORDER_FACTOR: f64 = 4.0;
 
+/// Bound on the next-order correction of a local exponent, per unit of the
+/// parameter nearest the limit measured in units of the study's first one
+/// (x_near/x_first; a study starts where its expansion begins to hold, at a
+/// point chosen from the swimmer's own rates). A quantity C xᵉ(1 + c x + …)
+/// has local exponents e + c x + …; the exponent nearest the limit is
+/// credited a precision of at least this times x_near/x_first, whatever the
+/// change between windows says. That change ([`EXPONENT_NEXT_ORDER_FACTOR`])
+/// measures the correction only where one power dominates it: where two
+/// corrections of opposite signs make the local exponent level off, it
+/// vanishes while the offset does not. On a random swimmer (survey seed
+/// 2026, job 41: σ₁ = 0.176, σ₂ = 0.145, ι = 1.19) the guiding system's
+/// distance had local exponents 1.0126 and 1.0128 over the last two windows
+/// of its quick study (1/a from 0.5 to 0.0625, x_near/x_first = 1/8): a
+/// change of 2·10⁻⁴ against an offset of 0.013, and its true law was refuted
+/// against the precision ±0.009. 0.2 credits it ±0.025. A bound in 1/a
+/// itself would not do: the near-degenerate ellipsoid's studies end at
+/// 1/a = 0.5 (its rates are 0.018), where the expansion in σ/a is already
+/// good. An exponent off by 0.1 is still refuted by every study whose last
+/// point is at most half its first (all of them: quick studies span a factor
+/// 8, the infinite period's 32).
+pub const EXPONENT_NEXT_ORDER_SPAN: f64 = 0.2;
+
 /// Finest precision credited to a measured exponent: the local exponents of
 /// the studies' measurements wander below it for reasons no fit sees. The
 /// largest guiding-system distance is a refined sampled peak, biased by up

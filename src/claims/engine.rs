@@ -62,7 +62,9 @@
 //!   windows; the tail exponent q is judged by its own precision, δq =
 //!   [`EXPONENT_STDERRS`] standard errors plus [`EXPONENT_NEXT_ORDER_FACTOR`]
 //!   times the change of q from the preceding window (the next-order
-//!   correction left in the tail), at least [`EXPONENT_PRECISION_FLOOR`]:
+//!   correction left in the tail), at least [`EXPONENT_NEXT_ORDER_SPAN`]
+//!   times the last parameter over the first (the next order's bound) and
+//!   at least [`EXPONENT_PRECISION_FLOOR`]:
 //!   `refuted` when |q − claimed| > δq,
 //!   `confirmed` when |q − claimed| ≤ δq ≤ [`EXPONENT_RESOLUTION`],
 //!   `inconclusive` (and the study extends) when δq is coarser than that.

@@ -8,7 +8,7 @@ use super::{AsymptoticParam, ClaimKind, Compared, ErrorNorm, PointReason};
 use crate::fit::{PowerFit, power_law};
 use crate::real::{Mpfr, Real};
 use crate::tolerances::{
-    CONVERGING_ORDER_STEP, EXPONENT_NEXT_ORDER_FACTOR, EXPONENT_PRECISION_FLOOR, EXPONENT_RESOLUTION, EXPONENT_STDERRS, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
+    CONVERGING_ORDER_STEP, EXPONENT_NEXT_ORDER_FACTOR, EXPONENT_NEXT_ORDER_SPAN, EXPONENT_PRECISION_FLOOR, EXPONENT_RESOLUTION, EXPONENT_STDERRS, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
     SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, TAIL_POINTS,
 };
 use super::results::{PointResult, Verdict};
@@ -375,7 +375,12 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
     let described = |f: &PowerFit| format!("{:.3} ± {:.3}", f.order, f.order_stderr);
     let summary = format!("over the study {}; at the {TAIL_POINTS} values nearest the limit {}", described(&fit), described(&tail_fit));
     if exponent_kind {
-        let (v, why) = judge_exponent(order, &tail_fit, previous.as_ref(), &summary);
+        // the parameter nearest the limit in units of the study's first
+        let span = match (distinct.first(), distinct.last()) {
+            (Some(near), Some(first)) if *first > 0.0 => near / first,
+            _ => f64::NAN,
+        };
+        let (v, why) = judge_exponent(order, &tail_fit, previous.as_ref(), span, &summary);
         return (v, why, Some(fit));
     }
     // an error that does not shrink over the study, whatever its scatter, is
@@ -479,14 +484,22 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
 /// standard errors of the tail fit plus [`EXPONENT_NEXT_ORDER_FACTOR`] times
 /// the change of the local exponent from the preceding window to the tail
 /// (the estimate of the next-order correction still in the tail), at least
+/// [`EXPONENT_NEXT_ORDER_SPAN`] times `span`, the parameter nearest the
+/// limit over the study's first (the next order's bound), and at least
 /// [`EXPONENT_PRECISION_FLOOR`]; infinite when the study has a single
 /// window.
-pub(crate) fn exponent_tolerance(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>) -> f64 {
+pub(crate) fn exponent_tolerance(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>, span: f64) -> f64 {
     match previous {
         Some(prev) => (EXPONENT_STDERRS * tail.order_stderr + EXPONENT_NEXT_ORDER_FACTOR * next_order_change(claimed, tail, prev))
+            .max(next_order_bound(span))
             .max(EXPONENT_PRECISION_FLOOR),
         None => f64::INFINITY,
     }
+}
+
+/// [`EXPONENT_NEXT_ORDER_SPAN`]·span (0 for a span that is not in (0, 1]).
+fn next_order_bound(span: f64) -> f64 {
+    if span > 0.0 && span <= 1.0 { EXPONENT_NEXT_ORDER_SPAN * span } else { 0.0 }
 }
 
 /// The change of the local exponent from the window before to the tail (the
@@ -505,12 +518,12 @@ pub(crate) fn next_order_change(claimed: f64, tail: &PowerFit, prev: &PowerFit) 
 /// Refuted when it is further off than that; confirmed when it is within it
 /// and the precision is at least [`EXPONENT_RESOLUTION`] (so that an exponent
 /// off by twice that is refuted); inconclusive otherwise (the study extends).
-pub(crate) fn judge_exponent(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>, summary: &str) -> (Verdict, String) {
-    let tol = exponent_tolerance(claimed, tail, previous);
+pub(crate) fn judge_exponent(claimed: f64, tail: &PowerFit, previous: Option<&PowerFit>, span: f64, summary: &str) -> (Verdict, String) {
+    let tol = exponent_tolerance(claimed, tail, previous, span);
     let off = (tail.order - claimed).abs();
     let precision = match previous {
         Some(prev) => format!(
-            "±{tol:.3} = max({EXPONENT_STDERRS}·{:.4} (standard error) + {EXPONENT_NEXT_ORDER_FACTOR}·{:.4} (change from the preceding window, {:.4}), {EXPONENT_PRECISION_FLOOR})",
+            "±{tol:.3} = max({EXPONENT_STDERRS}·{:.4} (standard error) + {EXPONENT_NEXT_ORDER_FACTOR}·{:.4} (change from the preceding window, {:.4}), {EXPONENT_NEXT_ORDER_SPAN}·{span:.4} (next order, the last parameter over the first), {EXPONENT_PRECISION_FLOOR})",
             tail.order_stderr,
             next_order_change(claimed, tail, prev),
             prev.order
