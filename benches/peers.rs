@@ -116,57 +116,46 @@ impl TaylorSystem<f64> for PulpColumns {
     }
 }
 
+/// The f64 Taylor integration of the benchmark, from `y0` to `T_END`.
+fn taylor_f64<S: TaylorSystem<f64>>(sys: S, y0: &[f64]) -> Taylor<f64, S> {
+    let mut st = Taylor::new(sys, 0.0, y0, TaylorOptions::with_tol(1e-12)).expect("valid start");
+    integrate_to(&mut st, &T_END, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).expect("completes");
+    st
+}
+
 fn magswim_f64(runs: usize, budget: f64, rows: &mut Vec<Row>, q_ref: &Mat3<Mpfr>) {
     let m = model::<f64>(53);
     let cols = QColumns(m.clone());
     let y0 = cols.state(&0.0, &Mat3::identity(53));
-    let run_taylor = || {
-        let mut st = Taylor::new(QColumnsTaylor::new(&m), 0.0, &y0, TaylorOptions::with_tol(1e-12)).expect("valid start");
-        integrate_to(&mut st, &T_END, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).expect("completes");
-        st
-    };
-    let st = run_taylor();
-    let t = time_runs(runs, budget, || {
-        std::hint::black_box(run_taylor().y()[0]);
-    });
-    rows.push(Row {
-        name: "magswim Taylor f64".into(),
+    // the default kernel (intrinsics), then the same integration with the
+    // kernel's pulp build (safe SIMD), which must agree bitwise
+    let st = taylor_f64(QColumnsTaylor::new(&m), &y0);
+    let sp = taylor_f64(PulpColumns(QColumnsTaylor::new(&m)), &y0);
+    assert!(sp.y().iter().zip(st.y()).all(|(x, y)| x.to_bits() == y.to_bits()), "the pulp and intrinsics kernels integrate bitwise alike");
+    let row = |name: &str, what: &str, st: &dyn Stepper<f64>, order: usize, t: common::Timing| Row {
+        name: name.into(),
         integrates: "sysQ, columns 1, 3 (6)".into(),
         precision: "f64".into(),
         tol: "1e-12".into(),
-        order: st.order().to_string(),
+        order: order.to_string(),
         steps: st.stats().accepted_steps.to_string(),
         seconds: Some(t.best),
         error: Some(max_abs_diff_f64(&cols.rotation(&T_END, st.y()), q_ref)),
-        note: format!("best of {}, median {}", t.runs, fmt_secs(t.median)),
+        note: format!("{what}best of {}, median {}", t.runs, fmt_secs(t.median)),
+    };
+    let t = time_runs(runs, budget, || {
+        std::hint::black_box(taylor_f64(QColumnsTaylor::new(&m), &y0).y()[0]);
     });
+    rows.push(row("magswim Taylor f64", "", &st, st.order(), t));
+    let t = time_runs(runs, budget, || {
+        std::hint::black_box(taylor_f64(PulpColumns(QColumnsTaylor::new(&m)), &y0).y()[0]);
+    });
+    rows.push(row("magswim Taylor f64, pulp kernel", "safe SIMD (pulp, run-time dispatch), bitwise equal to the row above; ", &sp, sp.order(), t));
     let run_dop = || {
         let mut st = Dop853::new(&cols, 0.0, &y0, Dop853Options::with_tol(1e-12)).expect("valid start");
         integrate_to(&mut st, &T_END, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).expect("completes");
         st
     };
-    // the same integration with the kernel's pulp build (safe SIMD)
-    let run_pulp = || {
-        let mut st = Taylor::new(PulpColumns(QColumnsTaylor::new(&m)), 0.0, &y0, TaylorOptions::with_tol(1e-12)).expect("valid start");
-        integrate_to(&mut st, &T_END, &Limits::default(), |_| std::ops::ControlFlow::Continue(())).expect("completes");
-        st
-    };
-    let sp = run_pulp();
-    assert!(sp.y().iter().zip(st.y()).all(|(x, y)| x.to_bits() == y.to_bits()), "the pulp and intrinsics kernels integrate bitwise alike");
-    let t = time_runs(runs, budget, || {
-        std::hint::black_box(run_pulp().y()[0]);
-    });
-    rows.push(Row {
-        name: "magswim Taylor f64, pulp kernel".into(),
-        integrates: "sysQ, columns 1, 3 (6)".into(),
-        precision: "f64".into(),
-        tol: "1e-12".into(),
-        order: sp.order().to_string(),
-        steps: sp.stats().accepted_steps.to_string(),
-        seconds: Some(t.best),
-        error: Some(max_abs_diff_f64(&cols.rotation(&T_END, sp.y()), q_ref)),
-        note: format!("safe SIMD (pulp, run-time dispatch), bitwise equal to the row above; best of {}, median {}", t.runs, fmt_secs(t.median)),
-    });
     let st = run_dop();
     let t = time_runs(runs, budget, || {
         std::hint::black_box(run_dop().y()[0]);

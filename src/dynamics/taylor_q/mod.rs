@@ -262,6 +262,24 @@ mod tests {
         }
     }
 
+    /// The paper helix's (sysQ) at a = 0.3, ψ = 1.1, and its state at a
+    /// generic rotation: the inputs of the f64 kernels' bitwise comparisons.
+    fn kernel_case() -> (QColumnsTaylor<f64>, Vec<f64>) {
+        let s = Swimmer::paper_helix();
+        let m = Model::new(s.d.p.clone(), Params::new(0.3, 1.1).unwrap());
+        let y = QColumns(m.clone()).state(&0.0, &Mat3::exp_so3(&Vec3([0.2, 0.5, -0.4])));
+        (QColumnsTaylor::new(&m), y)
+    }
+
+    /// Coefficient arrays at `order` with the state `y` as order 0.
+    fn zeroth_order(y: &[f64], order: usize) -> Vec<f64> {
+        let mut c = vec![0.0; 6 * (order + 1)];
+        for i in 0..6 {
+            c[i * (order + 1)] = y[i];
+        }
+        c
+    }
+
     /// The AVX and baseline builds of the whole f64 kernel agree bitwise.
     #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
     #[test]
@@ -269,16 +287,10 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx") {
             return;
         }
-        let s = Swimmer::paper_helix();
-        let m = Model::new(s.d.p.clone(), Params::new(0.3, 1.1).unwrap());
-        let sys = QColumnsTaylor::new(&m);
-        let y = QColumns(m.clone()).state(&0.0, &Mat3::exp_so3(&Vec3([0.2, 0.5, -0.4])));
+        let (sys, y) = kernel_case();
         let (wm, a) = (f64_kernel::flat_w(&sys), sys.a);
         for order in [2usize, 15, 30] {
-            let mut c1 = vec![0.0; 6 * (order + 1)];
-            for i in 0..6 {
-                c1[i * (order + 1)] = y[i];
-            }
+            let mut c1 = zeroth_order(&y, order);
             let mut c2 = c1.clone();
             let mut sc = vec![0.0; sys.scratch_len(order)];
             f64_kernel::coefficients_f64_base(&wm, a, order, &mut c1, &mut sc);
@@ -291,15 +303,9 @@ mod tests {
     /// The pulp build of the f64 kernel agrees bitwise with the default.
     #[test]
     fn pulp_and_intrinsics_f64_kernels_agree_bitwise() {
-        let s = Swimmer::paper_helix();
-        let m = Model::new(s.d.p.clone(), Params::new(0.3, 1.1).unwrap());
-        let sys = QColumnsTaylor::new(&m);
-        let y = QColumns(m.clone()).state(&0.0, &Mat3::exp_so3(&Vec3([0.2, 0.5, -0.4])));
+        let (sys, y) = kernel_case();
         for order in [1usize, 2, 15, 30] {
-            let mut c1 = vec![0.0; 6 * (order + 1)];
-            for i in 0..6 {
-                c1[i * (order + 1)] = y[i];
-            }
+            let mut c1 = zeroth_order(&y, order);
             let mut c2 = c1.clone();
             let mut sc = vec![0.0; sys.scratch_len(order)];
             sys.coefficients_f64_with(F64Kernel::Intrinsics, order, &mut c1, &mut sc);
