@@ -28,7 +28,7 @@ use crate::linalg::{Mat3, Vec3};
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
 use crate::sim::{Accuracy, Sim, SimReal};
-use crate::tolerances::{MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL};
+use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL};
 
 /// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
 /// after `t`, by stroboscopic averaging in f64 (micro-integrator
@@ -41,7 +41,59 @@ pub fn stroboscopic_state(
 ) -> Result<StroboscopicResult<f64>, IntegrationError> {
     let period = std::f64::consts::TAU / model.params.a;
     let n = (t / period).ceil().max(0.0) as u64;
-    advance(model, q0, n, &StroboscopicOptions::new(Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL }, STROBOSCOPIC_MACRO_TOL), limits)
+    let micro = Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL };
+    if n <= MULTISCALE_DIRECT_TURNS {
+        return direct_turns(model, q0, n, micro, limits);
+    }
+    advance(model, q0, n, &StroboscopicOptions::new(micro, STROBOSCOPIC_MACRO_TOL), limits)
+}
+
+/// How a run of [`stroboscopic_state`] reached its time, for the notes of
+/// the measurements: "stroboscopic averaging (M macro steps, K of N field
+/// turns integrated, state error ≤ E)" or "direct integration in f64 (N field
+/// turns)".
+pub fn transient_method(sam: &StroboscopicResult<f64>) -> String {
+    if sam.macro_steps == 0 {
+        format!("direct integration in f64 ({} field turns)", sam.periods)
+    } else {
+        format!(
+            "stroboscopic averaging ({} macro steps, {} of {} field turns integrated, state error ≤ {:.1e})",
+            sam.macro_steps, sam.micro_periods, sam.periods, sam.error_estimate
+        )
+    }
+}
+
+/// Q at t = NT from Q(0) = q0 by direct integration of (sysQ) with the
+/// micro-integrator of the averaging, `micro`: what [`stroboscopic_state`]
+/// does for N ≤ [`MULTISCALE_DIRECT_TURNS`]. The result says so by
+/// `macro_steps` = 0 and `micro_periods` = N; its error estimate is NaN
+/// (the integrator's local tolerance is `micro`'s).
+fn direct_turns(
+    model: &Model<f64>,
+    q0: &Mat3<f64>,
+    n: u64,
+    micro: Accuracy,
+    limits: &Limits,
+) -> Result<StroboscopicResult<f64>, IntegrationError> {
+    let form = QColumns(model.clone());
+    let t_end = std::f64::consts::TAU / model.params.a * n as f64;
+    let y0 = form.state(&0.0, q0);
+    let mut st = f64::stepper(&form, 0.0, &y0, micro)?;
+    if n > 0 {
+        crate::integrate::integrate_to(&mut *st, &t_end, limits, |_| std::ops::ControlFlow::Continue(()))?;
+    }
+    let q = form.rotation(st.t(), st.y());
+    Ok(StroboscopicResult {
+        q,
+        t: *st.t(),
+        periods: n,
+        macro_steps: 0,
+        rejected: 0,
+        field_evaluations: 0,
+        micro_periods: n,
+        error_estimate: f64::NAN,
+        stencil_error: f64::NAN,
+    })
 }
 
 /// The start of Newton's method at large a: Q from Q(0) = `q0` at the first
@@ -55,9 +107,50 @@ fn averaged_start<R: SimReal>(
     t_tr: f64,
 ) -> Result<(Mat3<R>, StroboscopicResult<f64>), ClaimError> {
     let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(model.params.a.to_f64(), model.params.psi.to_f64())?);
-    let sam = stroboscopic_state(&m64, q0, t_tr, &sim.limits)?;
+    let key = AveragedKey::new(&m64, q0, t_tr, &sim.limits);
+    let sam = match AVERAGED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, r)| r.clone())) {
+        Some(r) => r,
+        None => {
+            let r = stroboscopic_state(&m64, q0, t_tr, &sim.limits)?;
+            if let Ok(mut c) = AVERAGED.lock() {
+                if c.len() == AVERAGED_KEPT {
+                    c.remove(0);
+                }
+                c.push((key, r.clone()));
+            }
+            r
+        }
+    };
     Ok((orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec())), sam))
 }
+
+/// The inputs of one f64 averaging run of [`averaged_start`], bit for bit:
+/// P, a, ψ, Q(0), the end time and the step limit.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct AveragedKey([u64; 22]);
+
+impl AveragedKey {
+    fn new(m: &Model<f64>, q0: &Mat3<f64>, t_tr: f64, limits: &Limits) -> Self {
+        let mut k = [0u64; 22];
+        for (i, x) in m.p.0.iter().flatten().chain(q0.0.iter().flatten()).enumerate() {
+            k[i] = x.to_bits();
+        }
+        k[18] = m.params.a.to_bits();
+        k[19] = m.params.psi.to_bits();
+        k[20] = t_tr.to_bits();
+        k[21] = limits.max_steps as u64;
+        AveragedKey(k)
+    }
+}
+
+/// How many averaging runs [`AVERAGED`] keeps (the newest).
+const AVERAGED_KEPT: usize = 32;
+
+/// The f64 averaging runs of [`averaged_start`] already made in this
+/// process. The run depends only on its f64 inputs ([`AveragedKey`]), so the
+/// rungs of one point (128 and 192 bits, [`crate::claims::high_a::ORBIT_NEWTON_RUNGS`])
+/// share it: only Newton's method and the orbit run at each precision.
+static AVERAGED: std::sync::Mutex<Vec<(AveragedKey, StroboscopicResult<f64>)>> = std::sync::Mutex::new(Vec::new());
 
 /// A point of the periodic orbit at large a, at a cost independent of a:
 /// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging

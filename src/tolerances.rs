@@ -440,6 +440,20 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 /// (0.3 s at a = 20).
 pub const MULTISCALE_A_MIN: f64 = 100.0;
 
+/// Up to this many field turns, [`crate::multiscale::stroboscopic_state`]
+/// integrates the transient directly (Taylor in f64 at
+/// [`STROBOSCOPIC_MICRO_TOL`], the averaging's micro-integrator) instead of
+/// averaging it: each macro step of the averaging integrates 36 field turns
+/// (six evaluations of a stencil of six turns), and its steps follow the
+/// relaxation, so it integrated more turns than the transient spans below
+/// about 10⁴ of them. Measured on random swimmer (seed 7, job 0), the
+/// transient of `high-a/alignment` at a = 120, 240, 480: 20 244, 22 692 and
+/// 25 716 turns averaged for 2 175, 4 350 and 8 701 spanned; of
+/// `high-a/mismatch` at a = 120, 240: 5 952 and 4 404 for 3 151 and 6 302.
+/// Either start only seeds Newton's method on the orbit, which converges to
+/// the same orbit.
+pub const MULTISCALE_DIRECT_TURNS: u64 = 10_000;
+
 /// Below this Mason number every f64 integration of the motion (the f64
 /// rungs of the claims' studies, `magswim period` in f64) runs Radau IIA
 /// instead of the explicit DOP853 and Taylor methods: the problem is stiff

@@ -169,20 +169,18 @@ fn a_guiding_system_without_g2_leaves_the_full_system() {
 /// claimed guiding system, by re-running its quick study with g⁽²⁾ planted
 /// 1 % off either way: the distance then stops shrinking like 1/a (the
 /// wrong drift turns the frame by 1 % of O(1) over the horizon, whatever a),
-/// and the study does not confirm it (its local exponent falls to 0.66);
-/// the printed g⁽²⁾ is confirmed.
+/// and the study refutes it (its local exponent falls to about 0.4 once the
+/// study extends to a = 160 and 320, where Taylor in f64 resolves the
+/// distance); the printed g⁽²⁾ is confirmed.
 #[test]
-#[ignore = "re-runs the guiding-system study three times, extending to a = 80 and 160 (~20 min on 2 cores): cargo test --test high_a -- --ignored a_one_percent"]
-fn a_one_percent_error_in_g2_is_not_confirmed_by_the_quick_study() {
+#[ignore = "re-runs the guiding-system study three times, extending to a = 320 (~5 min on 2 cores): cargo test --test high_a -- --ignored a_one_percent"]
+fn a_one_percent_error_in_g2_is_refuted_by_the_quick_study() {
     let sw = Swimmer::paper_helix();
     for factor in [1.0, 1.01, 0.99] {
         let c = high_a::guiding_system_with_g2_factor(factor);
         let r = study(c.as_ref(), &sw, true).unwrap();
-        if factor == 1.0 {
-            assert_eq!(r.verdict, Verdict::Confirmed, "g⁽²⁾ × {factor}: {}", r.reason);
-        } else {
-            assert_ne!(r.verdict, Verdict::Confirmed, "g⁽²⁾ × {factor}: {}", r.reason);
-        }
+        let expected = if factor == 1.0 { Verdict::Confirmed } else { Verdict::Refuted };
+        assert_eq!(r.verdict, expected, "g⁽²⁾ × {factor}: {}", r.reason);
     }
 }
 

@@ -62,8 +62,13 @@ impl Measure for DriftRate {
             // a-independent cost: the transient by stroboscopic averaging, the orbit by Newton
             let (o, sam) = crate::multiscale::drift_rate_multiscale(sim, &model, ORBIT_FIT_PERIODS)?;
             return Ok(Comparison::scalar(pred, o.slope.clone()).with_own_error(o.slope_stderr).with_note(format!(
-                "transient to t = {:.1} by stroboscopic averaging ({} macro steps, {} field turns integrated of {}, state error ≤ {:.1e}); periodic orbit by Newton on the return map ({} steps, residual {:.1e}); {} section crossings; slope ± {:.1e} (fit)",
-                sam.t, sam.macro_steps, sam.micro_periods, sam.periods, sam.error_estimate, o.iterations, o.residual, o.crossings, o.slope_stderr
+                "transient to t = {:.1} by {}; periodic orbit by Newton on the return map ({} steps, residual {:.1e}); {} section crossings; slope ± {:.1e} (fit)",
+                sam.t,
+                crate::multiscale::transient_method(&sam),
+                o.iterations,
+                o.residual,
+                o.crossings,
+                o.slope_stderr
             )));
         }
         if let crate::sim::Accuracy::Mpfr { .. } = sim.acc {

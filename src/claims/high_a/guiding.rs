@@ -11,6 +11,17 @@ use super::*;
 /// swimmers unresolved).
 pub(super) const GUIDE_TOLS: [f64; 2] = [1e-13, 1e-12];
 
+/// The rungs of `high-a/guiding-system`: DOP853 10⁻¹², then Taylor f64
+/// 10⁻¹⁵. The full system runs for O(a²/(σ₁σ₂)) field turns; the change
+/// between DOP853 10⁻⁹ and 10⁻¹² (the error estimate of the 10⁻¹² run when
+/// the ladder started at 10⁻⁹ and stopped there) is the 10⁻⁹ run's
+/// accumulated error: 1.3·10⁻³ against a distance of 5.8·10⁻⁴ at a = 960
+/// on random swimmer (seed 7, job 0), and 2.8·10⁻⁵ against 2.1·10⁻³ at a = 16
+/// on `triaxial-ellipsoid` (σ₁σ₂ = 0.0023), where the points stayed
+/// unresolved. The 10⁻¹² run agrees with Taylor to 2.8·10⁻¹³ at a = 480
+/// on the former and 6.4·10⁻⁸ at a = 32 on the latter.
+pub(super) const GUIDE_RUNGS: Rungs = Rungs::new(Rung::Dop853Fine, Rung::TaylorF64);
+
 /// Field turns around each of the largest sampled distances that are
 /// sampled again, [`GUIDE_REFINED_SAMPLES_PER_TURN`] times per turn, from the
 /// states at the sample before: the distance oscillates at the field's
@@ -50,7 +61,7 @@ pub fn guiding_system_with_g2_factor(g2_factor: f64) -> Box<dyn Claim> {
         Regime::LargeA,
         Param::InvA,
         Design::study(|sw, quick| study_grid(sw, quick, GUIDE_PSI)),
-        Rungs::new(Rung::Dop853Coarse, Rung::Dop853Fine),
+        GUIDE_RUNGS,
         GuidingSystem { g2_factor },
     )
     // the measurement integrates the claimed guiding system

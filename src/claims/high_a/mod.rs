@@ -252,11 +252,9 @@ fn orbit_field_period<R: SimReal>(
     let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, claim)?;
     let samples = one_field_period(sim, model, &q, &t0, &sim.num(t_tr).max_of(t0.clone()), n)?;
     let note = format!(
-        "transient to t = {:.1} by stroboscopic averaging ({} macro steps, {} of {} field turns integrated), then the orbit by Newton's method",
+        "transient to t = {:.1} by {}, then the orbit by Newton's method",
         t0.to_f64(),
-        sam.macro_steps,
-        sam.micro_periods,
-        sam.periods
+        crate::multiscale::transient_method(&sam)
     );
     Ok((samples, note))
 }
