@@ -192,6 +192,33 @@ pub const REGIME_FACTOR: f64 = 0.3;
 /// by O(a/σ₂), and the period diverges at it.
 pub const BOUNDARY_MARGIN: f64 = 0.1;
 
+/// The classifications of section 3 (`low-a/regime-boundary`,
+/// `low-a/equilibrium-interval-iota`) hold at a point whose distance in ψ
+/// from every boundary is at least [`BOUNDARY_NEAR`] and this factor times
+/// a/σ₂: at finite a the boundary where the stable relative equilibrium
+/// appears moves by O(a). Measured (the stable equilibria counted by
+/// `fixed_points::all_equilibria` across π/2 ± ι, bisected), the shift is
+/// at most 0.32·a/σ₂ on the five shipped swimmers, random swimmer (seed 7,
+/// job 0), (seed 2026, job 41) and (seed 99, jobs 1–6) at a/σ₂ = 0.005:
+/// 0.31 on (seed 99, job 4), 0.27 on `generic-body`, 6·10⁻⁵ on the paper's
+/// helix, whose ζ = π makes the first order vanish (the shift there is
+/// O(a²)).
+pub const BOUNDARY_SHIFT_FACTOR: f64 = 2.0;
+
+/// The smallest distance in ψ from a boundary of section 3 at which the
+/// classifications are judged (there the period or the relaxation time,
+/// ∝ 1/(a√δ), is still affordable); their studies classify at this distance
+/// either side of π/2 ± ι, at a = [`BOUNDARY_NEAR_A_PER_SIGMA`]·σ₂, so that
+/// a boundary misplaced by 10⁻³ is refuted.
+pub const BOUNDARY_NEAR: f64 = 1e-3;
+
+/// a/σ₂ of the classification points [`BOUNDARY_NEAR`] from π/2 ± ι: the
+/// boundary's O(a) shift there is below 0.32·3·10⁻⁴ ≈ 10⁻⁴, a tenth of the
+/// distance (see [`BOUNDARY_SHIFT_FACTOR`]). Classified in at most 0.16 s
+/// per point (random swimmer (seed 99, job 4), by Radau IIA below
+/// [`STIFF_A_MAX`]; 0.4 s at a/σ₂ = 10⁻⁴).
+pub const BOUNDARY_NEAR_A_PER_SIGMA: f64 = 3e-4;
+
 /// The long-time classifier calls a state a relative equilibrium when
 /// |dQ/dt| < this × a after its relaxation time (the residual rotation of a
 /// relative equilibrium is exactly 0; this leaves 10⁻⁶ for the tail of the

@@ -40,6 +40,23 @@ fn regime_boundary_is_pi_over_two_plus_minus_iota() {
     assert_verdict("low-a/regime-boundary", Verdict::Confirmed);
 }
 
+/// The quick study classifies 10⁻³ either side of π/2 ± ι (at a = 3·10⁻⁴ σ₂,
+/// where the boundary's O(a) shift is about 10⁻⁴ at most): a boundary
+/// misplaced by 2·10⁻³ either way is refuted, on the paper's helix (whose
+/// shift is O(a²)) and on `generic-body` (O(a), 0.27 a/σ₂).
+#[test]
+fn a_boundary_misplaced_by_two_thousandths_is_refuted() {
+    use magswim::claims::low_a::RegimeBoundary;
+    for sw in [Swimmer::paper_helix(), magswim::swimmer::file::shipped("generic-body").unwrap()] {
+        for shift in [0.0, 2e-3, -2e-3] {
+            let c = RegimeBoundary { closing_sentence: false, iota_shift: shift }.row();
+            let r = study(c.as_ref(), &sw, true).unwrap();
+            let expected = if shift == 0.0 { Verdict::Confirmed } else { Verdict::Refuted };
+            assert_eq!(r.verdict, expected, "ι {shift:+e} on {}: {}", sw.name, r.reason);
+        }
+    }
+}
+
 /// The closing sentence of section 3 puts the boundary at ι and π − ι: the
 /// classification at ψ = π/4 (between π/2 − ι = 0.443 and ι = 1.128 for the
 /// paper helix) finds an equilibrium where it predicts a periodic orbit.

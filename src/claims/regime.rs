@@ -7,7 +7,7 @@ use std::fmt;
 
 use super::Point;
 use crate::swimmer::Swimmer;
-use crate::tolerances::{BOUNDARY_MARGIN, HIGH_A_MIN_COS_PSI, REGIME_FACTOR};
+use crate::tolerances::{BOUNDARY_MARGIN, BOUNDARY_SHIFT_FACTOR, HIGH_A_MIN_COS_PSI, REGIME_FACTOR};
 
 /// Why a point lies outside a claim's regime. The text of each (its
 /// `Display`) says what the regime is.
@@ -75,6 +75,8 @@ pub enum OutOfRegime {
     NearBoundary {
         /// The cone angle.
         psi: f64,
+        /// The distance required at this a.
+        margin: f64,
     },
     /// ψ is inside the interval a bound of section 6 excludes.
     InsideExcluded {
@@ -138,9 +140,10 @@ impl fmt::Display for OutOfRegime {
                 f,
                 "ψ = {psi} is not {BOUNDARY_MARGIN} inside (π/2 − ι, π/2 + ι) = ({lo:.4}, {hi:.4}) where the relative equilibria are"
             ),
-            OutOfRegime::NearBoundary { psi } => {
-                write!(f, "ψ = {psi} is within {BOUNDARY_MARGIN} of a boundary (π/2 ± ι or ι, π − ι)")
-            }
+            OutOfRegime::NearBoundary { psi, margin } => write!(
+                f,
+                "ψ = {psi} is within {margin:.2e} of a boundary (π/2 ± ι or ι, π − ι): at least 10⁻³ and {BOUNDARY_SHIFT_FACTOR}·a/σ₂, the boundary moving by O(a) at finite a; take a smaller a or a ψ farther away"
+            ),
             OutOfRegime::InsideExcluded { lo, hi } => write!(f, "ψ must lie outside [{lo:.4}, {hi:.4}]"),
             OutOfRegime::PolesOnAxis => write!(f, "inside [π/2 − ι, π/2 + ι] the integrand has poles on the real axis"),
             OutOfRegime::NarrowBand { iota } => write!(

@@ -37,7 +37,7 @@ use crate::paper::numerics::PAPER_BOUNDS;
 use crate::real::Real;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::{Derived, Swimmer};
-use crate::tolerances::{BOUNDARY_MARGIN, INFINITE_PERIOD_A_PER_DELTA, MIN_IOTA_INFINITE_PERIOD};
+use crate::tolerances::{BOUNDARY_NEAR, BOUNDARY_NEAR_A_PER_SIGMA, BOUNDARY_SHIFT_FACTOR, INFINITE_PERIOD_A_PER_DELTA, MIN_IOTA_INFINITE_PERIOD};
 
 mod inner;
 pub use inner::*;
@@ -52,8 +52,8 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         low_a_row(&INNER_INFO, InnerAlignment),
         low_a_row(&PB1_INFO, Pb1),
         low_a_row(&LAMBDA_INFO, LambdaOde),
-        RegimeBoundary { closing_sentence: false }.row(),
-        RegimeBoundary { closing_sentence: true }.row(),
+        RegimeBoundary { closing_sentence: false, iota_shift: 0.0 }.row(),
+        RegimeBoundary { closing_sentence: true, iota_shift: 0.0 }.row(),
         Equilibrium.row(),
         low_a_row(&PERIOD_INFO, Period),
         PeriodIntegral { corrected: false }.row(),

@@ -8,11 +8,17 @@ use crate::claims::{Labels, Observed};
 /// `closing_sentence`, the claim `low-a/equilibrium-interval-iota` of the
 /// section's last sentence: "stable equilibria for ψ ∈ \[ι, π − ι\] and
 /// periodic orbit when ψ ∉ \[ι, π − ι\]". Classified at a = 0.05 σ₂ on ψ
-/// points at least [`BOUNDARY_MARGIN`] from both boundaries, including
-/// ψ = π/4 and 3π/4, where the two statements always disagree (ι ≠ π/4).
+/// points 0.15 from the boundaries, including ψ = π/4 and 3π/4, where the
+/// two statements always disagree (ι ≠ π/4); and 10⁻³ either side of
+/// π/2 ± ι at a = 3·10⁻⁴ σ₂ ([`BOUNDARY_NEAR`], [`BOUNDARY_NEAR_A_PER_SIGMA`]),
+/// where the boundary's O(a) shift is a tenth of that: a boundary misplaced
+/// by 10⁻³ is refuted.
 pub struct RegimeBoundary {
     /// Encode the closing sentence's interval \[ι, π − ι\] instead.
     pub closing_sentence: bool,
+    /// Added to ι in the predicted interval: 0 as printed; another value
+    /// plants a misplaced boundary (the test of the near-boundary points).
+    pub iota_shift: f64,
 }
 
 pub(super) static RB_INFO: ClaimInfo = ClaimInfo {
@@ -35,6 +41,7 @@ pub(super) static RB2_INFO: ClaimInfo = ClaimInfo {
 
 impl RegimeBoundary {
     fn predicted(&self, iota: f64, psi: f64) -> &'static str {
+        let iota = iota + self.iota_shift;
         let inside = if self.closing_sentence {
             psi >= iota && psi <= PI - iota
         } else {
@@ -68,20 +75,24 @@ impl Measure for RegimeBoundary {
     }
 }
 
-/// Small a, away from the boundaries π/2 ∓ ι, ι and π − ι by
-/// [`BOUNDARY_MARGIN`].
+/// Small a, away from the boundaries π/2 ∓ ι, ι and π − ι by at least
+/// [`BOUNDARY_NEAR`] and [`BOUNDARY_SHIFT_FACTOR`]·a/σ₂ (the boundary's
+/// O(a) shift at finite a).
 fn away_from_boundaries(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
     small_a(sw, pt)?;
     let iota = sw.d.iota;
-    let near = |b: f64| (pt.psi - b).abs() < BOUNDARY_MARGIN;
+    let margin = BOUNDARY_NEAR.max(BOUNDARY_SHIFT_FACTOR * pt.a / sw.d.sigma2);
+    let near = |b: f64| (pt.psi - b).abs() < margin;
     if near(FRAC_PI_2 - iota) || near(FRAC_PI_2 + iota) || near(iota) || near(PI - iota) {
-        return Err(OutOfRegime::NearBoundary { psi: pt.psi });
+        return Err(OutOfRegime::NearBoundary { psi: pt.psi, margin });
     }
     Ok(())
 }
 
 /// ψ = π/4, 3π/4 and 0.15 either side of π/2 ∓ ι and π/2 (quick: π/4, 3π/4,
-/// π/2 − ι − 0.15 and π/2) at a = 0.05 σ₂, those in the regime.
+/// π/2 − ι − 0.15 and π/2) at a = 0.05 σ₂; and, quick and full,
+/// [`BOUNDARY_NEAR`] either side of π/2 ∓ ι at a = [`BOUNDARY_NEAR_A_PER_SIGMA`]·σ₂
+/// (at most 0.9 [`crate::tolerances::STIFF_A_MAX`]); those in the regime.
 fn regime_boundary_points(sw: &Swimmer, quick: bool) -> Vec<Point> {
     let a = 0.05 * sw.d.sigma2;
     let iota = sw.d.iota;
@@ -92,9 +103,17 @@ fn regime_boundary_points(sw: &Swimmer, quick: bool) -> Vec<Point> {
         psis.extend([FRAC_PI_2 - iota - 0.15, FRAC_PI_2]);
     }
     psis.sort_by(f64::total_cmp);
+    // below STIFF_A_MAX the f64 rungs are Radau IIA, whose steps follow the
+    // slow passage past the boundary: 0.15 s a point where DOP853 takes
+    // 0.5–1 s (random swimmers with σ₂ ≈ 0.46)
+    let a_near = (BOUNDARY_NEAR_A_PER_SIGMA * sw.d.sigma2).min(0.9 * crate::tolerances::STIFF_A_MAX);
+    // 1.001: the decimal ψ of a point must not round inside the margin
+    let d = 1.001 * BOUNDARY_NEAR;
+    let near = [FRAC_PI_2 - iota - d, FRAC_PI_2 - iota + d, FRAC_PI_2 + iota - d, FRAC_PI_2 + iota + d];
     psis.into_iter()
-        .filter(|&p| p > 0.02 && p < PI - 0.02)
         .map(|p| Point::new(a, p))
+        .chain(near.into_iter().map(|p| Point::new(a_near, p)))
+        .filter(|q| q.psi > 0.02 && q.psi < PI - 0.02)
         .filter(|q| away_from_boundaries(sw, q).is_ok())
         .collect()
 }
