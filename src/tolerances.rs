@@ -478,7 +478,8 @@ pub const MULTISCALE_A_MIN: f64 = 100.0;
 /// 25 716 turns averaged for 2 175, 4 350 and 8 701 spanned; of
 /// `high-a/mismatch` at a = 120, 240: 5 952 and 4 404 for 3 151 and 6 302.
 /// Either start only seeds Newton's method on the orbit, which converges to
-/// the same orbit.
+/// the same orbit (`tests/multiscale.rs`, `short_transients_are_integrated_directly`:
+/// the two states agree within the averaging's error estimate).
 pub const MULTISCALE_DIRECT_TURNS: u64 = 10_000;
 
 /// Below this Mason number every f64 integration of the motion (the f64

@@ -56,6 +56,40 @@ fn stroboscopic_averaging_agrees_with_direct_integration() {
     }
 }
 
+/// Up to `MULTISCALE_DIRECT_TURNS` field turns `stroboscopic_state`
+/// integrates directly (no macro step), beyond it it averages; at a = 120
+/// (2 865 turns to t = 150, the paper helix, from Q(0) = I as
+/// `high-a/alignment` starts) the direct state agrees with the averaged one
+/// within the averaging's error estimate, and the averaging integrated more
+/// turns than the interval spans (which is why the short transients are
+/// integrated directly). Planted: the state one field turn later is told
+/// apart.
+#[test]
+fn short_transients_are_integrated_directly() {
+    use magswim::multiscale::stroboscopic_state;
+    use magswim::tolerances::MULTISCALE_DIRECT_TURNS;
+    let sw = Swimmer::paper_helix();
+    let a = 120.0;
+    let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
+    let q0 = Mat3::<f64>::identity(53);
+    let t = 150.0;
+    let n = (t * a / std::f64::consts::TAU).ceil() as u64;
+    assert!(n <= MULTISCALE_DIRECT_TURNS);
+    let s = stroboscopic_state(&model, &q0, t, &Limits::default()).unwrap();
+    assert_eq!((s.macro_steps, s.periods, s.micro_periods), (0, n, n));
+    let avg = advance(&model, &q0, n, &StroboscopicOptions::new(Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL }, STROBOSCOPIC_MACRO_TOL), &Limits::default()).unwrap();
+    let diff = max_diff(&s.q, &avg.q);
+    println!("a = {a}: N = {n}, averaging {} macro steps, {} micro turns; |direct − averaged| = {diff:.2e}, estimate {:.2e}", avg.macro_steps, avg.micro_periods, avg.error_estimate);
+    assert!(diff <= avg.error_estimate.max(1e-12), "{diff:e} above {:e}", avg.error_estimate);
+    assert!(avg.micro_periods > n, "averaging {} turns for {n}", avg.micro_periods);
+    let later = stroboscopic_state(&model, &q0, (n + 1) as f64 * std::f64::consts::TAU / a, &Limits::default()).unwrap();
+    assert_eq!(later.periods, n + 1);
+    assert!(max_diff(&later.q, &s.q) > 10.0 * avg.error_estimate.max(1e-12), "{:e}", max_diff(&later.q, &s.q));
+    // beyond the threshold it averages
+    let far = stroboscopic_state(&model, &q0, (MULTISCALE_DIRECT_TURNS + 1) as f64 * std::f64::consts::TAU / a, &Limits::default()).unwrap();
+    assert!(far.macro_steps > 0);
+}
+
 /// The cost of averaging does not grow with a: the micro turns integrated at
 /// a = 10⁴ are within a factor 3 of those at a = 100 (for 100× more field
 /// turns).
