@@ -235,11 +235,13 @@ pub fn render_power(r: &VerifyReport) -> String {
         let zero = c.points.iter().all(|q| q.predicted.iter().all(|v| *v == 0.0));
         let kind = match p.kind {
             PowerKind::Rejudged => "re-judged",
-            PowerKind::FormulaDependent => "formula-dependent (re-judged; the measurement uses the formula)",
+            PowerKind::FormulaDependent if p.rerun.is_empty() => "formula-dependent (re-judged; the measurement uses the formula: re-run with --rerun-power)",
+            PowerKind::FormulaDependent => "formula-dependent (re-judged, and re-run with the formula changed below)",
         };
         if let Some(d) = p.smallest_exponent_shift_detected.or(if matches!(c.kind, crate::claims::ClaimKind::Exponent { .. }) { Some(f64::NAN) } else { None }) {
             let shift = if d.is_nan() { "none ≤ 0.3".to_string() } else { format!("exponent ±{d}") };
             let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}  {kind}", c.claim, c.verdict.name(), shift, "—");
+            render_rerun(&mut s, p);
             continue;
         }
         let rel = rel_text(p.smallest_relative_detected, zero);
@@ -251,8 +253,29 @@ pub fn render_power(r: &VerifyReport) -> String {
                 let _ = writeln!(s, "{:<w$} {:<14} {:>22} {:>20}", format!("  term {}", t.name), "", rel, flip);
             }
         }
+        render_rerun(&mut s, p);
     }
     s
+}
+
+/// The re-runs of a study with a use of its formula changed
+/// (`claims::rerun`), one line each.
+fn render_rerun(s: &mut String, p: &crate::claims::power::Power) {
+    use crate::claims::power::UseRole;
+    for r in &p.rerun {
+        let change = if r.factor == -1.0 { "sign flipped".to_string() } else { format!("× {}", r.factor) };
+        let need = match r.role {
+            UseRole::Formula => "must be refuted",
+            UseRole::Weight => "must not move",
+        };
+        let _ = writeln!(
+            s,
+            "  re-run (quick grid), {} {change}: {} ({need}: {})",
+            r.term,
+            r.verdict.name(),
+            if r.as_required { "as required" } else { "NOT as required" }
+        );
+    }
 }
 
 /// Markdown.

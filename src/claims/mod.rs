@@ -30,6 +30,7 @@ pub mod numerics;
 pub mod point_reason;
 pub mod power;
 pub mod results;
+pub mod rerun;
 pub mod verdict;
 pub mod regime;
 pub mod table;
@@ -390,6 +391,34 @@ pub trait Measure: Sync + Send {
     /// Prediction and measurement at `pt`, with `sim` at the accuracy chosen
     /// by the engine.
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError>;
+    /// The formulas (or terms of one) the measurement itself uses: it
+    /// integrates, subtracts, starts from or weights by them. Empty by
+    /// default: the measurement does not depend on the formula under test.
+    fn formula_uses(&self) -> &'static [FormulaUse] {
+        &[]
+    }
+    /// The same measurement with the use `name` multiplied by `factor`
+    /// everywhere the claim uses it (prediction and measurement); `None`
+    /// for a use it does not have.
+    fn planted(&self, name: &str, factor: f64) -> Option<Self>
+    where
+        Self: Sized,
+    {
+        let _ = (name, factor);
+        None
+    }
+}
+
+/// A formula, or a term of one, that a measurement uses
+/// ([`Measure::formula_uses`]): re-judging fixed measurements cannot see an
+/// error there, so the power of the study against it is measured by
+/// re-running the study with the use changed ([`rerun::rerun_power`]).
+#[derive(Clone, Copy, Debug)]
+pub struct FormulaUse {
+    /// Its name, as [`Measure::planted`] takes it.
+    pub name: &'static str,
+    /// What a re-run with it changed must give.
+    pub role: power::UseRole,
 }
 
 /// Object-safe measurement at an accuracy.
@@ -446,5 +475,15 @@ pub trait Claim: Measured {
     /// claim whose measurement uses the formula under test says otherwise.
     fn power_kind(&self) -> power::PowerKind {
         power::PowerKind::Rejudged
+    }
+    /// The formulas its measurement uses ([`Measure::formula_uses`]).
+    fn formula_uses(&self) -> &'static [FormulaUse] {
+        &[]
+    }
+    /// The claim with the use `name` of its formula multiplied by `factor`
+    /// ([`Measure::planted`]): a wrong claim, for the re-run power.
+    fn planted(&self, name: &str, factor: f64) -> Option<Box<dyn Claim>> {
+        let _ = (name, factor);
+        None
     }
 }

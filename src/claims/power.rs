@@ -46,11 +46,14 @@
 //! starts from the printed formula), the claim says so
 //! ([`super::Claim::power_kind`]) and the power is marked
 //! [`PowerKind::FormulaDependent`]: a wrong formula would also move the
-//! measurement, which re-judging does not see.
+//! measurement, which re-judging does not see. Such a claim names what its
+//! measurement uses ([`super::Claim::formula_uses`]), and its power against
+//! an error there is measured by re-running the study with the use changed
+//! ([`super::rerun`], `verify --rerun-power`).
 
 use super::ClaimKind;
 use super::results::{ClaimResult, PointResult, Verdict};
-pub use super::results::{Power, PowerKind, TermPower};
+pub use super::results::{Power, PowerKind, RerunPower, TermPower, UseRole};
 use super::verdict::combine;
 use crate::tolerances::INTEGRATION_MARGIN;
 
@@ -182,6 +185,7 @@ fn exponent_power(r: &ClaimResult) -> Option<Power> {
         smallest_exponent_shift_detected: shift,
         kind: PowerKind::Rejudged,
         unperturbed,
+        rerun: Vec::new(),
     })
 }
 
@@ -256,5 +260,6 @@ pub fn power(r: &ClaimResult) -> Option<Power> {
         smallest_exponent_shift_detected: None,
         kind: PowerKind::Rejudged,
         unperturbed,
+        rerun: Vec::new(),
     })
 }

@@ -243,6 +243,44 @@ pub struct Power {
     pub kind: PowerKind,
     /// The verdict of the unperturbed re-judgement (must equal the study's).
     pub unperturbed: Verdict,
+    /// For a claim whose measurement uses the formula: the studies re-run
+    /// with each such use changed (`verify --rerun-power`; empty otherwise).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub rerun: Vec<RerunPower>,
+}
+
+/// How a measurement uses a formula ([`super::FormulaUse`]), and so what a
+/// re-run with that use changed must give.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum UseRole {
+    /// The measurement integrates, subtracts or starts from a formula the
+    /// claim states: the claim changed there is a wrong claim, and its
+    /// re-run study must refute it.
+    #[serde(rename = "formula")]
+    Formula,
+    /// The measurement weights its blocks by a printed quantity: the
+    /// verdict must not depend on the weight.
+    #[serde(rename = "weight")]
+    Weight,
+}
+
+/// One re-run of a study with a use of the formula changed
+/// ([`super::Claim::planted`]).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct RerunPower {
+    /// The use of the formula changed.
+    pub term: String,
+    /// What the change must give.
+    pub role: UseRole,
+    /// The factor the term was multiplied by (−1: its sign flipped).
+    pub factor: f64,
+    /// The verdict of the re-run study (quick grid).
+    pub verdict: Verdict,
+    /// `Formula`: the re-run is refuted; `Weight`: its verdict is the
+    /// unchanged study's.
+    pub as_required: bool,
+    /// Wall time of the re-run, seconds.
+    pub seconds: f64,
 }
 
 impl Power {

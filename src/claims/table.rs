@@ -141,7 +141,7 @@ impl<M: Measure> Measure for Row<M> {
     }
 }
 
-impl<M: Measure> Claim for Row<M> {
+impl<M: Measure + 'static> Claim for Row<M> {
     fn info(&self) -> &ClaimInfo {
         self.info
     }
@@ -165,6 +165,14 @@ impl<M: Measure> Claim for Row<M> {
     }
     fn power_kind(&self) -> super::power::PowerKind {
         self.power_kind
+    }
+    fn formula_uses(&self) -> &'static [super::FormulaUse] {
+        self.measure.formula_uses()
+    }
+    fn planted(&self, name: &str, factor: f64) -> Option<Box<dyn Claim>> {
+        let measure = self.measure.planted(name, factor)?;
+        let Row { info, regime, param, design, rungs, rungs_from, power_kind, .. } = *self;
+        Some(Box::new(Row { info, regime, param, design, rungs, rungs_from, power_kind, measure }))
     }
     fn rungs_at(&self, pt: &Point, rungs: Rungs) -> Rungs {
         match self.rungs_from {

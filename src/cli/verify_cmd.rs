@@ -35,6 +35,14 @@ pub struct VerifyArgs {
     /// same measurements refute (JSON always carries it as `power`).
     #[arg(long)]
     pub power: bool,
+    /// For the claims whose measurement uses the formula (integrates,
+    /// subtracts, starts from or weights by it): re-run the quick study with
+    /// each such use changed by ±1 % and, for a formula, its sign flipped; a
+    /// changed formula must be refuted and a changed weight must leave the
+    /// verdict (JSON `power.rerun`; printed with `--power`). Minutes on the
+    /// guiding system.
+    #[arg(long)]
+    pub rerun_power: bool,
     /// Certify the verdicts: the period claims proved at cheap deciding
     /// points (a validated integration, `prove-orbit`, in f64 balls on the
     /// model enclosed from the file's decimals; the bound of section 6
@@ -51,7 +59,7 @@ pub struct VerifyArgs {
 /// Runs `verify`.
 pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
     args.budget.install()?;
-    let VerifyArgs { swimmer, format, quick, strict, only, power, certify, .. } = args;
+    let VerifyArgs { swimmer, format, quick, strict, only, power, rerun_power, certify, .. } = args;
     let sw = swimmer.load()?;
     let claims = super::args::select_claims(only.as_deref())?;
     // the bar weighs each claim by its expected cost and names the claims
@@ -63,6 +71,11 @@ pub fn run(args: VerifyArgs) -> anyhow::Result<i32> {
         report::Progress::Finished(id) => pb.finish(id),
     })?;
     pb.finish_and_clear();
+    if rerun_power {
+        let pb = super::progress::spinner("re-running the studies whose measurement uses the formula".to_string());
+        magswim::claims::rerun::attach_rerun_power(&sw, &claims, &mut rep.claims, quick)?;
+        pb.finish_and_clear();
+    }
     let mut certify_seconds = None;
     if certify {
         let pb = super::progress::spinner("certificates".to_string());

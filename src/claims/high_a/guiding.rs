@@ -78,7 +78,16 @@ pub(super) static GUIDE_INFO: ClaimInfo = ClaimInfo {
     corrects: None,
 };
 
+/// The guiding system's second-order drift, which the measurement integrates.
+pub(super) const GUIDE_USES: [FormulaUse; 1] = [FormulaUse { name: "g⁽²⁾", role: UseRole::Formula }];
+
 impl Measure for GuidingSystem {
+    fn formula_uses(&self) -> &'static [FormulaUse] {
+        &GUIDE_USES
+    }
+    fn planted(&self, name: &str, factor: f64) -> Option<Self> {
+        (name == GUIDE_USES[0].name).then_some(GuidingSystem { g2_factor: self.g2_factor * factor })
+    }
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;

@@ -51,7 +51,8 @@ use std::f64::consts::{PI, TAU};
 
 use super::regime::Regime;
 use super::table::{Design, Param, Row};
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, Comparison, ErrorNorm, FormulaUse, Measure, Point};
+use super::power::UseRole;
 use crate::dynamics::{Model, Params, lab_frame};
 use crate::error::ClaimError;
 use crate::integrate::dop853::{Dop853, Dop853Options};

@@ -24,7 +24,8 @@ use std::f64::consts::{FRAC_PI_2, LN_2, PI};
 use super::regime::{OutOfRegime, small_a};
 use super::regime::{Regime, Side};
 use super::table::{Design, Param, Row};
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, Comparison, ErrorNorm, FormulaUse, Measure, Point};
+use super::power::UseRole;
 use crate::classify::classify;
 use crate::dynamics::{Model, q_from_e3_b};
 use crate::fixed_points::{eigenvalues, linearisation, newton};
@@ -54,7 +55,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         low_a_row(&LAMBDA_INFO, LambdaOde),
         RegimeBoundary { closing_sentence: false, iota_shift: 0.0 }.row(),
         RegimeBoundary { closing_sentence: true, iota_shift: 0.0 }.row(),
-        Equilibrium.row(),
+        Equilibrium { arccos_factor: 1.0 }.row(),
         low_a_row(&PERIOD_INFO, Period),
         PeriodIntegral { corrected: false }.row(),
         PeriodIntegral { corrected: true }.row(),

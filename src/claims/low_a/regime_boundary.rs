@@ -135,7 +135,15 @@ impl RegimeBoundary {
 /// stability from the eigenvalues of the linearised flow. Compared:
 /// (λ₋, λ₊, sign max Re μ₋, sign max Re μ₊) against (λ₋, λ₊, −1, +1); a
 /// stability mismatch is an O(1) error, so it cannot hide. Error O(a).
-pub struct Equilibrium;
+pub struct Equilibrium {
+    /// The factor of the arccos term in the λ the study predicts and starts
+    /// Newton's method from: 1 as printed; another value plants an error
+    /// there ([`Measure::planted`]).
+    pub arccos_factor: f64,
+}
+
+/// The arccos term of the predicted λ, which Newton's method starts from.
+const EQ_USES: [FormulaUse; 1] = [FormulaUse { name: "arccos(cos ψ cos ι/(sin ψ sin ι))", role: UseRole::Formula }];
 
 pub(super) static EQ_INFO: ClaimInfo = ClaimInfo {
     id: "low-a/equilibrium",
@@ -147,11 +155,25 @@ pub(super) static EQ_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for Equilibrium {
+    fn formula_uses(&self) -> &'static [FormulaUse] {
+        &EQ_USES
+    }
+    fn planted(&self, name: &str, factor: f64) -> Option<Self> {
+        (name == EQ_USES[0].name).then_some(Equilibrium { arccos_factor: self.arccos_factor * factor })
+    }
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let model = sim.model(pt.a, pt.psi)?;
         let d = &sim.d;
         let pr = &model.params;
         let (lm, lp) = equilibrium_lambdas(d, pr);
+        // ζ + π/2 ∓ f·arccos(…), f = 1 as printed
+        let (lm, lp) = if self.arccos_factor == 1.0 {
+            (lm, lp)
+        } else {
+            let half = lm.like(0.5);
+            let (mid, ac) = ((lm.clone() + &lp) * &half, (lp - &lm) * &half * &lm.like(self.arccos_factor));
+            (mid.clone() - &ac, mid + &ac)
+        };
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         let mut notes = Vec::new();

@@ -255,7 +255,14 @@ impl Measure for FirstOrderEq {
 pub struct SecondOrderEq {
     /// The derived equation.
     pub corrected: bool,
+    /// The factor of the first-order right side the measurement subtracts
+    /// (and the printed prediction's τ̇⁽¹⁾ is read from): 1 as derived;
+    /// another value plants an error there ([`Measure::planted`]).
+    pub first_order_factor: f64,
 }
+
+/// The first-order right side, which the measurement subtracts from ξ.
+const SOE_USES: [FormulaUse; 1] = [FormulaUse { name: "first-order right side", role: UseRole::Formula }];
 
 pub(super) static SOE_INFO: ClaimInfo = ClaimInfo {
     id: "small-psi/second-order-eq",
@@ -276,6 +283,12 @@ pub(super) static SOEC_INFO: ClaimInfo = ClaimInfo {
 };
 
 impl Measure for SecondOrderEq {
+    fn formula_uses(&self) -> &'static [FormulaUse] {
+        &SOE_USES
+    }
+    fn planted(&self, name: &str, factor: f64) -> Option<Self> {
+        (name == SOE_USES[0].name).then_some(SecondOrderEq { corrected: self.corrected, first_order_factor: self.first_order_factor * factor })
+    }
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let d = &sim.d;
         let mut pred = Vec::new();
@@ -294,7 +307,7 @@ impl Measure for SecondOrderEq {
                 let phi = pr.a.clone() * &t + &tau0;
                 let (cos_phi, sin_phi) = (phi.cos(), phi.sin());
                 // first order (corrected): ςτ̇⁽¹⁾β₀ + u̇⁽¹⁾ = −P(u⁽¹⁾×β₀) − P n
-                let xi1 = first_order_rhs(d, &u1, &cos_phi, &sin_phi, &varsigma, true);
+                let xi1 = first_order_rhs(d, &u1, &cos_phi, &sin_phi, &varsigma, true).scale(&e.like(self.first_order_factor));
                 let t1dot = varsigma.clone() * &xi1.dot(&d.beta[0]);
                 let xi2 = if self.corrected {
                     second_order_rhs_corrected(d, &u2, &t1, &cos_phi, &sin_phi, &varsigma)

@@ -59,7 +59,8 @@ use rayon::prelude::*;
 use super::regime::{OutOfRegime, eps_of, small_eps};
 use super::regime::Regime;
 use super::table::{Design, Param, Row};
-use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, ErrorNorm, Measure, Point, Comparison, Term};
+use super::{AsymptoticParam, Claim, ClaimInfo, ClaimKind, Comparison, ErrorNorm, FormulaUse, Measure, Point, Term};
+use super::power::UseRole;
 use crate::dynamics::{Model, Params};
 use crate::error::ClaimError;
 use crate::fit;
@@ -99,9 +100,9 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
         Limits { large_a: true }.row(),
         Limits { large_a: false }.row(),
         // the measurement subtracts the first-order formula
-        eps_row_of(false, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: false }).formula_dependent().boxed(),
+        eps_row_of(false, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: false, first_order_factor: 1.0 }).formula_dependent().boxed(),
         // the measurement subtracts the first-order formula
-        eps_row_of(true, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: true }).formula_dependent().boxed(),
+        eps_row_of(true, (&SOEC_INFO, &SOE_INFO), SecondOrderEq { corrected: true, first_order_factor: 1.0 }).formula_dependent().boxed(),
         orbit_row(OrbitQuantity::MagneticFrame),
         DetIdentity.row(),
         orbit_row(OrbitQuantity::Centre { corrected: false }),

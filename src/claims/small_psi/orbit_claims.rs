@@ -35,7 +35,15 @@ pub enum OrbitQuantity {
 pub struct OrbitClaim {
     /// What it compares.
     pub quantity: OrbitQuantity,
+    /// The factor of the weight of the blocks at ς = +1 (the printed u⁽¹⁾'s
+    /// rms amplitude, for the absolute claims): 1 as defined; another value
+    /// changes the weights unevenly, as an error in u⁽¹⁾ would
+    /// ([`Measure::planted`]).
+    pub weight_factor: f64,
 }
+
+/// The weight of the absolute claims' blocks, the printed u⁽¹⁾'s amplitude.
+const WEIGHT_USES: [FormulaUse; 1] = [FormulaUse { name: "u⁽¹⁾ rms weight of the ς = +1 blocks", role: UseRole::Weight }];
 
 pub(super) static U1_INFO: ClaimInfo = ClaimInfo {
     id: "small-psi/u1",
@@ -321,6 +329,13 @@ pub(super) fn norm<R: Real>(v: &[R]) -> R {
 }
 
 impl Measure for OrbitClaim {
+    fn formula_uses(&self) -> &'static [FormulaUse] {
+        if self.relative() { &[] } else { &WEIGHT_USES }
+    }
+    fn planted(&self, name: &str, factor: f64) -> Option<Self> {
+        (!self.relative() && name == WEIGHT_USES[0].name)
+            .then_some(OrbitClaim { quantity: self.quantity, weight_factor: self.weight_factor * factor })
+    }
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let bl = blocks(pt, self.sweep());
         let orbits: Vec<Arc<Orbit<R>>> =
@@ -339,7 +354,8 @@ impl Measure for OrbitClaim {
             let scale = if self.relative() {
                 norm(&m)
             } else {
-                FirstOrder::new(&sim.d, &o.a, &o.varsigma).map(|f| f.rms()).unwrap_or_else(|| o.a.like(1.0))
+                let w = if o.varsigma.to_f64() > 0.0 { self.weight_factor } else { 1.0 };
+                FirstOrder::new(&sim.d, &o.a, &o.varsigma).map(|f| f.rms() * &o.a.like(w)).unwrap_or_else(|| o.a.like(w))
             };
             let err = {
                 let dv: Vec<R> = p.iter().zip(&m).map(|(x, y)| x.clone() - y).collect();
@@ -434,7 +450,7 @@ const SECOND_DESIGN: Design = Design::with_local(
 /// start by Newton's method after an f64 transient
 /// ([`crate::measure::small_psi_orbit`]) and cost a few field turns.
 pub fn orbit_row(quantity: OrbitQuantity) -> Box<dyn Claim> {
-    let c = OrbitClaim { quantity };
+    let c = OrbitClaim { quantity, weight_factor: 1.0 };
     let design = if c.second() { SECOND_DESIGN } else { ORBIT_DESIGN };
     let relative = c.relative();
     let row = Row::new(quantity.info(), Regime::SmallEps, Param::Eps, design, Rungs::new(Rung::Dop853Fine, Rung::Mpfr192), c);
