@@ -49,8 +49,11 @@
 //!   Before giving up, a study that cannot decide extends itself, up to
 //!   [`STUDY_EXTENSION_ROUNDS`] times, by [`STUDY_EXTENSION`] points towards
 //!   the limit in each undecided block (also when another block confirms),
-//!   and a confirmed study that cannot see a 1 % error in some term of its
-//!   prediction ([`super::power`]) extends every block the same way. A
+//!   a confirmed study that cannot see a 1 % error in some term of its
+//!   prediction ([`super::power`]) extends every block the same way, and a
+//!   block confirmed by its tail while the fit over the whole block is short
+//!   of the claimed order by more than [`ORDER_SLACK`] (an approach to the
+//!   limit one grid away from either verdict) extends until the two agree. A
 //!   prediction that is not a real number at a point of the regime refutes
 //!   the claim.
 //!   A study of several blocks (ψ and π − ψ, several a of a sweep in sin ψ)
@@ -91,7 +94,7 @@ use crate::real::Real;
 use crate::sim::{Rung, Rungs};
 use crate::swimmer::Swimmer;
 use crate::tolerances::{
-    INTEGRATION_MARGIN, MIN_STUDY_POINTS, STIFF_A_MAX, STUDY_EXTENSION, STUDY_EXTENSION_ROUNDS,
+    INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, STIFF_A_MAX, STUDY_EXTENSION, STUDY_EXTENSION_ROUNDS,
 };
 
 pub use super::results::{Certificate, ClaimResult, PointResult, Verdict};
@@ -313,7 +316,7 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
         if r.verdict == Verdict::Refuted || r.verdict == Verdict::NotApplicable {
             break;
         }
-        let extra: Vec<Point> = extension(claim, sw, &r.points, false).into_iter().filter(|q| !points.contains(q)).collect();
+        let extra: Vec<Point> = extension(claim, sw, &r.points, Extend::Undecided).into_iter().filter(|q| !points.contains(q)).collect();
         if extra.is_empty() {
             break;
         }
@@ -321,7 +324,23 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
         r = run_points(claim, sw, &points)?;
         seconds += r.seconds;
     }
-    let extended = points.len() - first;
+    // a block confirmed by its tail while its whole-study order is short of
+    // the claimed one extends towards the limit until they agree
+    let before_agreement = points.len();
+    for _ in 0..STUDY_EXTENSION_ROUNDS {
+        if r.verdict != Verdict::Confirmed {
+            break;
+        }
+        let extra: Vec<Point> = extension(claim, sw, &r.points, Extend::Disagreeing).into_iter().filter(|q| !points.contains(q)).collect();
+        if extra.is_empty() {
+            break;
+        }
+        points.extend(extra);
+        r = run_points(claim, sw, &points)?;
+        seconds += r.seconds;
+    }
+    let for_agreement = points.len() - before_agreement;
+    let extended = points.len() - first - for_agreement;
     // a confirmed study whose grid cannot see a 1 % error in some term of
     // its prediction extends towards the limit in every block until it can
     // (the term then says whether it is seen)
@@ -329,7 +348,7 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
         if r.verdict != Verdict::Confirmed || !r.power.as_ref().is_some_and(|p| p.terms.iter().any(|t| !t.vanishes && !t.one_percent_detected)) {
             break;
         }
-        let extra: Vec<Point> = extension(claim, sw, &r.points, true).into_iter().filter(|q| !points.contains(q)).collect();
+        let extra: Vec<Point> = extension(claim, sw, &r.points, Extend::EveryBlock).into_iter().filter(|q| !points.contains(q)).collect();
         if extra.is_empty() {
             break;
         }
@@ -337,9 +356,16 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
         r = run_points(claim, sw, &points)?;
         seconds += r.seconds;
     }
-    let for_terms = points.len() - first - extended;
+    let for_terms = points.len() - first - extended - for_agreement;
     if extended > 0 {
         r.reason = format!("{} (the study was extended by {extended} points towards the limit)", r.reason);
+    }
+    if for_agreement > 0 {
+        let still = if extension(claim, sw, &r.points, Extend::Disagreeing).is_empty() { "" } else { "; a block's whole-study order is still short" };
+        r.reason = format!(
+            "{} (extended by {for_agreement} points towards the limit where the whole-study order was short of the claimed one by more than {ORDER_SLACK} while the tail's was not{still})",
+            r.reason
+        );
     }
     if for_terms > 0 {
         r.reason = format!("{} (extended by {for_terms} points towards the limit to see a 1 % error in every term)", r.reason);
@@ -348,11 +374,24 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
     Ok(r)
 }
 
+/// Which blocks of a study [`extension`] extends.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Extend {
+    /// Those that do not decide on their own.
+    Undecided,
+    /// Every block.
+    EveryBlock,
+    /// Those of an asymptotic claim confirmed by their tail whose fit over
+    /// the whole block is short of the claimed order by more than
+    /// [`ORDER_SLACK`].
+    Disagreeing,
+}
+
 /// Up to [`STUDY_EXTENSION`] points beyond the smallest parameter value of
-/// each block of an asymptotic or exponent study that does not decide on
-/// its own (`every_block`: of every block), on the geometric sequence of the
-/// block's two smallest values, that are in the claim's regime.
-fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult], every_block: bool) -> Vec<Point> {
+/// each block of an asymptotic or exponent study chosen by `which`, on the
+/// geometric sequence of the block's two smallest values, that are in the
+/// claim's regime.
+fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult], which: Extend) -> Vec<Point> {
     let kind = claim.info().kind;
     let (param, order) = match kind {
         ClaimKind::Asymptotic { param, order, .. } | ClaimKind::Exponent { param, exponent: order } => (param, order),
@@ -370,7 +409,15 @@ fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult], every_block:
     for (_, mut v) in blocks {
         // a block that decides on its own needs no more points
         let owned: Vec<PointResult> = v.iter().map(|p| (*p).clone()).collect();
-        if !every_block && matches!(judge_block(&kind, order, &owned).0, Verdict::Confirmed | Verdict::Refuted) {
+        let extends = match which {
+            Extend::EveryBlock => true,
+            Extend::Undecided => !matches!(judge_block(&kind, order, &owned).0, Verdict::Confirmed | Verdict::Refuted),
+            Extend::Disagreeing => {
+                matches!(kind, ClaimKind::Asymptotic { .. })
+                    && matches!(judge_block(&kind, order, &owned), (Verdict::Confirmed, _, Some(fit)) if fit.order < order - ORDER_SLACK)
+            }
+        };
+        if !extends {
             continue;
         }
         v.sort_by(|a, b| a.param.total_cmp(&b.param));
@@ -454,329 +501,4 @@ pub fn check_from(claim: &dyn Claim, sw: &Swimmer, pt: &Point, start: Option<Run
 
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fit::PowerFit;
-    use crate::claims::{ClaimInfo, Measure, Comparison};
-    use crate::sim::{Sim, SimReal};
-
-    /// A synthetic claim: prediction 1 + a, measurement e^a − a²/2·(1 − k)…:
-    /// the error is (a²/2)·k + O(a³), order 2.
-    struct Synthetic {
-        info: ClaimInfo,
-        /// 0: error ~ a² (order 2); 1: a wrong formula (error ~ a); 2: noisy
-        mode: u8,
-    }
-    impl Measure for Synthetic {
-        fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
-            let a = sim.num(pt.a);
-            let one = a.like(1.0);
-            let exact = a.exp();
-            let pred = match self.mode {
-                0 => one + &a,                 // exp(a) − (1 + a) ~ a²/2
-                1 => one + &(a.clone() * &a.like(0.5)), // ~ 0.5 a: order 1
-                // the right formula with a planted relative error of 10⁻³:
-                // the error stops at 10⁻³ below a ≈ 0.045
-                3 => (one + &a) * &a.like(1.0 + 1e-3),
-                // a true order-2 law whose error changes sign at a = 0.05:
-                // exp a − pred = a² − 20a³ + O(a³)
-                4 => one + &a + &(a.clone() * &a * &a.like(-0.5)) + &(a.clone() * &a * &a * &a.like(20.0 - 1.0 / 6.0)),
-                // a formula whose radicand turns negative below a = 0.01:
-                // right (to O(a²)) above it, not a real number below
-                5 => one + &a + &((a.clone() - &a.like(0.01)).sqrt() * &a.like(1e-9)),
-                _ => one + &a,
-            };
-            // mode 2: a "measurement" whose value depends on the rung by
-            // more than its error: integration too coarse
-            let meas = if self.mode == 2 {
-                exact + &a.like(match sim.acc {
-                    crate::sim::Accuracy::Dop853 { tol } => tol * 1e9,
-                    crate::sim::Accuracy::TaylorF64 { tol } => tol * 1e9,
-                    crate::sim::Accuracy::Mpfr { .. } => 1e-3,
-                })
-            } else {
-                exact
-            };
-            Ok(Comparison::scalar(pred, meas))
-        }
-    }
-    impl Claim for Synthetic {
-        fn info(&self) -> &ClaimInfo {
-            &self.info
-        }
-        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), crate::claims::OutOfRegime> {
-            Ok(())
-        }
-        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-            pt.a
-        }
-        fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-            let start = if self.mode == 4 { 0.2 } else { 0.1 };
-            (0..7).map(|k| Point::new(start / 2f64.powi(k), 1.0)).collect()
-        }
-        fn rungs(&self) -> Rungs {
-            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
-        }
-    }
-    fn synthetic(mode: u8) -> Synthetic {
-        Synthetic {
-            info: ClaimInfo {
-                id: "test/synthetic",
-                label: "none",
-                section: "none",
-                statement: "exp a = 1 + a + O(a²)",
-                kind: ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 2.0, norm: ErrorNorm::Absolute },
-                corrects: None,
-            },
-            mode,
-        }
-    }
-
-    /// Measurements made outside the ladder are judged by the study rule:
-    /// a relative error C·a is confirmed at order 1, a constant one (a
-    /// wrong factor 1.002) refuted, and an error below the integration
-    /// error leaves the points unresolved.
-    #[test]
-    fn external_measurements_are_judged_by_the_study_rule() {
-        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Relative };
-        let series = |factor: &dyn Fn(f64) -> f64, ie: f64| -> Vec<ExternalMeasurement> {
-            (0..10)
-                .map(|k| {
-                    let a = 0.02 / 2f64.powi(k);
-                    ExternalMeasurement { a, psi: 0.2, param: a, predicted: vec![10.0 * factor(a)], measured: vec![10.0], integration_error: ie, source: "test" }
-                })
-                .collect()
-        };
-        assert_eq!(judge_measurements(&kind, &series(&|a| 1.0 + 3.0 * a, 1e-12)).0, Verdict::Confirmed);
-        assert_eq!(judge_measurements(&kind, &series(&|a| 1.002 + 3.0 * a, 1e-12)).0, Verdict::Refuted);
-        assert_eq!(judge_measurements(&kind, &series(&|a| 1.0 + 3.0 * a, 1e-3)).0, Verdict::Inconclusive);
-    }
-
-    /// An error still approaching its O(ε) law (local orders 0.07, 0.14,
-    /// 0.48, 0.88 towards the limit: the corrected τ̃ on a fat helix with
-    /// ι = 0.0012, whose O(ε) remainder has a constant near 130) is not
-    /// refuted by the whole-study order, 0.37: the study does not decide. The
-    /// errors of a wrong term, flattening towards a constant (local orders
-    /// 0.25, 0.35, 0.25, 0.06), are refuted.
-    #[test]
-    fn an_error_still_converging_is_not_refuted_but_one_that_flattens_is() {
-        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::SinPsi, order: 1.0, norm: ErrorNorm::Relative };
-        let series = |errors: &[f64]| -> Vec<ExternalMeasurement> {
-            errors
-                .iter()
-                .enumerate()
-                .map(|(k, e)| {
-                    let eps = 0.1 / 10f64.powf(0.5 * k as f64);
-                    ExternalMeasurement { a: 100.0, psi: eps.asin(), param: eps, predicted: vec![10.0 * (1.0 + e)], measured: vec![10.0], integration_error: 1e-12, source: "test" }
-                })
-                .collect()
-        };
-        let converging = judge_measurements(&kind, &series(&[0.794, 0.7305, 0.6246, 0.3603, 0.1312]));
-        assert_eq!(converging.0, Verdict::Inconclusive, "{}", converging.1);
-        let flattening = judge_measurements(&kind, &series(&[0.4, 0.3, 0.2, 0.15, 0.14]));
-        assert_eq!(flattening.0, Verdict::Refuted, "{}", flattening.1);
-    }
-
-    /// A claim of a given kind whose study is given: the error of
-    /// prediction 1 + x against e^x (order 2, absolute), x the asymptotic
-    /// parameter read off the point as the engine moves it ([`set_param`]);
-    /// for an exponent claim, the quantity x(1 + x) (exponent 1).
-    struct Extending {
-        info: ClaimInfo,
-        points: Vec<Point>,
-    }
-    impl Extending {
-        fn x(&self, pt: &Point) -> f64 {
-            match self.info.kind {
-                ClaimKind::Asymptotic { param, .. } | ClaimKind::Exponent { param, .. } => match param {
-                    AsymptoticParam::A => pt.a,
-                    AsymptoticParam::InvA => 1.0 / pt.a,
-                    AsymptoticParam::SinPsi => pt.eps.unwrap_or_else(|| pt.psi.sin()),
-                    AsymptoticParam::Eps => pt.eps.unwrap_or(f64::NAN),
-                    AsymptoticParam::DeltaPsi => std::f64::consts::FRAC_PI_2 - pt.psi,
-                },
-                _ => f64::NAN,
-            }
-        }
-    }
-    impl Measure for Extending {
-        fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
-            let x = sim.num(self.x(pt));
-            let one = x.like(1.0);
-            if matches!(self.info.kind, ClaimKind::Exponent { .. }) {
-                return Ok(Comparison::scalar(x.clone(), x.clone() * &(one + &x)));
-            }
-            Ok(Comparison::scalar(one + &x, x.exp()))
-        }
-    }
-    impl Claim for Extending {
-        fn info(&self) -> &ClaimInfo {
-            &self.info
-        }
-        fn applies(&self, _sw: &Swimmer, _pt: &Point) -> Result<(), crate::claims::OutOfRegime> {
-            Ok(())
-        }
-        fn param_value(&self, _sw: &Swimmer, pt: &Point) -> f64 {
-            self.x(pt)
-        }
-        fn study_points(&self, _sw: &Swimmer, _quick: bool) -> Vec<Point> {
-            self.points.clone()
-        }
-        fn rungs(&self) -> Rungs {
-            Rungs::new(Rung::Dop853Coarse, Rung::TaylorF64)
-        }
-    }
-    fn extending(kind: ClaimKind, points: Vec<Point>) -> Extending {
-        Extending {
-            info: ClaimInfo { id: "test/extending", label: "none", section: "none", statement: "e^x = 1 + x + O(x²)", kind, corrects: None },
-            points,
-        }
-    }
-
-    /// Each kind of study that cannot decide (three parameter values, one
-    /// fewer than a study needs) extends towards its limit and decides: a
-    /// study in a, in 1/a, a sweep in ε (the point's ε moves, not ψ), a block
-    /// in sin ψ on either side of π/2, and an exponent study.
-    #[test]
-    fn an_undecided_study_of_each_kind_extends_and_decides() {
-        let sw = Swimmer::paper_helix();
-        let asym = |param| ClaimKind::Asymptotic { param, order: 2.0, norm: ErrorNorm::Absolute };
-        let xs = [0.1, 0.05, 0.025];
-        let cases: Vec<(&str, ClaimKind, Vec<Point>)> = vec![
-            ("a", asym(AsymptoticParam::A), xs.iter().map(|&x| Point::new(x, 1.0)).collect()),
-            ("1/a", asym(AsymptoticParam::InvA), xs.iter().map(|&x| Point::new(1.0 / x, 1.0)).collect()),
-            ("ε sweep", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::with_eps(1.0, 0.01f64.asin(), x)).collect()),
-            ("sin ψ < π/2", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::new(1.0, x.asin())).collect()),
-            ("sin ψ > π/2", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::new(1.0, std::f64::consts::PI - x.asin())).collect()),
-            ("exponent", ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 1.0 }, xs.iter().map(|&x| Point::new(x, 1.0)).collect()),
-        ];
-        for (name, kind, points) in cases {
-            let c = extending(kind, points.clone());
-            let before = run_points(&c, &sw, &points).unwrap();
-            assert_eq!(before.verdict, Verdict::Inconclusive, "{name}: {}", before.reason);
-            let r = study(&c, &sw, true).unwrap();
-            assert_eq!(r.verdict, Verdict::Confirmed, "{name}: {}", r.reason);
-            assert!(r.reason.contains("extended"), "{name}: {}", r.reason);
-            let mut x: Vec<f64> = r.points.iter().map(|p| p.param).collect();
-            x.sort_by(f64::total_cmp);
-            assert!(x.len() > 3 && x[0] < 0.02 && (x[0] - 0.025 * 0.5f64.powi(x.len() as i32 - 3)).abs() < 1e-12, "{name}: {x:?}");
-        }
-    }
-
-    /// A block that cannot decide extends although another block confirms
-    /// the claim.
-    #[test]
-    fn an_undecided_block_extends_beside_a_confirming_one() {
-        let sw = Swimmer::paper_helix();
-        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 2.0, norm: ErrorNorm::Absolute };
-        let mut points: Vec<Point> = (0..6).map(|k| Point::new(0.1 / 2f64.powi(k), 0.5)).collect();
-        points.extend((0..3).map(|k| Point::new(0.1 / 2f64.powi(k), 2.5)));
-        let c = extending(kind, points);
-        let r = study(&c, &sw, true).unwrap();
-        assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
-        let second = r.points.iter().filter(|p| p.psi == 2.5).count();
-        assert!(second >= MIN_STUDY_POINTS, "{second} points at ψ = 2.5: {}", r.reason);
-        assert_eq!(r.points.iter().filter(|p| p.psi == 0.5).count(), 6);
-    }
-
-    /// Exponents are judged by their measured precision: a quantity
-    /// x^(−1/2)(1 + 0.3x) is confirmed at −1/2 and an exponent off by 0.1
-    /// either way (the planted exponent) is refuted; the power of the study
-    /// detects a shift of 0.01.
-    #[test]
-    fn an_exponent_off_by_a_tenth_is_refuted() {
-        let series = |exponent: f64| -> (Verdict, String, Option<PowerFit>) {
-            let kind = ClaimKind::Exponent { param: AsymptoticParam::DeltaPsi, exponent };
-            let m: Vec<ExternalMeasurement> = (0..6)
-                .map(|k| {
-                    let x = 0.2 / 2f64.powi(k);
-                    let y = x.powf(-0.5) * (1.0 + 0.3 * x);
-                    ExternalMeasurement { a: 1e-3, psi: 0.4, param: x, predicted: vec![x.powf(-0.5)], measured: vec![y], integration_error: 1e-12, source: "test" }
-                })
-                .collect();
-            judge_measurements(&kind, &m)
-        };
-        let (v, why, _) = series(-0.5);
-        assert_eq!(v, Verdict::Confirmed, "{why}");
-        for planted in [-0.4, -0.6] {
-            let (v, why, _) = series(planted);
-            assert_eq!(v, Verdict::Refuted, "{planted}: {why}");
-        }
-    }
-
-    #[test]
-    fn a_known_error_law_is_measured_at_its_order_and_confirmed() {
-        let sw = Swimmer::paper_helix();
-        let r = study(&synthetic(0), &sw, true).unwrap();
-        assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
-        let q = r.measured_order.unwrap();
-        assert!((q - 2.0).abs() < 0.1, "order {q}");
-    }
-
-    #[test]
-    fn a_wrong_formula_is_refuted() {
-        let sw = Swimmer::paper_helix();
-        let r = study(&synthetic(1), &sw, true).unwrap();
-        assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
-        assert!((r.measured_order.unwrap() - 1.0).abs() < 0.15, "{:?}", r.measured_order);
-    }
-
-    #[test]
-    fn a_planted_relative_error_of_a_thousandth_is_refuted() {
-        let sw = Swimmer::paper_helix();
-        let r = study(&synthetic(3), &sw, true).unwrap();
-        assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
-        assert!(r.reason.contains("nearest the limit"), "{}", r.reason);
-    }
-
-    /// A prediction that is not a real number at some points of the regime
-    /// (a negative radicand) refutes the claim, although the points where it
-    /// is defined follow the claimed law; the points are not climbed.
-    #[test]
-    fn an_undefined_prediction_is_refuted() {
-        let sw = Swimmer::paper_helix();
-        let r = study(&synthetic(5), &sw, true).unwrap();
-        assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
-        assert!(r.reason.contains("not a real number"), "{}", r.reason);
-        let undefined: Vec<&PointResult> = r.points.iter().filter(|p| p.a < 0.01).collect();
-        assert!(!undefined.is_empty());
-        assert!(undefined.iter().all(|p| p.verdict == Verdict::Refuted && p.accuracy == Rung::Dop853Coarse.accuracy().label_at(p.a)), "{:?}", undefined[0]);
-        assert_eq!(r.power.as_ref().map(|p| p.unperturbed), Some(Verdict::Refuted));
-    }
-
-    #[test]
-    fn a_true_law_whose_error_changes_sign_is_not_refuted() {
-        let sw = Swimmer::paper_helix();
-        let r = study(&synthetic(4), &sw, true).unwrap();
-        assert_ne!(r.verdict, Verdict::Refuted, "{}", r.reason);
-        assert!(r.reason.contains("changes sign"), "{}", r.reason);
-    }
-
-    #[test]
-    fn power_of_a_clean_study_detects_small_changes_and_sign_flips() {
-        let sw = Swimmer::paper_helix();
-        let r = study(&synthetic(0), &sw, true).unwrap();
-        let p = r.power.clone().expect("an asymptotic claim has a power");
-        assert_eq!(p.unperturbed, r.verdict);
-        // the smallest error of the study is a²/2 ≈ 5·10⁻⁶ at a = 1.6·10⁻³
-        assert!(p.smallest_relative_detected.is_some_and(|d| d <= 1e-3), "{p:?}");
-        assert_eq!((p.sign_flips_detected, p.sign_flips), (1, 1), "{p:?}");
-    }
-
-    #[test]
-    fn check_judges_from_five_points() {
-        let sw = Swimmer::paper_helix();
-        let r = check(&synthetic(0), &sw, &Point::new(1e-3, 1.0)).unwrap();
-        assert_eq!(r.points.len(), 5);
-        assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
-    }
-
-    #[test]
-    fn too_coarse_an_integrator_is_inconclusive() {
-        let sw = Swimmer::paper_helix();
-        let r = check(&synthetic(2), &sw, &Point::new(1e-3, 1.0)).unwrap();
-        assert_eq!(r.verdict, Verdict::Inconclusive, "{}", r.reason);
-        assert!(r.points.iter().all(|p| !p.resolved));
-    }
-}
-
+mod tests;
