@@ -514,6 +514,7 @@ def verify(
     only: Optional[str] = None,
     power: bool = False,
     certify: bool = False,
+    rerun_power: bool = False,
     timeout: Optional[float] = 3600.0,
     max_steps: Optional[int] = None,
     progress: Progress = False,
@@ -525,13 +526,18 @@ def verify(
     ``quick``: the short studies; ``only``: the claims whose id starts with
     this; ``power``: ``str(report)`` also shows the power of every study
     (the JSON always carries it as ``power``); ``certify``: prove the period
-    claims at their deciding points by validated integration. When
+    claims at their deciding points by validated integration;
+    ``rerun_power``: re-run the quick study of each claim whose measurement
+    uses the formula with each such use changed by ±1 % and flipped
+    (``power["rerun"]`` of its claim; minutes on the guiding system). When
     ``timeout`` runs out the remaining points are ``inconclusive``.
     """
     text = _with_progress(
         progress,
         "verify",
-        lambda cb: _core.verify(swimmer, quick=quick, only=only, certify=certify, timeout=timeout, max_steps=max_steps, progress=cb),
+        lambda cb: _core.verify(
+            swimmer, quick=quick, only=only, certify=certify, rerun_power=rerun_power, timeout=timeout, max_steps=max_steps, progress=cb
+        ),
     )
     d = _json(text)
     return Report(

@@ -127,6 +127,7 @@ def verify(
     quick: bool = False,
     only: Optional[str] = None,
     certify: bool = False,
+    rerun_power: bool = False,
     timeout: Optional[float] = 3600.0,
     max_steps: Optional[int] = None,
     progress: _Progress = None,

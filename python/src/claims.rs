@@ -48,7 +48,7 @@ pub(crate) fn check<'py>(
 /// Every claim's study (`magswim verify`): the JSON text of the CLI's
 /// `--format json`, with the rendered table, Markdown and power table.
 #[pyfunction]
-#[pyo3(signature = (swimmer, *, quick = false, only = None, certify = false, timeout = Some(3600.0), max_steps = None, progress = None))]
+#[pyo3(signature = (swimmer, *, quick = false, only = None, certify = false, rerun_power = false, timeout = Some(3600.0), max_steps = None, progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn verify<'py>(
     py: Python<'py>,
@@ -56,6 +56,7 @@ pub(crate) fn verify<'py>(
     quick: bool,
     only: Option<String>,
     certify: bool,
+    rerun_power: bool,
     timeout: Option<f64>,
     max_steps: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
@@ -81,6 +82,9 @@ pub(crate) fn verify<'py>(
                 }
             }
         })?;
+        if rerun_power {
+            magswim::claims::rerun::attach_rerun_power(&sw, &claims, &mut rep.claims, quick)?;
+        }
         if certify {
             magswim::validated::certify_results(&sw, &mut rep.claims, 53);
         }

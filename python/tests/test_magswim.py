@@ -147,6 +147,18 @@ def test_verify_quick_gives_the_verdicts_of_the_command_line(helix, cli):
     assert list(df["verdict"]) == [c["verdict"] for c in ref["claims"]]
 
 
+def test_rerun_power_of_a_formula_dependent_claim(helix, cli):
+    rep = magswim.verify(helix, quick=True, only="low-a/equilibrium", rerun_power=True)
+    ref = cli("verify", "--quick", "--only", "low-a/equilibrium", "--rerun-power")
+    (claim,) = [c for c in rep.claims if c["claim"] == "low-a/equilibrium"]
+    runs = claim["power"]["rerun"]
+    assert [r["factor"] for r in runs] == [1.01, 0.99, -1.0]
+    assert all(r["verdict"] == "refuted" and r["as_required"] for r in runs)
+    (same,) = [c for c in ref["claims"] if c["claim"] == "low-a/equilibrium"]
+    assert [r["verdict"] for r in same["power"]["rerun"]] == [r["verdict"] for r in runs]
+    assert "re-run (quick grid)" in rep.power_table
+
+
 def test_check_one_claim(helix, cli):
     r = magswim.check("low-a/period", helix, 1e-3, 0.2)
     ref = cli("check", "low-a/period", "--a", "1e-3", "--psi", "0.2")
