@@ -321,12 +321,18 @@ pub fn run_job(spec: &SurveySpec, claims: &[Box<dyn Claim>], j: usize) -> Result
     claims
         .par_iter()
         .map(|c| {
-            let r = study(c.as_ref(), &sw, spec.quick).map_err(|e| SurveyError::Claim {
+            let mut r = study(c.as_ref(), &sw, spec.quick).map_err(|e| SurveyError::Claim {
                 seed: spec.seed,
                 job: j,
                 claim: c.info().id.into(),
                 source: Box::new(e),
             })?;
+            // the exact proofs, folded in as `verify` folds them: a printed
+            // formula refuted exactly is refuted on every swimmer, an
+            // identity proved exactly is `proved`
+            if let Some(p) = crate::proofs::for_claim(&r.claim) {
+                crate::proofs::apply_one(&mut r, p);
+            }
             Ok(Row {
                 format: FORMAT.into(),
                 version: env!("CARGO_PKG_VERSION").into(),
