@@ -155,6 +155,19 @@ pub const SIGN_CHANGE_ANGLE_COS: f64 = -0.5;
 /// clean power laws measured in the studies (a few hundredths) times three.
 pub const CONVERGING_ORDER_STEP: f64 = 0.1;
 
+/// Largest standard error of a tail fit that decides against the fit over
+/// the whole study. A study whose whole-study order is short of the claimed
+/// one even two standard errors up is refuted, unless its tail confirms
+/// with at most this standard error while the local order approaches the
+/// claimed one (the tail no farther from it than the window before): the
+/// error then reaches its law after a long pre-asymptotic range (measured
+/// on x/(1 + x/x₀), an O(x) error bent below x₀, on eight halvings from
+/// 20x₀: the whole study reads 0.394 ± 0.055, the tail 0.755 ± 0.036, the
+/// preceding window less; it was refuted). A wrong constant or term does the opposite: the local
+/// order falls towards the limit, and the tail refutes. The bound is the
+/// "few hundredths" of a clean power law's fit (see [`FIT_NOISE_LIMIT`]).
+pub const APPROACH_TAIL_STDERR: f64 = 0.05;
+
 /// Points a study adds towards the limit, in each block that cannot decide,
 /// per round of extension.
 pub const STUDY_EXTENSION: usize = 2;

@@ -8,7 +8,7 @@ use super::{AsymptoticParam, ClaimKind, Compared, ErrorNorm, PointReason};
 use crate::fit::{PowerFit, power_law};
 use crate::real::{Mpfr, Real};
 use crate::tolerances::{
-    CONVERGING_ORDER_STEP, EXPONENT_NEXT_ORDER_FACTOR, EXPONENT_NEXT_ORDER_SPAN, EXPONENT_PRECISION_FLOOR, EXPONENT_RESOLUTION, EXPONENT_STDERRS, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
+    APPROACH_TAIL_STDERR, CONVERGING_ORDER_STEP, EXPONENT_NEXT_ORDER_FACTOR, EXPONENT_NEXT_ORDER_SPAN, EXPONENT_PRECISION_FLOOR, EXPONENT_RESOLUTION, EXPONENT_STDERRS, FIT_NOISE_LIMIT, IDENTITY_ULPS, INTEGRATION_MARGIN, MIN_STUDY_POINTS, ORDER_SLACK, RELATIVE_ERROR_CEILING,
     SIGN_CHANGE_ANGLE_COS, SIGN_CHANGE_MARGIN, TAIL_POINTS,
 };
 use super::results::{PointResult, Verdict};
@@ -401,7 +401,14 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
             && off(tail_fit.order) <= 2.0 * ORDER_SLACK
             && (exponent_kind || tail_fit.order > 0.0)
     });
-    if significantly_short && distinct.len() >= MIN_STUDY_POINTS + 1 && !converging {
+    // a tail that confirms precisely while the local order approaches the
+    // claimed one: the error reaching its law after a long pre-asymptotic
+    // range (APPROACH_TAIL_STDERR); the tail decides
+    let approached = !exponent_kind
+        && off(tail_fit.order) <= ORDER_SLACK
+        && tail_fit.order_stderr <= APPROACH_TAIL_STDERR
+        && previous.is_some_and(|prev| off(tail_fit.order) <= off(prev.order));
+    if significantly_short && distinct.len() > MIN_STUDY_POINTS && !converging && !approached {
         return (
             Verdict::Refuted,
             format!(
@@ -421,8 +428,13 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
             Some(fit),
         );
     }
-    if off(tail_fit.order) <= ORDER_SLACK && !significantly_short {
+    if off(tail_fit.order) <= ORDER_SLACK && (!significantly_short || approached) {
         let beat = if !exponent_kind && tail_fit.order > order + ORDER_SLACK { " (better than claimed)" } else { "" };
+        let beat = if significantly_short {
+            format!("{beat}; the whole study is short of the claimed order while the local order approaches it towards the limit")
+        } else {
+            beat.to_string()
+        };
         return (
             Verdict::Confirmed,
             format!(

@@ -29,7 +29,11 @@
 //!   - `refuted` when the whole-study order (at least five values) is short
 //!     of claimed − [`ORDER_SLACK`] even two standard errors up: an error
 //!     that does not shrink is refuted whatever its scatter — unless it is
-//!     still converging (the exception below), which is `inconclusive`;
+//!     still converging (the exception below), which is `inconclusive`, or
+//!     its tail confirms with a standard error of at most
+//!     [`APPROACH_TAIL_STDERR`] while the local order approaches the claimed
+//!     one (a long pre-asymptotic range, which the tail decides; a wrong
+//!     constant or term makes the local order fall towards the limit);
 //!   - `inconclusive` when fewer than [`MIN_STUDY_POINTS`] values are left,
 //!     or the tail fit is too noisy to decide (standard error above
 //!     [`FIT_NOISE_LIMIT`]). The fit's uncertainty never widens the

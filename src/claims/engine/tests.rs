@@ -134,6 +134,8 @@ struct Extending {
     /// well below x₀): a study whose whole-study order is short of its
     /// tail's.
     curve: Option<f64>,
+    /// Added to the curved measurement: a wrong constant in the prediction.
+    offset: f64,
 }
 impl Extending {
     fn x(&self, pt: &Point) -> f64 {
@@ -158,7 +160,7 @@ impl Measure for Extending {
         }
         if let Some(x0) = self.curve {
             let bend = x.clone() / &(one.clone() + &(x.clone() / &x.like(x0)));
-            return Ok(Comparison::scalar(one.clone() + &x, one + &x + &bend));
+            return Ok(Comparison::scalar(one.clone() + &x, one + &x + &bend + &x.like(self.offset)));
         }
         Ok(Comparison::scalar(one + &x, x.exp()))
     }
@@ -185,6 +187,7 @@ fn extending(kind: ClaimKind, points: Vec<Point>) -> Extending {
         info: ClaimInfo { id: "test/extending", label: "none", section: "none", statement: "e^x = 1 + x + O(x²)", kind, corrects: None },
         points,
         curve: None,
+        offset: 0.0,
     }
 }
 
@@ -207,6 +210,35 @@ fn a_block_whose_whole_study_order_is_short_of_its_tail_extends() {
     assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
     assert!(r.points.len() > points.len() && whole(&r) >= 1.0 - ORDER_SLACK, "{}", r.reason);
     assert!(r.reason.contains("whole-study order was short") && !r.reason.contains("still short"), "{}", r.reason);
+}
+
+/// A true O(x) law reached only after a long pre-asymptotic range, the error
+/// x/(1 + x/0.01) on eight halvings from x = 0.2, is confirmed by its tail
+/// (0.755 ± 0.036, the local order rising towards 1) although the whole
+/// study reads 0.394 ± 0.055, short even two standard errors up; before
+/// `APPROACH_TAIL_STDERR` the study was refuted (its tail 0.92 ± 0.01 after
+/// extending, the whole 0.52 ± 0.06). A wrong constant added to the same law
+/// (0.001, which takes over below x = 0.001) is refuted.
+#[test]
+fn a_long_pre_asymptotic_range_is_not_a_refutation_but_a_wrong_constant_is() {
+    let sw = Swimmer::paper_helix();
+    let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Absolute };
+    let points: Vec<Point> = (0..6).map(|k| Point::new(0.2 / 2f64.powi(k), 0.5)).collect();
+    let c = Extending { curve: Some(0.01), ..extending(kind, points.clone()) };
+    // eight points, as the first extension leaves the study: the rule alone
+    let eight: Vec<Point> = (0..8).map(|k| Point::new(0.2 / 2f64.powi(k), 0.5)).collect();
+    let r = run_points(&c, &sw, &eight).unwrap();
+    assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
+    assert!(r.measured_order.unwrap() + 2.0 * r.fit.unwrap().order_stderr < 1.0 - ORDER_SLACK, "{}", r.reason);
+    assert!(r.reason.contains("approaches it towards the limit"), "{}", r.reason);
+    // the whole study extends (and its whole-study order stays short: the
+    // reason says so)
+    let r = study(&c, &sw, true).unwrap();
+    assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
+    assert!(r.points.len() > eight.len() && r.reason.contains("still short"), "{}", r.reason);
+    let wrong = Extending { curve: Some(0.01), offset: 1e-3, ..extending(kind, points.clone()) };
+    let r = study(&wrong, &sw, true).unwrap();
+    assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
 }
 
 /// Each kind of study that cannot decide (three parameter values, one
