@@ -7,7 +7,7 @@
 //!
 //! # Method (the problem, the method and the result are kept apart)
 //! * **Initial orientations**: Q(0) uniform (Haar) on SO(3), from a unit
-//!   quaternion uniform on S³ ([`SplitMix64::quaternion`]); sample j of grid
+//!   quaternion uniform on S³ ([`SplitMix64::quaternion`](crate::swimmer::random::SplitMix64::quaternion)); sample j of grid
 //!   point i comes from the stream (seed, i, j), so the output is the same
 //!   bit for bit whatever the number of threads.
 //! * **Classification**: [`crate::classify::classify`], whose criteria are

@@ -152,7 +152,7 @@ impl SampleRow {
 
 /// Runs the jobs k ≡ `index` (mod `count`) of the campaign that are not in
 /// `skip`, in parallel, handing each finished sample to `sink` (which
-/// writes it). Job k's sample depends on (seed, k) only, as in [`run`].
+/// writes it). Job k's sample depends on (seed, k) only, as in [`run`](super::runner::run).
 pub fn run_shard<E: From<ClaimError> + Send>(
     sw: &Swimmer,
     spec: &CampaignSpec,
@@ -179,7 +179,7 @@ pub fn run_shard<E: From<ClaimError> + Send>(
 }
 
 /// The report of a complete set of sample rows (every job once, one
-/// campaign; checked by the caller), as [`run`] would have made it, except
+/// campaign; checked by the caller), as [`run`](super::runner::run) would have made it, except
 /// for the times: `seconds` is what the caller passes (the merge passes the
 /// classifications' summed time) and `threads` is 1.
 pub fn assemble(spec: &ShardSpec, rows: &[SampleRow], seconds: f64) -> CampaignReport {

@@ -224,7 +224,7 @@ pub struct TermPower {
 pub struct Power {
     /// The smallest relative change refuted (both signs) of the weakest term
     /// of the prediction (of the whole prediction when it has no terms), from
-    /// [`RELATIVE_CHANGES`]; `None` when some term has no change refuted, or
+    /// [`RELATIVE_CHANGES`](super::power::RELATIVE_CHANGES); `None` when some term has no change refuted, or
     /// when the prediction is 0 everywhere.
     pub smallest_relative_detected: Option<f64>,
     /// The smallest relative change of the whole prediction refuted.
@@ -236,7 +236,7 @@ pub struct Power {
     /// Per term of the prediction.
     pub terms: Vec<TermPower>,
     /// For an exponent claim: the smallest shift of the claimed exponent
-    /// (both signs) refuted, from [`EXPONENT_SHIFTS`].
+    /// (both signs) refuted, from [`EXPONENT_SHIFTS`](super::power::EXPONENT_SHIFTS).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub smallest_exponent_shift_detected: Option<f64>,
     /// How the power was measured.

@@ -1,7 +1,7 @@
 //! Exact rational functions: a numerator polynomial over a denominator kept
 //! as a product of powers of normalised factors, modulo the relations
 //! ς² = 1, s² = 1 − c² (for each angle) and ρ² = radicand (square roots
-//! registered on the fly). [`Sym`] implements [`Real`], so every formula of
+//! registered on the fly). [`Sym`] implements [`Real`](crate::real::Real), so every formula of
 //! `src/paper/` that is generic over the scalar runs on symbols unchanged:
 //! an identity is proved when the numerator of the difference reduces to 0.
 //!

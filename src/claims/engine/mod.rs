@@ -89,6 +89,19 @@
 //!
 //! What each study would refute is measured by [`super::power`]: the same
 //! measurements re-judged against perturbed predictions.
+//!
+//! [`TAIL_POINTS`]: crate::tolerances::TAIL_POINTS
+//! [`RELATIVE_ERROR_CEILING`]: crate::tolerances::RELATIVE_ERROR_CEILING
+//! [`SIGN_CHANGE_MARGIN`]: crate::tolerances::SIGN_CHANGE_MARGIN
+//! [`APPROACH_TAIL_STDERR`]: crate::tolerances::APPROACH_TAIL_STDERR
+//! [`FIT_NOISE_LIMIT`]: crate::tolerances::FIT_NOISE_LIMIT
+//! [`CONVERGING_ORDER_STEP`]: crate::tolerances::CONVERGING_ORDER_STEP
+//! [`EXPONENT_STDERRS`]: crate::tolerances::EXPONENT_STDERRS
+//! [`EXPONENT_NEXT_ORDER_FACTOR`]: crate::tolerances::EXPONENT_NEXT_ORDER_FACTOR
+//! [`EXPONENT_NEXT_ORDER_SPAN`]: crate::tolerances::EXPONENT_NEXT_ORDER_SPAN
+//! [`EXPONENT_PRECISION_FLOOR`]: crate::tolerances::EXPONENT_PRECISION_FLOOR
+//! [`EXPONENT_RESOLUTION`]: crate::tolerances::EXPONENT_RESOLUTION
+//! [`IDENTITY_ULPS`]: crate::tolerances::IDENTITY_ULPS
 
 use std::time::Instant;
 
@@ -309,10 +322,14 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
     extend_study(claim, sw, points, r)
 }
 
-/// Extends a finished study towards the limit ([`extension`]) when it cannot
-/// decide, or when it is confirmed by some blocks while others cannot
-/// decide, up to [`STUDY_EXTENSION_ROUNDS`] times; a refuted study, or one
-/// confirmed in every block, is final.
+/// Extends a finished study towards the limit, [`STUDY_EXTENSION`] points
+/// per block and round on the geometric sequence of the block's two
+/// smallest values, up to [`STUDY_EXTENSION_ROUNDS`] times each: when it
+/// cannot decide, or when it is confirmed by some blocks while others
+/// cannot decide; when a block is confirmed by its tail while its
+/// whole-study order is short of the claimed one by more than
+/// [`ORDER_SLACK`]; and when a confirmed study cannot see a 1 % error in
+/// some term of its prediction. A refuted study is final.
 pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult) -> Result<ClaimResult, ClaimError> {
     let first = points.len();
     let mut seconds = r.seconds;

@@ -89,7 +89,7 @@ impl Measure for PhaseDrift {
 const DRIFT_TERMS: [&str; 3] = ["−ς(a/2) U_c×U_s", "ς(Pβ₁·β₀ τ̃₂ − ς Pβ₂·β₀ τ̃₁)/2", "ς u₀·[Pβ₂·β₀, −Pβ₁·β₀]"];
 
 /// d₂ = ς(−(a/2) U_c×U_s + (Pβ₁·β₀ τ̃₂ − ς Pβ₂·β₀ τ̃₁)/2 + u₀·[Pβ₂·β₀, −Pβ₁·β₀])
-/// term by term ([`DRIFT_TERMS`]); their sum is [`SecondOrder::drift`].
+/// term by term (`DRIFT_TERMS`); their sum is [`SecondOrder::drift`].
 pub fn drift_terms<R: Real>(d: &Derived<R>, so: &SecondOrder<R>) -> [R; 3] {
     let fo = &so.first;
     let vs = &fo.varsigma;
