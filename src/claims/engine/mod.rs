@@ -144,28 +144,9 @@ pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) ->
     let info = claim.info();
     let param = claim.param_value(sw, pt);
     if let Err(why) = claim.applies(sw, pt) {
-        return Ok(PointResult {
-            a: pt.a,
-            psi: pt.psi,
-            eps: pt.eps,
-            param,
-            predicted: vec![],
-            measured: vec![],
-            measured_decimal: vec![],
-            difference: vec![],
-            stride: 0,
-            terms: vec![],
-            abs_error: f64::NAN,
-            rel_error: f64::NAN,
-            integration_error: f64::NAN,
-            accuracy: String::new(),
-            resolved: false,
-            verdict: Verdict::NotApplicable,
-            reason: PointReason::OutOfRegime(why),
-            labels: None,
-            note: None,
-            physical: None,
-        });
+        let mut out = failed_point(claim, sw, pt, PointReason::OutOfRegime(why));
+        out.verdict = Verdict::NotApplicable;
+        return Ok(out);
     }
     let rungs = claim.rungs_at(pt, rungs);
     let (first, last) = (rungs.first, stiff_cap(rungs, pt).last.max(rungs.first));
@@ -288,6 +269,8 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
     Ok(result)
 }
 
+/// A point without a measurement: `inconclusive` for `reason` (the caller
+/// makes it `not-applicable` when the point is outside the regime).
 fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason) -> PointResult {
     PointResult {
         a: pt.a,
