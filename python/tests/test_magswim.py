@@ -268,13 +268,20 @@ def test_a_claim_error_is_a_magswim_error():
 
 
 def test_ctrl_c_raises_keyboard_interrupt_and_the_next_call_runs(helix):
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.monotonic()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        # one sample at the end: the run would take hours, its memory stays flat
-        magswim.simulate(helix, 0.3, 0.8, 1e9, t_eval=[1e9], method="dop853", timeout=None)
-    assert time.monotonic() - start < 2.0
+    # Python's own Ctrl-C handler, as in a terminal: a process started in the
+    # background by a non-interactive shell inherits SIGINT ignored, and then
+    # Python installs no handler
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            # one sample at the end: the run would take hours, its memory stays flat
+            magswim.simulate(helix, 0.3, 0.8, 1e9, t_eval=[1e9], method="dop853", timeout=None)
+        assert time.monotonic() - start < 2.0
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert len(magswim.simulate(helix, 0.3, 0.8, 10.0)) > 2
 
 
