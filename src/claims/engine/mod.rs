@@ -314,53 +314,33 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
 /// [`ORDER_SLACK`]; and when a confirmed study cannot see a 1 % error in
 /// some term of its prediction. A refuted study is final.
 pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult) -> Result<ClaimResult, ClaimError> {
-    let first = points.len();
     let mut seconds = r.seconds;
-    for _ in 0..STUDY_EXTENSION_ROUNDS {
-        if r.verdict == Verdict::Refuted || r.verdict == Verdict::NotApplicable {
-            break;
+    // rounds of `which` extension while `go` holds; the number of points added
+    let mut rounds = |which: Extend, go: &dyn Fn(&ClaimResult) -> bool, points: &mut Vec<Point>, r: &mut ClaimResult| -> Result<usize, ClaimError> {
+        let before = points.len();
+        for _ in 0..STUDY_EXTENSION_ROUNDS {
+            if !go(r) {
+                break;
+            }
+            let extra: Vec<Point> = extension(claim, sw, &r.points, which).into_iter().filter(|q| !points.contains(q)).collect();
+            if extra.is_empty() {
+                break;
+            }
+            points.extend(extra);
+            *r = run_points(claim, sw, points)?;
+            seconds += r.seconds;
         }
-        let extra: Vec<Point> = extension(claim, sw, &r.points, Extend::Undecided).into_iter().filter(|q| !points.contains(q)).collect();
-        if extra.is_empty() {
-            break;
-        }
-        points.extend(extra);
-        r = run_points(claim, sw, &points)?;
-        seconds += r.seconds;
-    }
+        Ok(points.len() - before)
+    };
+    let extended = rounds(Extend::Undecided, &|r| r.verdict != Verdict::Refuted && r.verdict != Verdict::NotApplicable, &mut points, &mut r)?;
     // a block confirmed by its tail while its whole-study order is short of
     // the claimed one extends towards the limit until they agree
-    let before_agreement = points.len();
-    for _ in 0..STUDY_EXTENSION_ROUNDS {
-        if r.verdict != Verdict::Confirmed {
-            break;
-        }
-        let extra: Vec<Point> = extension(claim, sw, &r.points, Extend::Disagreeing).into_iter().filter(|q| !points.contains(q)).collect();
-        if extra.is_empty() {
-            break;
-        }
-        points.extend(extra);
-        r = run_points(claim, sw, &points)?;
-        seconds += r.seconds;
-    }
-    let for_agreement = points.len() - before_agreement;
-    let extended = points.len() - first - for_agreement;
+    let for_agreement = rounds(Extend::Disagreeing, &|r| r.verdict == Verdict::Confirmed, &mut points, &mut r)?;
     // a confirmed study whose grid cannot see a 1 % error in some term of
     // its prediction extends towards the limit in every block until it can
     // (the term then says whether it is seen)
-    for _ in 0..STUDY_EXTENSION_ROUNDS {
-        if r.verdict != Verdict::Confirmed || !r.power.as_ref().is_some_and(|p| p.terms.iter().any(|t| !t.vanishes && !t.one_percent_detected)) {
-            break;
-        }
-        let extra: Vec<Point> = extension(claim, sw, &r.points, Extend::EveryBlock).into_iter().filter(|q| !points.contains(q)).collect();
-        if extra.is_empty() {
-            break;
-        }
-        points.extend(extra);
-        r = run_points(claim, sw, &points)?;
-        seconds += r.seconds;
-    }
-    let for_terms = points.len() - first - extended - for_agreement;
+    let unseen_term = |r: &ClaimResult| r.power.as_ref().is_some_and(|p| p.terms.iter().any(|t| !t.vanishes && !t.one_percent_detected));
+    let for_terms = rounds(Extend::EveryBlock, &|r| r.verdict == Verdict::Confirmed && unseen_term(r), &mut points, &mut r)?;
     if extended > 0 {
         r.reason = format!("{} (the study was extended by {extended} points towards the limit)", r.reason);
     }
