@@ -177,6 +177,8 @@ pub const STUDY_EXTENSION: usize = 2;
 /// factor (ratio of the block's two smallest values)² further towards the
 /// limit; two rounds reach a factor 16 beyond a halving study's end, where
 /// the next-order term of a true claim has shrunk by 16 (order 1) or more.
+/// A round that resolves no new point ends the extension (points further
+/// towards the limit are dearer and no likelier to resolve).
 pub const STUDY_EXTENSION_ROUNDS: usize = 2;
 
 /// A study whose smallest error is above this fraction of the size of the

@@ -440,7 +440,7 @@ def check(
     return _json(text)
 
 
-VERDICTS = ("proved", "confirmed", "refuted", "inconclusive", "not-applicable")
+VERDICTS = ("proved", "confirmed", "refuted", "contradiction", "inconclusive", "not-applicable")
 
 
 @dataclass

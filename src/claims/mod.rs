@@ -111,6 +111,15 @@ pub enum ClaimKind {
         param: AsymptoticParam,
         /// Claimed exponent.
         exponent: f64,
+        /// `Some(k)` when the prediction is the measured quantity's leading
+        /// term, with a relative error O(paramᵏ) that the theory behind the
+        /// claim gives: a quantity that approaches its leading term (the
+        /// relative error confirmed at order k) whose own exponent is the
+        /// claimed one (fitted like the quantity's) has the claimed exponent
+        /// in the limit, however long its pre-asymptotic range
+        /// (`crate::claims::engine`, exponent claims).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        leading_term: Option<f64>,
     },
     /// The measured label (e.g. "equilibrium" / "periodic") equals the predicted one.
     Classification,

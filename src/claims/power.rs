@@ -169,12 +169,12 @@ fn term_powers(r: &ClaimResult) -> Vec<TermPower> {
 /// The power of an exponent claim: the smallest shift of the claimed
 /// exponent refuted both ways.
 fn exponent_power(r: &ClaimResult) -> Option<Power> {
-    let ClaimKind::Exponent { param, exponent } = r.kind else { return None };
+    let ClaimKind::Exponent { param, exponent, leading_term } = r.kind else { return None };
     if r.points.iter().all(|p| p.predicted.is_empty()) {
         return None;
     }
     let unperturbed = rejudge(r, &|_, _, v| v);
-    let shifted = |d: f64| rejudge_as(&ClaimKind::Exponent { param, exponent: exponent + d }, r, &|_, _, v| v);
+    let shifted = |d: f64| rejudge_as(&ClaimKind::Exponent { param, exponent: exponent + d, leading_term }, r, &|_, _, v| v);
     let shift = EXPONENT_SHIFTS.iter().copied().take_while(|d| shifted(*d) == Verdict::Refuted && shifted(-*d) == Verdict::Refuted).last();
     Some(Power {
         smallest_relative_detected: None,

@@ -381,6 +381,28 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
             _ => f64::NAN,
         };
         let (v, why) = judge_exponent(order, &tail_fit, previous.as_ref(), span, &summary);
+        if let (ClaimKind::Exponent { param, leading_term: Some(k), .. }, false) = (kind, v == Verdict::Confirmed) {
+            let lead = judge_leading_term(*param, order, *k, points);
+            return match lead {
+                Some((LeadingTerm::Confirmed, lwhy)) => (
+                    Verdict::Confirmed,
+                    format!("the quantity approaches its leading term, whose exponent is the claimed one: {lwhy} (the quantity's own exponent is still pre-asymptotic: {why})"),
+                    Some(fit),
+                ),
+                Some((LeadingTerm::Refuted, lwhy)) => (
+                    Verdict::Refuted,
+                    format!("the quantity approaches its leading term, whose exponent is not the claimed one: {lwhy} (the quantity's own exponent: {why})"),
+                    Some(fit),
+                ),
+                Some((LeadingTerm::Undecided, lwhy)) if v == Verdict::Refuted => (
+                    Verdict::Inconclusive,
+                    format!("{why}; the quantity may still be approaching its leading term, which the study does not decide: {lwhy}"),
+                    Some(fit),
+                ),
+                Some((_, lwhy)) => (v, format!("{why}; {lwhy}"), Some(fit)),
+                None => (v, why, Some(fit)),
+            };
+        }
         return (v, why, Some(fit));
     }
     // an error that does not shrink over the study, whatever its scatter, is
@@ -490,6 +512,78 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
         ),
         Some(fit),
     )
+}
+
+/// The leading-term route of an exponent claim whose prediction is the
+/// quantity's leading term with a relative error O(pᵏ) (`leading_term:
+/// Some(k)`): if the quantity approaches its leading term (relative error
+/// O(pᵏ), judged as an asymptotic claim of order k on the points whose
+/// difference from the leading term is resolved) and the leading term's own
+/// exponent is the claimed one (judged like the quantity's), then the
+/// quantity has the claimed exponent in the limit; if it approaches a
+/// leading term of another exponent, it has that one ([`LeadingTerm`]);
+/// `None` when the block has no predictions to fit.
+pub(crate) fn judge_leading_term(param: AsymptoticParam, claimed: f64, k: f64, points: &[PointResult]) -> Option<(LeadingTerm, String)> {
+    let (x, y): (Vec<f64>, Vec<f64>) = points
+        .iter()
+        .filter(|p| p.resolved && !p.predicted.is_empty() && p.verdict != Verdict::NotApplicable)
+        .map(|p| (p.param, vec_norm(&p.predicted)))
+        .filter(|(x, y)| *x > 0.0 && x.is_finite() && *y > 0.0 && y.is_finite())
+        .unzip();
+    let windows = local_orders(&x, &y);
+    let tail = *windows.last()?;
+    let previous = windows.len().checked_sub(2).map(|i| windows[i]);
+    let (near, first) = (x.iter().copied().fold(f64::INFINITY, f64::min), x.iter().copied().fold(0.0, f64::max));
+    let span = if first > 0.0 { near / first } else { f64::NAN };
+    let fit = power_law(&x, &y)?;
+    let summary = format!(
+        "over the study {:.3} ± {:.3}; at the {TAIL_POINTS} values nearest the limit {:.3} ± {:.3}",
+        fit.order, fit.order_stderr, tail.order, tail.order_stderr
+    );
+    let (ev, ewhy) = judge_exponent(claimed, &tail, previous.as_ref(), span, &summary);
+    // the difference from the leading term must itself be resolved
+    let approach: Vec<PointResult> = points
+        .iter()
+        .map(|p| {
+            let mut q = p.clone();
+            q.resolved = q.resolved && q.abs_error >= INTEGRATION_MARGIN * q.integration_error;
+            q
+        })
+        .collect();
+    let relative = ClaimKind::Asymptotic { param, order: k, norm: ErrorNorm::Relative };
+    let (av, awhy, _) = judge_block(&relative, k, &approach);
+    let verdict = match (av, ev) {
+        (Verdict::Confirmed, Verdict::Confirmed) => LeadingTerm::Confirmed,
+        (Verdict::Confirmed, Verdict::Refuted) => LeadingTerm::Refuted,
+        (Verdict::Refuted, _) => LeadingTerm::Silent,
+        // undecided approach to a leading term of another exponent: nothing
+        // could rescue the claimed exponent
+        (_, Verdict::Refuted) => LeadingTerm::Silent,
+        _ => LeadingTerm::Undecided,
+    };
+    Some((verdict, format!("relative distance to the leading term O(p^{k}): {awhy}; leading term's exponent: {ewhy}")))
+}
+
+/// What the leading-term route of an exponent claim decides
+/// ([`judge_leading_term`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum LeadingTerm {
+    /// The quantity approaches its leading term, whose exponent is the
+    /// claimed one: the claim is confirmed.
+    Confirmed,
+    /// The quantity approaches its leading term, whose exponent is not the
+    /// claimed one: the claim is refuted.
+    Refuted,
+    /// The quantity does not approach the leading term, or the study does
+    /// not decide whether it approaches a leading term whose exponent is not
+    /// the claimed one: the route decides nothing, and the quantity's own
+    /// exponent decides.
+    Silent,
+    /// The study does not decide whether the quantity approaches its
+    /// leading term, whose exponent is (or may be) the claimed one: a
+    /// refutation by the quantity's own exponent waits for more points (the
+    /// study extends).
+    Undecided,
 }
 
 /// The precision of an exponent measured by a study: [`EXPONENT_STDERRS`]

@@ -14,9 +14,12 @@ use crate::figures::render::{Format, render};
 use crate::figures::{Figure, Panel, Series, Style};
 
 /// The verdict names, in the order of the tables.
-pub const VERDICTS: [&str; 5] = ["confirmed", "proved", "refuted", "inconclusive", "not-applicable"];
+/// `contradiction` is a claim whose step is proved exactly while the numbers
+/// refute it on the swimmer (`crate::proofs`).
+pub const VERDICTS: [&str; 6] = ["confirmed", "proved", "refuted", "contradiction", "inconclusive", "not-applicable"];
 
-/// Where a claim is refuted.
+/// Where a claim is refuted by the numbers (`refuted`, or `contradiction`:
+/// a proved step the numbers refute).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Failures {
     /// Smallest and largest ι of the refuting swimmers.
@@ -77,7 +80,7 @@ pub struct ClaimSummary {
     /// Swimmers (rows) seen.
     pub swimmers: usize,
     /// Count per verdict, in the order of [`VERDICTS`].
-    pub counts: [usize; 5],
+    pub counts: [usize; 6],
     /// Claimed order (when the claim has one).
     pub claimed_order: Option<f64>,
     /// The largest headline error, its kind and the job.
@@ -130,7 +133,7 @@ pub fn summarise(spec: &SurveySpec, rows: &[Row]) -> SurveyReport {
         if rs.is_empty() {
             continue;
         }
-        let mut counts = [0usize; 5];
+        let mut counts = [0usize; 6];
         for r in &rs {
             if let Some(i) = VERDICTS.iter().position(|v| *v == r.verdict) {
                 counts[i] += 1;
@@ -153,7 +156,7 @@ pub fn summarise(spec: &SurveySpec, rows: &[Row]) -> SurveyReport {
             p90: quantile(&ord, 0.9),
             max: ord[ord.len() - 1],
         });
-        let refuted: Vec<&Row> = rs.iter().copied().filter(|r| r.verdict == "refuted").collect();
+        let refuted: Vec<&Row> = rs.iter().copied().filter(|r| r.verdict == "refuted" || r.verdict == "contradiction").collect();
         let range = |rows: &[&Row], f: &dyn Fn(&Row) -> f64| {
             rows.iter().map(|r| f(r)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)))
         };
@@ -246,19 +249,20 @@ pub fn render_table(r: &SurveyReport, width: usize) -> String {
         let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
         let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2}/{:.2}/{:.2}", o.min, o.median, o.max));
         format!(
-            "{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}",
+            "{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}",
             c.swimmers,
             pct(c.counts[0], c.swimmers),
             pct(c.counts[1], c.swimmers),
             pct(c.counts[2], c.swimmers),
             pct(c.counts[3], c.swimmers),
             pct(c.counts[4], c.swimmers),
+            pct(c.counts[5], c.swimmers),
             worst,
             c.claimed_order.map_or("—".into(), |o| format!("{o:.2}")),
             ord
         )
     };
-    let header = format!("{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}", "n", "conf", "prov", "ref", "inc", "n/a", "worst error", "claimed", "order lo/med/hi");
+    let header = format!("{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}", "n", "conf", "prov", "ref", "contr", "inc", "n/a", "worst error", "claimed", "order lo/med/hi");
     let nw = header.chars().count();
     let w = r.claims.iter().map(|c| c.claim.chars().count()).max().unwrap_or(5).max(5);
     // one line per claim when it fits, else the id and, below it, the numbers
@@ -281,16 +285,21 @@ pub fn render_table(r: &SurveyReport, width: usize) -> String {
     s.push('\n');
     paragraph(&mut s, "", 2, &format!("confirmed or proved on every swimmer ({} claims): {}", holds.len(), holds.join(", ")), width);
     let refuted = r.claims.iter().filter(|c| c.failures.is_some()).count();
-    let _ = writeln!(s, "\nrefuted on some swimmer ({refuted} claims){}", if refuted == 0 { ": none" } else { ":" });
+    let _ = writeln!(s, "\nrefuted by the numbers on some swimmer ({refuted} claims){}", if refuted == 0 { ": none" } else { ":" });
     for c in r.claims.iter().filter(|c| c.failures.is_some()) {
         if let Some(f) = &c.failures {
             let jobs: Vec<String> = f.jobs.iter().take(8).map(|j| j.to_string()).collect();
             let more = if f.jobs.len() > 8 { format!(" and {} more", f.jobs.len() - 8) } else { String::new() };
             let text = format!(
-                "{} on {} of {} swimmers (jobs {}{more}), where ι ∈ [{:.3}, {:.3}] and σ₂/σ₁ ∈ [{:.3}, {:.3}] (all its swimmers: ι ∈ [{:.3}, {:.3}], σ₂/σ₁ ∈ [{:.3}, {:.3}]). Worst: job {} (ι = {:.3}, σ₂/σ₁ = {:.3}; `magswim swimmer random --seed {} --index {} --out s.toml` writes it): {}",
+                "{} on {} of {} swimmers{} (jobs {}{more}), where ι ∈ [{:.3}, {:.3}] and σ₂/σ₁ ∈ [{:.3}, {:.3}] (all its swimmers: ι ∈ [{:.3}, {:.3}], σ₂/σ₁ ∈ [{:.3}, {:.3}]). Worst: job {} (ι = {:.3}, σ₂/σ₁ = {:.3}; `magswim swimmer random --seed {} --index {} --out s.toml` writes it): {}",
                 c.claim,
-                c.count("refuted"),
+                c.count("refuted") + c.count("contradiction"),
                 c.swimmers,
+                match c.count("contradiction") {
+                    0 => String::new(),
+                    1 => " (1 of them a contradiction: the claim's step is proved exactly and the numbers refute it)".to_string(),
+                    n => format!(" ({n} of them contradictions: the claim's step is proved exactly and the numbers refute it)"),
+                },
                 jobs.join(", "),
                 f.iota.0,
                 f.iota.1,
@@ -327,13 +336,13 @@ pub fn render_table(r: &SurveyReport, width: usize) -> String {
 
 /// A Markdown table (for notes and READMEs).
 pub fn render_markdown(r: &SurveyReport) -> String {
-    let mut s = String::from("| claim | n | confirmed % | proved % | refuted % | inconclusive % | n/a % | worst error | deciding order min / median / max |\n|---|---|---|---|---|---|---|---|---|\n");
+    let mut s = String::from("| claim | n | confirmed % | proved % | refuted % | contradiction % | inconclusive % | n/a % | worst error | deciding order min / median / max |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for c in &r.claims {
         let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
         let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2} / {:.2} / {:.2}", o.min, o.median, o.max));
         let _ = writeln!(
             s,
-            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             c.claim,
             c.swimmers,
             pct(c.counts[0], c.swimmers),
@@ -341,6 +350,7 @@ pub fn render_markdown(r: &SurveyReport) -> String {
             pct(c.counts[2], c.swimmers),
             pct(c.counts[3], c.swimmers),
             pct(c.counts[4], c.swimmers),
+            pct(c.counts[5], c.swimmers),
             worst,
             ord
         );
@@ -354,6 +364,7 @@ fn colour(v: &str) -> usize {
         "confirmed" => 2,
         "proved" => 0,
         "refuted" => 1,
+        "contradiction" => 3,
         "inconclusive" => 4,
         _ => 5,
     }

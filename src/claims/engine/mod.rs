@@ -75,6 +75,18 @@
 //!   `refuted` when |q − claimed| > δq,
 //!   `confirmed` when |q − claimed| ≤ δq ≤ [`EXPONENT_RESOLUTION`],
 //!   `inconclusive` (and the study extends) when δq is coarser than that.
+//!   A claim whose prediction is the quantity's leading term, with a
+//!   relative error O(pᵏ) that the theory gives (`leading_term: Some(k)`,
+//!   the guiding system's distance), is also decided by that term when its
+//!   own exponent does not confirm: a quantity whose relative distance to
+//!   the leading term is confirmed O(pᵏ) (by the asymptotic rule, on the
+//!   points where that distance is resolved) has the leading term's
+//!   exponent in the limit, so the claim is `confirmed` when that exponent
+//!   (fitted like the quantity's) matches the claimed one and `refuted`
+//!   when it does not; a quantity that does not approach its leading term
+//!   is judged by its own exponent, and a refutation by its own exponent
+//!   while the approach to a leading term of the claimed exponent is
+//!   undecided waits for more points (the study extends).
 //! * **Identity**: `confirmed` when the residual is within
 //!   [`IDENTITY_ULPS`] ulps of the working precision (times the scale of the
 //!   measured value), `refuted` otherwise.
@@ -315,6 +327,7 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
 /// some term of its prediction. A refuted study is final.
 pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult) -> Result<ClaimResult, ClaimError> {
     let mut seconds = r.seconds;
+    let resolved = |r: &ClaimResult| r.points.iter().filter(|p| p.resolved && p.verdict != Verdict::NotApplicable).count();
     // rounds of `which` extension while `go` holds; the number of points added
     let mut rounds = |which: Extend, go: &dyn Fn(&ClaimResult) -> bool, points: &mut Vec<Point>, r: &mut ClaimResult| -> Result<usize, ClaimError> {
         let before = points.len();
@@ -327,8 +340,15 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
                 break;
             }
             points.extend(extra);
+            let resolved_before = resolved(r);
             *r = run_points(claim, sw, points)?;
             seconds += r.seconds;
+            // a round whose points all stay unresolved would be followed
+            // by points further towards the limit, dearer and no likelier
+            // to resolve: stop
+            if resolved(r) == resolved_before {
+                break;
+            }
         }
         Ok(points.len() - before)
     };
@@ -378,7 +398,7 @@ enum Extend {
 fn extension(claim: &dyn Claim, sw: &Swimmer, done: &[PointResult], which: Extend) -> Vec<Point> {
     let kind = claim.info().kind;
     let (param, order) = match kind {
-        ClaimKind::Asymptotic { param, order, .. } | ClaimKind::Exponent { param, exponent: order } => (param, order),
+        ClaimKind::Asymptotic { param, order, .. } | ClaimKind::Exponent { param, exponent: order, .. } => (param, order),
         _ => return vec![],
     };
     let mut blocks: Vec<((u64, u64, u64), Vec<&PointResult>)> = Vec::new();

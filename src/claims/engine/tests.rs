@@ -136,6 +136,9 @@ struct Extending {
     curve: Option<f64>,
     /// Added to the curved measurement: a wrong constant in the prediction.
     offset: f64,
+    /// Below this x the measurement carries an error estimate of 1: its
+    /// points stay unresolved on every rung.
+    unresolved_below: f64,
 }
 impl Extending {
     fn x(&self, pt: &Point) -> f64 {
@@ -162,7 +165,8 @@ impl Measure for Extending {
             let bend = x.clone() / &(one.clone() + &(x.clone() / &x.like(x0)));
             return Ok(Comparison::scalar(one.clone() + &x, one + &x + &bend + &x.like(self.offset)));
         }
-        Ok(Comparison::scalar(one + &x, x.exp()))
+        let c = Comparison::scalar(one + &x, x.exp());
+        Ok(if self.x(pt) < self.unresolved_below { c.with_own_error(1.0) } else { c })
     }
 }
 impl Claim for Extending {
@@ -188,7 +192,25 @@ fn extending(kind: ClaimKind, points: Vec<Point>) -> Extending {
         points,
         curve: None,
         offset: 0.0,
+        unresolved_below: 0.0,
     }
+}
+
+/// A round of extension that resolves no new point ends the extension: a
+/// study of three points (undecided) whose points beyond x = 0.02 never
+/// resolve adds one round of two points and stops, instead of two rounds.
+#[test]
+fn an_extension_round_that_resolves_nothing_is_the_last() {
+    let sw = Swimmer::paper_helix();
+    let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 2.0, norm: ErrorNorm::Absolute };
+    let points: Vec<Point> = [0.1, 0.05, 0.025].iter().map(|&x| Point::new(x, 1.0)).collect();
+    let c = Extending { unresolved_below: 0.02, ..extending(kind, points.clone()) };
+    let r = study(&c, &sw, true).unwrap();
+    assert_eq!(r.verdict, Verdict::Inconclusive, "{}", r.reason);
+    assert_eq!(r.points.len(), points.len() + STUDY_EXTENSION, "{}", r.reason);
+    // resolved beyond 0.02 too: both rounds run, and the study decides
+    let r = study(&extending(kind, points.clone()), &sw, true).unwrap();
+    assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
 }
 
 /// A block confirmed by its tail while its whole-study order is short
@@ -256,7 +278,7 @@ fn an_undecided_study_of_each_kind_extends_and_decides() {
         ("ε sweep", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::with_eps(1.0, 0.01f64.asin(), x)).collect()),
         ("sin ψ < π/2", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::new(1.0, x.asin())).collect()),
         ("sin ψ > π/2", asym(AsymptoticParam::SinPsi), xs.iter().map(|&x| Point::new(1.0, std::f64::consts::PI - x.asin())).collect()),
-        ("exponent", ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 1.0 }, xs.iter().map(|&x| Point::new(x, 1.0)).collect()),
+        ("exponent", ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 1.0, leading_term: None }, xs.iter().map(|&x| Point::new(x, 1.0)).collect()),
     ];
     for (name, kind, points) in cases {
         let c = extending(kind, points.clone());
@@ -294,7 +316,7 @@ fn an_undecided_block_extends_beside_a_confirming_one() {
 #[test]
 fn an_exponent_off_by_a_tenth_is_refuted() {
     let series = |exponent: f64| -> (Verdict, String, Option<PowerFit>) {
-        let kind = ClaimKind::Exponent { param: AsymptoticParam::DeltaPsi, exponent };
+        let kind = ClaimKind::Exponent { param: AsymptoticParam::DeltaPsi, exponent, leading_term: None };
         let m: Vec<ExternalMeasurement> = (0..6)
             .map(|k| {
                 let x = 0.2 / 2f64.powi(k);
@@ -385,4 +407,52 @@ fn too_coarse_an_integrator_is_inconclusive() {
     let r = check(&synthetic(2), &sw, &Point::new(1e-3, 1.0)).unwrap();
     assert_eq!(r.verdict, Verdict::Inconclusive, "{}", r.reason);
     assert!(r.points.iter().all(|p| !p.resolved));
+}
+
+/// An exponent claim whose prediction is the quantity's leading term
+/// (`leading_term: Some(1)`, as `high-a/guiding-system`): a distance D =
+/// x + 40x² (x = 1/a from 1/15 to 1/960) reaches its 1/a law only at a ≫ 40,
+/// so that its own tail exponent is still 1.1 at the end of the study; it
+/// approaches its leading term x with a relative error O(x) and is
+/// confirmed. Refuted: a claimed exponent off by 0.1 either way, and a
+/// distance that stops shrinking (D + 10⁻³, the signature of a 1 % error in
+/// the guiding system's drift) once the study has extended. A leading term
+/// 5 % off confirms nothing.
+#[test]
+fn an_exponent_reached_late_is_decided_by_its_leading_term() {
+    let series_of = |n: i32, exponent: f64, leading_term: Option<f64>, offset: f64, lead_factor: f64| {
+        let kind = ClaimKind::Exponent { param: AsymptoticParam::InvA, exponent, leading_term };
+        let m: Vec<ExternalMeasurement> = (0..n)
+            .map(|k| {
+                let x = 1.0 / (15.0 * 2f64.powi(k));
+                let d = x + 40.0 * x * x + offset;
+                ExternalMeasurement { a: 1.0 / x, psi: 1.0, param: x, predicted: vec![lead_factor * x], measured: vec![d], integration_error: 1e-12, source: "test" }
+            })
+            .collect();
+        judge_measurements(&kind, &m)
+    };
+    let series = |exponent: f64, leading_term: Option<f64>, offset: f64, lead_factor: f64| series_of(7, exponent, leading_term, offset, lead_factor);
+    let (v, why, _) = series(1.0, None, 0.0, 1.0);
+    assert_ne!(v, Verdict::Confirmed, "without its leading term: {why}");
+    let (v, why, _) = series(1.0, Some(1.0), 0.0, 1.0);
+    assert_eq!(v, Verdict::Confirmed, "{why}");
+    assert!(why.contains("leading term"), "{why}");
+    for exponent in [1.1, 0.9] {
+        let (v, why, _) = series(exponent, Some(1.0), 0.0, 1.0);
+        assert_eq!(v, Verdict::Refuted, "{exponent}: {why}");
+    }
+    // a leading term 5 % off confirms nothing (the quantity's own exponent
+    // decides, when the study reaches it)
+    let (v, why, _) = series(1.0, Some(1.0), 0.0, 0.95);
+    assert_eq!(v, Verdict::Inconclusive, "lead × 0.95: {why}");
+    // the distance that stops shrinking: its own exponent is still undecided
+    // on the study (the study extends), its approach to the leading term is
+    // refuted; with the points of the extension (STUDY_EXTENSION_ROUNDS ×
+    // STUDY_EXTENSION) both are
+    let (v, why, _) = series(1.0, Some(1.0), 1e-3, 1.0);
+    assert_eq!(v, Verdict::Inconclusive, "offset: {why}");
+    assert!(why.contains("the error does not follow the claimed law"), "offset: {why}");
+    let n = 7 + (STUDY_EXTENSION_ROUNDS * STUDY_EXTENSION) as i32;
+    let (v, why, _) = series_of(n, 1.0, Some(1.0), 1e-3, 1.0);
+    assert_eq!(v, Verdict::Refuted, "offset, extended: {why}");
 }

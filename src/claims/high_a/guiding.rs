@@ -74,7 +74,7 @@ pub(super) static GUIDE_INFO: ClaimInfo = ClaimInfo {
     label: "guide, guideT",
     section: "4.1",
     statement: "solutions of the guiding system stay O(1/a) close to the full system for t = O(a): max distance ∝ 1/a on t ≤ a/(σ₁σ₂)",
-    kind: ClaimKind::Exponent { param: AsymptoticParam::InvA, exponent: 1.0 },
+    kind: ClaimKind::Exponent { param: AsymptoticParam::InvA, exponent: 1.0, leading_term: Some(1.0) },
     corrects: None,
 };
 

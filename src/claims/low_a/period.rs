@@ -126,7 +126,7 @@ pub static INF_INFO: ClaimInfo = ClaimInfo {
     label: "sec-lowa",
     section: "3",
     statement: "the transition at ψ → π/2 ± ι goes through a periodic orbit of infinite period: T ∝ δψ^(−1/2)",
-    kind: ClaimKind::Exponent { param: AsymptoticParam::DeltaPsi, exponent: -0.5 },
+    kind: ClaimKind::Exponent { param: AsymptoticParam::DeltaPsi, exponent: -0.5, leading_term: None },
     corrects: None,
 };
 

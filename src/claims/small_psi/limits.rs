@@ -17,7 +17,7 @@ pub(super) static LIM_HI_INFO: ClaimInfo = ClaimInfo {
     label: "smallpsi-a small",
     section: "5.1",
     statement: "‖u⁽¹⁾‖ ~ 1/a as a → ∞ (fitted exponent in 1/a: 1)",
-    kind: ClaimKind::Exponent { param: AsymptoticParam::InvA, exponent: 1.0 },
+    kind: ClaimKind::Exponent { param: AsymptoticParam::InvA, exponent: 1.0, leading_term: None },
     corrects: None,
 };
 
@@ -26,7 +26,7 @@ pub(super) static LIM_LO_INFO: ClaimInfo = ClaimInfo {
     label: "smallpsi-a large",
     section: "5.1",
     statement: "‖u⁽¹⁾‖ ~ 1 as a → 0 (fitted exponent in a: 0)",
-    kind: ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 0.0 },
+    kind: ClaimKind::Exponent { param: AsymptoticParam::A, exponent: 0.0, leading_term: None },
     corrects: None,
 };
 
