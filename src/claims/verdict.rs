@@ -332,6 +332,16 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
         .fold(f64::INFINITY, f64::min);
     if !exponent_kind && predicts_something && min_rel.is_finite() && min_rel > RELATIVE_ERROR_CEILING {
         let (x, y) = fitted_values(kind, points);
+        if let Some((prev, tail)) = relative_error_still_falling(points) {
+            return (
+                Verdict::Inconclusive,
+                format!(
+                    "the error is still above {RELATIVE_ERROR_CEILING} of the quantity (smallest relative error {min_rel:.3e}) but falls faster towards the limit (local order of the relative error {:.3} before, {:.3} ± {:.3} nearest the limit): the study has not reached the prediction's regime",
+                    prev.order, tail.order, tail.order_stderr
+                ),
+                power_law(&x, &y),
+            );
+        }
         return (
             Verdict::Refuted,
             format!(
@@ -512,6 +522,24 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
         ),
         Some(fit),
     )
+}
+
+/// The windows before and nearest the limit of the relative error's local
+/// order when that order is positive (by two standard errors) and rising
+/// towards the limit: a true law whose O(p) remainder has a large constant
+/// (a relative error near 1 that has started to fall, its local order
+/// rising towards the claimed one), where a prediction of a wrong value
+/// makes the local order fall towards 0. `None` otherwise.
+pub(crate) fn relative_error_still_falling(points: &[PointResult]) -> Option<(PowerFit, PowerFit)> {
+    let (x, y): (Vec<f64>, Vec<f64>) = points
+        .iter()
+        .filter(|p| p.resolved && !p.predicted.is_empty() && p.verdict != Verdict::NotApplicable)
+        .map(|p| (p.param, p.rel_error))
+        .filter(|(x, y)| *x > 0.0 && x.is_finite() && *y > 0.0 && y.is_finite())
+        .unzip();
+    let windows = local_orders(&x, &y);
+    let (tail, prev) = (*windows.last()?, *windows.get(windows.len().checked_sub(2)?)?);
+    (tail.order - 2.0 * tail.order_stderr > 0.0 && tail.order > prev.order).then_some((prev, tail))
 }
 
 /// The leading-term route of an exponent claim whose prediction is the

@@ -22,7 +22,11 @@
 //!   - `refuted` when the smallest error is above [`RELATIVE_ERROR_CEILING`]
 //!     of the measured quantity (for a nonzero prediction, in either norm:
 //!     predicting 0, or any O(1) wrong value, for a quantity of size 1
-//!     fails);
+//!     fails) — unless the relative error's local order is positive and
+//!     rising towards the limit (a true law whose remainder's constant is
+//!     large against the quantity, which has started to fall), which is
+//!     `inconclusive` and extends; a wrong value makes that order fall
+//!     towards 0 as the study extends;
 //!   - an error of a scalar quantity that changes sign inside the study is
 //!     pre-asymptotic up to the change: only the points a factor
 //!     [`SIGN_CHANGE_MARGIN`] beyond the last change are fitted;

@@ -456,3 +456,36 @@ fn an_exponent_reached_late_is_decided_by_its_leading_term() {
     let (v, why, _) = series_of(n, 1.0, Some(1.0), 1e-3, 1.0);
     assert_eq!(v, Verdict::Refuted, "offset, extended: {why}");
 }
+
+/// A relative error above the ceiling that has started to fall, its local
+/// order rising towards the limit, is a study short of the prediction's
+/// regime, not a refutation: the measurement 10⁻³ + x of the prediction
+/// 10⁻³ (relative error x/(10⁻³ + x), an O(x) law whose constant is 1000
+/// times the quantity, as τ⁽¹⁾ on a swimmer whose magnet is 8·10⁻⁴ from a
+/// principal axis) is inconclusive on seven halvings from x = 0.1 and
+/// confirmed with the points of the extension; the prediction 5·10⁻⁴ (a
+/// wrong value) is deferred as well on seven halvings and refuted with the
+/// points of the extension, where its local order falls towards 0.
+#[test]
+fn a_relative_error_near_one_that_falls_faster_towards_the_limit_is_deferred() {
+    let series = |n: i32, pred: f64| {
+        let kind = ClaimKind::Asymptotic { param: AsymptoticParam::SinPsi, order: 1.0, norm: ErrorNorm::Relative };
+        let m: Vec<ExternalMeasurement> = (0..n)
+            .map(|k| {
+                let x = 0.1 / 2f64.powi(k);
+                ExternalMeasurement { a: 1.0, psi: x.asin(), param: x, predicted: vec![pred], measured: vec![1e-3 + x], integration_error: 1e-15, source: "test" }
+            })
+            .collect();
+        judge_measurements(&kind, &m)
+    };
+    let extended = 7 + (STUDY_EXTENSION_ROUNDS * STUDY_EXTENSION) as i32;
+    let (v, why, _) = series(7, 1e-3);
+    assert_eq!(v, Verdict::Inconclusive, "{why}");
+    assert!(why.contains("has not reached the prediction's regime"), "{why}");
+    let (v, why, _) = series(extended, 1e-3);
+    assert_eq!(v, Verdict::Confirmed, "{why}");
+    let (v, why, _) = series(7, 5e-4);
+    assert_eq!(v, Verdict::Inconclusive, "wrong value: {why}");
+    let (v, why, _) = series(extended, 5e-4);
+    assert_eq!(v, Verdict::Refuted, "wrong value, extended: {why}");
+}
