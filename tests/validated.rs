@@ -439,3 +439,24 @@ fn a_mildly_attracting_orbit_is_enclosed_to_the_working_precision() {
     assert!(contains(&c.period, &t256), "[{}, {}] vs {}", c.period_lo, c.period_hi, t256.m);
     assert!(!contains(&c.period, &t256.add(&BMp::exact(10.0 * c.width, 256))));
 }
+
+/// The largest box: uniqueness is proved in boxes ten, a hundred, … times
+/// the default until one fails, and the first that fails is named; the
+/// period and multipliers are those of the default box. The first box the
+/// search cannot prove, given directly as the box, is not proved either:
+/// the search's bound is a real limit of the method, not a formality.
+#[test]
+fn uniqueness_is_proved_in_the_largest_box_the_search_reaches() {
+    let sw = Swimmer::paper_helix();
+    let plain = certify_period_str(&sw, "0.0159", "2.80", &ProveOptions::at(53)).unwrap();
+    let mut opts = ProveOptions::at(53);
+    opts.largest_box = true;
+    let c = certify_period_str(&sw, "0.0159", "2.80", &opts).unwrap();
+    assert!(c.uniqueness_radius >= 100.0 * plain.uniqueness_radius, "{}", c.uniqueness_radius);
+    assert_eq!((c.period_lo.as_str(), c.period_hi.as_str()), (plain.period_lo.as_str(), plain.period_hi.as_str()));
+    let (failed, why) = c.uniqueness_not_proved.clone().expect("the search stops at a box it cannot prove");
+    assert!((failed / c.uniqueness_radius - 10.0).abs() < 1e-9 && !why.is_empty(), "{failed} {why}");
+    let mut big = ProveOptions::at(53);
+    big.box_radius = failed;
+    assert!(certify_period_str(&sw, "0.0159", "2.80", &big).is_err(), "the box of radius {failed} proved directly");
+}

@@ -568,6 +568,7 @@ def prove_orbit(
     precision: int = 53,
     *,
     box_radius: Optional[float] = None,
+    largest_box: bool = False,
     max_steps: Optional[int] = None,
     progress: Progress = False,
 ) -> Record:
@@ -577,13 +578,16 @@ def prove_orbit(
     enclosure [period_lo, period_hi] of the minimal period and of the
     Floquet multipliers. ``proved`` says whether the proof succeeded (with
     ``reason`` when not); ``formula`` the proved relative error of the
-    low-a period formula."""
+    low-a period formula. With ``largest_box``, uniqueness is then proved
+    in boxes 10, 100, … times larger, one validated return each:
+    ``uniqueness_radius`` is the largest proved, ``uniqueness_not_proved``
+    the first that was not and why."""
     return _json(
         _with_progress(
             progress,
             "prove-orbit",
             lambda cb: _core.prove_orbit(
-                swimmer, _decimal(a, "a"), _decimal(psi, "psi"), precision=precision, box_radius=box_radius, max_steps=max_steps, progress=cb
+                swimmer, _decimal(a, "a"), _decimal(psi, "psi"), precision=precision, box_radius=box_radius, largest_box=largest_box, max_steps=max_steps, progress=cb
             ),
         )
     )

@@ -35,6 +35,11 @@ pub struct ProveOrbitArgs {
     /// Radius of the box of section coordinates in which uniqueness is proved.
     #[arg(long, allow_hyphen_values = true)]
     pub box_radius: Option<f64>,
+    /// Then prove uniqueness in boxes 10, 100, … times larger (up to 10⁻²),
+    /// one validated return each, and report the largest proved (the period
+    /// and multipliers stay those of the first box).
+    #[arg(long)]
+    pub largest_box: bool,
     /// Step budget of each validated integration.
     #[arg(long)]
     pub max_steps: Option<usize>,
@@ -56,6 +61,7 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
     if let Some(m) = args.max_steps {
         opts.max_steps = m;
     }
+    opts.largest_box = args.largest_box;
     let start = std::time::Instant::now();
     match certify_period_str(&sw, a, psi, &opts) {
         Ok(c) => {
@@ -75,6 +81,9 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
                     println!("  minimal period T ∈ [{}, {}]", c.period_lo, c.period_hi);
                     println!("  width ≤ {:.3e} (relative {:.3e}), {} bits", c.width, c.relative_width, c.bits);
                     println!("  unique in a box of radius {:.1e} of the section", c.uniqueness_radius);
+                    if let Some((r, why)) = &c.uniqueness_not_proved {
+                        println!("    (not proved in the box of radius {r:.1e}: {why})");
+                    }
                     match c.model_inverse_residual {
                         Some(b) => println!(
                             "  model: P enclosed from the file's decimals (verified inverse, ‖I − R·D‖∞ ≤ {b:.1e}; radius ≤ {:.1e})",

@@ -55,12 +55,18 @@ pub struct ProveOptions {
     /// A displacement of the box X from the refined point (zero for a
     /// proof; a test plants a wrong candidate with it).
     pub shift: [f64; 2],
+    /// After the proof in the box of radius `box_radius`, prove uniqueness
+    /// in boxes ten, a hundred, … times larger (one validated C¹ return
+    /// each, up to 10⁻²), until one fails: the certificate's
+    /// `uniqueness_radius` is the largest box proved. The period and the
+    /// multipliers stay those of the first box.
+    pub largest_box: bool,
 }
 
 impl ProveOptions {
     /// Defaults at `bits`.
     pub fn at(bits: u32) -> Self {
-        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0] }
+        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0], largest_box: false }
     }
 }
 
@@ -88,6 +94,10 @@ pub struct PeriodCertificate {
     /// Radius δ of the box of section coordinates in which the orbit is the
     /// only one.
     pub uniqueness_radius: f64,
+    /// With [`ProveOptions::largest_box`], the radius of the first larger
+    /// box in which uniqueness could not be proved, and why (null without
+    /// the search, or when the search reached 10⁻²).
+    pub uniqueness_not_proved: Option<(f64, String)>,
     /// Enclosures of the two non-trivial Floquet multipliers.
     pub multipliers: Vec<Multiplier>,
     /// Stability proved (true), instability proved (false), neither (null).
@@ -273,10 +283,42 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         (p, n)
     } else {
         // f64: the return from û already has the working precision; the
-        // period from u* ∈ K(X) by the mean value theorem over X
-        (BMp::from_b64(&period_from(&r1, &uh, &kx, &dtau), 64), 0)
+        // period from u* ∈ K(X₂) by the mean value theorem over the small
+        // box X₂ = û ± 8(|P(û) − û| + 2⁻⁵³) when it lies in X and the
+        // Krawczyk test holds there (DP(X) encloses DP over X₂), else over X
+        let scale = unit_roundoff(53);
+        let rho: [f64; 2] = std::array::from_fn(|i| mul_up(add_up(r1.u[i].sub(&uh[i]).mag(), scale), 8.0));
+        let inside = (0..2).all(|i| B64::new(uh[i].m, rho[i]).subset_of(&ubox[i]));
+        let k = match inside.then(|| krawczyk(&uh, &r1.u, &dp, rho)) {
+            Some(Ok(k2)) => k2,
+            _ => kx,
+        };
+        (BMp::from_b64(&period_from(&r1, &uh, &k, &dtau), 64), 0)
     };
     steps += s_steps;
+    // uniqueness in larger boxes, one validated C¹ return each
+    let (mut uniqueness_radius, mut uniqueness_not_proved) = (delta, None);
+    if opts.largest_box {
+        let mut big = delta * 10.0;
+        while big <= 1e-2 {
+            let bbox: [B64; 2] = std::array::from_fn(|i| B64::new(uh[i].m, big));
+            let tried = first_return(&f64f, &chart, initial_set(&chart, &bbox, true), &ro, &StepOptions::for_precision(53)).and_then(|rb| {
+                steps += rb.steps;
+                let dp = rb.dp.ok_or_else(|| ProofError::StepFailed("the derivative of the return map was not computed".into()))?;
+                krawczyk(&uh, &r1.u, &dp, [big, big])
+            });
+            match tried {
+                Ok(_) => {
+                    uniqueness_radius = big;
+                    big *= 10.0;
+                }
+                Err(e) => {
+                    uniqueness_not_proved = Some((big, e.to_string()));
+                    break;
+                }
+            }
+        }
+    }
     let (lo, hi) = period.bounds_decimal((f64::from(opts.bits) * std::f64::consts::LOG10_2).ceil() as usize + 2);
     let width = period.width();
     Ok(PeriodCertificate {
@@ -289,7 +331,8 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         width,
         relative_width: width / period.mid_f64(),
         candidate_period: t_hat,
-        uniqueness_radius: delta,
+        uniqueness_radius,
+        uniqueness_not_proved,
         multipliers: mults,
         stable,
         proved: true,
