@@ -246,7 +246,13 @@ pub const EQUILIBRIUM_SPEED: f64 = 1e-6;
 /// fraction of the relaxation rate: at a fold |μ| ~ C √δψ ~ 10⁻⁶ C, at a
 /// Hopf point |Re μ| ~ C δψ, far below 10⁻³ for any O(1)…O(10²) constant C,
 /// while a genuine jump without a zero crossing keeps |Re μ| at the scale of
-/// the rates.
+/// the rates. Where the enumeration loses a merging pair before its smallest
+/// eigenvalue reaches that (near a Bogdanov–Takens point, a double zero, it
+/// falls only like δψ^(1/4); random swimmer of seed 2026, job 61: 4.6·10⁻³,
+/// 8.0·10⁻⁴, 5.7·10⁻⁴ at brackets 10⁻⁶, 10⁻⁹, 10⁻¹², a = 0.348, ψ ≈ 2.2434),
+/// the change is a fold when the equilibria's index Σ sign det J is the same
+/// on both sides: the pair that disappears has opposite signs of det J, so a
+/// real eigenvalue crosses zero between them.
 pub const ZERO_EIGENVALUE_FRACTION: f64 = 1e-3;
 
 /// Smallest ι for which `low-a/infinite-period` is studied. The law

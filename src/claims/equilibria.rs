@@ -84,7 +84,10 @@ impl Zeros {
 /// linearised flow crosses zero (a fold, where two equilibria merge, or a
 /// Hopf point). Each change between neighbours of a 96-point ψ grid is
 /// bisected to 10⁻¹² in ψ; at its ends some equilibrium must have
-/// |Re μ| < [`ZERO_EIGENVALUE_FRACTION`] × relaxation rate.
+/// |Re μ| < [`ZERO_EIGENVALUE_FRACTION`] × relaxation rate, or the change
+/// must be a fold: the number of equilibria changes by an even number while
+/// their index Σ sign det J stays the same (pairs of opposite det J meet,
+/// and a real eigenvalue crosses zero between the two of each pair).
 pub struct CountChanges;
 
 static CC_INFO: ClaimInfo = ClaimInfo {
@@ -96,12 +99,32 @@ static CC_INFO: ClaimInfo = ClaimInfo {
     corrects: None,
 };
 
-fn counts(sw_p: &Mat3<f64>, d: &crate::swimmer::Derived<f64>, a: f64, psi: f64) -> (usize, usize, f64) {
-    let Ok(pr) = Params::new(a, psi) else { return (0, 0, f64::INFINITY) };
+/// (equilibria, stable ones, smallest |Re μ|, index Σ sign det J) at (a, ψ).
+fn counts(sw_p: &Mat3<f64>, d: &crate::swimmer::Derived<f64>, a: f64, psi: f64) -> (usize, usize, f64, i64) {
+    let Ok(pr) = Params::new(a, psi) else { return (0, 0, f64::INFINITY, 0) };
     let all = all_equilibria(&Model::new(sw_p.clone(), pr), d);
     let stable = all.iter().filter(|e| e.stable).count();
     let min_re = all.iter().flat_map(|e| e.eigenvalues.iter().map(|x| x.0.abs())).fold(f64::INFINITY, f64::min);
-    (all.len(), stable, min_re)
+    // det J = the product of the eigenvalues (complex pairs give |μ|² > 0)
+    let index = all
+        .iter()
+        .map(|e| {
+            let det = e.eigenvalues.iter().fold((1.0f64, 0.0f64), |(re, im), &(x, y)| (re * x - im * y, re * y + im * x)).0;
+            det.signum() as i64
+        })
+        .sum();
+    (all.len(), stable, min_re, index)
+}
+
+/// Whether a change of the counts between the bracket's ends `l` and `h`
+/// (each [`counts`]) happens where an eigenvalue crosses zero: some
+/// equilibrium at the bracket has |Re μ| < `tol`, or the change is a fold —
+/// the number of equilibria changes by an even number with the index
+/// Σ sign det J unchanged, so the pairs that meet have opposite signs of
+/// det J and a real eigenvalue crosses zero between the two of each pair.
+fn crosses_zero(l: (usize, usize, f64, i64), h: (usize, usize, f64, i64), tol: f64) -> bool {
+    let fold = l.0 != h.0 && l.0.abs_diff(h.0) % 2 == 0 && l.3 == h.3;
+    l.2.min(h.2) < tol || fold
 }
 
 impl Measure for CountChanges {
@@ -110,7 +133,7 @@ impl Measure for CountChanges {
         let p = d.p.clone();
         let n = 96;
         let psis: Vec<f64> = (1..n).map(|k| std::f64::consts::PI * k as f64 / n as f64).collect();
-        let c: Vec<(usize, usize, f64)> = psis.iter().map(|&psi| counts(&p, d, pt.a, psi)).collect();
+        let c: Vec<(usize, usize, f64, i64)> = psis.iter().map(|&psi| counts(&p, d, pt.a, psi)).collect();
         let tol = ZERO_EIGENVALUE_FRACTION * d.relaxation_rate();
         let mut changes = 0;
         let mut bad: Vec<String> = Vec::new();
@@ -129,9 +152,16 @@ impl Measure for CountChanges {
                     break;
                 }
             }
-            let m = counts(&p, d, pt.a, lo).2.min(counts(&p, d, pt.a, hi).2);
-            if !(m < tol) {
-                bad.push(format!("ψ ≈ {lo:.9}: smallest |Re μ| = {m:.2e}"));
+            let (l, h) = (counts(&p, d, pt.a, lo), counts(&p, d, pt.a, hi));
+            if !crosses_zero(l, h, tol) {
+                bad.push(format!(
+                    "ψ ≈ {lo:.9}: smallest |Re μ| = {:.2e}; {} → {} equilibria, index Σ sign det J {} → {}",
+                    l.2.min(h.2),
+                    l.0,
+                    h.0,
+                    l.3,
+                    h.3
+                ));
             }
         }
         if changes == 0 {
@@ -212,5 +242,26 @@ impl LowAMatch {
                 .collect()
         });
         Row::new(&LM_INFO, Regime::SmallA(Side::Equilibrium), Param::A, design, Rungs::ALL, self).boxed()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::crosses_zero;
+
+    /// A fold whose smallest eigenvalue the bracket does not bring below
+    /// the tolerance (random swimmer of seed 2026, job 61: two pairs of
+    /// opposite det J meet at ψ ≈ 2.2434, a = 0.348) is a zero crossing;
+    /// a lone equilibrium that vanishes (the index changes), a pair of the
+    /// same sign of det J, and a change of stability with every |Re μ| at
+    /// the scale of the rates are not (the planted errors the check catches).
+    #[test]
+    fn a_count_change_crosses_zero_at_a_fold_and_not_otherwise() {
+        let tol = 1e-4;
+        assert!(crosses_zero((4, 0, 5.73e-4, 0), (0, 0, f64::INFINITY, 0), tol));
+        assert!(crosses_zero((2, 1, 3e-9, 0), (2, 0, 3e-9, 0), tol));
+        assert!(!crosses_zero((3, 1, 0.05, 1), (2, 1, 0.05, 0), tol));
+        assert!(!crosses_zero((4, 1, 0.05, 2), (2, 1, 0.05, 0), tol));
+        assert!(!crosses_zero((2, 1, 0.05, 0), (2, 0, 0.05, 0), tol));
     }
 }
