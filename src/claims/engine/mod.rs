@@ -328,7 +328,8 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
 /// cannot decide; when a block is confirmed by its tail while its
 /// whole-study order is short of the claimed one by more than
 /// [`ORDER_SLACK`]; and when a confirmed study cannot see a 1 % error in
-/// some term of its prediction. A refuted study is final.
+/// some term of its prediction. A refuted study is final, and a round that
+/// resolves no new point is the last of its kind.
 pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult) -> Result<ClaimResult, ClaimError> {
     let mut seconds = r.seconds;
     let resolved = |r: &ClaimResult| r.points.iter().filter(|p| p.resolved && p.verdict != Verdict::NotApplicable).count();
