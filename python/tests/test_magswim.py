@@ -183,6 +183,10 @@ def test_prove_and_prove_orbit(helix):
     # the enclosure is decimal text; the f64 period lies in it up to its own error
     t = magswim.period(helix, 0.5, 0.8)
     assert float(cert.period_lo) - 10 * t.error_estimate <= t.period <= float(cert.period_hi) + 10 * t.error_estimate
+    # the largest box: uniqueness in a larger box, the same period enclosure
+    big = magswim.prove_orbit(helix, "0.5", "0.8", largest_box=True)
+    assert big.proved and big.uniqueness_radius > cert.uniqueness_radius, big
+    assert (big.period_lo, big.period_hi) == (cert.period_lo, cert.period_hi)
 
 
 def test_survey_round_trip(tmp_path):
