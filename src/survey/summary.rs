@@ -245,24 +245,34 @@ pub fn render_table(r: &SurveyReport, width: usize) -> String {
     );
     paragraph(&mut s, "", 0, &head, width);
     paragraph(&mut s, "", 0, "verdicts in % of the swimmers; the order is the one that decides, fitted at the values nearest the limit", width);
+    // the contradiction column only when some claim has one (the table
+    // keeps its 80 columns otherwise)
+    let contra = r.claims.iter().any(|c| c.counts[3] > 0);
+    let verdict_cols = |c: &ClaimSummary| -> String {
+        let shown: Vec<usize> = if contra { vec![0, 1, 2, 3, 4, 5] } else { vec![0, 1, 2, 4, 5] };
+        shown.iter().map(|&i| format!("{:>5}", pct(c.counts[i], c.swimmers))).collect::<Vec<_>>().join(" ")
+    };
     let numbers = |c: &ClaimSummary| {
         let worst = c.worst_error.as_ref().map_or("—".into(), |(e, k, _)| format!("{} {k}", sci(*e)));
         let ord = c.orders.as_ref().map_or("—".into(), |o| format!("{:.2}/{:.2}/{:.2}", o.min, o.median, o.max));
         format!(
-            "{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}",
+            "{:>5} {} {:>17} {:>7} {:>16}",
             c.swimmers,
-            pct(c.counts[0], c.swimmers),
-            pct(c.counts[1], c.swimmers),
-            pct(c.counts[2], c.swimmers),
-            pct(c.counts[3], c.swimmers),
-            pct(c.counts[4], c.swimmers),
-            pct(c.counts[5], c.swimmers),
+            verdict_cols(c),
             worst,
             c.claimed_order.map_or("—".into(), |o| format!("{o:.2}")),
             ord
         )
     };
-    let header = format!("{:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>5} {:>17} {:>7} {:>16}", "n", "conf", "prov", "ref", "contr", "inc", "n/a", "worst error", "claimed", "order lo/med/hi");
+    let names: Vec<&str> = if contra { vec!["conf", "prov", "ref", "contr", "inc", "n/a"] } else { vec!["conf", "prov", "ref", "inc", "n/a"] };
+    let header = format!(
+        "{:>5} {} {:>17} {:>7} {:>16}",
+        "n",
+        names.iter().map(|n| format!("{n:>5}")).collect::<Vec<_>>().join(" "),
+        "worst error",
+        "claimed",
+        "order lo/med/hi"
+    );
     let nw = header.chars().count();
     let w = r.claims.iter().map(|c| c.claim.chars().count()).max().unwrap_or(5).max(5);
     // one line per claim when it fits, else the id and, below it, the numbers
