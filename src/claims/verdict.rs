@@ -227,12 +227,40 @@ pub(crate) fn combine(kind: &ClaimKind, points: &mut [PointResult]) -> (Verdict,
 /// quantity (exponent claims), at the resolved points.
 pub(crate) fn fitted_values(kind: &ClaimKind, points: &[PointResult]) -> (Vec<f64>, Vec<f64>) {
     let exponent_kind = matches!(kind, ClaimKind::Exponent { .. });
+    study_values(points, |p| if exponent_kind { vec_norm(&p.measured) } else { study_error(kind, p) })
+}
+
+/// (parameter, `value`) at the resolved points of a study that have a
+/// prediction, where both are positive and finite: what a power law is
+/// fitted to.
+pub(crate) fn study_values(points: &[PointResult], value: impl Fn(&PointResult) -> f64) -> (Vec<f64>, Vec<f64>) {
     points
         .iter()
         .filter(|p| p.resolved && !p.predicted.is_empty() && p.verdict != Verdict::NotApplicable)
-        .map(|p| (p.param, if exponent_kind { vec_norm(&p.measured) } else { study_error(kind, p) }))
+        .map(|p| (p.param, value(p)))
         .filter(|(x, y)| *x > 0.0 && x.is_finite() && *y > 0.0 && y.is_finite())
         .unzip()
+}
+
+/// The fit of the window nearest the limit and of the one before it
+/// ([`local_orders`]), `None` when there is no window.
+pub(crate) fn tail_windows(x: &[f64], y: &[f64]) -> Option<(PowerFit, Option<PowerFit>)> {
+    let windows = local_orders(x, y);
+    let tail = *windows.last()?;
+    Some((tail, windows.len().checked_sub(2).map(|i| windows[i])))
+}
+
+/// The parameter value nearest the limit over the study's first (the
+/// smallest over the largest; NaN for no positive value).
+pub(crate) fn param_span(x: &[f64]) -> f64 {
+    let (near, first) = (x.iter().copied().fold(f64::INFINITY, f64::min), x.iter().copied().fold(0.0, f64::max));
+    if first > 0.0 { near / first } else { f64::NAN }
+}
+
+/// "over the study q ± s; at the N values nearest the limit q ± s".
+pub(crate) fn fit_summary(fit: &PowerFit, tail: &PowerFit) -> String {
+    let described = |f: &PowerFit| format!("{:.3} ± {:.3}", f.order, f.order_stderr);
+    format!("over the study {}; at the {TAIL_POINTS} values nearest the limit {}", described(fit), described(tail))
 }
 
 /// The coordinates of a point other than its asymptotic parameter: points
@@ -376,21 +404,15 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
     let Some(fit) = power_law(&x, &y) else {
         return (Verdict::Inconclusive, "the fit failed (parameter values coincide)".into(), None);
     };
-    let windows = local_orders(&x, &y);
-    let Some(&tail_fit) = windows.last() else {
+    let Some((tail_fit, previous)) = tail_windows(&x, &y) else {
         return (Verdict::Inconclusive, "the fit failed (parameter values coincide)".into(), Some(fit));
     };
-    let previous = windows.len().checked_sub(2).map(|i| windows[i]);
     let what = if exponent_kind { "exponent" } else { "order" };
     let described = |f: &PowerFit| format!("{:.3} ± {:.3}", f.order, f.order_stderr);
-    let summary = format!("over the study {}; at the {TAIL_POINTS} values nearest the limit {}", described(&fit), described(&tail_fit));
+    let summary = fit_summary(&fit, &tail_fit);
     if exponent_kind {
         // the parameter nearest the limit in units of the study's first
-        let span = match (distinct.first(), distinct.last()) {
-            (Some(near), Some(first)) if *first > 0.0 => near / first,
-            _ => f64::NAN,
-        };
-        let (v, why) = judge_exponent(order, &tail_fit, previous.as_ref(), span, &summary);
+        let (v, why) = judge_exponent(order, &tail_fit, previous.as_ref(), param_span(&x), &summary);
         if let (ClaimKind::Exponent { param, leading_term: Some(k), .. }, false) = (kind, v == Verdict::Confirmed) {
             let lead = judge_leading_term(*param, order, *k, points);
             return match lead {
@@ -531,14 +553,9 @@ pub(crate) fn judge_block(kind: &ClaimKind, order: f64, points: &[PointResult]) 
 /// rising towards the claimed one), where a prediction of a wrong value
 /// makes the local order fall towards 0. `None` otherwise.
 pub(crate) fn relative_error_still_falling(points: &[PointResult]) -> Option<(PowerFit, PowerFit)> {
-    let (x, y): (Vec<f64>, Vec<f64>) = points
-        .iter()
-        .filter(|p| p.resolved && !p.predicted.is_empty() && p.verdict != Verdict::NotApplicable)
-        .map(|p| (p.param, p.rel_error))
-        .filter(|(x, y)| *x > 0.0 && x.is_finite() && *y > 0.0 && y.is_finite())
-        .unzip();
-    let windows = local_orders(&x, &y);
-    let (tail, prev) = (*windows.last()?, *windows.get(windows.len().checked_sub(2)?)?);
+    let (x, y) = study_values(points, |p| p.rel_error);
+    let (tail, prev) = tail_windows(&x, &y)?;
+    let prev = prev?;
     (tail.order - 2.0 * tail.order_stderr > 0.0 && tail.order > prev.order).then_some((prev, tail))
 }
 
@@ -552,23 +569,10 @@ pub(crate) fn relative_error_still_falling(points: &[PointResult]) -> Option<(Po
 /// leading term of another exponent, it has that one ([`LeadingTerm`]);
 /// `None` when the block has no predictions to fit.
 pub(crate) fn judge_leading_term(param: AsymptoticParam, claimed: f64, k: f64, points: &[PointResult]) -> Option<(LeadingTerm, String)> {
-    let (x, y): (Vec<f64>, Vec<f64>) = points
-        .iter()
-        .filter(|p| p.resolved && !p.predicted.is_empty() && p.verdict != Verdict::NotApplicable)
-        .map(|p| (p.param, vec_norm(&p.predicted)))
-        .filter(|(x, y)| *x > 0.0 && x.is_finite() && *y > 0.0 && y.is_finite())
-        .unzip();
-    let windows = local_orders(&x, &y);
-    let tail = *windows.last()?;
-    let previous = windows.len().checked_sub(2).map(|i| windows[i]);
-    let (near, first) = (x.iter().copied().fold(f64::INFINITY, f64::min), x.iter().copied().fold(0.0, f64::max));
-    let span = if first > 0.0 { near / first } else { f64::NAN };
+    let (x, y) = study_values(points, |p| vec_norm(&p.predicted));
+    let (tail, previous) = tail_windows(&x, &y)?;
     let fit = power_law(&x, &y)?;
-    let summary = format!(
-        "over the study {:.3} ± {:.3}; at the {TAIL_POINTS} values nearest the limit {:.3} ± {:.3}",
-        fit.order, fit.order_stderr, tail.order, tail.order_stderr
-    );
-    let (ev, ewhy) = judge_exponent(claimed, &tail, previous.as_ref(), span, &summary);
+    let (ev, ewhy) = judge_exponent(claimed, &tail, previous.as_ref(), param_span(&x), &fit_summary(&fit, &tail));
     // the difference from the leading term must itself be resolved
     let approach: Vec<PointResult> = points
         .iter()

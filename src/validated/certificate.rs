@@ -286,10 +286,8 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         // period from u* ∈ K(X₂) by the mean value theorem over the small
         // box X₂ = û ± 8(|P(û) − û| + 2⁻⁵³) when it lies in X and the
         // Krawczyk test holds there (DP(X) encloses DP over X₂), else over X
-        let scale = unit_roundoff(53);
-        let rho: [f64; 2] = std::array::from_fn(|i| mul_up(add_up(r1.u[i].sub(&uh[i]).mag(), scale), 8.0));
-        let inside = (0..2).all(|i| B64::new(uh[i].m, rho[i]).subset_of(&ubox[i]));
-        let k = match inside.then(|| krawczyk(&uh, &r1.u, &dp, rho)) {
+        let rho = small_box(&uh, &r1.u, 53);
+        let k = match within(&uh, rho, &ubox).then(|| krawczyk(&uh, &r1.u, &dp, rho)) {
             Some(Ok(k2)) => k2,
             _ => kx,
         };
@@ -399,17 +397,27 @@ impl Stage<'_> {
                 };
                 continue;
             }
-            let rho: [f64; 2] = std::array::from_fn(|i| mul_up(add_up(r.u[i].sub(&x[i]).mag(), scale), 8.0));
-            for i in 0..2 {
-                if !Ball::<M>::new(x[i].m.clone(), rho[i]).to_b64().subset_of(&self.ubox[i]) {
-                    return Err(ProofError::NotContracting("the small box X₂ is not inside X".into()));
-                }
+            let rho = small_box(&x, &r.u, bits);
+            if !within(&x, rho, self.ubox) {
+                return Err(ProofError::NotContracting("the small box X₂ is not inside X".into()));
             }
             let k = krawczyk(&x, &r.u, self.dp, rho)?;
             return Ok((period_from(&r, &x, &k, self.dtau), steps));
         }
         Err(ProofError::Input("at least one pass".into()))
     }
+}
+
+/// The radii 8(|P(x̂) − x̂| + 2^−bits) of the small box X₂ about x̂, from the
+/// return `px` = P(x̂).
+fn small_box<M: Mid>(x: &[Ball<M>; 2], px: &[Ball<M>; 2], bits: u32) -> [f64; 2] {
+    let scale = unit_roundoff(bits);
+    std::array::from_fn(|i| mul_up(add_up(px[i].sub(&x[i]).mag(), scale), 8.0))
+}
+
+/// Whether the box x̂ ± ρ lies inside X.
+fn within<M: Mid>(x: &[Ball<M>; 2], rho: [f64; 2], ubox: &[B64; 2]) -> bool {
+    (0..2).all(|i| Ball::<M>::new(x[i].m.clone(), rho[i]).to_b64().subset_of(&ubox[i]))
 }
 
 /// τ(u*) ∈ τ(x̂) + Dτ(X)(K − x̂).
