@@ -209,7 +209,7 @@ pub const BOUNDARY_MARGIN: f64 = 0.1;
 
 /// The classifications of section 3 (`low-a/regime-boundary`,
 /// `low-a/equilibrium-interval-iota`) hold at a point whose distance in ψ
-/// from every boundary is at least [`BOUNDARY_NEAR`] and this factor times
+/// from every boundary is at least [`FOLD_NEAR`] and this factor times
 /// a/σ₂: at finite a the boundary where the stable relative equilibrium
 /// appears moves by O(a). Measured (the stable equilibria counted by
 /// `fixed_points::all_equilibria` across π/2 ± ι, bisected), the shift is
@@ -220,12 +220,37 @@ pub const BOUNDARY_MARGIN: f64 = 0.1;
 /// O(a²)).
 pub const BOUNDARY_SHIFT_FACTOR: f64 = 2.0;
 
-/// The smallest distance in ψ from a boundary of section 3 at which the
-/// classifications are judged (there the period or the relaxation time,
-/// ∝ 1/(a√δ), is still affordable); their studies classify at this distance
-/// either side of π/2 ± ι, at a = [`BOUNDARY_NEAR_A_PER_SIGMA`]·σ₂, so that
-/// a boundary misplaced by 10⁻³ is refuted.
+/// The distance in ψ from π/2 ± ι at which the classifications of
+/// section 3 also integrate the long-time behaviour (there the period or the
+/// relaxation time, ∝ 1/(a√δ), is still affordable): their studies classify
+/// at this distance either side of π/2 ± ι, at
+/// a = [`BOUNDARY_NEAR_A_PER_SIGMA`]·σ₂.
 pub const BOUNDARY_NEAR: f64 = 1e-3;
+
+/// The smallest distance in ψ from a boundary of section 3 at which the
+/// classifications are judged. Their studies classify at this distance
+/// either side of each boundary (π/2 ± ι, ι, π − ι), at
+/// a = [`FOLD_A_PER_SIGMA`]·σ₂, where the boundary's O(a) shift
+/// (≤ 0.32·a/σ₂, [`BOUNDARY_SHIFT_FACTOR`]) is 3·10⁻⁷, a thirtieth of it:
+/// a boundary misplaced by 10⁻⁵ is refuted. There the relaxation time
+/// ∝ 1/(a√δ) is ~10¹⁰, beyond any integration, and the class is read from
+/// the set of relative equilibria ([`EQUILIBRIUM_SET_T_SETTLE`]).
+pub const FOLD_NEAR: f64 = 1e-5;
+
+/// a/σ₂ of the classification points [`FOLD_NEAR`] from each boundary.
+pub const FOLD_A_PER_SIGMA: f64 = 1e-6;
+
+/// Beyond this relaxation time (40/(a√|sin²ψ tan²ι − cos²ψ|) after the
+/// inner layer), and at every a ≤ [`FOLD_A_PER_SIGMA`]·σ₂ (where a period
+/// alone is ≥ 2π·10⁶/σ₂), the classifications of section 3 read the class from
+/// the set of relative equilibria (`fixed_points::all_equilibria`, every
+/// root of the reduced one-dimensional function): a stable one is
+/// `equilibrium`, none at all `periodic` (the flow on the slow circle of
+/// (dTlambda) without a fixed point), only unstable ones `unresolved`.
+/// Below it they integrate the long-time behaviour. The points
+/// [`BOUNDARY_NEAR`] from π/2 ± ι relax in ~10⁷, those [`FOLD_NEAR`] from a
+/// boundary in ~10¹⁰.
+pub const EQUILIBRIUM_SET_T_SETTLE: f64 = 1e9;
 
 /// a/σ₂ of the classification points [`BOUNDARY_NEAR`] from π/2 ± ι: the
 /// boundary's O(a) shift there is below 0.32·3·10⁻⁴ ≈ 10⁻⁴, a tenth of the

@@ -40,21 +40,51 @@ fn regime_boundary_is_pi_over_two_plus_minus_iota() {
     assert_verdict("low-a/regime-boundary", Verdict::Confirmed);
 }
 
-/// The quick study classifies 10⁻³ either side of π/2 ± ι (at a = 3·10⁻⁴ σ₂,
-/// where the boundary's O(a) shift is about 10⁻⁴ at most): a boundary
-/// misplaced by 2·10⁻³ either way is refuted, on the paper's helix (whose
-/// shift is O(a²)) and on `generic-body` (O(a), 0.27 a/σ₂).
+/// The quick study classifies 10⁻⁵ either side of each boundary at
+/// a = 10⁻⁶ σ₂ (from the equilibrium set; the boundary's O(a) shift is
+/// 3·10⁻⁷ at most there) and 10⁻³ either side of π/2 ± ι at a = 3·10⁻⁴ σ₂
+/// (by the long-time motion): a boundary misplaced by 2·10⁻⁵ either way is
+/// refuted, on the paper's helix (whose shift is O(a²)), on `generic-body`
+/// (O(a), 0.27 a/σ₂) and on the random swimmer (seed 2026, 947), whose ι is
+/// 8·10⁻⁴ from π/4, and a misplacement by 2·10⁻³ too.
 #[test]
-fn a_boundary_misplaced_by_two_thousandths_is_refuted() {
+fn a_boundary_misplaced_by_two_hundred_thousandths_is_refuted() {
     use magswim::claims::low_a::RegimeBoundary;
-    for sw in [Swimmer::paper_helix(), magswim::swimmer::file::shipped("generic-body").unwrap()] {
-        for shift in [0.0, 2e-3, -2e-3] {
+    let random = magswim::swimmer::random::InvariantSpec::nth(2026, 947).build().unwrap();
+    for sw in [Swimmer::paper_helix(), magswim::swimmer::file::shipped("generic-body").unwrap(), random] {
+        for shift in [0.0, 2e-5, -2e-5, 2e-3, -2e-3] {
             let c = RegimeBoundary { closing_sentence: false, iota_shift: shift }.row();
             let r = study(c.as_ref(), &sw, true).unwrap();
             let expected = if shift == 0.0 { Verdict::Confirmed } else { Verdict::Refuted };
             assert_eq!(r.verdict, expected, "ι {shift:+e} on {}: {}", sw.name, r.reason);
         }
     }
+}
+
+/// On the random swimmer (seed 2026, 947) ι = 0.78621 is 8.1·10⁻⁴ from
+/// π/4, so the closing sentence's boundaries ι, π − ι and the true ones
+/// π/2 ∓ ι are 1.6·10⁻³ apart: only the points near a boundary see the
+/// difference (those 10⁻⁵ from it at a = 10⁻⁶ σ₂, and those 10⁻³ from
+/// π/2 ∓ ι, 6.2·10⁻⁴ from ι), and they refute the closing sentence; each
+/// point 10⁻⁵ from a boundary notes the change of class nearest to it,
+/// bisected, at π/2 ∓ ι.
+#[test]
+fn the_closing_sentence_is_refuted_where_its_boundaries_are_a_thousandth_from_the_true_ones() {
+    use magswim::claims::low_a::RegimeBoundary;
+    let sw = magswim::swimmer::random::InvariantSpec::nth(2026, 947).build().unwrap();
+    let iota = sw.d.iota;
+    assert!((iota - std::f64::consts::FRAC_PI_4).abs() < 1e-3, "ι = {iota}");
+    let r = study(RegimeBoundary { closing_sentence: true, iota_shift: 0.0 }.row().as_ref(), &sw, true).unwrap();
+    assert_eq!(r.verdict, Verdict::Refuted, "{}", r.reason);
+    let refuting: Vec<_> = r.points.iter().filter(|p| p.verdict == Verdict::Refuted).collect();
+    let pi = std::f64::consts::PI;
+    let near_iota = |p: &&&magswim::claims::results::PointResult| (p.psi - iota).abs().min((p.psi - (pi - iota)).abs()) < 2e-3;
+    assert!(!refuting.is_empty() && refuting.iter().all(|p| near_iota(&p)), "{:?}", refuting.iter().map(|p| (p.a, p.psi)).collect::<Vec<_>>());
+    // the bisected change nearest to a point beside ι is at π/2 − ι
+    let beside = refuting.iter().find(|p| (p.psi - iota).abs() < 2e-5).expect("a refuting point beside ι");
+    let note = beside.note.as_deref().unwrap();
+    let at: f64 = note.split("the class changes at ψ = ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!((at - (std::f64::consts::FRAC_PI_2 - iota)).abs() < 1e-6, "{note}");
 }
 
 /// The closing sentence of section 3 puts the boundary at ι and π − ι: the

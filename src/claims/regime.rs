@@ -7,7 +7,7 @@ use std::fmt;
 
 use super::Point;
 use crate::swimmer::Swimmer;
-use crate::tolerances::{BOUNDARY_MARGIN, BOUNDARY_NEAR, BOUNDARY_SHIFT_FACTOR, HIGH_A_MIN_COS_PSI, REGIME_FACTOR};
+use crate::tolerances::{BOUNDARY_MARGIN, BOUNDARY_SHIFT_FACTOR, FOLD_NEAR, HIGH_A_MIN_COS_PSI, REGIME_FACTOR};
 
 /// Why a point lies outside a claim's regime. The text of each (its
 /// `Display`) says what the regime is.
@@ -142,7 +142,7 @@ impl fmt::Display for OutOfRegime {
             ),
             OutOfRegime::NearBoundary { psi, margin } => write!(
                 f,
-                "ψ = {psi} is within {margin:.2e} of a boundary (π/2 ± ι or ι, π − ι): at least {BOUNDARY_NEAR:e} and {BOUNDARY_SHIFT_FACTOR}·a/σ₂, the boundary moving by O(a) at finite a; take a smaller a or a ψ farther away"
+                "ψ = {psi} is within {margin:.2e} of a boundary (π/2 ± ι or ι, π − ι): at least {FOLD_NEAR:e} and {BOUNDARY_SHIFT_FACTOR}·a/σ₂, the boundary moving by O(a) at finite a; take a smaller a or a ψ farther away"
             ),
             OutOfRegime::InsideExcluded { lo, hi } => write!(f, "ψ must lie outside [{lo:.4}, {hi:.4}]"),
             OutOfRegime::PolesOnAxis => write!(f, "inside [π/2 − ι, π/2 + ι] the integrand has poles on the real axis"),

@@ -144,8 +144,14 @@ pub fn certify_equilibrium(model: &ValidatedModel, a: &str, psi: &str, q_guess: 
     let c = inv3(&jm).ok_or_else(|| ProofError::NotContracting("the Jacobian of the equilibrium equations is singular".into()))?;
     let cb: [[B64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| B64::exact(c[i][j], 53)));
     let defect = (0..3).map(|i| (0..3).fold(B64::exact(0.0, 53), |s, j| s.add(&cb[i][j].mul(&fhat[j]))).mag()).fold(0.0, f64::max);
-    let mut delta = (1e3 * defect).max(1e-12);
-    for _ in 0..6 {
+    // boxes of 10³ … 10⁸ times the Newton defect first (the largest
+    // uniqueness box wins), then down to twice it: a box must exceed the
+    // defect to contain K(X) and stay below the contraction radius
+    // ~1/(‖C‖‖D²F‖), which near a fold at small a (‖C‖ ~ 1/(a√δ)) leaves a
+    // window of a decade or two
+    let base = defect.max(1e-15);
+    let radii = [1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 3e2, 1e2, 3e1, 1e1, 4.0, 2.0].map(|f| (f * base).max(1e-12));
+    for &delta in &radii {
         let xbox: [B64; 3] = std::array::from_fn(|i| B64::new(xh[i], delta));
         let (f, _) = eval(&xbox);
         let k: [B64; 3] = std::array::from_fn(|i| {
@@ -162,9 +168,11 @@ pub fn certify_equilibrium(model: &ValidatedModel, a: &str, psi: &str, q_guess: 
         if (0..3).all(|i| k[i].interior_of(&xbox[i])) {
             return Ok(stability(model, a, psi, &qb, &k, delta, &p64, &ab, &sin, &cos));
         }
-        delta *= 10.0;
     }
-    Err(ProofError::NotContracting(format!("the Krawczyk operator of the equilibrium equations did not contract (last box radius {delta:.1e})")))
+    Err(ProofError::NotContracting(format!(
+        "the Krawczyk operator of the equilibrium equations did not contract on any box of radius {:.1e} … {:.1e}",
+        radii[11], radii[5]
+    )))
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -2,6 +2,8 @@
 
 use super::*;
 use crate::claims::{Labels, Observed};
+use crate::fixed_points::all_equilibria;
+use crate::tolerances::{EQUILIBRIUM_SET_T_SETTLE, FOLD_A_PER_SIGMA, FOLD_NEAR};
 
 /// `low-a/regime-boundary` (sec-lowa): relative equilibrium for
 /// ψ ∈ (π/2 − ι, π/2 + ι), periodic motion outside. With
@@ -9,10 +11,14 @@ use crate::claims::{Labels, Observed};
 /// section's last sentence: "stable equilibria for ψ ∈ \[ι, π − ι\] and
 /// periodic orbit when ψ ∉ \[ι, π − ι\]". Classified at a = 0.05 σ₂ on ψ
 /// points 0.15 from the boundaries, including ψ = π/4 and 3π/4, where the
-/// two statements always disagree (ι ≠ π/4); and 10⁻³ either side of
-/// π/2 ± ι at a = 3·10⁻⁴ σ₂ ([`BOUNDARY_NEAR`], [`BOUNDARY_NEAR_A_PER_SIGMA`]),
-/// where the boundary's O(a) shift is a tenth of that: a boundary misplaced
-/// by 10⁻³ is refuted.
+/// two statements always disagree (ι ≠ π/4); 10⁻³ either side of π/2 ± ι
+/// at a = 3·10⁻⁴ σ₂ ([`BOUNDARY_NEAR`], [`BOUNDARY_NEAR_A_PER_SIGMA`]),
+/// by their long-time motion; and 10⁻⁵ either side of each boundary of both
+/// statements at a = 10⁻⁶ σ₂ ([`FOLD_NEAR`], [`FOLD_A_PER_SIGMA`]), where the
+/// boundary's O(a) shift is a thirtieth of that and the class is read from
+/// the equilibrium set ([`equilibrium_set_class`]): a boundary misplaced by
+/// 10⁻⁵ is refuted, and each such point's note gives the change of class
+/// nearest to it, bisected.
 pub struct RegimeBoundary {
     /// Encode the closing sentence's interval \[ι, π − ι\] instead.
     pub closing_sentence: bool,
@@ -59,12 +65,25 @@ impl Measure for RegimeBoundary {
         let (c, k) = (pt.psi.cos(), pt.psi.sin() * iota.tan());
         // slow relaxation onto the λ-equilibrium: rate a √(k² − c²)
         let slow = pt.a * (k * k - c * c).abs().sqrt().max(1e-3);
-        let t_settle = transient::inner_layer(d, 53) + 40.0 / slow;
-        let t_search = 3.0 * 2.0 * PI / (pt.a * (c * c - k * k).abs().sqrt().max(1e-3));
-        let b = classify(sim, &model, &Mat3::identity(sim.prec()), t_settle, t_search)?;
+        let relax = 40.0 / (pt.a * (k * k - c * c).abs().sqrt());
         let pred = self.predicted(iota, pt.psi);
         let zero = sim.num(0.0);
         let mut raw = Comparison::scalar(zero.clone(), zero);
+        if relax > EQUILIBRIUM_SET_T_SETTLE || pt.a <= FOLD_A_PER_SIGMA * sim.d64.sigma2 * (1.0 + 1e-12) {
+            // beyond any integration: the class of the equilibrium set, and
+            // where that class changes nearest to ψ (bisected)
+            let (label, what) = equilibrium_set_class(&sim.d64, pt.a, pt.psi)?;
+            let change = match nearest_class_change(&sim.d64, pt.a, pt.psi, label)? {
+                Some(x) => format!("; the class changes at ψ = {x:.12} (bisected), {:+.3e} from this point", x - pt.psi),
+                None => format!("; no change of class within {FOLD_SEARCH_SPAN} of this point"),
+            };
+            raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
+            raw.note = Some(format!("relaxation time {relax:.1e}: classified by the equilibrium set, {what}{change}"));
+            return Ok(raw);
+        }
+        let t_settle = transient::inner_layer(d, 53) + 40.0 / slow;
+        let t_search = 3.0 * 2.0 * PI / (pt.a * (c * c - k * k).abs().sqrt().max(1e-3));
+        let b = classify(sim, &model, &Mat3::identity(sim.prec()), t_settle, t_search)?;
         raw.labels = Some(Labels::new(pred, Observed::from_label(b.label())));
         raw.note = Some(match &b {
             crate::classify::Behaviour::Periodic { period, .. } => format!("period {period:.6e}"),
@@ -75,13 +94,71 @@ impl Measure for RegimeBoundary {
     }
 }
 
+/// How far from ψ [`nearest_class_change`] looks for a change of class.
+const FOLD_SEARCH_SPAN: f64 = 0.3;
+
+/// The class of the long-time motion at small a read from the relative
+/// equilibria at (a, ψ) ([`all_equilibria`]: every root of the reduced
+/// one-dimensional function, the two close roots before a fold included):
+/// `equilibrium` when a stable one exists, `periodic` when there is none at
+/// all (on the slow circle of (dTlambda) a flow without fixed point is
+/// periodic), `unresolved` when only unstable ones exist. With what was
+/// found, for the note.
+pub fn equilibrium_set_class(d: &Derived<f64>, a: f64, psi: f64) -> Result<(&'static str, String), ClaimError> {
+    let m = Model::new(d.p.clone(), crate::dynamics::Params::new(a, psi)?);
+    let all = all_equilibria(&m, d);
+    let stable = all.iter().filter(|e| e.stable).count();
+    let label = if stable > 0 {
+        "equilibrium"
+    } else if all.is_empty() {
+        "periodic"
+    } else {
+        "unresolved"
+    };
+    Ok((label, format!("{} relative equilibria, {stable} stable", all.len())))
+}
+
+/// The ψ nearest to `psi` (within [`FOLD_SEARCH_SPAN`]) where the class of
+/// the equilibrium set at this a differs from `label`: steps of
+/// [`FOLD_NEAR`]/4 doubling outwards on both sides, then bisection of the
+/// first bracket to 10⁻¹³.
+fn nearest_class_change(d: &Derived<f64>, a: f64, psi: f64, label: &str) -> Result<Option<f64>, ClaimError> {
+    let class = |x: f64| equilibrium_set_class(d, a, x).map(|c| c.0);
+    let mut h = FOLD_NEAR / 4.0;
+    let (mut lo, mut hi) = (psi, psi);
+    while h <= FOLD_SEARCH_SPAN {
+        for (side, inner) in [(-1.0, &mut lo), (1.0, &mut hi)] {
+            let x = psi + side * h;
+            if x <= 0.0 || x >= PI {
+                continue;
+            }
+            if class(x)? != label {
+                // the change lies between the last point of this class and x
+                let (mut same, mut other) = (*inner, x);
+                while (other - same).abs() > 1e-13 {
+                    let mid = 0.5 * (same + other);
+                    if class(mid)? == label {
+                        same = mid;
+                    } else {
+                        other = mid;
+                    }
+                }
+                return Ok(Some(0.5 * (same + other)));
+            }
+            *inner = x;
+        }
+        h *= 2.0;
+    }
+    Ok(None)
+}
+
 /// Small a, away from the boundaries π/2 ∓ ι, ι and π − ι by at least
-/// [`BOUNDARY_NEAR`] and [`BOUNDARY_SHIFT_FACTOR`]·a/σ₂ (the boundary's
+/// [`FOLD_NEAR`] and [`BOUNDARY_SHIFT_FACTOR`]·a/σ₂ (the boundary's
 /// O(a) shift at finite a).
 fn away_from_boundaries(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
     small_a(sw, pt)?;
     let iota = sw.d.iota;
-    let margin = BOUNDARY_NEAR.max(BOUNDARY_SHIFT_FACTOR * pt.a / sw.d.sigma2);
+    let margin = FOLD_NEAR.max(BOUNDARY_SHIFT_FACTOR * pt.a / sw.d.sigma2);
     let near = |b: f64| (pt.psi - b).abs() < margin;
     if near(FRAC_PI_2 - iota) || near(FRAC_PI_2 + iota) || near(iota) || near(PI - iota) {
         return Err(OutOfRegime::NearBoundary { psi: pt.psi, margin });
@@ -90,9 +167,14 @@ fn away_from_boundaries(sw: &Swimmer, pt: &Point) -> Result<(), OutOfRegime> {
 }
 
 /// ψ = π/4, 3π/4 and 0.15 either side of π/2 ∓ ι and π/2 (quick: π/4, 3π/4,
-/// π/2 − ι − 0.15 and π/2) at a = 0.05 σ₂; and, quick and full,
+/// π/2 − ι − 0.15 and π/2) at a = 0.05 σ₂; quick and full,
 /// [`BOUNDARY_NEAR`] either side of π/2 ∓ ι at a = [`BOUNDARY_NEAR_A_PER_SIGMA`]·σ₂
-/// (at most 0.9 [`crate::tolerances::STIFF_A_MAX`]); those in the regime.
+/// (at most 0.9 [`crate::tolerances::STIFF_A_MAX`]), classified by their
+/// long-time motion; and [`FOLD_NEAR`] either side of each of the four
+/// boundaries π/2 ∓ ι, ι, π − ι (both statements') at
+/// a = [`FOLD_A_PER_SIGMA`]·σ₂, classified by their equilibrium sets,
+/// with the change of class nearest to each located by bisection. Those in
+/// the regime.
 fn regime_boundary_points(sw: &Swimmer, quick: bool) -> Vec<Point> {
     let a = 0.05 * sw.d.sigma2;
     let iota = sw.d.iota;
@@ -110,9 +192,15 @@ fn regime_boundary_points(sw: &Swimmer, quick: bool) -> Vec<Point> {
     // 1.001: the decimal ψ of a point must not round inside the margin
     let d = 1.001 * BOUNDARY_NEAR;
     let near = [FRAC_PI_2 - iota - d, FRAC_PI_2 - iota + d, FRAC_PI_2 + iota - d, FRAC_PI_2 + iota + d];
+    let a_fold = FOLD_A_PER_SIGMA * sw.d.sigma2;
+    let df = 1.001 * FOLD_NEAR;
+    let mut folds: Vec<f64> = [FRAC_PI_2 - iota, FRAC_PI_2 + iota, iota, PI - iota].into_iter().flat_map(|b| [b - df, b + df]).collect();
+    folds.sort_by(f64::total_cmp);
+    folds.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
     psis.into_iter()
         .map(|p| Point::new(a, p))
         .chain(near.into_iter().map(|p| Point::new(a_near, p)))
+        .chain(folds.into_iter().map(|p| Point::new(a_fold, p)))
         .filter(|q| q.psi > 0.02 && q.psi < PI - 0.02)
         .filter(|q| away_from_boundaries(sw, q).is_ok())
         .collect()
