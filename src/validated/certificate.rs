@@ -232,6 +232,66 @@ fn candidate(sw: &Swimmer, a: f64, psi: f64) -> Result<([[f64; 3]; 3], f64), Pro
     Ok((r.q_at_closing.0, r.period))
 }
 
+/// P(u) by the non-rigorous f64 Taylor integrator (tolerance 10⁻¹⁵) on the
+/// centres of the validated P: the first rising crossing of g = σ ξ_k after
+/// 0.75 t̂, located by bisection on the dense output. It only chooses the
+/// point û about which the proof runs: every û is sound, and a better one
+/// gives a smaller box X₂ and a tighter period.
+fn approx_return(sw: &Swimmer, p: &ValidatedModel, a: f64, psi: f64, chart: &Chart, u: [f64; 2], t_hat: f64) -> Result<[f64; 2], ProofError> {
+    use crate::dynamics::Form;
+    let sim = Sim::<f64>::new(sw, Accuracy::TaylorF64 { tol: 1e-15 }).map_err(|e| ProofError::Swimmer(e.to_string()))?;
+    let pc = p.p_at::<f64>(53);
+    let p64 = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| pc[i][j].m)));
+    let model = Model::new(p64, Params::<f64>::new(a, psi).map_err(|e| ProofError::Input(e.to_string()))?);
+    let x0 = chart.embed(&[B64::exact(u[0], 53), B64::exact(u[1], 53)]);
+    let (c1, c3) = ([x0[0].m, x0[1].m, x0[2].m], [x0[3].m, x0[4].m, x0[5].m]);
+    let c2 = [c3[1] * c1[2] - c3[2] * c1[1], c3[2] * c1[0] - c3[0] * c1[2], c3[0] * c1[1] - c3[1] * c1[0]];
+    let q0 = Mat3(std::array::from_fn(|i| [c1[i], c2[i], c3[i]]));
+    let form = crate::dynamics::QColumns(model);
+    let state = |q: &Mat3<f64>| -> [B64; 6] { std::array::from_fn(|i| B64::exact(if i < 3 { q.0[i][0] } else { q.0[i - 3][2] }, 53)) };
+    let mut st = sim.stepper(&form, 0.0, &form.state(&0.0, &q0)).map_err(|e| ProofError::NoCandidate(e.to_string()))?;
+    let mut found: Option<[f64; 2]> = None;
+    let mut y = vec![0.0; st.y().len()];
+    let g_at = |st: &dyn crate::integrate::Stepper<f64>, t: f64, y: &mut Vec<f64>| -> f64 {
+        st.dense(&t, y);
+        chart.g(&state(&form.rotation(&t, y))).m
+    };
+    crate::integrate::integrate_to(&mut *st, &(1.25 * t_hat), &sim.limits, |s| {
+        let (t0, t1) = (*s.t_prev(), *s.t());
+        if t1 < 0.75 * t_hat {
+            return std::ops::ControlFlow::Continue(());
+        }
+        let n = 8;
+        let mut ta = t0.max(0.75 * t_hat);
+        let mut ga = g_at(s, ta, &mut y);
+        for k in 1..=n {
+            let tb = if k == n { t1 } else { t0 + (t1 - t0) * k as f64 / n as f64 };
+            if tb <= ta {
+                continue;
+            }
+            let gb = g_at(s, tb, &mut y);
+            if ga < 0.0 && gb >= 0.0 {
+                let (mut lo, mut hi) = (ta, tb);
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    if g_at(s, mid, &mut y) < 0.0 { lo = mid } else { hi = mid }
+                }
+                s.dense(&hi, &mut y);
+                let p = chart.proj(&state(&form.rotation(&hi, &y)));
+                found = Some([p[0].m, p[1].m]);
+                return std::ops::ControlFlow::Break(());
+            }
+            (ta, ga) = (tb, gb);
+        }
+        std::ops::ControlFlow::Continue(())
+    })
+    .map_err(|e| ProofError::NoCandidate(e.to_string()))?;
+    found.ok_or_else(|| ProofError::NoCandidate(format!("no return to the section within 1.25 t̂ = {:.6e}", 1.25 * t_hat)))
+}
+
 /// The proof at (a, ψ) given as decimal strings.
 pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions) -> Result<PeriodCertificate, ProofError> {
     let start = Instant::now();
@@ -254,12 +314,11 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let (q, t_hat) = candidate(sw, af, pf)?;
     let f64f = field_at::<f64>(&model, a, psi, 53)?;
     let chart = chart_at(&f64f, &q);
-    let zero = [B64::exact(0.0, 53), B64::exact(0.0, 53)];
     let mut steps = 0;
-    // 2. refinement
-    let r0 = point_return(&f64f, &chart, &zero, t_hat, None, opts.max_steps, 53)?;
-    steps += r0.steps;
-    let uh: [B64; 2] = std::array::from_fn(|i| B64::exact(r0.u[i].m + opts.shift[i], 53));
+    // 2. refinement: û from two returns of the non-rigorous integrator
+    let u1 = approx_return(sw, &model, af, pf, &chart, [0.0, 0.0], t_hat)?;
+    let u2 = approx_return(sw, &model, af, pf, &chart, u1, t_hat)?;
+    let uh: [B64; 2] = std::array::from_fn(|i| B64::exact(u2[i] + opts.shift[i], 53));
     // 3. C¹ proof over the box
     let delta = opts.box_radius;
     let ubox: [B64; 2] = std::array::from_fn(|i| B64::new(uh[i].m, delta));
@@ -371,6 +430,7 @@ impl Stage<'_> {
         let mut steps = 0;
         let scale = unit_roundoff(bits);
         let mut last_defect = f64::INFINITY;
+        let newton = self.newton_matrix();
         for pass in 0..passes.max(1) {
             for i in 0..2 {
                 if !x[i].to_b64().subset_of(&self.ubox[i]) {
@@ -380,14 +440,20 @@ impl Stage<'_> {
             let r = point_return(field, self.chart, &x, self.t_hat, Some(self.window), self.max_steps, bits)?;
             steps += r.steps;
             let defect = (0..2).map(|i| r.u[i].sub(&x[i]).mag()).fold(0.0, f64::max);
+            // the return's own enclosure: below a few times it, another
+            // pass only moves x̂ within the rounding of the integration
+            let floor = 4.0 * r.u.iter().map(|u| u.r).fold(0.0, f64::max);
+            if std::env::var_os("MAGSWIM_PROOF_TRACE").is_some() {
+                eprintln!("tight pass {pass}: defect {defect:.3e}, return radius {:.3e}, {} steps", floor / 4.0, r.steps);
+            }
             // Newton's method on P(u) − u with the centre of [DP(X)] (not
             // rigorous: it only places x̂; P itself where P is a strong
             // contraction, C ≈ −I) while the defect still falls well above
-            // the precision
-            let more = pass + 1 < passes && defect > 64.0 * scale && defect < 0.5 * last_defect;
+            // the precision and the return's rounding
+            let more = pass + 1 < passes && defect > 64.0 * scale && defect > floor && defect < 0.5 * last_defect;
             if more {
                 last_defect = defect;
-                x = match self.newton_matrix() {
+                x = match newton {
                     Some(cm) => std::array::from_fn(|i| {
                         let d0 = r.u[0].sub(&x[0]).point();
                         let d1 = r.u[1].sub(&x[1]).point();

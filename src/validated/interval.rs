@@ -89,7 +89,33 @@ pub trait Mid: Clone + Debug + Send + Sync + 'static {
     fn from_float(x: &Float, prec: u32) -> (Self, f64);
     /// As an MPFR number of `prec` bits (exact when `prec` ≥ own precision).
     fn to_float(&self, prec: u32) -> Float;
+    /// The ball sum ⟨self, r₁⟩ + ⟨o, r₂⟩: centre and radius, the radius
+    /// bounding r₁ + r₂ and the centre's rounding, rounded upwards.
+    #[inline]
+    fn ball_add(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
+        let (m, e) = self.add(o);
+        (m, add_up(add_up(r1, r2), e))
+    }
+    /// The ball difference, as [`Mid::ball_add`].
+    #[inline]
+    fn ball_sub(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
+        let (m, e) = self.sub(o);
+        (m, add_up(add_up(r1, r2), e))
+    }
+    /// The ball product ⟨self, r₁⟩·⟨o, r₂⟩: the radius bounds
+    /// |self|r₂ + |o|r₁ + r₁r₂ and the centre's rounding, rounded upwards.
+    #[inline]
+    fn ball_mul(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
+        let (m, e) = self.mul(o);
+        let r = add_up(add_up(mul_up(self.abs_up(), r2), mul_up(o.abs_up(), r1)), mul_up(r1, r2));
+        (m, add_up(r, e))
+    }
 }
+
+/// 1 + 16·2⁻⁵³ (exact): the factor by which the `f64` balls' radii,
+/// computed in round-to-nearest, are inflated to bound their own rounding
+/// (see `impl Mid for f64`).
+const RADIUS_INFLATION: f64 = 1.0 + 16.0 * f64::EPSILON / 2.0;
 
 /// The largest precision whose unit roundoff the `f64` radii carry exactly.
 ///
@@ -167,6 +193,41 @@ impl Mid for f64 {
     }
     fn neg(&self) -> Self {
         -self
+    }
+    // The radii in round-to-nearest, then inflated once (Rump's
+    // midpoint-radius arithmetic). With u = 2⁻⁵³: the centre's error is
+    // ≤ u|m| (normal result) or ≤ 2⁻¹⁰⁷⁵ (subnormal); the radius sum s of
+    // k ≤ 4 products and additions of non-negative terms, each rounded to
+    // nearest, satisfies S ≤ s/(1 − u)^4 + 4·2⁻¹⁰⁷⁵ for the exact sum S;
+    // fl(s(1 + 16u)) ≥ s(1 + 16u)(1 − u) − 2⁻¹⁰⁷⁵ ≥ s/(1 − u)^4 − 2⁻¹⁰⁷⁵;
+    // and the final `add_up(·, 4·2⁻¹⁰⁷⁴)` covers every underflow term.
+    // Infinite or NaN centres or radii give an infinite radius.
+    #[inline]
+    fn ball_add(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
+        let m = self + o;
+        if !m.is_finite() {
+            return (m, f64::INFINITY);
+        }
+        let s = (r1 + r2) + m.abs() * (f64::EPSILON / 2.0);
+        (m, add_up(s * RADIUS_INFLATION, 4.0 * TINY))
+    }
+    #[inline]
+    fn ball_sub(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
+        let m = self - o;
+        if !m.is_finite() {
+            return (m, f64::INFINITY);
+        }
+        let s = (r1 + r2) + m.abs() * (f64::EPSILON / 2.0);
+        (m, add_up(s * RADIUS_INFLATION, 4.0 * TINY))
+    }
+    #[inline]
+    fn ball_mul(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
+        let m = self * o;
+        if !m.is_finite() {
+            return (m, f64::INFINITY);
+        }
+        let s = ((self.abs() * r2 + o.abs() * r1) + r1 * r2) + m.abs() * (f64::EPSILON / 2.0);
+        (m, add_up(s * RADIUS_INFLATION, 4.0 * TINY))
     }
     fn add_f64_dir(&self, x: f64, dir_up: bool) -> Self {
         let s = self + x;
@@ -350,20 +411,22 @@ impl<M: Mid> Ball<M> {
         self.m.to_f64()
     }
     /// Sum.
+    #[inline]
     pub fn add(&self, o: &Self) -> Self {
-        let (m, e) = self.m.add(&o.m);
-        Ball::new(m, add_up(add_up(self.r, o.r), e))
+        let (m, r) = self.m.ball_add(self.r, &o.m, o.r);
+        Ball::new(m, r)
     }
     /// Difference.
+    #[inline]
     pub fn sub(&self, o: &Self) -> Self {
-        let (m, e) = self.m.sub(&o.m);
-        Ball::new(m, add_up(add_up(self.r, o.r), e))
+        let (m, r) = self.m.ball_sub(self.r, &o.m, o.r);
+        Ball::new(m, r)
     }
     /// Product.
+    #[inline]
     pub fn mul(&self, o: &Self) -> Self {
-        let (m, e) = self.m.mul(&o.m);
-        let r = add_up(add_up(mul_up(self.m.abs_up(), o.r), mul_up(o.m.abs_up(), self.r)), mul_up(self.r, o.r));
-        Ball::new(m, add_up(r, e))
+        let (m, r) = self.m.ball_mul(self.r, &o.m, o.r);
+        Ball::new(m, r)
     }
     /// Quotient; the whole line (radius +∞) when the divisor may vanish.
     pub fn div(&self, o: &Self) -> Self {
@@ -613,6 +676,75 @@ mod tests {
         assert!(a.disjoint(&B64::new(3.0, 1.0)) && !a.disjoint(&b));
         let h = a.hull(&b);
         assert!(a.subset_of(&h) && b.subset_of(&h));
+    }
+
+    /// Whether the exact value `v` lies in the ball ⟨m, r⟩ (exact MPFR
+    /// comparisons at 2300 bits, which hold every sum of two doubles).
+    fn holds(b: &B64, v: &Float) -> bool {
+        let lo = Float::with_val(2300, b.m) - Float::with_val(2300, b.r);
+        let hi = Float::with_val(2300, b.m) + Float::with_val(2300, b.r);
+        lo <= *v && *v <= hi
+    }
+
+    fn arb_double() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        // mantissas in [1, 2), exponents across the whole range, both signs,
+        // and the edge cases
+        prop_oneof![
+            (1.0f64..2.0, -1074i32..1000, any::<bool>()).prop_map(|(m, e, neg)| {
+                let x = m * 2f64.powi(e.max(-1022)) * if e < -1022 { 2f64.powi(e + 1022) } else { 1.0 };
+                if neg { -x } else { x }
+            }),
+            Just(0.0),
+            Just(5e-324),
+            Just(f64::MAX / 4.0),
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config { cases: 4000, ..Default::default() })]
+
+        /// The f64 balls' sum, difference and product hold the exact result
+        /// at every corner of the operands (the extremes of x ± y and x·y over
+        /// two balls are at corners), across the exponent range: the radii
+        /// computed in round-to-nearest and inflated once bound every rounding.
+        #[test]
+        fn f64_ball_arithmetic_holds_every_corner(m1 in arb_double(), m2 in arb_double(), f1 in 0.0f64..1e-3, f2 in 0.0f64..1e-3, tiny in proptest::bool::ANY) {
+            // radii relative to the centres (or subnormal when asked)
+            let (r1, r2) = if tiny { (5e-324, 0.0) } else { (f1 * m1.abs(), f2 * m2.abs()) };
+            let (x, y) = (B64::new(m1, r1), B64::new(m2, r2));
+            let (s, d, p) = (x.add(&y), x.sub(&y), x.mul(&y));
+            for sx in [-1.0, 1.0] {
+                for sy in [-1.0, 1.0] {
+                    let cx = Float::with_val(2300, m1) + Float::with_val(2300, sx * r1);
+                    let cy = Float::with_val(2300, m2) + Float::with_val(2300, sy * r2);
+                    if s.is_finite() {
+                        proptest::prop_assert!(holds(&s, &(cx.clone() + &cy)), "{x:?} + {y:?} = {s:?}");
+                    }
+                    if d.is_finite() {
+                        proptest::prop_assert!(holds(&d, &(cx.clone() - &cy)), "{x:?} − {y:?} = {d:?}");
+                    }
+                    if p.is_finite() {
+                        let prod = Float::with_val(4600, &cx * &cy);
+                        let lo = Float::with_val(4600, p.m) - Float::with_val(4600, p.r);
+                        let hi = Float::with_val(4600, p.m) + Float::with_val(4600, p.r);
+                        proptest::prop_assert!(lo <= prod && prod <= hi, "{x:?} · {y:?} = {p:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// A product whose exact radius is far below a double's ulp, and one
+    /// that underflows: both radii are positive and hold the rounding.
+    #[test]
+    fn f64_ball_products_that_underflow_keep_a_radius() {
+        let p = B64::exact(1e-200, 53).mul(&B64::exact(1e-200, 53));
+        assert_eq!(p.m, 0.0);
+        assert!(p.r > 0.0 && p.r < 1e-320, "{p:?}");
+        let q = B64::exact(1.0 / 3.0, 53).mul(&B64::exact(3.0, 53));
+        assert!(q.r > 0.0 && q.r < 1e-15, "{q:?}");
+        assert!(B64::exact(f64::MAX, 53).mul(&B64::exact(2.0, 53)).r.is_infinite());
     }
 
     #[test]
