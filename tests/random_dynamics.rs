@@ -115,3 +115,42 @@ proptest! {
         prop_assert!(weak.is_empty(), "weak studies for {:?}:\n{}", sw, weak.join("\n"));
     }
 }
+
+/// The deep run: the quick study of every claim on the 200 survey swimmers
+/// of seed 2026 (jobs 0–199, `magswim survey --swimmers 200 --seed 2026
+/// --quick`, the swimmers `magswim swimmer random` writes), judged as the
+/// population check of `docs/population.md`: no claim outside the printed
+/// misprints refuted on any swimmer, and at most 5 % of the swimmers
+/// inconclusive per claim. About 15 minutes on 2 cores:
+/// `cargo test --release --test random_dynamics -- --ignored --nocapture deep_run`.
+#[test]
+#[ignore = "200 swimmers, every claim's quick study: about 15 minutes on 2 cores"]
+fn deep_run_every_claim_on_200_survey_swimmers() {
+    use magswim::survey::{SurveySpec, run_job};
+    use rayon::prelude::*;
+    let n = 200;
+    let spec = SurveySpec::new(n, 2026, None, true).unwrap();
+    let claims = spec.claims();
+    let start = std::time::Instant::now();
+    let rows: Vec<_> = (0..n).into_par_iter().flat_map_iter(|j| run_job(&spec, &claims, j).unwrap()).collect();
+    let mut refuted = Vec::new();
+    let mut inconclusive: std::collections::BTreeMap<&str, usize> = std::collections::BTreeMap::new();
+    for r in &rows {
+        if r.verdict == "refuted" && !common::PRINTED_MISPRINTS.contains(&r.claim.as_str()) {
+            refuted.push(format!("job {} {}: {}", r.job, r.claim, r.reason));
+        }
+        if r.verdict == "inconclusive" || r.verdict == "contradiction" {
+            *inconclusive.entry(r.claim.as_str()).or_insert(0) += 1;
+        }
+    }
+    eprintln!(
+        "deep run: {} rows of {n} swimmers in {:.0} s; refutations outside the misprints: {}; inconclusive or contradiction per claim: {inconclusive:?}",
+        rows.len(),
+        start.elapsed().as_secs_f64(),
+        refuted.len()
+    );
+    assert!(refuted.is_empty(), "refuted outside the printed misprints:\n{}", refuted.join("\n"));
+    for (claim, k) in &inconclusive {
+        assert!(*k * 20 <= n, "{claim} inconclusive on {k} of {n} swimmers (at most 5 %)");
+    }
+}
