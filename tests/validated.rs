@@ -66,29 +66,40 @@ fn a_wrong_candidate_fails_to_prove() {
 }
 
 /// The enclosures of the non-trivial multipliers hold the shooting code's
-/// values, and stability is proved (the cycle is strongly attracting).
+/// values, and stability is proved (the cycle is strongly attracting); with
+/// `tight_multipliers` (DP over K(X₂) instead of X) they are a thousandfold
+/// tighter and still hold them.
 #[test]
 fn multipliers_hold_the_shooting_values() {
     let sw = Swimmer::paper_helix();
-    let c = certify_period_str(&sw, "0.0159", "2.80", &ProveOptions::at(53)).unwrap();
-    assert_eq!(c.stable, Some(true));
+    let loose = certify_period_str(&sw, "0.0159", "2.80", &ProveOptions::at(53)).unwrap();
+    let mut opts = ProveOptions::at(53);
+    opts.tight_multipliers = true;
+    let tight = certify_period_str(&sw, "0.0159", "2.80", &opts).unwrap();
+    let radius = |c: &magswim::validated::PeriodCertificate| {
+        c.multipliers.iter().map(|m| if let Multiplier::Disc { radius } = m { *radius } else { f64::NAN }).fold(0.0, f64::max)
+    };
+    assert!(radius(&tight) < 1e-6 && radius(&tight) * 1e3 < radius(&loose), "{} against {}", radius(&tight), radius(&loose));
     let b = continue_swimmer(&sw, &BranchSpec::psi(0.0159, 2.80, 2.81).starting(StartFrom::LowAFormula)).unwrap();
     let p = &b.branch.points[0];
     let shoot = p.floquet.nontrivial();
     assert_eq!(shoot.len(), 2);
-    for z in shoot {
-        let inside = c.multipliers.iter().any(|m| match m {
-            Multiplier::Disc { radius } => z.norm() <= *radius,
-            Multiplier::Real { lo, hi } => z.im.abs() < 1e-12 && *lo <= z.re && z.re <= *hi,
-            Multiplier::Complex { modulus_lo, modulus_hi } => *modulus_lo <= z.norm() && z.norm() <= *modulus_hi,
-        });
-        assert!(inside, "shooting multiplier {z} not in {:?}", c.multipliers);
+    for c in [&loose, &tight] {
+        assert_eq!(c.stable, Some(true));
+        for z in shoot {
+            let inside = c.multipliers.iter().any(|m| match m {
+                Multiplier::Disc { radius } => z.norm() <= *radius,
+                Multiplier::Real { lo, hi } => z.im.abs() < 1e-12 && *lo <= z.re && z.re <= *hi,
+                Multiplier::Complex { modulus_lo, modulus_hi } => *modulus_lo <= z.norm() && z.norm() <= *modulus_hi,
+            });
+            assert!(inside, "shooting multiplier {z} not in {:?}", c.multipliers);
+        }
+        // the planted error: a multiplier of modulus 0.5 is outside every enclosure
+        assert!(c.multipliers.iter().all(|m| match m {
+            Multiplier::Disc { radius } => *radius < 0.5,
+            _ => true,
+        }));
     }
-    // the planted error: a multiplier of modulus 0.5 is outside every enclosure
-    assert!(c.multipliers.iter().all(|m| match m {
-        Multiplier::Disc { radius } => *radius < 0.5,
-        _ => true,
-    }));
 }
 
 /// `low-a/paper-error-bounds` at a = 0.0159, ψ = 2.80: the formula's

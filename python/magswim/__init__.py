@@ -569,6 +569,7 @@ def prove_orbit(
     *,
     box_radius: Optional[float] = None,
     largest_box: bool = False,
+    tight_multipliers: bool = False,
     max_steps: Optional[int] = None,
     progress: Progress = False,
 ) -> Record:
@@ -581,13 +582,16 @@ def prove_orbit(
     low-a period formula. With ``largest_box``, uniqueness is then proved
     in boxes 10, 100, … times larger, one validated return each:
     ``uniqueness_radius`` is the largest proved, ``uniqueness_not_proved``
-    the first that was not and why."""
+    the first that was not and why. With ``tight_multipliers`` (always
+    above 53 bits), the multipliers are enclosed over the small box about
+    the fixed point, one more validated return: discs of 3.7e-7 instead of
+    2.7e-4 at a = 0.001, psi = 0.2 on the paper helix."""
     return _json(
         _with_progress(
             progress,
             "prove-orbit",
             lambda cb: _core.prove_orbit(
-                swimmer, _decimal(a, "a"), _decimal(psi, "psi"), precision=precision, box_radius=box_radius, largest_box=largest_box, max_steps=max_steps, progress=cb
+                swimmer, _decimal(a, "a"), _decimal(psi, "psi"), precision=precision, box_radius=box_radius, largest_box=largest_box, tight_multipliers=tight_multipliers, max_steps=max_steps, progress=cb
             ),
         )
     )

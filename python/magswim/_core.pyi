@@ -141,6 +141,7 @@ def prove_orbit(
     precision: int = 53,
     box_radius: Optional[float] = None,
     largest_box: bool = False,
+    tight_multipliers: bool = False,
     max_steps: Optional[int] = None,
     progress: _Progress = None,
 ) -> str: ...

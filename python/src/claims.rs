@@ -120,7 +120,7 @@ pub(crate) fn prove<'py>(py: Python<'py>, claim: Option<String>, progress: Optio
 /// The computer-assisted proof of the periodic orbit at (a, ψ)
 /// (`magswim prove-orbit`): the JSON text of `--format json`.
 #[pyfunction]
-#[pyo3(signature = (swimmer, a, psi, *, precision = 53, box_radius = None, largest_box = false, max_steps = None, progress = None))]
+#[pyo3(signature = (swimmer, a, psi, *, precision = 53, box_radius = None, largest_box = false, tight_multipliers = false, max_steps = None, progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn prove_orbit<'py>(
     py: Python<'py>,
@@ -130,6 +130,7 @@ pub(crate) fn prove_orbit<'py>(
     precision: u32,
     box_radius: Option<f64>,
     largest_box: bool,
+    tight_multipliers: bool,
     max_steps: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<String> {
@@ -144,6 +145,7 @@ pub(crate) fn prove_orbit<'py>(
             opts.max_steps = m;
         }
         opts.largest_box = largest_box;
+        opts.tight_multipliers |= tight_multipliers;
         let start = std::time::Instant::now();
         let v = match magswim::validated::certify_period_str(&sw, &a, &psi, &opts) {
             Ok(c) => {

@@ -187,6 +187,10 @@ def test_prove_and_prove_orbit(helix):
     big = magswim.prove_orbit(helix, "0.5", "0.8", largest_box=True)
     assert big.proved and big.uniqueness_radius > cert.uniqueness_radius, big
     assert (big.period_lo, big.period_hi) == (cert.period_lo, cert.period_hi)
+    # tight multipliers: enclosed over the small box about the fixed point, no wider
+    tight = magswim.prove_orbit(helix, "0.5", "0.8", tight_multipliers=True)
+    assert tight.proved and (tight.period_lo, tight.period_hi) == (cert.period_lo, cert.period_hi)
+    assert tight.steps > cert.steps and tight.stable == cert.stable
 
 
 def test_survey_round_trip(tmp_path):

@@ -40,6 +40,12 @@ pub struct ProveOrbitArgs {
     /// and multipliers stay those of the first box).
     #[arg(long)]
     pub largest_box: bool,
+    /// Enclose the Floquet multipliers over the small box about the fixed
+    /// point (one more validated return) instead of over the uniqueness box:
+    /// discs of 3.7·10⁻⁷ instead of 2.7·10⁻⁴ at a = 10⁻³, ψ = 0.2 (always on
+    /// above 53 bits).
+    #[arg(long)]
+    pub tight_multipliers: bool,
     /// Step budget of each validated integration.
     #[arg(long)]
     pub max_steps: Option<usize>,
@@ -62,6 +68,7 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
         opts.max_steps = m;
     }
     opts.largest_box = args.largest_box;
+    opts.tight_multipliers |= args.tight_multipliers;
     let start = std::time::Instant::now();
     match certify_period_str(&sw, a, psi, &opts) {
         Ok(c) => {

@@ -61,12 +61,19 @@ pub struct ProveOptions {
     /// `uniqueness_radius` is the largest box proved. The period and the
     /// multipliers stay those of the first box.
     pub largest_box: bool,
+    /// Enclose DP for the multipliers over the box K(X₂) ∋ u* (one more
+    /// validated C¹ return) instead of over X, whose width the enclosure of
+    /// DP follows: multiplier discs of 3.7·10⁻⁷ instead of 2.7·10⁻⁴ at
+    /// a = 10⁻³, ψ = 0.2 on the helix. On by default above 53 bits (where
+    /// the f64 return costs little beside the MPFR stage); in f64 it takes
+    /// half as long again.
+    pub tight_multipliers: bool,
 }
 
 impl ProveOptions {
     /// Defaults at `bits`.
     pub fn at(bits: u32) -> Self {
-        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0], largest_box: false }
+        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0], largest_box: false, tight_multipliers: bits > 53 }
     }
 }
 
@@ -333,7 +340,28 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let r1 = point_return(&f64f, &chart, &uh, t_hat, Some(rb.window), opts.max_steps, 53)?;
     steps += r1.steps;
     let kx = krawczyk(&uh, &r1.u, &dp, [delta, delta])?;
-    let (mults, stable) = multipliers(&dp);
+    // the small box X₂ = û ± 8(|P(û) − û| + 2⁻⁵³) when it lies in X and
+    // the Krawczyk test holds there (DP(X) encloses DP over X₂): u* ∈ K(X₂)
+    let rho = small_box(&uh, &r1.u, 53);
+    let k2 = within(&uh, rho, &ubox).then(|| krawczyk(&uh, &r1.u, &dp, rho).ok()).flatten();
+    // the multipliers: with `tight_multipliers`, DP over the box K(X₂) ∋ u*,
+    // one more C¹ return (the enclosure of DP widens in proportion to its
+    // box: multiplier discs of 2.7·10⁻⁴ from X = û ± 10⁻⁹ at a = 10⁻³ on the
+    // helix, 3.7·10⁻⁷ from K(X₂)); from DP(X) otherwise, or when K(X₂) is
+    // not available or that return fails
+    let (mults, stable) = match k2.as_ref().filter(|_| opts.tight_multipliers) {
+        Some(k) => {
+            let ro_y = ReturnOptions { check_minimal: false, window: Some(rb.window), ..ro.clone() };
+            match first_return(&f64f, &chart, initial_set(&chart, k, true), &ro_y, &StepOptions::for_precision(53)) {
+                Ok(ry) => {
+                    steps += ry.steps;
+                    multipliers(ry.dp.as_ref().unwrap_or(&dp))
+                }
+                Err(_) => multipliers(&dp),
+            }
+        }
+        None => multipliers(&dp),
+    };
     let start_u: [f64; 2] = std::array::from_fn(|i| r1.u[i].m);
     let stage = Stage { chart: &chart, t_hat, window: rb.window, dp: &dp, dtau: &dtau, ubox: &ubox, max_steps: opts.max_steps };
     let (period, s_steps) = if opts.bits > 53 {
@@ -345,11 +373,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         // period from u* ∈ K(X₂) by the mean value theorem over the small
         // box X₂ = û ± 8(|P(û) − û| + 2⁻⁵³) when it lies in X and the
         // Krawczyk test holds there (DP(X) encloses DP over X₂), else over X
-        let rho = small_box(&uh, &r1.u, 53);
-        let k = match within(&uh, rho, &ubox).then(|| krawczyk(&uh, &r1.u, &dp, rho)) {
-            Some(Ok(k2)) => k2,
-            _ => kx,
-        };
+        let k = k2.clone().unwrap_or(kx);
         (BMp::from_b64(&period_from(&r1, &uh, &k, &dtau), 64), 0)
     };
     steps += s_steps;
