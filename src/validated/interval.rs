@@ -213,12 +213,8 @@ impl Mid for f64 {
     }
     #[inline]
     fn ball_sub(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
-        let m = self - o;
-        if !m.is_finite() {
-            return (m, f64::INFINITY);
-        }
-        let s = (r1 + r2) + m.abs() * (f64::EPSILON / 2.0);
-        (m, add_up(s * RADIUS_INFLATION, 4.0 * TINY))
+        // a − b = a + (−b), the negation exact
+        self.ball_add(r1, &-o, r2)
     }
     #[inline]
     fn ball_mul(&self, r1: f64, o: &Self, r2: f64) -> (Self, f64) {
