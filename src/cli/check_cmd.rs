@@ -71,6 +71,15 @@ pub fn run(args: CheckArgs) -> anyhow::Result<i32> {
             // a point that could not be measured has no error: "—", not NaN
             let num = |x: f64, digits: usize| if x.is_finite() { format!("{x:.digits$e}") } else { "—".to_string() };
             for p in &r.points {
+                let reason = if p.reason.is_empty() { String::new() } else { format!(" — {}", p.reason) };
+                if let Some(l) = &p.labels {
+                    // a classification: the labels are the result
+                    println!("  ψ = {}: predicted {}, observed {} [{}]{reason}", p.psi, l.predicted, l.observed.as_str(), p.accuracy);
+                    if let Some(n) = &p.note {
+                        println!("                 note: {n}");
+                    }
+                    continue;
+                }
                 println!(
                     "  param {:.4e}: predicted {:?}\n                 measured  {:?}\n                 abs error {}, rel error {}, integration error {} [{}] {}",
                     p.param,
