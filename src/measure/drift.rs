@@ -20,12 +20,16 @@ use crate::sim::{Sim, SimReal};
 use crate::swimmer::Derived;
 use crate::tolerances::{DRIFT_WINDOW, PERIOD_CLOSURE_ANGLE};
 
-/// The section g(Q) = ⟨Q − Q_ref, Q̇_ref⟩_F of the motion relative to the
-/// field (the state of (sysQ)), on the columns form.
-struct QSection<R: Real> {
-    form: crate::dynamics::QColumns<R>,
-    q_ref: Mat3<R>,
-    normal: Mat3<R>,
+/// A section g(Q) = ⟨Q − Q_ref, N⟩_F of the motion relative to the field
+/// (the state of (sysQ)), on the columns form: here N = Q̇_ref
+/// ([`section_through`]); `validated::certificate` uses its chart's.
+pub(crate) struct QSection<R: Real> {
+    /// The form the states are read through.
+    pub form: crate::dynamics::QColumns<R>,
+    /// Q_ref.
+    pub q_ref: Mat3<R>,
+    /// N.
+    pub normal: Mat3<R>,
 }
 
 fn frob<R: Real>(a: &Mat3<R>, b: &Mat3<R>) -> R {
@@ -59,7 +63,7 @@ const SECTION_SUBSTEPS: usize = 8;
 /// The rising zeros of the section function inside the last accepted step,
 /// located on the dense output by the Illinois (modified regula falsi)
 /// method to a few units of the working precision in time.
-fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, Vec<R>)> {
+pub(crate) fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, Vec<R>)> {
     let (t0, t1) = (st.t_prev().clone(), st.t().clone());
     let n = st.y().len();
     let zero = t0.zero_like();

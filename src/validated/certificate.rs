@@ -239,64 +239,52 @@ fn candidate(sw: &Swimmer, a: f64, psi: f64) -> Result<([[f64; 3]; 3], f64), Pro
     Ok((r.q_at_closing.0, r.period))
 }
 
-/// P(u) by the non-rigorous f64 Taylor integrator (tolerance 10⁻¹⁵) on the
-/// centres of the validated P: the first rising crossing of g = σ ξ_k after
-/// 0.75 t̂, located by bisection on the dense output. It only chooses the
-/// point û about which the proof runs: every û is sound, and a better one
-/// gives a smaller box X₂ and a tighter period.
-fn approx_return(sw: &Swimmer, p: &ValidatedModel, a: f64, psi: f64, chart: &Chart, u: [f64; 2], t_hat: f64) -> Result<[f64; 2], ProofError> {
+/// û: two returns P(P(0)) by the non-rigorous f64 Taylor integrator
+/// (tolerance 10⁻¹⁵) on the centres of the validated P, each the first
+/// rising crossing after 0.75 t̂ of the chart's section σ ξ_k = 0, written
+/// as the linear section ⟨Q, N⟩_F = σ vex(Q₀ᵀQ − QᵀQ₀)_k = 0 (the same zero
+/// set near Q₀, where 1 + tr Q₀ᵀQ > 0) for the period finder's crossing
+/// search. It only chooses the point about which the proof runs: every û
+/// is sound, and a better one gives a smaller box X₂ and a tighter period.
+fn approx_fixed_point(sw: &Swimmer, p: &ValidatedModel, a: f64, psi: f64, chart: &Chart, t_hat: f64) -> Result<[f64; 2], ProofError> {
     use crate::dynamics::Form;
+    use crate::measure::drift::{QSection, rising_crossings};
     let sim = Sim::<f64>::new(sw, Accuracy::TaylorF64 { tol: 1e-15 }).map_err(|e| ProofError::Swimmer(e.to_string()))?;
     let pc = p.p_at::<f64>(53);
     let p64 = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| pc[i][j].m)));
-    let model = Model::new(p64, Params::<f64>::new(a, psi).map_err(|e| ProofError::Input(e.to_string()))?);
-    let x0 = chart.embed(&[B64::exact(u[0], 53), B64::exact(u[1], 53)]);
-    let (c1, c3) = ([x0[0].m, x0[1].m, x0[2].m], [x0[3].m, x0[4].m, x0[5].m]);
-    let c2 = [c3[1] * c1[2] - c3[2] * c1[1], c3[2] * c1[0] - c3[0] * c1[2], c3[0] * c1[1] - c3[1] * c1[0]];
-    let q0 = Mat3(std::array::from_fn(|i| [c1[i], c2[i], c3[i]]));
-    let form = crate::dynamics::QColumns(model);
+    let form = crate::dynamics::QColumns(Model::new(p64, Params::<f64>::new(a, psi).map_err(|e| ProofError::Input(e.to_string()))?));
+    // vex(M − Mᵀ)_k = M[i][j] − M[j][i] with M = Q₀ᵀQ, (i, j) = (2, 1), (0, 2), (1, 0)
+    let q0 = chart.q0(&B64::exact(0.0, 53));
+    let (i, j) = [(2, 1), (0, 2), (1, 0)][chart.k];
+    let mut normal = Mat3([[0.0; 3]; 3]);
+    for l in 0..3 {
+        normal.0[l][j] += chart.sigma * q0[l][i].m;
+        normal.0[l][i] -= chart.sigma * q0[l][j].m;
+    }
+    let sec = QSection { form: form.clone(), q_ref: Mat3([[0.0; 3]; 3]), normal };
     let state = |q: &Mat3<f64>| -> [B64; 6] { std::array::from_fn(|i| B64::exact(if i < 3 { q.0[i][0] } else { q.0[i - 3][2] }, 53)) };
-    let mut st = sim.stepper(&form, 0.0, &form.state(&0.0, &q0)).map_err(|e| ProofError::NoCandidate(e.to_string()))?;
-    let mut found: Option<[f64; 2]> = None;
-    let mut y = vec![0.0; st.y().len()];
-    let g_at = |st: &dyn crate::integrate::Stepper<f64>, t: f64, y: &mut Vec<f64>| -> f64 {
-        st.dense(&t, y);
-        chart.g(&state(&form.rotation(&t, y))).m
-    };
-    crate::integrate::integrate_to(&mut *st, &(1.25 * t_hat), &sim.limits, |s| {
-        let (t0, t1) = (*s.t_prev(), *s.t());
-        if t1 < 0.75 * t_hat {
-            return std::ops::ControlFlow::Continue(());
-        }
-        let n = 8;
-        let mut ta = t0.max(0.75 * t_hat);
-        let mut ga = g_at(s, ta, &mut y);
-        for k in 1..=n {
-            let tb = if k == n { t1 } else { t0 + (t1 - t0) * k as f64 / n as f64 };
-            if tb <= ta {
-                continue;
+    let ret = |u: [f64; 2]| -> Result<[f64; 2], ProofError> {
+        let x0 = chart.embed(&[B64::exact(u[0], 53), B64::exact(u[1], 53)]);
+        let (c1, c3) = ([x0[0].m, x0[1].m, x0[2].m], [x0[3].m, x0[4].m, x0[5].m]);
+        let c2 = [c3[1] * c1[2] - c3[2] * c1[1], c3[2] * c1[0] - c3[0] * c1[2], c3[0] * c1[1] - c3[1] * c1[0]];
+        let q = Mat3(std::array::from_fn(|i| [c1[i], c2[i], c3[i]]));
+        let mut st = sim.stepper(&form, 0.0, &form.state(&0.0, &q)).map_err(|e| ProofError::NoCandidate(e.to_string()))?;
+        let mut found: Option<[f64; 2]> = None;
+        crate::integrate::integrate_to(&mut *st, &(1.25 * t_hat), &sim.limits, |s| {
+            if *s.t() < 0.75 * t_hat {
+                return std::ops::ControlFlow::Continue(());
             }
-            let gb = g_at(s, tb, &mut y);
-            if ga < 0.0 && gb >= 0.0 {
-                let (mut lo, mut hi) = (ta, tb);
-                for _ in 0..200 {
-                    let mid = 0.5 * (lo + hi);
-                    if mid <= lo || mid >= hi {
-                        break;
-                    }
-                    if g_at(s, mid, &mut y) < 0.0 { lo = mid } else { hi = mid }
-                }
-                s.dense(&hi, &mut y);
-                let p = chart.proj(&state(&form.rotation(&hi, &y)));
+            if let Some((t, y)) = rising_crossings(s, &sec).into_iter().find(|(t, _)| *t > 0.75 * t_hat) {
+                let p = chart.proj(&state(&form.rotation(&t, &y)));
                 found = Some([p[0].m, p[1].m]);
                 return std::ops::ControlFlow::Break(());
             }
-            (ta, ga) = (tb, gb);
-        }
-        std::ops::ControlFlow::Continue(())
-    })
-    .map_err(|e| ProofError::NoCandidate(e.to_string()))?;
-    found.ok_or_else(|| ProofError::NoCandidate(format!("no return to the section within 1.25 t̂ = {:.6e}", 1.25 * t_hat)))
+            std::ops::ControlFlow::Continue(())
+        })
+        .map_err(|e| ProofError::NoCandidate(e.to_string()))?;
+        found.ok_or_else(|| ProofError::NoCandidate(format!("no return to the section within 1.25 t̂ = {:.6e}", 1.25 * t_hat)))
+    };
+    ret(ret([0.0, 0.0])?)
 }
 
 /// The proof at (a, ψ) given as decimal strings.
@@ -323,8 +311,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let chart = chart_at(&f64f, &q);
     let mut steps = 0;
     // 2. refinement: û from two returns of the non-rigorous integrator
-    let u1 = approx_return(sw, &model, af, pf, &chart, [0.0, 0.0], t_hat)?;
-    let u2 = approx_return(sw, &model, af, pf, &chart, u1, t_hat)?;
+    let u2 = approx_fixed_point(sw, &model, af, pf, &chart, t_hat)?;
     let uh: [B64; 2] = std::array::from_fn(|i| B64::exact(u2[i] + opts.shift[i], 53));
     // 3. C¹ proof over the box
     let delta = opts.box_radius;

@@ -64,8 +64,9 @@ impl Measure for RegimeBoundary {
         let iota = d.iota.to_f64();
         let (c, k) = (pt.psi.cos(), pt.psi.sin() * iota.tan());
         // slow relaxation onto the λ-equilibrium: rate a √(k² − c²)
-        let slow = pt.a * (k * k - c * c).abs().sqrt().max(1e-3);
-        let relax = 40.0 / (pt.a * (k * k - c * c).abs().sqrt());
+        let root = (k * k - c * c).abs().sqrt();
+        let slow = pt.a * root.max(1e-3);
+        let relax = 40.0 / (pt.a * root);
         let pred = self.predicted(iota, pt.psi);
         let zero = sim.num(0.0);
         let mut raw = Comparison::scalar(zero.clone(), zero);
