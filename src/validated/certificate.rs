@@ -38,7 +38,8 @@ use super::taylor::{Field, StepOptions};
 use crate::dynamics::{Model, Params};
 use crate::linalg::Mat3;
 use crate::period::PeriodOptions;
-use crate::sim::{Accuracy, Sim};
+use crate::real::{Mpfr, Real};
+use crate::sim::{Accuracy, Sim, SimReal};
 use crate::swimmer::Swimmer;
 use crate::tolerances::{PROOF_BOX_RADIUS, PROOF_MAX_PASSES};
 
@@ -239,52 +240,161 @@ fn candidate(sw: &Swimmer, a: f64, psi: f64) -> Result<([[f64; 3]; 3], f64), Pro
     Ok((r.q_at_closing.0, r.period))
 }
 
-/// û: two returns P(P(0)) by the non-rigorous f64 Taylor integrator
-/// (tolerance 10⁻¹⁵) on the centres of the validated P, each the first
-/// rising crossing after 0.75 t̂ of the chart's section σ ξ_k = 0, written
-/// as the linear section ⟨Q, N⟩_F = σ vex(Q₀ᵀQ − QᵀQ₀)_k = 0 (the same zero
-/// set near Q₀, where 1 + tr Q₀ᵀQ > 0) for the period finder's crossing
-/// search. It only chooses the point about which the proof runs: every û
-/// is sound, and a better one gives a smaller box X₂ and a tighter period.
-fn approx_fixed_point(sw: &Swimmer, p: &ValidatedModel, a: f64, psi: f64, chart: &Chart, t_hat: f64) -> Result<[f64; 2], ProofError> {
-    use crate::dynamics::Form;
-    use crate::measure::drift::{QSection, rising_crossings};
-    let sim = Sim::<f64>::new(sw, Accuracy::TaylorF64 { tol: 1e-15 }).map_err(|e| ProofError::Swimmer(e.to_string()))?;
-    let pc = p.p_at::<f64>(53);
-    let p64 = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| pc[i][j].m)));
-    let form = crate::dynamics::QColumns(Model::new(p64, Params::<f64>::new(a, psi).map_err(|e| ProofError::Input(e.to_string()))?));
-    // vex(M − Mᵀ)_k = M[i][j] − M[j][i] with M = Q₀ᵀQ, (i, j) = (2, 1), (0, 2), (1, 0)
-    let q0 = chart.q0(&B64::exact(0.0, 53));
-    let (i, j) = [(2, 1), (0, 2), (1, 0)][chart.k];
-    let mut normal = Mat3([[0.0; 3]; 3]);
-    for l in 0..3 {
-        normal.0[l][j] += chart.sigma * q0[l][i].m;
-        normal.0[l][i] -= chart.sigma * q0[l][j].m;
+/// A ball centre whose arithmetic has a [`SimReal`] twin (`f64` for `f64`,
+/// [`Mpfr`] for MPFR), for the non-rigorous returns that place the points
+/// about which the proof runs.
+trait MidReal: Mid {
+    type R: SimReal;
+    fn to_real(&self) -> Self::R;
+    fn from_real(r: &Self::R) -> Self;
+}
+
+impl MidReal for f64 {
+    type R = f64;
+    fn to_real(&self) -> f64 {
+        *self
     }
-    let sec = QSection { form: form.clone(), q_ref: Mat3([[0.0; 3]; 3]), normal };
-    let state = |q: &Mat3<f64>| -> [B64; 6] { std::array::from_fn(|i| B64::exact(if i < 3 { q.0[i][0] } else { q.0[i - 3][2] }, 53)) };
-    let ret = |u: [f64; 2]| -> Result<[f64; 2], ProofError> {
-        let x0 = chart.embed(&[B64::exact(u[0], 53), B64::exact(u[1], 53)]);
-        let (c1, c3) = ([x0[0].m, x0[1].m, x0[2].m], [x0[3].m, x0[4].m, x0[5].m]);
-        let c2 = [c3[1] * c1[2] - c3[2] * c1[1], c3[2] * c1[0] - c3[0] * c1[2], c3[0] * c1[1] - c3[1] * c1[0]];
-        let q = Mat3(std::array::from_fn(|i| [c1[i], c2[i], c3[i]]));
-        let mut st = sim.stepper(&form, 0.0, &form.state(&0.0, &q)).map_err(|e| ProofError::NoCandidate(e.to_string()))?;
-        let mut found: Option<[f64; 2]> = None;
-        crate::integrate::integrate_to(&mut *st, &(1.25 * t_hat), &sim.limits, |s| {
-            if *s.t() < 0.75 * t_hat {
+    fn from_real(r: &f64) -> f64 {
+        *r
+    }
+}
+
+impl MidReal for Float {
+    type R = Mpfr;
+    fn to_real(&self) -> Mpfr {
+        Mpfr(self.clone())
+    }
+    fn from_real(r: &Mpfr) -> Float {
+        r.0.clone()
+    }
+}
+
+/// Non-rigorous returns to the chart's section, by the non-rigorous
+/// integrator of `acc` (f64 Taylor, or Taylor in MPFR) on the centres of the
+/// validated P and on a and ψ as typed: the first rising crossing after
+/// 0.75 t̂ of the chart's section σ ξ_k = 0, written as the linear section
+/// ⟨Q, N⟩_F = σ vex(Q₀ᵀQ − QᵀQ₀)_k = 0 (the same zero set near Q₀, where
+/// 1 + tr Q₀ᵀQ > 0) for the period finder's crossing search. They only
+/// choose the points about which the proof runs: every such point is sound,
+/// and a better one gives a smaller box X₂ and a tighter period.
+struct ApproxReturn<'c, M: MidReal> {
+    sim: Sim<M::R>,
+    form: crate::dynamics::QColumns<M::R>,
+    sec: crate::measure::drift::QSection<M::R>,
+    chart: &'c Chart,
+    t_hat: f64,
+    prec: u32,
+}
+
+impl<'c, M: MidReal> ApproxReturn<'c, M> {
+    fn new(sw: &Swimmer, p: &ValidatedModel, a: &str, psi: &str, chart: &'c Chart, t_hat: f64, acc: Accuracy) -> Result<Self, ProofError> {
+        let prec = acc.bits();
+        let sim = Sim::<M::R>::new(sw, acc).map_err(|e| ProofError::Swimmer(e.to_string()))?;
+        let pc = p.p_at::<M>(prec);
+        let pm = Mat3(std::array::from_fn(|i| std::array::from_fn(|j| pc[i][j].m.to_real())));
+        let num = |s: &str| M::R::parse_decimal(s, prec).ok_or_else(|| ProofError::Input(format!("{s:?} is not a decimal number")));
+        let params = Params::new(num(a)?, num(psi)?).map_err(|e| ProofError::Input(e.to_string()))?;
+        let form = crate::dynamics::QColumns(Model::new(pm, params));
+        // vex(M − Mᵀ)_k = M[i][j] − M[j][i] with M = Q₀ᵀQ, (i, j) = (2, 1), (0, 2), (1, 0)
+        let q0 = chart.q0(&Ball::<M>::exact(0.0, prec));
+        let (i, j) = [(2, 1), (0, 2), (1, 0)][chart.k];
+        let mut normal = Mat3::<M::R>::zeros(prec);
+        let sigma = M::R::from_f64(chart.sigma, prec);
+        for l in 0..3 {
+            normal.0[l][j] += &(q0[l][i].m.to_real() * &sigma);
+            normal.0[l][i] -= &(q0[l][j].m.to_real() * &sigma);
+        }
+        let sec = crate::measure::drift::QSection { form: form.clone(), q_ref: Mat3::<M::R>::zeros(prec), normal };
+        Ok(ApproxReturn { sim, form, sec, chart, t_hat, prec })
+    }
+
+    /// P(u), the section coordinates of the return from ι(u).
+    fn ret(&self, u: &[M; 2]) -> Result<[M; 2], ProofError> {
+        use crate::dynamics::Form;
+        use crate::measure::drift::rising_crossings;
+        let prec = self.prec;
+        let x0 = self.chart.embed(&[Ball::<M>::new(u[0].clone(), 0.0), Ball::<M>::new(u[1].clone(), 0.0)]);
+        let x: [M::R; 6] = std::array::from_fn(|i| x0[i].m.to_real());
+        let (c1, c3) = ([&x[0], &x[1], &x[2]], [&x[3], &x[4], &x[5]]);
+        let c2 = [
+            c3[1].clone() * c1[2] - &(c3[2].clone() * c1[1]),
+            c3[2].clone() * c1[0] - &(c3[0].clone() * c1[2]),
+            c3[0].clone() * c1[1] - &(c3[1].clone() * c1[0]),
+        ];
+        let q = Mat3(std::array::from_fn(|i| [c1[i].clone(), c2[i].clone(), c3[i].clone()]));
+        let zero = M::R::from_f64(0.0, prec);
+        let (t_from, t_to) = (M::R::from_f64(0.75 * self.t_hat, prec), M::R::from_f64(1.25 * self.t_hat, prec));
+        let mut st = self.sim.stepper(&self.form, zero.clone(), &self.form.state(&zero, &q)).map_err(|e| ProofError::NoCandidate(e.to_string()))?;
+        let mut found: Option<[M; 2]> = None;
+        crate::integrate::integrate_to(&mut *st, &t_to, &self.sim.limits, |s| {
+            if *s.t() < t_from {
                 return std::ops::ControlFlow::Continue(());
             }
-            if let Some((t, y)) = rising_crossings(s, &sec).into_iter().find(|(t, _)| *t > 0.75 * t_hat) {
-                let p = chart.proj(&state(&form.rotation(&t, &y)));
-                found = Some([p[0].m, p[1].m]);
+            if let Some((t, y)) = rising_crossings(s, &self.sec).into_iter().find(|(t, _)| *t > t_from) {
+                let r = self.form.rotation(&t, &y);
+                let state: [Ball<M>; 6] = std::array::from_fn(|i| Ball::<M>::new(M::from_real(if i < 3 { &r.0[i][0] } else { &r.0[i - 3][2] }), 0.0));
+                let p = self.chart.proj(&state);
+                found = Some([p[0].m.clone(), p[1].m.clone()]);
                 return std::ops::ControlFlow::Break(());
             }
             std::ops::ControlFlow::Continue(())
         })
         .map_err(|e| ProofError::NoCandidate(e.to_string()))?;
-        found.ok_or_else(|| ProofError::NoCandidate(format!("no return to the section within 1.25 t̂ = {:.6e}", 1.25 * t_hat)))
-    };
-    ret(ret([0.0, 0.0])?)
+        found.ok_or_else(|| ProofError::NoCandidate(format!("no return to the section within 1.25 t̂ = {:.6e}", 1.25 * self.t_hat)))
+    }
+}
+
+/// û: two returns P(P(0)) by the non-rigorous f64 Taylor integrator
+/// (tolerance 10⁻¹⁵), [`ApproxReturn`].
+fn approx_fixed_point(sw: &Swimmer, p: &ValidatedModel, a: &str, psi: &str, chart: &Chart, t_hat: f64) -> Result<[f64; 2], ProofError> {
+    let r = ApproxReturn::<f64>::new(sw, p, a, psi, chart, t_hat, Accuracy::TaylorF64 { tol: 1e-15 })?;
+    r.ret(&r.ret(&[0.0, 0.0])?)
+}
+
+/// The start of the tight stage at `bits` > 53: the chord iteration
+/// u ← u − (mid DP − I)⁻¹ (P(u) − u) on the non-rigorous returns in MPFR
+/// ([`ApproxReturn`], Taylor at `bits` + 32), from the f64 point `start`,
+/// while the defect falls by half or more. Not rigorous: it only places
+/// x̂, so that one validated pass at the working precision finds a defect
+/// at the rounding of its own return instead of refining x̂ over several.
+/// `None` when a return fails (the tight stage then starts from `start`).
+#[allow(clippy::too_many_arguments)]
+fn approx_fixed_point_mp(
+    sw: &Swimmer,
+    p: &ValidatedModel,
+    a: &str,
+    psi: &str,
+    chart: &Chart,
+    t_hat: f64,
+    start: [f64; 2],
+    newton: [[f64; 2]; 2],
+    bits: u32,
+) -> Option<[Float; 2]> {
+    let prec = (bits + 32).min(MAX_PRECISION);
+    let r = ApproxReturn::<Float>::new(sw, p, a, psi, chart, t_hat, Accuracy::Mpfr { bits: prec }).ok()?;
+    let mut u: [Float; 2] = std::array::from_fn(|i| Float::with_val(prec, start[i]));
+    let target = unit_roundoff(bits);
+    let mut last = f64::INFINITY;
+    for _ in 0..PROOF_MAX_PASSES * 4 {
+        let pu = r.ret(&u).ok()?;
+        let d: [Float; 2] = std::array::from_fn(|i| Float::with_val(prec, &pu[i] - &u[i]));
+        let defect = d.iter().map(|x| x.to_f64().abs()).fold(0.0, f64::max);
+        if std::env::var_os("MAGSWIM_PROOF_TRACE").is_some() {
+            eprintln!("placing x̂ at {prec} bits: defect {defect:.3e}");
+        }
+        if !(defect < 0.5 * last) {
+            break;
+        }
+        last = defect;
+        u = std::array::from_fn(|i| {
+            let step = Float::with_val(prec, &d[0] * newton[i][0]) + Float::with_val(prec, &d[1] * newton[i][1]);
+            Float::with_val(prec, &u[i] - &step)
+        });
+        if defect < target {
+            break;
+        }
+    }
+    Some(u)
 }
 
 /// The proof at (a, ψ) given as decimal strings.
@@ -311,7 +421,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let chart = chart_at(&f64f, &q);
     let mut steps = 0;
     // 2. refinement: û from two returns of the non-rigorous integrator
-    let u2 = approx_fixed_point(sw, &model, af, pf, &chart, t_hat)?;
+    let u2 = approx_fixed_point(sw, &model, a, psi, &chart, t_hat)?;
     let uh: [B64; 2] = std::array::from_fn(|i| B64::exact(u2[i] + opts.shift[i], 53));
     // 3. C¹ proof over the box
     let delta = opts.box_radius;
@@ -336,12 +446,14 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     // box: multiplier discs of 2.7·10⁻⁴ from X = û ± 10⁻⁹ at a = 10⁻³ on the
     // helix, 3.7·10⁻⁷ from K(X₂)); from DP(X) otherwise, or when K(X₂) is
     // not available or that return fails
+    let mut dp_small = None;
     let (mults, stable) = match k2.as_ref().filter(|_| opts.tight_multipliers) {
         Some(k) => {
             let ro_y = ReturnOptions { check_minimal: false, window: Some(rb.window), ..ro.clone() };
             match first_return(&f64f, &chart, initial_set(&chart, k, true), &ro_y, &StepOptions::for_precision(53)) {
                 Ok(ry) => {
                     steps += ry.steps;
+                    dp_small = ry.dp.clone();
                     multipliers(ry.dp.as_ref().unwrap_or(&dp))
                 }
                 Err(_) => multipliers(&dp),
@@ -353,7 +465,15 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     let stage = Stage { chart: &chart, t_hat, window: rb.window, dp: &dp, dtau: &dtau, ubox: &ubox, max_steps: opts.max_steps };
     let (period, s_steps) = if opts.bits > 53 {
         let mpf = field_at::<Float>(&model, a, psi, opts.bits)?;
-        let (p, n) = stage.tight(&mpf, start_u, PROOF_MAX_PASSES, opts.bits)?;
+        // x̂ placed by non-rigorous MPFR returns, with the Newton matrix of
+        // the narrower DP(K(X₂)) when it was computed
+        let newton = newton_matrix(dp_small.as_ref().unwrap_or(&dp));
+        let placed = newton.and_then(|m| approx_fixed_point_mp(sw, &model, a, psi, &chart, t_hat, start_u, m, opts.bits));
+        let start: [BMp; 2] = match placed {
+            Some(u) => std::array::from_fn(|i| BMp::from_float(&u[i], opts.bits).point()),
+            None => std::array::from_fn(|i| BMp::exact(start_u[i], opts.bits)),
+        };
+        let (p, n) = stage.tight(&mpf, start, PROOF_MAX_PASSES, opts.bits)?;
         (p, n)
     } else {
         // f64: the return from û already has the working precision; the
@@ -412,6 +532,13 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     })
 }
 
+/// (mid[DP] − I)⁻¹ in f64, `None` when singular.
+fn newton_matrix(dp: &[[B64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
+    let (a, b, c, d) = (dp[0][0].m - 1.0, dp[0][1].m, dp[1][0].m, dp[1][1].m - 1.0);
+    let det = a * d - b * c;
+    (det.is_finite() && det.abs() > 1e-300).then(|| [[d / det, -b / det], [-c / det, a / det]])
+}
+
 /// The tight stage: returns from a point at the working precision and the
 /// Krawczyk test on a small box about it.
 struct Stage<'a> {
@@ -425,23 +552,16 @@ struct Stage<'a> {
 }
 
 impl Stage<'_> {
-    /// (mid[DP] − I)⁻¹ in f64, `None` when singular.
-    fn newton_matrix(&self) -> Option<[[f64; 2]; 2]> {
-        let (a, b, c, d) = (self.dp[0][0].m - 1.0, self.dp[0][1].m, self.dp[1][0].m, self.dp[1][1].m - 1.0);
-        let det = a * d - b * c;
-        (det.is_finite() && det.abs() > 1e-300).then(|| [[d / det, -b / det], [-c / det, a / det]])
-    }
-
     /// Up to `passes` returns from `start` (each from the centre of the
     /// last P, while the defect |P(x̂) − x̂| falls by half or more and stays
     /// above 64·2^−bits), then K(X₂) ⊂ int X₂ on X₂ = x̂ ± ρ₂, ρ₂ = 8(|P(x̂) − x̂| + 2^−bits),
     /// which must lie in X. Returns the period enclosure and the steps.
-    fn tight<M: Mid>(&self, field: &Field<M>, start: [f64; 2], passes: usize, bits: u32) -> Result<(Ball<M>, usize), ProofError> {
-        let mut x: [Ball<M>; 2] = std::array::from_fn(|i| Ball::<M>::exact(start[i], bits));
+    fn tight<M: Mid>(&self, field: &Field<M>, start: [Ball<M>; 2], passes: usize, bits: u32) -> Result<(Ball<M>, usize), ProofError> {
+        let mut x = start;
         let mut steps = 0;
         let scale = unit_roundoff(bits);
         let mut last_defect = f64::INFINITY;
-        let newton = self.newton_matrix();
+        let newton = newton_matrix(self.dp);
         for pass in 0..passes.max(1) {
             for i in 0..2 {
                 if !x[i].to_b64().subset_of(&self.ubox[i]) {

@@ -23,6 +23,7 @@
 pub mod certificate;
 pub mod certify;
 pub mod equilibrium;
+pub mod fixed_ball;
 pub mod interval;
 pub mod krawczyk;
 pub mod model;

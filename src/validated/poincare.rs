@@ -206,7 +206,7 @@ pub fn first_return<M: Mid>(
         if t >= opts.t_max {
             return Err(ProofError::NoReturn(format!("the section was not crossed by t = {:.6}", opts.t_max)));
         }
-        let cx = super::taylor::coefficients(&field.w1, &field.w3, &field.a, &set.x, sopts.order);
+        let cx = super::taylor::point_coefficients(field, &set.x, sopts.order);
         let h0 = suggest_step(&cx, sopts).min(h_next).min(opts.t_max - t + 1e-9).max(super::taylor::H_QUANTUM);
         let d = super::taylor::step_data_with(field, &set, cx, h0, sopts, prec)?;
         steps += 1;

@@ -118,6 +118,22 @@ pub fn coefficients<T: Arith>(w1: &[[T; 3]; 3], w3: &[[T; 3]; 3], a: &T, x0: &[T
     c
 }
 
+/// The point coefficients x̂⁽⁰⁾ … x̂⁽ᵒʳᵈᵉʳ⁾ of a step: at MPFR precisions by
+/// the fixed-point kernel with rigorous radii ([`super::fixed_ball`]), when
+/// the data are in its range; otherwise (and in `f64`) by the ball
+/// recurrence [`coefficients`]. Both are enclosures of the same
+/// coefficients.
+pub fn point_coefficients<M: Mid>(field: &Field<M>, x: &[Ball<M>; 6], order: usize) -> Vec<[Ball<M>; 6]> {
+    use std::any::Any;
+    let fast = || -> Option<Vec<[Ball<M>; 6]>> {
+        let f = (field as &dyn Any).downcast_ref::<Field<rug::Float>>()?;
+        let x0 = (x as &dyn Any).downcast_ref::<[Ball<rug::Float>; 6]>()?;
+        let out: Box<dyn Any> = Box::new(super::fixed_ball::point_coefficients(&f.w1, &f.w3, &f.a, x0, order)?);
+        out.downcast::<Vec<[Ball<M>; 6]>>().ok().map(|b| *b)
+    };
+    fast().unwrap_or_else(|| coefficients(&field.w1, &field.w3, &field.a, x, order))
+}
+
 /// f(x) = (w × c₁, w × c₃) over `f64` balls.
 pub fn rhs64<M: Mid>(field: &Field<M>, x: &[B64; 6]) -> [B64; 6] {
     coefficients(&field.w1_64, &field.w3_64, &field.a_64, x, 1)[1].clone()
@@ -447,7 +463,7 @@ pub fn step_data<M: Mid>(
     opts: &StepOptions,
 ) -> Result<StepData<M>, ProofError> {
     let prec = set.x[0].prec();
-    let cx = coefficients(&field.w1, &field.w3, &field.a, &set.x, opts.order);
+    let cx = point_coefficients(field, &set.x, opts.order);
     step_data_with(field, set, cx, h_try, opts, prec)
 }
 

@@ -37,36 +37,36 @@ use crate::linalg::Mat3;
 use crate::real::Mpfr;
 
 /// Integer bits of a value's L limbs (the rest is the fraction).
-const INT_BITS: u32 = 40;
+pub(crate) const INT_BITS: u32 = 40;
 /// Values must stay below 2^LIMIT_BITS (else: overflow, smaller scale).
-const LIMIT_BITS: i64 = 36;
+pub(crate) const LIMIT_BITS: i64 = 36;
 /// Significant bits the top coefficient must keep (else: larger scale).
-const TOP_BITS: i64 = 40;
+pub(crate) const TOP_BITS: i64 = 40;
 /// Fraction bits beyond the working precision.
 const GUARD_BITS: u32 = 24;
 /// Largest number of limbs (precisions up to 448 bits).
 const MAX_LIMBS: usize = 8;
 const ACC: usize = 2 * MAX_LIMBS + 1;
 /// Attempts at a scale before falling back to MPFR.
-const MAX_ATTEMPTS: usize = 8;
+pub(crate) const MAX_ATTEMPTS: usize = 8;
 
 /// Limbs for a working precision, if the fixed-point kernel covers it.
-fn limbs_for(bits: u32) -> Option<usize> {
+pub(crate) fn limbs_for(bits: u32) -> Option<usize> {
     let l = (bits + GUARD_BITS + INT_BITS).div_ceil(64) as usize;
     (l <= MAX_LIMBS).then_some(l)
 }
 
 /// A fixed-point value: sign mask (0 or all ones) and magnitude, m·2^(−F).
 #[derive(Clone, Copy, Debug)]
-struct Fx<const L: usize> {
-    neg: u64,
-    mag: [u64; L],
+pub(crate) struct Fx<const L: usize> {
+    pub(crate) neg: u64,
+    pub(crate) mag: [u64; L],
 }
 
 impl<const L: usize> Fx<L> {
-    const ZERO: Self = Fx { neg: 0, mag: [0; L] };
+    pub(crate) const ZERO: Self = Fx { neg: 0, mag: [0; L] };
     /// ⌊log₂ m⌋ (None for zero).
-    fn log2_mag(&self) -> Option<i64> {
+    pub(crate) fn log2_mag(&self) -> Option<i64> {
         (0..L).rev().find(|&i| self.mag[i] != 0).map(|i| 64 * i as i64 + 63 - i64::from(self.mag[i].leading_zeros()))
     }
 }
@@ -97,7 +97,7 @@ fn mac<const L: usize>(acc: &mut [u64; ACC], a: &Fx<L>, b: &Fx<L>, flip: u64) {
 }
 
 /// ⌊2^(64L)/d⌋ for d ≥ 2.
-fn reciprocal<const L: usize>(d: u64) -> [u64; L] {
+pub(crate) fn reciprocal<const L: usize>(d: u64) -> [u64; L] {
     let mut r = [0u64; L];
     let mut rem: u128 = 1;
     for i in (0..L).rev() {
@@ -163,7 +163,7 @@ fn finish<const L: usize>(acc: &[u64; ACC], shift: u32, f: u32, recip: Option<&[
 
 /// x·2^shift truncated to a fixed-point magnitude; None if it does not fit
 /// below 2^LIMIT_BITS (in units of 2^(−F)) or x is not finite.
-fn to_fx<const L: usize>(x: &Float, shift: i64, f: u32, int: &mut Integer) -> Option<Fx<L>> {
+pub(crate) fn to_fx<const L: usize>(x: &Float, shift: i64, f: u32, int: &mut Integer) -> Option<Fx<L>> {
     if x.is_zero() {
         return Some(Fx::ZERO);
     }
@@ -336,7 +336,7 @@ fn run<const L: usize>(fw: &FixedW, order: usize, c: &mut [Mpfr], slot: &mut Mpf
 
 /// One attempt at scale 2^e. Err((k, l)): c̃⁽ᵏ⁾ or w̃ reached 2^l ≥ 2^LIMIT_BITS.
 #[allow(clippy::too_many_arguments)]
-fn recurrence<const L: usize>(
+pub(crate) fn recurrence<const L: usize>(
     wm: &[Fx<L>; 18],
     g: i64,
     e: i64,

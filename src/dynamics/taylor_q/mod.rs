@@ -32,7 +32,7 @@
 //! recurrence, and `f64` and [`Mpfr`] override them with their kernels.
 
 mod f64_kernel;
-mod fixed_point;
+pub(crate) mod fixed_point;
 mod mpfr_kernel;
 
 use super::Model;
