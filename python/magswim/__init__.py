@@ -579,7 +579,8 @@ def prove_orbit(
     enclosure [period_lo, period_hi] of the minimal period and of the
     Floquet multipliers. ``proved`` says whether the proof succeeded (with
     ``reason`` when not); ``formula`` the proved relative error of the
-    low-a period formula. With ``largest_box``, uniqueness is then proved
+    low-a period formula. With ``largest_box`` (always above 53 bits),
+    uniqueness is then proved
     in boxes 10, 100, … times larger, one validated return each:
     ``uniqueness_radius`` is the largest proved, ``uniqueness_not_proved``
     the first that was not and why. With ``tight_multipliers`` (always

@@ -144,7 +144,7 @@ pub(crate) fn prove_orbit<'py>(
         if let Some(m) = max_steps {
             opts.max_steps = m;
         }
-        opts.largest_box = largest_box;
+        opts.largest_box |= largest_box;
         opts.tight_multipliers |= tight_multipliers;
         let start = std::time::Instant::now();
         let v = match magswim::validated::certify_period_str(&sw, &a, &psi, &opts) {

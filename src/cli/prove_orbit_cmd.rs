@@ -37,7 +37,7 @@ pub struct ProveOrbitArgs {
     pub box_radius: Option<f64>,
     /// Then prove uniqueness in boxes 10, 100, … times larger (up to 10⁻²),
     /// one validated return each, and report the largest proved (the period
-    /// and multipliers stay those of the first box).
+    /// and multipliers stay those of the first box; always on above 53 bits).
     #[arg(long)]
     pub largest_box: bool,
     /// Enclose the Floquet multipliers over the small box about the fixed
@@ -67,7 +67,7 @@ pub fn run(args: ProveOrbitArgs) -> anyhow::Result<i32> {
     if let Some(m) = args.max_steps {
         opts.max_steps = m;
     }
-    opts.largest_box = args.largest_box;
+    opts.largest_box |= args.largest_box;
     opts.tight_multipliers |= args.tight_multipliers;
     let start = std::time::Instant::now();
     match certify_period_str(&sw, a, psi, &opts) {

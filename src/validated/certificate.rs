@@ -60,7 +60,10 @@ pub struct ProveOptions {
     /// in boxes ten, a hundred, … times larger (one validated C¹ return
     /// each, up to 10⁻²), until one fails: the certificate's
     /// `uniqueness_radius` is the largest box proved. The period and the
-    /// multipliers stay those of the first box.
+    /// multipliers stay those of the first box. On by default above 53 bits
+    /// (three to four f64 C¹ returns, 1.6 s at a = 10⁻³, ψ = 0.2 on the
+    /// helix, beside 4.5 s for the 256-bit proof); in f64 it would take
+    /// three times as long as the proof.
     pub largest_box: bool,
     /// Enclose DP for the multipliers over the box K(X₂) ∋ u* (one more
     /// validated C¹ return) instead of over X, whose width the enclosure of
@@ -74,7 +77,7 @@ pub struct ProveOptions {
 impl ProveOptions {
     /// Defaults at `bits`.
     pub fn at(bits: u32) -> Self {
-        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0], largest_box: false, tight_multipliers: bits > 53 }
+        ProveOptions { bits, box_radius: PROOF_BOX_RADIUS, max_steps: 2_000_000, shift: [0.0, 0.0], largest_box: bits > 53, tight_multipliers: bits > 53 }
     }
 }
 
@@ -629,7 +632,9 @@ fn period_from<M: Mid>(r: &Return<M>, xhat: &[Ball<M>; 2], k: &[Ball<M>; 2], dta
 
 /// The proof at (a, ψ) (f64 values written as their shortest decimals).
 pub fn certify_period(sw: &Swimmer, a: f64, psi: f64, bits: u32) -> Result<PeriodCertificate, ProofError> {
-    certify_period_str(sw, &format!("{a:?}"), &format!("{psi:?}"), &ProveOptions::at(bits))
+    // a claim's certificate states the period, not the uniqueness radius
+    let opts = ProveOptions { largest_box: false, ..ProveOptions::at(bits) };
+    certify_period_str(sw, &format!("{a:?}"), &format!("{psi:?}"), &opts)
 }
 
 /// The period formula's relative error (T_formula − T)/T, enclosed from a

@@ -21,7 +21,8 @@
 //! of positive real part (*unstable*). Otherwise undecided.
 
 use super::ProofError;
-use super::interval::{Arith, B64, Dual};
+use super::dual::Dual;
+use super::interval::{Arith, B64};
 use super::model::ValidatedModel;
 use super::poincare::cayley;
 

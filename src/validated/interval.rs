@@ -539,45 +539,6 @@ impl<M: Mid> Ball<M> {
     }
 }
 
-/// A first-order dual number over `f64` balls: a value and its gradient
-/// with respect to the six initial values (c₁, c₃), for the variational
-/// equation by forward differentiation.
-#[derive(Clone, Debug)]
-pub struct Dual {
-    /// Value.
-    pub v: B64,
-    /// ∂ value / ∂ seedᵢ.
-    pub g: [B64; 6],
-}
-
-impl Dual {
-    /// A constant.
-    pub fn constant(v: B64) -> Self {
-        Dual { v, g: std::array::from_fn(|_| B64::exact(0.0, 53)) }
-    }
-    /// Sum.
-    pub fn add(&self, o: &Self) -> Self {
-        Dual { v: self.v.add(&o.v), g: std::array::from_fn(|i| self.g[i].add(&o.g[i])) }
-    }
-    /// Difference.
-    pub fn sub(&self, o: &Self) -> Self {
-        Dual { v: self.v.sub(&o.v), g: std::array::from_fn(|i| self.g[i].sub(&o.g[i])) }
-    }
-    /// Product.
-    pub fn mul(&self, o: &Self) -> Self {
-        Dual { v: self.v.mul(&o.v), g: std::array::from_fn(|i| self.g[i].mul(&o.v).add(&self.v.mul(&o.g[i]))) }
-    }
-    /// Quotient.
-    pub fn div(&self, o: &Self) -> Self {
-        let q = self.v.div(&o.v);
-        Dual { g: std::array::from_fn(|i| self.g[i].sub(&q.mul(&o.g[i])).div(&o.v)), v: q }
-    }
-    /// Product with a ball constant.
-    pub fn scale(&self, c: &B64) -> Self {
-        Dual { v: self.v.mul(c), g: std::array::from_fn(|i| self.g[i].mul(c)) }
-    }
-}
-
 /// The arithmetic the generic kernels (Taylor recurrences, the chart) need.
 pub trait Arith: Clone + Debug {
     /// Sum.
@@ -607,24 +568,6 @@ impl<M: Mid> Arith for Ball<M> {
     }
     fn a_cst(&self, x: f64) -> Self {
         self.cst(x)
-    }
-}
-
-impl Arith for Dual {
-    fn a_add(&self, o: &Self) -> Self {
-        self.add(o)
-    }
-    fn a_sub(&self, o: &Self) -> Self {
-        self.sub(o)
-    }
-    fn a_mul(&self, o: &Self) -> Self {
-        self.mul(o)
-    }
-    fn a_div(&self, o: &Self) -> Self {
-        self.div(o)
-    }
-    fn a_cst(&self, x: f64) -> Self {
-        Dual::constant(B64::exact(x, 53))
     }
 }
 

@@ -28,7 +28,8 @@
 //! **Derivative.** With V(τ) = Dφ_τ Dι (the C¹ part of the set),
 //! Dτ = −∇g·V/(∇g·f) and DP = Dπ (V + f Dτ), all over enclosures.
 
-use super::interval::{Arith, B64, Ball, Dual, Mid};
+use super::dual::Dual;
+use super::interval::{Arith, B64, Ball, Mid};
 use super::taylor::{Field, LohnerSet, StepData, StepOptions, VarSet, advance, step_data, rhs64, suggest_step};
 use super::ProofError;
 

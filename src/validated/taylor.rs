@@ -39,7 +39,8 @@
 //! With the environment variable `MAGSWIM_PROOF_TRACE` set, every step size
 //! tried and the reason it was shortened go to stderr.
 
-use super::interval::{Arith, B64, Ball, Dual, Mid, add_up, down, mul_up, up};
+use super::dual::Dual;
+use super::interval::{Arith, B64, Ball, Mid, add_up, down, mul_up, up};
 use super::ProofError;
 
 /// (sysQ) on (c₁, c₃) with ball coefficients at precision `M`, and in `f64`
