@@ -127,6 +127,13 @@ pub struct PeriodCertificate {
     /// The period enclosure at the working precision.
     #[serde(skip)]
     pub period: BMp,
+    /// The chart of the proof.
+    #[serde(skip)]
+    pub chart: Chart,
+    /// A box of section coordinates that holds the fixed point u* (K(X₂),
+    /// or K(X) when the small box was not available), in `f64` balls.
+    #[serde(skip)]
+    pub fixed_point: [B64; 2],
 }
 
 /// Enclosures of a, sin ψ, cos ψ.
@@ -147,7 +154,7 @@ fn params_balls<M: Mid>(a: &str, psi: &str, prec: u32) -> Result<ParamBalls<M>, 
     Ok((ab, sb, cb))
 }
 
-fn field_at<M: Mid>(model: &ValidatedModel, a: &str, psi: &str, prec: u32) -> Result<Field<M>, ProofError> {
+pub(super) fn field_at<M: Mid>(model: &ValidatedModel, a: &str, psi: &str, prec: u32) -> Result<Field<M>, ProofError> {
     let p = model.p_at::<M>(prec);
     let (ab, sb, cb) = params_balls::<M>(a, psi, prec)?;
     Ok(Field::new(&p, &ab, &sb, &cb))
@@ -483,7 +490,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         // period from u* ∈ K(X₂) by the mean value theorem over the small
         // box X₂ = û ± 8(|P(û) − û| + 2⁻⁵³) when it lies in X and the
         // Krawczyk test holds there (DP(X) encloses DP over X₂), else over X
-        let k = k2.clone().unwrap_or(kx);
+        let k = k2.clone().unwrap_or_else(|| kx.clone());
         (BMp::from_b64(&period_from(&r1, &uh, &k, &dtau), 64), 0)
     };
     steps += s_steps;
@@ -532,6 +539,8 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         steps,
         seconds: start.elapsed().as_secs_f64(),
         period,
+        fixed_point: k2.unwrap_or(kx),
+        chart,
     })
 }
 

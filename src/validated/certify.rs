@@ -24,6 +24,12 @@
 //!   k = sin ψ tan ι < |c| are enclosed, so the integrand 1/(c − k sin μ) is
 //!   negative for every μ and the integral is at most −2π/(|c| + k) < 0,
 //!   while the printed right side is proved positive.
+//! * `small-psi/circle-centre` and `small-psi/circle-radius`: their exact
+//!   counterexamples, and validated enclosures of the proved small-ψ orbit's
+//!   centre and radius at the two largest ε of the study
+//!   ([`super::circle::enclose_circle`]), with the distances of the printed
+//!   and the corrected predictions (evaluated at 256 bits, not validated)
+//!   and the local order of the printed one's error between the two ε.
 //! * every other refuted claim with an exact proof step: its exact
 //!   counterexample ([`crate::proofs::for_claim`]).
 //!
@@ -31,6 +37,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
+use rug::Float;
 use rug::float::Round;
 
 use super::certificate::{ProvedVerdict, certify_period, formula_certificate, model_for};
@@ -235,6 +242,120 @@ fn integral_sign_cert(model: &ValidatedModel, a: f64, psi: f64) -> Certificate {
     )
 }
 
+/// The distance of a point (x, y) from the enclosed centre, enclosed.
+fn distance(c: &[BMp; 2], x: &BMp, y: &BMp) -> BMp {
+    let dx = c[0].sub(x);
+    let dy = c[1].sub(y);
+    let d2 = dx.sqr().add(&dy.sqr());
+    super::model::sqrt_ball(&d2, "a squared distance").unwrap_or_else(|_| BMp::new(Float::with_val(d2.prec(), 0.0), f64::INFINITY))
+}
+
+/// The (a, ψ) of a small-ψ study point's block where the printed
+/// prediction is farthest from the measurement (relative to it): the blocks
+/// are (a, ψ) and (a, π − ψ) for each a of [`SWEEP_A`] up to the point's a,
+/// each with `measured.len() / blocks` values.
+fn worst_block(p: &PointResult) -> (f64, f64) {
+    use crate::claims::small_psi::SWEEP_A;
+    let s = p.psi.min(PI - p.psi);
+    let blocks: Vec<(f64, f64)> = SWEEP_A.iter().filter(|&&a| a <= p.a * (1.0 + 1e-9)).flat_map(|&a| [(a, s), (a, PI - s)]).collect();
+    let n = p.measured.len();
+    if blocks.is_empty() || n % blocks.len() != 0 || p.predicted.len() != n {
+        return (p.a, p.psi);
+    }
+    let per = n / blocks.len();
+    let err = |i: usize| {
+        let (m, q) = (&p.measured[per * i..per * (i + 1)], &p.predicted[per * i..per * (i + 1)]);
+        let d: f64 = m.iter().zip(q).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
+        d / m.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300)
+    };
+    (0..blocks.len()).filter(|&i| err(i).is_finite()).max_by(|&i, &j| err(i).total_cmp(&err(j))).map_or((p.a, p.psi), |i| blocks[i])
+}
+
+/// `small-psi/circle-centre` and `small-psi/circle-radius` (printed): the
+/// orbit's centre and radius enclosed ([`enclose_circle`]) at the two
+/// largest ε of the study (refuting points when there are), in the block
+/// (a, ς) where the printed prediction is farthest off ([`worst_block`]); their
+/// distances from the printed and the corrected predictions (evaluated at
+/// 256 bits from the swimmer's derived data, not validated) and the local
+/// order of the printed one's between the two points. `None` when no
+/// point is usable; the reason in the statement when the enclosure fails.
+fn circle_statement(sw: &Swimmer, c: &ClaimResult, want_centre: bool) -> Option<(bool, String)> {
+    use crate::paper::small_psi::{centre, radius};
+    use crate::real::Real;
+    let usable = |p: &&PointResult| p.psi < FRAC_PI_2 && p.a.is_finite() && p.verdict != Verdict::NotApplicable;
+    let refuting: Vec<&PointResult> = c.points.iter().filter(usable).filter(|p| p.verdict == Verdict::Refuted).collect();
+    let pool: Vec<&PointResult> = if refuting.is_empty() { c.points.iter().filter(usable).collect() } else { refuting };
+    let p1 = pool.iter().max_by(|x, y| x.psi.total_cmp(&y.psi))?;
+    let p2 = pool.iter().filter(|q| q.a == p1.a && q.psi < p1.psi).max_by(|x, y| x.psi.total_cmp(&y.psi));
+    let sim = crate::sim::Sim::<crate::real::Mpfr>::new(sw, crate::sim::Accuracy::Mpfr { bits: 256 }).ok()?;
+    let (a_block, psi_block) = worst_block(p1);
+    let upper = psi_block > FRAC_PI_2;
+    let one = |p: &PointResult| -> Result<(f64, BMp, BMp, String), String> {
+        let s = p.psi.min(PI - p.psi);
+        let (pa, ppsi) = (a_block, if upper { PI - s } else { s });
+        let e = super::circle::enclose_circle(sw, &dec(pa), &dec(ppsi)).map_err(|e| e.to_string())?;
+        let m = sim.model(pa, ppsi).map_err(|e| e.to_string())?;
+        let (a, eps, vs) = (m.params.a.clone(), m.params.sin_psi.clone(), m.params.varsigma());
+        let ef = eps.to_f64();
+        let (printed, corrected) = if want_centre {
+            let f = |corr: bool| {
+                let v = centre(&sim.d, &a, &eps, corr);
+                distance(&e.centre, &BMp::from_float(&v[0].0, 128), &BMp::from_float(&v[1].0, 128))
+            };
+            (f(false), f(true))
+        } else {
+            let f = |corr: bool| e.radius.sub(&BMp::from_float(&radius(&sim.d, &a, &vs, &eps, corr).0, 128));
+            let abs = |b: BMp| if b.mid_f64() < 0.0 { b.neg() } else { b };
+            (abs(f(false)), abs(f(true)))
+        };
+        let lohi = |b: &BMp| (b.lo().to_f64_round(Round::Down), b.hi().to_f64_round(Round::Up));
+        let (what, value) = if want_centre {
+            let (x, y) = (lohi(&e.centre[0]), lohi(&e.centre[1]));
+            ("centre (time average of Qᵀm ⊥ e₃)", format!("[{:.10e}, {:.10e}] × [{:.10e}, {:.10e}]", x.0, x.1, y.0, y.1))
+        } else {
+            let r = lohi(&e.radius);
+            ("radius (rms distance from the centre)", format!("[{:.10e}, {:.10e}]", r.0, r.1))
+        };
+        let (pl, ph) = lohi(&printed);
+        let (cl, ch) = lohi(&corrected);
+        let e2 = ef * ef;
+        let text = format!(
+            "at a = {}, ψ = {} (ε = {ef:.6e}): the proved orbit's {what} ∈ {value}; the printed prediction is off by [{pl:.4e}, {ph:.4e}] = [{:.4}, {:.4}]·ε², the corrected by [{cl:.3e}, {ch:.3e}] = [{:.5}, {:.5}]·ε²",
+            pa,
+            ppsi,
+            pl / e2,
+            ph / e2,
+            cl / e2,
+            ch / e2
+        );
+        Ok((ef, printed, corrected, text))
+    };
+    let first = match one(p1) {
+        Ok(x) => x,
+        Err(e) => return Some((false, format!("the orbit's circle at a = {a_block}, ψ = {psi_block} is not enclosed: {e}"))),
+    };
+    let mut text = format!("validated (P, β₀ from the file's decimals; the predictions evaluated at 256 bits from the derived data, not validated): {}", first.3);
+    if let Some(q) = p2 {
+        match one(q) {
+            Ok(second) => {
+                text.push_str(&format!("; {}", second.3));
+                let (l1, h1) = (first.1.lo().to_f64_round(Round::Down), first.1.hi().to_f64_round(Round::Up));
+                let (l2, h2) = (second.1.lo().to_f64_round(Round::Down), second.1.hi().to_f64_round(Round::Up));
+                if l1 > 0.0 && l2 > 0.0 {
+                    let le = (first.0 / second.0).ln();
+                    text.push_str(&format!(
+                        "; the printed prediction's error has local order ln(e₁/e₂)/ln(ε₁/ε₂) ∈ [{:.4}, {:.4}] (the claim: 2)",
+                        (l1 / h2).ln() / le - 1e-9,
+                        (h1 / l2).ln() / le + 1e-9
+                    ));
+                }
+            }
+            Err(e) => text.push_str(&format!("; at ε = {} the circle is not enclosed: {e}", q.psi.sin())),
+        }
+    }
+    Some((true, text))
+}
+
 /// The exact counterexample of a refuted claim, from its proof step.
 fn exact_cert(id: &str) -> Option<Certificate> {
     let p = crate::proofs::for_claim(id)?;
@@ -329,6 +450,14 @@ pub fn certify_results(sw: &Swimmer, claims: &mut [ClaimResult], bits: u32) {
                     (Some(p), Err(e)) => plain("integral-sign", false, e.to_string(), p.a, p.psi),
                     (None, _) => plain("integral-sign", false, "no refuting point with ψ > π/2 + ι".into(), f64::NAN, f64::NAN),
                 })
+            }
+            id @ ("small-psi/circle-centre" | "small-psi/circle-radius") if refuted => {
+                let mut cert = exact_cert(id).unwrap_or_else(|| plain("exact", false, "no exact counterexample".into(), f64::NAN, f64::NAN));
+                if let Some((ok, text)) = circle_statement(sw, c, id.ends_with("centre")) {
+                    cert.kind = if ok { "exact+orbit".into() } else { cert.kind };
+                    cert.statement = format!("{}; {text}", cert.statement);
+                }
+                Some(cert)
             }
             id if refuted => Some(exact_cert(id).unwrap_or_else(|| {
                 plain("none", false, "no validated certificate of this refutation (the verdict rests on the convergence study)".into(), f64::NAN, f64::NAN)

@@ -22,6 +22,7 @@
 
 pub mod certificate;
 pub mod certify;
+pub mod circle;
 pub mod dual;
 pub mod equilibrium;
 pub mod fixed_ball;

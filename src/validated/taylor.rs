@@ -477,7 +477,33 @@ pub fn step_data_with<M: Mid>(
     opts: &StepOptions,
     _prec: u32,
 ) -> Result<StepData<M>, ProofError> {
+    step_data_inner(field, set, cx, h_try, opts, false)
+}
+
+/// As [`step_data_with`], with the step `h_try` itself (shortened, when it
+/// must be, by factors below 1 but not to a multiple of [`H_QUANTUM`]): the
+/// last step to a time that is not a multiple of the quantum.
+pub fn step_data_exact<M: Mid>(
+    field: &Field<M>,
+    set: &LohnerSet<M>,
+    cx: Vec<[Ball<M>; 6]>,
+    h_try: f64,
+    opts: &StepOptions,
+) -> Result<StepData<M>, ProofError> {
+    step_data_inner(field, set, cx, h_try, opts, true)
+}
+
+fn step_data_inner<M: Mid>(
+    field: &Field<M>,
+    set: &LohnerSet<M>,
+    cx: Vec<[Ball<M>; 6]>,
+    h_try: f64,
+    opts: &StepOptions,
+    exact: bool,
+) -> Result<StepData<M>, ProofError> {
     let x64 = set.hull64();
+    let quantise = |h: f64| if exact { h } else { quantise(h) };
+    let min_h = if exact { 0.0 } else { H_QUANTUM };
     let mut h = quantise(h_try);
     let p = opts.order;
     let q = opts.var_order;
@@ -491,7 +517,7 @@ pub fn step_data_with<M: Mid>(
         if trace {
             eprintln!("  try h = {h:.4e} (after: {why})");
         }
-        if h < H_QUANTUM {
+        if h < min_h || !(h > 0.0) {
             break;
         }
         let Some(b) = a_priori(field, &xk, h) else {
