@@ -272,7 +272,7 @@ fn worst_block(p: &PointResult) -> (f64, f64) {
 }
 
 /// `small-psi/circle-centre` and `small-psi/circle-radius` (printed): the
-/// orbit's centre and radius enclosed ([`enclose_circle`]) at the two
+/// orbit's centre and radius enclosed ([`super::circle::enclose_circle`]) at the two
 /// largest ε of the study (refuting points when there are), in the block
 /// (a, ς) where the printed prediction is farthest off ([`worst_block`]); their
 /// distances from the printed and the corrected predictions (evaluated at

@@ -20,7 +20,7 @@
 //! t_end ≤ τ (the last step ends at the lower end of τ's enclosure). On
 //! each step of length h the state is x(s) = T(s) + δ(s), T the point
 //! part's Taylor polynomial and |δᵢ(s)| ≤ Eᵢ = hᵖ⁺¹|x⁽ᵖ⁺¹⁾(B)ᵢ| +
-//! (|Dφ_{[0,h]}| |C r|)ᵢ (the Lagrange remainder and the spread of the set).
+//! (|Dφ_{\[0,h\]}| |C r|)ᵢ (the Lagrange remainder and the spread of the set).
 //! The integrals of x_T = c₁·β₀, y_T = (c₃ × c₁)·β₀ and z_T² (polynomials, by
 //! Cauchy products) are exact in ball arithmetic; the rest is bounded by
 //! h‖β₀‖₁ max Eᵢ for x and z, h·2(e₁ + e₃(1 + 2e₁)) for y (|c₃| = 1,

@@ -62,7 +62,7 @@ impl Dual {
         Dual { v: self.v.sub(&o.v), g: std::array::from_fn(|i| self.g[i].sub(&o.g[i])) }
     }
     /// Product: each gradient entry a.gᵢ·b.v + a.v·b.gᵢ as one fused ball
-    /// ([`fused_mul_add`]: one radius bound instead of three).
+    /// (`fused_mul_add`: one radius bound instead of three).
     pub fn mul(&self, o: &Self) -> Self {
         let (a, b) = (&self.v, &o.v);
         Dual { v: a.mul(b), g: std::array::from_fn(|i| fused_mul_add(self.g[i].m, self.g[i].r, b.m, b.r, a.m, a.r, o.g[i].m, o.g[i].r)) }

@@ -22,8 +22,8 @@
 //! * ω⁽ᵏ⁾ = |Ŵ| ρ⁽ᵏ⁾ + R_W (|ĉ⁽ᵏ⁾| + ρ⁽ᵏ⁾) + 2^(g−F) bounds |w̃⁽ᵏ⁾ − ŵ⁽ᵏ⁾|;
 //! * |u × v − û × v̂| ≤ (|û| + ω) ⊠ ρ + ω ⊠ |v̂| componentwise for
 //!   |u − û| ≤ ω, |v − v̂| ≤ ρ, with (x ⊠ y)₁ = x₂y₃ + x₃y₂ (and cyclically),
-//!   so ρ⁽ᵏ⁺¹⁾ = s/(k+1) Σᵢ [(|ŵ⁽ⁱ⁾| + ω⁽ⁱ⁾) ⊠ ρ⁽ᵏ⁻ⁱ⁾ + ω⁽ⁱ⁾ ⊠ |ĉ⁽ᵏ⁻ⁱ⁾|]
-//!   + 3·2^(−F) bounds |c̃⁽ᵏ⁺¹⁾ − ĉ⁽ᵏ⁺¹⁾|.
+//!   so ρ⁽ᵏ⁺¹⁾ = s/(k+1) Σᵢ [(|ŵ⁽ⁱ⁾| + ω⁽ⁱ⁾) ⊠ ρ⁽ᵏ⁻ⁱ⁾ + ω⁽ⁱ⁾ ⊠ |ĉ⁽ᵏ⁻ⁱ⁾|] +
+//!   3·2^(−F) bounds |c̃⁽ᵏ⁺¹⁾ − ĉ⁽ᵏ⁺¹⁾|.
 //!
 //! The sums of non-negative products are formed in round-to-nearest and
 //! then multiplied by 1 + 2⁻⁴⁰ and rounded up: a sum of n ≤ 4096 such
