@@ -259,7 +259,7 @@ fn worst_block(p: &PointResult) -> (f64, f64) {
     let s = p.psi.min(PI - p.psi);
     let blocks: Vec<(f64, f64)> = SWEEP_A.iter().filter(|&&a| a <= p.a * (1.0 + 1e-9)).flat_map(|&a| [(a, s), (a, PI - s)]).collect();
     let n = p.measured.len();
-    if blocks.is_empty() || n % blocks.len() != 0 || p.predicted.len() != n {
+    if blocks.is_empty() || !n.is_multiple_of(blocks.len()) || p.predicted.len() != n {
         return (p.a, p.psi);
     }
     let per = n / blocks.len();
@@ -286,7 +286,7 @@ fn circle_statement(sw: &Swimmer, c: &ClaimResult, want_centre: bool) -> Option<
     let refuting: Vec<&PointResult> = c.points.iter().filter(usable).filter(|p| p.verdict == Verdict::Refuted).collect();
     let pool: Vec<&PointResult> = if refuting.is_empty() { c.points.iter().filter(usable).collect() } else { refuting };
     let p1 = pool.iter().max_by(|x, y| x.psi.total_cmp(&y.psi))?;
-    let p2 = pool.iter().filter(|q| q.a == p1.a && q.psi < p1.psi).max_by(|x, y| x.psi.total_cmp(&y.psi));
+    let p2 = pool.iter().filter(|q| (q.a - p1.a).abs() <= 1e-12 * p1.a.abs() && q.psi < p1.psi).max_by(|x, y| x.psi.total_cmp(&y.psi));
     let sim = crate::sim::Sim::<crate::real::Mpfr>::new(sw, crate::sim::Accuracy::Mpfr { bits: 256 }).ok()?;
     let (a_block, psi_block) = worst_block(p1);
     let upper = psi_block > FRAC_PI_2;

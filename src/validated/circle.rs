@@ -142,7 +142,8 @@ pub fn enclose_circle(sw: &Swimmer, a: &str, psi: &str) -> Result<CircleEnclosur
         iz2 = iz2.add(&with(integrate(&z2, &hb), ez2));
         set = advance(&set, &d)?;
         steps += 1;
-        if d.h == remaining {
+        // the unquantised last step was taken whole
+        if d.h.to_bits() == remaining.to_bits() {
             t_end = Float::with_val(128, t) + d.h;
             break;
         }
@@ -151,7 +152,7 @@ pub fn enclose_circle(sw: &Swimmer, a: &str, psi: &str) -> Result<CircleEnclosur
     }
     // the tail [t_end, τ]: 0 ≤ τ − t_end ≤ τ_hi − t_end, integrands within [−1, 1]
     let tail_hi = (Float::with_val(128, tau.hi()) - &t_end).to_f64_round(rug::float::Round::Up);
-    if !(tail_hi >= 0.0 && tail_hi < 1e-3) {
+    if !(0.0..1e-3).contains(&tail_hi) {
         return Err(ProofError::StepFailed(format!("the integration ended {tail_hi:e} before the period")));
     }
     let tail = B64::new(0.0, up(tail_hi));
