@@ -118,3 +118,16 @@ fn the_orbit_at_a_nearby_angle_is_outside_the_enclosures() {
     let (same, _) = averages(&sw, 1.0, 0.05, c.period.mid_f64());
     assert!((0..2).all(|i| holds(&c.centre[i], same[i], 1e-12)), "{:?} against {same:?}", c.centre);
 }
+
+/// Fast motion (a = 10, ε = 0.1) on the near-degenerate ellipsoid: the
+/// first step's a-priori box was too long for the set to be proved to leave
+/// the section, and the proof failed ("an earlier return cannot be
+/// excluded"); steps are now shortened until each is proved, and the orbit
+/// and its circle are enclosed.
+#[test]
+fn fast_orbits_are_proved_with_shortened_first_steps() {
+    let sw = magswim::swimmer::file::shipped("near-degenerate-ellipsoid").unwrap();
+    let c = enclose_circle(&sw, "10", "0.1001674211615598").unwrap();
+    assert!(c.period.width() < 1e-12 && (c.period.mid_f64() - std::f64::consts::TAU / 10.0).abs() < 1e-4, "{:?}", c.period);
+    assert!(c.centre.iter().all(|b| b.r < 1e-9), "{:?}", c.centre);
+}

@@ -250,17 +250,17 @@ fn distance(c: &[BMp; 2], x: &BMp, y: &BMp) -> BMp {
     super::model::sqrt_ball(&d2, "a squared distance").unwrap_or_else(|_| BMp::new(Float::with_val(d2.prec(), 0.0), f64::INFINITY))
 }
 
-/// The (a, ψ) of a small-ψ study point's block where the printed
-/// prediction is farthest from the measurement (relative to it): the blocks
-/// are (a, ψ) and (a, π − ψ) for each a of [`SWEEP_A`] up to the point's a,
-/// each with `measured.len() / blocks` values.
-fn worst_block(p: &PointResult) -> (f64, f64) {
+/// The (a, ψ) of a small-ψ study point's blocks, the one where the printed
+/// prediction is farthest from the measurement (relative to it) first: the
+/// blocks are (a, ψ) and (a, π − ψ) for each a of `SWEEP_A` up to the
+/// point's a, each with `measured.len() / blocks` values.
+fn blocks_by_error(p: &PointResult) -> Vec<(f64, f64)> {
     use crate::claims::small_psi::SWEEP_A;
     let s = p.psi.min(PI - p.psi);
     let blocks: Vec<(f64, f64)> = SWEEP_A.iter().filter(|&&a| a <= p.a * (1.0 + 1e-9)).flat_map(|&a| [(a, s), (a, PI - s)]).collect();
     let n = p.measured.len();
     if blocks.is_empty() || !n.is_multiple_of(blocks.len()) || p.predicted.len() != n {
-        return (p.a, p.psi);
+        return vec![(p.a, p.psi)];
     }
     let per = n / blocks.len();
     let err = |i: usize| {
@@ -268,13 +268,16 @@ fn worst_block(p: &PointResult) -> (f64, f64) {
         let d: f64 = m.iter().zip(q).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt();
         d / m.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300)
     };
-    (0..blocks.len()).filter(|&i| err(i).is_finite()).max_by(|&i, &j| err(i).total_cmp(&err(j))).map_or((p.a, p.psi), |i| blocks[i])
+    let mut idx: Vec<usize> = (0..blocks.len()).filter(|&i| err(i).is_finite()).collect();
+    idx.sort_by(|&i, &j| err(j).total_cmp(&err(i)));
+    idx.into_iter().map(|i| blocks[i]).collect()
 }
 
 /// `small-psi/circle-centre` and `small-psi/circle-radius` (printed): the
 /// orbit's centre and radius enclosed ([`super::circle::enclose_circle`]) at the two
 /// largest ε of the study (refuting points when there are), in the block
-/// (a, ς) where the printed prediction is farthest off ([`worst_block`]); their
+/// (a, ς) where the printed prediction is farthest off ([`blocks_by_error`];
+/// the next one when the orbit there is not proved, up to three); their
 /// distances from the printed and the corrected predictions (evaluated at
 /// 256 bits from the swimmer's derived data, not validated) and the local
 /// order of the printed one's between the two points. `None` when no
@@ -288,9 +291,8 @@ fn circle_statement(sw: &Swimmer, c: &ClaimResult, want_centre: bool) -> Option<
     let p1 = pool.iter().max_by(|x, y| x.psi.total_cmp(&y.psi))?;
     let p2 = pool.iter().filter(|q| (q.a - p1.a).abs() <= 1e-12 * p1.a.abs() && q.psi < p1.psi).max_by(|x, y| x.psi.total_cmp(&y.psi));
     let sim = crate::sim::Sim::<crate::real::Mpfr>::new(sw, crate::sim::Accuracy::Mpfr { bits: 256 }).ok()?;
-    let (a_block, psi_block) = worst_block(p1);
-    let upper = psi_block > FRAC_PI_2;
-    let one = |p: &PointResult| -> Result<(f64, BMp, BMp, String), String> {
+    let one = |p: &PointResult, a_block: f64, psi_block: f64| -> Result<(f64, BMp, BMp, String), String> {
+        let upper = psi_block > FRAC_PI_2;
         let s = p.psi.min(PI - p.psi);
         let (pa, ppsi) = (a_block, if upper { PI - s } else { s });
         let e = super::circle::enclose_circle(sw, &dec(pa), &dec(ppsi)).map_err(|e| e.to_string())?;
@@ -330,13 +332,26 @@ fn circle_statement(sw: &Swimmer, c: &ClaimResult, want_centre: bool) -> Option<
         );
         Ok((ef, printed, corrected, text))
     };
-    let first = match one(p1) {
-        Ok(x) => x,
-        Err(e) => return Some((false, format!("the orbit's circle at a = {a_block}, ψ = {psi_block} is not enclosed: {e}"))),
+    let mut failed = Vec::new();
+    let mut found = None;
+    for (a_block, psi_block) in blocks_by_error(p1).into_iter().take(3) {
+        match one(p1, a_block, psi_block) {
+            Ok(x) => {
+                found = Some((x, a_block, psi_block));
+                break;
+            }
+            Err(e) => failed.push(format!("the orbit's circle at a = {a_block}, ψ = {psi_block} is not enclosed: {e}")),
+        }
+    }
+    let Some((first, a_block, psi_block)) = found else {
+        return Some((false, failed.join("; ")));
     };
     let mut text = format!("validated (P, β₀ from the file's decimals; the predictions evaluated at 256 bits from the derived data, not validated): {}", first.3);
+    if !failed.is_empty() {
+        text = format!("{}; {text}", failed.join("; "));
+    }
     if let Some(q) = p2 {
-        match one(q) {
+        match one(q, a_block, psi_block) {
             Ok(second) => {
                 text.push_str(&format!("; {}", second.3));
                 let (l1, h1) = (first.1.lo().to_f64_round(Round::Down), first.1.hi().to_f64_round(Round::Up));

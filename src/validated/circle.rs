@@ -162,8 +162,17 @@ pub fn enclose_circle(sw: &Swimmer, a: &str, psi: &str) -> Result<CircleEnclosur
     let mean = |i: &B64| BMp::from_b64(i, p).div(&tb);
     let centre = [mean(&ix), mean(&iy)];
     let r2 = BMp::exact(1.0, p).sub(&mean(&iz2)).sub(&centre[0].sqr()).sub(&centre[1].sqr());
-    // r² ≥ 0 for the true orbit: clip the enclosure at 0 before the square root
-    let r2 = if r2.lo().is_sign_negative() { BMp::from_bounds(&Float::with_val(p, 0.0), &r2.hi()) } else { r2 };
-    let radius = sqrt_ball(&r2, "the orbit's mean square distance from its centre")?;
+    // r² ≥ 0 for the true orbit: where the enclosure reaches 0 (a radius
+    // below its resolution) the radius is enclosed in [0, √hi]
+    let radius = if r2.is_positive() {
+        sqrt_ball(&r2, "the orbit's mean square distance from its centre")?
+    } else {
+        let hi = r2.hi();
+        if hi.is_sign_negative() {
+            return Err(ProofError::StepFailed("the orbit's mean square distance from its centre is enclosed below 0".into()));
+        }
+        let (top, _) = Float::with_val_round(p, hi.sqrt_ref(), rug::float::Round::Up);
+        BMp::from_bounds(&Float::with_val(p, 0.0), &top)
+    };
     Ok(CircleEnclosure { a: a.trim().to_string(), psi: psi.trim().to_string(), period: cert.period, centre, radius, steps })
 }

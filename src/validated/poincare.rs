@@ -247,8 +247,18 @@ pub fn first_return<M: Mid>(
             let dc = step_data(field, &set, hc, sopts)?;
             return crossing(field, chart, &set, &dc, t, steps, opts, prec);
         }
-        if opts.check_minimal {
-            check_before(chart, field, &d, leaving, &disjoint0, t)?;
+        if opts.check_minimal
+            && let Err(e) = check_before(chart, field, &d, leaving, &disjoint0, t)
+        {
+            // a shorter step has a smaller a-priori box, on which the set is
+            // more likely proved to leave Σ, to be away from its initial box
+            // or on the negative side (fast motion at large a)
+            h_next = 0.5 * d.h;
+            steps -= 1;
+            if h_next < 1e-6 * sopts.h_max.min(1.0) {
+                return Err(e);
+            }
+            continue;
         }
         leaving = leaving && !disjoint0(&d.b);
         set = advance(&set, &d)?;
