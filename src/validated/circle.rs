@@ -38,7 +38,7 @@ use super::certificate::{ProveOptions, certify_period_str, field_at, model_for};
 use super::interval::{B64, BMp, add_up, mul_up, up};
 use super::model::sqrt_ball;
 use super::poincare::initial_set;
-use super::taylor::{StepOptions, advance, matvec, pmatvec, point_coefficients, step_data_exact, step_data_with, suggest_step};
+use super::taylor::{StepOptions, advance, matvec, pmatvec, point_coefficients, step_data_with, suggest_step};
 use crate::swimmer::Swimmer;
 
 /// The enclosed centre and radius of the orbit's circle at one point.
@@ -110,7 +110,7 @@ pub fn enclose_circle(sw: &Swimmer, a: &str, psi: &str) -> Result<CircleEnclosur
         }
         let cx = point_coefficients(&field, &set.x, opts.order);
         let h0 = suggest_step(&cx, &opts).min(remaining);
-        let d = if h0 >= remaining { step_data_exact(&field, &set, cx, remaining, &opts)? } else { step_data_with(&field, &set, cx, h0, &opts, 53)? };
+        let d = if h0 >= remaining { step_data_with(&field, &set, cx, remaining, &opts, true)? } else { step_data_with(&field, &set, cx, h0, &opts, false)? };
         let hb = B64::exact(d.h, 53);
         // the bounds Eᵢ of the state's distance from the point polynomial
         let hp1 = (0..d.cx.len()).fold(B64::exact(1.0, 53), |p, _| p.mul(&hb));

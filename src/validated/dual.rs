@@ -1,7 +1,7 @@
 //! First-order dual numbers over `f64` balls: the variational equation of
 //! the validated integrator by forward differentiation.
 
-use super::interval::{Arith, B64, add_up};
+use super::interval::{Arith, B64, add_up, arith_by_methods};
 
 /// 1 + 16·2⁻⁵³ (exact): the inflation of a fused radius (below).
 const FUSED_INFLATION: f64 = 1.0 + 8.0 * f64::EPSILON;
@@ -78,23 +78,7 @@ impl Dual {
     }
 }
 
-impl Arith for Dual {
-    fn a_add(&self, o: &Self) -> Self {
-        self.add(o)
-    }
-    fn a_sub(&self, o: &Self) -> Self {
-        self.sub(o)
-    }
-    fn a_mul(&self, o: &Self) -> Self {
-        self.mul(o)
-    }
-    fn a_div(&self, o: &Self) -> Self {
-        self.div(o)
-    }
-    fn a_cst(&self, x: f64) -> Self {
-        Dual::constant(B64::exact(x, 53))
-    }
-}
+arith_by_methods!(impl for Dual, |_s, x| Dual::constant(B64::exact(x, 53)));
 
 #[cfg(test)]
 mod tests {

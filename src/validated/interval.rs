@@ -553,23 +553,33 @@ pub trait Arith: Clone + Debug {
     fn a_cst(&self, x: f64) -> Self;
 }
 
-impl<M: Mid> Arith for Ball<M> {
-    fn a_add(&self, o: &Self) -> Self {
-        self.add(o)
-    }
-    fn a_sub(&self, o: &Self) -> Self {
-        self.sub(o)
-    }
-    fn a_mul(&self, o: &Self) -> Self {
-        self.mul(o)
-    }
-    fn a_div(&self, o: &Self) -> Self {
-        self.div(o)
-    }
-    fn a_cst(&self, x: f64) -> Self {
-        self.cst(x)
-    }
+/// [`Arith`] by a type's own `add`, `sub`, `mul` and `div`, and a constant
+/// made by `$cst` from `self` and the double.
+macro_rules! arith_by_methods {
+    (impl$(<$g:ident: $b:path>)? for $t:ty, |$s:ident, $x:ident| $cst:expr) => {
+        impl$(<$g: $b>)? Arith for $t {
+            fn a_add(&self, o: &Self) -> Self {
+                self.add(o)
+            }
+            fn a_sub(&self, o: &Self) -> Self {
+                self.sub(o)
+            }
+            fn a_mul(&self, o: &Self) -> Self {
+                self.mul(o)
+            }
+            fn a_div(&self, o: &Self) -> Self {
+                self.div(o)
+            }
+            fn a_cst(&self, $x: f64) -> Self {
+                let $s = self;
+                $cst
+            }
+        }
+    };
 }
+pub(crate) use arith_by_methods;
+
+arith_by_methods!(impl<M: Mid> for Ball<M>, |s, x| s.cst(x));
 
 #[cfg(test)]
 mod tests {

@@ -209,7 +209,7 @@ pub fn first_return<M: Mid>(
         }
         let cx = super::taylor::point_coefficients(field, &set.x, sopts.order);
         let h0 = suggest_step(&cx, sopts).min(h_next).min(opts.t_max - t + 1e-9).max(super::taylor::H_QUANTUM);
-        let d = super::taylor::step_data_with(field, &set, cx, h0, sopts, prec)?;
+        let d = super::taylor::step_data_with(field, &set, cx, h0, sopts, false)?;
         steps += 1;
         if std::env::var_os("MAGSWIM_PROOF_TRACE").is_some() {
             eprintln!("step {steps} t = {t:.4} h = {:.4e} (suggested {h0:.4e})", d.h);

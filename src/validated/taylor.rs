@@ -463,37 +463,15 @@ pub fn step_data<M: Mid>(
     h_try: f64,
     opts: &StepOptions,
 ) -> Result<StepData<M>, ProofError> {
-    let prec = set.x[0].prec();
     let cx = point_coefficients(field, &set.x, opts.order);
-    step_data_with(field, set, cx, h_try, opts, prec)
+    step_data_with(field, set, cx, h_try, opts, false)
 }
 
-/// As [`step_data`], with the point coefficients already computed.
+/// As [`step_data`], with the point coefficients already computed; with
+/// `exact`, the step `h_try` itself (shortened, when it must be, by factors
+/// below 1 but not to a multiple of [`H_QUANTUM`]): the last step to a time
+/// that is not a multiple of the quantum.
 pub fn step_data_with<M: Mid>(
-    field: &Field<M>,
-    set: &LohnerSet<M>,
-    cx: Vec<[Ball<M>; 6]>,
-    h_try: f64,
-    opts: &StepOptions,
-    _prec: u32,
-) -> Result<StepData<M>, ProofError> {
-    step_data_inner(field, set, cx, h_try, opts, false)
-}
-
-/// As [`step_data_with`], with the step `h_try` itself (shortened, when it
-/// must be, by factors below 1 but not to a multiple of [`H_QUANTUM`]): the
-/// last step to a time that is not a multiple of the quantum.
-pub fn step_data_exact<M: Mid>(
-    field: &Field<M>,
-    set: &LohnerSet<M>,
-    cx: Vec<[Ball<M>; 6]>,
-    h_try: f64,
-    opts: &StepOptions,
-) -> Result<StepData<M>, ProofError> {
-    step_data_inner(field, set, cx, h_try, opts, true)
-}
-
-fn step_data_inner<M: Mid>(
     field: &Field<M>,
     set: &LohnerSet<M>,
     cx: Vec<[Ball<M>; 6]>,
@@ -574,7 +552,7 @@ fn step_data_retry<M: Mid>(
     if h < H_QUANTUM {
         return Err(ProofError::StepFailed(format!("no step size works: {why}")));
     }
-    step_data_with(field, set, cx, h, opts, 0)
+    step_data_with(field, set, cx, h, opts, false)
 }
 
 /// Orthonormalises the columns of `a` (modified Gram–Schmidt), in the order
