@@ -23,6 +23,22 @@ fn swimmer_show_json_keys() {
     assert_eq!(v["beta"].as_array().unwrap().len(), 3);
 }
 
+/// `swimmer show` takes the swimmer as a positional argument too (a name or
+/// a file), the same as `--swimmer`, and refuses both at once.
+#[test]
+fn swimmer_show_takes_a_positional_swimmer() {
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/swimmers/generic-body.toml");
+    let by_option = json(&["swimmer", "show", "--swimmer", "generic-body", "--format", "json"]);
+    for arg in ["generic-body", file] {
+        let v = json(&["swimmer", "show", arg, "--format", "json"]);
+        assert_eq!(v["sigma1"], by_option["sigma1"], "{arg}");
+        assert_eq!(v["iota"], by_option["iota"], "{arg}");
+    }
+    let (code, _, err) = magswim(&["swimmer", "show", "generic-body", "--swimmer", "paper-helix"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("cannot be used with"), "{err}");
+}
+
 #[test]
 fn period_json_keys_and_value() {
     let v = json(&["period", "--a", "0.001", "--psi", "0.2", "--format", "json"]);

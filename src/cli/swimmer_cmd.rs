@@ -56,6 +56,10 @@ pub struct ShowArgs {
     /// The swimmer.
     #[command(flatten)]
     pub swimmer: SwimmerArg,
+    /// The swimmer as a positional argument (a shipped name or a file path,
+    /// as `--swimmer` takes it): `magswim swimmer show my-swimmer.toml`.
+    #[arg(value_name = "SWIMMER_OR_FILE", conflicts_with = "swimmer")]
+    pub positional: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
@@ -118,7 +122,10 @@ fn vec3_json(v: &magswim::linalg::Vec3<f64>) -> serde_json::Value {
 }
 
 fn show(args: ShowArgs) -> anyhow::Result<i32> {
-    let s = args.swimmer.load()?;
+    let s = match &args.positional {
+        Some(name) => SwimmerArg { name: name.clone() }.load()?,
+        None => args.swimmer.load()?,
+    };
     let d = &s.d;
     let a = d.a_matrix.to_f64();
     let det_a = d.a_matrix.det();
