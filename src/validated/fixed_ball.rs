@@ -36,7 +36,7 @@
 //!
 //! **Scale.** s is chosen, as in the non-rigorous kernel, so that
 //! ‖c̃⁽ᵖ⁾‖ lies in [2^(40−F), 2^36] and no value overflows 2^36; its first
-//! guess comes from the growth of an `f64` recurrence to order 16 on the
+//! guess comes from the growth of the `f64`-ball recurrence to order 16 on the
 //! same point, so that the result depends on the point alone. Out of range
 //! (no scale found, more than 8 limbs, non-finite data): `None`, and the
 //! caller runs the MPFR ball recurrence.
@@ -46,7 +46,8 @@ use rug::integer::Order;
 use rug::ops::NegAssign;
 use rug::{Assign, Float, Integer};
 
-use super::interval::{BMp, Ball, add_up, mul_up, up};
+use super::interval::{B64, BMp, Ball, add_up, mul_up, up};
+use super::recurrence::coefficients;
 use crate::dynamics::taylor_q::fixed_point::{Fx, INT_BITS, LIMIT_BITS, MAX_ATTEMPTS, TOP_BITS, limbs_for, reciprocal, recurrence, to_fx};
 
 /// 1 + 2⁻⁴⁰: the inflation of a round-to-nearest sum of non-negative
@@ -59,7 +60,7 @@ const GUESS_ORDER: usize = 16;
 
 /// The normalised Taylor coefficients x⁽⁰⁾ … x⁽ᵒʳᵈᵉʳ⁾ of (sysQ) on (c₁, c₃)
 /// from `x0`, as MPFR balls: the same enclosures as the ball recurrence
-/// [`super::taylor::coefficients`] (each ball holds the exact coefficient of
+/// [`coefficients`] (each ball holds the exact coefficient of
 /// every solution from `x0` with data in the balls `w1`, `w3`, `a`), formed
 /// in fixed point. `None` when out of the kernel's range.
 pub fn point_coefficients(w1: &[[BMp; 3]; 3], w3: &[[BMp; 3]; 3], a: &BMp, x0: &[BMp; 6], order: usize) -> Option<Vec<[BMp; 6]>> {
@@ -111,29 +112,14 @@ fn scale_up(x: f64, n: i64) -> f64 {
 }
 
 /// The scale exponent e whose ‖c̃⁽ᵖ⁾‖ = ‖c⁽ᵖ⁾‖2^(ep) is near 2^target, from
-/// the growth of the `f64` coefficients of the centres up to order 16.
+/// the growth of the coefficients of the centres in `f64` balls up to order
+/// 16 ([`coefficients`]).
 fn guess_scale(w1: &[[BMp; 3]; 3], w3: &[[BMp; 3]; 3], a: &BMp, x0: &[BMp; 6], order: usize, target: i64) -> i64 {
-    let w1f: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| w1[i][j].m.to_f64()));
-    let w3f: [[f64; 3]; 3] =
-        std::array::from_fn(|i| std::array::from_fn(|j| w3[i][j].m.to_f64() + if i == j { a.m.to_f64() } else { 0.0 }));
+    let mid = |b: &BMp| B64::exact(b.m.to_f64(), 53);
+    let mat = |m: &[[BMp; 3]; 3]| -> [[B64; 3]; 3] { std::array::from_fn(|i| std::array::from_fn(|j| mid(&m[i][j]))) };
     let k_max = order.min(GUESS_ORDER);
-    let mut c: Vec<[f64; 6]> = vec![std::array::from_fn(|i| x0[i].m.to_f64())];
-    let mut w: Vec<[f64; 3]> = Vec::new();
-    for k in 0..k_max {
-        let ck = c[k];
-        w.push(std::array::from_fn(|r| (0..3).map(|j| w1f[r][j] * ck[j] + w3f[r][j] * ck[3 + j]).sum()));
-        let mut next = [0.0; 6];
-        for i in 0..=k {
-            let (u, v) = (w[i], c[k - i]);
-            for base in [0, 3] {
-                next[base] += u[1] * v[base + 2] - u[2] * v[base + 1];
-                next[base + 1] += u[2] * v[base] - u[0] * v[base + 2];
-                next[base + 2] += u[0] * v[base + 1] - u[1] * v[base];
-            }
-        }
-        c.push(next.map(|x| x / (k + 1) as f64));
-    }
-    let n = c[k_max].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let c = coefficients(&mat(w1), &mat(w3), &mid(a), &std::array::from_fn(|i| mid(&x0[i])), k_max);
+    let n = c[k_max].iter().fold(0.0f64, |m, x| m.max(x.m.abs()));
     if !(n > 0.0 && n.is_finite()) {
         return 0;
     }

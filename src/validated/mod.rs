@@ -30,6 +30,7 @@ pub mod interval;
 pub mod krawczyk;
 pub mod model;
 pub mod poincare;
+pub mod recurrence;
 pub mod taylor;
 
 pub use certificate::{PeriodCertificate, ProveOptions, certify_period, certify_period_str};
