@@ -130,6 +130,9 @@ pub struct PeriodCertificate {
     /// The chart of the proof.
     #[serde(skip)]
     pub chart: Chart,
+    /// The validated model the proof ran on.
+    #[serde(skip)]
+    pub model: ValidatedModel,
     /// A box of section coordinates that holds the fixed point u* (K(X₂),
     /// or K(X) when the small box was not available), in `f64` balls.
     #[serde(skip)]
@@ -451,6 +454,8 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
     // the Krawczyk test holds there (DP(X) encloses DP over X₂): u* ∈ K(X₂)
     let rho = small_box(&uh, &r1.u, 53);
     let k2 = within(&uh, rho, &ubox).then(|| krawczyk(&uh, &r1.u, &dp, rho).ok()).flatten();
+    // the box that holds u*: K(X₂), else K(X)
+    let k_star = k2.clone().unwrap_or(kx);
     // the multipliers: with `tight_multipliers`, DP over the box K(X₂) ∋ u*,
     // one more C¹ return (the enclosure of DP widens in proportion to its
     // box: multiplier discs of 2.7·10⁻⁴ from X = û ± 10⁻⁹ at a = 10⁻³ on the
@@ -490,8 +495,7 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         // period from u* ∈ K(X₂) by the mean value theorem over the small
         // box X₂ = û ± 8(|P(û) − û| + 2⁻⁵³) when it lies in X and the
         // Krawczyk test holds there (DP(X) encloses DP over X₂), else over X
-        let k = k2.clone().unwrap_or_else(|| kx.clone());
-        (BMp::from_b64(&period_from(&r1, &uh, &k, &dtau), 64), 0)
+        (BMp::from_b64(&period_from(&r1, &uh, &k_star, &dtau), 64), 0)
     };
     steps += s_steps;
     // uniqueness in larger boxes, one validated C¹ return each
@@ -539,8 +543,9 @@ pub fn certify_period_str(sw: &Swimmer, a: &str, psi: &str, opts: &ProveOptions)
         steps,
         seconds: start.elapsed().as_secs_f64(),
         period,
-        fixed_point: k2.unwrap_or(kx),
+        fixed_point: k_star,
         chart,
+        model,
     })
 }
 

@@ -34,7 +34,7 @@
 use rug::Float;
 
 use super::ProofError;
-use super::certificate::{ProveOptions, certify_period_str, field_at, model_for};
+use super::certificate::{ProveOptions, certify_period_str, field_at};
 use super::interval::{B64, BMp, add_up, mul_up, up};
 use super::model::sqrt_ball;
 use super::poincare::initial_set;
@@ -83,9 +83,8 @@ fn product(a: &[B64], b: &[B64]) -> Vec<B64> {
 /// (module docs).
 pub fn enclose_circle(sw: &Swimmer, a: &str, psi: &str) -> Result<CircleEnclosure, ProofError> {
     let cert = certify_period_str(sw, a, psi, &ProveOptions { largest_box: false, ..ProveOptions::at(53) })?;
-    let model = model_for(sw, 53)?;
-    let field = field_at::<f64>(&model, a, psi, 53)?;
-    let beta0: [B64; 3] = std::array::from_fn(|i| model.moment[i].to_b64());
+    let field = field_at::<f64>(&cert.model, a, psi, 53)?;
+    let beta0: [B64; 3] = std::array::from_fn(|i| cert.model.moment[i].to_b64());
     let nb = beta0.iter().fold(0.0, |s, b| add_up(s, b.mag()));
     let tau = cert.period.to_b64();
     let t_lo = tau.lo();

@@ -255,7 +255,7 @@ pub fn first_return<M: Mid>(
             // or on the negative side (fast motion at large a)
             h_next = 0.5 * d.h;
             steps -= 1;
-            if h_next < 1e-6 * sopts.h_max.min(1.0) {
+            if h_next < 1e-6 {
                 return Err(e);
             }
             continue;

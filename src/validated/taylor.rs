@@ -485,29 +485,15 @@ pub fn step_data_with<M: Mid>(
         let set_rad = x64.iter().map(|b| b.r).fold(0.0, f64::max);
         if !(jw <= (crate::tolerances::PROOF_JACOBIAN_WIDTH + 1e3 * set_rad) * jm) {
             why = "the enclosure of the Jacobian is too wide";
-            let StepData { cx: cx_back, jc: jc_back, .. } = d;
-            return step_data_retry(field, set, cx_back, jc_back, xk, quantise(h * 0.5), opts, why);
+            let h = quantise(h * 0.5);
+            if h < min_h || !(h > 0.0) {
+                return Err(ProofError::StepFailed(format!("no step size works: {why}")));
+            }
+            return step_data_with(field, set, d.cx, h, opts, exact);
         }
         return Ok(d);
     }
     Err(ProofError::StepFailed(format!("no step size works (last tried h = {h:.3e}): {why}; the set is too wide or the precision too low")))
-}
-
-#[allow(clippy::too_many_arguments)]
-fn step_data_retry<M: Mid>(
-    field: &Field<M>,
-    set: &LohnerSet<M>,
-    cx: Vec<[Ball<M>; 6]>,
-    _jc: Vec<[[B64; 6]; 6]>,
-    _xk: Vec<[B64; 6]>,
-    h: f64,
-    opts: &StepOptions,
-    why: &str,
-) -> Result<StepData<M>, ProofError> {
-    if h < H_QUANTUM {
-        return Err(ProofError::StepFailed(format!("no step size works: {why}")));
-    }
-    step_data_with(field, set, cx, h, opts, false)
 }
 
 /// Orthonormalises the columns of `a` (modified Gram–Schmidt), in the order
