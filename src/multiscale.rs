@@ -28,7 +28,7 @@ use crate::linalg::{Mat3, Vec3};
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
 use crate::sim::{Accuracy, Sim, SimReal};
-use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL};
+use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL, STROBOSCOPIC_NOISE_MARGIN};
 
 /// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
 /// after `t`, by stroboscopic averaging in f64 (micro-integrator
@@ -45,7 +45,19 @@ pub fn stroboscopic_state(
     if n <= MULTISCALE_DIRECT_TURNS {
         return direct_turns(model, q0, n, micro, limits);
     }
-    advance(model, q0, n, &StroboscopicOptions::new(micro, STROBOSCOPIC_MACRO_TOL), limits)
+    advance(model, q0, n, &StroboscopicOptions::new(micro, macro_tol(model.params.a)), limits)
+}
+
+/// The macro tolerance of [`stroboscopic_state`] at Mason number `a`:
+/// [`STROBOSCOPIC_MACRO_TOL`], or [`STROBOSCOPIC_NOISE_MARGIN`] times the
+/// error the averaged field carries from its strobes, 0.3 a ×
+/// [`STROBOSCOPIC_MICRO_TOL`], where that is larger (a > 1.1·10⁴; the
+/// studies' points up to 10⁴ keep 10⁻¹⁰). Below
+/// that floor the step control chases the strobes' rounding: at a = 10⁶ and
+/// 10⁻¹⁰ it took 4755 macro steps (2.6·10⁵ field turns) and still reached
+/// only 2·10⁻⁷.
+pub fn macro_tol(a: f64) -> f64 {
+    STROBOSCOPIC_MACRO_TOL.max(STROBOSCOPIC_NOISE_MARGIN * 0.3 * a * STROBOSCOPIC_MICRO_TOL)
 }
 
 /// How a run of [`stroboscopic_state`] reached its time, for the notes of

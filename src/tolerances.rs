@@ -503,6 +503,11 @@ pub const STROBOSCOPIC_MICRO_TOL: f64 = 1e-15;
 /// (validated against direct integration in `tests/multiscale.rs`).
 pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 
+/// How far above the error of the averaged field (0.3 a ×
+/// [`STROBOSCOPIC_MICRO_TOL`], from its strobes) the macro tolerance of
+/// `multiscale::stroboscopic_state` stays (`multiscale::macro_tol`).
+pub const STROBOSCOPIC_NOISE_MARGIN: f64 = 30.0;
+
 /// From this Mason number on, the large-a claims measured on the periodic
 /// orbit after the transient (`high-a/drift-rate`, `high-a/alignment`,
 /// `high-a/mismatch`) take the transient by stroboscopic averaging and the
@@ -512,6 +517,18 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 /// no longer small (0.06 at a = 10), and direct integration is cheap there
 /// (0.3 s at a = 20).
 pub const MULTISCALE_A_MIN: f64 = 100.0;
+
+/// From this Mason number on, `high-a/drift-rate` is measured on the
+/// periodic orbit found by Newton's method at 128 bits, checked at 192
+/// ([`crate::claims::high_a::ORBIT_NEWTON_RUNGS`]); below
+/// [`MULTISCALE_A_MIN`] its transient is integrated directly in f64 first.
+/// Below it the f64 rungs fit τ over the window of [`DRIFT_WINDOW`], whose
+/// length grows like a and whose field turns like a²: 0.15 s a rung at
+/// a = 40 and 0.5 s at a = 80, against 0.05 s for both MPFR rungs on the
+/// orbit, whose slope carries an integration error of ~10⁻³⁰ instead of
+/// ~10⁻⁷. The study's points below it keep the window's fit, a method
+/// independent of the orbit's.
+pub const DRIFT_ORBIT_A_MIN: f64 = 30.0;
 
 /// Up to this many field turns, [`crate::multiscale::stroboscopic_state`]
 /// integrates the transient directly (Taylor in f64 at

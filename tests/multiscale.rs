@@ -279,3 +279,80 @@ fn mpfr_small_psi_orbit_by_newton_agrees_with_direct_integration() {
     assert!(d64 < 1e-9, "{d64:e}");
     assert!(dmp < 1e-30, "{dmp:e}");
 }
+
+/// Within one point's accuracy ladder (`on_one_ladder`, what the claims
+/// engine runs every point in) Newton's method at a rung starts from the
+/// orbit found at the rung below. On the paper's helix at a = 10³, ψ = 0.5,
+/// from the averaged start: cold, the 192-bit orbit takes three Newton
+/// steps; after the 128-bit orbit, one; the two 192-bit orbits agree to
+/// 10⁻⁵⁰ (each converged to a residual of ~10⁻⁵⁸). Outside a ladder, and in
+/// a new one, nothing carries over.
+#[test]
+fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
+    use magswim::measure::drift::{on_one_ladder, orbit_point, orthonormalised};
+    use magswim::real::{Mpfr, Real};
+    let sw = Swimmer::paper_helix();
+    let (a, psi) = (1e3, 0.5);
+    let m64 = Model::new(sw.d.p.clone(), Params::new(a, psi).unwrap());
+    let q0 = q_on_family(&sw.d, &m64.params);
+    let t_tr = magswim::measure::transient::high_a(&sw.d, psi, &magswim::linalg::Vec3(q0.col(2).0));
+    let start = magswim::multiscale::stroboscopic_state(&m64, &q0, t_tr, &Limits::default()).unwrap().q;
+    let at = |bits: u32| {
+        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits }).unwrap();
+        let model = sim.model(a, psi).unwrap();
+        let q_star = orthonormalised(&Mat3::from_f64(start.0, bits));
+        move || orbit_point(&sim, &model, &q_star, "test").unwrap()
+    };
+    let cold = at(192)();
+    let warm = on_one_ladder(|| {
+        let low = at(128)();
+        (low, at(192)())
+    });
+    let again = on_one_ladder(at(192));
+    println!("cold {} steps (residual {:.1e}), after 128 bits ({} steps) {} steps (residual {:.1e}), new ladder {} steps", cold.iterations, cold.residual, warm.0.iterations, warm.1.iterations, warm.1.residual, again.iterations);
+    assert!(cold.iterations >= 2, "{}", cold.iterations);
+    assert_eq!(warm.1.iterations, 1);
+    assert_eq!(again.iterations, cold.iterations);
+    let d = cold.q.sub(&warm.1.q).max_abs().to_f64();
+    assert!(d < 1e-50, "{d:.1e}");
+    // outside a ladder the 192-bit orbit starts from Q* again
+    assert_eq!(at(192)().iterations, cold.iterations);
+}
+
+/// The macro tolerance of the averaging keeps above the error its field
+/// carries from the strobes (0.3 a · 10⁻¹⁵, `multiscale::macro_tol`): at
+/// a = 10⁵ the transient of the drift rate then takes fewer macro steps
+/// than at 10⁻¹⁰, whose step control chased the strobes' rounding, and
+/// Newton's method from either start finds the same orbit: the 128-bit drift
+/// rates agree to 10⁻²⁵ of themselves (measured 1.6·10⁻²⁷, the size of the
+/// 128-bit rung's integration error at this a; the printed rate's error is
+/// 10⁻⁸ there). Up to a = 1.1·10⁴ (the studies'
+/// points) the tolerance is 10⁻¹⁰.
+#[test]
+fn the_macro_tolerance_stays_above_the_strobes_rounding() {
+    use magswim::measure::drift::{orbit_drift, orthonormalised};
+    use magswim::multiscale::macro_tol;
+    use magswim::real::{Mpfr, Real};
+    assert_eq!(macro_tol(1e4).to_bits(), STROBOSCOPIC_MACRO_TOL.to_bits());
+    assert_eq!(macro_tol(1.1e4).to_bits(), STROBOSCOPIC_MACRO_TOL.to_bits());
+    assert!(macro_tol(1.2e4) > STROBOSCOPIC_MACRO_TOL);
+    assert!((macro_tol(1e6) - 9e-9).abs() < 1e-20);
+    let sw = Swimmer::paper_helix();
+    let (a, psi) = (1e5, 0.5);
+    let m64 = Model::new(sw.d.p.clone(), Params::new(a, psi).unwrap());
+    let q0 = q_on_family(&sw.d, &m64.params);
+    let t_tr = magswim::measure::transient::high_a(&sw.d, psi, &magswim::linalg::Vec3(q0.col(2).0));
+    let n = (t_tr / (std::f64::consts::TAU / a)).ceil() as u64;
+    let micro = Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL };
+    let floor = advance(&m64, &q0, n, &StroboscopicOptions::new(micro, macro_tol(a)), &Limits::default()).unwrap();
+    let fine = advance(&m64, &q0, n, &StroboscopicOptions::new(micro, STROBOSCOPIC_MACRO_TOL), &Limits::default()).unwrap();
+    println!("a = 1e5: {} macro steps at {:.1e} (error ≤ {:.1e}), {} at 1e-10 (error ≤ {:.1e})", floor.macro_steps, macro_tol(a), floor.error_estimate, fine.macro_steps, fine.error_estimate);
+    assert!(floor.macro_steps < fine.macro_steps, "{} vs {}", floor.macro_steps, fine.macro_steps);
+    let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
+    let model = sim.model(a, psi).unwrap();
+    let rate = |q: &Mat3<f64>| orbit_drift(&sim, &model, &orthonormalised(&Mat3::from_f64(q.0, 128)), 4).unwrap().slope;
+    let (x, y) = (rate(&floor.q), rate(&fine.q));
+    let rel = ((x.clone() - &y) / &y).abs().to_f64();
+    println!("rates {} and {}: relative difference {rel:.1e}", x.to_decimal(30), y.to_decimal(30));
+    assert!(rel < 1e-25, "{rel:.1e}");
+}

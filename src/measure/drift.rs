@@ -230,6 +230,41 @@ pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampli
     })
 }
 
+/// The orbits found by [`orbit_point`] during the accuracy ladder of the
+/// point being measured on this thread ([`on_one_ladder`]): the f64 bits of
+/// the model and of the start Q* (the same at every rung: the start comes
+/// from an f64 run), the precision and the chart coordinates v of the orbit
+/// as double-doubles (hi + lo, 10⁻⁴³ of a v of 10⁻¹¹). `None` outside a
+/// ladder.
+type LadderOrbits = Option<Vec<([u64; 20], u32, [[f64; 2]; 2])>>;
+
+thread_local! {
+    static LADDER_ORBITS: std::cell::RefCell<LadderOrbits> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `f`, the rungs of one point's accuracy ladder, so that Newton's
+/// method in [`orbit_point`] at a rung starts from the orbit found at the
+/// rung below (its error ~10⁻³⁶ at 128 bits: one Newton step at 192 bits
+/// instead of three from the averaged start). What a rung measures depends
+/// only on that point's rungs below it, never on other points or on what
+/// the process did before: outside `f` Newton starts from Q* as before.
+pub fn on_one_ladder<T>(f: impl FnOnce() -> T) -> T {
+    let outer = LADDER_ORBITS.with(|c| c.replace(Some(Vec::new())));
+    let out = f();
+    LADDER_ORBITS.with(|c| *c.borrow_mut() = outer);
+    out
+}
+
+fn ladder_key<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> [u64; 20] {
+    let mut k = [0u64; 20];
+    for (i, x) in model.p.0.iter().flatten().chain(q_star.0.iter().flatten()).enumerate() {
+        k[i] = x.to_f64().to_bits();
+    }
+    k[18] = model.params.a.to_f64().to_bits();
+    k[19] = model.params.psi.to_f64().to_bits();
+    k
+}
+
 /// A point of the periodic orbit of (sysQ) near `q_star` (a state near the
 /// orbit), found by Newton's method on the return map of the section
 /// through `q_star`, at the working precision. The section is the hyperplane
@@ -298,7 +333,13 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         let u = chart(&q1);
         Ok([u[0].clone() - &v[0], u[1].clone() - &v[1]])
     };
-    let mut v = [zero.clone(), zero.clone()];
+    let key = ladder_key(model, q_star);
+    let below = LADDER_ORBITS.with(|c| c.borrow().as_ref().and_then(|l| l.iter().rev().find(|(k, p, _)| *k == key && *p < prec).map(|e| e.2)));
+    let mut v = match below {
+        // the orbit of the rung below, at that rung's accuracy
+        Some(w) => [R::from_f64(w[0][0], prec) + &R::from_f64(w[0][1], prec), R::from_f64(w[1][0], prec) + &R::from_f64(w[1][1], prec)],
+        None => [zero.clone(), zero.clone()],
+    };
     let h = R::from_f64(2f64.powf(-(f64::from(prec)) / 2.0), prec);
     let tol = eps.clone() * &zero.like(1024.0);
     let mut iterations = 0usize;
@@ -332,6 +373,16 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
             reason: format!("Newton's method on the return map did not converge: residual {r_start:.1e} → {r_end:.1e} after {iterations} steps"),
         });
     }
+    let dd = |x: &R| {
+        let hi = x.to_f64();
+        [hi, (x.clone() - &R::from_f64(hi, prec)).to_f64()]
+    };
+    let found = [dd(&v[0]), dd(&v[1])];
+    LADDER_ORBITS.with(|c| {
+        if let Some(l) = c.borrow_mut().as_mut() {
+            l.push((key, prec, found));
+        }
+    });
     Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end })
 }
 

@@ -157,6 +157,13 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
 
 /// [`evaluate`] on the given rungs of the ladder.
 pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) -> Result<PointResult, ClaimError> {
+    crate::measure::drift::on_one_ladder(|| ladder(claim, sw, pt, rungs))
+}
+
+/// The accuracy ladder of [`evaluate_on`], run inside
+/// [`crate::measure::drift::on_one_ladder`] (a periodic orbit found at one
+/// rung starts Newton's method at the next).
+fn ladder(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) -> Result<PointResult, ClaimError> {
     let info = claim.info();
     let param = claim.param_value(sw, pt);
     if let Err(why) = claim.applies(sw, pt) {
@@ -225,10 +232,28 @@ pub fn run_points(claim: &dyn Claim, sw: &Swimmer, points: &[Point]) -> Result<C
 
 /// [`run_points`] on the given rungs of the ladder.
 pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: Rungs) -> Result<ClaimResult, ClaimError> {
+    run_points_memo(claim, sw, points, rungs, &mut Vec::new())
+}
+
+/// The points of a study already measured, with what their measurement
+/// gave before the study was judged: a study that extends itself
+/// ([`extend_study`]) judges its old points again with the new ones, and a
+/// measurement depends only on the claim, the swimmer, the point and the
+/// rungs, so it is not repeated.
+type Measured = Vec<(Point, PointResult)>;
+
+/// [`run_points_on`], taking the points already in `memo` from it and adding
+/// the others.
+fn run_points_memo(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: Rungs, memo: &mut Measured) -> Result<ClaimResult, ClaimError> {
     let start = Instant::now();
     let info = claim.info();
     let mut results = Vec::with_capacity(points.len());
     for pt in points {
+        if let Some((_, r)) = memo.iter().find(|(q, _)| q == pt) {
+            results.push(r.clone());
+            continue;
+        }
+        let before = results.len();
         match evaluate_on(claim, sw, pt, rungs) {
             Ok(r) => results.push(r),
             Err(ClaimError::Integration(e)) => results.push(failed_point(claim, sw, pt, PointReason::IntegrationFailed(e.to_string()))),
@@ -241,6 +266,9 @@ pub fn run_points_on(claim: &dyn Claim, sw: &Swimmer, points: &[Point], rungs: R
             }
             Err(ClaimError::Measurement { reason, .. }) => results.push(failed_point(claim, sw, pt, PointReason::MeasurementFailed(reason))),
             Err(e) => return Err(e),
+        }
+        if let Some(r) = results.get(before) {
+            memo.push((*pt, r.clone()));
         }
     }
     let (verdict, reason, fit) = combine(&info.kind, &mut results);
@@ -317,8 +345,9 @@ fn failed_point(claim: &dyn Claim, sw: &Swimmer, pt: &Point, reason: PointReason
 /// noisy, a block undecided) extends itself ([`extend_study`]).
 pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult, ClaimError> {
     let points = claim.study_points(sw, quick);
-    let r = run_points(claim, sw, &points)?;
-    extend_study(claim, sw, points, r)
+    let mut memo = Measured::new();
+    let r = run_points_memo(claim, sw, &points, claim.rungs(), &mut memo)?;
+    extend_study_memo(claim, sw, points, r, &mut memo)
 }
 
 /// Extends a finished study towards the limit, [`STUDY_EXTENSION`] points
@@ -330,7 +359,13 @@ pub fn study(claim: &dyn Claim, sw: &Swimmer, quick: bool) -> Result<ClaimResult
 /// [`ORDER_SLACK`]; and when a confirmed study cannot see a 1 % error in
 /// some term of its prediction. A refuted study is final, and a round that
 /// resolves no new point is the last of its kind.
-pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult) -> Result<ClaimResult, ClaimError> {
+pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, points: Vec<Point>, r: ClaimResult) -> Result<ClaimResult, ClaimError> {
+    extend_study_memo(claim, sw, points, r, &mut Measured::new())
+}
+
+/// [`extend_study`], each point measured once: those in `memo` are taken
+/// from it.
+fn extend_study_memo(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut r: ClaimResult, memo: &mut Measured) -> Result<ClaimResult, ClaimError> {
     let mut seconds = r.seconds;
     let resolved = |r: &ClaimResult| r.points.iter().filter(|p| p.resolved && p.verdict != Verdict::NotApplicable).count();
     // rounds of `which` extension while `go` holds; the number of points added
@@ -346,7 +381,7 @@ pub fn extend_study(claim: &dyn Claim, sw: &Swimmer, mut points: Vec<Point>, mut
             }
             points.extend(extra);
             let resolved_before = resolved(r);
-            *r = run_points(claim, sw, points)?;
+            *r = run_points_memo(claim, sw, points, claim.rungs(), memo)?;
             seconds += r.seconds;
             // a round whose points all stay unresolved would be followed
             // by points further towards the limit, dearer and no likelier

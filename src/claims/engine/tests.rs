@@ -154,8 +154,13 @@ impl Extending {
         }
     }
 }
+thread_local! {
+    /// The points [`Extending`] measured on this thread, one entry a rung.
+    static MEASURED: std::cell::RefCell<Vec<Point>> = const { std::cell::RefCell::new(Vec::new()) };
+}
 impl Measure for Extending {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
+        MEASURED.with(|m| m.borrow_mut().push(*pt));
         let x = sim.num(self.x(pt));
         let one = x.like(1.0);
         if matches!(self.info.kind, ClaimKind::Exponent { .. }) {
@@ -232,6 +237,34 @@ fn a_block_whose_whole_study_order_is_short_of_its_tail_extends() {
     assert_eq!(r.verdict, Verdict::Confirmed, "{}", r.reason);
     assert!(r.points.len() > points.len() && whole(&r) >= 1.0 - ORDER_SLACK, "{}", r.reason);
     assert!(r.reason.contains("whole-study order was short") && !r.reason.contains("still short"), "{}", r.reason);
+}
+
+/// A study that extends itself measures each point once: the rounds judge
+/// the old points again with the new ones, from the measurements already
+/// made. Each point of the extended study is measured on as many rungs as
+/// a lone evaluation of it takes, and the verdict is the one of the same
+/// points run afresh. (Before, every round measured every point again: the
+/// first points of this study twice.)
+#[test]
+fn an_extended_study_measures_each_point_once() {
+    let sw = Swimmer::paper_helix();
+    let kind = ClaimKind::Asymptotic { param: AsymptoticParam::A, order: 1.0, norm: ErrorNorm::Absolute };
+    let points: Vec<Point> = (0..6).map(|k| Point::new(0.2 / 2f64.powi(k), 0.5)).collect();
+    let c = Extending { curve: Some(0.08), ..extending(kind, points.clone()) };
+    MEASURED.with(|m| m.borrow_mut().clear());
+    let r = study(&c, &sw, true).unwrap();
+    let calls = MEASURED.with(|m| m.take());
+    assert!(r.points.len() > points.len(), "{}", r.reason);
+    for p in &r.points {
+        let pt = Point::new(p.a, p.psi);
+        let n = calls.iter().filter(|q| **q == pt).count();
+        evaluate(&c, &sw, &pt).unwrap();
+        let alone = MEASURED.with(|m| m.take()).len();
+        assert_eq!(n, alone, "a = {}: measured {n} times in the study, {alone} alone", p.a);
+    }
+    let all: Vec<Point> = r.points.iter().map(|p| Point::new(p.a, p.psi)).collect();
+    let afresh = run_points(&c, &sw, &all).unwrap();
+    assert_eq!((afresh.verdict, afresh.measured_order.map(f64::to_bits)), (r.verdict, r.measured_order.map(f64::to_bits)));
 }
 
 /// A true O(x) law reached only after a long pre-asymptotic range, the error

@@ -28,7 +28,10 @@ use super::*;
 /// standard error (10⁻⁹) does not show. `derivations/high-a.md` has the
 /// table ([`Sampling`] keeps all three for the tests).
 ///
-/// At the MPFR rungs the transient (10³–10⁴ field turns) is not integrated:
+/// From [`DRIFT_ORBIT_A_MIN`](crate::tolerances::DRIFT_ORBIT_A_MIN) (a = 30) the
+/// study measures on the MPFR rungs only, 128 bits checked at 192 (the f64
+/// window's field turns grow like a²). At the MPFR rungs the transient
+/// (10³–10⁴ field turns) is not integrated:
 /// the state at its end is taken from an f64 run and the periodic orbit is
 /// found by Newton's method at the working precision ([`orbit_drift`]); τ is
 /// then sampled and fitted the same way over `ORBIT_FIT_PERIODS` periods.

@@ -128,7 +128,7 @@ pub fn claims() -> Vec<Box<dyn Claim>> {
             Rungs::new(Rung::Dop853Fine, Rung::Mpfr192),
             DriftRate,
         )
-        .with_rungs_from(MULTISCALE_A_MIN, ORBIT_NEWTON_RUNGS)
+        .with_rungs_from(crate::tolerances::DRIFT_ORBIT_A_MIN, ORBIT_NEWTON_RUNGS)
         .boxed(),
     ]
 }
