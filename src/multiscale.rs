@@ -28,15 +28,17 @@ use crate::linalg::{Mat3, Vec3};
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
 use crate::sim::{Accuracy, Sim, SimReal};
-use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL, STROBOSCOPIC_NOISE_MARGIN};
+use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL, STROBOSCOPIC_NOISE_MARGIN, STROBOSCOPIC_START_TOL};
 
 /// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
 /// after `t`, by stroboscopic averaging in f64 (micro-integrator
-/// [`STROBOSCOPIC_MICRO_TOL`], macro tolerance [`STROBOSCOPIC_MACRO_TOL`]).
+/// [`STROBOSCOPIC_MICRO_TOL`], macro tolerance [`macro_tol`]): the start of
+/// Newton's method on the periodic orbit.
 pub fn stroboscopic_state(
     model: &Model<f64>,
     q0: &Mat3<f64>,
     t: f64,
+    tol: f64,
     limits: &Limits,
 ) -> Result<StroboscopicResult<f64>, IntegrationError> {
     let period = std::f64::consts::TAU / model.params.a;
@@ -45,19 +47,19 @@ pub fn stroboscopic_state(
     if n <= MULTISCALE_DIRECT_TURNS {
         return direct_turns(model, q0, n, micro, limits);
     }
-    advance(model, q0, n, &StroboscopicOptions::new(micro, macro_tol(model.params.a)), limits)
+    advance(model, q0, n, &StroboscopicOptions::new(micro, macro_tol(model.params.a, tol)), limits)
 }
 
-/// The macro tolerance of [`stroboscopic_state`] at Mason number `a`:
-/// [`STROBOSCOPIC_MACRO_TOL`], or [`STROBOSCOPIC_NOISE_MARGIN`] times the
-/// error the averaged field carries from its strobes, 0.3 a ×
-/// [`STROBOSCOPIC_MICRO_TOL`], where that is larger (a > 1.1·10⁴; the
-/// studies' points up to 10⁴ keep 10⁻¹⁰). Below
-/// that floor the step control chases the strobes' rounding: at a = 10⁶ and
-/// 10⁻¹⁰ it took 4755 macro steps (2.6·10⁵ field turns) and still reached
-/// only 2·10⁻⁷.
-pub fn macro_tol(a: f64) -> f64 {
-    STROBOSCOPIC_MACRO_TOL.max(STROBOSCOPIC_NOISE_MARGIN * 0.3 * a * STROBOSCOPIC_MICRO_TOL)
+/// The macro tolerance of [`stroboscopic_state`] asked for `tol` at Mason
+/// number `a`: `tol`, or [`STROBOSCOPIC_NOISE_MARGIN`] times the error the
+/// averaged field carries from its strobes, 0.3 a ×
+/// [`STROBOSCOPIC_MICRO_TOL`], where that is larger (for
+/// [`STROBOSCOPIC_MACRO_TOL`], a > 1.1·10⁴; for [`STROBOSCOPIC_START_TOL`],
+/// a > 1.1·10⁶). Below that floor the step control chases the strobes'
+/// rounding: at a = 10⁶ and 10⁻¹⁰ it took 4755 macro steps (2.6·10⁵ field
+/// turns) and still reached only 2·10⁻⁷.
+pub fn macro_tol(a: f64, tol: f64) -> f64 {
+    tol.max(STROBOSCOPIC_NOISE_MARGIN * 0.3 * a * STROBOSCOPIC_MICRO_TOL)
 }
 
 /// How a run of [`stroboscopic_state`] reached its time, for the notes of
@@ -117,13 +119,14 @@ fn averaged_start<R: SimReal>(
     model: &Model<R>,
     q0: &Mat3<f64>,
     t_tr: f64,
+    tol: f64,
 ) -> Result<(Mat3<R>, StroboscopicResult<f64>), ClaimError> {
     let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(model.params.a.to_f64(), model.params.psi.to_f64())?);
-    let key = AveragedKey::new(&m64, q0, t_tr, &sim.limits);
+    let key = AveragedKey::new(&m64, q0, t_tr, tol, &sim.limits);
     let sam = match AVERAGED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, r)| r.clone())) {
         Some(r) => r,
         None => {
-            let r = stroboscopic_state(&m64, q0, t_tr, &sim.limits)?;
+            let r = stroboscopic_state(&m64, q0, t_tr, tol, &sim.limits)?;
             if let Ok(mut c) = AVERAGED.lock() {
                 if c.len() == AVERAGED_KEPT {
                     c.remove(0);
@@ -137,13 +140,13 @@ fn averaged_start<R: SimReal>(
 }
 
 /// The inputs of one f64 averaging run of [`averaged_start`], bit for bit:
-/// P, a, ψ, Q(0), the end time and the step limit.
+/// P, a, ψ, Q(0), the end time, the tolerance and the step limit.
 #[derive(Clone, Debug, PartialEq, Eq)]
-struct AveragedKey([u64; 22]);
+struct AveragedKey([u64; 23]);
 
 impl AveragedKey {
-    fn new(m: &Model<f64>, q0: &Mat3<f64>, t_tr: f64, limits: &Limits) -> Self {
-        let mut k = [0u64; 22];
+    fn new(m: &Model<f64>, q0: &Mat3<f64>, t_tr: f64, tol: f64, limits: &Limits) -> Self {
+        let mut k = [0u64; 23];
         for (i, x) in m.p.0.iter().flatten().chain(q0.0.iter().flatten()).enumerate() {
             k[i] = x.to_bits();
         }
@@ -151,6 +154,7 @@ impl AveragedKey {
         k[19] = m.params.psi.to_bits();
         k[20] = t_tr.to_bits();
         k[21] = limits.max_steps as u64;
+        k[22] = tol.to_bits();
         AveragedKey(k)
     }
 }
@@ -164,23 +168,52 @@ const AVERAGED_KEPT: usize = 32;
 /// share it: only Newton's method and the orbit run at each precision.
 static AVERAGED: std::sync::Mutex<Vec<(AveragedKey, StroboscopicResult<f64>)>> = std::sync::Mutex::new(Vec::new());
 
+/// What a measurement on the periodic orbit reads of it, which sets how
+/// closely the averaged start must follow the direct transient.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OrbitReading {
+    /// The orbit alone (a mean over a field period, a rate): the start need
+    /// only lie well inside Newton's basin ([`STROBOSCOPIC_START_TOL`]; the
+    /// mismatch of `high-a/mismatch`, a mean over a period read at the τ of
+    /// that period, moved by 6·10⁻¹³ of itself from 10⁻¹⁰ to 10⁻⁸).
+    Orbit,
+    /// Also where on the orbit the direct solution is at t (a largest value
+    /// over samples at given times): the start's error moves the point found
+    /// along the orbit, so the averaging runs at [`STROBOSCOPIC_MACRO_TOL`]
+    /// (at 10⁻⁸ the largest angle of `high-a/alignment` moved by 1.2·10⁻⁷ of
+    /// itself).
+    Phase,
+}
+
+impl OrbitReading {
+    /// The macro tolerance asked of the averaging.
+    pub fn tol(self) -> f64 {
+        match self {
+            OrbitReading::Orbit => STROBOSCOPIC_START_TOL,
+            OrbitReading::Phase => STROBOSCOPIC_MACRO_TOL,
+        }
+    }
+}
+
 /// A point of the periodic orbit at large a, at a cost independent of a:
 /// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging
-/// in f64 ([`stroboscopic_state`], which ends at the first multiple t of the
-/// field period at or after `t_tr`), then the orbit near that state by
-/// Newton's method on the return map at the working precision of `sim`
-/// ([`orbit_point`]). Returns t, the point of the orbit (to be read as the
-/// state at t) and the averaging run. The averaging error moves only the
-/// start of Newton's method: the point carries the integration error of the
-/// working precision alone. `claim` names the measurement in the errors.
+/// in f64 ([`stroboscopic_state`] at the tolerance `reading` asks for, which
+/// ends at the first multiple t of the field period at or after `t_tr`),
+/// then the orbit near that state by Newton's method on the return map at
+/// the working precision of `sim` ([`orbit_point`]). Returns t, the point of
+/// the orbit (to be read as the state at t) and the averaging run. The
+/// orbit carries the integration error of the working precision alone;
+/// where on it the point lies follows the averaged start (see
+/// [`OrbitReading::Phase`]). `claim` names the measurement in the errors.
 pub fn orbit_multiscale<R: SimReal>(
     sim: &Sim<R>,
     model: &Model<R>,
     q0: &Mat3<f64>,
     t_tr: f64,
+    reading: OrbitReading,
     claim: &str,
 ) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
-    let (q_star, sam) = averaged_start(sim, model, q0, t_tr)?;
+    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, reading.tol())?;
     let pt = orbit_point(sim, model, &q_star, claim)?;
     let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
     let t = period * &model.params.a.like(sam.periods as f64);
@@ -200,7 +233,7 @@ pub fn drift_rate_multiscale<R: SimReal>(
 ) -> Result<(OrbitDrift<R>, StroboscopicResult<f64>), ClaimError> {
     let q0 = Mat3(q_on_family(&sim.d, &model.params).to_f64());
     let t_tr = transient_time(&sim.d, model.params.psi.to_f64(), &Vec3(q0.col(2).0));
-    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr)?;
+    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr, OrbitReading::Orbit.tol())?;
     let o = orbit_drift(sim, model, &q_star, periods)?;
     Ok((o, sam))
 }

@@ -497,11 +497,22 @@ pub const PROOF_MAX_PASSES: usize = 8;
 pub const STROBOSCOPIC_MICRO_TOL: f64 = 1e-15;
 
 /// Local tolerance of the macro steps of stroboscopic averaging (max-abs
-/// over Q e₁, Q e₃). Where the averaged state only starts Newton's method on
-/// the orbit (the drift rate), it need only put the start well inside the
-/// basin; 10⁻¹⁰ also makes the averaged state a measurement in its own right
-/// (validated against direct integration in `tests/multiscale.rs`).
+/// over Q e₁, Q e₃) at which the averaged state is a measurement in its own
+/// right (validated against direct integration in `tests/multiscale.rs`).
+/// Where it only starts Newton's method on the orbit, the looser
+/// [`STROBOSCOPIC_START_TOL`] is used.
 pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
+
+/// Local tolerance of the macro steps of `multiscale::stroboscopic_state`,
+/// whose state only starts Newton's method on the periodic orbit (the
+/// large-a rungs of `high-a/alignment`, `high-a/mismatch` and
+/// `high-a/drift-rate`). Newton's method converges to the orbit of the full
+/// (sysQ) from anywhere well inside its basin, so the averaging error never
+/// reaches a measurement: from the alignment's start (Q(0) = I) at a = 10⁴
+/// the averaged state is within 2·10⁻⁶ at 10⁻⁸ (383 macro steps, 0.09 s)
+/// and within 5·10⁻⁸ at [`STROBOSCOPIC_MACRO_TOL`] (941 steps, 0.24 s),
+/// and Newton's method at 128 bits takes one step more.
+pub const STROBOSCOPIC_START_TOL: f64 = 1e-8;
 
 /// How far above the error of the averaged field (0.3 a ×
 /// [`STROBOSCOPIC_MICRO_TOL`], from its strobes) the macro tolerance of

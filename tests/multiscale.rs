@@ -75,18 +75,18 @@ fn short_transients_are_integrated_directly() {
     let t = 150.0;
     let n = (t * a / std::f64::consts::TAU).ceil() as u64;
     assert!(n <= MULTISCALE_DIRECT_TURNS);
-    let s = stroboscopic_state(&model, &q0, t, &Limits::default()).unwrap();
+    let s = stroboscopic_state(&model, &q0, t, STROBOSCOPIC_MACRO_TOL, &Limits::default()).unwrap();
     assert_eq!((s.macro_steps, s.periods, s.micro_periods), (0, n, n));
     let avg = advance(&model, &q0, n, &StroboscopicOptions::new(Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL }, STROBOSCOPIC_MACRO_TOL), &Limits::default()).unwrap();
     let diff = max_diff(&s.q, &avg.q);
     println!("a = {a}: N = {n}, averaging {} macro steps, {} micro turns; |direct − averaged| = {diff:.2e}, estimate {:.2e}", avg.macro_steps, avg.micro_periods, avg.error_estimate);
     assert!(diff <= avg.error_estimate.max(1e-12), "{diff:e} above {:e}", avg.error_estimate);
     assert!(avg.micro_periods > n, "averaging {} turns for {n}", avg.micro_periods);
-    let later = stroboscopic_state(&model, &q0, (n + 1) as f64 * std::f64::consts::TAU / a, &Limits::default()).unwrap();
+    let later = stroboscopic_state(&model, &q0, (n + 1) as f64 * std::f64::consts::TAU / a, STROBOSCOPIC_MACRO_TOL, &Limits::default()).unwrap();
     assert_eq!(later.periods, n + 1);
     assert!(max_diff(&later.q, &s.q) > 10.0 * avg.error_estimate.max(1e-12), "{:e}", max_diff(&later.q, &s.q));
     // beyond the threshold it averages
-    let far = stroboscopic_state(&model, &q0, (MULTISCALE_DIRECT_TURNS + 1) as f64 * std::f64::consts::TAU / a, &Limits::default()).unwrap();
+    let far = stroboscopic_state(&model, &q0, (MULTISCALE_DIRECT_TURNS + 1) as f64 * std::f64::consts::TAU / a, STROBOSCOPIC_MACRO_TOL, &Limits::default()).unwrap();
     assert!(far.macro_steps > 0);
 }
 
@@ -205,7 +205,7 @@ fn drift_transient_takes_few_macro_steps() {
         let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
         let q0 = q_on_family(&sw.d, &model.params);
         let t_tr = magswim::measure::transient::high_a(&sw.d, 0.5, &magswim::linalg::Vec3(q0.col(2).0));
-        let r = magswim::multiscale::stroboscopic_state(&model, &q0, t_tr, &Limits::default()).unwrap();
+        let r = magswim::multiscale::stroboscopic_state(&model, &q0, t_tr, magswim::multiscale::OrbitReading::Orbit.tol(), &Limits::default()).unwrap();
         println!("a = {a}: t = {:.1}, {} macro steps (+{}), {} micro turns of {}, estimate {:.1e}", r.t, r.macro_steps, r.rejected, r.micro_periods, r.periods, r.error_estimate);
         // at a = 10⁴ the micro-integration error, amplified by ~0.3a in the
         // averaged field (3·10⁻¹¹), comes near the macro tolerance and the
@@ -296,7 +296,7 @@ fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
     let m64 = Model::new(sw.d.p.clone(), Params::new(a, psi).unwrap());
     let q0 = q_on_family(&sw.d, &m64.params);
     let t_tr = magswim::measure::transient::high_a(&sw.d, psi, &magswim::linalg::Vec3(q0.col(2).0));
-    let start = magswim::multiscale::stroboscopic_state(&m64, &q0, t_tr, &Limits::default()).unwrap().q;
+    let start = magswim::multiscale::stroboscopic_state(&m64, &q0, t_tr, magswim::multiscale::OrbitReading::Orbit.tol(), &Limits::default()).unwrap().q;
     let at = |bits: u32| {
         let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits }).unwrap();
         let model = sim.model(a, psi).unwrap();
@@ -319,24 +319,27 @@ fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
     assert_eq!(at(192)().iterations, cold.iterations);
 }
 
-/// The macro tolerance of the averaging keeps above the error its field
-/// carries from the strobes (0.3 a · 10⁻¹⁵, `multiscale::macro_tol`): at
-/// a = 10⁵ the transient of the drift rate then takes fewer macro steps
-/// than at 10⁻¹⁰, whose step control chased the strobes' rounding, and
-/// Newton's method from either start finds the same orbit: the 128-bit drift
-/// rates agree to 10⁻²⁵ of themselves (measured 1.6·10⁻²⁷, the size of the
-/// 128-bit rung's integration error at this a; the printed rate's error is
-/// 10⁻⁸ there). Up to a = 1.1·10⁴ (the studies'
-/// points) the tolerance is 10⁻¹⁰.
+/// The averaging that starts Newton's method runs at the tolerance its
+/// reading of the orbit asks for (`multiscale::OrbitReading`), kept above
+/// the error its field carries from the strobes (0.3 a · 10⁻¹⁵,
+/// `multiscale::macro_tol`). At a = 10⁵ on the paper's helix, from the drift
+/// rate's start, the orbit's tolerance (10⁻⁸) takes fewer macro steps than
+/// the phase's (10⁻¹⁰, there raised to 9·10⁻¹⁰ by the floor), which takes
+/// fewer than 10⁻¹⁰ without the floor (the step control then chases the
+/// strobes' rounding); Newton's method from each start finds the same
+/// orbit: the 128-bit drift rates agree to 10⁻²⁵ of themselves (measured
+/// ~10⁻²⁷, the size of the 128-bit rung's integration error at this a; the
+/// printed rate's error is 10⁻⁸ there).
 #[test]
-fn the_macro_tolerance_stays_above_the_strobes_rounding() {
+fn the_averaged_start_is_as_fine_as_its_reading_needs() {
     use magswim::measure::drift::{orbit_drift, orthonormalised};
-    use magswim::multiscale::macro_tol;
+    use magswim::multiscale::{OrbitReading, macro_tol};
     use magswim::real::{Mpfr, Real};
-    assert_eq!(macro_tol(1e4).to_bits(), STROBOSCOPIC_MACRO_TOL.to_bits());
-    assert_eq!(macro_tol(1.1e4).to_bits(), STROBOSCOPIC_MACRO_TOL.to_bits());
-    assert!(macro_tol(1.2e4) > STROBOSCOPIC_MACRO_TOL);
-    assert!((macro_tol(1e6) - 9e-9).abs() < 1e-20);
+    assert_eq!(macro_tol(1.1e4, STROBOSCOPIC_MACRO_TOL).to_bits(), STROBOSCOPIC_MACRO_TOL.to_bits());
+    assert!(macro_tol(1.2e4, STROBOSCOPIC_MACRO_TOL) > STROBOSCOPIC_MACRO_TOL);
+    assert!((macro_tol(1e6, STROBOSCOPIC_MACRO_TOL) - 9e-9).abs() < 1e-20);
+    assert_eq!(macro_tol(1e6, OrbitReading::Orbit.tol()).to_bits(), OrbitReading::Orbit.tol().to_bits());
+    assert!(OrbitReading::Orbit.tol() > OrbitReading::Phase.tol());
     let sw = Swimmer::paper_helix();
     let (a, psi) = (1e5, 0.5);
     let m64 = Model::new(sw.d.p.clone(), Params::new(a, psi).unwrap());
@@ -344,15 +347,22 @@ fn the_macro_tolerance_stays_above_the_strobes_rounding() {
     let t_tr = magswim::measure::transient::high_a(&sw.d, psi, &magswim::linalg::Vec3(q0.col(2).0));
     let n = (t_tr / (std::f64::consts::TAU / a)).ceil() as u64;
     let micro = Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL };
-    let floor = advance(&m64, &q0, n, &StroboscopicOptions::new(micro, macro_tol(a)), &Limits::default()).unwrap();
-    let fine = advance(&m64, &q0, n, &StroboscopicOptions::new(micro, STROBOSCOPIC_MACRO_TOL), &Limits::default()).unwrap();
-    println!("a = 1e5: {} macro steps at {:.1e} (error ≤ {:.1e}), {} at 1e-10 (error ≤ {:.1e})", floor.macro_steps, macro_tol(a), floor.error_estimate, fine.macro_steps, fine.error_estimate);
-    assert!(floor.macro_steps < fine.macro_steps, "{} vs {}", floor.macro_steps, fine.macro_steps);
+    let run = |tol: f64| advance(&m64, &q0, n, &StroboscopicOptions::new(micro, tol), &Limits::default()).unwrap();
+    let orbit = run(macro_tol(a, OrbitReading::Orbit.tol()));
+    let phase = run(macro_tol(a, OrbitReading::Phase.tol()));
+    let fine = run(STROBOSCOPIC_MACRO_TOL);
+    for (what, r) in [("orbit", &orbit), ("phase", &phase), ("1e-10", &fine)] {
+        println!("a = 1e5, {what}: {} macro steps, error ≤ {:.1e}", r.macro_steps, r.error_estimate);
+    }
+    assert!(orbit.macro_steps < phase.macro_steps && phase.macro_steps < fine.macro_steps);
     let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
     let model = sim.model(a, psi).unwrap();
     let rate = |q: &Mat3<f64>| orbit_drift(&sim, &model, &orthonormalised(&Mat3::from_f64(q.0, 128)), 4).unwrap().slope;
-    let (x, y) = (rate(&floor.q), rate(&fine.q));
-    let rel = ((x.clone() - &y) / &y).abs().to_f64();
-    println!("rates {} and {}: relative difference {rel:.1e}", x.to_decimal(30), y.to_decimal(30));
-    assert!(rel < 1e-25, "{rel:.1e}");
+    let y = rate(&fine.q);
+    for q in [&orbit.q, &phase.q] {
+        let x = rate(q);
+        let rel = ((x.clone() - &y) / &y).abs().to_f64();
+        println!("rates {} and {}: relative difference {rel:.1e}", x.to_decimal(30), y.to_decimal(30));
+        assert!(rel < 1e-25, "{rel:.1e}");
+    }
 }

@@ -1,6 +1,7 @@
 //! `high-a/alignment` and `high-a/mismatch`: e₃ → ς m and the first-order mismatch x of (govguideo1).
 
 use super::*;
+use crate::multiscale::OrbitReading;
 
 /// `high-a/alignment` (sec-higha): e₃ = ς m + O(1/a). From Q(0) = I, after
 /// the transient of [`transient::high_a`], the largest angle between e₃ and ς m
@@ -30,7 +31,7 @@ impl Measure for Alignment {
         let t_tr = transient::high_a(d, pt.psi, &Vec3([0.0, 0.0, 1.0]));
         let target = d.beta[0].scale(&model.params.varsigma());
         let mut worst = sim.num(0.0);
-        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id, pt.a >= MULTISCALE_A_MIN)?;
+        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(OrbitReading::Phase))?;
         for (_, q) in samples {
             worst = worst.max_of(angle(&q.col(2), &target));
         }
@@ -75,7 +76,7 @@ impl Measure for Mismatch {
         let p = &model.params;
         let q0 = q_on_family(d, p);
         let t_tr = transient::high_a(d, pt.psi, &Vec3(q0.col(2).to_f64()));
-        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id, pt.a >= MULTISCALE_A_MIN)?;
+        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(OrbitReading::Orbit))?;
         let es: Vec<Mat3<R>> = s.iter().map(|(t, q)| lab_frame(q, &p.a, t)).collect();
         let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
         let e3 = mean(&es.iter().map(|e| e.col(2)).collect::<Vec<_>>());

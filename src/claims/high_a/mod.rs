@@ -227,8 +227,9 @@ type TimedStates<R> = Vec<(R, Mat3<R>)>;
 
 /// One field period of the orbit reached from Q(0) = q0 after the transient
 /// to `t_tr` ([`PERIOD_SAMPLES`]-style: Q at t₀ + k·(2π/a)/n, k < n), and a
-/// note saying how: integrated directly, or (`multiscale`, the claims' choice
-/// from [`MULTISCALE_A_MIN`] on) by stroboscopic
+/// note saying how: integrated directly, or (`multiscale` = what the
+/// measurement reads of the orbit, the claims' choice from
+/// [`MULTISCALE_A_MIN`] on) by stroboscopic
 /// averaging and Newton's method on the orbit at the working precision
 /// ([`crate::multiscale::orbit_multiscale`]), at a cost independent of a
 /// (the averaging ends at the last multiple of the field period before
@@ -240,17 +241,17 @@ fn orbit_field_period<R: SimReal>(
     t_tr: f64,
     n: usize,
     claim: &str,
-    multiscale: bool,
+    multiscale: Option<crate::multiscale::OrbitReading>,
 ) -> Result<(TimedStates<R>, String), ClaimError> {
-    if !multiscale {
+    let Some(reading) = multiscale else {
         return Ok((one_field_period(sim, model, q0, &sim.num(0.0), &sim.num(t_tr), n)?, format!("after t = {t_tr:.1}")));
-    }
+    };
     // the averaging ends at the last multiple t₀ of the field period at or
     // before t_tr, so that the samples fall at the same times as the direct
     // ones: the largest angle over the samples depends on where on the orbit
     // they fall (at a = 160, by 1.8·10⁻⁴ of itself between two phases)
     let field_period = TAU / model.params.a.to_f64();
-    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, claim)?;
+    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, reading, claim)?;
     let samples = one_field_period(sim, model, &q, &t0, &sim.num(t_tr).max_of(t0.clone()), n)?;
     let note = format!(
         "transient to t = {:.1} by {}, then the orbit by Newton's method",
