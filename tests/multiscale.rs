@@ -366,3 +366,41 @@ fn the_averaged_start_is_as_fine_as_its_reading_needs() {
         assert!(rel < 1e-25, "{rel:.1e}");
     }
 }
+
+/// The small-ψ orbits are shared by the claims through a cache; an orbit a
+/// ladder takes from it still starts the next rung's Newton method
+/// (`record_found`), and the parallel blocks of one measurement share their
+/// point's ladder (`in_ladder`). On the triaxial ellipsoid at a = 100,
+/// ε = 10⁻²: the 192-bit orbit computed after the 128-bit one was taken
+/// from the cache equals, to the last bit, the one computed right after
+/// the 128-bit one itself, on another thread too; the orbit computed cold
+/// differs from both (by ~10⁻⁵⁵, below the 192-bit rung's integration error).
+#[test]
+fn a_cached_small_psi_orbit_still_starts_the_next_rung() {
+    use magswim::measure::drift::{current_ladder, in_ladder, on_one_ladder};
+    use magswim::measure::small_psi_orbit::{cached_orbit, orbit};
+    use magswim::real::{Mpfr, Real};
+    let sw = magswim::swimmer::file::shipped("triaxial-ellipsoid").unwrap();
+    let (a, psi, n) = (100.0, 1e-2f64.asin(), 8);
+    let s128 = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
+    let s192 = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 192 }).unwrap();
+    // computed: the 128-bit orbit, then the 192-bit one, in one ladder
+    let fresh = on_one_ladder(|| {
+        cached_orbit(&s128, a, psi, n).unwrap();
+        orbit(&s192, a, psi, n).unwrap()
+    });
+    // the 128-bit orbit from the cache, the 192-bit one on another thread
+    let cached = on_one_ladder(|| {
+        cached_orbit(&s128, a, psi, n).unwrap();
+        let ladder = current_ladder();
+        std::thread::scope(|s| s.spawn(|| in_ladder(ladder, || orbit(&s192, a, psi, n).unwrap())).join().unwrap())
+    });
+    let cold = orbit(&s192, a, psi, n).unwrap();
+    let diff = |x: &magswim::measure::small_psi_orbit::Orbit<Mpfr>, y: &magswim::measure::small_psi_orbit::Orbit<Mpfr>| {
+        x.q.iter().zip(&y.q).map(|(p, q)| p.sub(q).max_abs().to_f64()).fold(0.0, f64::max)
+    };
+    println!("cached vs fresh {:.1e}, cold vs fresh {:.1e}", diff(&cached, &fresh), diff(&cold, &fresh));
+    assert_eq!(diff(&cached, &fresh).to_bits(), 0f64.to_bits());
+    let d = diff(&cold, &fresh);
+    assert!(d > 0.0 && d < 1e-45, "{d:.1e}");
+}

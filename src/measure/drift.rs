@@ -230,29 +230,71 @@ pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampli
     })
 }
 
-/// The orbits found by [`orbit_point`] during the accuracy ladder of the
-/// point being measured on this thread ([`on_one_ladder`]): the f64 bits of
-/// the model and of the start Q* (the same at every rung: the start comes
-/// from an f64 run), the precision and the chart coordinates v of the orbit
-/// as double-doubles (hi + lo, 10⁻⁴³ of a v of 10⁻¹¹). `None` outside a
-/// ladder.
-type LadderOrbits = Option<Vec<([u64; 20], u32, [[f64; 2]; 2])>>;
+/// An orbit found by [`orbit_point`]: the f64 bits of the model and of the
+/// start Q* (the same at every rung: the start comes from an f64 run), the
+/// precision, and the chart coordinates v of the orbit as double-doubles
+/// (hi + lo, 10⁻⁴³ of a v of 10⁻¹¹).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FoundOrbit {
+    key: [u64; 20],
+    prec: u32,
+    v: [[f64; 2]; 2],
+}
+
+/// The orbits found during the accuracy ladder of one point
+/// ([`on_one_ladder`]), shared by the threads that measure it.
+#[derive(Clone, Debug, Default)]
+pub struct Ladder(std::sync::Arc<std::sync::Mutex<Vec<FoundOrbit>>>);
+
+impl Ladder {
+    fn below(&self, key: &[u64; 20], prec: u32) -> Option<[[f64; 2]; 2]> {
+        let l = self.0.lock().ok()?;
+        l.iter().rev().find(|f| f.key == *key && f.prec < prec).map(|f| f.v)
+    }
+    fn push(&self, f: FoundOrbit) {
+        if let Ok(mut l) = self.0.lock() {
+            l.push(f);
+        }
+    }
+}
 
 thread_local! {
-    static LADDER_ORBITS: std::cell::RefCell<LadderOrbits> = const { std::cell::RefCell::new(None) };
+    static LADDER: std::cell::RefCell<Option<Ladder>> = const { std::cell::RefCell::new(None) };
 }
 
 /// Runs `f`, the rungs of one point's accuracy ladder, so that Newton's
 /// method in [`orbit_point`] at a rung starts from the orbit found at the
 /// rung below (its error ~10⁻³⁶ at 128 bits: one Newton step at 192 bits
-/// instead of three from the averaged start). What a rung measures depends
-/// only on that point's rungs below it, never on other points or on what
-/// the process did before: outside `f` Newton starts from Q* as before.
+/// instead of two or three from Q*). What a rung measures depends only on
+/// that point's rungs below it, never on other points or on what the
+/// process did before: outside `f` Newton starts from Q*. Work that `f`
+/// hands to other threads carries the ladder with [`current_ladder`] and
+/// [`in_ladder`]; an orbit taken from a cache instead of computed is
+/// recorded with [`record_found`].
 pub fn on_one_ladder<T>(f: impl FnOnce() -> T) -> T {
-    let outer = LADDER_ORBITS.with(|c| c.replace(Some(Vec::new())));
+    in_ladder(Some(Ladder::default()), f)
+}
+
+/// The ladder of the point being measured on this thread, if any.
+pub fn current_ladder() -> Option<Ladder> {
+    LADDER.with(|c| c.borrow().clone())
+}
+
+/// Runs `f` in `ladder` (from [`current_ladder`] on the thread that
+/// handed the work over).
+pub fn in_ladder<T>(ladder: Option<Ladder>, f: impl FnOnce() -> T) -> T {
+    let outer = LADDER.with(|c| c.replace(ladder));
     let out = f();
-    LADDER_ORBITS.with(|c| *c.borrow_mut() = outer);
+    LADDER.with(|c| *c.borrow_mut() = outer);
     out
+}
+
+/// Records an orbit found earlier (by another point's ladder, kept in a
+/// cache) in the current ladder, as if found in it.
+pub fn record_found(f: &FoundOrbit) {
+    if let Some(l) = current_ladder() {
+        l.push(*f);
+    }
 }
 
 fn ladder_key<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> [u64; 20] {
@@ -334,7 +376,8 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         Ok([u[0].clone() - &v[0], u[1].clone() - &v[1]])
     };
     let key = ladder_key(model, q_star);
-    let below = LADDER_ORBITS.with(|c| c.borrow().as_ref().and_then(|l| l.iter().rev().find(|(k, p, _)| *k == key && *p < prec).map(|e| e.2)));
+    let ladder = current_ladder();
+    let below = ladder.as_ref().and_then(|l| l.below(&key, prec));
     let mut v = match below {
         // the orbit of the rung below, at that rung's accuracy
         Some(w) => [R::from_f64(w[0][0], prec) + &R::from_f64(w[0][1], prec), R::from_f64(w[1][0], prec) + &R::from_f64(w[1][1], prec)],
@@ -377,13 +420,11 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         let hi = x.to_f64();
         [hi, (x.clone() - &R::from_f64(hi, prec)).to_f64()]
     };
-    let found = [dd(&v[0]), dd(&v[1])];
-    LADDER_ORBITS.with(|c| {
-        if let Some(l) = c.borrow_mut().as_mut() {
-            l.push((key, prec, found));
-        }
-    });
-    Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end })
+    let found = FoundOrbit { key, prec, v: [dd(&v[0]), dd(&v[1])] };
+    if let Some(l) = &ladder {
+        l.push(found);
+    }
+    Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end, found })
 }
 
 /// A point of a periodic orbit, found by [`orbit_point`].
@@ -395,6 +436,8 @@ pub struct OrbitPoint<R> {
     pub iterations: usize,
     /// Final residual of the return map.
     pub residual: f64,
+    /// The orbit as the next rung's Newton start ([`on_one_ladder`]).
+    pub found: FoundOrbit,
 }
 
 /// The section ⟨Q − Q*, Q̇(Q*)⟩_F = 0 through `q_star`.

@@ -30,7 +30,7 @@ use crate::linalg::{Mat3, Vec3};
 use crate::dynamics::Params;
 use crate::paper::small_psi::{FirstOrder, V2, tau_tilde};
 use crate::real::Real;
-use crate::measure::drift::{orbit_point, orthonormalised};
+use crate::measure::drift::{FoundOrbit, orbit_point, orthonormalised, record_found};
 use crate::sim::{Rung, Sim, SimReal};
 use crate::swimmer::Derived;
 
@@ -53,6 +53,11 @@ pub struct Orbit<R> {
     pub tau0: Vec<R>,
     /// Fitted drift dτ⁽⁰⁾/dt.
     pub drift: f64,
+    /// At an MPFR precision, the orbit Newton's method found at the end of
+    /// the transient: recorded in the ladder of every point that takes this
+    /// orbit from the cache ([`cached_orbit`]), so that its next rung starts
+    /// from it whether it computed the orbit or not.
+    pub found: Option<FoundOrbit>,
 }
 
 impl<R: Real> Orbit<R> {
@@ -113,7 +118,7 @@ pub fn sample_exact<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q0: &Mat3<R>, t0
 /// error; Newton removes both from the transverse directions, and the phase
 /// along the orbit, which the f64 error also shifts, is the neutral
 /// direction the samples are locked to (module docs).
-fn orbit_start<R: SimReal>(sim: &Sim<R>, model: &Model<R>, a: f64, psi: f64, t_tr: &R) -> Result<Mat3<R>, ClaimError> {
+fn orbit_start<R: SimReal>(sim: &Sim<R>, model: &Model<R>, a: f64, psi: f64, t_tr: &R) -> Result<(Mat3<R>, FoundOrbit), ClaimError> {
     let s64 = Sim { d: sim.d64.clone(), d64: sim.d64.clone(), acc: Rung::TaylorF64.accuracy(), limits: sim.limits.clone() };
     let m64: Model<f64> = s64.model(a, psi)?;
     let p64 = &m64.params;
@@ -124,7 +129,8 @@ fn orbit_start<R: SimReal>(sim: &Sim<R>, model: &Model<R>, a: f64, psi: f64, t_t
     let q0 = first_order_start(&s64.d, &fo, &p64.sin_psi);
     let q64 = s64.run(&m64, &q0, &0.0, &t_tr.to_f64(), |_, _| {})?;
     let q_star = orthonormalised(&Mat3::from_f64(q64.0, sim.prec()));
-    Ok(orbit_point(sim, model, &q_star, "small-psi")?.q)
+    let o = orbit_point(sim, model, &q_star, "small-psi")?;
+    Ok((o.q, o.found))
 }
 
 /// Integrates and samples the orbit at (a, ψ) (module docs).
@@ -138,10 +144,11 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
         reason: "a²I + A² is singular".into(),
     })?;
     let t_tr = sim.num(transient::small_psi(d, eps.to_f64()));
-    let q_tr = if sim.prec() > 53 {
-        orbit_start(sim, &model, a, psi, &t_tr)?
+    let (q_tr, found) = if sim.prec() > 53 {
+        let (q, f) = orbit_start(sim, &model, a, psi, &t_tr)?;
+        (q, Some(f))
     } else {
-        sim.run(&model, &first_order_start(d, &fo, &eps), &sim.num(0.0), &t_tr, |_, _| {})?
+        (sim.run(&model, &first_order_start(d, &fo, &eps), &sim.num(0.0), &t_tr, |_, _| {})?, None)
     };
     let phase = |qk: &Mat3<R>, t: &R| {
         let e1 = lab_frame(qk, &av, t).col(0);
@@ -187,7 +194,7 @@ pub fn orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Result<Orb
         reason: format!("the fit of τ failed: {e}"),
     })?;
     let tau0: Vec<R> = (0..n).map(|i| tau[0].clone() + &sim.num(c[0] + c[1] * s[i])).collect();
-    Ok(Orbit { a: av, eps, varsigma, times, q, tau, tau0, drift: c[1] })
+    Ok(Orbit { a: av, eps, varsigma, times, q, tau, tau0, drift: c[1], found })
 }
 
 /// One memoised orbit: computed once; `None` when its computation failed
@@ -212,7 +219,12 @@ pub fn cached_orbit<R: SimReal>(sim: &Sim<R>, a: f64, psi: f64, n: usize) -> Res
     };
     let v = cell.get_or_init(|| orbit(sim, a, psi, n).ok().map(|o| Arc::new(o) as Arc<dyn Any + Send + Sync>));
     match v.clone().map(|v| v.downcast::<Orbit<R>>()) {
-        Some(Ok(o)) => Ok(o),
+        Some(Ok(o)) => {
+            if let Some(f) = &o.found {
+                record_found(f);
+            }
+            Ok(o)
+        }
         _ => Ok(Arc::new(orbit(sim, a, psi, n)?)),
     }
 }

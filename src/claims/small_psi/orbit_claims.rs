@@ -338,8 +338,11 @@ impl Measure for OrbitClaim {
     }
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let bl = blocks(pt, self.sweep());
-        let orbits: Vec<Arc<Orbit<R>>> =
-            bl.par_iter().map(|&(a, psi)| cached_orbit(sim, a, psi, SAMPLES)).collect::<Result<_, _>>()?;
+        let ladder = crate::measure::drift::current_ladder();
+        let orbits: Vec<Arc<Orbit<R>>> = bl
+            .par_iter()
+            .map(|&(a, psi)| crate::measure::drift::in_ladder(ladder.clone(), || cached_orbit(sim, a, psi, SAMPLES)))
+            .collect::<Result<_, _>>()?;
         let mut pred = Vec::new();
         let mut meas = Vec::new();
         let mut notes = Vec::new();
