@@ -70,6 +70,22 @@ impl Measure for RegimeBoundary {
         let pred = self.predicted(iota, pt.psi);
         let zero = sim.num(0.0);
         let mut raw = Comparison::scalar(zero.clone(), zero);
+        // both classifications of section 3 (this claim's two statements)
+        // classify the same points the same way: once per process
+        let key = ClassKey::new(&sim.d64.p, sim.acc, sim.limits.max_steps, pt);
+        if let Some((label, note)) = CLASSIFIED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, v)| v.clone())) {
+            raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
+            raw.note = Some(note);
+            return Ok(raw);
+        }
+        let remember = |label: &'static str, note: &str| {
+            if let Ok(mut c) = CLASSIFIED.lock() {
+                if c.len() == CLASSIFIED_KEPT {
+                    c.remove(0);
+                }
+                c.push((key.clone(), (label, note.to_string())));
+            }
+        };
         if relax > EQUILIBRIUM_SET_T_SETTLE || pt.a <= FOLD_A_PER_SIGMA * sim.d64.sigma2 * (1.0 + 1e-12) {
             // beyond any integration: the class of the equilibrium set, and
             // where that class changes nearest to ψ (bisected)
@@ -78,22 +94,53 @@ impl Measure for RegimeBoundary {
                 Some(x) => format!("; the class changes at ψ = {x:.12} (bisected), {:+.3e} from this point", x - pt.psi),
                 None => format!("; no change of class within {FOLD_SEARCH_SPAN} of this point"),
             };
+            let note = format!("relaxation time {relax:.1e}: classified by the equilibrium set, {what}{change}");
+            remember(label, &note);
             raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
-            raw.note = Some(format!("relaxation time {relax:.1e}: classified by the equilibrium set, {what}{change}"));
+            raw.note = Some(note);
             return Ok(raw);
         }
         let t_settle = transient::inner_layer(d, 53) + 40.0 / slow;
         let t_search = 3.0 * 2.0 * PI / (pt.a * (c * c - k * k).abs().sqrt().max(1e-3));
         let b = classify(sim, &model, &Mat3::identity(sim.prec()), t_settle, t_search)?;
-        raw.labels = Some(Labels::new(pred, Observed::from_label(b.label())));
-        raw.note = Some(match &b {
+        let note = match &b {
             crate::classify::Behaviour::Periodic { period, .. } => format!("period {period:.6e}"),
             crate::classify::Behaviour::Equilibrium { speed, .. } => format!("|dQ/dt| = {speed:.1e}"),
             crate::classify::Behaviour::Unresolved { reason } => reason.clone(),
-        });
+        };
+        remember(b.label(), &note);
+        raw.labels = Some(Labels::new(pred, Observed::from_label(b.label())));
+        raw.note = Some(note);
         Ok(raw)
     }
 }
+
+/// The inputs of one classification of [`RegimeBoundary`], bit for bit:
+/// P (f64), the rung, the step limit, a and ψ.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct ClassKey([u64; 12], String);
+
+impl ClassKey {
+    fn new(p: &Mat3<f64>, acc: crate::sim::Accuracy, max_steps: usize, pt: &Point) -> Self {
+        let mut k = [0u64; 12];
+        for (i, x) in p.0.iter().flatten().enumerate() {
+            k[i] = x.to_bits();
+        }
+        k[9] = pt.a.to_bits();
+        k[10] = pt.psi.to_bits();
+        k[11] = max_steps as u64;
+        ClassKey(k, acc.label())
+    }
+}
+
+/// How many classifications [`CLASSIFIED`] keeps (the newest).
+const CLASSIFIED_KEPT: usize = 256;
+
+/// The classifications of [`RegimeBoundary`] made in this process, with
+/// their notes. A classification depends only on [`ClassKey`]: the two
+/// claims (`low-a/regime-boundary` and `low-a/equilibrium-interval-iota`),
+/// whose studies share their points, classify each point once.
+static CLASSIFIED: std::sync::Mutex<Vec<(ClassKey, (&'static str, String))>> = std::sync::Mutex::new(Vec::new());
 
 /// How far from ψ [`nearest_class_change`] looks for a change of class.
 const FOLD_SEARCH_SPAN: f64 = 0.3;
