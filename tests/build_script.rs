@@ -49,7 +49,7 @@ fn a_missing_or_empty_folder_is_an_error() {
 /// The real crate, copied elsewhere with a swimmer of its own and built
 /// into this build's target folder: its binary lists that swimmer. A full
 /// build of the crate (minutes): run it with
-/// `cargo test --test build_script -- --ignored`.
+/// `cargo test --test suite build_script:: -- --ignored`.
 #[test]
 #[ignore = "builds the crate again from a copy (minutes)"]
 fn a_moved_copy_sharing_the_target_folder_sees_its_own_swimmers() {

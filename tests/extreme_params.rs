@@ -4,7 +4,7 @@
 //! says how it knows the answer is right, or ends with a clear one-line
 //! error, within a bounded time.
 //!
-//! `cargo test --release --test extreme_params -- --nocapture` prints the
+//! `cargo test --release --test suite extreme_params:: -- --nocapture` prints the
 //! table (input, outcome, time).
 
 use std::process::Command;
@@ -285,7 +285,7 @@ fn agreeing_digits(a: &[String], b: &[String]) -> usize {
 
 /// 4096 bits over one time unit (two Taylor steps of order ~1420, ~75 s):
 /// agrees with 1024 bits to the 1024-bit digits.
-/// `cargo test --release --test extreme_params -- --ignored`
+/// `cargo test --release --test suite extreme_params:: -- --ignored`
 #[test]
 #[ignore = "75 s: the 4096-bit Taylor run"]
 fn precision_4096_bits() {

@@ -4,7 +4,7 @@
 //! system without g⁽²⁾, stroboscopic sampling), and every `high-a/*` claim as
 //! a proof check of the engine on the paper's swimmer.
 
-mod common;
+use crate::common;
 
 use magswim::claims::engine::{Verdict, check, study};
 use magswim::claims::high_a::{self, u1_residuals};
@@ -173,7 +173,7 @@ fn a_guiding_system_without_g2_leaves_the_full_system() {
 /// study extends to a = 160 and 320, where Taylor in f64 resolves the
 /// distance); the printed g⁽²⁾ is confirmed.
 #[test]
-#[ignore = "re-runs the guiding-system study three times, extending to a = 320 (~7 min on 2 cores): cargo test --test high_a -- --ignored a_one_percent"]
+#[ignore = "re-runs the guiding-system study three times, extending to a = 320 (~7 min on 2 cores): cargo test --test suite -- --ignored high_a::a_one_percent"]
 fn a_one_percent_error_in_g2_is_refuted_by_the_quick_study() {
     let sw = Swimmer::paper_helix();
     for factor in [1.0, 1.01, 0.99] {

@@ -165,7 +165,7 @@ fn stability_exchange_at_psi_half_pi() {
 }
 
 /// Every branch check on the paper's helix, with its numbers (about two
-/// minutes): `cargo test --release --test orbits -- --ignored --nocapture`.
+/// minutes): `cargo test --release --test suite orbits:: -- --ignored --nocapture`.
 #[test]
 #[ignore = "about two minutes: the branch checks in full"]
 fn branch_checks_on_the_paper_helix() {

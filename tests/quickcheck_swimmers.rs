@@ -3,7 +3,7 @@
 //! a `RandomSwimmer`, or of a (swimmer, a, ψ) case in a regime (`LowA`,
 //! `HighA`, `SmallPsi`), and quickcheck draws, checks and shrinks.
 
-mod common;
+use crate::common;
 
 use magswim::claims::low_a::period_integral;
 use magswim::paper::low_a::{equilibrium_lambdas, period_formula};

@@ -7,7 +7,7 @@
 //! `tests/random_swimmers.rs`. A failing case is a finding: proptest shrinks
 //! it and writes it to `tests/random_dynamics.proptest-regressions`.
 
-mod common;
+use crate::common;
 
 use magswim::claims::engine::{Verdict, run_points};
 use magswim::claims::registry;
@@ -122,7 +122,7 @@ proptest! {
 /// population check of `docs/population.md`: no claim outside the printed
 /// misprints refuted on any swimmer, and at most 5 % of the swimmers
 /// inconclusive per claim. About 15 minutes on 2 cores:
-/// `cargo test --release --test random_dynamics -- --ignored --nocapture deep_run`.
+/// `cargo test --release --test suite -- --ignored --nocapture random_dynamics::deep_run`.
 #[test]
 #[ignore = "200 swimmers, every claim's quick study: about 15 minutes on 2 cores"]
 fn deep_run_every_claim_on_200_survey_swimmers() {

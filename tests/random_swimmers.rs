@@ -8,7 +8,7 @@
 //! few seconds of `cargo test --release`; the dynamic property is the
 //! expensive one (8 cases).
 
-mod common;
+use crate::common;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

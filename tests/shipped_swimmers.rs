@@ -15,10 +15,12 @@
 //! verdict by verdict), and no quick study may confirm what the full study
 //! of the same swimmer refutes.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
+
+use rayon::prelude::*;
 
 use magswim::claims::ClaimKind;
 use magswim::claims::engine::Verdict;
@@ -27,27 +29,27 @@ use magswim::swimmer::file;
 
 /// The quick report of every shipped swimmer, computed once for all the
 /// tests of this file (the snapshot test needs these alone, so that
-/// `cargo test --test shipped_swimmers every_shipped_swimmer_has_its_verification_snapshot`
-/// runs the quick studies only).
+/// `cargo test --test suite shipped_swimmers::every_shipped_swimmer_has_its_verification_snapshot`
+/// runs the quick studies only). The swimmers are studied side by side, as
+/// `verify` studies the claims of one (a report does not depend on the
+/// number of threads), so that no core waits for one swimmer's longest study.
 fn quick_reports() -> &'static BTreeMap<String, VerifyReport> {
     static R: OnceLock<BTreeMap<String, VerifyReport>> = OnceLock::new();
     R.get_or_init(|| {
-        file::shipped_names().into_iter().map(|name| (name.to_string(), report::verify(&file::shipped(name).unwrap(), true, &|_| {}).unwrap())).collect()
+        file::shipped_names().into_par_iter().map(|name| (name.to_string(), report::verify(&file::shipped(name).unwrap(), true, &|_| {}).unwrap())).collect()
     })
 }
 
 /// The quick and the full report of every shipped swimmer, computed once
-/// for all the tests of this file.
+/// for all the tests of this file; the full studies side by side too, while
+/// the snapshot test computes the quick ones.
 fn reports() -> &'static BTreeMap<String, (VerifyReport, VerifyReport)> {
     static R: OnceLock<BTreeMap<String, (VerifyReport, VerifyReport)>> = OnceLock::new();
     R.get_or_init(|| {
-        quick_reports()
-            .iter()
-            .map(|(name, quick)| {
-                let full = report::verify(&file::shipped(name).unwrap(), false, &|_| {}).unwrap();
-                (name.clone(), (quick.clone(), full))
-            })
-            .collect()
+        let full: BTreeMap<String, VerifyReport> =
+            file::shipped_names().into_par_iter().map(|name| (name.to_string(), report::verify(&file::shipped(name).unwrap(), false, &|_| {}).unwrap())).collect();
+        let quick = quick_reports();
+        full.into_iter().map(|(name, full)| (name.clone(), (quick[&name].clone(), full))).collect()
     })
 }
 

@@ -4,7 +4,7 @@
 //! β₀·Pβ₂ = 0 by its mirror symmetry, which hides errors in the terms
 //! those kill).
 
-mod common;
+use crate::common;
 
 use std::f64::consts::PI;
 

@@ -6,7 +6,7 @@
 //! printed matrix form (which drops ½\[u⁽¹⁾×\]²R⁽⁰⁾) has order 2 whenever
 //! u⁽¹⁾ ≠ 0, so the check can fail; restoring the term gives order 3.
 
-mod common;
+use crate::common;
 
 use magswim::claims::engine::{ExternalMeasurement, Verdict, judge_measurements};
 use magswim::claims::so3::{Variant, study_eps};

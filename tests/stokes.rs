@@ -3,7 +3,7 @@
 //!
 //! Resolutions here keep the file inside its budget (about 15 s of CPU in
 //! release); the full-resolution helix study is behind `#[ignore]`:
-//! `cargo test --release --test stokes -- --ignored --nocapture`.
+//! `cargo test --release --test suite stokes:: -- --ignored --nocapture`.
 
 use magswim::stokes::speed::{self, field_frame_velocity};
 use magswim::stokes::{self, Ellipsoid, Helix, Shape, reference};
@@ -223,7 +223,7 @@ fn speed_needs_the_full_mobility() {
 }
 
 #[test]
-#[ignore = "full-resolution helix study, a few minutes on 2 cores: cargo test --release --test stokes -- --ignored --nocapture"]
+#[ignore = "full-resolution helix study, a few minutes on 2 cores: cargo test --release --test suite stokes:: -- --ignored --nocapture"]
 fn paper_helix_full_resolution_study() {
     let shape = paper_helix_shape();
     println!("Stokeslets  collocation  seconds  max rel. error (|D|>0.1)  max |Dij-Dji|");
