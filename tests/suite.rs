@@ -39,3 +39,27 @@ mod stokes;
 mod survey;
 mod swimmer_new_cli;
 mod validated;
+
+/// Every file of `tests/` runs: each is a module of this binary or a test
+/// target of its own in `Cargo.toml` (with `autotests = false` a file
+/// listed in neither would never be built, and its tests would pass
+/// unseen).
+#[test]
+fn every_file_of_tests_is_a_module_of_the_suite() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests");
+    let suite = include_str!("suite.rs");
+    let manifest = include_str!("../Cargo.toml");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).expect("tests/ is readable") {
+        let name = entry.expect("a directory entry").file_name().into_string().expect("a UTF-8 file name");
+        let Some(stem) = name.strip_suffix(".rs") else { continue };
+        if stem == "suite" {
+            continue;
+        }
+        seen += 1;
+        let module = suite.lines().any(|l| l.trim() == format!("mod {stem};"));
+        let target = manifest.contains(&format!("path = \"tests/{name}\""));
+        assert!(module || target, "tests/{name} is neither a module of tests/suite.rs nor a [[test]] target: add `mod {stem};` to tests/suite.rs");
+    }
+    assert!(seen > 20, "{seen} files");
+}
