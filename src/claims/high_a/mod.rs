@@ -388,14 +388,15 @@ mod tests {
         let sim = Sim::<f64>::new(&sw, crate::sim::Accuracy::Dop853 { tol: 1e-12 }).unwrap();
         let s128 = Sim::<Mpfr>::new(&sw, crate::sim::Accuracy::Mpfr { bits: 128 }).unwrap();
         let a = 160.0;
-        for (psi, family) in [(ALIGN_PSI, false), (MISMATCH_PSI, true)] {
+        use crate::multiscale::OrbitReading;
+        for (psi, family, reading) in [(ALIGN_PSI, false, OrbitReading::Phase), (MISMATCH_PSI, true, OrbitReading::Orbit)] {
             let model = sim.model(a, psi).unwrap();
             let m128 = s128.model(a, psi).unwrap();
             let q0 = if family { q_on_family(&sim.d, &model.params) } else { Mat3::identity(53) };
             let t_tr = transient::high_a(&sim.d, psi, &Vec3(q0.col(2).0));
-            let (direct, _) = orbit_field_period(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", false).unwrap();
+            let (direct, _) = orbit_field_period(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", None).unwrap();
             let q128 = Mat3::from_f64(q0.0, 128);
-            let (multi, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", true).unwrap();
+            let (multi, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", Some(reading)).unwrap();
             let multi: Vec<(f64, Mat3<f64>)> = multi.iter().map(|(t, q)| (t.to_f64(), Mat3(q.to_f64()))).collect();
             let target = sim.d.beta[0].scale(&model.params.varsigma());
             let worst = |s: &[(f64, Mat3<f64>)]| s.iter().map(|(_, q)| angle(&q.col(2), &target)).fold(0.0, f64::max);
