@@ -8,7 +8,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use magswim::dynamics::taylor_q::QColumnsTaylor;
+use magswim::dynamics::taylor_q::{QColumnsTaylor, QKernel};
 use magswim::dynamics::{Form, Model, Params, QColumns, QuatForm};
 use magswim::integrate::dop853::{Dop853, Dop853Options};
 use magswim::integrate::taylor::{Taylor, TaylorOptions, TaylorSystem};
@@ -31,7 +31,7 @@ fn q0<R: Real>(bits: u32) -> Mat3<R> {
     Mat3::exp_so3(&Vec3::from_f64([0.3, -1.1, 0.6], bits))
 }
 
-fn bench_coefficients<R: Real>(c: &mut Criterion, label: &str, bits: u32, opts: TaylorOptions) {
+fn bench_coefficients<R: QKernel>(c: &mut Criterion, label: &str, bits: u32, opts: TaylorOptions) {
     let m = model::<R>(bits);
     let sys = QColumnsTaylor::new(&m);
     let form = QColumns(m);
@@ -50,7 +50,7 @@ fn bench_coefficients<R: Real>(c: &mut Criterion, label: &str, bits: u32, opts: 
     });
 }
 
-fn bench_taylor_step<R: Real>(c: &mut Criterion, label: &str, bits: u32, opts: TaylorOptions) {
+fn bench_taylor_step<R: QKernel>(c: &mut Criterion, label: &str, bits: u32, opts: TaylorOptions) {
     let m = model::<R>(bits);
     let form = QColumns(m.clone());
     let zero = R::from_f64(0.0, bits);
