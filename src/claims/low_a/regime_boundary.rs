@@ -79,6 +79,8 @@ impl Measure for RegimeBoundary {
             return Ok(raw);
         }
         let remember = |label: &'static str, note: &str| {
+            #[cfg(test)]
+            tests::FRESH.with(|n| n.set(n.get() + 1));
             if let Ok(mut c) = CLASSIFIED.lock() {
                 if c.len() == CLASSIFIED_KEPT {
                     c.remove(0);
@@ -345,5 +347,54 @@ impl Equilibrium {
         });
         // Newton's method starts from the predicted equilibrium
         Row::new(&EQ_INFO, Regime::SmallA(Side::Equilibrium), Param::A, design, Rungs::ALL, self).formula_dependent().boxed()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    thread_local! {
+        /// Classifications made afresh (not taken from [`CLASSIFIED`]) on this thread.
+        pub(super) static FRESH: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    }
+
+    fn classified<R: SimReal>(rb: &RegimeBoundary, sim: &Sim<R>, pt: &Point) -> (String, Observed, Option<String>) {
+        let raw = rb.measure(sim, pt).unwrap();
+        let l = raw.labels.unwrap();
+        (l.predicted, l.observed, raw.note)
+    }
+
+    /// The two statements of section 3 classify a point once: the second
+    /// takes the first's class and note and predicts by its own interval;
+    /// another swimmer at the same (a, ψ), or another rung, is classified
+    /// afresh (a key without P, or without the rung, would hand it the
+    /// first swimmer's class: this test fails on such a key).
+    #[test]
+    fn the_two_statements_classify_a_point_once_and_other_inputs_afresh() {
+        let helix = Swimmer::paper_helix();
+        let other = crate::swimmer::file::shipped("slender-spheroid-tilted-moment").unwrap();
+        let acc = Rung::Dop853Coarse.accuracy();
+        // an (a, ψ) of no study, classified by its equilibrium set
+        let psi = FRAC_PI_2 - 0.9 * helix.d.iota.min(FRAC_PI_2 - helix.d.iota);
+        let pt = Point::new(0.37 * FOLD_A_PER_SIGMA * helix.d.sigma2, psi);
+        let printed = RegimeBoundary { closing_sentence: false, iota_shift: 0.0 };
+        let closing = RegimeBoundary { closing_sentence: true, iota_shift: 0.0 };
+        let sim = Sim::f64(&helix, acc);
+        FRESH.with(|n| n.set(0));
+        let first = classified(&printed, &sim, &pt);
+        assert_eq!(FRESH.with(|n| n.get()), 1);
+        let second = classified(&closing, &sim, &pt);
+        assert_eq!(FRESH.with(|n| n.get()), 1, "the closing sentence classified the point again");
+        assert_eq!((&first.1, &first.2), (&second.1, &second.2));
+        assert_eq!(first.0, printed.predicted(helix.d.iota, psi));
+        assert_eq!(second.0, closing.predicted(helix.d.iota, psi));
+        let fresh = equilibrium_set_class(&helix.d, pt.a, pt.psi).unwrap().0;
+        assert_eq!(first.1, Observed::from_label(fresh));
+        // another swimmer, another rung: afresh
+        classified(&printed, &Sim::f64(&other, acc), &pt);
+        assert_eq!(FRESH.with(|n| n.get()), 2, "another swimmer's P took the helix's class");
+        classified(&printed, &Sim::f64(&helix, Rung::Dop853Fine.accuracy()), &pt);
+        assert_eq!(FRESH.with(|n| n.get()), 3, "another rung took the first rung's class");
     }
 }
