@@ -35,9 +35,7 @@ use magswim::swimmer::file;
 /// number of threads), so that no core waits for one swimmer's longest study.
 fn quick_reports() -> &'static BTreeMap<String, VerifyReport> {
     static R: OnceLock<BTreeMap<String, VerifyReport>> = OnceLock::new();
-    R.get_or_init(|| {
-        file::shipped_names().into_par_iter().map(|name| (name.to_string(), report::verify(&file::shipped(name).unwrap(), true, &|_| {}).unwrap())).collect()
-    })
+    R.get_or_init(|| file::shipped_names().into_par_iter().map(|name| (name.to_string(), common::shipped_report(name, true).clone())).collect())
 }
 
 /// The quick and the full report of every shipped swimmer, computed once
@@ -47,7 +45,7 @@ fn reports() -> &'static BTreeMap<String, (VerifyReport, VerifyReport)> {
     static R: OnceLock<BTreeMap<String, (VerifyReport, VerifyReport)>> = OnceLock::new();
     R.get_or_init(|| {
         let full: BTreeMap<String, VerifyReport> =
-            file::shipped_names().into_par_iter().map(|name| (name.to_string(), report::verify(&file::shipped(name).unwrap(), false, &|_| {}).unwrap())).collect();
+            file::shipped_names().into_par_iter().map(|name| (name.to_string(), common::shipped_report(name, false).clone())).collect();
         let quick = quick_reports();
         full.into_iter().map(|(name, full)| (name.clone(), (quick[&name].clone(), full))).collect()
     })

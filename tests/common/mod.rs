@@ -230,3 +230,17 @@ pub const PRINTED_MISPRINTS: [&str; 13] = [
     "small-psi/field-magnetic-frame",
     "so3/expansion-matrix-form",
 ];
+
+/// The verification report of the shipped swimmer `name` (quick or full),
+/// computed once per test process for every test that asks for it: the
+/// snapshot and pinning tests of `shipped_swimmers` and the errata test read
+/// the same full report of the paper's helix. A report does not depend on
+/// who asks first or on the number of threads.
+pub fn shipped_report(name: &str, quick: bool) -> &'static magswim::report::VerifyReport {
+    use std::collections::BTreeMap;
+    use std::sync::{Mutex, OnceLock};
+    type Cell = &'static OnceLock<magswim::report::VerifyReport>;
+    static CELLS: Mutex<BTreeMap<(String, bool), Cell>> = Mutex::new(BTreeMap::new());
+    let cell: Cell = *CELLS.lock().unwrap().entry((name.to_string(), quick)).or_insert_with(|| Box::leak(Box::new(OnceLock::new())));
+    cell.get_or_init(|| magswim::report::verify(&magswim::swimmer::file::shipped(name).unwrap(), quick, &|_| {}).unwrap())
+}
