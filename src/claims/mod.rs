@@ -204,6 +204,11 @@ pub struct Comparison<R> {
     /// The prediction's terms (and the factors a misprint would touch), for
     /// the power of a study ([`Term`]); empty: the prediction is one term.
     pub terms: Vec<Term<R>>,
+    /// What measured the point when it is not the rung's integrator (a
+    /// classification read from the set of relative equilibria, where no
+    /// integration runs); `None`: the rung's integrator, named by its
+    /// accuracy label.
+    pub method: Option<String>,
 }
 
 /// One term of a prediction, or one of its factors: the change of every
@@ -293,11 +298,11 @@ pub struct Physical {
 impl<R: Real> Comparison<R> {
     /// Scalar prediction and measurement.
     pub fn scalar(predicted: R, measured: R) -> Self {
-        Comparison { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0, terms: Vec::new() }
+        Comparison { predicted: vec![predicted], measured: vec![measured], own_error: 0.0, labels: None, note: None, physical: None, stride: 0, terms: Vec::new(), method: None }
     }
     /// Vector prediction and measurement.
     pub fn vector(predicted: Vec<R>, measured: Vec<R>) -> Self {
-        Comparison { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0, terms: Vec::new() }
+        Comparison { predicted, measured, own_error: 0.0, labels: None, note: None, physical: None, stride: 0, terms: Vec::new(), method: None }
     }
     /// With the measurement's own error estimate.
     pub fn with_own_error(mut self, e: f64) -> Self {
@@ -357,6 +362,10 @@ pub struct Compared {
     pub terms: Vec<TermValues>,
     /// Working precision.
     pub bits: u32,
+    /// What measured the point when it is not the rung's integrator
+    /// ([`Comparison::method`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub method: Option<String>,
 }
 
 impl<R: Real> From<Comparison<R>> for Compared {
@@ -390,6 +399,7 @@ impl<R: Real> From<Comparison<R>> for Compared {
             stride: r.stride,
             terms: r.terms.iter().map(|t| TermValues { name: t.name, values: t.values.iter().map(Real::to_f64).collect() }).collect(),
             bits: zero.prec(),
+            method: r.method,
         }
     }
 }

@@ -214,7 +214,7 @@ fn ladder(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) -> Result<P
         abs_error: cur.abs_error,
         rel_error: cur.rel_error,
         integration_error: ie,
-        accuracy: rung.accuracy().label_at(pt.a),
+        accuracy: cur.method.clone().unwrap_or_else(|| rung.accuracy().label_at(pt.a)),
         resolved: resolved || single,
         verdict: Verdict::Inconclusive,
         reason,

@@ -73,19 +73,20 @@ impl Measure for RegimeBoundary {
         // both classifications of section 3 (this claim's two statements)
         // classify the same points the same way: once per process
         let key = ClassKey::new(&sim.d64.p, sim.acc, sim.limits.max_steps, pt);
-        if let Some((label, note)) = CLASSIFIED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, v)| v.clone())) {
+        if let Some((label, note, method)) = CLASSIFIED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, v)| v.clone())) {
             raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
             raw.note = Some(note);
+            raw.method = method.map(str::to_string);
             return Ok(raw);
         }
-        let remember = |label: &'static str, note: &str| {
+        let remember = |label: &'static str, note: &str, method: Option<&'static str>| {
             #[cfg(test)]
             tests::FRESH.with(|n| n.set(n.get() + 1));
             if let Ok(mut c) = CLASSIFIED.lock() {
                 if c.len() == CLASSIFIED_KEPT {
                     c.remove(0);
                 }
-                c.push((key.clone(), (label, note.to_string())));
+                c.push((key.clone(), (label, note.to_string(), method)));
             }
         };
         if relax > EQUILIBRIUM_SET_T_SETTLE || pt.a <= FOLD_A_PER_SIGMA * sim.d64.sigma2 * (1.0 + 1e-12) {
@@ -97,9 +98,10 @@ impl Measure for RegimeBoundary {
                 None => format!("; no change of class within {FOLD_SEARCH_SPAN} of this point"),
             };
             let note = format!("relaxation time {relax:.1e}: classified by the equilibrium set, {what}{change}");
-            remember(label, &note);
+            remember(label, &note, Some(EQUILIBRIUM_SET_METHOD));
             raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
             raw.note = Some(note);
+            raw.method = Some(EQUILIBRIUM_SET_METHOD.to_string());
             return Ok(raw);
         }
         let t_settle = transient::inner_layer(d, 53) + 40.0 / slow;
@@ -110,7 +112,7 @@ impl Measure for RegimeBoundary {
             crate::classify::Behaviour::Equilibrium { speed, .. } => format!("|dQ/dt| = {speed:.1e}"),
             crate::classify::Behaviour::Unresolved { reason } => reason.clone(),
         };
-        remember(b.label(), &note);
+        remember(b.label(), &note, None);
         raw.labels = Some(Labels::new(pred, Observed::from_label(b.label())));
         raw.note = Some(note);
         Ok(raw)
@@ -142,7 +144,16 @@ const CLASSIFIED_KEPT: usize = 256;
 /// their notes. A classification depends only on [`ClassKey`]: the two
 /// claims (`low-a/regime-boundary` and `low-a/equilibrium-interval-iota`),
 /// whose studies share their points, classify each point once.
-static CLASSIFIED: std::sync::Mutex<Vec<(ClassKey, (&'static str, String))>> = std::sync::Mutex::new(Vec::new());
+static CLASSIFIED: std::sync::Mutex<Vec<(ClassKey, Classified)>> = std::sync::Mutex::new(Vec::new());
+
+/// A classification kept in [`CLASSIFIED`]: the class, the note, and the
+/// method when it is not the rung's integrator.
+type Classified = (&'static str, String, Option<&'static str>);
+
+/// The method of a point classified by its set of relative equilibria
+/// ([`equilibrium_set_class`]): it replaces the rung's integrator in the
+/// point's `accuracy`, since no integration runs there.
+pub const EQUILIBRIUM_SET_METHOD: &str = "equilibrium set (no integration)";
 
 /// How far from ψ [`nearest_class_change`] looks for a change of class.
 const FOLD_SEARCH_SPAN: f64 = 0.3;
@@ -359,10 +370,10 @@ mod tests {
         pub(super) static FRESH: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
     }
 
-    fn classified<R: SimReal>(rb: &RegimeBoundary, sim: &Sim<R>, pt: &Point) -> (String, Observed, Option<String>) {
+    fn classified<R: SimReal>(rb: &RegimeBoundary, sim: &Sim<R>, pt: &Point) -> (String, Observed, Option<String>, Option<String>) {
         let raw = rb.measure(sim, pt).unwrap();
         let l = raw.labels.unwrap();
-        (l.predicted, l.observed, raw.note)
+        (l.predicted, l.observed, raw.note, raw.method)
     }
 
     /// The two statements of section 3 classify a point once: the second
@@ -386,10 +397,12 @@ mod tests {
         assert_eq!(FRESH.with(|n| n.get()), 1);
         let second = classified(&closing, &sim, &pt);
         assert_eq!(FRESH.with(|n| n.get()), 1, "the closing sentence classified the point again");
-        assert_eq!((&first.1, &first.2), (&second.1, &second.2));
+        assert_eq!((&first.1, &first.2, &first.3), (&second.1, &second.2, &second.3));
         assert_eq!(first.0, printed.predicted(helix.d.iota, psi));
         assert_eq!(second.0, closing.predicted(helix.d.iota, psi));
         let fresh = equilibrium_set_class(&helix.d, pt.a, pt.psi).unwrap().0;
+        assert_eq!(first.3.as_deref(), Some(EQUILIBRIUM_SET_METHOD));
+        assert_eq!(second.3.as_deref(), Some(EQUILIBRIUM_SET_METHOD), "the cached class lost its method");
         assert_eq!(first.1, Observed::from_label(fresh));
         // another swimmer, another rung: afresh
         classified(&printed, &Sim::f64(&other, acc), &pt);
