@@ -12,7 +12,8 @@
 //! the non-autonomous lab-frame form, shown in the last rows), and its sparse
 //! output is checked here against the dense one.
 //!
-//! Run: `cargo bench --bench dop853_vs_ode_solvers`.
+//! Run: `cargo bench --features bench --bench dop853_vs_ode_solvers` (the
+//! feature `bench` adds `ode_solvers`, which `cargo test` does not build).
 
 mod common;
 

@@ -3,7 +3,9 @@
 //! [`QColumnsTaylor`] (f64 at order 15, MPFR at 128 and 256 bits), one whole
 //! Taylor step, one DOP853 step, and the right-hand sides.
 //!
-//! Run: `cargo bench --bench hot_paths` (add a filter, e.g. `-- coefficients`).
+//! Run: `cargo bench --features bench --bench hot_paths` (add a filter, e.g.
+//! `-- coefficients`; the feature `bench` adds criterion, which `cargo test`
+//! does not build).
 
 use std::hint::black_box;
 
