@@ -36,6 +36,7 @@ pub mod integrate;
 pub mod jsonl;
 pub mod linalg;
 pub mod measure;
+pub mod memo;
 pub mod multiscale;
 pub mod orbits;
 pub mod paper;

@@ -123,16 +123,11 @@ fn averaged_start<R: SimReal>(
 ) -> Result<(Mat3<R>, StroboscopicResult<f64>), ClaimError> {
     let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(model.params.a.to_f64(), model.params.psi.to_f64())?);
     let key = AveragedKey::new(&m64, q0, t_tr, tol, &sim.limits);
-    let sam = match AVERAGED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, r)| r.clone())) {
+    let sam = match AVERAGED.get(&key) {
         Some(r) => r,
         None => {
             let r = stroboscopic_state(&m64, q0, t_tr, tol, &sim.limits)?;
-            if let Ok(mut c) = AVERAGED.lock() {
-                if c.len() == AVERAGED_KEPT {
-                    c.remove(0);
-                }
-                c.push((key, r.clone()));
-            }
+            AVERAGED.put(key, r.clone());
             r
         }
     };
@@ -159,14 +154,11 @@ impl AveragedKey {
     }
 }
 
-/// How many averaging runs [`AVERAGED`] keeps (the newest).
-const AVERAGED_KEPT: usize = 32;
-
-/// The f64 averaging runs of [`averaged_start`] already made in this
+/// The newest 32 f64 averaging runs of [`averaged_start`] made in this
 /// process. The run depends only on its f64 inputs ([`AveragedKey`]), so the
 /// rungs of one point (128 and 192 bits, [`crate::claims::high_a::ORBIT_NEWTON_RUNGS`])
 /// share it: only Newton's method and the orbit run at each precision.
-static AVERAGED: std::sync::Mutex<Vec<(AveragedKey, StroboscopicResult<f64>)>> = std::sync::Mutex::new(Vec::new());
+static AVERAGED: crate::memo::Kept<AveragedKey, StroboscopicResult<f64>> = crate::memo::Kept::new(32);
 
 /// What a measurement on the periodic orbit reads of it, which sets how
 /// closely the averaged start must follow the direct transient.

@@ -73,7 +73,7 @@ impl Measure for RegimeBoundary {
         // both classifications of section 3 (this claim's two statements)
         // classify the same points the same way: once per process
         let key = ClassKey::new(&sim.d64.p, sim.acc, sim.limits.max_steps, pt);
-        if let Some((label, note, method)) = CLASSIFIED.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, v)| v.clone())) {
+        if let Some((label, note, method)) = CLASSIFIED.get(&key) {
             raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
             raw.note = Some(note);
             raw.method = method.map(str::to_string);
@@ -82,12 +82,7 @@ impl Measure for RegimeBoundary {
         let remember = |label: &'static str, note: &str, method: Option<&'static str>| {
             #[cfg(test)]
             tests::FRESH.with(|n| n.set(n.get() + 1));
-            if let Ok(mut c) = CLASSIFIED.lock() {
-                if c.len() == CLASSIFIED_KEPT {
-                    c.remove(0);
-                }
-                c.push((key.clone(), (label, note.to_string(), method)));
-            }
+            CLASSIFIED.put(key.clone(), (label, note.to_string(), method));
         };
         if relax > EQUILIBRIUM_SET_T_SETTLE || pt.a <= FOLD_A_PER_SIGMA * sim.d64.sigma2 * (1.0 + 1e-12) {
             // beyond any integration: the class of the equilibrium set, and
@@ -137,14 +132,12 @@ impl ClassKey {
     }
 }
 
-/// How many classifications [`CLASSIFIED`] keeps (the newest).
-const CLASSIFIED_KEPT: usize = 256;
-
-/// The classifications of [`RegimeBoundary`] made in this process, with
-/// their notes. A classification depends only on [`ClassKey`]: the two
-/// claims (`low-a/regime-boundary` and `low-a/equilibrium-interval-iota`),
-/// whose studies share their points, classify each point once.
-static CLASSIFIED: std::sync::Mutex<Vec<(ClassKey, Classified)>> = std::sync::Mutex::new(Vec::new());
+/// The newest 256 classifications of [`RegimeBoundary`] made in this
+/// process, with their notes. A classification depends only on
+/// [`ClassKey`]: the two claims (`low-a/regime-boundary` and
+/// `low-a/equilibrium-interval-iota`), whose studies share their points,
+/// classify each point once.
+static CLASSIFIED: crate::memo::Kept<ClassKey, Classified> = crate::memo::Kept::new(256);
 
 /// A classification kept in [`CLASSIFIED`]: the class, the note, and the
 /// method when it is not the rung's integrator.
