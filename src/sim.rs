@@ -300,13 +300,27 @@ impl<R: SimReal> Sim<R> {
         t_end: &R,
         mut observe: impl FnMut(&dyn Stepper<R>, &QColumns<R>),
     ) -> Result<Mat3<R>, IntegrationError> {
+        self.run_until(model, q0, t0, t_end, |st, form| {
+            observe(st, form);
+            std::ops::ControlFlow::Continue(())
+        })
+    }
+    /// As [`Sim::run`], stopping after the first step at which `observe`
+    /// breaks: Q there. The steps before it are those of the run to `t_end`
+    /// (a step is shortened only to end at `t_end`), so what `observe` sees
+    /// is bit for bit what the full run shows it.
+    pub fn run_until(
+        &self,
+        model: &Model<R>,
+        q0: &Mat3<R>,
+        t0: &R,
+        t_end: &R,
+        mut observe: impl FnMut(&dyn Stepper<R>, &QColumns<R>) -> std::ops::ControlFlow<()>,
+    ) -> Result<Mat3<R>, IntegrationError> {
         let form = QColumns(model.clone());
         let y0 = form.state(t0, q0);
         let mut st = self.stepper(&form, t0.clone(), &y0)?;
-        integrate_to(&mut *st, t_end, &self.limits, |s| {
-            observe(s, &form);
-            std::ops::ControlFlow::Continue(())
-        })?;
+        integrate_to(&mut *st, t_end, &self.limits, |s| observe(s, &form))?;
         Ok(form.rotation(st.t(), st.y()))
     }
     /// Q at each of the (increasing) `times`, from Q(t0) = q0, by dense output.

@@ -355,7 +355,9 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     let ret = |q0: &Mat3<R>| -> Result<(R, Mat3<R>), ClaimError> {
         let half = sim.num(0.5 * t_guess);
         let mut found: Option<(R, Mat3<R>)> = None;
-        sim.run(model, q0, &zero, &sim.num(1.5 * t_guess), |st, form| {
+        // the run stops at the step of that crossing: the steps before it
+        // are those of the run to 1.5 turns
+        sim.run_until(model, q0, &zero, &sim.num(1.5 * t_guess), |st, form| {
             use crate::dynamics::Form;
             for (t, y) in rising_crossings(st, &sec) {
                 if found.is_none() && t > half {
@@ -363,6 +365,7 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
                     found = Some((t, q));
                 }
             }
+            if found.is_some() { std::ops::ControlFlow::Break(()) } else { std::ops::ControlFlow::Continue(()) }
         })?;
         found.ok_or_else(|| ClaimError::Measurement {
             claim: claim.into(),
@@ -463,15 +466,19 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     let half = sim.num(0.5 * t_guess);
     let mut ts = vec![zero.clone()];
     let mut taus = vec![tau_lab(d, &q0, &vs)];
-    sim.run(model, &q0, &zero, &sim.num((periods as f64 + 0.5) * t_guess), |st, form| {
+    // the run stops at the step of the last crossing it needs (the orbit's
+    // period is the field's to O(1/a), so `periods` crossings fall before
+    // (periods + ½) turns and no further one does)
+    sim.run_until(model, &q0, &zero, &sim.num((periods as f64 + 0.5) * t_guess), |st, form| {
         use crate::dynamics::Form;
         for (t, y) in rising_crossings(st, &sec) {
-            if t > ts.last().cloned().unwrap_or_else(|| zero.clone()) + &half {
+            if ts.len() <= periods && t > ts.last().cloned().unwrap_or_else(|| zero.clone()) + &half {
                 let q = form.rotation(&t, &y);
                 taus.push(tau_lab(d, &lab_frame(&q, &p.a, &t), &vs));
                 ts.push(t);
             }
         }
+        if ts.len() > periods { std::ops::ControlFlow::Break(()) } else { std::ops::ControlFlow::Continue(()) }
     })?;
     let two_pi = R::pi(prec) * &zero.like(2.0);
     for k in 1..taus.len() {
