@@ -28,7 +28,7 @@ use crate::linalg::{Mat3, Vec3};
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
 use crate::sim::{Accuracy, Sim, SimReal};
-use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MACRO_TOL, STROBOSCOPIC_MICRO_TOL, STROBOSCOPIC_NOISE_MARGIN, STROBOSCOPIC_START_TOL};
+use crate::tolerances::{MULTISCALE_DIRECT_TURNS, MULTISCALE_PROBE_SECONDS, MULTISCALE_PROBE_STEPS, STROBOSCOPIC_MICRO_TOL, STROBOSCOPIC_NOISE_MARGIN, STROBOSCOPIC_START_TOL};
 
 /// Q(t) from Q(0) = q0 at the first multiple NT of the field period at or
 /// after `t`, by stroboscopic averaging in f64 (micro-integrator
@@ -54,7 +54,7 @@ pub fn stroboscopic_state(
 /// number `a`: `tol`, or [`STROBOSCOPIC_NOISE_MARGIN`] times the error the
 /// averaged field carries from its strobes, 0.3 a ×
 /// [`STROBOSCOPIC_MICRO_TOL`], where that is larger (for
-/// [`STROBOSCOPIC_MACRO_TOL`], a > 1.1·10⁴; for [`STROBOSCOPIC_START_TOL`],
+/// [`crate::tolerances::STROBOSCOPIC_MACRO_TOL`], a > 1.1·10⁴; for [`STROBOSCOPIC_START_TOL`],
 /// a > 1.1·10⁶). Below that floor the step control chases the strobes'
 /// rounding: at a = 10⁶ and 10⁻¹⁰ it took 4755 macro steps (2.6·10⁵ field
 /// turns) and still reached only 2·10⁻⁷.
@@ -160,52 +160,27 @@ impl AveragedKey {
 /// share it: only Newton's method and the orbit run at each precision.
 static AVERAGED: crate::memo::Kept<AveragedKey, StroboscopicResult<f64>> = crate::memo::Kept::new(32);
 
-/// What a measurement on the periodic orbit reads of it, which sets how
-/// closely the averaged start must follow the direct transient.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum OrbitReading {
-    /// The orbit alone (a mean over a field period, a rate): the start need
-    /// only lie well inside Newton's basin ([`STROBOSCOPIC_START_TOL`]; the
-    /// mismatch of `high-a/mismatch`, a mean over a period read at the τ of
-    /// that period, moved by 6·10⁻¹³ of itself from 10⁻¹⁰ to 10⁻⁸).
-    Orbit,
-    /// Also where on the orbit the direct solution is at t (a largest value
-    /// over samples at given times): the start's error moves the point found
-    /// along the orbit, so the averaging runs at [`STROBOSCOPIC_MACRO_TOL`]
-    /// (at 10⁻⁸ the largest angle of `high-a/alignment` moved by 1.2·10⁻⁷ of
-    /// itself).
-    Phase,
-}
-
-impl OrbitReading {
-    /// The macro tolerance asked of the averaging.
-    pub fn tol(self) -> f64 {
-        match self {
-            OrbitReading::Orbit => STROBOSCOPIC_START_TOL,
-            OrbitReading::Phase => STROBOSCOPIC_MACRO_TOL,
-        }
-    }
-}
-
 /// A point of the periodic orbit at large a, at a cost independent of a:
 /// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging
-/// in f64 ([`stroboscopic_state`] at the tolerance `reading` asks for, which
-/// ends at the first multiple t of the field period at or after `t_tr`),
-/// then the orbit near that state by Newton's method on the return map at
-/// the working precision of `sim` ([`orbit_point`]). Returns t, the point of
-/// the orbit (to be read as the state at t) and the averaging run. The
-/// orbit carries the integration error of the working precision alone;
-/// where on it the point lies follows the averaged start (see
-/// [`OrbitReading::Phase`]). `claim` names the measurement in the errors.
+/// in f64 ([`stroboscopic_state`] at [`STROBOSCOPIC_START_TOL`], which ends
+/// at the first multiple t of the field period at or after `t_tr`), then the
+/// orbit near that state by Newton's method on the return map at the
+/// working precision of `sim` ([`orbit_point`]). Returns t, the point of the
+/// orbit (to be read as the state at t) and the averaging run. The orbit
+/// carries the integration error of the working precision alone; where on
+/// it the point lies follows the averaged start, so what the claims read
+/// of it does not depend on that: a mean over a field period, a rate, the
+/// largest angle over a whole period (the mismatch of `high-a/mismatch`
+/// moved by 6·10⁻¹³ of itself between starts averaged at 10⁻¹⁰ and 10⁻⁸).
+/// `claim` names the measurement in the errors.
 pub fn orbit_multiscale<R: SimReal>(
     sim: &Sim<R>,
     model: &Model<R>,
     q0: &Mat3<f64>,
     t_tr: f64,
-    reading: OrbitReading,
     claim: &str,
 ) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
-    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, reading.tol())?;
+    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, STROBOSCOPIC_START_TOL)?;
     let pt = orbit_point(sim, model, &q_star, claim)?;
     let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
     let t = period * &model.params.a.like(sam.periods as f64);
@@ -225,7 +200,7 @@ pub fn drift_rate_multiscale<R: SimReal>(
 ) -> Result<(OrbitDrift<R>, StroboscopicResult<f64>), ClaimError> {
     let q0 = Mat3(q_on_family(&sim.d, &model.params).to_f64());
     let t_tr = transient_time(&sim.d, model.params.psi.to_f64(), &Vec3(q0.col(2).0));
-    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr, OrbitReading::Orbit.tol())?;
+    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr, STROBOSCOPIC_START_TOL)?;
     let o = orbit_drift(sim, model, &q_star, periods)?;
     Ok((o, sam))
 }

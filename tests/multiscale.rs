@@ -205,7 +205,7 @@ fn drift_transient_takes_few_macro_steps() {
         let model = Model::new(sw.d.p.clone(), Params::new(a, 0.5).unwrap());
         let q0 = q_on_family(&sw.d, &model.params);
         let t_tr = magswim::measure::transient::high_a(&sw.d, 0.5, &magswim::linalg::Vec3(q0.col(2).0));
-        let r = magswim::multiscale::stroboscopic_state(&model, &q0, t_tr, magswim::multiscale::OrbitReading::Orbit.tol(), &Limits::default()).unwrap();
+        let r = magswim::multiscale::stroboscopic_state(&model, &q0, t_tr, magswim::tolerances::STROBOSCOPIC_START_TOL, &Limits::default()).unwrap();
         println!("a = {a}: t = {:.1}, {} macro steps (+{}), {} micro turns of {}, estimate {:.1e}", r.t, r.macro_steps, r.rejected, r.micro_periods, r.periods, r.error_estimate);
         // at a = 10⁴ the micro-integration error, amplified by ~0.3a in the
         // averaged field (3·10⁻¹¹), comes near the macro tolerance and the
@@ -296,7 +296,7 @@ fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
     let m64 = Model::new(sw.d.p.clone(), Params::new(a, psi).unwrap());
     let q0 = q_on_family(&sw.d, &m64.params);
     let t_tr = magswim::measure::transient::high_a(&sw.d, psi, &magswim::linalg::Vec3(q0.col(2).0));
-    let start = magswim::multiscale::stroboscopic_state(&m64, &q0, t_tr, magswim::multiscale::OrbitReading::Orbit.tol(), &Limits::default()).unwrap().q;
+    let start = magswim::multiscale::stroboscopic_state(&m64, &q0, t_tr, magswim::tolerances::STROBOSCOPIC_START_TOL, &Limits::default()).unwrap().q;
     let at = |bits: u32| {
         let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits }).unwrap();
         let model = sim.model(a, psi).unwrap();
@@ -319,27 +319,28 @@ fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
     assert_eq!(at(192)().iterations, cold.iterations);
 }
 
-/// The averaging that starts Newton's method runs at the tolerance its
-/// reading of the orbit asks for (`multiscale::OrbitReading`), kept above
-/// the error its field carries from the strobes (0.3 a · 10⁻¹⁵,
+/// The averaging that starts Newton's method runs at
+/// `STROBOSCOPIC_START_TOL` (10⁻⁸): what the claims read of the orbit does
+/// not depend on where on it the start falls, so the start need only lie
+/// inside Newton's basin. Either tolerance is kept above the error the
+/// averaged field carries from the strobes (0.3 a · 10⁻¹⁵,
 /// `multiscale::macro_tol`). At a = 10⁵ on the paper's helix, from the drift
-/// rate's start, the orbit's tolerance (10⁻⁸) takes fewer macro steps than
-/// the phase's (10⁻¹⁰, there raised to 9·10⁻¹⁰ by the floor), which takes
-/// fewer than 10⁻¹⁰ without the floor (the step control then chases the
-/// strobes' rounding); Newton's method from each start finds the same
-/// orbit: the 128-bit drift rates agree to 10⁻²⁵ of themselves (measured
-/// ~10⁻²⁷, the size of the 128-bit rung's integration error at this a; the
-/// printed rate's error is 10⁻⁸ there).
+/// rate's start, 10⁻⁸ takes fewer macro steps than 10⁻¹⁰ raised to
+/// 9·10⁻¹⁰ by the floor, which takes fewer than 10⁻¹⁰ without the floor
+/// (the step control then chases the strobes' rounding); Newton's method
+/// from each start finds the same orbit: the 128-bit drift rates agree to
+/// 10⁻²⁵ of themselves (measured ~10⁻²⁷, the size of the 128-bit rung's
+/// integration error at this a; the printed rate's error is 10⁻⁸ there).
 #[test]
-fn the_averaged_start_is_as_fine_as_its_reading_needs() {
+fn the_averaged_start_need_only_lie_inside_newtons_basin() {
     use magswim::measure::drift::{orbit_drift, orthonormalised};
-    use magswim::multiscale::{OrbitReading, macro_tol};
+    use magswim::multiscale::macro_tol;
     use magswim::real::{Mpfr, Real};
+    use magswim::tolerances::STROBOSCOPIC_START_TOL;
     assert_eq!(macro_tol(1.1e4, STROBOSCOPIC_MACRO_TOL).to_bits(), STROBOSCOPIC_MACRO_TOL.to_bits());
     assert!(macro_tol(1.2e4, STROBOSCOPIC_MACRO_TOL) > STROBOSCOPIC_MACRO_TOL);
     assert!((macro_tol(1e6, STROBOSCOPIC_MACRO_TOL) - 9e-9).abs() < 1e-20);
-    assert_eq!(macro_tol(1e6, OrbitReading::Orbit.tol()).to_bits(), OrbitReading::Orbit.tol().to_bits());
-    assert!(OrbitReading::Orbit.tol() > OrbitReading::Phase.tol());
+    assert_eq!(macro_tol(1e6, STROBOSCOPIC_START_TOL).to_bits(), STROBOSCOPIC_START_TOL.to_bits());
     let sw = Swimmer::paper_helix();
     let (a, psi) = (1e5, 0.5);
     let m64 = Model::new(sw.d.p.clone(), Params::new(a, psi).unwrap());
@@ -348,18 +349,18 @@ fn the_averaged_start_is_as_fine_as_its_reading_needs() {
     let n = (t_tr / (std::f64::consts::TAU / a)).ceil() as u64;
     let micro = Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL };
     let run = |tol: f64| advance(&m64, &q0, n, &StroboscopicOptions::new(micro, tol), &Limits::default()).unwrap();
-    let orbit = run(macro_tol(a, OrbitReading::Orbit.tol()));
-    let phase = run(macro_tol(a, OrbitReading::Phase.tol()));
+    let start = run(macro_tol(a, STROBOSCOPIC_START_TOL));
+    let floored = run(macro_tol(a, STROBOSCOPIC_MACRO_TOL));
     let fine = run(STROBOSCOPIC_MACRO_TOL);
-    for (what, r) in [("orbit", &orbit), ("phase", &phase), ("1e-10", &fine)] {
+    for (what, r) in [("1e-8", &start), ("1e-10 floored", &floored), ("1e-10", &fine)] {
         println!("a = 1e5, {what}: {} macro steps, error ≤ {:.1e}", r.macro_steps, r.error_estimate);
     }
-    assert!(orbit.macro_steps < phase.macro_steps && phase.macro_steps < fine.macro_steps);
+    assert!(start.macro_steps < floored.macro_steps && floored.macro_steps < fine.macro_steps);
     let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
     let model = sim.model(a, psi).unwrap();
     let rate = |q: &Mat3<f64>| orbit_drift(&sim, &model, &orthonormalised(&Mat3::from_f64(q.0, 128)), 4).unwrap().slope;
     let y = rate(&fine.q);
-    for q in [&orbit.q, &phase.q] {
+    for q in [&start.q, &floored.q] {
         let x = rate(q);
         let rel = ((x.clone() - &y) / &y).abs().to_f64();
         println!("rates {} and {}: relative difference {rel:.1e}", x.to_decimal(30), y.to_decimal(30));

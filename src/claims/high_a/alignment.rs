@@ -1,14 +1,26 @@
 //! `high-a/alignment` and `high-a/mismatch`: e₃ → ς m and the first-order mismatch x of (govguideo1).
 
 use super::*;
-use crate::multiscale::OrbitReading;
 
 /// `high-a/alignment` (sec-higha): e₃ = ς m + O(1/a). From Q(0) = I, after
 /// the transient of [`transient::high_a`], the largest angle between e₃ and ς m
-/// over one field period ([`PERIOD_SAMPLES`] samples) is measured; predicted
-/// 0, absolute error O(1/a). The study's ψ = π − 0.5 has ς = −1 and starts
-/// 0.17 rad from the repelling family (e₃(0) = d₃ is near +m on the paper's
-/// helix), so the transient includes the escape.
+/// over one field period t_tr ≤ t ≤ t_tr + 2π/a is measured
+/// ([`largest_angle`]: [`PERIOD_SAMPLES`] samples locate it, the angle's
+/// critical point is then found by regula falsi); predicted 0, absolute
+/// error O(1/a). The study's ψ = π − 0.5 has ς = −1 and starts 0.17 rad
+/// from the repelling family (e₃(0) = d₃ is near +m on the paper's helix),
+/// so the transient includes the escape.
+///
+/// The largest value over the whole period, not over the samples, is what
+/// makes the measurement a property of the orbit alone: on the orbit the
+/// motion repeats with the field's period up to an O(1/a³) slip, so the
+/// largest angle over one period does not depend on where on the orbit the
+/// period starts, while the largest of 32 samples at given times does (by
+/// 1.8·10⁻⁴ of itself at a = 160 between two phases). From
+/// [`MULTISCALE_A_MIN`] on the averaged start of Newton's method therefore
+/// need only lie inside its basin
+/// ([`STROBOSCOPIC_START_TOL`](crate::tolerances::STROBOSCOPIC_START_TOL)),
+/// as for the mismatch.
 pub struct Alignment;
 
 pub(super) static ALIGN_INFO: ClaimInfo = ClaimInfo {
@@ -30,14 +42,83 @@ impl Measure for Alignment {
         let q0 = Mat3::identity(sim.prec());
         let t_tr = transient::high_a(d, pt.psi, &Vec3([0.0, 0.0, 1.0]));
         let target = d.beta[0].scale(&model.params.varsigma());
-        let mut worst = sim.num(0.0);
-        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(OrbitReading::Phase))?;
-        for (_, q) in samples {
-            worst = worst.max_of(angle(&q.col(2), &target));
-        }
+        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id, pt.a >= MULTISCALE_A_MIN)?;
+        let worst = largest_angle(sim, &model, &samples, &target)?;
         let w = worst.to_f64();
         Ok(Comparison::scalar(sim.num(0.0), worst).with_note(format!("{how}; a·angle = {:.5}", w * pt.a)))
     }
+}
+
+/// The largest angle between e₃ = Q e₃ and `target` over the field period
+/// that `samples` (Q at t₀ + k·(2π/a)/n, k < n) cover, t₀ ≤ t ≤ t₀ + 2π/a.
+/// The angle is largest where f = e₃·target is smallest (both are unit vectors); f′ = (w × e₃)·target
+/// with w the angular velocity of (sysQ), exact at any state. Between two
+/// samples where f′ goes from negative to positive, the minimum of f is the
+/// root of f′, found by the Illinois variant of regula falsi (superlinear,
+/// and the root stays bracketed), each iterate integrated afresh from the
+/// sample before it at the working precision, until the iterates move by
+/// less than √ε of the sample spacing (f is then within ε·f″ of its
+/// minimum). The end of the period, Q(t₀ + 2π/a), is integrated from the
+/// last sample. The result is the largest of the refined angles and of the
+/// angles at the samples and the period's ends.
+pub(super) fn largest_angle<R: SimReal>(sim: &Sim<R>, model: &Model<R>, samples: &[(R, Mat3<R>)], target: &Vec3<R>) -> Result<R, ClaimError> {
+    let Some((t_last, q_last)) = samples.last() else {
+        return Ok(sim.num(0.0));
+    };
+    let n = samples.len();
+    let a = &model.params.a;
+    let spacing = R::pi(sim.prec()) * &a.like(2.0) / &(a.clone() * &a.like(n as f64));
+    let t_end = t_last.clone() + &spacing;
+    let q_end = sim.run(model, q_last, t_last, &t_end, |_, _| {})?;
+    let mut pts: Vec<(R, Mat3<R>)> = samples.to_vec();
+    pts.push((t_end, q_end));
+    let fp = |q: &Mat3<R>| model.w(&q.col(0), &q.col(2)).cross(&q.col(2)).dot(target);
+    let mut worst = pts.iter().fold(sim.num(0.0), |m, (_, q)| m.max_of(angle(&q.col(2), target)));
+    let zero = sim.num(0.0);
+    let tol = spacing.clone() * &R::epsilon(sim.prec()).sqrt();
+    for w in pts.windows(2) {
+        let ((t0, q0), (t1, q1)) = (&w[0], &w[1]);
+        let (mut lo, mut f_lo) = (t0.clone(), fp(q0));
+        let (mut hi, mut f_hi) = (t1.clone(), fp(q1));
+        if !(f_lo < zero && f_hi > zero) {
+            continue;
+        }
+        let mut prev = lo.clone();
+        let mut side = 0i8;
+        let mut best = None;
+        for _ in 0..100 {
+            let c = (lo.clone() * &f_hi - &(hi.clone() * &f_lo)) / &(f_hi.clone() - &f_lo);
+            let qc = sim.run(model, q0, t0, &c, |_, _| {})?;
+            let fc = fp(&qc);
+            let moved = (c.clone() - &prev).abs();
+            prev = c.clone();
+            best = Some(qc);
+            if fc > zero {
+                hi = c;
+                f_hi = fc;
+                if side == 1 {
+                    f_lo = f_lo / &zero.like(2.0);
+                }
+                side = 1;
+            } else if fc < zero {
+                lo = c;
+                f_lo = fc;
+                if side == -1 {
+                    f_hi = f_hi / &zero.like(2.0);
+                }
+                side = -1;
+            } else {
+                break;
+            }
+            if moved <= tol {
+                break;
+            }
+        }
+        if let Some(q) = best {
+            worst = worst.max_of(angle(&q.col(2), target));
+        }
+    }
+    Ok(worst)
 }
 
 /// `high-a/mismatch` (govguideo1): the equilibrium
@@ -76,7 +157,7 @@ impl Measure for Mismatch {
         let p = &model.params;
         let q0 = q_on_family(d, p);
         let t_tr = transient::high_a(d, pt.psi, &Vec3(q0.col(2).to_f64()));
-        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(OrbitReading::Orbit))?;
+        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id, pt.a >= MULTISCALE_A_MIN)?;
         let es: Vec<Mat3<R>> = s.iter().map(|(t, q)| lab_frame(q, &p.a, t)).collect();
         let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
         let e3 = mean(&es.iter().map(|e| e.col(2)).collect::<Vec<_>>());

@@ -227,13 +227,15 @@ type TimedStates<R> = Vec<(R, Mat3<R>)>;
 
 /// One field period of the orbit reached from Q(0) = q0 after the transient
 /// to `t_tr` ([`PERIOD_SAMPLES`]-style: Q at t₀ + k·(2π/a)/n, k < n), and a
-/// note saying how: integrated directly, or (`multiscale` = what the
-/// measurement reads of the orbit, the claims' choice from
-/// [`MULTISCALE_A_MIN`] on) by stroboscopic
-/// averaging and Newton's method on the orbit at the working precision
+/// note saying how: integrated directly, or (`multiscale`, the claims'
+/// choice from [`MULTISCALE_A_MIN`] on) by stroboscopic averaging and
+/// Newton's method on the orbit at the working precision
 /// ([`crate::multiscale::orbit_multiscale`]), at a cost independent of a
 /// (the averaging ends at the last multiple of the field period before
-/// `t_tr`, and the orbit is integrated from there to `t_tr`).
+/// `t_tr`, and the orbit is integrated from there to `t_tr`). Where on the
+/// orbit the samples fall then follows the averaged start: the claims read
+/// only what does not depend on it (a mean over the period, the largest
+/// angle over the whole period).
 fn orbit_field_period<R: SimReal>(
     sim: &Sim<R>,
     model: &Model<R>,
@@ -241,17 +243,16 @@ fn orbit_field_period<R: SimReal>(
     t_tr: f64,
     n: usize,
     claim: &str,
-    multiscale: Option<crate::multiscale::OrbitReading>,
+    multiscale: bool,
 ) -> Result<(TimedStates<R>, String), ClaimError> {
-    let Some(reading) = multiscale else {
+    if !multiscale {
         return Ok((one_field_period(sim, model, q0, &sim.num(0.0), &sim.num(t_tr), n)?, format!("after t = {t_tr:.1}")));
-    };
+    }
     // the averaging ends at the last multiple t₀ of the field period at or
     // before t_tr, so that the samples fall at the same times as the direct
-    // ones: the largest angle over the samples depends on where on the orbit
-    // they fall (at a = 160, by 1.8·10⁻⁴ of itself between two phases)
+    // ones
     let field_period = TAU / model.params.a.to_f64();
-    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, reading, claim)?;
+    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, claim)?;
     let samples = one_field_period(sim, model, &q, &t0, &sim.num(t_tr).max_of(t0.clone()), n)?;
     let note = format!(
         "transient to t = {:.1} by {}, then the orbit by Newton's method",
@@ -376,38 +377,46 @@ mod tests {
     /// [`MULTISCALE_A_MIN`] on) agrees with direct integration in f64 where
     /// both are affordable (a = 160, the largest direct a of the full
     /// alignment and mismatch studies on the paper's helix). The largest
-    /// angle agrees to 10⁻⁵ of itself (measured: 7·10⁻⁷ from Q(0) = I, the
-    /// tail of the direct transient; with a transient longer by 200 the two
-    /// agree to 1.7·10⁻⁸) and a·ē₃ to 10⁻⁵ (measured 3·10⁻⁶ and 2·10⁻⁹),
-    /// against O(1/a) errors of 3·10⁻⁴ and 10⁻⁴. A wrong time label of the
-    /// Newton point (the averaging's end instead of the transient's) moves
-    /// the angle by 1.8·10⁻⁴ of itself and fails.
+    /// angle over the period agrees to 10⁻⁶ of itself (measured: 1.8·10⁻⁸
+    /// from Q(0) = I, the tail of the direct transient; the largest of the
+    /// 32 samples is 1.9·10⁻⁴ below it) and a·ē₃ to 10⁻⁵ (measured 3·10⁻⁶
+    /// and 6·10⁻¹⁰), against O(1/a) errors of 3·10⁻⁴ and 10⁻⁴. Neither
+    /// reading depends on where on the orbit the period starts: with the
+    /// Newton point labelled at the transient's end instead of the
+    /// averaging's, the largest angle is the same to the last digit printed
+    /// and a·ē₃ moves by 2·10⁻⁸. The averaged start itself in place of the
+    /// Newton point (state error 1.8·10⁻⁶) moves the angle by 5.6·10⁻⁵ of
+    /// itself and fails.
     #[test]
     fn orbit_by_averaging_and_newton_agrees_with_direct_integration() {
         let sw = Swimmer::paper_helix();
         let sim = Sim::<f64>::new(&sw, crate::sim::Accuracy::Dop853 { tol: 1e-12 }).unwrap();
         let s128 = Sim::<Mpfr>::new(&sw, crate::sim::Accuracy::Mpfr { bits: 128 }).unwrap();
         let a = 160.0;
-        use crate::multiscale::OrbitReading;
-        for (psi, family, reading) in [(ALIGN_PSI, false, OrbitReading::Phase), (MISMATCH_PSI, true, OrbitReading::Orbit)] {
+        for (psi, family) in [(ALIGN_PSI, false), (MISMATCH_PSI, true)] {
             let model = sim.model(a, psi).unwrap();
             let m128 = s128.model(a, psi).unwrap();
             let q0 = if family { q_on_family(&sim.d, &model.params) } else { Mat3::identity(53) };
             let t_tr = transient::high_a(&sim.d, psi, &Vec3(q0.col(2).0));
-            let (direct, _) = orbit_field_period(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", None).unwrap();
+            let (direct, _) = orbit_field_period(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", false).unwrap();
             let q128 = Mat3::from_f64(q0.0, 128);
-            let (multi, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", Some(reading)).unwrap();
-            let multi: Vec<(f64, Mat3<f64>)> = multi.iter().map(|(t, q)| (t.to_f64(), Mat3(q.to_f64()))).collect();
+            let (multi128, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", true).unwrap();
+            let multi: Vec<(f64, Mat3<f64>)> = multi128.iter().map(|(t, q)| (t.to_f64(), Mat3(q.to_f64()))).collect();
             let target = sim.d.beta[0].scale(&model.params.varsigma());
-            let worst = |s: &[(f64, Mat3<f64>)]| s.iter().map(|(_, q)| angle(&q.col(2), &target)).fold(0.0, f64::max);
+            let wd = largest_angle(&sim, &model, &direct, &target).unwrap();
+            let wm = largest_angle(&s128, &m128, &multi128, &s128.d.beta[0].scale(&m128.params.varsigma())).unwrap().to_f64();
+            let sampled = |s: &[(f64, Mat3<f64>)]| s.iter().map(|(_, q)| angle(&q.col(2), &target)).fold(0.0, f64::max);
             let mean_e3 = |s: &[(f64, Mat3<f64>)]| {
                 let es: Vec<Vec3<f64>> = s.iter().map(|(t, q)| lab_frame(q, &a, t).col(2)).collect();
                 mean(&es)
             };
-            let (wd, wm) = (worst(&direct), worst(&multi));
             let de3 = mean_e3(&direct).sub(&mean_e3(&multi)).max_abs() * a;
-            println!("ψ = {psi}: max angle direct {wd:.12e}, multiscale {wm:.12e}; a·|Δē₃| = {de3:.1e} ({note})");
-            assert!((wd - wm).abs() < 1e-5 * wd, "alignment {wd} vs {wm}");
+            println!(
+                "ψ = {psi}: largest angle direct {wd:.12e}, multiscale {wm:.12e} (over the samples {:.12e}, {:.12e}); a·|Δē₃| = {de3:.1e} ({note})",
+                sampled(&direct),
+                sampled(&multi)
+            );
+            assert!((wd - wm).abs() < 1e-6 * wd, "alignment {wd} vs {wm}");
             assert!(de3 < 1e-5, "mismatch {de3:e}");
         }
     }
