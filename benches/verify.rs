@@ -1,7 +1,8 @@
 //! The cost of a quick `verify` of a random swimmer: the quick study of every
 //! claim on swimmers 0 … N−1 of the surveys of seed 2026 (`magswim survey
 //! --seed 2026`), each run on one thread so that its wall time is its CPU
-//! time; the median, and the three costliest claims of each swimmer. The
+//! time; the median, the three costliest claims of each swimmer, and each
+//! claim's mean study time over the swimmers (claims of 5 ms or more). The
 //! exact proofs are computed once per process, before the first swimmer, and
 //! are not counted (a `verify` process spends about 0.5 s on them).
 //!
@@ -28,12 +29,16 @@ fn main() {
     println!("| job | σ₁ | σ₂ | ι | quick verify, 1 thread | costliest claims |");
     println!("|---|---|---|---|---|---|");
     let mut times = Vec::with_capacity(n);
+    let mut per_claim: std::collections::BTreeMap<String, f64> = std::collections::BTreeMap::new();
     for j in 0..n {
         let sw = swimmer(SEED, j).expect("survey swimmer");
         let t = Instant::now();
         let r = pool.install(|| verify(&sw, true, &|_| {})).expect("quick verify");
         let s = t.elapsed().as_secs_f64();
         times.push(s);
+        for c in &r.claims {
+            *per_claim.entry(c.claim.clone()).or_insert(0.0) += c.seconds;
+        }
         let mut c: Vec<(&str, f64)> = r.claims.iter().map(|c| (c.claim.as_str(), c.seconds)).collect();
         c.sort_by(|x, y| y.1.total_cmp(&x.1));
         let top: Vec<String> = c.iter().take(3).map(|(id, s)| format!("{id} {s:.2} s")).collect();
@@ -48,4 +53,11 @@ fn main() {
         sorted[n - 1],
         times.iter().sum::<f64>()
     );
+    let mut claims: Vec<(String, f64)> = per_claim.into_iter().collect();
+    claims.sort_by(|x, y| y.1.total_cmp(&x.1));
+    println!("\n| claim | mean study time per swimmer |");
+    println!("|---|---|");
+    for (id, s) in claims.iter().filter(|(_, s)| *s / n as f64 >= 0.005) {
+        println!("| {id} | {:.3} s |", s / n as f64);
+    }
 }
