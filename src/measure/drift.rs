@@ -372,10 +372,14 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
             reason: "the motion did not return to its section within 1.5 field turns".into(),
         })
     };
-    let residual = |v: &[R; 2]| -> Result<[R; 2], ClaimError> {
+    // the last return computed: that of the final iterate, whose residual
+    // ends Newton's method
+    let mut last_return: Option<(R, Mat3<R>)> = None;
+    let mut residual = |v: &[R; 2]| -> Result<[R; 2], ClaimError> {
         let q0 = on_section(v);
-        let (_, q1) = ret(&q0)?;
+        let (t1, q1) = ret(&q0)?;
         let u = chart(&q1);
+        last_return = Some((t1, q1));
         Ok([u[0].clone() - &v[0], u[1].clone() - &v[1]])
     };
     let key = ladder_key(model, q_star);
@@ -427,7 +431,8 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     if let Some(l) = &ladder {
         l.push(found);
     }
-    Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end, found })
+    let first_return = last_return.ok_or_else(|| ClaimError::Measurement { claim: claim.into(), reason: "Newton's method computed no return".into() })?;
+    Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end, found, first_return })
 }
 
 /// A point of a periodic orbit, found by [`orbit_point`].
@@ -441,6 +446,9 @@ pub struct OrbitPoint<R> {
     pub residual: f64,
     /// The orbit as the next rung's Newton start ([`on_one_ladder`]).
     pub found: FoundOrbit,
+    /// The orbit's first return to its section from `q`, (T_Q, Q(T_Q)):
+    /// the return map of Newton's last residual.
+    pub first_return: (R, Mat3<R>),
 }
 
 /// The section ⟨Q − Q*, Q̇(Q*)⟩_F = 0 through `q_star`.
@@ -461,15 +469,19 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     let sec = section_through(model, q_star);
     let t_guess = TAU / p.a.to_f64();
     // τ at the next crossings of the converged orbit
+    // the first crossing is the return of Newton's last residual; the run
+    // goes on from it
     let q0 = pt.q;
+    let (t1, q1) = pt.first_return;
     let vs = p.varsigma();
     let half = sim.num(0.5 * t_guess);
-    let mut ts = vec![zero.clone()];
-    let mut taus = vec![tau_lab(d, &q0, &vs)];
+    let mut ts = vec![zero.clone(), t1.clone()];
+    let mut taus = vec![tau_lab(d, &q0, &vs), tau_lab(d, &lab_frame(&q1, &p.a, &t1), &vs)];
     // the run stops at the step of the last crossing it needs (the orbit's
     // period is the field's to O(1/a), so `periods` crossings fall before
     // (periods + ½) turns and no further one does)
-    sim.run_until(model, &q0, &zero, &sim.num((periods as f64 + 0.5) * t_guess), |st, form| {
+    let t_end = t1.clone() + &sim.num((periods as f64 - 0.5) * t_guess);
+    sim.run_until(model, &q1, &t1, &t_end, |st, form| {
         use crate::dynamics::Form;
         for (t, y) in rising_crossings(st, &sec) {
             if ts.len() <= periods && t > ts.last().cloned().unwrap_or_else(|| zero.clone()) + &half {

@@ -53,9 +53,14 @@ pub(super) static DRIFT_INFO: ClaimInfo = ClaimInfo {
 /// ψ of the drift-rate study, on both sides of π/2.
 pub(super) const DRIFT_PSIS: [f64; 2] = [0.5, PI - 0.5];
 
-/// Periods fitted on the converged orbit at the MPFR rungs (the samples lie
-/// on a line to the working precision there; more only repeat it).
-pub(super) const ORBIT_FIT_PERIODS: usize = 4;
+/// Periods fitted on the converged orbit at the MPFR rungs: three section
+/// crossings, the first of them the return that ended Newton's method. On
+/// the orbit the body repeats its attitude relative to the field at each
+/// crossing, turned about e₃ by the same angle, so the samples lie on a line
+/// to the working precision and more only repeat it (the slope moved by
+/// less than 10⁻¹⁶ of itself from four periods to two on random swimmers 12
+/// and 14 of seed 2026; the fit's standard error is 10⁻⁵⁹–10⁻⁵³).
+pub(super) const ORBIT_FIT_PERIODS: usize = 2;
 
 impl Measure for DriftRate {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
