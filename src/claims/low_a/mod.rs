@@ -36,7 +36,7 @@ use crate::measure::transient;
 use crate::paper::low_a::*;
 use crate::paper::numerics::PAPER_BOUNDS;
 use crate::real::Real;
-use crate::sim::{Rung, Rungs, Sim, SimReal};
+use crate::sim::{Accuracy, Rung, Rungs, Sim, SimReal};
 use crate::swimmer::{Derived, Swimmer};
 use crate::tolerances::{BOUNDARY_NEAR, BOUNDARY_NEAR_A_PER_SIGMA, BOUNDARY_SHIFT_FACTOR, INFINITE_PERIOD_A_PER_DELTA, MIN_IOTA_INFINITE_PERIOD};
 
@@ -103,15 +103,111 @@ const LOW_A_SMALLEST: f64 = 1e-6;
 const LOW_A_MIN_POINTS: usize = 8;
 
 /// Q at the times `t_tr + k·span/(n−1)`, k = 0 … n−1, from Q(0) = I.
+///
+/// In f64 the samples are kept in [`SAMPLED`]: `low-a/pb1` and
+/// `low-a/lambda-ode` read the same samples at the same points and rungs,
+/// and each is integrated once per process.
 fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
+    let in_f64 = matches!(sim.acc, Accuracy::Dop853 { .. } | Accuracy::TaylorF64 { .. });
+    let key = SamplesKey::new(sim, model, t_tr, span, n);
+    if in_f64 && let Some(kept) = SAMPLED.get(&key) {
+        // f64 to f64: the very values computed
+        return Ok(kept.into_iter().map(|(t, q)| (sim.num(t), Mat3::from_f64(q, sim.prec()))).collect());
+    }
     let times: Vec<R> = (0..n).map(|k| sim.num(t_tr) + &sim.num(span * k as f64 / (n - 1).max(1) as f64)).collect();
     let qs = sim.sample(model, &Mat3::identity(sim.prec()), &sim.num(0.0), &times)?;
-    Ok(times.into_iter().zip(qs).collect())
+    #[cfg(test)]
+    tests::SAMPLED_FRESH.with(|c| c.set(c.get() + 1));
+    let out: Vec<(R, Mat3<R>)> = times.into_iter().zip(qs).collect();
+    if in_f64 {
+        SAMPLED.put(key, out.iter().map(|(t, q)| (t.to_f64(), q.to_f64())).collect());
+    }
+    Ok(out)
 }
+
+/// The inputs of one run of [`samples`], bit for bit: P, a, ψ, the rung's
+/// accuracy, the step limit, the transient, the span and the number of
+/// samples.
+#[derive(Clone, Debug, PartialEq)]
+struct SamplesKey {
+    bits: [u64; 13],
+    acc: Accuracy,
+    max_steps: usize,
+    n: usize,
+}
+
+impl SamplesKey {
+    fn new<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Self {
+        let mut bits = [0u64; 13];
+        for (i, x) in sim.d64.p.0.iter().flatten().enumerate() {
+            bits[i] = x.to_bits();
+        }
+        bits[9] = model.params.a.to_f64().to_bits();
+        bits[10] = model.params.psi.to_f64().to_bits();
+        bits[11] = t_tr.to_bits();
+        bits[12] = span.to_bits();
+        SamplesKey { bits, acc: sim.acc, max_steps: sim.limits.max_steps, n }
+    }
+}
+
+/// The newest 128 f64 runs of [`samples`] made in this process (a quick
+/// study of `low-a/pb1` has about 75: 30 points on two or three rungs).
+static SAMPLED: crate::memo::Kept<SamplesKey, Vec<(f64, [[f64; 3]; 3])>> = crate::memo::Kept::new(128);
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    thread_local! {
+        /// Runs of [`samples`] integrated afresh on this thread.
+        pub(super) static SAMPLED_FRESH: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+    }
+
+    /// `low-a/pb1` and `low-a/lambda-ode` integrate their shared samples
+    /// once per point and rung, and take exactly the values a fresh run
+    /// gives; another rung (a key without the rung fails this test), another
+    /// swimmer at the same point, another a, and an MPFR rung integrate
+    /// afresh. (The transient and the span in the key depend on the swimmer
+    /// and on a as well, so a key without P or a alone would still tell these
+    /// apart; the key keeps the inputs themselves.)
+    #[test]
+    fn the_claims_on_the_cone_integrate_their_samples_once() {
+        use crate::claims::Measure;
+        let helix = Swimmer::paper_helix();
+        let other = crate::swimmer::file::shipped("triaxial-ellipsoid").unwrap();
+        let pt = Point::new(3.1e-3, 0.43);
+        let acc = Rung::Dop853Coarse.accuracy();
+        let sim = Sim::f64(&helix, acc);
+        let fresh = || SAMPLED_FRESH.with(|c| c.get());
+        let start = fresh();
+        let pb1 = Pb1.measure(&sim, &pt).unwrap();
+        assert_eq!(fresh(), start + 1);
+        let lam = LambdaOde.measure(&sim, &pt).unwrap();
+        assert_eq!(fresh(), start + 1, "the samples were integrated again");
+        // the kept samples are the computed ones, bit for bit
+        let model = sim.model(pt.a, pt.psi).unwrap();
+        let (t_tr, span) = (transient::inner_layer_sampled(&sim.d), period_formula(&sim.d, &model.params).to_f64());
+        let kept = samples(&sim, &model, t_tr, span, 9).unwrap();
+        let times: Vec<f64> = (0..9).map(|k| t_tr + span * k as f64 / 8.0).collect();
+        let direct = sim.sample(&model, &Mat3::identity(53), &0.0, &times).unwrap();
+        for ((t, q), (u, r)) in kept.iter().zip(times.iter().zip(&direct)) {
+            assert_eq!(t.to_bits(), u.to_bits());
+            assert!(q.0.iter().flatten().zip(r.0.iter().flatten()).all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
+        assert_eq!(fresh(), start + 1);
+        assert_eq!(Pb1.measure(&sim, &pt).unwrap().measured, pb1.measured);
+        assert_eq!(LambdaOde.measure(&sim, &pt).unwrap().measured, lam.measured);
+        Pb1.measure(&Sim::f64(&other, acc), &pt).unwrap();
+        assert_eq!(fresh(), start + 2, "another swimmer's P took the helix's samples");
+        Pb1.measure(&Sim::f64(&helix, Rung::Dop853Fine.accuracy()), &pt).unwrap();
+        assert_eq!(fresh(), start + 3, "another rung took the first rung's samples");
+        Pb1.measure(&sim, &Point::new(1.6e-3, 0.43)).unwrap();
+        assert_eq!(fresh(), start + 4, "another a took the first point's samples");
+        let s128 = Sim::<crate::real::Mpfr>::new(&helix, crate::sim::Accuracy::Mpfr { bits: 128 }).unwrap();
+        Pb1.measure(&s128, &Point::new(0.05, 0.43)).unwrap();
+        Pb1.measure(&s128, &Point::new(0.05, 0.43)).unwrap();
+        assert_eq!(fresh(), start + 6, "MPFR samples are not kept");
+    }
 
     #[test]
     fn lambda_solution_solves_the_scalar_ode() {
