@@ -282,11 +282,14 @@ fn mpfr_small_psi_orbit_by_newton_agrees_with_direct_integration() {
 
 /// Within one point's accuracy ladder (`on_one_ladder`, what the claims
 /// engine runs every point in) Newton's method at a rung starts from the
-/// orbit found at the rung below. On the paper's helix at a = 10³, ψ = 0.5,
-/// from the averaged start: cold, the 192-bit orbit takes three Newton
-/// steps; after the 128-bit orbit, one; the two 192-bit orbits agree to
-/// 10⁻⁵⁰ (each converged to a residual of ~10⁻⁵⁸). Outside a ladder, and in
-/// a new one, nothing carries over.
+/// orbit found at the rung below, with its Jacobian. On the paper's helix
+/// at a = 10³, ψ = 0.5, from the averaged start: cold, the 192-bit orbit
+/// takes two or more steps; after the 128-bit orbit, at most three returns
+/// to the section (the start's residual and two chord steps with the
+/// 128-bit Jacobian; the orbit alone, without it, takes one Newton step,
+/// four returns); the
+/// two 192-bit orbits agree to 10⁻⁵⁰ (each converged to a residual of
+/// ~10⁻⁵⁸). Outside a ladder, and in a new one, nothing carries over.
 #[test]
 fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
     use magswim::measure::drift::{on_one_ladder, orbit_point, orthonormalised};
@@ -309,9 +312,12 @@ fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
         (low, at(192)())
     });
     let again = on_one_ladder(at(192));
-    println!("cold {} steps (residual {:.1e}), after 128 bits ({} steps) {} steps (residual {:.1e}), new ladder {} steps", cold.iterations, cold.residual, warm.0.iterations, warm.1.iterations, warm.1.residual, again.iterations);
+    println!(
+        "cold {} steps, {} returns (residual {:.1e}); after 128 bits ({} steps, {} returns) {} steps, {} returns (residual {:.1e}); new ladder {} steps",
+        cold.iterations, cold.returns, cold.residual, warm.0.iterations, warm.0.returns, warm.1.iterations, warm.1.returns, warm.1.residual, again.iterations
+    );
     assert!(cold.iterations >= 2, "{}", cold.iterations);
-    assert_eq!(warm.1.iterations, 1);
+    assert!(warm.1.returns <= 3, "{} returns", warm.1.returns);
     assert_eq!(again.iterations, cold.iterations);
     let d = cold.q.sub(&warm.1.q).max_abs().to_f64();
     assert!(d < 1e-50, "{d:.1e}");

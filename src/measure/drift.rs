@@ -239,6 +239,10 @@ pub struct FoundOrbit {
     key: [u64; 20],
     prec: u32,
     v: [[f64; 2]; 2],
+    /// The Jacobian of the return map of the last Newton step, rounded to
+    /// f64 (taken within ~10⁻²⁰ of the orbit at 128 bits, its relative error
+    /// ~10⁻¹⁶ makes the next rung's chord steps contract by about that).
+    jac: Option<[[f64; 2]; 2]>,
 }
 
 /// The orbits found during the accuracy ladder of one point
@@ -247,9 +251,9 @@ pub struct FoundOrbit {
 pub struct Ladder(std::sync::Arc<std::sync::Mutex<Vec<FoundOrbit>>>);
 
 impl Ladder {
-    fn below(&self, key: &[u64; 20], prec: u32) -> Option<[[f64; 2]; 2]> {
+    fn below(&self, key: &[u64; 20], prec: u32) -> Option<FoundOrbit> {
         let l = self.0.lock().ok()?;
-        l.iter().rev().find(|f| f.key == *key && f.prec < prec).map(|f| f.v)
+        l.iter().rev().find(|f| f.key == *key && f.prec < prec).copied()
     }
     fn push(&self, f: FoundOrbit) {
         if let Ok(mut l) = self.0.lock() {
@@ -297,6 +301,18 @@ pub fn record_found(f: &FoundOrbit) {
     }
 }
 
+/// How much a chord step of [`orbit_point`] (with the Jacobian the rung
+/// below handed on) must shrink the residual for the Jacobian to be kept: a
+/// chord step contracts by the Jacobian's relative error, ~10⁻¹⁶ here (the
+/// f64 rounding of a Jacobian taken ~10⁻²⁰ from the orbit at 128 bits); a
+/// step that contracts less is followed by Newton steps. (Chord steps with
+/// the Jacobian of the first step from an averaged start, 10⁻⁹ from the
+/// orbit, contract by only ~10⁻⁹, stop with the residual just under the
+/// tolerance instead of at the rounding floor, and moved the 128-bit drift
+/// rate at a = 10⁵ by 2·10⁻²⁵ of itself, 100 times its integration error:
+/// within a rung the steps are Newton's.)
+pub const CHORD_CONTRACTION: f64 = 1e-3;
+
 fn ladder_key<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> [u64; 20] {
     let mut k = [0u64; 20];
     for (i, x) in model.p.0.iter().flatten().chain(q_star.0.iter().flatten()).enumerate() {
@@ -314,9 +330,13 @@ fn ladder_key<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> [u64; 20] {
 /// velocity of the flow at Q*): Q(v) = exp(\[(v + s ŵ*)×\]) Q* with s solving
 /// the section equation, and log(Q Q*ᵀ) projected on the plane ⊥ w* inverts
 /// the chart. The Jacobian of the return map is taken by forward
-/// differences with step 2^(−bits/2). Each Newton step costs three
-/// integrations over one period of the motion relative to the field
-/// (about 2π/a), whatever the transient that led to `q_star`: this is what
+/// differences with step 2^(−bits/2). Within a ladder the rung below hands
+/// on, with its orbit, the Jacobian of its last Newton step, and the steps
+/// here are chord steps with it while it contracts the residual by
+/// [`CHORD_CONTRACTION`] at least (Newton steps after). A Newton step costs
+/// three integrations over one period of the motion relative to the field
+/// (about 2π/a), a chord step one, whatever the transient that led to
+/// `q_star`: this is what
 /// makes the MPFR rungs cheap where waiting out the transient would cost
 /// ~10⁴–10⁵ field turns. `claim` names the measurement in the errors.
 pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, claim: &str) -> Result<OrbitPoint<R>, ClaimError> {
@@ -375,9 +395,11 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     // the last return computed: that of the final iterate, whose residual
     // ends Newton's method
     let mut last_return: Option<(R, Mat3<R>)> = None;
+    let mut returns = 0usize;
     let mut residual = |v: &[R; 2]| -> Result<[R; 2], ClaimError> {
         let q0 = on_section(v);
         let (t1, q1) = ret(&q0)?;
+        returns += 1;
         let u = chart(&q1);
         last_return = Some((t1, q1));
         Ok([u[0].clone() - &v[0], u[1].clone() - &v[1]])
@@ -385,27 +407,41 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     let key = ladder_key(model, q_star);
     let ladder = current_ladder();
     let below = ladder.as_ref().and_then(|l| l.below(&key, prec));
-    let mut v = match below {
+    let mut v = match &below {
         // the orbit of the rung below, at that rung's accuracy
-        Some(w) => [R::from_f64(w[0][0], prec) + &R::from_f64(w[0][1], prec), R::from_f64(w[1][0], prec) + &R::from_f64(w[1][1], prec)],
+        Some(f) => [R::from_f64(f.v[0][0], prec) + &R::from_f64(f.v[0][1], prec), R::from_f64(f.v[1][0], prec) + &R::from_f64(f.v[1][1], prec)],
         None => [zero.clone(), zero.clone()],
     };
     let h = R::from_f64(2f64.powf(-(f64::from(prec)) / 2.0), prec);
     let tol = eps.clone() * &zero.like(1024.0);
+    let norm = |r: &[R; 2]| r[0].abs().max_of(r[1].abs());
     let mut iterations = 0usize;
     let mut r = residual(&v)?;
-    let r_start = r[0].abs().max_of(r[1].abs()).to_f64();
-    while r[0].abs().max_of(r[1].abs()) > tol && iterations < 12 {
+    let r_start = norm(&r).to_f64();
+    // Newton steps, each with the Jacobian by differences; within a ladder
+    // the rung below hands on the Jacobian of its last step (taken within
+    // ~10⁻²⁰ of the orbit), and it serves chord steps while it contracts
+    // the residual by CHORD_CONTRACTION at least.
+    let mut held: Option<[[R; 2]; 2]> = below.and_then(|f| f.jac).map(|j| j.map(|row| row.map(|x| R::from_f64(x, prec))));
+    let mut last_fresh: Option<[[R; 2]; 2]> = None;
+    while norm(&r) > tol && iterations < 12 {
         iterations += 1;
-        let mut jac = [[zero.clone(), zero.clone()], [zero.clone(), zero.clone()]];
-        for k in 0..2 {
-            let mut vk = v.clone();
-            vk[k] += &h;
-            let rk = residual(&vk)?;
-            for i in 0..2 {
-                jac[i][k] = (rk[i].clone() - &r[i]) / &h;
+        let (jac, fresh) = match held.take() {
+            Some(j) => (j, false),
+            None => {
+                let mut jac = [[zero.clone(), zero.clone()], [zero.clone(), zero.clone()]];
+                for k in 0..2 {
+                    let mut vk = v.clone();
+                    vk[k] += &h;
+                    let rk = residual(&vk)?;
+                    for i in 0..2 {
+                        jac[i][k] = (rk[i].clone() - &r[i]) / &h;
+                    }
+                }
+                last_fresh = Some(jac.clone());
+                (jac, true)
             }
-        }
+        };
         let mut det = zero.clone();
         det.set_mul_sub_mul(&jac[0][0], &jac[1][1], &jac[0][1], &jac[1][0]);
         let mut d0 = zero.clone();
@@ -414,7 +450,11 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         d1.set_mul_sub_mul(&jac[0][0], &r[1], &r[0], &jac[1][0]);
         v[0] -= &(d0 / &det);
         v[1] -= &(d1 / &det);
+        let before = norm(&r);
         r = residual(&v)?;
+        if !fresh && norm(&r) < before * &zero.like(CHORD_CONTRACTION) {
+            held = Some(jac);
+        }
     }
     let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
     if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
@@ -427,12 +467,12 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
         let hi = x.to_f64();
         [hi, (x.clone() - &R::from_f64(hi, prec)).to_f64()]
     };
-    let found = FoundOrbit { key, prec, v: [dd(&v[0]), dd(&v[1])] };
+    let found = FoundOrbit { key, prec, v: [dd(&v[0]), dd(&v[1])], jac: last_fresh.map(|j| j.map(|row| row.map(|x| x.to_f64()))) };
     if let Some(l) = &ladder {
         l.push(found);
     }
     let first_return = last_return.ok_or_else(|| ClaimError::Measurement { claim: claim.into(), reason: "Newton's method computed no return".into() })?;
-    Ok(OrbitPoint { q: on_section(&v), iterations, residual: r_end, found, first_return })
+    Ok(OrbitPoint { q: on_section(&v), iterations, returns, residual: r_end, found, first_return })
 }
 
 /// A point of a periodic orbit, found by [`orbit_point`].
@@ -440,8 +480,11 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
 pub struct OrbitPoint<R> {
     /// The point, on the section through the start.
     pub q: Mat3<R>,
-    /// Newton steps.
+    /// Newton and chord steps.
     pub iterations: usize,
+    /// Returns to the section integrated (three a Newton step, one a chord
+    /// step, one for the start's residual).
+    pub returns: usize,
     /// Final residual of the return map.
     pub residual: f64,
     /// The orbit as the next rung's Newton start ([`on_one_ladder`]).
@@ -512,7 +555,7 @@ pub struct OrbitDrift<R> {
     pub slope_stderr: f64,
     /// The orbit's period T_Q.
     pub period: R,
-    /// Newton steps.
+    /// Newton and chord steps.
     pub iterations: usize,
     /// Final residual of the return map.
     pub residual: f64,
