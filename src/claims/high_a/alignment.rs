@@ -5,7 +5,7 @@ use super::*;
 /// `high-a/alignment` (sec-higha): e₃ = ς m + O(1/a). From Q(0) = I, after
 /// the transient of [`transient::high_a`], the largest angle between e₃ and ς m
 /// over one field period t_tr ≤ t ≤ t_tr + 2π/a is measured
-/// ([`largest_angle`]: [`PERIOD_SAMPLES`] samples locate it, the angle's
+/// (`largest_angle`: [`PERIOD_SAMPLES`] samples locate it, the angle's
 /// critical point is then found by regula falsi); predicted 0, absolute
 /// error O(1/a). The study's ψ = π − 0.5 has ς = −1 and starts 0.17 rad
 /// from the repelling family (e₃(0) = d₃ is near +m on the paper's helix),
@@ -17,8 +17,8 @@ use super::*;
 /// largest angle over one period does not depend on where on the orbit the
 /// period starts, while the largest of 32 samples at given times does (by
 /// 1.8·10⁻⁴ of itself at a = 160 between two phases). From
-/// [`MULTISCALE_A_MIN`] on the averaged start of Newton's method therefore
-/// need only lie inside its basin
+/// [`MULTISCALE_A_MIN`] on, the averaged start of Newton's method therefore
+/// needs only to lie inside its basin
 /// ([`STROBOSCOPIC_START_TOL`](crate::tolerances::STROBOSCOPIC_START_TOL)),
 /// as for the mismatch.
 pub struct Alignment;
