@@ -25,6 +25,7 @@ use crate::integrate::radau::{Radau5, RadauOptions};
 use crate::integrate::stroboscopic::{StroboscopicOptions, StroboscopicResult, advance};
 use crate::integrate::{Limits, Stepper};
 use crate::linalg::{Mat3, Vec3};
+use crate::memo::Key;
 use crate::period::{PeriodOptions, PeriodResult, find_period};
 use crate::real::Real;
 use crate::sim::{Accuracy, Sim, SimReal};
@@ -122,7 +123,11 @@ fn averaged_start<R: SimReal>(
     tol: f64,
 ) -> Result<(Mat3<R>, StroboscopicResult<f64>), ClaimError> {
     let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(model.params.a.to_f64(), model.params.psi.to_f64())?);
-    let key = AveragedKey::new(&m64, q0, t_tr, tol, &sim.limits);
+    // the run's inputs, bit for bit: P, Q(0), a, ψ, the end time, the
+    // tolerance and the step limit
+    let key = Key::of(m64.p.0.iter().flatten().chain(q0.0.iter().flatten()).copied())
+        .and([m64.params.a, m64.params.psi, t_tr, tol])
+        .and_int([sim.limits.max_steps as u64]);
     let sam = match AVERAGED.get(&key) {
         Some(r) => r,
         None => {
@@ -134,31 +139,11 @@ fn averaged_start<R: SimReal>(
     Ok((orthonormalised(&Mat3::from_f64(sam.q.0, sim.prec())), sam))
 }
 
-/// The inputs of one f64 averaging run of [`averaged_start`], bit for bit:
-/// P, a, ψ, Q(0), the end time, the tolerance and the step limit.
-#[derive(Clone, Debug, PartialEq, Eq)]
-struct AveragedKey([u64; 23]);
-
-impl AveragedKey {
-    fn new(m: &Model<f64>, q0: &Mat3<f64>, t_tr: f64, tol: f64, limits: &Limits) -> Self {
-        let mut k = [0u64; 23];
-        for (i, x) in m.p.0.iter().flatten().chain(q0.0.iter().flatten()).enumerate() {
-            k[i] = x.to_bits();
-        }
-        k[18] = m.params.a.to_bits();
-        k[19] = m.params.psi.to_bits();
-        k[20] = t_tr.to_bits();
-        k[21] = limits.max_steps as u64;
-        k[22] = tol.to_bits();
-        AveragedKey(k)
-    }
-}
-
 /// The newest 32 f64 averaging runs of [`averaged_start`] made in this
-/// process. The run depends only on its f64 inputs ([`AveragedKey`]), so the
+/// process. The run depends only on its f64 inputs (its key), so the
 /// rungs of one point (128 and 192 bits, [`crate::claims::high_a::ORBIT_NEWTON_RUNGS`])
 /// share it: only Newton's method and the orbit run at each precision.
-static AVERAGED: crate::memo::Kept<AveragedKey, StroboscopicResult<f64>> = crate::memo::Kept::new(32);
+static AVERAGED: crate::memo::Kept<Key, StroboscopicResult<f64>> = crate::memo::Kept::new(32);
 
 /// A point of the periodic orbit at large a, at a cost independent of a:
 /// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging

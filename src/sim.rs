@@ -46,6 +46,15 @@ pub enum Accuracy {
 }
 
 impl Accuracy {
+    /// The method and its tolerance or precision as two integers, for the
+    /// keys of the memos ([`crate::memo::Key`]).
+    pub fn key_bits(&self) -> [u64; 2] {
+        match self {
+            Accuracy::Dop853 { tol } => [0, tol.to_bits()],
+            Accuracy::TaylorF64 { tol } => [1, tol.to_bits()],
+            Accuracy::Mpfr { bits } => [2, u64::from(*bits)],
+        }
+    }
     /// Short label, e.g. `dop853(1e-12)` or `taylor-mpfr(128)`.
     pub fn label(&self) -> String {
         match self {

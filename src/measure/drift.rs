@@ -456,7 +456,7 @@ pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
             held = Some(jac);
         }
     }
-    let r_end = r[0].abs().max_of(r[1].abs()).to_f64();
+    let r_end = norm(&r).to_f64();
     if r_end.is_nan() || r_end > tol.to_f64() * 1e6 {
         return Err(ClaimError::Measurement {
             claim: claim.into(),
@@ -511,9 +511,8 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     let pt = orbit_point(sim, model, q_star, "high-a/drift-rate")?;
     let sec = section_through(model, q_star);
     let t_guess = TAU / p.a.to_f64();
-    // τ at the next crossings of the converged orbit
-    // the first crossing is the return of Newton's last residual; the run
-    // goes on from it
+    // τ at the next crossings of the converged orbit: the first is the
+    // return of Newton's last residual, and the run goes on from it
     let q0 = pt.q;
     let (t1, q1) = pt.first_return;
     let vs = p.varsigma();
@@ -527,7 +526,7 @@ pub fn orbit_drift<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>,
     sim.run_until(model, &q1, &t1, &t_end, |st, form| {
         use crate::dynamics::Form;
         for (t, y) in rising_crossings(st, &sec) {
-            if ts.len() <= periods && t > ts.last().cloned().unwrap_or_else(|| zero.clone()) + &half {
+            if ts.len() <= periods && t > ts[ts.len() - 1].clone() + &half {
                 let q = form.rotation(&t, &y);
                 taus.push(tau_lab(d, &lab_frame(&q, &p.a, &t), &vs));
                 ts.push(t);

@@ -31,6 +31,7 @@ use crate::dynamics::{Model, q_from_e3_b};
 use crate::fixed_points::{eigenvalues, linearisation, newton};
 use crate::error::ClaimError;
 use crate::linalg::Mat3;
+use crate::memo::Key;
 use crate::measure::period::measured_period;
 use crate::measure::transient;
 use crate::paper::low_a::*;
@@ -109,7 +110,12 @@ const LOW_A_MIN_POINTS: usize = 8;
 /// and each is integrated once per process.
 fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Result<Vec<(R, Mat3<R>)>, ClaimError> {
     let in_f64 = matches!(sim.acc, Accuracy::Dop853 { .. } | Accuracy::TaylorF64 { .. });
-    let key = SamplesKey::new(sim, model, t_tr, span, n);
+    // the run's inputs, bit for bit: P, a, ψ, the transient, the span, the
+    // rung, the step limit and the count
+    let key = Key::of(sim.d64.p.0.iter().flatten().copied())
+        .and([model.params.a.to_f64(), model.params.psi.to_f64(), t_tr, span])
+        .and_int(sim.acc.key_bits())
+        .and_int([sim.limits.max_steps as u64, n as u64]);
     if in_f64 && let Some(kept) = SAMPLED.get(&key) {
         // f64 to f64: the very values computed
         return Ok(kept.into_iter().map(|(t, q)| (sim.num(t), Mat3::from_f64(q, sim.prec()))).collect());
@@ -125,34 +131,9 @@ fn samples<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: 
     Ok(out)
 }
 
-/// The inputs of one run of [`samples`], bit for bit: P, a, ψ, the rung's
-/// accuracy, the step limit, the transient, the span and the number of
-/// samples.
-#[derive(Clone, Debug, PartialEq)]
-struct SamplesKey {
-    bits: [u64; 13],
-    acc: Accuracy,
-    max_steps: usize,
-    n: usize,
-}
-
-impl SamplesKey {
-    fn new<R: SimReal>(sim: &Sim<R>, model: &Model<R>, t_tr: f64, span: f64, n: usize) -> Self {
-        let mut bits = [0u64; 13];
-        for (i, x) in sim.d64.p.0.iter().flatten().enumerate() {
-            bits[i] = x.to_bits();
-        }
-        bits[9] = model.params.a.to_f64().to_bits();
-        bits[10] = model.params.psi.to_f64().to_bits();
-        bits[11] = t_tr.to_bits();
-        bits[12] = span.to_bits();
-        SamplesKey { bits, acc: sim.acc, max_steps: sim.limits.max_steps, n }
-    }
-}
-
 /// The newest 128 f64 runs of [`samples`] made in this process (a quick
 /// study of `low-a/pb1` has about 75: 30 points on two or three rungs).
-static SAMPLED: crate::memo::Kept<SamplesKey, Vec<(f64, [[f64; 3]; 3])>> = crate::memo::Kept::new(128);
+static SAMPLED: crate::memo::Kept<Key, Vec<(f64, [[f64; 3]; 3])>> = crate::memo::Kept::new(128);
 
 #[cfg(test)]
 mod tests {

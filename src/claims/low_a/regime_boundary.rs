@@ -4,6 +4,7 @@ use super::*;
 use crate::claims::{Labels, Observed};
 use crate::fixed_points::all_equilibria;
 use crate::tolerances::{EQUILIBRIUM_SET_T_SETTLE, FOLD_A_PER_SIGMA, FOLD_NEAR};
+use crate::memo::Key;
 
 /// `low-a/regime-boundary` (sec-lowa): relative equilibrium for
 /// ψ ∈ (π/2 − ι, π/2 + ι), periodic motion outside. With
@@ -72,7 +73,7 @@ impl Measure for RegimeBoundary {
         let mut raw = Comparison::scalar(zero.clone(), zero);
         // both classifications of section 3 (this claim's two statements)
         // classify the same points the same way: once per process
-        let key = ClassKey::new(&sim.d64.p, sim.acc, sim.limits.max_steps, pt);
+        let key = class_key(&sim.d64.p, sim.acc, sim.limits.max_steps, pt);
         if let Some((label, note, method)) = CLASSIFIED.get(&key) {
             raw.labels = Some(Labels::new(pred, Observed::from_label(label)));
             raw.note = Some(note);
@@ -115,29 +116,17 @@ impl Measure for RegimeBoundary {
 }
 
 /// The inputs of one classification of [`RegimeBoundary`], bit for bit:
-/// P (f64), the rung, the step limit, a and ψ.
-#[derive(Clone, Debug, PartialEq, Eq)]
-struct ClassKey([u64; 12], String);
-
-impl ClassKey {
-    fn new(p: &Mat3<f64>, acc: crate::sim::Accuracy, max_steps: usize, pt: &Point) -> Self {
-        let mut k = [0u64; 12];
-        for (i, x) in p.0.iter().flatten().enumerate() {
-            k[i] = x.to_bits();
-        }
-        k[9] = pt.a.to_bits();
-        k[10] = pt.psi.to_bits();
-        k[11] = max_steps as u64;
-        ClassKey(k, acc.label())
-    }
+/// P (f64), a, ψ, the rung and the step limit.
+fn class_key(p: &Mat3<f64>, acc: crate::sim::Accuracy, max_steps: usize, pt: &Point) -> Key {
+    Key::of(p.0.iter().flatten().copied()).and([pt.a, pt.psi]).and_int(acc.key_bits()).and_int([max_steps as u64])
 }
 
 /// The newest 256 classifications of [`RegimeBoundary`] made in this
 /// process, with their notes. A classification depends only on
-/// [`ClassKey`]: the two claims (`low-a/regime-boundary` and
+/// its inputs ([`class_key`]): the two claims (`low-a/regime-boundary` and
 /// `low-a/equilibrium-interval-iota`), whose studies share their points,
 /// classify each point once.
-static CLASSIFIED: crate::memo::Kept<ClassKey, Classified> = crate::memo::Kept::new(256);
+static CLASSIFIED: crate::memo::Kept<Key, Classified> = crate::memo::Kept::new(256);
 
 /// A classification kept in [`CLASSIFIED`]: the class, the note, and the
 /// method when it is not the rung's integrator.
