@@ -232,23 +232,9 @@ impl<S: OdeSystem<f64>> Radau5<S> {
     fn radau_step(&mut self, t0: f64, y0: &[f64], h: f64, jac: &[f64], guess: &[Vec<f64>; 3]) -> Option<[Vec<f64>; 3]> {
         let n = y0.len();
         let m = 3 * n;
-        // M = I − h A ⊗ J
-        let mut mat = vec![0.0; m * m];
-        for bi in 0..3 {
-            for bj in 0..3 {
-                let s = h * self.a[bi][bj];
-                for i in 0..n {
-                    for j in 0..n {
-                        mat[(bi * n + i) * m + bj * n + j] = -s * jac[i * n + j];
-                    }
-                }
-            }
-        }
-        for i in 0..m {
-            mat[i * m + i] += 1.0;
-        }
-        let lu = Lu::new(mat, m)?;
+        let mut lu = Newton::new(jac, n, h)?;
         let mut z = guess.clone();
+        let mut r = vec![0.0; m];
         let mut f = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         let mut ys = vec![0.0; n];
         let mut prev_norm = f64::INFINITY;
@@ -262,7 +248,6 @@ impl<S: OdeSystem<f64>> Radau5<S> {
             }
             self.stats.rhs_evaluations += 3;
             // residual r = −Z + h (A ⊗ I) F
-            let mut r = vec![0.0; m];
             for s in 0..3 {
                 for i in 0..n {
                     let mut v = -z[s][i];
@@ -479,60 +464,85 @@ fn hermite_eval(c: &[f64; 6], theta: f64) -> (f64, f64) {
     (p, dp)
 }
 
-/// LU factorisation with partial pivoting of a dense m × m matrix.
-struct Lu {
-    lu: Vec<f64>,
-    piv: Vec<usize>,
-    m: usize,
+/// T of A⁻¹ = T Λ T⁻¹ for the Radau IIA matrix A (row-major), with Λ =
+/// γ ⊕ \[\[α, −β\], \[β, α\]\]; the constants of Hairer and Wanner's RADAU5
+/// (checked against the tableau by `the_transformation_diagonalises_the_inverse_matrix`).
+const T: [[f64; 3]; 3] = [
+    [9.1232394870892942792e-02, -0.14125529502095420843, -3.0029194105147424492e-02],
+    [0.24171793270710701896, 0.20412935229379993199, 0.38294211275726193779],
+    [0.96604818261509293619, 1.0, 0.0],
+];
+
+/// T⁻¹ (see [`T`]).
+const T_INV: [[f64; 3]; 3] = [
+    [4.3255798900631553510, 0.33919925181580986954, 0.54177053993587487119],
+    [-4.1787185915519047273, -0.32768282076106238708, 0.47662355450055045196],
+    [-0.50287263494578687595, 2.5719269498556054292, -0.59603920482822492497],
+];
+
+/// The eigenvalues γ and α ± iβ of A⁻¹: γ = 30/(6 + 81^⅓ − 9^⅓), α + iβ =
+/// 60/(12 − 81^⅓ + 9^⅓ − i√3 (81^⅓ + 9^⅓)).
+fn eigenvalues() -> (f64, f64, f64) {
+    let (c81, c9) = (81f64.cbrt(), 9f64.cbrt());
+    let gamma = 30.0 / (6.0 + c81 - c9);
+    let (al, be) = ((12.0 - c81 + c9) / 60.0, (c81 + c9) * 3f64.sqrt() / 60.0);
+    let cno = al * al + be * be;
+    (gamma, al / cno, be / cno)
 }
 
-impl Lu {
-    /// None when the matrix is singular to working precision.
-    fn new(mut a: Vec<f64>, m: usize) -> Option<Self> {
-        let mut piv = (0..m).collect::<Vec<_>>();
-        for k in 0..m {
-            let (p, big) = (k..m).map(|i| (i, a[i * m + k].abs())).fold((k, -1.0), |b, x| if x.1 > b.1 { x } else { b });
-            if !(big > 0.0) || !big.is_finite() {
-                return None;
-            }
-            if p != k {
-                for j in 0..m {
-                    a.swap(k * m + j, p * m + j);
-                }
-                piv.swap(k, p);
-            }
-            let d = a[k * m + k];
-            for i in k + 1..m {
-                let l = a[i * m + k] / d;
-                a[i * m + k] = l;
-                if l != 0.0 {
-                    for j in k + 1..m {
-                        a[i * m + j] -= l * a[k * m + j];
-                    }
-                }
-            }
+/// The simplified Newton matrix I − h A ⊗ J of one step, factorised in the
+/// eigenbasis of A⁻¹ (module docs): γ/h − J and (α + iβ)/h − J.
+struct Newton {
+    real: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+    complex: nalgebra::LU<nalgebra::Complex<f64>, nalgebra::Dyn, nalgebra::Dyn>,
+    n: usize,
+    h: f64,
+    gamma: f64,
+    alpha: f64,
+    beta: f64,
+    /// The right-hand sides of the two solves (kept between iterations).
+    w1: nalgebra::DVector<f64>,
+    w23: nalgebra::DVector<nalgebra::Complex<f64>>,
+}
+
+impl Newton {
+    /// None when either matrix is singular to working precision or not finite.
+    fn new(jac: &[f64], n: usize, h: f64) -> Option<Self> {
+        if !h.is_finite() || jac.iter().any(|v| !v.is_finite()) {
+            return None;
         }
-        Some(Lu { lu: a, piv, m })
+        let (gamma, alpha, beta) = eigenvalues();
+        let diag = |i: usize, j: usize, v: f64| if i == j { v } else { 0.0 };
+        let real = nalgebra::DMatrix::from_fn(n, n, |i, j| diag(i, j, gamma / h) - jac[i * n + j]).lu();
+        let complex = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+            nalgebra::Complex::new(diag(i, j, alpha / h) - jac[i * n + j], diag(i, j, beta / h))
+        })
+        .lu();
+        if !real.is_invertible() || !complex.is_invertible() {
+            return None;
+        }
+        let (w1, w23) = (nalgebra::DVector::zeros(n), nalgebra::DVector::zeros(n));
+        Some(Newton { real, complex, n, h, gamma, alpha, beta, w1, w23 })
     }
-    /// Solves A x = b in place.
-    fn solve(&self, b: &mut [f64]) {
-        let m = self.m;
-        let mut x: Vec<f64> = self.piv.iter().map(|&p| b[p]).collect();
-        for i in 0..m {
-            let mut s = x[i];
-            for j in 0..i {
-                s -= self.lu[i * m + j] * x[j];
-            }
-            x[i] = s;
+    /// Solves (I − h A ⊗ J) x = r in place (r: the three stages, n each).
+    fn solve(&mut self, r: &mut [f64]) {
+        let n = self.n;
+        for i in 0..n {
+            let rs = |k: usize| T_INV[k][0] * r[i] + T_INV[k][1] * r[n + i] + T_INV[k][2] * r[2 * n + i];
+            let (s1, s2, s3) = (rs(0), rs(1), rs(2));
+            self.w1[i] = self.gamma / self.h * s1;
+            self.w23[i] =
+                nalgebra::Complex::new((self.alpha * s2 - self.beta * s3) / self.h, (self.beta * s2 + self.alpha * s3) / self.h);
         }
-        for i in (0..m).rev() {
-            let mut s = x[i];
-            for j in i + 1..m {
-                s -= self.lu[i * m + j] * x[j];
+        // invertible (checked in `new`): the solves succeed
+        let ok = self.real.solve_mut(&mut self.w1) & self.complex.solve_mut(&mut self.w23);
+        debug_assert!(ok);
+        for i in 0..n {
+            let w = [self.w1[i], self.w23[i].re, self.w23[i].im];
+            for (j, row) in T.iter().enumerate() {
+                r[j * n + i] = row[0] * w[0] + row[1] * w[1] + row[2] * w[2];
             }
-            x[i] = s / self.lu[i * m + i];
         }
-        b.copy_from_slice(&x);
     }
 }
 
@@ -616,6 +626,47 @@ mod tests {
         bad[2][0] += 1e-3;
         let s2: f64 = bad[2].iter().zip(&c).map(|(x, cj)| x * cj).sum();
         assert!((s2 - 0.5).abs() > 1e-4, "the check detects a perturbed weight");
+    }
+
+    /// T⁻¹ A⁻¹ T is γ ⊕ [[α, −β], [β, α]] and T T⁻¹ = I to rounding; a
+    /// digit changed in T (10⁻⁸ in T₂₁) is seen.
+    #[test]
+    fn the_transformation_diagonalises_the_inverse_matrix() {
+        let (a, _) = tableau();
+        let a = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+        let ai = a.try_inverse().unwrap();
+        let (g, al, be) = eigenvalues();
+        let lambda = nalgebra::Matrix3::new(g, 0.0, 0.0, 0.0, al, -be, 0.0, be, al);
+        let off = |t: [[f64; 3]; 3]| {
+            let t = nalgebra::Matrix3::from_fn(|i, j| t[i][j]);
+            let ti = nalgebra::Matrix3::from_fn(|i, j| T_INV[i][j]);
+            let id = (t * ti - nalgebra::Matrix3::identity()).abs().max();
+            (id, (ti * ai * t - lambda).abs().max())
+        };
+        let (id, d) = off(T);
+        assert!(id < 1e-14 && d < 1e-13, "T T⁻¹ − I {id:e}, T⁻¹A⁻¹T − Λ {d:e}");
+        let mut bad = T;
+        bad[1][0] += 1e-8;
+        let (id, d) = off(bad);
+        assert!(id > 1e-9 && d > 1e-8, "{id:e} {d:e}");
+    }
+
+    /// The transformed solve is the 3n × 3n system's solution.
+    #[test]
+    fn the_transformed_solve_solves_the_stage_system() {
+        let n = 3;
+        let jac = [-2.0, 0.5, 0.1, 0.3, -40.0, 1.0, 0.0, 2.0, -0.7];
+        let h = 0.37;
+        let (a, _) = tableau();
+        let big = nalgebra::DMatrix::from_fn(3 * n, 3 * n, |r, c| {
+            let (bi, i, bj, j) = (r / n, r % n, c / n, c % n);
+            (if r == c { 1.0 } else { 0.0 }) - h * a[bi][bj] * jac[i * n + j]
+        });
+        let b: Vec<f64> = (0..3 * n).map(|k| (k as f64 * 0.7).sin()).collect();
+        let mut x = b.clone();
+        Newton::new(&jac, n, h).unwrap().solve(&mut x);
+        let res = (&big * nalgebra::DVector::from_column_slice(&x) - nalgebra::DVector::from_column_slice(&b)).abs().max();
+        assert!(res < 1e-13, "residual {res:e}");
     }
 
     #[test]
