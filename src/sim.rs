@@ -274,6 +274,10 @@ impl<R: SimReal> Sim<R> {
     }
     /// `x` at the working precision (decimal-exact for short decimals).
     pub fn num(&self, x: f64) -> R {
+        // at 53 bits the shortest decimal of x reads back as x itself
+        if self.prec() == crate::real::F64_BITS {
+            return R::from_f64(x, self.prec());
+        }
         R::parse_decimal(&format!("{x:?}"), self.prec()).unwrap_or_else(|| R::from_f64(x, self.prec()))
     }
     /// The stepper of this simulation for `form` from (t0, y0): the

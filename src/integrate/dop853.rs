@@ -439,16 +439,23 @@ impl<S: OdeSystem<f64>> Dop853<S> {
             cont[n + i] = ydiff;
             cont[2 * n + i] = bspl;
             cont[3 * n + i] = ydiff - h * stage(12)[i] - bspl;
-            for r in 0..4 {
-                let mut acc = 0.0;
-                for (j, &d) in D[r].iter().enumerate() {
-                    if d == 0.0 {
-                        continue;
-                    }
-                    let kj = if j >= 13 { extra[(j - 13) * n + i] } else { stage(j)[i] };
-                    acc += d * kj;
+        }
+        // h Σⱼ dᵣⱼ kⱼ, stage by stage over the components (the same sums in
+        // the same order as component by component)
+        for r in 0..4 {
+            let acc = &mut cont[(4 + r) * n..(5 + r) * n];
+            acc.fill(0.0);
+            for (j, &d) in D[r].iter().enumerate() {
+                if d == 0.0 {
+                    continue;
                 }
-                cont[(4 + r) * n + i] = h * acc;
+                let kj: &[f64] = if j >= 13 { &extra[(j - 13) * n..(j - 12) * n] } else { stage(j) };
+                for (v, &kv) in acc.iter_mut().zip(kj) {
+                    *v += d * kv;
+                }
+            }
+            for v in acc.iter_mut() {
+                *v *= h;
             }
         }
         dc.valid_for = step_id;
