@@ -147,7 +147,9 @@ static AVERAGED: crate::memo::Kept<Key, StroboscopicResult<f64>> = crate::memo::
 
 /// A point of the periodic orbit at large a, at a cost independent of a:
 /// from Q(0) = `q0` (f64), the transient to `t_tr` by stroboscopic averaging
-/// in f64 ([`stroboscopic_state`] at [`STROBOSCOPIC_START_TOL`], which ends
+/// in f64 ([`stroboscopic_state`] at the macro tolerance `tol`,
+/// [`STROBOSCOPIC_START_TOL`] or the alignment's
+/// [`crate::tolerances::ALIGNMENT_START_TOL`]; the run ends
 /// at the first multiple t of the field period at or after `t_tr`), then the
 /// orbit near that state by Newton's method on the return map at the
 /// working precision of `sim` ([`orbit_point`]). Returns t, the point of the
@@ -163,9 +165,10 @@ pub fn orbit_multiscale<R: SimReal>(
     model: &Model<R>,
     q0: &Mat3<f64>,
     t_tr: f64,
+    tol: f64,
     claim: &str,
 ) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
-    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, STROBOSCOPIC_START_TOL)?;
+    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, tol)?;
     let pt = orbit_point(sim, model, &q_star, claim)?;
     let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
     let t = period * &model.params.a.like(sam.periods as f64);

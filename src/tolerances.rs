@@ -514,6 +514,23 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 /// and Newton's method at 128 bits takes one step more.
 pub const STROBOSCOPIC_START_TOL: f64 = 1e-8;
 
+/// Local tolerance of the averaging that starts Newton's method for
+/// `high-a/alignment` from [`MULTISCALE_A_MIN`] on. Its start,
+/// Q(0) = I, lies near the repelling family at ψ = π − 0.5 and off both families at
+/// ψ = 0.5, and the averaging's macro steps follow the escape: on random
+/// swimmer 12 of seed 2026, at a = 10³ and 10⁴, ψ = 0.5, 322 and 520 macro
+/// steps at [`STROBOSCOPIC_START_TOL`] (11 676 and 18 804 field turns
+/// integrated), 140 and 237 at 10⁻⁶ (5 160 and 8 688); at ψ = π − 0.5, 116
+/// and 175 against 53 and 77. The alignment reads the largest angle over a
+/// whole field period, which does not depend on where on the orbit the
+/// start falls, and Newton's method at 128 bits takes 10 returns from
+/// either start at ψ = 0.5 (7 and 10 at ψ = π − 0.5): every point of the quick studies of
+/// random swimmers 3 and 12 gave the same measurement to the f64 print. The
+/// mismatch, a mean over 32 samples of a field period, moved by 1.3·10⁻¹⁰
+/// of itself from a start at 10⁻⁶ and keeps [`STROBOSCOPIC_START_TOL`].
+/// Test: `claims::high_a::tests::the_alignment_is_the_same_from_either_averaged_start`.
+pub const ALIGNMENT_START_TOL: f64 = 1e-6;
+
 /// How far above the error of the averaged field (0.3 a ×
 /// [`STROBOSCOPIC_MICRO_TOL`], from its strobes) the macro tolerance of
 /// `multiscale::stroboscopic_state` stays (`multiscale::macro_tol`).
