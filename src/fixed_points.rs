@@ -90,6 +90,21 @@ pub struct EquilibriumInfo {
 /// Samples of the reduced root function along each loop of the curve |PB| = a.
 const ROOT_SAMPLES: usize = 4096;
 
+/// The sample parameters sₖ = 2πk/n of [`all_equilibria`], k = 0 … n + 1
+/// (n = [`ROOT_SAMPLES`]), with cos sₖ and sin sₖ: the same for every call.
+fn sample_angles() -> &'static [(f64, f64, f64)] {
+    static TABLE: std::sync::OnceLock<Vec<(f64, f64, f64)>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let n = ROOT_SAMPLES;
+        (0..=n + 1)
+            .map(|k| {
+                let s = std::f64::consts::TAU * k as f64 / n as f64;
+                (s, s.cos(), s.sin())
+            })
+            .collect()
+    })
+}
+
 /// Every relative equilibrium of (sysQ) at the model's (a, ψ).
 ///
 /// # Reduction to one dimension
@@ -117,30 +132,40 @@ pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> V
     let a = pr.a;
     let (s1, s2) = (d.sigma1, d.sigma2);
     let (e1, e2) = (a / s1, a / s2);
-    let point = |theta: f64, x0sign: f64| -> Vec3<f64> {
-        let (x1, x2) = (e1 * theta.cos(), e2 * theta.sin());
+    // B at the angle θ of the ellipse from (cos θ, sin θ)
+    let point_cs = |cos_theta: f64, sin_theta: f64, x0sign: f64| -> Vec3<f64> {
+        let (x1, x2) = (e1 * cos_theta, e2 * sin_theta);
         let x0 = x0sign * (1.0 - x1 * x1 - x2 * x2).max(0.0).sqrt();
         d.beta[0].scale(&x0).add(&d.beta[1].scale(&x1)).add(&d.beta[2].scale(&x2))
     };
-    // loops as maps s ∈ [0, 2π) ↦ B
-    let mut loops: Vec<Box<dyn Fn(f64) -> Vec3<f64> + '_>> = Vec::new();
+    let point = |theta: f64, x0sign: f64| point_cs(theta.cos(), theta.sin(), x0sign);
+    // loops as maps s ∈ [0, 2π) ↦ B, and the same maps from (cos s, sin s),
+    // which the samples read from a table
+    type Loop<'a> = (Box<dyn Fn(f64) -> Vec3<f64> + 'a>, Box<dyn Fn(f64, f64) -> Vec3<f64> + 'a>);
+    let mut loops: Vec<Loop<'_>> = Vec::new();
     if e2 < 1.0 {
-        loops.push(Box::new(move |s: f64| point(s, 1.0)));
-        loops.push(Box::new(move |s: f64| point(s, -1.0)));
+        for sign in [1.0, -1.0] {
+            loops.push((Box::new(move |s: f64| point(s, sign)), Box::new(move |c: f64, s: f64| point_cs(c, s, sign))));
+        }
     } else if e1 < 1.0 {
         let sin2 = (1.0 - e1 * e1) / (e2 * e2 - e1 * e1);
         let tm = sin2.clamp(0.0, 1.0).sqrt().asin();
+        let sign = |c: f64| if c >= 0.0 { 1.0 } else { -1.0 };
         for centre in [0.0, std::f64::consts::PI] {
-            loops.push(Box::new(move |s: f64| point(centre + tm * s.sin(), if s.cos() >= 0.0 { 1.0 } else { -1.0 })));
+            loops.push((
+                Box::new(move |s: f64| point(centre + tm * s.sin(), sign(s.cos()))),
+                Box::new(move |c: f64, s: f64| point(centre + tm * s, sign(c))),
+            ));
         }
     }
     let f2 = |b: &Vec3<f64>| b.dot(&d.p.mul_vec(b)) - a * pr.cos_psi;
     let mut roots: Vec<Vec3<f64>> = Vec::new();
-    for lp in &loops {
+    let table = sample_angles();
+    for (lp, lp_cs) in &loops {
         let n = ROOT_SAMPLES;
         let g = |s: f64| f2(&lp(s));
-        let ss: Vec<f64> = (0..=n + 1).map(|k| std::f64::consts::TAU * k as f64 / n as f64).collect();
-        let gs: Vec<f64> = ss.iter().map(|&s| g(s)).collect();
+        let ss: Vec<f64> = table.iter().map(|x| x.0).collect();
+        let gs: Vec<f64> = table.iter().map(|&(_, c, s)| f2(&lp_cs(c, s))).collect();
         let bisect = |mut lo: f64, mut hi: f64| -> f64 {
             let mut glo = g(lo);
             for _ in 0..200 {
