@@ -491,40 +491,73 @@ fn eigenvalues() -> (f64, f64, f64) {
 }
 
 /// The simplified Newton matrix I − h A ⊗ J of one step, factorised in the
-/// eigenbasis of A⁻¹ (module docs): γ/h − J and (α + iβ)/h − J.
-struct Newton {
-    real: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
-    complex: nalgebra::LU<nalgebra::Complex<f64>, nalgebra::Dyn, nalgebra::Dyn>,
+/// eigenbasis of A⁻¹ (module docs): γ/h − J and (α + iβ)/h − J, on the
+/// stack for the six components of (sysQ) in columns, on the heap otherwise
+/// (the same factorisation either way).
+enum Newton {
+    Six(Factors<nalgebra::Const<6>>),
+    Any(Factors<nalgebra::Dyn>),
+}
+
+impl Newton {
+    /// None when either matrix is singular to working precision or not finite.
+    fn new(jac: &[f64], n: usize, h: f64) -> Option<Self> {
+        if n == 6 {
+            Factors::new(jac, nalgebra::Const::<6>, h).map(Newton::Six)
+        } else {
+            Factors::new(jac, nalgebra::Dyn(n), h).map(Newton::Any)
+        }
+    }
+    /// Solves (I − h A ⊗ J) x = r in place (r: the three stages, n each).
+    fn solve(&mut self, r: &mut [f64]) {
+        match self {
+            Newton::Six(f) => f.solve(r),
+            Newton::Any(f) => f.solve(r),
+        }
+    }
+}
+
+/// The two LU factorisations of [`Newton`] for n = `D` components.
+struct Factors<D: nalgebra::DimMin<D, Output = D>>
+where
+    nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<D, D> + nalgebra::allocator::Allocator<D>,
+{
+    real: nalgebra::LU<f64, D, D>,
+    complex: nalgebra::LU<nalgebra::Complex<f64>, D, D>,
     n: usize,
     h: f64,
     gamma: f64,
     alpha: f64,
     beta: f64,
     /// The right-hand sides of the two solves (kept between iterations).
-    w1: nalgebra::DVector<f64>,
-    w23: nalgebra::DVector<nalgebra::Complex<f64>>,
+    w1: nalgebra::OVector<f64, D>,
+    w23: nalgebra::OVector<nalgebra::Complex<f64>, D>,
 }
 
-impl Newton {
-    /// None when either matrix is singular to working precision or not finite.
-    fn new(jac: &[f64], n: usize, h: f64) -> Option<Self> {
+impl<D: nalgebra::DimMin<D, Output = D>> Factors<D>
+where
+    nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<D, D> + nalgebra::allocator::Allocator<D>,
+{
+    fn new(jac: &[f64], dim: D, h: f64) -> Option<Self> {
         if !h.is_finite() || jac.iter().any(|v| !v.is_finite()) {
             return None;
         }
+        let n = dim.value();
         let (gamma, alpha, beta) = eigenvalues();
         let diag = |i: usize, j: usize, v: f64| if i == j { v } else { 0.0 };
-        let real = nalgebra::DMatrix::from_fn(n, n, |i, j| diag(i, j, gamma / h) - jac[i * n + j]).lu();
-        let complex = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+        let real = nalgebra::OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |i, j| diag(i, j, gamma / h) - jac[i * n + j]).lu();
+        let complex = nalgebra::OMatrix::<nalgebra::Complex<f64>, D, D>::from_fn_generic(dim, dim, |i, j| {
             nalgebra::Complex::new(diag(i, j, alpha / h) - jac[i * n + j], diag(i, j, beta / h))
         })
         .lu();
         if !real.is_invertible() || !complex.is_invertible() {
             return None;
         }
-        let (w1, w23) = (nalgebra::DVector::zeros(n), nalgebra::DVector::zeros(n));
-        Some(Newton { real, complex, n, h, gamma, alpha, beta, w1, w23 })
+        let one = nalgebra::Const::<1>;
+        let w1 = nalgebra::OVector::<f64, D>::zeros_generic(dim, one);
+        let w23 = nalgebra::OVector::<nalgebra::Complex<f64>, D>::zeros_generic(dim, one);
+        Some(Factors { real, complex, n, h, gamma, alpha, beta, w1, w23 })
     }
-    /// Solves (I − h A ⊗ J) x = r in place (r: the three stages, n each).
     fn solve(&mut self, r: &mut [f64]) {
         let n = self.n;
         for i in 0..n {
