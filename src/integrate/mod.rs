@@ -104,6 +104,13 @@ pub trait Stepper<R: Real> {
     fn dense(&self, t: &R, out: &mut [R]);
     /// Time derivative of the dense output at `t`.
     fn dense_derivative(&self, t: &R, out: &mut [R]);
+    /// The dense output at `t_prev + tau`, evaluated in f64 from the last
+    /// step's data rounded to f64 (an approximation of [`Stepper::dense`] to
+    /// about 10⁻¹⁴ of the state, for sign tests far from zero), when the
+    /// method keeps such data; `false` (and `out` untouched) otherwise.
+    fn dense_f64(&self, _tau: f64, _out: &mut [f64]) -> bool {
+        false
+    }
     /// Statistics so far.
     fn stats(&self) -> Stats;
     /// The local tolerance the stepper works to (for error messages).

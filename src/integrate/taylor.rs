@@ -129,6 +129,9 @@ pub struct Taylor<R: Real, S: TaylorSystem<R>> {
     y: Vec<R>,
     /// Coefficients of the last step, `c[i·(order+1) + k]`.
     coeffs: Vec<R>,
+    /// The coefficients rounded to f64 for [`Stepper::dense_f64`], and the
+    /// step (accepted-step count) they belong to.
+    coeffs64: std::cell::RefCell<(u64, Vec<f64>)>,
     scratch: Vec<R>,
     h_last: R,
     stats: Stats,
@@ -185,6 +188,7 @@ impl<R: Real, S: TaylorSystem<R>> Taylor<R, S> {
             t: t0,
             y: y0.to_vec(),
             coeffs,
+            coeffs64: std::cell::RefCell::new((u64::MAX, Vec::new())),
             scratch,
             h_last: zero.clone(),
             opts,
@@ -305,6 +309,26 @@ impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
     fn dense(&self, t: &R, out: &mut [R]) {
         let tau = t.clone() - &self.t_prev;
         self.horner(&tau, out);
+    }
+
+    fn dense_f64(&self, tau: f64, out: &mut [f64]) -> bool {
+        let p = self.order;
+        let mut cache = self.coeffs64.borrow_mut();
+        let step = self.stats.accepted_steps;
+        if cache.0 != step {
+            cache.1.clear();
+            cache.1.extend(self.coeffs.iter().map(Real::to_f64));
+            cache.0 = step;
+        }
+        for (i, o) in out.iter_mut().enumerate().take(self.n) {
+            let c = &cache.1[i * (p + 1)..(i + 1) * (p + 1)];
+            let mut v = c[p];
+            for k in (0..p).rev() {
+                v = v * tau + c[k];
+            }
+            *o = v;
+        }
+        true
     }
 
     fn dense_derivative(&self, t: &R, out: &mut [R]) {
