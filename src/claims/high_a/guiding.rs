@@ -137,15 +137,24 @@ impl Measure for GuidingSystem {
         }
         // the largest sampled distances, one per field turn, sampled again
         // around them from the states at the sample before
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&i, &j| sampled[j].0.to_f64().total_cmp(&sampled[i].0.to_f64()));
+        // each the largest (the first of equals) of the samples more than a
+        // turn from the peaks before it: the peaks taken in decreasing order
+        // of distance, each more than a turn from those taken
+        let dist64: Vec<f64> = sampled.iter().map(|x| x.0.to_f64()).collect();
         let mut peaks: Vec<usize> = Vec::new();
-        for k in order {
-            if peaks.len() == GUIDE_REFINED_PEAKS {
-                break;
+        while peaks.len() < GUIDE_REFINED_PEAKS {
+            let mut best: Option<usize> = None;
+            for (k, v) in dist64.iter().enumerate() {
+                if peaks.iter().any(|&j| j.abs_diff(k) <= GUIDE_SAMPLES_PER_TURN) {
+                    continue;
+                }
+                if best.is_none_or(|b| v.total_cmp(&dist64[b]) == std::cmp::Ordering::Greater) {
+                    best = Some(k);
+                }
             }
-            if peaks.iter().all(|&j| j.abs_diff(k) > GUIDE_SAMPLES_PER_TURN) {
-                peaks.push(k);
+            match best {
+                Some(k) => peaks.push(k),
+                None => break,
             }
         }
         let m = 2 * GUIDE_REFINED_SAMPLES_PER_TURN / GUIDE_SAMPLES_PER_TURN;
