@@ -19,9 +19,15 @@
 //!
 //! by simplified Newton iterations (to 10⁻² of the tolerance, or to the
 //! round-off of Z) with the matrix I − h A ⊗ J, J the
-//! Jacobian at (t₀, y₀) (central differences; the 18 × 18 system is solved
-//! by LU with partial pivoting, formed once per step). The start of the
-//! iteration is the previous step's collocation polynomial extrapolated.
+//! Jacobian at (t₀, y₀) (central differences). The 3n × 3n system is not
+//! factorised as it stands: with A⁻¹ = T Λ T⁻¹, Λ = γ ⊕ \[\[α, −β\], \[β, α\]\]
+//! (one real eigenvalue and a complex pair; T from Hairer and Wanner's
+//! RADAU5), the correction ΔZ = (T ⊗ I) ΔW solves (γ/h − J) ΔW₁ = r̃₁ and
+//! ((α + iβ)/h − J)(ΔW₂ + iΔW₃) = r̃₂ + i r̃₃ with r̃ = (h⁻¹ Λ T⁻¹ ⊗ I) r:
+//! one real and one complex n × n LU with partial pivoting (nalgebra),
+//! formed once per step, about a fifth of the work of the 3n × 3n one. The
+//! start of the iteration is the previous step's collocation polynomial
+//! extrapolated.
 //!
 //! **Error control** by step doubling: each step of size h is also taken as
 //! two steps of h/2; the two results y_h and y_{h/2} differ by
