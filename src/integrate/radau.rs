@@ -29,6 +29,20 @@
 //! start of the iteration is the previous step's collocation polynomial
 //! extrapolated.
 //!
+//! **Step size at small a.** Newton's iteration stops when its correction
+//! falls below 10⁻² of the tolerance or 16ε(1 + ‖Z‖); the residual
+//! h (A ⊗ I) F carries the rounding of F's terms (of size ‖J‖‖y‖, although
+//! F itself is O(a) on the slow manifold) times h, so long steps at 10⁻¹²
+//! and 10⁻¹³ stagnate above that test and are halved. On random swimmer 12
+//! of seed 2026 at a = 3.1·10⁻⁶ the 10⁻¹³ run over the transient and one
+//! period took 5 016 steps and 8 186 Newton failures, its steps held near
+//! 10³ time units: a cost ∝ 1/a. With 16εh‖J‖(1 + ‖y‖) added to the test
+//! the same run takes 324 steps and no failure (steps near 3·10⁴), but its
+//! result is less accurate than the held steps gave: the integration-error
+//! estimates of `low-a/pb1`, which divides by a, grew 2–25 times, and 21 of
+//! its points over swimmers 0–19 of that seed lost the margin of 10³ below
+//! their error. The test is kept as it is.
+//!
 //! **Error control** by step doubling: each step of size h is also taken as
 //! two steps of h/2; the two results y_h and y_{h/2} differ by
 //! (1 − 2⁻⁵) C h⁶ + O(h⁷), so ‖y_{h/2} − y_h‖/31 estimates the local error
