@@ -164,7 +164,7 @@ pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> V
     for (lp, lp_cs) in &loops {
         let n = ROOT_SAMPLES;
         let g = |s: f64| f2(&lp(s));
-        let ss: Vec<f64> = table.iter().map(|x| x.0).collect();
+        let ss = |k: usize| table[k].0;
         let gs: Vec<f64> = table.iter().map(|&(_, c, s)| f2(&lp_cs(c, s))).collect();
         let bisect = |mut lo: f64, mut hi: f64| -> f64 {
             let mut glo = g(lo);
@@ -186,7 +186,7 @@ pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> V
         for k in 0..n {
             let (g0, g1) = (gs[k], gs[k + 1]);
             if g0 == 0.0 || (g0 < 0.0) != (g1 < 0.0) {
-                roots.push(lp(bisect(ss[k], ss[k + 1])));
+                roots.push(lp(bisect(ss(k), ss(k + 1))));
             }
             // an extremum between k and k+2 that may hide two roots
             if k + 2 <= n + 1 {
@@ -196,7 +196,7 @@ pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> V
                 if extremum && same_sign {
                     // golden section for the extremum of sign(gb)·g… towards zero
                     let sgn = if gb > 0.0 { 1.0 } else { -1.0 };
-                    let (mut lo, mut hi) = (ss[k], ss[k + 2]);
+                    let (mut lo, mut hi) = (ss(k), ss(k + 2));
                     let phi = 0.5 * (5f64.sqrt() - 1.0);
                     let mut x1 = hi - phi * (hi - lo);
                     let mut x2 = lo + phi * (hi - lo);
@@ -221,8 +221,8 @@ pub fn all_equilibria(model: &Model<f64>, d: &crate::swimmer::Derived<f64>) -> V
                     }
                     let sx = 0.5 * (lo + hi);
                     if sgn * g(sx) < 0.0 {
-                        roots.push(lp(bisect(ss[k], sx)));
-                        roots.push(lp(bisect(sx, ss[k + 2])));
+                        roots.push(lp(bisect(ss(k), sx)));
+                        roots.push(lp(bisect(sx, ss(k + 2))));
                     }
                 }
             }

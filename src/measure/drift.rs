@@ -30,6 +30,21 @@ pub(crate) struct QSection<R: Real> {
     pub q_ref: Mat3<R>,
     /// N.
     pub normal: Mat3<R>,
+    /// Q_ref and N rounded to f64, and the guard of [`SectionSigns`] above
+    /// 53 bits (`None` at 53 bits, where the samples are read in f64 anyway).
+    in_f64: Option<(Mat3<f64>, Mat3<f64>, f64)>,
+}
+
+impl<R: Real> QSection<R> {
+    /// The section ⟨Q − `q_ref`, `normal`⟩_F = 0 on `form`.
+    pub fn new(form: crate::dynamics::QColumns<R>, q_ref: Mat3<R>, normal: Mat3<R>) -> Self {
+        let in_f64 = (q_ref.0[0][0].prec() > crate::real::F64_BITS).then(|| {
+            let n64 = Mat3(normal.to_f64());
+            let scale = n64.0.iter().flatten().map(|v| v.abs()).sum::<f64>();
+            (Mat3(q_ref.to_f64()), n64, SECTION_SIGN_GUARD * (1.0 + scale))
+        });
+        QSection { form, q_ref, normal, in_f64 }
+    }
 }
 
 fn frob<R: Real>(a: &Mat3<R>, b: &Mat3<R>) -> R {
@@ -77,18 +92,18 @@ pub(crate) fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -
     let mut signs = SectionSigns::new(st, ev, width.to_f64());
     let mut out = Vec::new();
     let mut ta = t0.clone();
-    let mut ga = signs.at(0, &ta, &g_at);
+    let mut ga = signs.at(0, &ta, &mut y, &g_at);
     for k in 1..=SECTION_SUBSTEPS {
         let tb = if k == SECTION_SUBSTEPS {
             t1.clone()
         } else {
             t0.clone() + &(width.clone() * &zero.like(k as f64) / &zero.like(SECTION_SUBSTEPS as f64))
         };
-        let mut gb = signs.at(k, &tb, &g_at);
+        let mut gb = signs.at(k, &tb, &mut y, &g_at);
         if ga.negative(&zero) && !gb.negative(&zero) {
             // the refinement starts from the values at the working precision
-            let ga = ga.exact(&ta, &g_at);
-            let gb = gb.exact(&tb, &g_at);
+            let ga = ga.exact(&ta, &mut y, &g_at);
+            let gb = gb.exact(&tb, &mut y, &g_at);
             let (mut lo, mut hi, mut glo, mut ghi) = (ta.clone(), tb.clone(), ga, gb);
             let mut side = 0i8;
             for _ in 0..200 {
@@ -140,16 +155,15 @@ impl<R: Real> SectionValue<R> {
             SectionValue::Negative(neg) => *neg,
         }
     }
-    /// The value at the working precision at `t` (computed if only the sign was).
-    fn exact(&mut self, t: &R, g_at: &dyn Fn(&R, &mut Vec<R>) -> R) -> R {
-        if let SectionValue::Negative(_) = self {
-            let mut y = vec![t.zero_like(); 6];
-            *self = SectionValue::Exact(g_at(t, &mut y));
-        }
-        match self {
+    /// The value at the working precision at `t` (computed, with the state
+    /// buffer `y`, if only the sign was read; kept for the next bracket).
+    fn exact(&mut self, t: &R, y: &mut Vec<R>, g_at: &dyn Fn(&R, &mut Vec<R>) -> R) -> R {
+        let g = match self {
             SectionValue::Exact(g) => g.clone(),
-            SectionValue::Negative(_) => unreachable!("set above"),
-        }
+            SectionValue::Negative(_) => g_at(t, y),
+        };
+        *self = SectionValue::Exact(g.clone());
+        g
     }
 }
 
@@ -162,7 +176,9 @@ impl<R: Real> SectionValue<R> {
 /// refined in them, are those of the samples at the working precision.
 struct SectionSigns<'a, R: Real> {
     st: &'a dyn Stepper<R>,
-    fast: Option<(Mat3<f64>, Mat3<f64>, f64)>,
+    /// The section in f64 ([`QSection`]), when the stepper has an f64 dense
+    /// output of the six components.
+    fast: Option<&'a (Mat3<f64>, Mat3<f64>, f64)>,
     width: f64,
     y64: [f64; 6],
 }
@@ -171,19 +187,15 @@ struct SectionSigns<'a, R: Real> {
 const SECTION_SIGN_GUARD: f64 = 1e-8;
 
 impl<'a, R: Real> SectionSigns<'a, R> {
-    fn new(st: &'a dyn Stepper<R>, ev: &QSection<R>, width: f64) -> Self {
+    fn new(st: &'a dyn Stepper<R>, ev: &'a QSection<R>, width: f64) -> Self {
         let mut y64 = [0.0; 6];
-        let usable = st.y().len() == 6 && ev.q_ref.0[0][0].prec() > crate::real::F64_BITS && st.dense_f64(0.0, &mut y64);
-        let fast = usable.then(|| {
-            let normal = Mat3(ev.normal.to_f64());
-            let scale = normal.0.iter().flatten().map(|v| v.abs()).sum::<f64>();
-            (Mat3(ev.q_ref.to_f64()), normal, SECTION_SIGN_GUARD * (1.0 + scale))
-        });
+        let fast = ev.in_f64.as_ref().filter(|_| st.y().len() == 6 && st.dense_f64(0.0, &mut y64));
         SectionSigns { st, fast, width, y64 }
     }
-    /// The section function at sample `k` (time `t`).
-    fn at(&mut self, k: usize, t: &R, g_at: &dyn Fn(&R, &mut Vec<R>) -> R) -> SectionValue<R> {
-        if let Some((q_ref, normal, guard)) = &self.fast {
+    /// The section function at sample `k` (time `t`; `y` is the state
+    /// buffer of the working precision).
+    fn at(&mut self, k: usize, t: &R, y: &mut Vec<R>, g_at: &dyn Fn(&R, &mut Vec<R>) -> R) -> SectionValue<R> {
+        if let Some((q_ref, normal, guard)) = self.fast {
             let tau = if k == SECTION_SUBSTEPS { self.width } else { self.width * k as f64 / SECTION_SUBSTEPS as f64 };
             if self.st.dense_f64(tau, &mut self.y64) {
                 let c1 = Vec3([self.y64[0], self.y64[1], self.y64[2]]);
@@ -195,8 +207,7 @@ impl<'a, R: Real> SectionSigns<'a, R> {
                 }
             }
         }
-        let mut y = vec![t.zero_like(); self.st.y().len()];
-        SectionValue::Exact(g_at(t, &mut y))
+        SectionValue::Exact(g_at(t, y))
     }
 }
 
@@ -256,7 +267,7 @@ pub fn drift_fit<R: SimReal>(sim: &Sim<R>, model: &Model<R>, window: f64, sampli
             let q_ref = sim.run(model, &q0, &sim.num(0.0), &sim.num(t_tr), |_, _| {})?;
             let form = crate::dynamics::QColumns(model.clone());
             let normal = model.q_dot(&q_ref);
-            let sec = QSection { form, q_ref: q_ref.clone(), normal };
+            let sec = QSection::new(form, q_ref.clone(), normal);
             let closure = sim.num(PERIOD_CLOSURE_ANGLE);
             let t0 = sim.num(t_tr);
             let t1 = sim.num(t_tr + window);
@@ -575,7 +586,7 @@ pub struct OrbitPoint<R> {
 
 /// The section ⟨Q − Q*, Q̇(Q*)⟩_F = 0 through `q_star`.
 fn section_through<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> QSection<R> {
-    QSection { form: crate::dynamics::QColumns(model.clone()), q_ref: q_star.clone(), normal: model.q_dot(q_star) }
+    QSection::new(crate::dynamics::QColumns(model.clone()), q_star.clone(), model.q_dot(q_star))
 }
 
 /// The periodic orbit of (sysQ) after the transient, found by Newton's

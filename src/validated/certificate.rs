@@ -317,7 +317,7 @@ impl<'c, M: MidReal> ApproxReturn<'c, M> {
             normal.0[l][j] += &(q0[l][i].m.to_real() * &sigma);
             normal.0[l][i] -= &(q0[l][j].m.to_real() * &sigma);
         }
-        let sec = crate::measure::drift::QSection { form: form.clone(), q_ref: Mat3::<M::R>::zeros(prec), normal };
+        let sec = crate::measure::drift::QSection::new(form.clone(), Mat3::<M::R>::zeros(prec), normal);
         Ok(ApproxReturn { sim, form, sec, chart, t_hat, prec })
     }
 

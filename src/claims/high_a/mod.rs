@@ -447,11 +447,15 @@ mod tests {
             let rel = ((tight.clone() - &loose) / &tight).abs().to_f64();
             println!("ψ = {psi}: largest angle {} ({tight_note}), {} ({loose_note}): relative difference {rel:.1e}", tight.to_decimal(30), loose.to_decimal(30));
             assert!(rel < 1e-25, "{rel:.1e}");
-            let steps = |note: &str| -> u64 { note.split(" macro steps").next().unwrap().rsplit('(').next().unwrap().parse().unwrap() };
-            assert!(steps(&loose_note) < steps(&tight_note), "{loose_note} / {tight_note}");
-            // the planted error: the averaged start read as the orbit
+            // the two averaging runs (those of `orbit_field_period`, which
+            // ends them a field period before t_tr)
             let m64 = Model::new(Mat3(sw.d.p.to_f64()), Params::new(a, psi).unwrap());
-            let sam = crate::multiscale::stroboscopic_state(&m64, &Mat3::identity(53), t_tr - TAU / a, ALIGNMENT_START_TOL, &Default::default()).unwrap();
+            let average = |tol: f64| {
+                crate::multiscale::stroboscopic_state(&m64, &Mat3::identity(53), t_tr - TAU / a, tol, &Default::default()).unwrap()
+            };
+            let (sam, tight_run) = (average(ALIGNMENT_START_TOL), average(STROBOSCOPIC_START_TOL));
+            assert!(sam.macro_steps < tight_run.macro_steps, "{} / {} macro steps", sam.macro_steps, tight_run.macro_steps);
+            // the planted error: the averaged start read as the orbit
             let sim64 = Sim::<f64>::new(&sw, crate::sim::Accuracy::TaylorF64 { tol: 1e-15 }).unwrap();
             let m = sim64.model(a, psi).unwrap();
             let s = one_field_period(&sim64, &m, &sam.q, &sam.t, &sam.t, PERIOD_SAMPLES).unwrap();
