@@ -88,8 +88,33 @@ fn rejudge_as(kind: &ClaimKind, r: &ClaimResult, f: &dyn Fn(&PointResult, usize,
     combine(kind, &mut points).0
 }
 
+/// The point `p` with its predictions replaced, as the verdict rules read
+/// it: without what they do not read (the decimals of the measurement, the
+/// note, the terms, the quantity before normalisation), which a re-judged study would
+/// otherwise copy for every point at every change tried.
 fn perturbed(kind: &ClaimKind, p: &PointResult, f: &dyn Fn(&PointResult, usize, f64) -> f64) -> PointResult {
-    let mut q = p.clone();
+    let mut q = PointResult {
+        a: p.a,
+        psi: p.psi,
+        eps: p.eps,
+        param: p.param,
+        predicted: p.predicted.clone(),
+        measured: p.measured.clone(),
+        measured_decimal: Vec::new(),
+        difference: p.difference.clone(),
+        stride: p.stride,
+        terms: Vec::new(),
+        abs_error: p.abs_error,
+        rel_error: p.rel_error,
+        integration_error: p.integration_error,
+        accuracy: p.accuracy.clone(),
+        resolved: p.resolved,
+        verdict: p.verdict,
+        reason: p.reason.clone(),
+        labels: p.labels.clone(),
+        note: None,
+        physical: None,
+    };
     if p.predicted.is_empty() || p.difference.len() != p.predicted.len() {
         return q;
     }
