@@ -17,7 +17,8 @@
 //!   from the step rate of a short probe run, exceeds the budget is refused
 //!   at once with that estimate.
 
-use crate::measure::drift::{OrbitDrift, orbit_drift, orbit_point, orthonormalised, q_on_family};
+use crate::measure::drift::{OrbitDrift, orbit_drift, orthonormalised, q_on_family};
+use crate::measure::return_map::orbit_point;
 use crate::measure::transient::high_a as transient_time;
 use crate::dynamics::{Form, Model, QColumns};
 use crate::error::{ClaimError, IntegrationError};
@@ -42,13 +43,50 @@ pub fn stroboscopic_state(
     tol: f64,
     limits: &Limits,
 ) -> Result<StroboscopicResult<f64>, IntegrationError> {
+    stroboscopic_state_with(model, q0, t, StartAveraging { tol, half_stencil: 3 }, limits)
+}
+
+/// [`stroboscopic_state`] with the macro tolerance and the half stencil of
+/// `how`.
+pub fn stroboscopic_state_with(
+    model: &Model<f64>,
+    q0: &Mat3<f64>,
+    t: f64,
+    how: StartAveraging,
+    limits: &Limits,
+) -> Result<StroboscopicResult<f64>, IntegrationError> {
     let period = std::f64::consts::TAU / model.params.a;
     let n = (t / period).ceil().max(0.0) as u64;
     let micro = Accuracy::TaylorF64 { tol: STROBOSCOPIC_MICRO_TOL };
     if n <= MULTISCALE_DIRECT_TURNS {
         return direct_turns(model, q0, n, micro, limits);
     }
-    advance(model, q0, n, &StroboscopicOptions::new(micro, macro_tol(model.params.a, tol)), limits)
+    let mut opts = StroboscopicOptions::new(micro, macro_tol(model.params.a, how.tol));
+    opts.half_stencil = how.half_stencil;
+    advance(model, q0, n, &opts, limits)
+}
+
+/// How the transient that starts Newton's method at large a is averaged
+/// ([`stroboscopic_state_with`]): the local tolerance of the macro steps and
+/// the half stencil n of the averaged field (central differences of order
+/// 2n, 2n field turns integrated an evaluation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StartAveraging {
+    /// Local tolerance of the macro steps ([`macro_tol`] applies its floor).
+    pub tol: f64,
+    /// n, 1 ≤ n ≤ 3.
+    pub half_stencil: usize,
+}
+
+impl StartAveraging {
+    /// [`STROBOSCOPIC_START_TOL`], n = 3: the start of `high-a/mismatch`
+    /// and `high-a/drift-rate`, whose section (and so the phase of the
+    /// mismatch's samples) passes through it.
+    pub const STANDARD: Self = StartAveraging { tol: STROBOSCOPIC_START_TOL, half_stencil: 3 };
+    /// [`crate::tolerances::ALIGNMENT_START_TOL`], n =
+    /// [`crate::tolerances::ALIGNMENT_START_STENCIL`]: the start of
+    /// `high-a/alignment`, which reads a property of the whole orbit.
+    pub const ALIGNMENT: Self = StartAveraging { tol: crate::tolerances::ALIGNMENT_START_TOL, half_stencil: crate::tolerances::ALIGNMENT_START_STENCIL };
 }
 
 /// The macro tolerance of [`stroboscopic_state`] asked for `tol` at Mason
@@ -120,18 +158,18 @@ fn averaged_start<R: SimReal>(
     model: &Model<R>,
     q0: &Mat3<f64>,
     t_tr: f64,
-    tol: f64,
+    how: StartAveraging,
 ) -> Result<(Mat3<R>, StroboscopicResult<f64>), ClaimError> {
     let m64 = Model::new(Mat3(sim.d.p.to_f64()), crate::dynamics::Params::new(model.params.a.to_f64(), model.params.psi.to_f64())?);
     // the run's inputs, bit for bit: P, Q(0), a, ψ, the end time, the
-    // tolerance and the step limit
+    // tolerance, the stencil and the step limit
     let key = Key::of(m64.p.0.iter().flatten().chain(q0.0.iter().flatten()).copied())
-        .and([m64.params.a, m64.params.psi, t_tr, tol])
-        .and_int([sim.limits.max_steps as u64]);
+        .and([m64.params.a, m64.params.psi, t_tr, how.tol])
+        .and_int([how.half_stencil as u64, sim.limits.max_steps as u64]);
     let sam = match AVERAGED.get(&key) {
         Some(r) => r,
         None => {
-            let r = stroboscopic_state(&m64, q0, t_tr, tol, &sim.limits)?;
+            let r = stroboscopic_state_with(&m64, q0, t_tr, how, &sim.limits)?;
             AVERAGED.put(key, r.clone());
             r
         }
@@ -165,10 +203,10 @@ pub fn orbit_multiscale<R: SimReal>(
     model: &Model<R>,
     q0: &Mat3<f64>,
     t_tr: f64,
-    tol: f64,
+    how: StartAveraging,
     claim: &str,
 ) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
-    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, tol)?;
+    let (q_star, sam) = averaged_start(sim, model, q0, t_tr, how)?;
     let pt = orbit_point(sim, model, &q_star, claim)?;
     let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
     let t = period * &model.params.a.like(sam.periods as f64);
@@ -188,7 +226,7 @@ pub fn drift_rate_multiscale<R: SimReal>(
 ) -> Result<(OrbitDrift<R>, StroboscopicResult<f64>), ClaimError> {
     let q0 = Mat3(q_on_family(&sim.d, &model.params).to_f64());
     let t_tr = transient_time(&sim.d, model.params.psi.to_f64(), &Vec3(q0.col(2).0));
-    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr, STROBOSCOPIC_START_TOL)?;
+    let (q_star, sam) = averaged_start(sim, model, &q0, t_tr, StartAveraging::STANDARD)?;
     let o = orbit_drift(sim, model, &q_star, periods)?;
     Ok((o, sam))
 }

@@ -515,21 +515,37 @@ pub const STROBOSCOPIC_MACRO_TOL: f64 = 1e-10;
 pub const STROBOSCOPIC_START_TOL: f64 = 1e-8;
 
 /// Local tolerance of the averaging that starts Newton's method for
-/// `high-a/alignment` from [`MULTISCALE_A_MIN`] on. Its start,
-/// Q(0) = I, lies near the repelling family at ψ = π − 0.5 and off both families at
-/// ψ = 0.5, and the averaging's macro steps follow the escape: on random
-/// swimmer 12 of seed 2026, at a = 10³ and 10⁴, ψ = 0.5, 322 and 520 macro
-/// steps at [`STROBOSCOPIC_START_TOL`] (11 676 and 18 804 field turns
-/// integrated), 140 and 237 at 10⁻⁶ (5 160 and 8 688); at ψ = π − 0.5, 116
-/// and 175 against 53 and 77. The alignment reads the largest angle over a
-/// whole field period, which does not depend on where on the orbit the
-/// start falls, and Newton's method at 128 bits takes 10 returns from
-/// either start at ψ = 0.5 (7 and 10 at ψ = π − 0.5): every point of the quick studies of
-/// random swimmers 3 and 12 gave the same measurement to the f64 print. The
-/// mismatch, a mean over 32 samples of a field period, moved by 1.3·10⁻¹⁰
-/// of itself from a start at 10⁻⁶ and keeps [`STROBOSCOPIC_START_TOL`].
+/// `high-a/alignment` from [`MULTISCALE_A_MIN`] on
+/// ([`crate::multiscale::StartAveraging::ALIGNMENT`], with the stencil of
+/// [`ALIGNMENT_START_STENCIL`]). Its start, Q(0) = I, lies near the
+/// repelling family at ψ = π − 0.5 and off both families at ψ = 0.5, and the
+/// averaging's macro steps follow the escape. The alignment reads the
+/// largest angle over a whole field period, which does not depend on where
+/// on the orbit the start falls, and Newton's method needs its start only
+/// inside the basin: at an MPFR rung it first converges in f64
+/// (`measure::return_map::orbit_point`), from ~10⁻⁸–10⁻⁶ (residual of the return
+/// map at this start) to ~10⁻¹⁵ in one or two steps, then takes four or five
+/// chord steps' returns at 128 bits. On random swimmer 12 of seed 2026, at
+/// a = 10³ and 10⁴, ψ = 0.5: 322 and 520 macro steps at
+/// [`STROBOSCOPIC_START_TOL`] (11 676 and 18 804 field turns integrated),
+/// 140 and 237 at 10⁻⁶ with n = 3 (5 160 and 8 688), 70 and 120 here
+/// (1 880 and 3 008); at ψ = π − 0.5, 116 and 175, 53 and 77 (2 028 and
+/// 2 928), 29 and 40 here (848 and 1 088). The averaged state is then
+/// 2·10⁻²–4·10⁻² from that of a run at 10⁻¹⁰ (its phase along the orbit),
+/// and every point of the quick studies of random swimmers 0–19 gave the
+/// same measurement to the f64 print as from the start at 10⁻⁶ (the 192-bit
+/// values moved by 10⁻⁵⁵ of themselves). The mismatch, a mean over 32
+/// samples of a field period, moved by 1.3·10⁻¹⁰ of itself from a start at
+/// 10⁻⁶ and keeps [`STROBOSCOPIC_START_TOL`].
 /// Test: `claims::high_a::tests::the_alignment_is_the_same_from_either_averaged_start`.
-pub const ALIGNMENT_START_TOL: f64 = 1e-6;
+pub const ALIGNMENT_START_TOL: f64 = 1e-4;
+
+/// Half stencil n of the averaged field of the alignment's start
+/// ([`crate::multiscale::StartAveraging::ALIGNMENT`]): central differences
+/// of order 2n = 4, 4 field turns an evaluation instead of 6 (n = 3). From
+/// [`MULTISCALE_A_MIN`] on the stencil's error, O((2π/a)⁴), is below 2·10⁻⁵
+/// of the slow field.
+pub const ALIGNMENT_START_STENCIL: usize = 2;
 
 /// How far above the error of the averaged field (0.3 a ×
 /// [`STROBOSCOPIC_MICRO_TOL`], from its strobes) the macro tolerance of

@@ -5,7 +5,9 @@
 //! |---|---|
 //! | [`transient`] | the transient discarded before a measurement, per regime |
 //! | [`small_psi_orbit`] | the sampled orbit near the stable family at small sin ψ, memoised |
-//! | [`drift`] | the slow phase drift at large a: τ in the lab, sections, fits |
+//! | [`section`] | Poincaré sections of (sysQ) and their crossings within a step |
+//! | [`return_map`] | the periodic orbit at large a by Newton's method on a return map; the accuracy ladder that hands it on |
+//! | [`drift`] | the slow phase drift at large a: τ in the lab, its fits |
 //! | [`period`] | the SO(3) period at small a, after the inner layer |
 //! | [`guide`] | the guiding system (guide) of section 4 |
 //! | [`averaging`] | exact averages over the fast time of section 4 |
@@ -16,5 +18,7 @@ pub mod cases;
 pub mod drift;
 pub mod guide;
 pub mod period;
+pub mod return_map;
+pub mod section;
 pub mod small_psi_orbit;
 pub mod transient;

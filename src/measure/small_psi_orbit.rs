@@ -30,7 +30,8 @@ use crate::linalg::{Mat3, Vec3};
 use crate::dynamics::Params;
 use crate::paper::small_psi::{FirstOrder, V2, tau_tilde};
 use crate::real::Real;
-use crate::measure::drift::{FoundOrbit, orbit_point, orthonormalised, record_found};
+use crate::measure::drift::orthonormalised;
+use crate::measure::return_map::{FoundOrbit, orbit_point, record_found};
 use crate::sim::{Rung, Sim, SimReal};
 use crate::swimmer::Derived;
 

@@ -293,7 +293,7 @@ impl MidReal for Float {
 struct ApproxReturn<'c, M: MidReal> {
     sim: Sim<M::R>,
     form: crate::dynamics::QColumns<M::R>,
-    sec: crate::measure::drift::QSection<M::R>,
+    sec: crate::measure::section::QSection<M::R>,
     chart: &'c Chart,
     t_hat: f64,
     prec: u32,
@@ -317,14 +317,14 @@ impl<'c, M: MidReal> ApproxReturn<'c, M> {
             normal.0[l][j] += &(q0[l][i].m.to_real() * &sigma);
             normal.0[l][i] -= &(q0[l][j].m.to_real() * &sigma);
         }
-        let sec = crate::measure::drift::QSection::new(form.clone(), Mat3::<M::R>::zeros(prec), normal);
+        let sec = crate::measure::section::QSection::new(form.clone(), Mat3::<M::R>::zeros(prec), normal);
         Ok(ApproxReturn { sim, form, sec, chart, t_hat, prec })
     }
 
     /// P(u), the section coordinates of the return from ι(u).
     fn ret(&self, u: &[M; 2]) -> Result<[M; 2], ProofError> {
         use crate::dynamics::Form;
-        use crate::measure::drift::rising_crossings;
+        use crate::measure::section::rising_crossings;
         let prec = self.prec;
         let x0 = self.chart.embed(&[Ball::<M>::new(u[0].clone(), 0.0), Ball::<M>::new(u[1].clone(), 0.0)]);
         let x: [M::R; 6] = std::array::from_fn(|i| x0[i].m.to_real());

@@ -157,11 +157,11 @@ pub fn evaluate(claim: &dyn Claim, sw: &Swimmer, pt: &Point) -> Result<PointResu
 
 /// [`evaluate`] on the given rungs of the ladder.
 pub fn evaluate_on(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) -> Result<PointResult, ClaimError> {
-    crate::measure::drift::on_one_ladder(|| ladder(claim, sw, pt, rungs))
+    crate::measure::return_map::on_one_ladder(|| ladder(claim, sw, pt, rungs))
 }
 
 /// The accuracy ladder of [`evaluate_on`], run inside
-/// [`crate::measure::drift::on_one_ladder`] (a periodic orbit found at one
+/// [`crate::measure::return_map::on_one_ladder`] (a periodic orbit found at one
 /// rung starts Newton's method at the next).
 fn ladder(claim: &dyn Claim, sw: &Swimmer, pt: &Point, rungs: Rungs) -> Result<PointResult, ClaimError> {
     let info = claim.info();

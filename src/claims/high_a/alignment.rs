@@ -19,10 +19,11 @@ use super::*;
 /// 1.8·10⁻⁴ of itself at a = 160 between two phases). From
 /// [`MULTISCALE_A_MIN`] on, the averaged start of Newton's method therefore
 /// needs only to lie inside its basin, as for the mismatch, and its
-/// averaging runs at
-/// [`ALIGNMENT_START_TOL`](crate::tolerances::ALIGNMENT_START_TOL), looser
-/// than the mismatch's, since the transient from Q(0) = I (the escape
-/// included) is where the averaging spends its macro steps.
+/// averaging ([`StartAveraging::ALIGNMENT`]) runs at
+/// [`ALIGNMENT_START_TOL`](crate::tolerances::ALIGNMENT_START_TOL) with a
+/// stencil of order 4, looser than the mismatch's, since the transient from
+/// Q(0) = I (the escape included) is where the averaging spends its macro
+/// steps.
 pub struct Alignment;
 
 pub(super) static ALIGN_INFO: ClaimInfo = ClaimInfo {
@@ -44,7 +45,7 @@ impl Measure for Alignment {
         let q0 = Mat3::identity(sim.prec());
         let t_tr = transient::high_a(d, pt.psi, &Vec3([0.0, 0.0, 1.0]));
         let target = d.beta[0].scale(&model.params.varsigma());
-        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(ALIGNMENT_START_TOL))?;
+        let (samples, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, ALIGN_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(StartAveraging::ALIGNMENT))?;
         let worst = largest_angle(sim, &model, &samples, &target)?;
         let w = worst.to_f64();
         Ok(Comparison::scalar(sim.num(0.0), worst).with_note(format!("{how}; a·angle = {:.5}", w * pt.a)))
@@ -159,7 +160,7 @@ impl Measure for Mismatch {
         let p = &model.params;
         let q0 = q_on_family(d, p);
         let t_tr = transient::high_a(d, pt.psi, &Vec3(q0.col(2).to_f64()));
-        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(STROBOSCOPIC_START_TOL))?;
+        let (s, how) = orbit_field_period(sim, &model, &q0, t_tr, PERIOD_SAMPLES, MISMATCH_INFO.id, (pt.a >= MULTISCALE_A_MIN).then_some(StartAveraging::STANDARD))?;
         let es: Vec<Mat3<R>> = s.iter().map(|(t, q)| lab_frame(q, &p.a, t)).collect();
         let e1 = mean(&es.iter().map(|e| e.col(0)).collect::<Vec<_>>());
         let e3 = mean(&es.iter().map(|e| e.col(2)).collect::<Vec<_>>());

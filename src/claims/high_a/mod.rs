@@ -67,7 +67,8 @@ use crate::paper::high_a::*;
 use crate::real::Real;
 use crate::sim::{Rung, Rungs, Sim, SimReal};
 use crate::swimmer::Swimmer;
-use crate::tolerances::{ALIGNMENT_START_TOL, GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN, MULTISCALE_A_MIN, STROBOSCOPIC_START_TOL};
+use crate::multiscale::StartAveraging;
+use crate::tolerances::{GUIDE_HORIZON, GUIDE_SAMPLES_PER_TURN, MULTISCALE_A_MIN};
 
 mod algebra;
 pub use algebra::*;
@@ -227,8 +228,8 @@ type TimedStates<R> = Vec<(R, Mat3<R>)>;
 
 /// One field period of the orbit reached from Q(0) = q0 after the transient
 /// to `t_tr` ([`PERIOD_SAMPLES`]-style: Q at t₀ + k·(2π/a)/n, k < n), and a
-/// note saying how: integrated directly, or (`averaged`: the averaging's
-/// macro tolerance, the claims' choice from [`MULTISCALE_A_MIN`] on) by stroboscopic averaging and
+/// note saying how: integrated directly, or (`averaged`: how the transient
+/// is averaged, the claims' choice from [`MULTISCALE_A_MIN`] on) by stroboscopic averaging and
 /// Newton's method on the orbit at the working precision
 /// ([`crate::multiscale::orbit_multiscale`]), at a cost independent of a
 /// (the averaging ends at the last multiple of the field period before
@@ -243,16 +244,16 @@ fn orbit_field_period<R: SimReal>(
     t_tr: f64,
     n: usize,
     claim: &str,
-    averaged: Option<f64>,
+    averaged: Option<StartAveraging>,
 ) -> Result<(TimedStates<R>, String), ClaimError> {
-    let Some(tol) = averaged else {
+    let Some(how) = averaged else {
         return Ok((one_field_period(sim, model, q0, &sim.num(0.0), &sim.num(t_tr), n)?, format!("after t = {t_tr:.1}")));
     };
     // the averaging ends at the last multiple t₀ of the field period at or
     // before t_tr, so that the samples fall at the same times as the direct
     // ones
     let field_period = TAU / model.params.a.to_f64();
-    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, tol, claim)?;
+    let (t0, q, sam) = crate::multiscale::orbit_multiscale(sim, model, &Mat3(q0.to_f64()), t_tr - field_period, how, claim)?;
     let samples = one_field_period(sim, model, &q, &t0, &sim.num(t_tr).max_of(t0.clone()), n)?;
     let note = format!(
         "transient to t = {:.1} by {}, then the orbit by Newton's method",
@@ -385,22 +386,24 @@ mod tests {
     /// Newton point labelled at the transient's end instead of the
     /// averaging's, the largest angle is the same to the last digit printed
     /// and a·ē₃ moves by 2·10⁻⁸. The averaged start itself in place of the
-    /// Newton point (state error 1.8·10⁻⁶) moves the angle by 5.6·10⁻⁵ of
-    /// itself and fails.
+    /// Newton point (state error 1.8·10⁻⁶ at the tolerance of 10⁻⁶ once
+    /// used for the alignment) moved the angle by 5.6·10⁻⁵ of itself and
+    /// failed; at today's start (3·10⁻³) it is farther off
+    /// (`the_alignment_is_the_same_from_either_averaged_start` measures it).
     #[test]
     fn orbit_by_averaging_and_newton_agrees_with_direct_integration() {
         let sw = Swimmer::paper_helix();
         let sim = Sim::<f64>::new(&sw, crate::sim::Accuracy::Dop853 { tol: 1e-12 }).unwrap();
         let s128 = Sim::<Mpfr>::new(&sw, crate::sim::Accuracy::Mpfr { bits: 128 }).unwrap();
         let a = 160.0;
-        for (psi, family, start_tol) in [(ALIGN_PSI, false, ALIGNMENT_START_TOL), (MISMATCH_PSI, true, STROBOSCOPIC_START_TOL)] {
+        for (psi, family, start) in [(ALIGN_PSI, false, StartAveraging::ALIGNMENT), (MISMATCH_PSI, true, StartAveraging::STANDARD)] {
             let model = sim.model(a, psi).unwrap();
             let m128 = s128.model(a, psi).unwrap();
             let q0 = if family { q_on_family(&sim.d, &model.params) } else { Mat3::identity(53) };
             let t_tr = transient::high_a(&sim.d, psi, &Vec3(q0.col(2).0));
             let (direct, _) = orbit_field_period(&sim, &model, &q0, t_tr, PERIOD_SAMPLES, "test", None).unwrap();
             let q128 = Mat3::from_f64(q0.0, 128);
-            let (multi128, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", Some(start_tol)).unwrap();
+            let (multi128, note) = orbit_field_period(&s128, &m128, &q128, t_tr, PERIOD_SAMPLES, "test", Some(start)).unwrap();
             let multi: Vec<(f64, Mat3<f64>)> = multi128.iter().map(|(t, q)| (t.to_f64(), Mat3(q.to_f64()))).collect();
             let target = sim.d.beta[0].scale(&model.params.varsigma());
             let wd = largest_angle(&sim, &model, &direct, &target).unwrap();
@@ -421,15 +424,16 @@ mod tests {
         }
     }
 
-    /// The alignment's averaged start at [`ALIGNMENT_START_TOL`] and at the
-    /// mismatch's tighter [`STROBOSCOPIC_START_TOL`] lead Newton's method to
-    /// the same orbit, and the largest angle over the field period is the
-    /// same to 10⁻²⁵ of itself at 128 bits (measured 5·10⁻³² and 10⁻³⁰),
-    /// with fewer macro steps at the looser tolerance (475 → 204 and
-    /// 129 → 55). On the paper's helix at a = 10³ from Q(0) = I, both ψ of
-    /// the study. The averaged start itself in place of the Newton point
-    /// moves the angle by 9·10⁻⁶ and 6·10⁻⁵ of itself (the averaging's
-    /// state error) and fails.
+    /// The alignment's averaged start ([`StartAveraging::ALIGNMENT`]) and
+    /// the mismatch's tighter one ([`StartAveraging::STANDARD`]) lead
+    /// Newton's method to the same orbit, and the largest angle over the
+    /// field period is the same to 10⁻²⁵ of itself at 128 bits (measured
+    /// 8·10⁻³³ and 1.1·10⁻³⁰), with fewer field turns integrated by the
+    /// looser averaging (17 148 → 2 576 and 4 692 → 656). On the paper's
+    /// helix at a = 10³ from Q(0) = I, both ψ of the study. The averaged
+    /// start itself in place of the Newton point moves the angle by
+    /// 5.5·10⁻³ and 1.3·10⁻³ of itself (the averaging's state error) and
+    /// fails.
     #[test]
     fn the_alignment_is_the_same_from_either_averaged_start() {
         let sw = Swimmer::paper_helix();
@@ -439,22 +443,22 @@ mod tests {
             let model = s128.model(a, psi).unwrap();
             let target = s128.d.beta[0].scale(&model.params.varsigma());
             let t_tr = transient::high_a(&sw.d, psi, &Vec3([0.0, 0.0, 1.0]));
-            let run = |tol: f64| {
-                let (s, note) = orbit_field_period(&s128, &model, &Mat3::identity(128), t_tr, PERIOD_SAMPLES, "test", Some(tol)).unwrap();
+            let run = |how: StartAveraging| {
+                let (s, note) = orbit_field_period(&s128, &model, &Mat3::identity(128), t_tr, PERIOD_SAMPLES, "test", Some(how)).unwrap();
                 (largest_angle(&s128, &model, &s, &target).unwrap(), note)
             };
-            let ((tight, tight_note), (loose, loose_note)) = (run(STROBOSCOPIC_START_TOL), run(ALIGNMENT_START_TOL));
+            let ((tight, tight_note), (loose, loose_note)) = (run(StartAveraging::STANDARD), run(StartAveraging::ALIGNMENT));
             let rel = ((tight.clone() - &loose) / &tight).abs().to_f64();
             println!("ψ = {psi}: largest angle {} ({tight_note}), {} ({loose_note}): relative difference {rel:.1e}", tight.to_decimal(30), loose.to_decimal(30));
             assert!(rel < 1e-25, "{rel:.1e}");
             // the two averaging runs (those of `orbit_field_period`, which
             // ends them a field period before t_tr)
             let m64 = Model::new(Mat3(sw.d.p.to_f64()), Params::new(a, psi).unwrap());
-            let average = |tol: f64| {
-                crate::multiscale::stroboscopic_state(&m64, &Mat3::identity(53), t_tr - TAU / a, tol, &Default::default()).unwrap()
+            let average = |how: StartAveraging| {
+                crate::multiscale::stroboscopic_state_with(&m64, &Mat3::identity(53), t_tr - TAU / a, how, &Default::default()).unwrap()
             };
-            let (sam, tight_run) = (average(ALIGNMENT_START_TOL), average(STROBOSCOPIC_START_TOL));
-            assert!(sam.macro_steps < tight_run.macro_steps, "{} / {} macro steps", sam.macro_steps, tight_run.macro_steps);
+            let (sam, tight_run) = (average(StartAveraging::ALIGNMENT), average(StartAveraging::STANDARD));
+            assert!(sam.micro_periods < tight_run.micro_periods, "{} / {} field turns", sam.micro_periods, tight_run.micro_periods);
             // the planted error: the averaged start read as the orbit
             let sim64 = Sim::<f64>::new(&sw, crate::sim::Accuracy::TaylorF64 { tol: 1e-15 }).unwrap();
             let m = sim64.model(a, psi).unwrap();

@@ -338,10 +338,10 @@ impl Measure for OrbitClaim {
     }
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
         let bl = blocks(pt, self.sweep());
-        let ladder = crate::measure::drift::current_ladder();
+        let ladder = crate::measure::return_map::current_ladder();
         let orbits: Vec<Arc<Orbit<R>>> = bl
             .par_iter()
-            .map(|&(a, psi)| crate::measure::drift::in_ladder(ladder.clone(), || cached_orbit(sim, a, psi, SAMPLES)))
+            .map(|&(a, psi)| crate::measure::return_map::in_ladder(ladder.clone(), || cached_orbit(sim, a, psi, SAMPLES)))
             .collect::<Result<_, _>>()?;
         let mut pred = Vec::new();
         let mut meas = Vec::new();
