@@ -9,6 +9,7 @@ pub mod dop853;
 pub mod dop853_tableau;
 pub mod events;
 pub mod radau;
+mod radau_tableau;
 pub mod stroboscopic;
 pub mod taylor;
 

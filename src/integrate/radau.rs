@@ -25,9 +25,11 @@
 //! RADAU5), the correction ΔZ = (T ⊗ I) ΔW solves (γ/h − J) ΔW₁ = r̃₁ and
 //! ((α + iβ)/h − J)(ΔW₂ + iΔW₃) = r̃₂ + i r̃₃ with r̃ = (h⁻¹ Λ T⁻¹ ⊗ I) r:
 //! one real and one complex n × n LU with partial pivoting (nalgebra),
-//! formed once per step, about a fifth of the work of the 3n × 3n one. The
+//! formed once per step, about a fifth of the work of the 3n × 3n one
+//! (the tableau, T and the factorisation: `integrate::radau_tableau`). The
 //! start of the iteration is the previous step's collocation polynomial
-//! extrapolated.
+//! extrapolated. A step works in buffers kept between steps and allocates
+//! nothing.
 //!
 //! **Step size at small a.** Newton's iteration stops when its correction
 //! falls below 10⁻² of the tolerance or 16ε(1 + ‖Z‖); the residual
@@ -59,6 +61,7 @@
 //! collocation polynomial extrapolated starts the next Newton iteration.
 
 use crate::error::IntegrationError;
+use crate::integrate::radau_tableau::{Newton, tableau};
 use crate::integrate::{OdeSystem, Stats, Stepper};
 
 /// Options of [`Radau5`].
@@ -84,20 +87,8 @@ impl RadauOptions {
 /// Smallest tolerance accepted: the Newton iteration must resolve 10⁻³ of it.
 const MIN_TOL: f64 = 1e-13;
 
-/// The Radau IIA matrix, its nodes.
-fn tableau() -> ([[f64; 3]; 3], [f64; 3]) {
-    let s6 = 6f64.sqrt();
-    let a = [
-        [(88.0 - 7.0 * s6) / 360.0, (296.0 - 169.0 * s6) / 1800.0, (-2.0 + 3.0 * s6) / 225.0],
-        [(296.0 + 169.0 * s6) / 1800.0, (88.0 + 7.0 * s6) / 360.0, (-2.0 - 3.0 * s6) / 225.0],
-        [(16.0 - s6) / 36.0, (16.0 + s6) / 36.0, 1.0 / 9.0],
-    ];
-    let c = [(4.0 - s6) / 10.0, (4.0 + s6) / 10.0, 1.0];
-    (a, c)
-}
-
 /// One step's collocation polynomial: y₀ and the stage values at t₀ + cᵢh.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 struct Piece {
     t0: f64,
     h: f64,
@@ -158,6 +149,71 @@ impl Piece {
     }
 }
 
+/// The buffers of one step of [`Radau5`] (n = the dimension), kept between
+/// steps so that a step allocates nothing.
+#[derive(Clone, Debug, Default)]
+struct Work {
+    /// The state at the start of the step.
+    y0: Vec<f64>,
+    /// ∂f/∂y there and at the middle of the step (n × n).
+    jac: Vec<f64>,
+    jac_m: Vec<f64>,
+    jw: JacobianWork,
+    nw: NewtonWork,
+    /// A point of a collocation polynomial.
+    u: Vec<f64>,
+    /// The stages of the full step.
+    zf: [Vec<f64>; 3],
+    /// The two half steps (they become the history of the accepted step).
+    p1: Piece,
+    p2: Piece,
+    /// The states after the first and the second half step.
+    ym: Vec<f64>,
+    y_half: Vec<f64>,
+    /// f there.
+    fmid: Vec<f64>,
+    f1: Vec<f64>,
+}
+
+impl Work {
+    fn new(n: usize, t0: f64, y0: &[f64]) -> Self {
+        let v = || vec![0.0; n];
+        let piece = || Piece { t0, h: 1.0, y0: y0.to_vec(), z: [v(), v(), v()] };
+        Work {
+            y0: v(),
+            jac: vec![0.0; n * n],
+            jac_m: vec![0.0; n * n],
+            jw: JacobianWork { yp: v(), fp: v(), fm: v() },
+            nw: NewtonWork { r: vec![0.0; 3 * n], f: [v(), v(), v()], ys: v() },
+            u: v(),
+            zf: [v(), v(), v()],
+            p1: piece(),
+            p2: piece(),
+            ym: v(),
+            y_half: v(),
+            fmid: v(),
+            f1: v(),
+        }
+    }
+}
+
+/// The buffers of [`Radau5::jacobian`].
+#[derive(Clone, Debug, Default)]
+struct JacobianWork {
+    yp: Vec<f64>,
+    fp: Vec<f64>,
+    fm: Vec<f64>,
+}
+
+/// The buffers of [`Radau5::radau_step`]: the residual of the three stages,
+/// f at the stages, a stage's state.
+#[derive(Clone, Debug, Default)]
+struct NewtonWork {
+    r: Vec<f64>,
+    f: [Vec<f64>; 3],
+    ys: Vec<f64>,
+}
+
 /// Radau IIA (order 5) with step doubling, in f64, as a [`Stepper`].
 pub struct Radau5<S: OdeSystem<f64>> {
     sys: S,
@@ -175,6 +231,8 @@ pub struct Radau5<S: OdeSystem<f64>> {
     hermite: Vec<[f64; 6]>,
     /// f at the current state.
     f_now: Vec<f64>,
+    /// The buffers of a step, kept between steps.
+    work: Work,
     stats: Stats,
     /// Jacobian evaluations.
     pub jacobians: u64,
@@ -220,23 +278,24 @@ impl<S: OdeSystem<f64>> Radau5<S> {
             pieces: vec![Piece { t0, h: 1.0, y0: y0.to_vec(), z: [z0.clone(), z0.clone(), z0] }],
             hermite: y0.iter().map(|&v| [v, 0.0, 0.0, 0.0, 0.0, 0.0]).collect(),
             f_now: f.clone(),
+            work: Work::new(n, t0, y0),
             stats: Stats { rhs_evaluations: 1, ..Stats::default() },
             jacobians: 0,
             newton_failures: 0,
         })
     }
 
-    /// ∂f/∂y at (t, y) by central differences, row-major n × n.
-    fn jacobian(&mut self, t: f64, y: &[f64]) -> Vec<f64> {
+    /// ∂f/∂y at (t, y) by central differences, row-major n × n, into `jac`.
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut [f64], jw: &mut JacobianWork) {
         let n = y.len();
-        let mut jac = vec![0.0; n * n];
-        let (mut yp, mut fp, mut fm) = (y.to_vec(), vec![0.0; n], vec![0.0; n]);
+        let JacobianWork { yp, fp, fm } = jw;
+        yp.copy_from_slice(y);
         for j in 0..n {
             let d = 1e-6 * (1.0 + y[j].abs());
             yp[j] = y[j] + d;
-            self.sys.rhs(&t, &yp, &mut fp);
+            self.sys.rhs(&t, yp, fp);
             yp[j] = y[j] - d;
-            self.sys.rhs(&t, &yp, &mut fm);
+            self.sys.rhs(&t, yp, fm);
             yp[j] = y[j];
             for i in 0..n {
                 jac[i * n + j] = (fp[i] - fm[i]) / (2.0 * d);
@@ -244,19 +303,15 @@ impl<S: OdeSystem<f64>> Radau5<S> {
         }
         self.stats.rhs_evaluations += 2 * n as u64;
         self.jacobians += 1;
-        jac
     }
 
-    /// One Radau step of size h from (t0, y0): the stage increments, or None
-    /// when Newton's method does not converge.
-    fn radau_step(&mut self, t0: f64, y0: &[f64], h: f64, jac: &[f64], guess: &[Vec<f64>; 3]) -> Option<[Vec<f64>; 3]> {
+    /// One Radau step of size h from (t0, y0): the stage increments in `z`,
+    /// which holds the start of Newton's method on entry; false when
+    /// Newton's method does not converge (`z` is then to be discarded).
+    fn radau_step(&mut self, t0: f64, y0: &[f64], h: f64, jac: &[f64], z: &mut [Vec<f64>; 3], nw: &mut NewtonWork) -> bool {
         let n = y0.len();
-        let m = 3 * n;
-        let mut lu = Newton::new(jac, n, h)?;
-        let mut z = guess.clone();
-        let mut r = vec![0.0; m];
-        let mut f = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        let mut ys = vec![0.0; n];
+        let Some(mut lu) = Newton::new(jac, n, h) else { return false };
+        let NewtonWork { r, f, ys } = nw;
         let mut prev_norm = f64::INFINITY;
         let scale = 1.0 + y0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for _ in 0..self.opts.max_newton {
@@ -264,7 +319,7 @@ impl<S: OdeSystem<f64>> Radau5<S> {
                 for i in 0..n {
                     ys[i] = y0[i] + z[s][i];
                 }
-                self.sys.rhs(&(t0 + self.c[s] * h), &ys, &mut f[s]);
+                self.sys.rhs(&(t0 + self.c[s] * h), ys, &mut f[s]);
             }
             self.stats.rhs_evaluations += 3;
             // residual r = −Z + h (A ⊗ I) F
@@ -277,10 +332,10 @@ impl<S: OdeSystem<f64>> Radau5<S> {
                     r[s * n + i] = v;
                 }
             }
-            lu.solve(&mut r);
+            lu.solve(r);
             let norm = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / scale;
             if !norm.is_finite() {
-                return None;
+                return false;
             }
             for s in 0..3 {
                 for i in 0..n {
@@ -293,39 +348,127 @@ impl<S: OdeSystem<f64>> Radau5<S> {
             // cannot fall below ~ε·‖Z‖)
             let zmax = z.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
             if norm <= (1e-2 * self.opts.tol).max(16.0 * f64::EPSILON * (1.0 + zmax) / scale) {
-                return Some(z);
+                return true;
             }
             // diverging or too slow: a smaller step
             if norm > 0.9 * prev_norm && prev_norm < f64::INFINITY {
-                return None;
+                return false;
             }
             prev_norm = norm;
         }
-        None
+        false
     }
 
-    /// The extrapolated start of Newton's method for a step (t0, h).
-    fn guess(&self, t0: f64, y0: &[f64], h: f64) -> [Vec<f64>; 3] {
-        let n = y0.len();
+    /// The extrapolated start of Newton's method for a step (t0, h), into
+    /// `out` (`u`: a buffer of n values).
+    fn guess(&self, t0: f64, y0: &[f64], h: f64, out: &mut [Vec<f64>; 3], u: &mut [f64]) {
         let last = self.pieces.last().expect("one piece");
-        let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         // the placeholder piece of a fresh history (h = 1, zero stages) predicts nothing
         #[allow(clippy::float_cmp)]
         let placeholder = last.h == 1.0 && last.z[2].iter().all(|v| *v == 0.0);
         if placeholder {
-            return out;
+            out.iter_mut().for_each(|z| z.fill(0.0));
+            return;
         }
-        let mut u = vec![0.0; n];
         for s in 0..3 {
-            last.eval(t0 + self.c[s] * h, &self.c, false, &mut u);
-            for i in 0..n {
+            last.eval(t0 + self.c[s] * h, &self.c, false, u);
+            for i in 0..y0.len() {
                 out[s][i] = u[i] - y0[i];
             }
         }
         if out.iter().flatten().any(|v| !v.is_finite()) {
-            return [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+            out.iter_mut().for_each(|z| z.fill(0.0));
         }
-        out
+    }
+
+    /// [`Stepper::step`] in the buffers `w` (taken out of `self` for the step).
+    fn step_in(&mut self, t_end: &f64, w: &mut Work) -> Result<(), IntegrationError> {
+        let dir = if *t_end >= self.t { 1.0 } else { -1.0 };
+        let n = self.y.len();
+        let Work { y0, jac, jac_m, jw, nw, u, zf, p1, p2, ym, y_half, fmid, f1 } = w;
+        y0.copy_from_slice(&self.y);
+        let t0 = self.t;
+        self.jacobian(t0, y0, jac, jw);
+        loop {
+            let remaining = (t_end - t0).abs();
+            let mut h = self.h.min(self.opts.h_max);
+            let last = h >= remaining;
+            if last {
+                h = remaining;
+            }
+            let h_min = 16.0 * f64::EPSILON * t0.abs().max(1.0);
+            if h < h_min {
+                return Err(IntegrationError::StepSizeUnderflow { t: t0, h, tol: self.opts.tol });
+            }
+            let hs = dir * h;
+            // the full step and the two half steps
+            self.guess(t0, y0, hs, zf, u);
+            let full = self.radau_step(t0, y0, hs, jac, zf, nw);
+            let half1 = full && {
+                self.guess(t0, y0, 0.5 * hs, &mut p1.z, u);
+                self.radau_step(t0, y0, 0.5 * hs, jac, &mut p1.z, nw)
+            };
+            if !half1 {
+                self.newton_failures += 1;
+                self.stats.rejected_steps += 1;
+                self.h = 0.5 * h;
+                continue;
+            }
+            for i in 0..n {
+                ym[i] = y0[i] + p1.z[2][i];
+            }
+            self.jacobian(t0 + 0.5 * hs, ym, jac_m, jw);
+            (p1.t0, p1.h) = (t0, 0.5 * hs);
+            p1.y0.copy_from_slice(y0);
+            for s in 0..3 {
+                p1.eval(t0 + 0.5 * hs + self.c[s] * 0.5 * hs, &self.c, false, u);
+                for i in 0..n {
+                    p2.z[s][i] = u[i] - ym[i];
+                }
+            }
+            if !self.radau_step(t0 + 0.5 * hs, ym, 0.5 * hs, jac_m, &mut p2.z, nw) {
+                self.newton_failures += 1;
+                self.stats.rejected_steps += 1;
+                self.h = 0.5 * h;
+                continue;
+            }
+            for i in 0..n {
+                y_half[i] = ym[i] + p2.z[2][i];
+            }
+            let scale = 1.0 + y_half.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let err =
+                (0..n).map(|i| (y_half[i] - (y0[i] + zf[2][i])).abs()).fold(0.0f64, f64::max) / 31.0 / scale;
+            if !err.is_finite() || y_half.iter().any(|v| !v.is_finite()) {
+                return Err(IntegrationError::NonFinite { t: t0 });
+            }
+            let fac = if err > 0.0 { (0.9 * (self.opts.tol / err).powf(1.0 / 6.0)).clamp(0.2, 4.0) } else { 4.0 };
+            if err <= self.opts.tol {
+                self.sys.rhs(&(t0 + 0.5 * hs), ym, fmid);
+                let t1 = if last { *t_end } else { t0 + hs };
+                self.sys.rhs(&t1, y_half, f1);
+                self.stats.rhs_evaluations += 2;
+                for i in 0..n {
+                    self.hermite[i] = hermite_coefficients([y0[i], ym[i], y_half[i]], [self.f_now[i] * hs, fmid[i] * hs, f1[i] * hs]);
+                }
+                std::mem::swap(&mut self.f_now, f1);
+                (p2.t0, p2.h) = (t0 + 0.5 * hs, 0.5 * hs);
+                p2.y0.copy_from_slice(ym);
+                // the two half steps become the history; the old one the buffers
+                if self.pieces.len() < 2 {
+                    self.pieces.push(p2.clone());
+                }
+                std::mem::swap(&mut self.pieces[0], p1);
+                std::mem::swap(&mut self.pieces[1], p2);
+                self.t_prev = t0;
+                self.t = if last { *t_end } else { t0 + hs };
+                std::mem::swap(&mut self.y, y_half);
+                self.stats.accepted_steps += 1;
+                self.h = h * fac;
+                return Ok(());
+            }
+            self.stats.rejected_steps += 1;
+            self.h = h * fac.min(0.9);
+        }
     }
 }
 
@@ -340,86 +483,10 @@ impl<S: OdeSystem<f64>> Stepper<f64> for Radau5<S> {
         &self.t_prev
     }
     fn step(&mut self, t_end: &f64) -> Result<(), IntegrationError> {
-        let dir = if *t_end >= self.t { 1.0 } else { -1.0 };
-        let n = self.y.len();
-        let y0 = self.y.clone();
-        let t0 = self.t;
-        let jac = self.jacobian(t0, &y0);
-        loop {
-            let remaining = (t_end - t0).abs();
-            let mut h = self.h.min(self.opts.h_max);
-            let last = h >= remaining;
-            if last {
-                h = remaining;
-            }
-            let h_min = 16.0 * f64::EPSILON * t0.abs().max(1.0);
-            if h < h_min {
-                return Err(IntegrationError::StepSizeUnderflow { t: t0, h, tol: self.opts.tol });
-            }
-            let hs = dir * h;
-            // the full step and the two half steps
-            let g = self.guess(t0, &y0, hs);
-            let full = self.radau_step(t0, &y0, hs, &jac, &g);
-            let half1 = full.as_ref().and_then(|_| {
-                let g = self.guess(t0, &y0, 0.5 * hs);
-                self.radau_step(t0, &y0, 0.5 * hs, &jac, &g)
-            });
-            let (Some(zf), Some(z1)) = (full, half1) else {
-                self.newton_failures += 1;
-                self.stats.rejected_steps += 1;
-                self.h = 0.5 * h;
-                continue;
-            };
-            let ym: Vec<f64> = (0..n).map(|i| y0[i] + z1[2][i]).collect();
-            let jac_m = self.jacobian(t0 + 0.5 * hs, &ym);
-            let p1 = Piece { t0, h: 0.5 * hs, y0: y0.clone(), z: z1 };
-            let g2 = {
-                let mut g = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-                let mut u = vec![0.0; n];
-                for s in 0..3 {
-                    p1.eval(t0 + 0.5 * hs + self.c[s] * 0.5 * hs, &self.c, false, &mut u);
-                    for i in 0..n {
-                        g[s][i] = u[i] - ym[i];
-                    }
-                }
-                g
-            };
-            let Some(z2) = self.radau_step(t0 + 0.5 * hs, &ym, 0.5 * hs, &jac_m, &g2) else {
-                self.newton_failures += 1;
-                self.stats.rejected_steps += 1;
-                self.h = 0.5 * h;
-                continue;
-            };
-            let y_half: Vec<f64> = (0..n).map(|i| ym[i] + z2[2][i]).collect();
-            let scale = 1.0 + y_half.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let err =
-                (0..n).map(|i| (y_half[i] - (y0[i] + zf[2][i])).abs()).fold(0.0f64, f64::max) / 31.0 / scale;
-            if !err.is_finite() || y_half.iter().any(|v| !v.is_finite()) {
-                return Err(IntegrationError::NonFinite { t: t0 });
-            }
-            let fac = if err > 0.0 { (0.9 * (self.opts.tol / err).powf(1.0 / 6.0)).clamp(0.2, 4.0) } else { 4.0 };
-            if err <= self.opts.tol {
-                let (mut fm, mut f1) = (vec![0.0; n], vec![0.0; n]);
-                self.sys.rhs(&(t0 + 0.5 * hs), &ym, &mut fm);
-                let t1 = if last { *t_end } else { t0 + hs };
-                self.sys.rhs(&t1, &y_half, &mut f1);
-                self.stats.rhs_evaluations += 2;
-                self.hermite = (0..n)
-                    .map(|i| hermite_coefficients([y0[i], ym[i], y_half[i]], [self.f_now[i] * hs, fm[i] * hs, f1[i] * hs]))
-                    .collect();
-                self.f_now = f1;
-                let p2 = Piece { t0: t0 + 0.5 * hs, h: 0.5 * hs, y0: ym, z: z2 };
-                self.pieces = vec![p1, p2];
-                self.t_prev = t0;
-                self.t = if last { *t_end } else { t0 + hs };
-                self.y = y_half;
-                self.stats.accepted_steps += 1;
-                self.h = h * fac;
-                return Ok(());
-            }
-            self.stats.rejected_steps += 1;
-            self.h = h * fac.min(0.9);
-        }
+        let mut w = std::mem::take(&mut self.work);
+        let out = self.step_in(t_end, &mut w);
+        self.work = w;
+        out
     }
     fn dense(&self, t: &f64, out: &mut [f64]) {
         let h = self.t - self.t_prev;
@@ -482,121 +549,6 @@ fn hermite_eval(c: &[f64; 6], theta: f64) -> (f64, f64) {
         p = p * (theta - z[k]) + c[k];
     }
     (p, dp)
-}
-
-/// T of A⁻¹ = T Λ T⁻¹ for the Radau IIA matrix A (row-major), with Λ =
-/// γ ⊕ \[\[α, −β\], \[β, α\]\]; the constants of Hairer and Wanner's RADAU5
-/// (checked against the tableau by `the_transformation_diagonalises_the_inverse_matrix`).
-const T: [[f64; 3]; 3] = [
-    [9.1232394870892942792e-02, -0.14125529502095420843, -3.0029194105147424492e-02],
-    [0.24171793270710701896, 0.20412935229379993199, 0.38294211275726193779],
-    [0.96604818261509293619, 1.0, 0.0],
-];
-
-/// T⁻¹ (see [`T`]).
-const T_INV: [[f64; 3]; 3] = [
-    [4.3255798900631553510, 0.33919925181580986954, 0.54177053993587487119],
-    [-4.1787185915519047273, -0.32768282076106238708, 0.47662355450055045196],
-    [-0.50287263494578687595, 2.5719269498556054292, -0.59603920482822492497],
-];
-
-/// The eigenvalues γ and α ± iβ of A⁻¹: γ = 30/(6 + 81^⅓ − 9^⅓), α + iβ =
-/// 60/(12 − 81^⅓ + 9^⅓ − i√3 (81^⅓ + 9^⅓)).
-fn eigenvalues() -> (f64, f64, f64) {
-    let (c81, c9) = (81f64.cbrt(), 9f64.cbrt());
-    let gamma = 30.0 / (6.0 + c81 - c9);
-    let (al, be) = ((12.0 - c81 + c9) / 60.0, (c81 + c9) * 3f64.sqrt() / 60.0);
-    let cno = al * al + be * be;
-    (gamma, al / cno, be / cno)
-}
-
-/// The simplified Newton matrix I − h A ⊗ J of one step, factorised in the
-/// eigenbasis of A⁻¹ (module docs): γ/h − J and (α + iβ)/h − J, on the
-/// stack for the six components of (sysQ) in columns, on the heap otherwise
-/// (the same factorisation either way).
-enum Newton {
-    Six(Factors<nalgebra::Const<6>>),
-    Any(Factors<nalgebra::Dyn>),
-}
-
-impl Newton {
-    /// None when either matrix is singular to working precision or not finite.
-    fn new(jac: &[f64], n: usize, h: f64) -> Option<Self> {
-        if n == 6 {
-            Factors::new(jac, nalgebra::Const::<6>, h).map(Newton::Six)
-        } else {
-            Factors::new(jac, nalgebra::Dyn(n), h).map(Newton::Any)
-        }
-    }
-    /// Solves (I − h A ⊗ J) x = r in place (r: the three stages, n each).
-    fn solve(&mut self, r: &mut [f64]) {
-        match self {
-            Newton::Six(f) => f.solve(r),
-            Newton::Any(f) => f.solve(r),
-        }
-    }
-}
-
-/// The two LU factorisations of [`Newton`] for n = `D` components.
-struct Factors<D: nalgebra::DimMin<D, Output = D>>
-where
-    nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<D, D> + nalgebra::allocator::Allocator<D>,
-{
-    real: nalgebra::LU<f64, D, D>,
-    complex: nalgebra::LU<nalgebra::Complex<f64>, D, D>,
-    n: usize,
-    h: f64,
-    gamma: f64,
-    alpha: f64,
-    beta: f64,
-    /// The right-hand sides of the two solves (kept between iterations).
-    w1: nalgebra::OVector<f64, D>,
-    w23: nalgebra::OVector<nalgebra::Complex<f64>, D>,
-}
-
-impl<D: nalgebra::DimMin<D, Output = D>> Factors<D>
-where
-    nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<D, D> + nalgebra::allocator::Allocator<D>,
-{
-    fn new(jac: &[f64], dim: D, h: f64) -> Option<Self> {
-        if !h.is_finite() || jac.iter().any(|v| !v.is_finite()) {
-            return None;
-        }
-        let n = dim.value();
-        let (gamma, alpha, beta) = eigenvalues();
-        let diag = |i: usize, j: usize, v: f64| if i == j { v } else { 0.0 };
-        let real = nalgebra::OMatrix::<f64, D, D>::from_fn_generic(dim, dim, |i, j| diag(i, j, gamma / h) - jac[i * n + j]).lu();
-        let complex = nalgebra::OMatrix::<nalgebra::Complex<f64>, D, D>::from_fn_generic(dim, dim, |i, j| {
-            nalgebra::Complex::new(diag(i, j, alpha / h) - jac[i * n + j], diag(i, j, beta / h))
-        })
-        .lu();
-        if !real.is_invertible() || !complex.is_invertible() {
-            return None;
-        }
-        let one = nalgebra::Const::<1>;
-        let w1 = nalgebra::OVector::<f64, D>::zeros_generic(dim, one);
-        let w23 = nalgebra::OVector::<nalgebra::Complex<f64>, D>::zeros_generic(dim, one);
-        Some(Factors { real, complex, n, h, gamma, alpha, beta, w1, w23 })
-    }
-    fn solve(&mut self, r: &mut [f64]) {
-        let n = self.n;
-        for i in 0..n {
-            let rs = |k: usize| T_INV[k][0] * r[i] + T_INV[k][1] * r[n + i] + T_INV[k][2] * r[2 * n + i];
-            let (s1, s2, s3) = (rs(0), rs(1), rs(2));
-            self.w1[i] = self.gamma / self.h * s1;
-            self.w23[i] =
-                nalgebra::Complex::new((self.alpha * s2 - self.beta * s3) / self.h, (self.beta * s2 + self.alpha * s3) / self.h);
-        }
-        // invertible (checked in `new`): the solves succeed
-        let ok = self.real.solve_mut(&mut self.w1) & self.complex.solve_mut(&mut self.w23);
-        debug_assert!(ok);
-        for i in 0..n {
-            let w = [self.w1[i], self.w23[i].re, self.w23[i].im];
-            for (j, row) in T.iter().enumerate() {
-                r[j * n + i] = row[0] * w[0] + row[1] * w[1] + row[2] * w[2];
-            }
-        }
-    }
 }
 
 #[cfg(test)]
@@ -679,47 +631,6 @@ mod tests {
         bad[2][0] += 1e-3;
         let s2: f64 = bad[2].iter().zip(&c).map(|(x, cj)| x * cj).sum();
         assert!((s2 - 0.5).abs() > 1e-4, "the check detects a perturbed weight");
-    }
-
-    /// T⁻¹ A⁻¹ T is γ ⊕ [[α, −β], [β, α]] and T T⁻¹ = I to rounding; a
-    /// digit changed in T (10⁻⁸ in T₂₁) is seen.
-    #[test]
-    fn the_transformation_diagonalises_the_inverse_matrix() {
-        let (a, _) = tableau();
-        let a = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
-        let ai = a.try_inverse().unwrap();
-        let (g, al, be) = eigenvalues();
-        let lambda = nalgebra::Matrix3::new(g, 0.0, 0.0, 0.0, al, -be, 0.0, be, al);
-        let off = |t: [[f64; 3]; 3]| {
-            let t = nalgebra::Matrix3::from_fn(|i, j| t[i][j]);
-            let ti = nalgebra::Matrix3::from_fn(|i, j| T_INV[i][j]);
-            let id = (t * ti - nalgebra::Matrix3::identity()).abs().max();
-            (id, (ti * ai * t - lambda).abs().max())
-        };
-        let (id, d) = off(T);
-        assert!(id < 1e-14 && d < 1e-13, "T T⁻¹ − I {id:e}, T⁻¹A⁻¹T − Λ {d:e}");
-        let mut bad = T;
-        bad[1][0] += 1e-8;
-        let (id, d) = off(bad);
-        assert!(id > 1e-9 && d > 1e-8, "{id:e} {d:e}");
-    }
-
-    /// The transformed solve is the 3n × 3n system's solution.
-    #[test]
-    fn the_transformed_solve_solves_the_stage_system() {
-        let n = 3;
-        let jac = [-2.0, 0.5, 0.1, 0.3, -40.0, 1.0, 0.0, 2.0, -0.7];
-        let h = 0.37;
-        let (a, _) = tableau();
-        let big = nalgebra::DMatrix::from_fn(3 * n, 3 * n, |r, c| {
-            let (bi, i, bj, j) = (r / n, r % n, c / n, c % n);
-            (if r == c { 1.0 } else { 0.0 }) - h * a[bi][bj] * jac[i * n + j]
-        });
-        let b: Vec<f64> = (0..3 * n).map(|k| (k as f64 * 0.7).sin()).collect();
-        let mut x = b.clone();
-        Newton::new(&jac, n, h).unwrap().solve(&mut x);
-        let res = (&big * nalgebra::DVector::from_column_slice(&x) - nalgebra::DVector::from_column_slice(&b)).abs().max();
-        assert!(res < 1e-13, "residual {res:e}");
     }
 
     #[test]
