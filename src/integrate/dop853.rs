@@ -490,6 +490,10 @@ impl<S: OdeSystem<f64>> Stepper<f64> for Dop853<S> {
         }
     }
 
+    fn start_f64(&self, out: &mut [f64]) -> bool {
+        out.copy_from_slice(&self.y_prev);
+        true
+    }
     fn dense(&self, t: &f64, out: &mut [f64]) {
         self.ensure_dense();
         let dc = self.dense.borrow();

@@ -112,6 +112,13 @@ pub trait Stepper<R: Real> {
     fn dense_f64(&self, _tau: f64, _out: &mut [f64]) -> bool {
         false
     }
+    /// The state at [`Stepper::t_prev`], the start of the last step,
+    /// rounded to f64 (the value the dense output takes there, to
+    /// rounding), when the method keeps it; `false` (and `out` untouched)
+    /// otherwise.
+    fn start_f64(&self, _out: &mut [f64]) -> bool {
+        false
+    }
     /// Statistics so far.
     fn stats(&self) -> Stats;
     /// The local tolerance the stepper works to (for error messages).

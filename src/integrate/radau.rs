@@ -488,6 +488,13 @@ impl<S: OdeSystem<f64>> Stepper<f64> for Radau5<S> {
         self.work = w;
         out
     }
+    fn start_f64(&self, out: &mut [f64]) -> bool {
+        // the interpolant's first Newton coefficient is the value at θ = 0
+        for (o, c) in out.iter_mut().zip(&self.hermite) {
+            *o = c[0];
+        }
+        true
+    }
     fn dense(&self, t: &f64, out: &mut [f64]) {
         let h = self.t - self.t_prev;
         let theta = if h != 0.0 { (t - self.t_prev) / h } else { 0.0 };

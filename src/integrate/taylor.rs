@@ -311,6 +311,14 @@ impl<R: Real, S: TaylorSystem<R>> Stepper<R> for Taylor<R, S> {
         self.horner(&tau, out);
     }
 
+    fn start_f64(&self, out: &mut [f64]) -> bool {
+        // the zeroth coefficient of each component's series is its value at t_prev
+        let p = self.order;
+        for (i, o) in out.iter_mut().enumerate().take(self.n) {
+            *o = self.coeffs[i * (p + 1)].to_f64();
+        }
+        true
+    }
     fn dense_f64(&self, tau: f64, out: &mut [f64]) -> bool {
         let p = self.order;
         let mut cache = self.coeffs64.borrow_mut();

@@ -23,7 +23,29 @@ pub(crate) struct QSection<R: Real> {
     /// Q_ref and N rounded to f64, and the guard of [`SectionSigns`] above
     /// 53 bits (`None` at 53 bits, where the samples are read in f64 anyway).
     in_f64: Option<(Mat3<f64>, Mat3<f64>, f64)>,
+    /// What [`QSection::cannot_cross`] reads: Q_ref and N in f64, the bound
+    /// on |g̈| and the margin for the dense output's error.
+    bound: SectionBound,
 }
+
+/// Q_ref and N in f64 and the bounds of [`QSection::cannot_cross`].
+struct SectionBound {
+    q_ref: Mat3<f64>,
+    normal: Mat3<f64>,
+    /// An upper bound of |g̈| along any motion of (sysQ): with
+    /// W = |a| + ‖P‖_F ≥ |ω| (|b| = 1), |ω̇| ≤ W² and
+    /// ‖Q̈‖_F ≤ √2 (|ω̇| + |ω|²) ≤ 2√2 W², so |g̈| ≤ 2√2 W² ‖N‖_F; taken as
+    /// 2√3 W² ‖N‖_F.
+    curvature: f64,
+    /// [`CROSSING_DENSE_MARGIN`] (1 + ‖N‖_F).
+    dense: f64,
+}
+
+/// The part of |g| at a step's ends, relative to 1 + ‖N‖_F, set aside for
+/// the difference between the dense output that [`rising_crossings`]
+/// samples and the motion itself (10⁻⁶: a thousand times the tolerance of
+/// the coarsest rung).
+const CROSSING_DENSE_MARGIN: f64 = 1e-6;
 
 impl<R: Real> QSection<R> {
     /// The section ⟨Q − `q_ref`, `normal`⟩_F = 0 on `form`.
@@ -33,7 +55,46 @@ impl<R: Real> QSection<R> {
             let scale = n64.0.iter().flatten().map(|v| v.abs()).sum::<f64>();
             (Mat3(q_ref.to_f64()), n64, SECTION_SIGN_GUARD * (1.0 + scale))
         });
-        QSection { form, q_ref, normal, in_f64 }
+        let n64 = Mat3(normal.to_f64());
+        let n_f = n64.0.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+        let p_f = Mat3(form.0.p.to_f64()).0.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+        let w = form.0.params.a.to_f64().abs() + p_f;
+        let bound = SectionBound {
+            q_ref: Mat3(q_ref.to_f64()),
+            normal: n64,
+            curvature: 2.0 * 3f64.sqrt() * w * w * n_f,
+            dense: CROSSING_DENSE_MARGIN * (1.0 + n_f),
+        };
+        QSection { form, q_ref, normal, in_f64, bound }
+    }
+
+    /// Whether the last step of `st` certainly holds no zero of the section
+    /// function, read from its two ends alone: g has one sign at both, and
+    /// |g| there exceeds what the curvature allows between them,
+    /// h²/8 · max|g̈| (the deviation of g from its chord), plus the dense
+    /// output's margin. The samples of [`rising_crossings`] then all share
+    /// that sign, and the step's dense output is not formed (for DOP853,
+    /// three evaluations of f a step). Needs the step's start in f64
+    /// ([`Stepper::start_f64`]) and the six components of the columns form.
+    pub fn cannot_cross(&self, st: &dyn Stepper<R>) -> bool {
+        let y = st.y();
+        if y.len() != 6 {
+            return false;
+        }
+        let mut y0 = [0.0; 6];
+        if !st.start_f64(&mut y0) {
+            return false;
+        }
+        let y1: [f64; 6] = std::array::from_fn(|i| y[i].to_f64());
+        let b = &self.bound;
+        let g = |y: &[f64; 6]| {
+            let (c1, c3) = (Vec3([y[0], y[1], y[2]]), Vec3([y[3], y[4], y[5]]));
+            frob(&Mat3::from_cols(&c1, &c3.cross(&c1), &c3).sub(&b.q_ref), &b.normal)
+        };
+        let (g0, g1) = (g(&y0), g(&y1));
+        let h = (st.t().clone() - st.t_prev()).to_f64();
+        let m = h * h / 8.0 * b.curvature + b.dense;
+        m.is_finite() && ((g0 > m && g1 > m) || (g0 < -m && g1 < -m))
     }
 }
 
@@ -67,8 +128,12 @@ const SECTION_SUBSTEPS: usize = 8;
 
 /// The rising zeros of the section function inside the last accepted step,
 /// located on the dense output by the Illinois (modified regula falsi)
-/// method to a few units of the working precision in time.
+/// method to a few units of the working precision in time; none, without
+/// sampling, for a step that [`QSection::cannot_cross`].
 pub(crate) fn rising_crossings<R: Real>(st: &dyn Stepper<R>, ev: &QSection<R>) -> Vec<(R, Vec<R>)> {
+    if ev.cannot_cross(st) {
+        return Vec::new();
+    }
     let (t0, t1) = (st.t_prev().clone(), st.t().clone());
     let n = st.y().len();
     let zero = t0.zero_like();
@@ -209,26 +274,27 @@ mod tests {
     use crate::sim::{Accuracy, Sim};
     use crate::swimmer::Swimmer;
 
-    /// A stepper seen without its f64 dense output: every sample of
-    /// [`rising_crossings`] at the working precision.
-    struct WorkingPrecisionOnly<'a>(&'a dyn Stepper<Mpfr>);
-    impl Stepper<Mpfr> for WorkingPrecisionOnly<'_> {
-        fn t(&self) -> &Mpfr {
+    /// A stepper seen without its f64 dense output and its start in f64:
+    /// every sample of [`rising_crossings`] at the working precision, and
+    /// every step sampled.
+    struct WorkingPrecisionOnly<'a, R>(&'a dyn Stepper<R>);
+    impl<R: Real> Stepper<R> for WorkingPrecisionOnly<'_, R> {
+        fn t(&self) -> &R {
             self.0.t()
         }
-        fn y(&self) -> &[Mpfr] {
+        fn y(&self) -> &[R] {
             self.0.y()
         }
-        fn t_prev(&self) -> &Mpfr {
+        fn t_prev(&self) -> &R {
             self.0.t_prev()
         }
-        fn step(&mut self, _t_end: &Mpfr) -> Result<(), crate::error::IntegrationError> {
+        fn step(&mut self, _t_end: &R) -> Result<(), crate::error::IntegrationError> {
             unreachable!("only read")
         }
-        fn dense(&self, t: &Mpfr, out: &mut [Mpfr]) {
+        fn dense(&self, t: &R, out: &mut [R]) {
             self.0.dense(t, out)
         }
-        fn dense_derivative(&self, t: &Mpfr, out: &mut [Mpfr]) {
+        fn dense_derivative(&self, t: &R, out: &mut [R]) {
             self.0.dense_derivative(t, out)
         }
         fn stats(&self) -> crate::integrate::Stats {
@@ -237,6 +303,81 @@ mod tests {
         fn tolerance(&self) -> f64 {
             self.0.tolerance()
         }
+    }
+
+    /// Runs `st` to `t_end`; at every step the crossings [`rising_crossings`]
+    /// finds are those of every sample at the working precision, bit for
+    /// bit. Returns the crossings, the steps, the steps spared by
+    /// [`QSection::cannot_cross`], and the steps with a crossing that a
+    /// test of the step's start alone (|g| beyond the same margin there)
+    /// would have spared: the planted error the equality catches.
+    fn crossings_as_sampled<R: Real>(st: &mut dyn Stepper<R>, sec: &QSection<R>, t_end: &R) -> (usize, usize, usize, usize) {
+        let (mut crossings, mut steps, mut spared, mut one_end) = (0, 0, 0, 0);
+        while st.t() < t_end {
+            st.step(t_end).unwrap();
+            steps += 1;
+            spared += usize::from(sec.cannot_cross(&*st));
+            let fast = rising_crossings(&*st, sec);
+            let exact = rising_crossings(&WorkingPrecisionOnly(&*st), sec);
+            assert_eq!(fast.len(), exact.len());
+            for ((ta, ya), (tb, yb)) in fast.iter().zip(&exact) {
+                assert!(ta == tb && ya == yb, "crossing at {} vs {}", ta.to_decimal(40), tb.to_decimal(40));
+            }
+            let mut y0 = [0.0; 6];
+            assert!(st.start_f64(&mut y0));
+            let g = |y: &[f64]| {
+                let (c1, c3) = (Vec3([y[0], y[1], y[2]]), Vec3([y[3], y[4], y[5]]));
+                frob(&Mat3::from_cols(&c1, &c3.cross(&c1), &c3).sub(&sec.bound.q_ref), &sec.bound.normal)
+            };
+            let h = (st.t().clone() - st.t_prev()).to_f64();
+            let m = h * h / 8.0 * sec.bound.curvature + sec.bound.dense;
+            if !exact.is_empty() && g(&y0).abs() > m {
+                one_end += 1;
+            }
+            crossings += exact.len();
+        }
+        (crossings, steps, spared, one_end)
+    }
+
+    /// A step whose ends keep the sign of the section function by more than
+    /// its curvature allows between them holds no crossing
+    /// ([`QSection::cannot_cross`]): on the paper's helix, over 50 field
+    /// turns at a = 20 by DOP853 (10⁻¹²), 20 at a = 10³ by Taylor in f64 and
+    /// 5 at a = 10³ by Taylor at 128 bits, the crossings found with the test
+    /// are those of every sample of every step, bit for bit. It spares most
+    /// of DOP853's steps (measured 1353 of 1465) and fewer of Taylor's long
+    /// ones (80 of 144 in f64, 13 of 30 at 128 bits). A test that read one
+    /// end only would skip steps that hold a crossing, and the equality of
+    /// the crossings would fail.
+    #[test]
+    fn steps_that_cannot_cross_the_section_are_not_sampled() {
+        let sw = Swimmer::paper_helix();
+        let runs: [(&str, Accuracy, f64, f64); 2] =
+            [("dop853(1e-12)", Accuracy::Dop853 { tol: 1e-12 }, 20.0, 50.0), ("taylor-f64(1e-15)", Accuracy::TaylorF64 { tol: 1e-15 }, 1e3, 20.0)];
+        for (name, acc, a, turns) in runs {
+            let sim = Sim::<f64>::new(&sw, acc).unwrap();
+            let model = sim.model(a, 0.5).unwrap();
+            let q0 = Mat3::identity(53);
+            let sec = QSection::new(QColumns(model.clone()), q0.clone(), model.q_dot(&q0));
+            let form = QColumns(model.clone());
+            let mut st = sim.stepper(&form, 0.0, &form.state(&0.0, &q0)).unwrap();
+            let (crossings, steps, spared, one_end) = crossings_as_sampled(&mut *st, &sec, &(turns * std::f64::consts::TAU / a));
+            println!("{name}, a = {a}: {crossings} crossings, {steps} steps, {spared} spared; a test of the start alone would skip {one_end} steps with a crossing");
+            assert!(crossings as f64 >= turns - 2.0, "{crossings} crossings");
+            assert!(spared * 2 > steps, "{spared} of {steps} steps spared");
+            assert!(one_end > 0, "a test of one end would skip no crossing: the planted error is not seen");
+        }
+        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
+        let model = sim.model(1e3, 0.5).unwrap();
+        let q0 = Mat3::identity(128);
+        let sec = QSection::new(QColumns(model.clone()), q0.clone(), model.q_dot(&q0));
+        let form = QColumns(model.clone());
+        let zero = sim.num(0.0);
+        let mut st = sim.stepper(&form, zero.clone(), &form.state(&zero, &q0)).unwrap();
+        let (crossings, steps, spared, one_end) = crossings_as_sampled(&mut *st, &sec, &sim.num(5.0 * std::f64::consts::TAU / 1e3));
+        println!("taylor-mpfr(128), a = 1000: {crossings} crossings, {steps} steps, {spared} spared; a test of the start alone would skip {one_end} steps with a crossing");
+        assert!(crossings >= 4, "{crossings} crossings");
+        assert!(spared > 0 && one_end > 0, "{spared} spared, {one_end}");
     }
 
     /// The section's signs read in f64 give the crossings found from the
