@@ -50,10 +50,11 @@ thread_local! {
 
 /// Runs `f`, the rungs of one point's accuracy ladder, so that Newton's
 /// method in [`orbit_point`] at a rung starts from the orbit found at the
-/// rung below (its error ~10⁻³⁶ at 128 bits: one Newton step at 192 bits
-/// instead of two or three from Q*). What a rung measures depends only on
-/// that point's rungs below it, never on other points or on what the
-/// process did before: outside `f` Newton starts from Q*. Work that `f`
+/// rung below (its error ~10⁻³⁶ at 128 bits: three or four returns at 192
+/// bits instead of ten from Q\*), and the first MPFR rung from the orbit
+/// found in f64. What a rung measures depends only on that point's rungs
+/// below it, never on other points or on what the process did before:
+/// outside `f` Newton starts from Q\*. Work that `f`
 /// hands to other threads carries the ladder with [`current_ladder`] and
 /// [`in_ladder`]; an orbit taken from a cache instead of computed is
 /// recorded with [`record_found`].
@@ -113,7 +114,7 @@ fn ladder_key<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> [u64; 20] {
 /// through `q_star`, at the working precision. The section is the hyperplane
 /// ⟨Q − Q*, Q̇(Q*)⟩_F = 0; its points are charted by v ⊥ w* (w* the angular
 /// velocity of the flow at Q*): Q(v) = exp(\[(v + s ŵ*)×\]) Q* with s solving
-/// the section equation, and log(Q Q*ᵀ) projected on the plane ⊥ w* inverts
+/// the section equation, and log(Q Q\*ᵀ) projected on the plane ⊥ w\* inverts
 /// the chart. The Jacobian of the return map is taken by forward
 /// differences with step 2^(−bits/2). Within a ladder the rung below hands
 /// on, with its orbit, the Jacobian of its last Newton step, and the steps

@@ -1,7 +1,11 @@
 //! Poincaré sections of (sysQ) at large a: g(Q) = ⟨Q − Q_ref, N⟩_F on the
 //! columns form, and the rising crossings of a Taylor or Runge–Kutta step
-//! (`rising_crossings`), read in f64 where rounding cannot change a sign.
-//! The return map of [`super::return_map`], the drift fit of
+//! (`rising_crossings`): sampled at eight points of the step (signs read in
+//! f64 where rounding cannot change them) and refined by regula falsi,
+//! except in a step whose two ends keep the sign of g by more than
+//! h²/8 · max|g̈| (`QSection::cannot_cross`, with |g̈| ≤ 2√3 (|a| + ‖P‖_F)²
+//! ‖N‖_F along any motion of (sysQ)), which holds no zero and is not
+//! sampled. The return map of [`super::return_map`], the drift fit of
 //! [`super::drift`] and the validated period enclosures of
 //! [`crate::validated`] cross these sections.
 
