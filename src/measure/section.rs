@@ -309,6 +309,16 @@ mod tests {
         }
     }
 
+    /// At 128 bits on `sw` at a = 10³, ψ = 0.5: the simulation, Q(0) = I, the
+    /// section through it and the columns form.
+    fn at_128_bits(sw: &Swimmer) -> (Sim<Mpfr>, Mat3<Mpfr>, QSection<Mpfr>, QColumns<Mpfr>) {
+        let sim = Sim::<Mpfr>::new(sw, Accuracy::Mpfr { bits: 128 }).unwrap();
+        let model = sim.model(1e3, 0.5).unwrap();
+        let q0 = Mat3::identity(128);
+        let sec = QSection::new(QColumns(model.clone()), q0.clone(), model.q_dot(&q0));
+        (sim, q0, sec, QColumns(model))
+    }
+
     /// Runs `st` to `t_end`; at every step the crossings [`rising_crossings`]
     /// finds are those of every sample at the working precision, bit for
     /// bit. Returns the crossings, the steps, the steps spared by
@@ -371,11 +381,7 @@ mod tests {
             assert!(spared * 2 > steps, "{spared} of {steps} steps spared");
             assert!(one_end > 0, "a test of one end would skip no crossing: the planted error is not seen");
         }
-        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
-        let model = sim.model(1e3, 0.5).unwrap();
-        let q0 = Mat3::identity(128);
-        let sec = QSection::new(QColumns(model.clone()), q0.clone(), model.q_dot(&q0));
-        let form = QColumns(model.clone());
+        let (sim, q0, sec, form) = at_128_bits(&sw);
         let zero = sim.num(0.0);
         let mut st = sim.stepper(&form, zero.clone(), &form.state(&zero, &q0)).unwrap();
         let (crossings, steps, spared, one_end) = crossings_as_sampled(&mut *st, &sec, &sim.num(5.0 * std::f64::consts::TAU / 1e3));
@@ -395,11 +401,7 @@ mod tests {
     #[test]
     fn section_signs_read_in_f64_give_the_crossings_of_the_working_precision() {
         let sw = Swimmer::paper_helix();
-        let sim = Sim::<Mpfr>::new(&sw, Accuracy::Mpfr { bits: 128 }).unwrap();
-        let model = sim.model(1e3, 0.5).unwrap();
-        let q0 = Mat3::identity(128);
-        let sec = QSection::new(QColumns(model.clone()), q0.clone(), model.q_dot(&q0));
-        let form = QColumns(model.clone());
+        let (sim, q0, sec, form) = at_128_bits(&sw);
         let zero = sim.num(0.0);
         let mut st = sim.stepper(&form, zero.clone(), &form.state(&zero, &q0)).unwrap();
         let t_end = sim.num(5.0 * std::f64::consts::TAU / 1e3);
