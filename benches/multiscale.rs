@@ -3,7 +3,8 @@
 //!
 //! * the drift rate of `high-a/drift-rate` at ψ = 0.5, a = 10, 10², 10³, 10⁴:
 //!   stroboscopic averaging + Newton (f64 DOP853(10⁻¹²) and 128-bit MPFR
-//!   rungs) against the direct section fit (DOP853(10⁻¹²)), which runs
+//!   rungs), τ fitted over the claim's `ORBIT_FIT_PERIODS` crossings,
+//!   against the direct section fit (DOP853(10⁻¹²)), which runs
 //!   where its estimated cost is below a minute; errors relative to the
 //!   192-bit multiscale value, and the printed formula's relative error;
 //! * the SO(3) period at ψ = 0.2, a = 10⁻³ … 10⁻⁹: Radau IIA at 10⁻¹²
@@ -17,6 +18,7 @@
 
 use std::time::Instant;
 
+use magswim::claims::high_a::ORBIT_FIT_PERIODS;
 use magswim::measure::drift::{Sampling, drift_fit, drift_window, q_on_family};
 use magswim::measure::transient::high_a as transient_time;
 use magswim::paper::high_a::tau1_printed;
@@ -44,7 +46,7 @@ fn drift_table(sw: &Swimmer) {
     for a in [10.0, 1e2, 1e3, 1e4] {
         let s192 = Sim::<Mpfr>::new(sw, Accuracy::Mpfr { bits: 192 }).expect("swimmer");
         let m192 = s192.model(a, psi).expect("params");
-        let (reference, _) = drift_rate_multiscale(&s192, &m192, 4).expect("192-bit reference");
+        let (reference, _) = drift_rate_multiscale(&s192, &m192, ORBIT_FIT_PERIODS).expect("192-bit reference");
         let reference = reference.slope.to_f64();
         let pred = tau1_printed(&s192.d, &m192.params).to_f64() / a;
         let formula = ((pred - reference) / reference).abs();
@@ -60,7 +62,7 @@ fn drift_table(sw: &Swimmer) {
         let s64 = Sim::<f64>::new(sw, Accuracy::Dop853 { tol: 1e-12 }).expect("swimmer");
         let m64 = s64.model(a, psi).expect("params");
         let c = Instant::now();
-        let (o, _) = drift_rate_multiscale(&s64, &m64, 4).expect("multiscale f64");
+        let (o, _) = drift_rate_multiscale(&s64, &m64, ORBIT_FIT_PERIODS).expect("multiscale f64");
         let t = c.elapsed().as_secs_f64();
         times_f64.push(t);
         row("averaging + Newton, f64 DOP853(1e-12)", Some(t), Some(o.slope), "");
@@ -68,7 +70,7 @@ fn drift_table(sw: &Swimmer) {
         let s128 = Sim::<Mpfr>::new(sw, Accuracy::Mpfr { bits: 128 }).expect("swimmer");
         let m128 = s128.model(a, psi).expect("params");
         let c = Instant::now();
-        let (o, _) = drift_rate_multiscale(&s128, &m128, 4).expect("multiscale 128");
+        let (o, _) = drift_rate_multiscale(&s128, &m128, ORBIT_FIT_PERIODS).expect("multiscale 128");
         row("averaging + Newton, 128 bits", Some(c.elapsed().as_secs_f64()), Some(o.slope.to_f64()), "");
         // direct
         let q0 = q_on_family(&s64.d, &m64.params);

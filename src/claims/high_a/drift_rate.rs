@@ -60,7 +60,7 @@ pub(super) const DRIFT_PSIS: [f64; 2] = [0.5, PI - 0.5];
 /// to the working precision and more only repeat it (the slope moved by
 /// less than 10⁻¹⁶ of itself from four periods to two on random swimmers 12
 /// and 14 of seed 2026; the fit's standard error is 10⁻⁵⁹–10⁻⁵³).
-pub(super) const ORBIT_FIT_PERIODS: usize = 2;
+pub const ORBIT_FIT_PERIODS: usize = 2;
 
 impl Measure for DriftRate {
     fn measure<R: SimReal>(&self, sim: &Sim<R>, pt: &Point) -> Result<Comparison<R>, ClaimError> {
