@@ -18,7 +18,7 @@
 //!   at once with that estimate.
 
 use crate::measure::drift::{OrbitDrift, orbit_drift, orthonormalised, q_on_family};
-use crate::measure::return_map::orbit_point;
+use crate::measure::return_map::{orbit_point, orbit_point_from_afar};
 use crate::measure::transient::high_a as transient_time;
 use crate::dynamics::{Form, Model, QColumns};
 use crate::error::{ClaimError, IntegrationError};
@@ -43,7 +43,7 @@ pub fn stroboscopic_state(
     tol: f64,
     limits: &Limits,
 ) -> Result<StroboscopicResult<f64>, IntegrationError> {
-    stroboscopic_state_with(model, q0, t, StartAveraging { tol, half_stencil: 3 }, limits)
+    stroboscopic_state_with(model, q0, t, StartAveraging { tol, half_stencil: 3, from_afar: false }, limits)
 }
 
 /// [`stroboscopic_state`] with the macro tolerance and the half stencil of
@@ -76,17 +76,22 @@ pub struct StartAveraging {
     pub tol: f64,
     /// n, 1 ≤ n ≤ 3.
     pub half_stencil: usize,
+    /// The start is far enough off the orbit for Newton's method to begin
+    /// in f64 ([`crate::measure::return_map::orbit_point_from_afar`]).
+    pub from_afar: bool,
 }
 
 impl StartAveraging {
-    /// [`STROBOSCOPIC_START_TOL`], n = 3: the start of `high-a/mismatch`
-    /// and `high-a/drift-rate`, whose section (and so the phase of the
+    /// [`STROBOSCOPIC_START_TOL`], n = 3, Newton's method at the working
+    /// precision from it: the start of `high-a/mismatch` and
+    /// `high-a/drift-rate`, whose section (and so the phase of the
     /// mismatch's samples) passes through it.
-    pub const STANDARD: Self = StartAveraging { tol: STROBOSCOPIC_START_TOL, half_stencil: 3 };
+    pub const STANDARD: Self = StartAveraging { tol: STROBOSCOPIC_START_TOL, half_stencil: 3, from_afar: false };
     /// [`crate::tolerances::ALIGNMENT_START_TOL`], n =
-    /// [`crate::tolerances::ALIGNMENT_START_STENCIL`]: the start of
-    /// `high-a/alignment`, which reads a property of the whole orbit.
-    pub const ALIGNMENT: Self = StartAveraging { tol: crate::tolerances::ALIGNMENT_START_TOL, half_stencil: crate::tolerances::ALIGNMENT_START_STENCIL };
+    /// [`crate::tolerances::ALIGNMENT_START_STENCIL`], Newton's method begun
+    /// in f64: the start of `high-a/alignment`, which reads a property of the
+    /// whole orbit.
+    pub const ALIGNMENT: Self = StartAveraging { tol: crate::tolerances::ALIGNMENT_START_TOL, half_stencil: crate::tolerances::ALIGNMENT_START_STENCIL, from_afar: true };
 }
 
 /// The macro tolerance of [`stroboscopic_state`] asked for `tol` at Mason
@@ -207,7 +212,7 @@ pub fn orbit_multiscale<R: SimReal>(
     claim: &str,
 ) -> Result<(R, Mat3<R>, StroboscopicResult<f64>), ClaimError> {
     let (q_star, sam) = averaged_start(sim, model, q0, t_tr, how)?;
-    let pt = orbit_point(sim, model, &q_star, claim)?;
+    let pt = if how.from_afar { orbit_point_from_afar(sim, model, &q_star, claim)? } else { orbit_point(sim, model, &q_star, claim)? };
     let period = R::pi(sim.prec()) * &model.params.a.like(2.0) / &model.params.a;
     let t = period * &model.params.a.like(sam.periods as f64);
     Ok((t, pt.q, sam))

@@ -523,7 +523,7 @@ pub const STROBOSCOPIC_START_TOL: f64 = 1e-8;
 /// largest angle over a whole field period, which does not depend on where
 /// on the orbit the start falls, and Newton's method needs its start only
 /// inside the basin: at an MPFR rung it first converges in f64
-/// (`measure::return_map::orbit_point`), from ~10⁻⁸–10⁻⁶ (residual of the return
+/// (`measure::return_map::orbit_point_from_afar`), from ~10⁻⁸–10⁻⁶ (residual of the return
 /// map at this start) to ~10⁻¹⁵ in one or two steps, then takes four or five
 /// chord steps' returns at 128 bits. On random swimmer 12 of seed 2026, at
 /// a = 10³ and 10⁴, ψ = 0.5: 322 and 520 macro steps at

@@ -283,16 +283,13 @@ fn mpfr_small_psi_orbit_by_newton_agrees_with_direct_integration() {
 /// Within one point's accuracy ladder (`on_one_ladder`, what the claims
 /// engine runs every point in) Newton's method at a rung starts from the
 /// orbit found at the rung below, with its Jacobian. On the paper's helix
-/// at a = 10³, ψ = 0.5, from the averaged start: cold (outside a ladder),
-/// the 192-bit orbit takes two or more Newton steps (measured 3, 10 returns
-/// to the section); after the 128-bit orbit, at most four returns (the
-/// start's residual and chord steps with the Jacobian handed on, that of
-/// the f64 start of the 128-bit rung, relative error ~10⁻⁷); the two
-/// 192-bit orbits agree to 10⁻⁵⁰ (each converged to a residual of
-/// ~10⁻⁵⁸). Nothing carries over from one ladder to the next: in a new
-/// ladder the 192-bit rung, the first MPFR rung there, starts from its own
-/// f64 orbit, and takes the same steps as in a ladder of its own before;
-/// outside a ladder it starts from Q* again.
+/// at a = 10³, ψ = 0.5, from the averaged start: cold, the 192-bit orbit
+/// takes two or more steps; after the 128-bit orbit, at most three returns
+/// to the section (the start's residual and two chord steps with the
+/// 128-bit Jacobian; the orbit alone, without it, takes one Newton step,
+/// four returns); the
+/// two 192-bit orbits agree to 10⁻⁵⁰ (each converged to a residual of
+/// ~10⁻⁵⁸). Outside a ladder, and in a new one, nothing carries over.
 #[test]
 fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
     use magswim::measure::drift::orthonormalised;
@@ -311,20 +308,18 @@ fn newton_at_a_rung_starts_from_the_orbit_of_the_rung_below() {
         move || orbit_point(&sim, &model, &q_star, "test").unwrap()
     };
     let cold = at(192)();
-    let alone = on_one_ladder(at(192));
     let warm = on_one_ladder(|| {
         let low = at(128)();
         (low, at(192)())
     });
     let again = on_one_ladder(at(192));
     println!(
-        "cold {} steps, {} returns (residual {:.1e}); after 128 bits ({} steps, {} returns) {} steps, {} returns (residual {:.1e}); in a ladder of its own {} steps, {} returns",
-        cold.iterations, cold.returns, cold.residual, warm.0.iterations, warm.0.returns, warm.1.iterations, warm.1.returns, warm.1.residual, alone.iterations, alone.returns
+        "cold {} steps, {} returns (residual {:.1e}); after 128 bits ({} steps, {} returns) {} steps, {} returns (residual {:.1e}); new ladder {} steps",
+        cold.iterations, cold.returns, cold.residual, warm.0.iterations, warm.0.returns, warm.1.iterations, warm.1.returns, warm.1.residual, again.iterations
     );
     assert!(cold.iterations >= 2, "{}", cold.iterations);
-    assert!(warm.1.returns <= 4, "{} returns", warm.1.returns);
-    assert_eq!((again.iterations, again.returns), (alone.iterations, alone.returns));
-    assert!(again.q.sub(&alone.q).max_abs().to_f64() == 0.0);
+    assert!(warm.1.returns <= 3, "{} returns", warm.1.returns);
+    assert_eq!(again.iterations, cold.iterations);
     let d = cold.q.sub(&warm.1.q).max_abs().to_f64();
     assert!(d < 1e-50, "{d:.1e}");
     // outside a ladder the 192-bit orbit starts from Q* again
@@ -418,8 +413,8 @@ fn a_cached_small_psi_orbit_still_starts_the_next_rung() {
     assert!(d > 0.0 && d < 1e-45, "{d:.1e}");
 }
 
-/// Within a ladder the first MPFR rung starts from the orbit found in f64
-/// and takes chord steps with its Jacobian (`measure::return_map`). On the
+/// Within a ladder `orbit_point_from_afar`'s first MPFR rung starts from
+/// the orbit found in f64 and takes chord steps with its Jacobian. On the
 /// paper's helix at a = 10³, ψ = π − 0.5, from the alignment's averaged
 /// start (Q(0) = I, `StartAveraging::ALIGNMENT`): the point is that of
 /// Newton's method at 128 bits from the same start (outside a ladder,
@@ -431,7 +426,7 @@ fn a_cached_small_psi_orbit_still_starts_the_next_rung() {
 #[test]
 fn the_f64_start_leads_to_newtons_orbit_in_fewer_returns() {
     use magswim::measure::drift::orthonormalised;
-    use magswim::measure::return_map::{on_one_ladder, orbit_point};
+    use magswim::measure::return_map::{on_one_ladder, orbit_point, orbit_point_from_afar};
     use magswim::multiscale::{StartAveraging, stroboscopic_state_with};
     use magswim::real::{Mpfr, Real};
     let sw = Swimmer::paper_helix();
@@ -443,7 +438,7 @@ fn the_f64_start_leads_to_newtons_orbit_in_fewer_returns() {
     let sam = stroboscopic_state_with(&m64, &Mat3::identity(53), t_tr, StartAveraging::ALIGNMENT, &Limits::default()).unwrap();
     let q_star = orthonormalised(&Mat3::from_f64(sam.q.0, 128));
     let newton = orbit_point(&sim, &model, &q_star, "test").unwrap();
-    let chord = on_one_ladder(|| orbit_point(&sim, &model, &q_star, "test")).unwrap();
+    let chord = on_one_ladder(|| orbit_point_from_afar(&sim, &model, &q_star, "test")).unwrap();
     let gap = |x: &Mat3<Mpfr>| x.sub(&newton.q).max_abs().to_f64();
     // the same method in f64 (Taylor at 10⁻¹⁵, outside a ladder)
     let sim64 = Sim::<f64>::new(&sw, Accuracy::TaylorF64 { tol: 1e-15 }).unwrap();

@@ -119,16 +119,26 @@ fn ladder_key<R: Real>(model: &Model<R>, q_star: &Mat3<R>) -> [u64; 20] {
 /// differences with step 2^(−bits/2). Within a ladder the rung below hands
 /// on, with its orbit, the Jacobian of its last Newton step, and the steps
 /// here are chord steps with it while it contracts the residual by
-/// [`CHORD_CONTRACTION`] at least (Newton steps after); the first MPFR rung
-/// of a ladder with no rung below takes its start and Jacobian from the
-/// same method in f64 (`f64_start`). A Newton step costs
+/// [`CHORD_CONTRACTION`] at least (Newton steps after). A Newton step costs
 /// three integrations over one period of the motion relative to the field
 /// (about 2π/a), a chord step one, whatever the transient that led to
 /// `q_star`: this is what
 /// makes the MPFR rungs cheap where waiting out the transient would cost
 /// ~10⁴–10⁵ field turns. `claim` names the measurement in the errors.
 pub fn orbit_point<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, claim: &str) -> Result<OrbitPoint<R>, ClaimError> {
-    newton_on_return_map(sim, model, q_star, claim, false)
+    newton_on_return_map(sim, model, q_star, claim, false, false)
+}
+
+/// [`orbit_point`] from a start farther off the orbit: at an MPFR rung of
+/// a ladder that no rung below handed an orbit to, the orbit is found first
+/// in f64 and the rung takes chord steps from it (`f64_start`). From the
+/// alignment's averaged start (Q(0) = I at 10⁻⁴, residual 10⁻⁸–10⁻⁶)
+/// Newton's method at 128 bits takes 13 returns, this 5; from a start
+/// 10⁻¹² off (the mismatch's and the drift rate's) it only moves returns
+/// from the 128-bit rung to the 192-bit one, whose chord steps then have
+/// the f64 Jacobian instead of a 128-bit one, and is not used there.
+pub fn orbit_point_from_afar<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, claim: &str) -> Result<OrbitPoint<R>, ClaimError> {
+    newton_on_return_map(sim, model, q_star, claim, false, true)
 }
 
 /// The start of [`orbit_point`] at an MPFR rung that no rung below handed
@@ -147,7 +157,7 @@ fn f64_start<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, claim
     let sim64 = Sim { d: sim.d64.clone(), d64: sim.d64.clone(), acc: crate::sim::Accuracy::TaylorF64 { tol: F64_START_TOL }, limits: sim.limits.clone() };
     let m64 = Model::new(Mat3(model.p.to_f64()), Params::new(model.params.a.to_f64(), model.params.psi.to_f64()).ok()?);
     let q64 = Mat3(q_star.to_f64());
-    newton_on_return_map(&sim64, &m64, &q64, claim, true).ok().map(|o| o.found)
+    newton_on_return_map(&sim64, &m64, &q64, claim, true, false).ok().map(|o| o.found)
 }
 
 /// Local tolerance of the f64 Taylor runs of [`f64_start`]: that of the
@@ -166,8 +176,16 @@ const CHORD_FLOOR_RATIO: f64 = 1e-2;
 /// Newton's method on the return map of [`orbit_point`]; with
 /// `central_jacobian`, the Jacobian handed on is taken afresh at the orbit
 /// by central differences (step 2^(−bits/3)) instead of being that of the
-/// last Newton step.
-fn newton_on_return_map<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat3<R>, claim: &str, central_jacobian: bool) -> Result<OrbitPoint<R>, ClaimError> {
+/// last Newton step; with `f64_first`, an MPFR rung with no orbit from a
+/// rung below starts from `f64_start`'s.
+fn newton_on_return_map<R: SimReal>(
+    sim: &Sim<R>,
+    model: &Model<R>,
+    q_star: &Mat3<R>,
+    claim: &str,
+    central_jacobian: bool,
+    f64_first: bool,
+) -> Result<OrbitPoint<R>, ClaimError> {
     let p = &model.params;
     let prec = sim.prec();
     let zero = sim.num(0.0);
@@ -236,7 +254,7 @@ fn newton_on_return_map<R: SimReal>(sim: &Sim<R>, model: &Model<R>, q_star: &Mat
     let ladder = current_ladder();
     let below = ladder.as_ref().and_then(|l| l.below(&key, prec));
     let below = match below {
-        None if prec > 53 && ladder.is_some() => f64_start(sim, model, q_star, claim),
+        None if f64_first && prec > 53 && ladder.is_some() => f64_start(sim, model, q_star, claim),
         b => b,
     };
     let mut v = match &below {

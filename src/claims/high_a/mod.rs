@@ -458,6 +458,7 @@ mod tests {
                 crate::multiscale::stroboscopic_state_with(&m64, &Mat3::identity(53), t_tr - TAU / a, how, &Default::default()).unwrap()
             };
             let (sam, tight_run) = (average(StartAveraging::ALIGNMENT), average(StartAveraging::STANDARD));
+            assert!(sam.macro_steps < tight_run.macro_steps, "{} / {} macro steps", sam.macro_steps, tight_run.macro_steps);
             assert!(sam.micro_periods < tight_run.micro_periods, "{} / {} field turns", sam.micro_periods, tight_run.micro_periods);
             // the planted error: the averaged start read as the orbit
             let sim64 = Sim::<f64>::new(&sw, crate::sim::Accuracy::TaylorF64 { tol: 1e-15 }).unwrap();
